@@ -1,0 +1,34 @@
+"""Exception types of the package: one per kind of failure.
+
+All derive from :class:`ValueError` so that callers who do not care about the
+kind can catch one type.
+"""
+
+
+class Urr2rruError(ValueError):
+    """Base class of every error raised on purpose by the package."""
+
+
+class InvalidDesignError(Urr2rruError):
+    """The mechanism's dimensions are impossible (non-positive, non-finite,
+    or such that no pose can be reached)."""
+
+
+class InvalidPoseError(Urr2rruError):
+    """A pose or an input angle is outside the domain of the model: NaN,
+    infinite, z0 <= 0, |beta| >= 90 deg, or a value that looks like degrees
+    where radians are expected."""
+
+
+class UnreachablePoseError(Urr2rruError):
+    """A branch cannot close its loop at the requested pose: the distance
+    from its base joint to its platform joint exceeds the reach 2l."""
+
+    def __init__(self, message, branch=None, index=None):
+        super().__init__(message)
+        self.branch = branch
+        self.index = index
+
+
+class NoSolutionError(Urr2rruError):
+    """A forward problem has no real solution that satisfies the inputs."""
