@@ -1,0 +1,116 @@
+# Build, test and book targets for urr2rru.
+#
+#   make .venv      venv from environment.lock (hash-checked) + editable package
+#   make assets     MathJax 3 from the npm registry into book/_vendor/mathjax
+#   make book       execute the notebooks and build the HTML book (warnings fail)
+#   make test       unit tests, nbval on stored notebooks, book build, offline check
+#   make notebooks  notebooks/NAME.py (jupytext percent) -> NAME.ipynb, executed in place
+#   make bench      benchmarks/run.py
+#   make lock       regenerate environment.lock from requirements.in
+#   make clean      remove book/_build and book/_vendor
+
+SHELL := /bin/bash
+.SHELLFLAGS := -euo pipefail -c
+.DEFAULT_GOAL := test
+MAKEFLAGS += --no-builtin-rules
+
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.stamp
+VENDOR := book/_vendor
+MATHJAX_STAMP := $(VENDOR)/mathjax/VERSION
+HTML   := book/_build/html
+
+# Jupyter: use the venv's paths first (kernelspec installed into the venv),
+# silence the platformdirs migration notice and debugpy's frozen-modules notice.
+export JUPYTER_PREFER_ENV_PATH := 1
+export JUPYTER_PLATFORM_DIRS := 1
+export PYDEVD_DISABLE_FILE_VALIDATION := 1
+
+# Run pytest, treating exit code 5 (no tests collected) as success.
+define pytest_allow_empty
+	rc=0; $(BIN)/pytest $(1) || rc=$$?; \
+	if [ $$rc -eq 5 ]; then echo "pytest: no tests collected in: $(1)"; rc=0; fi; \
+	exit $$rc
+endef
+
+.PHONY: .venv venv assets book test unit nbval book-offline bench lock clean notebooks
+
+.venv venv: $(STAMP)
+
+# The project itself is installed separately: --require-hashes forbids
+# unhashed requirements, and --no-build-isolation uses the locked setuptools
+# already in the venv, so the editable install needs no network (--no-index).
+# The `python3` kernelspec is written into the venv (absolute path to the
+# venv's python); with JUPYTER_PREFER_ENV_PATH=1 it wins over any user-level
+# python3 kernel, so myst-nb and nbconvert run the notebooks in this venv.
+$(STAMP): environment.lock pyproject.toml
+	rm -rf $(VENV)
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --require-hashes --no-deps -r environment.lock
+	$(BIN)/python -m pip install --quiet --no-index --no-deps --no-build-isolation -e .
+	$(BIN)/python -m pip check
+	$(BIN)/python -m ipykernel install --sys-prefix --name python3 --display-name "Python 3 (ipykernel)"
+	touch $@
+
+assets: $(MATHJAX_STAMP)
+
+$(MATHJAX_STAMP): tools/fetch_assets.sh
+	tools/fetch_assets.sh $(VENDOR)/mathjax
+
+# Built from the repository root (the TOC spans book/ and notebooks/);
+# the output goes to book/_build/html. Always a full build: an incremental
+# one would not re-emit the warnings of unchanged pages, and -W must see them.
+book: $(STAMP) $(MATHJAX_STAMP)
+	rm -rf book/_build
+	$(BIN)/jupyter-book build . --config book/_config.yml --toc book/_toc.yml \
+		--path-output book -W -n --keep-going
+	@echo "Book: $(abspath $(HTML)/index.html)"
+
+unit: $(STAMP)
+	$(call pytest_allow_empty,tests --ignore=tests/test_book_offline.py)
+
+# nbval compares fresh outputs with those stored in the .ipynb files (images
+# are not compared; object addresses such as matplotlib's reprs are masked).
+nbval: $(STAMP)
+	shopt -s nullglob; nbs=(notebooks/*.ipynb); \
+	if [ $${#nbs[@]} -eq 0 ]; then echo "nbval: no notebooks"; exit 0; fi; \
+	$(BIN)/pytest --nbval --nbval-current-env --nbval-sanitize-with tools/nbval_sanitize.cfg \
+		-p no:cacheprovider "$${nbs[@]}"
+
+book-offline: $(STAMP)
+	$(BIN)/pytest tests/test_book_offline.py
+
+test: $(STAMP)
+	$(MAKE) unit
+	$(MAKE) nbval
+	$(MAKE) book
+	$(MAKE) book-offline
+
+bench: $(STAMP)
+	$(BIN)/python benchmarks/run.py
+
+# Chapters are authored as jupytext percent scripts notebooks/NAME.py; this
+# regenerates NAME.ipynb from each and executes it in place, so the stored
+# outputs (which nbval checks) are fresh. Notebooks without a .py are
+# re-executed as they are.
+notebooks: $(STAMP)
+	shopt -s nullglob; \
+	for py in notebooks/*.py; do \
+		$(BIN)/jupytext --to ipynb --update --set-kernel python3 "$$py"; \
+	done; \
+	for nb in notebooks/*.ipynb; do \
+		$(BIN)/jupyter nbconvert --to notebook --execute --inplace \
+			--ExecutePreprocessor.kernel_name=python3 --ExecutePreprocessor.timeout=300 "$$nb"; \
+	done
+
+# Uses the venv's uv when there is one, else the system's (installed if missing).
+lock: requirements.in
+	if [ -x $(BIN)/uv ]; then uv=$(BIN)/uv; \
+	elif command -v uv >/dev/null 2>&1; then uv=uv; \
+	else $(PYTHON) -m pip install uv && uv="$(PYTHON) -m uv"; fi; \
+	$$uv pip compile --generate-hashes --python-version 3.11 requirements.in -o environment.lock
+
+clean:
+	rm -rf book/_build $(VENDOR)

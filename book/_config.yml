@@ -1,0 +1,104 @@
+# Jupyter Book 1 configuration. The book is built from the repository root
+# (see `make book`), so every path here is relative to the root, not book/:
+#
+#   jupyter-book build . --config book/_config.yml --toc book/_toc.yml \
+#       --path-output book -W -n --keep-going
+#
+# The built pages load nothing from the network: MathJax is served from
+# book/_vendor/mathjax (fetched by `make assets`), and launch buttons, thebe,
+# comments, analytics and the ipywidgets CDN scripts are off.
+# Do not add a top-level `_static/` folder: JB1 would then inject every .js
+# under each html_static_path entry (all of MathJax) as a <script> tag.
+
+title: "urr2rru — a reproducible companion to the 2URR-2RRU kinematics paper"
+author: "The urr2rru authors"
+copyright: "2026"
+logo: ""
+
+# Only the files in the TOC are read; the rest of the tree is not even scanned.
+only_build_toc_files: true
+exclude_patterns:
+  - .git
+  - .venv
+  - .ci
+  - .pytest_cache
+  - .hypothesis
+  - "**/__pycache__"
+  - "**.ipynb_checkpoints"
+  - "**/node_modules"
+  - book/_build
+  - book/_vendor
+  - benchmarks
+  - src
+  - tests
+  - tools
+  - "*.egg-info"
+  - "src/*.egg-info"
+  - notebooks/*.py
+
+execute:
+  execute_notebooks: force   # every notebook is executed at every build
+  timeout: 300               # seconds per cell
+  allow_errors: false        # a cell that raises ...
+  raise_on_error: true       # ... fails the build
+  show_tb: true              # print the failing cell's traceback in the log
+  stderr_output: show
+  run_in_temp: false         # cwd is the notebook's folder
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - colon_fence
+    - dollarmath
+    - linkify
+    - substitution
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  use_multitoc_numbering: true
+  home_page_in_navbar: true
+  baseurl: ""
+  favicon: ""
+  comments:
+    hypothesis: false
+    utterances: false
+  analytics:
+    google_analytics_id: ""
+    plausible_analytics_domain: ""
+
+launch_buttons:
+  notebook_interface: classic
+  binderhub_url: ""
+  jupyterhub_url: ""
+  colab_url: ""
+  deepnote_url: ""
+  thebe: false
+
+sphinx:
+  config:
+    # JB1's default extension list without sphinx_thebe, which puts the
+    # unpkg.com URL of thebe in every page (loaded on a launch-button click).
+    extensions:
+      - sphinx_togglebutton
+      - sphinx_copybutton
+      - myst_nb
+      - jupyter_book
+      - sphinx_comments
+      - sphinx_external_toc
+      - sphinx.ext.intersphinx
+      - sphinx_design
+      - sphinx_book_theme
+    # book/_vendor/mathjax is copied to _static/mathjax; a relative
+    # mathjax_path is resolved against _static. MathJax finds its fonts and
+    # extensions relative to the URL of this script.
+    html_static_path: [book/_vendor]
+    mathjax_path: mathjax/tex-chtml.js
+    # Whatever kernel a notebook names, run it with `python3`, which is the
+    # kernelspec `make .venv` installs into the venv (the venv's python).
+    nb_kernel_rgx_aliases: {".*": python3}
+    # No require.js / @jupyter-widgets/html-manager from a CDN.
+    nb_ipywidgets_js: {}
+    intersphinx_mapping: {}   # nothing fetched at build time
+    suppress_warnings: [myst.domains]

@@ -1,0 +1,7 @@
+# Table of contents (jb-book format). Paths are relative to the repository
+# root, which is the build's source folder (see `make book`).
+format: jb-book
+root: book/intro
+chapters:
+  - file: notebooks/position
+  - file: book/errata

@@ -1,0 +1,254 @@
+"""The symbolic derivation of the position equations from the geometry (sympy).
+
+Everything the numeric modules use is derived here once from the vector loop
+of each branch (eqs 8–17) and compared, in the tests, with the numeric
+functions and with what the paper printed:
+
+1. the loop closure b_i(platform) = b_i(branch) (eq 10 = eq 17) gives eq 18;
+2. its solution for the branch-plane angle of the URR branches (theta11 =
+   theta21 = -beta) and the chord components give the a_i, c_i of eq 19;
+3. eliminating the proximal link angle gives the scalar equations 21–24;
+4. with w = z0 sec(beta) each is a monic quadratic in w; the resultant of the
+   two equations that share an angle is the forward-kinematics polynomial,
+   whose degree in t = tan(phi/2) is computed, not assumed;
+5. the paper's own route (eqs 25–26) is followed too, to show where its
+   'eighth-degree' polynomial comes from.
+
+All functions are cached: the derivation runs once per process.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import sympy as sp
+
+__all__ = [
+    "symbols",
+    "rotation_matrix_symbolic",
+    "loop_closure",
+    "chords_symbolic",
+    "branch_loop_equations",
+    "branch_quadratics_in_w",
+    "pair_resultant",
+    "paper_route_polynomial",
+]
+
+
+@lru_cache(maxsize=None)
+def symbols():
+    """The symbols of the derivation, as a dict (angles real, lengths positive)."""
+    names_real = ["beta", "gamma", "theta11", "theta12", "theta13", "theta21", "theta22",
+                  "theta23", "theta31", "theta32", "theta41", "theta42", "w", "t"]
+    out = {n: sp.Symbol(n, real=True) for n in names_real}
+    for n in ("z0", "e1", "e2", "l"):
+        out[n] = sp.Symbol(n, positive=True)
+    return out
+
+
+def _rot_y(a):
+    return sp.Matrix([[sp.cos(a), 0, sp.sin(a)], [0, 1, 0], [-sp.sin(a), 0, sp.cos(a)]])
+
+
+def _rot_x(a):
+    return sp.Matrix([[1, 0, 0], [0, sp.cos(a), -sp.sin(a)], [0, sp.sin(a), sp.cos(a)]])
+
+
+@lru_cache(maxsize=None)
+def rotation_matrix_symbolic():
+    """R_Y(beta) R_u(gamma) from the two elementary rotations (eq 8)."""
+    s = symbols()
+    return _rot_y(s["beta"]) * _rot_x(s["gamma"])
+
+
+@lru_cache(maxsize=None)
+def loop_closure():
+    """Eq 17 minus eq 10 for each branch: a list of four 3-vectors that vanish.
+
+    The branch frames are those of Fig. 4: branches 1, 2 are turned about Y by
+    -theta11, -theta21 (eq 11; eq 12 with its third row corrected to theta21),
+    branches 3, 4 are parallel to the fixed frame (eqs 13–14); the link
+    vectors are those of eq 16 as printed.
+    """
+    s = symbols()
+    b, g, z0, e1, e2, l = (s[k] for k in ("beta", "gamma", "z0", "e1", "e2", "l"))
+    R = rotation_matrix_symbolic()
+    P = sp.Matrix([z0 * sp.tan(b), 0, z0])
+    bA = [sp.Matrix([0, -e1, 0]), sp.Matrix([0, e1, 0]), sp.Matrix([-e1, 0, 0]),
+          sp.Matrix([e1, 0, 0])]
+    platform = [R * v + P for v in bA]
+    p = [sp.Matrix([0, -e2, 0]), sp.Matrix([0, e2, 0]), sp.Matrix([-e2, 0, 0]),
+         sp.Matrix([e2, 0, 0])]
+    c, sn = sp.cos, sp.sin
+    t = s
+    local = [
+        sp.Matrix([0, l * c(t["theta12"]) + l * c(t["theta13"]),
+                   l * sn(t["theta12"]) + l * sn(t["theta13"])]),
+        sp.Matrix([0, l * c(t["theta22"]) + l * c(t["theta23"]),
+                   l * sn(t["theta22"]) + l * sn(t["theta23"])]),
+        sp.Matrix([l * c(t["theta31"]) + l * c(t["theta32"]), 0,
+                   l * sn(t["theta31"]) + l * sn(t["theta32"])]),
+        sp.Matrix([l * c(t["theta41"]) - l * c(t["theta42"]), 0,
+                   l * sn(t["theta41"]) + l * sn(t["theta42"])]),
+    ]
+    frames = [_rot_y(-t["theta11"]), _rot_y(-t["theta21"]), sp.eye(3), sp.eye(3)]
+    return [frames[i] * local[i] + p[i] - platform[i] for i in range(4)]
+
+
+@lru_cache(maxsize=None)
+def chords_symbolic():
+    """The right-hand sides of eq 19 derived from the loop closure.
+
+    Returns {'a1','c1',...,'a4','c4'} with the paper's meaning of each symbol:
+    branch 1: l s12 + l s13 = a1, l c12 + l c13 = c1 (likewise branch 2);
+    branch 3: l c31 + l c32 = a3, l s31 + l s32 = c3; branch 4, from eq 16 as
+    printed: l c41 - l c42 = a4, l s41 + l s42 = c4.
+
+    For the URR branches the loop closure fixes the branch-plane angle: its
+    first and third components give tan(theta11) = -tan(beta), theta11 = -beta
+    (the root with the link below the base), and then the in-plane components.
+    """
+    s = symbols()
+    b = s["beta"]
+    loops = loop_closure()
+    out = {}
+    for i, (ang, ysum, zsum) in enumerate([("theta11", "theta12", "theta13"),
+                                           ("theta21", "theta22", "theta23")]):
+        loop = loops[i].subs(s[ang], -b)
+        # components: x: -sin(th) Z ..., y: Y + p - ..., z: cos(th) Z ...
+        Z = sp.Symbol("Z")
+        Y = sp.Symbol("Y")
+        lZ = s["l"] * sp.sin(s[ysum]) + s["l"] * sp.sin(s[zsum])
+        lY = s["l"] * sp.cos(s[ysum]) + s["l"] * sp.cos(s[zsum])
+        loop = loop.subs({lZ: Z, lY: Y})
+        loop = sp.Matrix([sp.expand(e).subs({lZ: Z, lY: Y}) for e in loop])
+        sol = sp.solve([loop[1], loop[2]], [Y, Z], dict=True)[0]
+        # the x component must then vanish identically (theta11 = -beta is consistent)
+        assert sp.simplify(loop[0].subs(sol)) == 0
+        out[f"a{i + 1}"] = sp.simplify(sol[Z])
+        out[f"c{i + 1}"] = sp.simplify(sol[Y])
+    for i, (n1, n2, sign) in enumerate([("theta31", "theta32", 1), ("theta41", "theta42", -1)],
+                                       start=2):
+        X, Z = sp.Symbol("X"), sp.Symbol("Z")
+        lX = s["l"] * sp.cos(s[n1]) + sign * s["l"] * sp.cos(s[n2])
+        lZ = s["l"] * sp.sin(s[n1]) + s["l"] * sp.sin(s[n2])
+        loop = sp.Matrix([sp.expand(e).subs({lX: X, lZ: Z}) for e in loops[i]])
+        sol = sp.solve([loop[0], loop[2]], [X, Z], dict=True)[0]
+        assert sp.simplify(loop[1]) == 0
+        out[f"a{i + 1}"] = sp.simplify(sol[X])
+        out[f"c{i + 1}"] = sp.simplify(sol[Z])
+    return out
+
+
+@lru_cache(maxsize=None)
+def branch_loop_equations():
+    """Eqs 21–24 derived: the proximal angle eliminated from each branch.
+
+    Branch 1: (a1 - l s13)^2 + (c1 - l c13)^2 - l^2 = 0, likewise branch 2;
+    branch 3: (a3 - l c32)^2 + (c3 - l s32)^2 - l^2; branch 4 from eq 16 as
+    printed: (a4 + l c42)^2 + (c4 - l s42)^2 - l^2. Expanded, in terms of the
+    derived a_i, c_i. Returns a list of four sympy expressions.
+    """
+    s = symbols()
+    k = chords_symbolic()
+    l = s["l"]
+    c, sn = sp.cos, sp.sin
+    eqs = [
+        (k["a1"] - l * sn(s["theta13"]))**2 + (k["c1"] - l * c(s["theta13"]))**2 - l**2,
+        (k["a2"] - l * sn(s["theta23"]))**2 + (k["c2"] - l * c(s["theta23"]))**2 - l**2,
+        (k["a3"] - l * c(s["theta32"]))**2 + (k["c3"] - l * sn(s["theta32"]))**2 - l**2,
+        (k["a4"] + l * c(s["theta42"]))**2 + (k["c4"] - l * sn(s["theta42"]))**2 - l**2,
+    ]
+    return [sp.expand(e) for e in eqs]
+
+
+@lru_cache(maxsize=None)
+def branch_quadratics_in_w():
+    """Each loop equation with z0 = w cos(beta), as a polynomial in w.
+
+    Returns a list of four (coefficient of w^2, coefficient of w, constant),
+    each simplified with sin^2 + cos^2 = 1: the leading one is 1 and the
+    others are linear in the sine and cosine of gamma (branches 1, 2) or beta
+    (branches 3, 4).
+    """
+    s = symbols()
+    out = []
+    for e in branch_loop_equations():
+        e = sp.expand(sp.trigsimp(e.subs(s["z0"], s["w"] * sp.cos(s["beta"]))))
+        poly = sp.Poly(e, s["w"])
+        coeffs = [sp.expand(sp.expand_trig(sp.simplify(poly.coeff_monomial(s["w"]**k))))
+                  for k in (2, 1, 0)]
+        out.append(tuple(coeffs))
+    return out
+
+
+def _to_t(expr, phi, t):
+    """Rewrite an expression trigonometric in phi as a rational function of t = tan(phi/2)."""
+    expr = sp.expand(sp.expand_trig(expr))
+    return expr.subs({sp.sin(phi): 2 * t / (1 + t**2), sp.cos(phi): (1 - t**2) / (1 + t**2)})
+
+
+def _strip_circle_factors(poly, t):
+    """Divide out the factors (1 + t^2), which have no real root; return (Poly, count)."""
+    circle = sp.Poly(1 + t**2, t)
+    count = 0
+    while not poly.is_zero and poly.degree() >= 2:
+        q, r = sp.div(poly, circle)
+        if not r.is_zero:
+            break
+        poly, count = q, count + 1
+    return poly, count
+
+
+def pair_resultant(pair, values):
+    """Resultant in w of two branches' quadratics, as a polynomial in t = tan(phi/2).
+
+    ``pair`` is (0, 1) (phi = gamma) or (2, 3) (phi = beta); ``values`` maps
+    the symbols e1, e2, l and the two branches' input angles to numbers
+    (exact rationals or multiples of pi give an exact polynomial). Returns
+    (Poly in t with the factors 1 + t^2 removed, number of such factors
+    removed); the degree of the first is the degree of the forward problem for
+    those two branches.
+    """
+    s = symbols()
+    quads = branch_quadratics_in_w()
+    phi = s["gamma"] if pair == (0, 1) else s["beta"]
+    t, w = s["t"], s["w"]
+    f = [sum(sp.expand(cf.subs(values)) * w**k for cf, k in zip(quads[i], (2, 1, 0)))
+         for i in pair]
+    res = sp.resultant(f[0], f[1], w)
+    num = sp.numer(sp.together(_to_t(res, phi, t)))
+    return _strip_circle_factors(sp.Poly(sp.expand(num), t), t)
+
+
+def paper_route_polynomial(values):
+    """The paper's route of eqs 25–26, followed exactly but with a correct eq 25.
+
+    Eq 21 minus eq 22 is linear in w = z0 sec(beta): w = N(gamma) / D(gamma)
+    (eq 25 derived). Substituting it into eq 21 and clearing denominators
+    without using sin^2 + cos^2 = 1 gives a polynomial in t = tan(gamma/2).
+    ``values`` maps e1, e2, l, theta13, theta23 to numbers. Returns a dict with
+    the derived numerator ``N`` and denominator ``D`` of eq 25 (symbolic in
+    gamma and the inputs), the polynomial ``raw`` (Poly in t) and ``reduced``,
+    ``raw`` with its (1 + t^2) factors removed, and their count ``circle``.
+    """
+    s = symbols()
+    t, w, g = s["t"], s["w"], s["gamma"]
+    l = s["l"]
+    k = chords_symbolic()
+    sub = {s["z0"]: w * sp.cos(s["beta"])}
+    a1, c1, a2, c2 = (sp.simplify(k[n].subs(sub)) for n in ("a1", "c1", "a2", "c2"))
+    t13, t23 = s["theta13"], s["theta23"]
+    e21 = sp.expand(a1**2 + c1**2 - 2 * a1 * l * sp.sin(t13) - 2 * c1 * l * sp.cos(t13))
+    e22 = sp.expand(a2**2 + c2**2 - 2 * a2 * l * sp.sin(t23) - 2 * c2 * l * sp.cos(t23))
+    diff = sp.expand(e21 - e22)
+    N = sp.factor(-diff.coeff(w, 0))
+    D = sp.factor(diff.coeff(w, 1))
+    Nv, Dv, e21v = (sp.expand(e.subs(values)) for e in (N, D, e21))
+    cleared = sp.expand(e21v.subs(w, Nv / Dv) * Dv**2)
+    sg, cg = sp.sin(g), sp.cos(g)
+    num = sp.expand(cleared.subs({sg: 2 * t / (1 + t**2), cg: (1 - t**2) / (1 + t**2)})
+                    * (1 + t**2)**4)
+    raw = sp.Poly(sp.expand(sp.cancel(num)), t)
+    reduced, circle = _strip_circle_factors(raw, t)
+    return {"N": N, "D": D, "raw": raw, "reduced": reduced, "circle": circle}
