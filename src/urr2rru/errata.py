@@ -1,0 +1,203 @@
+"""The errata registry: every error of the paper found by computation.
+
+Each entry names where the error is (``where``: ``eq. N``, ``eqs. N–M``,
+``Table N``, ``Fig. N``, ``§N.M`` or ``abstract``), what was printed, the
+correction, the evidence, and the test that fails on the printed version and
+passes on the corrected one. The evidence is computed when the registry is
+built (:func:`registry`), never typed in.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import asdict, dataclass
+from functools import lru_cache
+
+import numpy as np
+
+__all__ = ["Erratum", "registry", "records", "WHERE_PATTERN"]
+
+WHERE_PATTERN = re.compile(r"^(eq\. \d+|eqs\. \d+–\d+|Table \d+|Fig\. \d+|§\d+(\.\d+)?|abstract)$")
+
+
+@dataclass(frozen=True)
+class Erratum:
+    """One error of the paper.
+
+    ``printed`` and ``corrected`` are LaTeX (math mode) or plain text;
+    ``test`` is a pytest node id relative to the repository root.
+    """
+
+    id: str
+    where: str
+    section: str
+    title: str
+    printed: str
+    corrected: str
+    evidence: str
+    test: str
+
+
+def _e(*args):
+    return Erratum(*args)
+
+
+def _deg(x):
+    return ", ".join(f"{v:.2f}°" for v in np.atleast_1d(x))
+
+
+def _position_errata():
+    from . import printed as pr
+    from .geometry import PAPER_DESIGN as D
+    from .position import inverse_kinematics, pair_resultant_polynomial
+    from .tables import table1_analysis, table2_analysis
+
+    t1 = table1_analysis()
+    poses = [(s[0].beta, s[0].gamma, s[0].z0) for _, _, s in t1]
+    inputs = np.array([row for _, row, _ in t1])
+    b, g, z = (np.array(v) for v in zip(*poses))
+    eq20 = np.degrees(pr.inverse_kinematics_printed(b, g, z))
+    a4_corr = D.e2 - D.e1 * np.cos(b) - z * np.tan(b)
+    eq20_a4 = np.degrees(pr.inverse_kinematics_printed(b, g, z, a4=a4_corr))
+    ik = inverse_kinematics(b, g, z)
+    out = []
+
+    # eq 12: R2
+    sol = inverse_kinematics(b[0], g[0], z[0])
+    th21, th22 = sol.base_u[1], sol.proximal[1]
+    loc = np.array([0.0, D.l * np.cos(th22) + D.l * np.cos(sol.theta[1]),
+                    D.l * np.sin(th22) + D.l * np.sin(sol.theta[1])])
+    p2 = np.array([0.0, D.e2, 0.0])
+    err_p = np.linalg.norm(pr.R2_printed(th21, th22) @ loc + p2 - sol.platform[1])
+    err_c = np.linalg.norm(pr.R2_printed(th21, th21) @ loc + p2 - sol.platform[1])
+    out.append(_e(
+        "R2-entries", "eq. 12", "§3.1", "Third row of R2 uses θ22 instead of θ21",
+        r"R_2=\begin{bmatrix}c\theta_{21}&0&-s\theta_{21}\\0&1&0\\s\theta_{22}&0&c\theta_{22}"
+        r"\end{bmatrix}",
+        r"R_2=\begin{bmatrix}c\theta_{21}&0&-s\theta_{21}\\0&1&0\\s\theta_{21}&0&c\theta_{21}"
+        r"\end{bmatrix}",
+        f"R2 is a rotation about Y by −θ21, like R1 (eq 11); the printed matrix is not a rotation "
+        f"(its columns are not orthonormal unless θ22 = θ21). At the Table 1 row 1 pose, eq 17 "
+        f"with the printed R2 misses A2 by {err_p:.1f} mm; with the corrected R2 by {err_c:.1e} mm.",
+        "tests/test_errata.py::test_R2_entries"))
+
+    # eq 19: a4
+    out.append(_e(
+        "a4-definition", "eq. 19", "§3.1", "a4 has the wrong sign for eqs 20 and 24",
+        r"a_4 = e_1 c\beta - e_2 + x_0",
+        r"a_4 = e_2 - e_1 c\beta - z_0 t\beta \quad(\text{so } l c\theta_{42} - l c\theta_{41} = "
+        r"a_4\text{, } \theta_{42}\text{ measured from } -X)",
+        "The printed a4 is the X offset from B4 to A4, consistent with eq 16's "
+        "l cθ41 − l cθ42, but eliminating θ41 from it gives a4² + c4² + 2 a4 l cθ42 − 2 c4 l sθ42 "
+        "= 0, not eq 24; eqs 20, 24 (and T44, G4j) hold for a4 of the opposite sign. At the four "
+        f"poses that reproduce Table 1, eq 20 with the printed a4 gives θ42 = {_deg(eq20[:, 3])} "
+        f"against the printed {_deg(inputs[:, 3])}; with the corrected a4 it gives "
+        f"{_deg(eq20_a4[:, 3])}.",
+        "tests/test_errata.py::test_a4_definition"))
+
+    # eq 20: theta23 root
+    out.append(_e(
+        "eq20-theta23-root", "eq. 20", "§3.1",
+        "θ23 takes the other root: the printed sign gives branch 2's elbow-in mode",
+        r"\theta_{23} = 2\,\mathrm{atan}\frac{2la_2 - \sqrt{(a_2^2+c_2^2)(4l^2-a_2^2-c_2^2)}}"
+        r"{a_2^2+c_2^2+2lc_2}",
+        r"\theta_{23} = 2\,\mathrm{atan}\frac{2la_2 + \sqrt{(a_2^2+c_2^2)(4l^2-a_2^2-c_2^2)}}"
+        r"{a_2^2+c_2^2+2lc_2}",
+        "Eq 20 takes the '−' root for all four branches, but Table 1 is the mode with every "
+        "elbow outwards, which for branch 2 (mirror image of branch 1 across the XZ plane) is the "
+        f"'+' root. At the poses that reproduce Table 1 the printed formula gives θ23 = "
+        f"{_deg(eq20[:, 1])} against the printed {_deg(inputs[:, 1])}; the '+' root gives "
+        f"{_deg(np.degrees(ik.theta[:, 1]))}.",
+        "tests/test_errata.py::test_eq20_theta23_root"))
+
+    # eq 25
+    k = pr.coefficients_printed(b, g, z)
+    w_true = z / np.cos(b)
+    f_pr = pr.z0_sec_beta_printed(g, np.radians(inputs[:, 0]), np.radians(inputs[:, 1]))
+    u4 = 2 * D.l * D.e1 * np.sin(g) * (np.sin(np.radians(inputs[:, 0]))
+                                         + np.sin(np.radians(inputs[:, 1])))
+    del k, u4
+    out.append(_e(
+        "eq25-extra-term", "eq. 25", "§3.2", "Spurious −4e1e2cγ in the numerator of f(γ)",
+        r"f(\gamma) = \frac{u_4 + u_5 - 4e_1e_2c\gamma}{4e_1s\gamma + 2l(s\theta_{13}-s\theta_{23})}",
+        r"f(\gamma) = \frac{u_4 + u_5}{4e_1s\gamma + 2l(s\theta_{13}-s\theta_{23})}",
+        "Subtracting eq 22 from eq 21 cancels (e2 − e1cγ)² against (e1cγ − e2)², so no e1e2cγ "
+        "term survives (symbolic derivation). At the poses that reproduce Table 1 rows 1, 2, 4, "
+        f"z0 secβ = {', '.join(f'{v:.2f}' for v in w_true[[0, 1, 3]])} mm, the printed f(γ) gives "
+        f"{', '.join(f'{v:.2f}' for v in f_pr[[0, 1, 3]])} mm (row 3 is symmetric, θ23 = 180° − θ13, "
+        "and γ = 0: f is 0/0 there).",
+        "tests/test_errata.py::test_eq25_extra_term"))
+
+    out.append(_e(
+        "eq25-source-equations", "§3.2", "§3.2", "f(γ) comes from eqs 21 and 22, not 21 and 23",
+        r"\text{对式(21,23)平方差后化简得 (25)}",
+        r"\text{eq 21} - \text{eq 22} \text{ gives (25)}",
+        "Eq 25 contains θ13 and θ23 only, which appear in eqs 21 and 22; eq 23 (branch 3) "
+        "involves β and θ32, and eq 21 − eq 23 solved for z0 secβ depends on both.",
+        "tests/test_errata.py::test_eq25_source_equations"))
+
+    # degree
+    rng = np.random.default_rng(0)
+    degs = []
+    for _ in range(20):
+        th = rng.uniform(0.2, 2.9, size=2)
+        c = pair_resultant_polynomial(th[0], np.pi - th[1], (0, 1))
+        degs.append(int(np.max(np.nonzero(np.abs(c) > 1e-9 * np.abs(c).max())[0])))
+    out.append(_e(
+        "fk-degree", "§3.2", "§3.2", "The forward polynomial is of degree 6, not 8",
+        r"\text{一元八次方程 (a univariate equation of degree 8 in } \gamma)",
+        r"\text{degree 6 in } t=\tan(\gamma/2) \text{ (a trigonometric polynomial of degree 3);"
+        r" the paper's octic is } (1+t^2)\times\text{(sextic)}",
+        "Each loop equation is a monic quadratic in w = z0 secβ with coefficients linear in "
+        "(1, sγ, cγ); the resultant of eqs 21 and 22 in w is of degree 3 in (sγ, cγ), degree 6 in "
+        f"t. Degrees found for 20 random input pairs: {sorted(set(degs))}. Following the paper's "
+        "route (eq 25 into eq 21) without using s² + c² = 1 gives degree 8, with the factor 1 + t² "
+        "that has no real root (sympy, tests). With the third branch, the three-input problem "
+        "has up to 12 solutions, not 8.",
+        "tests/test_errata.py::test_fk_degree"))
+
+    # Table 2 rows
+    for r in table2_analysis():
+        s = r.solutions[0]
+        good = (np.degrees(s.beta), np.degrees(s.gamma), s.z0)
+        out.append(_e(
+            f"table2-row{r.row}", "Table 2", "§3.3",
+            f"Table 2 row {r.row} is not the pose of Table 1 row {r.row}",
+            f"β = {r.printed_pose[0]:.2f}°, γ = {r.printed_pose[1]:.2f}°, "
+            f"z0 = {r.printed_pose[2]:.2f} mm",
+            f"β = {good[0]:.2f}°, γ = {good[1]:.2f}°, z0 = {good[2]:.2f} mm",
+            f"Table 1 row {r.row} ({_deg(r.inputs_deg)}) is reproduced within "
+            f"{np.degrees(s.residual):.4f}° by one pose only. " + _cap(r.verdict.split(". Consistent")[0])
+            + ".",
+            f"tests/test_errata.py::test_table2_row[{r.row}]"))
+
+    # eq 27
+    tip27 = pr.tool_tip_eq27_printed(b[0], g[0], z[0])
+    from .geometry import tool_tip
+    tip = tool_tip(D, b[0], g[0], z[0])
+    out.append(_e(
+        "eq27-third-row", "eq. 27", "§3.4", "Z of the tool tip uses sγ instead of cγ",
+        r"D_z = Hc\beta s\gamma + z_0", r"D_z = Hc\beta c\gamma + z_0",
+        f"R [0 0 H]ᵀ is H times the third column of R (eq 8), whose Z entry is cβcγ; eq 28 prints "
+        f"it right. At the Table 1 row 1 pose eq 27 gives D_z = {tip27[2]:.2f} mm, P + R d gives "
+        f"{tip[2]:.2f} mm.",
+        "tests/test_errata.py::test_eq27_third_row"))
+    return out
+
+
+@lru_cache(maxsize=None)
+def registry():
+    """All errata, in the order of the paper. Computed once per process."""
+    entries = _position_errata()
+    ids = [e.id for e in entries]
+    assert len(ids) == len(set(ids)), "duplicate erratum id"
+    return tuple(entries)
+
+
+def records():
+    """The registry as a list of plain dicts (JSON-ready)."""
+    return [asdict(e) for e in registry()]
+
+
+def _cap(text):
+    return text[:1].upper() + text[1:]
