@@ -221,29 +221,48 @@ def pair_resultant(pair, values):
     return _strip_circle_factors(sp.Poly(sp.expand(num), t), t)
 
 
-def paper_route_polynomial(values):
-    """The paper's route of eqs 25–26, followed exactly but with a correct eq 25.
-
-    Eq 21 minus eq 22 is linear in w = z0 sec(beta): w = N(gamma) / D(gamma)
-    (eq 25 derived). Substituting it into eq 21 and clearing denominators
-    without using sin^2 + cos^2 = 1 gives a polynomial in t = tan(gamma/2).
-    ``values`` maps e1, e2, l, theta13, theta23 to numbers. Returns a dict with
-    the derived numerator ``N`` and denominator ``D`` of eq 25 (symbolic in
-    gamma and the inputs), the polynomial ``raw`` (Poly in t) and ``reduced``,
-    ``raw`` with its (1 + t^2) factors removed, and their count ``circle``.
-    """
+@lru_cache(maxsize=None)
+def _eqs21_22_in_w():
+    """Eqs 21 and 22 (derived) with z0 = w cos(beta): expressions in w, gamma, theta13/23."""
     s = symbols()
-    t, w, g = s["t"], s["w"], s["gamma"]
-    l = s["l"]
+    w, l = s["w"], s["l"]
     k = chords_symbolic()
     sub = {s["z0"]: w * sp.cos(s["beta"])}
     a1, c1, a2, c2 = (sp.simplify(k[n].subs(sub)) for n in ("a1", "c1", "a2", "c2"))
     t13, t23 = s["theta13"], s["theta23"]
     e21 = sp.expand(a1**2 + c1**2 - 2 * a1 * l * sp.sin(t13) - 2 * c1 * l * sp.cos(t13))
     e22 = sp.expand(a2**2 + c2**2 - 2 * a2 * l * sp.sin(t23) - 2 * c2 * l * sp.cos(t23))
+    return e21, e22
+
+
+@lru_cache(maxsize=None)
+def eq25_derived():
+    """Eq 25 derived: eq 21 minus eq 22 is linear in w = z0 sec(beta), D w = N.
+
+    Returns (N, D) as sympy expressions in gamma, theta13, theta23, e1, e2, l.
+    """
+    w = symbols()["w"]
+    e21, e22 = _eqs21_22_in_w()
     diff = sp.expand(e21 - e22)
-    N = sp.factor(-diff.coeff(w, 0))
-    D = sp.factor(diff.coeff(w, 1))
+    assert sp.Poly(diff, w).degree() == 1
+    return sp.factor(-diff.coeff(w, 0)), sp.factor(diff.coeff(w, 1))
+
+
+def paper_route_polynomial(values):
+    """The paper's route of eqs 25–26, followed exactly but with a correct eq 25.
+
+    Eq 21 minus eq 22 is linear in w = z0 sec(beta): w = N(gamma) / D(gamma)
+    (eq 25 derived). Substituting it into eq 21 and clearing denominators
+    without using sin^2 + cos^2 = 1 gives a polynomial in t = tan(gamma/2).
+    ``values`` maps e1, e2, l and sin/cos of theta13, theta23 to numbers. Returns
+    a dict with the derived numerator ``N`` and denominator ``D`` of eq 25, the
+    polynomial ``raw`` (Poly in t) and ``reduced``, ``raw`` with its (1 + t^2)
+    factors removed, and their count ``circle``.
+    """
+    s = symbols()
+    t, w, g = s["t"], s["w"], s["gamma"]
+    e21, _ = _eqs21_22_in_w()
+    N, D = eq25_derived()
     Nv, Dv, e21v = (sp.expand(e.subs(values)) for e in (N, D, e21))
     cleared = sp.expand(e21v.subs(w, Nv / Dv) * Dv**2)
     sg, cg = sp.sin(g), sp.cos(g)

@@ -1,0 +1,173 @@
+"""One test per erratum: each fails on the printed version and passes on the corrected one.
+
+The checks go through the geometry (points, loop closure, scipy rotations) or
+the symbolic derivation, not through the formulas under test.
+"""
+
+import ast
+import json
+import pathlib
+
+import numpy as np
+import pytest
+import sympy as sp
+from scipy.spatial.transform import Rotation
+
+from urr2rru import printed as pr
+from urr2rru import symbolic as S
+from urr2rru.errata import WHERE_PATTERN, records, registry
+from urr2rru.geometry import PAPER_DESIGN as D
+from urr2rru.geometry import platform_points
+from urr2rru.position import forward_kinematics, inverse_kinematics, loop_closure_residual
+
+from _helpers import random_poses
+
+TABLE1 = np.array(pr.TABLE1_PRINTED)
+
+
+def consistent_poses():
+    """For each Table 1 row, the roots of its first three inputs (branches 1-3, which do
+    not involve a4 or theta42) - the candidates any reading of branch 4 must pick from."""
+    return [forward_kinematics(np.radians(row), D, drop=4) for row in TABLE1]
+
+
+def test_R2_entries(rng):
+    beta, gamma, z0 = random_poses(rng, 20)
+    sol = inverse_kinematics(beta, gamma, z0, D)
+    A2 = platform_points(D, beta, gamma, z0)[:, 1]
+    for k in range(20):
+        th21, th22, th23 = sol.base_u[k, 1], sol.proximal[k, 1], sol.theta[k, 1]
+        local = D.l * np.array([0, np.cos(th22) + np.cos(th23), np.sin(th22) + np.sin(th23)])
+        p2 = np.array([0, D.e2, 0])
+        printed = pr.R2_printed(th21, th22)
+        corrected = pr.R2_printed(th21, th21)
+        assert np.linalg.norm(printed @ local + p2 - A2[k]) > 1.0
+        assert not np.allclose(printed.T @ printed, np.eye(3), atol=1e-3)
+        np.testing.assert_allclose(corrected @ local + p2, A2[k], atol=1e-9)
+        np.testing.assert_allclose(corrected, pr.R1_printed(th21))  # same form as eq 11
+
+
+def test_a4_definition():
+    s = S.symbols()
+    # symbolic: eliminating theta41 from eq 16 as printed gives eq 24 only with a4 -> -a4
+    derived = S.branch_loop_equations()[3]
+    a4, c4 = S.chords_symbolic()["a4"], S.chords_symbolic()["c4"]
+    l, t42 = s["l"], s["theta42"]
+    eq24 = lambda a: a**2 + c4**2 - 2 * a * l * sp.cos(t42) - 2 * c4 * l * sp.sin(t42)  # noqa
+    assert sp.simplify(sp.expand(derived - eq24(a4))) != 0
+    assert sp.simplify(sp.expand(derived - eq24(-a4))) == 0
+    # numeric: Table 1's theta42 follows from eq 20 only with the corrected a4
+    for row, sols in zip(TABLE1, consistent_poses()):
+        b = np.array([x.beta for x in sols])
+        g = np.array([x.gamma for x in sols])
+        z = np.array([x.z0 for x in sols])
+        printed = np.degrees(pr.inverse_kinematics_printed(b, g, z)[:, 3])
+        corrected = np.degrees(pr.inverse_kinematics_printed(
+            b, g, z, a4=D.e2 - D.e1 * np.cos(b) - z * np.tan(b))[:, 3])
+        assert not np.any(np.abs(printed - row[3]) <= 1.0)  # NaN: branch 4 unreachable
+        assert np.nanmin(np.abs(corrected - row[3])) < 0.01
+
+
+def test_eq20_theta23_root():
+    for row, sols in zip(TABLE1, consistent_poses()):
+        x = min(sols, key=lambda s: s.residual)
+        b, g, z = x.beta, x.gamma, x.z0
+        printed = np.degrees(pr.inverse_kinematics_printed(b, g, z)[1])
+        k = pr.coefficients_printed(b, g, z)
+        a, c = k["a2"], k["c2"]
+        plus = np.degrees(2 * np.arctan((2 * D.l * a + np.sqrt((a * a + c * c) * (
+            4 * D.l**2 - a * a - c * c))) / (a * a + c * c + 2 * D.l * c)))
+        assert abs(printed - row[1]) > 10
+        assert abs(plus - row[1]) < 0.01
+        # the '+' root is the elbow-out branch 2, which the loop closure confirms
+        theta = np.radians([row[0], plus, row[2], row[3]])
+        assert abs(loop_closure_residual(theta, b, g, z, D)[1]) < 1e-6
+
+
+def test_eq25_extra_term(rng):
+    s = S.symbols()
+    N, D_ = S.eq25_derived()
+    f = sp.lambdify([s["gamma"], s["theta13"], s["theta23"], s["e1"], s["e2"], s["l"]], N / D_)
+    beta, gamma, z0 = random_poses(rng, 50)
+    th = inverse_kinematics(beta, gamma, z0, D).theta
+    w = z0 / np.cos(beta)
+    derived = f(gamma, th[:, 0], th[:, 1], D.e1, D.e2, D.l)
+    printed = pr.z0_sec_beta_printed(gamma, th[:, 0], th[:, 1])
+    np.testing.assert_allclose(derived, w, rtol=1e-9)
+    assert np.all(np.abs(printed - w) > 1.0)
+    # the printed numerator is the derived one plus exactly -4 e1 e2 cos(gamma)
+    denom = 4 * D.e1 * np.sin(gamma) + 2 * D.l * (np.sin(th[:, 0]) - np.sin(th[:, 1]))
+    np.testing.assert_allclose((printed - derived) * denom, -4 * D.e1 * D.e2 * np.cos(gamma),
+                               rtol=1e-6)
+
+
+def test_eq25_source_equations():
+    s = S.symbols()
+    N, D_ = S.eq25_derived()
+    assert not ({s["beta"], s["theta32"]} & (N / D_).free_symbols)
+    # eq 21 - eq 23 is also linear in w, but its solution involves beta and theta32
+    q = S.branch_quadratics_in_w()
+    diff = [sp.expand(q[0][k] - q[2][k]) for k in range(3)]
+    assert diff[0] == 0
+    w_from_21_23 = -diff[2] / diff[1]
+    assert {s["beta"], s["theta32"]} <= w_from_21_23.free_symbols
+
+
+def test_fk_degree():
+    s = S.symbols()
+    R = sp.Rational
+    vals = {s["e1"]: 250, s["e2"]: 400, s["l"]: 400,
+            sp.sin(s["theta13"]): R(3, 5), sp.cos(s["theta13"]): R(4, 5),
+            sp.sin(s["theta23"]): R(12, 13), sp.cos(s["theta23"]): R(-5, 13)}
+    exact, circles = S.pair_resultant((0, 1), vals)
+    assert exact.degree() != pr.FK_DEGREE_PRINTED
+    assert exact.degree() == 6 and circles == 0
+    route = S.paper_route_polynomial(vals)
+    assert route["raw"].degree() == pr.FK_DEGREE_PRINTED  # the paper's octic ...
+    assert route["circle"] == 1 and route["reduced"].degree() == 6  # ... = (1 + t^2) sextic
+    ratio = sp.cancel(route["reduced"].as_expr() / exact.as_expr())
+    assert ratio.is_number  # the same sextic up to a constant
+
+
+@pytest.mark.parametrize("row", [1, 2, 3, 4])
+def test_table2_row(row):
+    inputs = np.radians(TABLE1[row - 1])
+    b, g, z = pr.TABLE2_PRINTED[row - 1]
+    closure = np.abs(loop_closure_residual(inputs, np.radians(b), np.radians(g), z, D))
+    assert np.max(closure) > 5.0  # mm: the printed pose does not close the four loops
+    entry = {e.id: e for e in registry()}[f"table2-row{row}"]
+    bc, gc, zc = (float(v.split("=")[1].strip(" °mm")) for v in entry.corrected.split(","))
+    closure = np.abs(loop_closure_residual(inputs, np.radians(bc), np.radians(gc), zc, D))
+    # the corrected pose, rounded to 0.01 as printed, closes all four loops to rounding
+    assert np.max(closure) < 0.2
+
+
+def test_eq27_third_row(rng):
+    beta, gamma, z0 = random_poses(rng, 30)
+    R = Rotation.from_euler("YX", np.stack([beta, gamma], -1)).as_matrix()
+    P = np.stack([z0 * np.tan(beta), 0 * z0, z0], -1)
+    tip = P + D.H * R[:, :, 2]
+    assert np.all(np.abs(pr.tool_tip_eq27_printed(beta, gamma, z0)[:, 2] - tip[:, 2]) > 1e-3)
+    np.testing.assert_allclose(pr.tool_tip_eq28_printed(beta, gamma, z0), tip, atol=1e-9)
+
+
+def _test_ids():
+    ids = set()
+    for path in pathlib.Path(__file__).parent.glob("test_*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.FunctionDef) and node.name.startswith("test_"):
+                ids.add(f"tests/{path.name}::{node.name}")
+    return ids
+
+
+def test_registry_is_well_formed():
+    entries = registry()
+    assert len({e.id for e in entries}) == len(entries)
+    known = _test_ids()
+    for e in entries:
+        assert WHERE_PATTERN.match(e.where), e.where
+        assert e.test.split("[")[0] in known, e.test
+        assert e.printed and e.corrected and e.evidence
+    json.dumps(records())
+    ids = {e.id for e in entries}
+    assert {"a4-definition", "R2-entries"} <= ids  # the two the users already knew
