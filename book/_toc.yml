@@ -4,4 +4,4 @@ format: jb-book
 root: book/intro
 chapters:
   - file: notebooks/position
-  - file: book/errata
+  - file: notebooks/errata

@@ -8,7 +8,7 @@ from urr2rru import printed as pr
 from urr2rru import symbolic as S
 from urr2rru.errors import InvalidPoseError, NoSolutionError, UnreachablePoseError
 from urr2rru.geometry import Design, base_points, platform_points
-from urr2rru.position import (branch_equation_coefficients, forward_kinematics,
+from urr2rru.position import (branch_equation_coefficients, forward_kinematics, input_angles,
                               inverse_kinematics, loop_closure_residual,
                               pair_resultant_polynomial)
 
@@ -214,3 +214,23 @@ def test_fk_other_design(rng):
     theta = inverse_kinematics(beta, gamma, z0, design).theta
     sols = forward_kinematics(theta, design, tol=1e-9)
     assert any(abs(s.beta - beta) < 1e-8 and abs(s.gamma - gamma) < 1e-8 for s in sols)
+
+
+def test_input_angles_equal_full_ik(rng, design):
+    beta, gamma, z0 = random_poses(rng, 3000)
+    for modes in ("out", "in", ("in", "out", "out", "in")):
+        ref = inverse_kinematics(beta, gamma, z0, design, modes=modes).theta
+        for threads, chunk in ((1, 512), (2, 256)):
+            got = input_angles(beta, gamma, z0, design, modes=modes, chunk=chunk, threads=threads)
+            np.testing.assert_allclose(got, ref, atol=1e-12)
+    got = input_angles(beta.reshape(30, 100), gamma.reshape(30, 100), z0.reshape(30, 100))
+    assert got.shape == (30, 100, 4)
+
+
+def test_input_angles_errors(design):
+    with pytest.raises(UnreachablePoseError, match="branch 1"):
+        input_angles([0.0, 0.1], [0.0, 0.0], [500.0, 900.0], design)
+    with pytest.raises(InvalidPoseError, match="not finite"):
+        input_angles([0.0, np.nan], [0.0, 0.0], [500.0, 500.0], design)
+    with pytest.raises(InvalidPoseError, match="z0"):
+        input_angles(0.0, 0.0, -3.0, design)

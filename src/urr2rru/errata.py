@@ -201,3 +201,26 @@ def records():
 
 def _cap(text):
     return text[:1].upper() + text[1:]
+
+
+def markdown(sections=None, ids=None):
+    """The entries (optionally only those whose ``section`` starts with one of
+    ``sections``, or with the given ``ids``) as a Markdown block with math."""
+    lines = []
+    for e in registry():
+        if sections and not any(e.section.startswith(s) for s in sections):
+            continue
+        if ids and e.id not in ids:
+            continue
+        printed = _as_math(e.printed)
+        corrected = _as_math(e.corrected)
+        lines += [f"**`{e.id}`** ({e.where}) — {e.title}", "",
+                  f"- printed: {printed}", f"- corrected: {corrected}",
+                  f"- evidence: {e.evidence}", f"- test: `{e.test}`", ""]
+    return "\n".join(lines)
+
+
+def _as_math(text):
+    if "\\" in text or "_" in text or "^" in text:
+        return f"${text}$"
+    return text

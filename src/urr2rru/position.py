@@ -37,6 +37,7 @@ __all__ = [
     "BRANCH_INPUT_NAMES",
     "InverseSolution",
     "inverse_kinematics",
+    "input_angles",
     "loop_closure_residual",
     "branch_equation_coefficients",
     "pair_resultant_polynomial",
@@ -69,11 +70,6 @@ def _branch_axes(beta):
 def _wrap(angle):
     """Wrap angles to (-pi, pi]."""
     return np.pi - np.mod(np.pi - np.asarray(angle, float), 2 * np.pi)
-
-
-def _to_paper(psi, branch_index):
-    """Branch-plane angle psi (from the inward horizontal) -> the paper's angle."""
-    return _wrap(np.pi - psi) if branch_index in (1,) else _wrap(psi)
 
 
 def _check_modes(modes):
@@ -189,6 +185,102 @@ def inverse_kinematics(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEF
     return InverseSolution(theta=theta, proximal=proximal, base_u=base_u,
                            joint=_wrap(psi_d - psi_p), elbows=elbows, platform=platform,
                            modes=modes)
+
+
+def _input_angles_block(b, g, z, out, design, signs):
+    """Kernel of :func:`input_angles` on one cache-sized block (writes ``out``).
+
+    With t = tan(x/2): cos x = (1 - t^2)/(1 + t^2), sin x = 2t/(1 + t^2) (cheaper
+    than sin and cos). For a chord (h, v) of length r, q = sqrt(4l^2 - r^2), the
+    distal angle is psi = atan2(v r -/+ h q, h r +/- v q), i.e. phi -/+ delta of
+    :func:`inverse_kinematics` without the separate atan2 and acos.
+    Returns False if some entry of the block is invalid or unreachable.
+    """
+    if not (np.isfinite(b).all() and np.isfinite(g).all() and np.isfinite(z).all()):
+        return False
+    if np.abs(b).max(initial=0) >= np.pi / 2 or np.abs(g).max(initial=0) >= np.pi / 2 \
+            or z.min(initial=1) <= 0:
+        return False
+    l, e1, e2 = design.l, design.e1, design.e2
+    L2 = 4 * l * l
+    tb = np.tan(0.5 * b)
+    t2 = tb * tb
+    d = 1.0 + t2
+    np.reciprocal(d, out=d)
+    cb = (1.0 - t2) * d
+    sb = 2.0 * tb * d
+    tg = np.tan(0.5 * g)
+    t2 = tg * tg
+    d = 1.0 + t2
+    np.reciprocal(d, out=d)
+    cg = (1.0 - t2) * d
+    sg = 2.0 * tg * d
+    w = z / cb
+    x0 = w * sb
+    h12 = e2 - e1 * cg
+    es, ecb, esb = e1 * sg, e2 - e1 * cb, e1 * sb
+    chords = ((h12, w - es), (h12, w + es), (ecb + x0, z + esb), (ecb - x0, z - esb))
+    for i, (h, v) in enumerate(chords):
+        r = h * h
+        r += v * v
+        q = L2 - r
+        if q.min(initial=0.0) < -1e-12 * L2:
+            return False
+        np.maximum(q, 0.0, out=q)
+        np.sqrt(q, out=q)
+        np.sqrt(r, out=r)
+        Y = v * r
+        X = h * r
+        hq, vq = h * q, v * q
+        if signs[i] > 0:
+            Y -= hq
+            X += vq
+        else:
+            Y += hq
+            X -= vq
+        if i == 1:  # theta23 = pi - psi2: atan2(sin psi, -cos psi)
+            np.negative(X, out=X)
+        np.arctan2(Y, X, out=out[:, i])
+    return True
+
+
+def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES,
+                 chunk=32768, threads=2):
+    """The four input angles [theta13, theta23, theta32, theta42] only (eq 20), fast.
+
+    The same values as ``inverse_kinematics(...).theta`` (tested to 1e-12 rad),
+    computed block by block in cache-sized chunks, on ``threads`` threads for
+    large batches (numpy releases the GIL in its loops). For batch work such
+    as grids and benchmarks; invalid or unreachable poses raise the same
+    errors as :func:`inverse_kinematics`. Returns shape (..., 4).
+    """
+    modes = _check_modes(modes)
+    signs = [1.0 if m == "out" else -1.0 for m in modes]
+    try:
+        arrays = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (beta, gamma, z0)))
+    except ValueError:
+        check_pose(beta, gamma, z0)  # raises the package's error
+        raise
+    shape = arrays[0].shape
+    b, g, z = (np.ascontiguousarray(a).reshape(-1) for a in arrays)
+    out = np.empty((b.size, 4))
+    starts = range(0, b.size, chunk)
+
+    def run(part):
+        return all(_input_angles_block(b[s:s + chunk], g[s:s + chunk], z[s:s + chunk],
+                                       out[s:s + chunk], design, signs) for s in part)
+
+    if threads > 1 and b.size >= 2 * chunk:
+        from concurrent.futures import ThreadPoolExecutor
+        parts = [list(starts)[i::threads] for i in range(threads)]
+        with ThreadPoolExecutor(threads) as pool:
+            ok = all(pool.map(run, parts))
+    else:
+        ok = run(starts)
+    if not ok:  # let the full routine name the pose, the branch and the reason
+        inverse_kinematics(b, g, z, design, modes=modes)
+        raise UnreachablePoseError("a branch cannot reach a pose")  # pragma: no cover
+    return out.reshape(shape + (4,))
 
 
 def _paper_to_psi(theta):
@@ -495,8 +587,15 @@ def forward_kinematics(theta, design: Design = PAPER_DESIGN, drop=None, tol=np.r
             "the inputs make the loop equations of the sharing branches coincide: the forward "
             "problem has a continuum of solutions (use the redundant input or other inputs)")
     accept = tol if drop is None else 1e-8
+    unique = []
+    for c in candidates:  # the four routes find the same roots: polish each once
+        if c[2] <= 0 or abs(c[0]) >= np.pi / 2 or abs(_wrap(c[1])) >= np.pi / 2:
+            continue
+        if not any(abs(c[0] - u[0]) < 1e-6 and abs(_wrap(c[1] - u[1])) < 1e-6
+                   and abs(c[2] - u[2]) < 1e-4 for u in unique):
+            unique.append(c)
     solutions = []
-    for beta, gamma, w in candidates:
+    for beta, gamma, w in unique:
         beta, gamma, w = _polish((beta, gamma, w), psi, used, design)
         if not (abs(beta) < np.pi / 2 and w > 0 and abs(_wrap(gamma)) < np.pi / 2):
             continue

@@ -1,0 +1,35 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Errata
+#
+# Every error of the paper that a computation of this companion shows, from the
+# machine-readable registry `urr2rru.errata` (also `urr2rru errata --json`).
+# Each entry gives where it is, what was printed, the correction, the evidence
+# (computed when this page was built) and the test that fails on the printed
+# version and passes on the corrected one.
+
+# %%
+import pandas as pd
+from IPython.display import Markdown, display
+
+from urr2rru import errata
+
+entries = errata.registry()
+pd.DataFrame([{"id": e.id, "where": e.where, "section": e.section, "title": e.title}
+              for e in entries])
+
+# %%
+for section in sorted({e.section for e in entries}):
+    display(Markdown(f"## {section}\n\n" + errata.markdown(sections=[section])))

@@ -1,0 +1,294 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Position analysis (§3): inverse and forward kinematics, Tables 1–2, Fig. 5
+#
+# Section 3 of the paper sets up the loop equations of the four branches
+# (eqs 9–19), prints a closed-form inverse kinematics (eq 20), reduces the
+# forward problem to "a univariate equation of the eighth degree in γ"
+# (eqs 21–26), and checks it on four input sets (Table 1) whose forward
+# solutions it reports (Table 2, drawn in Fig. 5).
+#
+# This chapter derives the same relations from the geometry with sympy, solves
+# the forward problem exactly (every real assembly mode, each certified by
+# back-substitution), and compares every printed equation and table cell with
+# the computation. Everything below is computed by the `urr2rru` package when
+# this notebook runs; the only typed-in numbers are the paper's, in
+# `urr2rru.printed`.
+#
+# **What holds, in short:** the loop equations 18, 21–23 and the printed
+# a1…c4 except the sign of a4; Table 1 (each row is reproduced by exactly one
+# pose). **What does not:** R2 (eq 12), a4 (eq 19), the root of θ23 in eq 20,
+# eq 25, the degree of the forward polynomial (6, not 8), eq 27, and all four
+# rows of Table 2.
+
+# %%
+import numpy as np
+import pandas as pd
+from IPython.display import Markdown, display
+
+from urr2rru import errata, plotting, printed, symbolic, tables
+from urr2rru.geometry import PAPER_DESIGN as design
+from urr2rru.position import forward_kinematics, inverse_kinematics, pair_resultant_polynomial
+
+pd.set_option("display.width", 160)
+pd.set_option("display.max_colwidth", 120)
+design
+
+# %% [markdown]
+# ## 3.1 The loop equations, derived
+#
+# Each branch is a planar chain of two links of length l. In its branch plane
+# the chord from the base joint B_i to the platform joint A_i has a horizontal
+# component (towards the centre) and a vertical one (downwards). Equating the
+# platform point of eq 10 with the branch point of eq 17 and solving gives
+# the right-hand sides of eq 19; the loop closure also forces the URR
+# branches' planes to turn with the platform, θ11 = θ21 = −β. The derived
+# expressions, and whether the printed ones are equal to them:
+
+# %%
+k = symbolic.chords_symbolic()
+s = symbolic.symbols()
+rng = np.random.default_rng(3)
+b, g, z = rng.uniform(-0.4, 0.4, 50), rng.uniform(-0.4, 0.4, 50), rng.uniform(400, 600, 50)
+printed_k = printed.coefficients_printed(b, g, z)
+args = [s["beta"], s["gamma"], s["z0"], s["e1"], s["e2"]]
+rows = []
+for name, expr in k.items():
+    val = symbolic.sp.lambdify(args, expr, "numpy")(b, g, z, design.e1, design.e2) * np.ones_like(b)
+    rows.append({"symbol": name, "derived from the vector loop": str(expr),
+                 "printed = derived": bool(np.allclose(val, printed_k[name]))})
+pd.DataFrame(rows)
+
+# %% [markdown]
+# All eight agree, a4 included: the printed a4 = e1cβ − e2 + x0 is the X
+# offset from B4 to A4, which is what eq 16's `l cθ41 − l cθ42` needs. But
+# eliminating θ41 from that pair does **not** give the printed eq 24:
+
+# %%
+derived24 = symbolic.branch_loop_equations()[3]
+a4, c4, l, t42 = k["a4"], k["c4"], s["l"], s["theta42"]
+printed24 = a4**2 + c4**2 - 2 * a4 * l * symbolic.sp.cos(t42) - 2 * c4 * l * symbolic.sp.sin(t42)
+flipped24 = printed24.subs(a4, -a4, simultaneous=True)
+pd.DataFrame({
+    "eq 24 with": ["a4 as printed", "a4 → −a4"],
+    "derived − printed (simplified)": [
+        str(symbolic.sp.factor(symbolic.sp.simplify(symbolic.sp.expand(derived24 - printed24)))),
+        str(symbolic.sp.simplify(symbolic.sp.expand(
+            derived24 - (a4**2 + c4**2 + 2 * a4 * l * symbolic.sp.cos(t42)
+                         - 2 * c4 * l * symbolic.sp.sin(t42)))))],
+})
+
+# %% [markdown]
+# Eqs 20, 24 (and T44, G41, G43 of §4) were written for a4 of the opposite sign,
+# a4 = e2 − e1cβ − z0tanβ, with θ42 measured from −X like θ32 from +X (branch 4
+# as the mirror image of branch 3). That reading is the one that reproduces
+# Table 1 (below); the package uses it. Erratum `a4-definition`.
+#
+# ### Inverse kinematics and assembly modes (eq 20)
+#
+# Each branch closes in two ways: the elbow (the actuated middle joint) lies on
+# the outer side of the chord B_iA_i (`out`) or on the inner side (`in`). Eq 20
+# prints the '−' root of the half-angle formula for all four inputs. At the
+# four poses that reproduce Table 1 (found in §3.3 below), the printed formulas
+# give:
+
+# %%
+t1 = tables.table1_analysis()
+pose = np.array([(x[2][0].beta, x[2][0].gamma, x[2][0].z0) for x in t1])
+bb, gg, zz = pose.T
+eq20 = np.degrees(printed.inverse_kinematics_printed(bb, gg, zz))
+eq20_a4 = np.degrees(printed.inverse_kinematics_printed(
+    bb, gg, zz, a4=design.e2 - design.e1 * np.cos(bb) - zz * np.tan(bb)))
+out_ = np.degrees(inverse_kinematics(bb, gg, zz, design, modes="out").theta)
+in_ = np.degrees(inverse_kinematics(bb, gg, zz, design, modes="in").theta)
+frame = {}
+for i, name in enumerate(tables.BRANCH_LABELS):
+    frame[(name, "Table 1")] = np.array(printed.TABLE1_PRINTED)[:, i]
+    frame[(name, "eq 20 printed")] = eq20[:, i]
+    frame[(name, "out")] = out_[:, i]
+    frame[(name, "in")] = in_[:, i]
+frame[("θ42", "eq 20, a4 corrected")] = eq20_a4[:, 3]
+pd.DataFrame(frame, index=pd.Index([1, 2, 3, 4], name="row")).round(2)
+
+# %% [markdown]
+# Table 1 is the mode with every elbow outwards. Eq 20 as printed gives it for
+# θ13 and θ32, for θ42 only with the corrected a4, and for θ23 it gives the
+# elbow-**in** mode: branch 2 is the mirror image of branch 1 across the XZ
+# plane, so its outward root is the '+' root (erratum `eq20-theta23-root`).
+# The package's `inverse_kinematics` takes the mode per branch (`modes=`) and
+# defaults to all `out`; it works on whole arrays of poses and names the
+# branch that cannot reach a pose:
+
+# %%
+try:
+    inverse_kinematics(np.radians(10.28), 0.0, 880.74, design)  # Table 2 row 3 as printed
+except ValueError as exc:
+    print(type(exc).__name__, "-", exc)
+
+# %% [markdown]
+# ## 3.2 The forward problem and its degree
+#
+# With w = z0 secβ, every loop equation is a monic quadratic in w whose other
+# coefficients are linear in the sine and cosine of **one** angle: γ for
+# branches 1–2, β for branches 3–4. So eqs 21–22 alone fix (w, γ) and
+# eq 23 (or 24) then gives β. Subtracting eq 22 from eq 21 makes the equation
+# linear in w — the paper's eq 25 — but the derivation has no −4e1e2cγ term:
+
+# %%
+N, D = symbolic.eq25_derived()
+display(Markdown(f"derived eq 25: $z_0\\sec\\beta = {symbolic.sp.latex(N / D)}$"))
+
+# %%
+sol_in = inverse_kinematics(bb, gg, zz, design).theta
+f25 = symbolic.sp.lambdify([s["gamma"], s["theta13"], s["theta23"], s["e1"], s["e2"], s["l"]],
+                           [N, D])
+num, den = (np.asarray(v, float) for v in f25(gg, sol_in[:, 0], sol_in[:, 1], design.e1,
+                                              design.e2, design.l))
+zero = np.abs(den) < 1e-9 * design.l  # 0/0 at symmetric inputs (row 3)
+with np.errstate(divide="ignore", invalid="ignore"):
+    printed25 = printed.z0_sec_beta_printed(gg, sol_in[:, 0], sol_in[:, 1])
+    derived25 = num / den
+pd.DataFrame({
+    "z0 secβ (true)": (zz / np.cos(bb)).round(2),
+    "eq 25 derived": np.where(zero, "0/0", derived25.round(2).astype(str)),
+    "eq 25 printed": np.where(zero, "÷0", printed25.round(2).astype(str)),
+}, index=pd.Index([1, 2, 3, 4], name="Table 1 row"))
+
+# %% [markdown]
+# (Row 3 has θ23 = 180° − θ13 and γ = 0: numerator and denominator of eq 25
+# both vanish, so eq 25 cannot be used there at all — the package does not go
+# through eq 25; it takes the resultant of the two quadratics, which is exact
+# for symmetric inputs too.)
+#
+# **The degree.** The resultant in w of eqs 21 and 22 is a trigonometric
+# polynomial of degree 3 in γ, that is, a polynomial of degree **6** in
+# t = tan(γ/2). The paper's route — eq 25 substituted into eq 21, without
+# using sin²γ + cos²γ = 1 — gives a degree-8 polynomial, but it carries the
+# factor 1 + t², which has no real root. Exactly, for one input pair with
+# rational sines:
+
+# %%
+R = symbolic.sp.Rational
+vals = {s["e1"]: 250, s["e2"]: 400, s["l"]: 400,
+        symbolic.sp.sin(s["theta13"]): R(3, 5), symbolic.sp.cos(s["theta13"]): R(4, 5),
+        symbolic.sp.sin(s["theta23"]): R(12, 13), symbolic.sp.cos(s["theta23"]): R(-5, 13)}
+exact, _ = symbolic.pair_resultant((0, 1), vals)
+route = symbolic.paper_route_polynomial(vals)
+pd.DataFrame({
+    "polynomial in t = tan(γ/2)": ["resultant of eqs 21, 22 in w", "paper's route (eqs 25→21)",
+                                   "paper's route ÷ (1 + t²)"],
+    "degree": [exact.degree(), route["raw"].degree(), route["reduced"].degree()],
+    "same roots as the resultant": ["—", "plus t = ±i",
+                                    bool(symbolic.sp.cancel(route["reduced"].as_expr()
+                                                            / exact.as_expr()).is_number)],
+})
+
+# %% [markdown]
+# and numerically, over random input pairs, the numeric polynomial the package
+# solves has degree 6 every time:
+
+# %%
+rng = np.random.default_rng(11)
+degrees = []
+for _ in range(200):
+    th13, th23 = rng.uniform(0.1, 3.0, 2)
+    c = pair_resultant_polynomial(th13, np.pi - th23, (0, 1), design)
+    degrees.append(int(np.nonzero(np.abs(c) > 1e-9 * np.abs(c).max())[0].max()))
+pd.Series(degrees).value_counts().rename("random input pairs").rename_axis("degree")
+
+# %% [markdown]
+# With the third branch (two solutions for the remaining angle), the
+# three-input forward problem has up to 6 × 2 = 12 complex solutions, not 8
+# (erratum `fk-degree`). `forward_kinematics` finds every real one with z0 > 0
+# and |β|, |γ| < 90°, polishes it by Gauss–Newton and certifies it by
+# back-substitution into the loop closure.
+#
+# ## 3.3 Table 1 and Table 2, recomputed
+#
+# The mechanism has three degrees of freedom and four inputs, so each row of
+# Table 1 is over-determined: it is consistent only if a single pose
+# reproduces all four inputs. Solving the redundant system, every row has
+# exactly one such pose, with all elbows out:
+
+# %%
+pd.DataFrame([{
+    "row": k_, "β [°]": round(float(np.degrees(x[0].beta)), 3),
+    "γ [°]": round(float(np.degrees(x[0].gamma)), 3), "z0 [mm]": round(x[0].z0, 3),
+    "solutions": len(x), "modes": "/".join(x[0].modes),
+    "largest input residual [°]": f"{np.degrees(x[0].residual):.4f}",
+} for k_, _, x in t1])
+
+# %% [markdown]
+# The residuals are below the 0.005° of the printed rounding of θ42, so
+# **Table 1 holds**. Cell by cell, the inputs recomputed at those poses
+# against the printed ones:
+
+# %%
+tables.table1_frame()
+
+# %% [markdown]
+# **Table 2 does not.** Side by side with the consistent poses, with the reason
+# of every disagreement:
+
+# %%
+tables.table2_frame()
+
+# %% [markdown]
+# Where rows 1 and 2 come from: dropping one input at a time, every real root
+# of the three-input problems of each row (with the dropped input predicted in
+# the `out` mode). The printed Table 2 rows 1 and 2 are the second root of the
+# problem without θ42 — a solver that stops at a root of eqs 21–23 and never
+# checks eq 24 (or checks it with the printed a4) finds them:
+
+# %%
+tables.roots_frame()
+
+# %% [markdown]
+# Row 3 as printed (z0 = 880.74 mm) lies beyond the reach of every branch; with
+# 680.74 mm and the sign of β changed it is the consistent pose. Row 4 as
+# printed is the mirror image (−β, −γ) of the consistent pose, which swaps the
+# roles of branches 1↔2 and 3↔4.
+#
+# ## Fig. 5
+#
+# The mechanism at each row's consistent pose (solid) and, where it can be
+# assembled at all, at the pose printed in Table 2 (dashed): the dashed
+# mechanisms are real configurations, but not those of the Table 1 inputs.
+
+# %%
+fig = plotting.figure5(tables.table2_analysis())
+
+# %% [markdown]
+# ### Tool tip (§3.4)
+#
+# The tool tip is D = P + R·[0 0 H]ᵀ. Eq 28 prints it right; eq 27 prints
+# cβsγ for cβcγ in its Z component:
+
+# %%
+pd.DataFrame({
+    "P + R d (package)": plotting.tool_tip(design, bb, gg, zz)[:, 2],
+    "eq 27 printed": printed.tool_tip_eq27_printed(bb, gg, zz)[:, 2],
+    "eq 28 printed": printed.tool_tip_eq28_printed(bb, gg, zz)[:, 2],
+}, index=pd.Index([1, 2, 3, 4], name="Table 1 row")).round(3).rename_axis(
+    columns="tool tip Z [mm]")
+
+# %% [markdown]
+# ## Errata of §3
+#
+# From the errata registry (`urr2rru.errata`), each entry backed by a test that
+# fails on the printed version:
+
+# %%
+display(Markdown(errata.markdown(sections=["§3"])))
