@@ -30,8 +30,8 @@
 # **What holds, in short:** the loop equations 18, 21–23 and the printed
 # a1…c4 except the sign of a4; Table 1 (each row is reproduced by exactly one
 # pose). **What does not:** R2 (eq 12), a4 (eq 19), the root of θ23 in eq 20,
-# eq 25, the degree of the forward polynomial (6, not 8), eq 27, and all four
-# rows of Table 2.
+# eq 25, the claimed degree of the forward polynomial, eq 27, and every row of
+# Table 2.
 
 # %%
 import numpy as np
@@ -80,7 +80,6 @@ pd.DataFrame(rows)
 derived24 = symbolic.branch_loop_equations()[3]
 a4, c4, l, t42 = k["a4"], k["c4"], s["l"], s["theta42"]
 printed24 = a4**2 + c4**2 - 2 * a4 * l * symbolic.sp.cos(t42) - 2 * c4 * l * symbolic.sp.sin(t42)
-flipped24 = printed24.subs(a4, -a4, simultaneous=True)
 pd.DataFrame({
     "eq 24 with": ["a4 as printed", "a4 → −a4"],
     "derived − printed (simplified)": [
@@ -173,11 +172,11 @@ pd.DataFrame({
 # for symmetric inputs too.)
 #
 # **The degree.** The resultant in w of eqs 21 and 22 is a trigonometric
-# polynomial of degree 3 in γ, that is, a polynomial of degree **6** in
-# t = tan(γ/2). The paper's route — eq 25 substituted into eq 21, without
-# using sin²γ + cos²γ = 1 — gives a degree-8 polynomial, but it carries the
-# factor 1 + t², which has no real root. Exactly, for one input pair with
-# rational sines:
+# polynomial in γ, hence a polynomial in t = tan(γ/2); its degree is the
+# number of (complex) solutions (w, γ) of the two branches. The paper's route —
+# eq 25 substituted into eq 21, without using sin²γ + cos²γ = 1 — gives a
+# polynomial with spurious factors 1 + t², which have no real root. Exactly,
+# for one input pair with rational sines:
 
 # %%
 R = symbolic.sp.Rational
@@ -208,12 +207,17 @@ for _ in range(200):
     degrees.append(int(np.nonzero(np.abs(c) > 1e-9 * np.abs(c).max())[0].max()))
 pd.Series(degrees).value_counts().rename("random input pairs").rename_axis("degree")
 
+# %%
+deg = max(degrees)
+display(Markdown(
+    f"The true degree is **{deg}**, against the printed {printed.FK_DEGREE_PRINTED}. With the "
+    f"third branch (two solutions for the remaining angle) the three-input forward problem has "
+    f"up to {deg} × 2 = {2 * deg} complex solutions (erratum `fk-degree`)."))
+
 # %% [markdown]
-# With the third branch (two solutions for the remaining angle), the
-# three-input forward problem has up to 6 × 2 = 12 complex solutions, not 8
-# (erratum `fk-degree`). `forward_kinematics` finds every real one with z0 > 0
-# and |β|, |γ| < 90°, polishes it by Gauss–Newton and certifies it by
-# back-substitution into the loop closure.
+# `forward_kinematics` finds every real solution with z0 > 0 and |β|, |γ| < 90°,
+# polishes it by Gauss–Newton and certifies it by back-substitution into the
+# loop closure.
 #
 # ## 3.3 Table 1 and Table 2, recomputed
 #
