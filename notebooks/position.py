@@ -196,7 +196,7 @@ pd.DataFrame({
 
 # %% [markdown]
 # and numerically, over random input pairs, the numeric polynomial the package
-# solves has degree 6 every time:
+# solves, and the count of each degree found:
 
 # %%
 rng = np.random.default_rng(11)
