@@ -240,7 +240,7 @@ def _input_angles_block(b, g, z, out, design, signs):
             X -= vq
         if i == 1:  # theta23 = pi - psi2: atan2(sin psi, -cos psi)
             np.negative(X, out=X)
-        np.arctan2(Y, X, out=out[:, i])
+        np.arctan2(Y, X, out=out[i])  # contiguous row: the SIMD loop applies
     return True
 
 
@@ -263,12 +263,12 @@ def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_M
         raise
     shape = arrays[0].shape
     b, g, z = (np.ascontiguousarray(a).reshape(-1) for a in arrays)
-    out = np.empty((b.size, 4))
+    out = np.empty((4, b.size))  # branch-major: each arctan2 writes a contiguous row
     starts = range(0, b.size, chunk)
 
     def run(part):
         return all(_input_angles_block(b[s:s + chunk], g[s:s + chunk], z[s:s + chunk],
-                                       out[s:s + chunk], design, signs) for s in part)
+                                       out[:, s:s + chunk], design, signs) for s in part)
 
     if threads > 1 and b.size >= 2 * chunk:
         from concurrent.futures import ThreadPoolExecutor
@@ -280,7 +280,7 @@ def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_M
     if not ok:  # let the full routine name the pose, the branch and the reason
         inverse_kinematics(b, g, z, design, modes=modes)
         raise UnreachablePoseError("a branch cannot reach a pose")  # pragma: no cover
-    return out.reshape(shape + (4,))
+    return out.T.reshape(shape + (4,))
 
 
 def _paper_to_psi(theta):
