@@ -9,6 +9,7 @@ only; nothing here asserts on them.
 from __future__ import annotations
 
 import gc
+import importlib
 import json
 import math
 import os
@@ -28,6 +29,7 @@ import urr2rru  # noqa: E402
 from urr2rru.position import forward_kinematics, input_angles, inverse_kinematics  # noqa: E402
 from urr2rru.printed import TABLE1_PRINTED  # noqa: E402
 
+CHAPTER_BENCHMARKS = ()  # e.g. ("bench_velocity",): modules in benchmarks/ with run(rng)
 SEED = 20180917
 N_BATCH = 10**6
 N_BASELINE_BATCH = 2 * 10**4
@@ -255,6 +257,9 @@ def main():
     print(f"baseline check: max |theta_baseline - theta_package| = {check_err:.2e} rad "
           f"on {N_CHECK} poses (tolerance {CHECK_TOL:g})")
     results = [*bench_ik_batch(rng, check_err), bench_ik_scalar(rng, check_err), bench_fk(rng)]
+    for name in CHAPTER_BENCHMARKS:  # each chapter's benchmarks: bench_<topic>.run(rng)
+        module = importlib.import_module(name)
+        results += module.run(np.random.default_rng(SEED))
     out = HERE / "results.json"
     out.write_text(json.dumps(results, indent=2) + "\n")
 
@@ -263,7 +268,7 @@ def main():
     for r in results:
         print(f"{r['name']:<20} {r['items']:>8} {r['seconds']:>9.4f} {r['per_item_us']:>12.3f} "
               f"{r['baseline_per_item_us']:>12.3f} {r['ratio_vs_baseline']:>8.2f}")
-    fk = results[-1]
+    fk = next(r for r in results if r["name"] == "fk_per_input_set")
     print(f"\nfk solutions: package {fk['solutions_package']}, baseline "
           f"{fk['solutions_baseline']} (missed {fk['package_solutions_missed_by_baseline']}, "
           f"extra {fk['baseline_solutions_not_in_package']}); generating pose recovered: "

@@ -234,3 +234,35 @@ def test_input_angles_errors(design):
         input_angles([0.0, np.nan], [0.0, 0.0], [500.0, 500.0], design)
     with pytest.raises(InvalidPoseError, match="z0"):
         input_angles(0.0, 0.0, -3.0, design)
+
+
+def test_fk_agrees_with_multistart_solver(rng, design):
+    """A multistart least-squares solve of three loop equations (scipy, from a grid of
+    starts) finds no real solution in the domain that the polynomial route misses, and
+    every polynomial solution is a zero of those equations."""
+    from scipy.optimize import least_squares
+
+    def loops(x, theta, used):
+        beta, gamma, z0 = x
+        return loop_closure_residual(theta, beta, gamma, z0, design)[list(used)]
+
+    starts = [(b, g, z) for b in np.linspace(-1.2, 1.2, 5) for g in np.linspace(-1.2, 1.2, 5)
+              for z in (150.0, 400.0, 650.0)]
+    beta, gamma, z0 = random_poses(rng, 3)
+    for k in range(3):
+        theta = inverse_kinematics(beta[k], gamma[k], z0[k], design).theta
+        for drop in (4, 1):
+            used = tuple(i for i in range(4) if i != drop - 1)
+            poly = forward_kinematics(theta, design, drop=drop)
+            for s in poly:
+                assert np.max(np.abs(loops((s.beta, s.gamma, s.z0), theta, used))) < 1e-6
+            found = []
+            for x0 in starts:
+                r = least_squares(loops, x0, args=(theta, used),
+                                  bounds=([-1.55, -1.55, 1.0], [1.55, 1.55, 2000.0]))
+                if np.max(np.abs(r.fun)) < 1e-7:
+                    found.append(r.x)
+            assert found
+            for x in found:
+                assert any(abs(x[0] - s.beta) < 1e-5 and abs(x[1] - s.gamma) < 1e-5
+                           and abs(x[2] - s.z0) < 1e-3 for s in poly), (x, poly)

@@ -18,6 +18,9 @@ from .errors import NoSolutionError, Urr2rruError
 
 __all__ = ["main"]
 
+_EXTENSIONS = ()
+"""Modules that add subcommands: each has ``register(subparsers, parser_class)``."""
+
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message):  # one line, no usage dump
@@ -85,6 +88,8 @@ def _parser():
 
     er = sub.add_parser("errata", help="the errata registry")
     er.add_argument("--json", action="store_true", help="print JSON")
+    for module in _EXTENSIONS:  # the subcommands of the other chapters
+        module.register(sub, _Parser)
     return p
 
 
@@ -175,7 +180,9 @@ def main(argv=None):
     """Entry point of the ``urr2rru`` command; returns the exit status."""
     try:
         args = _parser().parse_args(argv)
-        result = {"ik": _ik, "fk": _fk, "errata": _errata}[args.command](args)
+        handler = getattr(args, "handler", None) or {"ik": _ik, "fk": _fk,
+                                                      "errata": _errata}[args.command]
+        result = handler(args)
     except _UsageError as exc:
         print(str(exc), file=sys.stderr)
         return 2

@@ -38,6 +38,10 @@ class Erratum:
     test: str
 
 
+_PROVIDERS = ()
+"""Functions returning the entries of the other sections (wired in as chapters land)."""
+
+
 def _e(*args):
     return Erratum(*args)
 
@@ -188,7 +192,9 @@ def _position_errata():
 @lru_cache(maxsize=None)
 def registry():
     """All errata, in the order of the paper. Computed once per process."""
-    entries = _position_errata()
+    entries = list(_position_errata())
+    for provider in _PROVIDERS:
+        entries += provider()
     ids = [e.id for e in entries]
     assert len(ids) == len(set(ids)), "duplicate erratum id"
     return tuple(entries)
