@@ -187,6 +187,15 @@ def inverse_kinematics(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEF
                            modes=modes)
 
 
+def _cos_sin_half_tangent(x):
+    """cos x and sin x from t = tan(x/2) (one tan instead of a sin and a cos)."""
+    t = np.tan(0.5 * x)
+    t2 = t * t
+    d = 1.0 + t2
+    np.reciprocal(d, out=d)
+    return (1.0 - t2) * d, 2.0 * t * d
+
+
 def _input_angles_block(b, g, z, out, design, signs):
     """Kernel of :func:`input_angles` on one cache-sized block (writes ``out``).
 
@@ -203,18 +212,8 @@ def _input_angles_block(b, g, z, out, design, signs):
         return False
     l, e1, e2 = design.l, design.e1, design.e2
     L2 = 4 * l * l
-    tb = np.tan(0.5 * b)
-    t2 = tb * tb
-    d = 1.0 + t2
-    np.reciprocal(d, out=d)
-    cb = (1.0 - t2) * d
-    sb = 2.0 * tb * d
-    tg = np.tan(0.5 * g)
-    t2 = tg * tg
-    d = 1.0 + t2
-    np.reciprocal(d, out=d)
-    cg = (1.0 - t2) * d
-    sg = 2.0 * tg * d
+    cb, sb = _cos_sin_half_tangent(b)
+    cg, sg = _cos_sin_half_tangent(g)
     w = z / cb
     x0 = w * sb
     h12 = e2 - e1 * cg
