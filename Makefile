@@ -35,7 +35,7 @@ define pytest_allow_empty
 	exit $$rc
 endef
 
-.PHONY: .venv venv assets book test unit nbval book-offline bench lock clean notebooks
+.PHONY: .venv venv assets book test unit nbval book-offline book-browser bench lock clean notebooks
 
 .venv venv: $(STAMP)
 
@@ -69,7 +69,7 @@ book: $(STAMP) $(MATHJAX_STAMP)
 	@echo "Book: $(abspath $(HTML)/index.html)"
 
 unit: $(STAMP)
-	$(call pytest_allow_empty,tests --ignore=tests/test_book_offline.py)
+	$(call pytest_allow_empty,tests --ignore=tests/test_book_offline.py --ignore=tests/test_book_browser.py)
 
 # nbval compares fresh outputs with those stored in the .ipynb files (images
 # are not compared; object addresses such as matplotlib's reprs are masked).
@@ -82,11 +82,17 @@ nbval: $(STAMP)
 book-offline: $(STAMP)
 	$(BIN)/pytest tests/test_book_offline.py
 
+# The built book in headless Chromium served on 127.0.0.1 (skipped without
+# chromium unless URR2RRU_REQUIRE_BROWSER=1); screenshots in book/_build/screenshots.
+book-browser: $(STAMP)
+	$(BIN)/pytest tests/test_book_browser.py
+
 test: $(STAMP)
 	$(MAKE) unit
 	$(MAKE) nbval
 	$(MAKE) book
 	$(MAKE) book-offline
+	$(MAKE) book-browser
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run.py

@@ -1,0 +1,141 @@
+"""The built book in a real browser: headless Chromium, served from 127.0.0.1.
+
+For every page of the book: it loads with no failed local request, every
+image it references is fetched, its math is typeset by MathJax (the DOM after
+the scripts ran holds <mjx-container> elements and no raw TeX delimiters), and
+no request leaves the machine (Chromium's network log holds no URL outside
+127.0.0.1). A screenshot of each page goes to book/_build/screenshots/.
+
+Skipped when the book is not built or Chromium is missing, unless
+URR2RRU_REQUIRE_BROWSER=1 (set by .ci/run), which turns a skip into a failure.
+"""
+
+from __future__ import annotations
+
+import http.server
+import json
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+import threading
+from functools import partial
+from pathlib import Path
+from urllib.parse import urlsplit
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+HTML = ROOT / "book" / "_build" / "html"
+SHOTS = ROOT / "book" / "_build" / "screenshots"
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+REQUIRE = os.environ.get("URR2RRU_REQUIRE_BROWSER") == "1"
+
+if not (HTML / "index.html").is_file() or CHROMIUM is None:
+    why = "book not built" if not (HTML / "index.html").is_file() else "chromium not installed"
+    if REQUIRE:
+        pytest.fail(f"browser test required but {why}", pytrace=False)
+    pytest.skip(why, allow_module_level=True)
+
+FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+         "--disable-component-update", "--disable-sync", "--no-first-run",
+         "--disable-default-apps", "--disable-extensions", "--hide-scrollbars"]
+
+
+class _Handler(http.server.SimpleHTTPRequestHandler):
+    log = []
+
+    def log_request(self, code="-", size="-"):
+        _Handler.log.append((self.path.split("?")[0], int(code) if str(code).isdigit() else 0))
+
+    def log_message(self, *args):
+        pass
+
+
+@pytest.fixture(scope="module")
+def server():
+    handler = partial(_Handler, directory=str(HTML))
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=httpd.serve_forever, daemon=True)
+    thread.start()
+    yield f"http://127.0.0.1:{httpd.server_address[1]}"
+    httpd.shutdown()
+
+
+def _pages():
+    return sorted(p.relative_to(HTML).as_posix() for p in HTML.rglob("*.html")
+                  if not p.relative_to(HTML).as_posix().startswith(("_", "genindex", "search")))
+
+
+def _chromium(args, timeout=90):
+    with tempfile.TemporaryDirectory() as profile:
+        return subprocess.run([CHROMIUM, *FLAGS, f"--user-data-dir={profile}", *args],
+                              capture_output=True, text=True, timeout=timeout)
+
+
+def _page_requests(path):
+    """URLs of the requests made on behalf of the page, from Chromium's net log.
+
+    A request belongs to the page when its network isolation key (the top frame's
+    site) or its initiator is the local server; Chromium's own background requests
+    (updater, account checks: no key, or another site) are not the book's and are
+    left out — they fail here anyway, the machine has no network.
+    """
+    log = json.loads(Path(path).read_text(errors="replace"))
+    names = {v: k for k, v in log["constants"]["logEventTypes"].items()}
+    urls = set()
+    for event in log["events"]:
+        params = event.get("params") or {}
+        if names.get(event["type"]) != "URL_REQUEST_START_JOB" or "url" not in params:
+            continue
+        key = str(params.get("network_isolation_key", ""))
+        initiator = str(params.get("initiator", ""))
+        if "127.0.0.1" in key or "127.0.0.1" in initiator:
+            urls.add(params["url"])
+    return urls
+
+
+@pytest.mark.parametrize("page", _pages())
+def test_page_in_browser(server, page, tmp_path):
+    url = f"{server}/{page}"
+    _Handler.log.clear()
+    netlog = tmp_path / "net.json"
+    dom = _chromium(["--virtual-time-budget=15000", f"--log-net-log={netlog}",
+                     "--dump-dom", url])
+    assert dom.returncode == 0, dom.stderr[-2000:]
+    html = dom.stdout
+    # every request stayed on this machine
+    requests = _page_requests(netlog)
+    assert any(page in u for u in requests), "the net log did not record the page"
+    outside = {u for u in requests
+               if urlsplit(u).hostname not in (None, "127.0.0.1", "localhost")
+               and not u.startswith(("data:", "blob:", "chrome:", "about:"))}
+    assert not outside, f"{page} requested outside URLs: {sorted(outside)[:5]}"
+    # no failed local request (the browser's own /favicon.ico aside)
+    failed = [(p, c) for p, c in _Handler.log if c >= 400 and p != "/favicon.ico"]
+    assert not failed, f"{page}: failed requests {failed}"
+    # every image of the page was fetched
+    fetched = {p for p, c in _Handler.log if c == 200}
+    base = "/" + page.rsplit("/", 1)[0] + "/" if "/" in page else "/"
+    for src in re.findall(r'<img[^>]+src="([^"]+)"', html):
+        if src.startswith("data:"):
+            continue
+        target = os.path.normpath(base + src.split("?")[0]).replace("\\", "/")
+        assert target in fetched, f"{page}: image {src} was not loaded"
+    # math typeset: MathJax containers present, no raw display delimiters left
+    source = (HTML / page).read_text()
+    if "math notranslate" in source:
+        assert "<mjx-container" in html, f"{page}: math not typeset"
+        assert "\\[" not in re.sub(r"<(script|pre|code)[\s\S]*?</\1>", "", html), page
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    shot = SHOTS / (page.replace("/", "_").removesuffix(".html") + ".png")
+    r = _chromium(["--virtual-time-budget=15000", "--window-size=1280,2000",
+                   f"--screenshot={shot}", url])
+    assert r.returncode == 0 and shot.is_file() and shot.stat().st_size > 10_000
+
+
+def test_pages_found():
+    pages = _pages()
+    assert "book/intro.html" in pages and "notebooks/position.html" in pages
+    json.dumps(pages)
