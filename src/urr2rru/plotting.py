@@ -106,3 +106,49 @@ def figure5(rows, design: Design = PAPER_DESIGN):
                  "urr2rru.plotting.figure5", fontsize=10)
     fig.tight_layout()
     return fig
+
+
+def _arrow3d(ax, origin, vector, color, label=None, lw=1.6):
+    ax.quiver(*origin, *vector, color=color, lw=lw, arrow_length_ratio=0.15)
+    if label:
+        tip = np.asarray(origin) + 1.12 * np.asarray(vector)
+        ax.text(*tip, label, color=color, fontsize=9, ha="center", va="center")
+
+
+def figure_mechanism(beta=np.radians(10.0), gamma=np.radians(-15.0), z0=560.0,
+                     design: Design = PAPER_DESIGN):
+    """Figs. 1, 2 and 4 redrawn from the model: the mechanism at a pose, the fixed
+    frame O-XYZ (Z down), the moving frame o-uvw, the joints B_i, A_i and the elbows,
+    with each branch's input angle. Returns the Figure."""
+    import matplotlib.pyplot as plt
+
+    from .geometry import rotation_matrix
+    use_style()
+    fig = plt.figure(figsize=(8.5, 7.0))
+    ax = fig.add_subplot(projection="3d")
+    sol = draw_mechanism(ax, beta, gamma, z0, design, label="links (elbows: actuated joints)")
+    B = base_points(design)
+    for i in range(4):
+        ax.text(*(B[i] * 1.12 + [0, 0, -25]), f"B{i + 1}", color=COLORS["base"], fontsize=9)
+        ax.text(*(sol.platform[i] + [0, 0, 35]), f"A{i + 1}", color=COLORS["consistent"],
+                fontsize=9)
+        theta = np.degrees(sol.theta[i])
+        name = ("θ13", "θ23", "θ32", "θ42")[i]
+        ax.text(*(sol.elbows[i] + [0, 0, -30]), f"{name} = {theta:.1f}°", fontsize=7.5,
+                color="#333333")
+    a = 0.45 * design.e2
+    for k, name in enumerate("XYZ"):
+        _arrow3d(ax, (0, 0, 0), a * np.eye(3)[k], "#222222", name)
+    R = rotation_matrix(beta, gamma)
+    o = platform_origin(beta, z0)
+    for k, name in enumerate("uvw"):
+        _arrow3d(ax, o, 0.8 * design.e1 * R[:, k], COLORS["platform"], name)
+    ax.text(0, 0, -40, "O", fontsize=9)
+    ax.text(*(o + [0, 0, -40]), "o", fontsize=9, color=COLORS["platform"])
+    _setup_3d(ax, design)
+    ax.legend(loc="upper left")
+    ax.set_title("Figs. 1, 2, 4 (redrawn from the model): 2URR-2RRU at β = "
+                 f"{np.degrees(beta):.0f}°, γ = {np.degrees(gamma):.0f}°, z0 = {z0:.0f} mm — "
+                 "urr2rru.plotting.figure_mechanism", fontsize=9)
+    fig.tight_layout()
+    return fig
