@@ -44,6 +44,12 @@ def test_fk_drop_predicts():
     assert min(abs(p - theta[3]) for p in preds) < 1e-6
 
 
+def test_fk_no_solution_json():
+    r = run("fk", "20", "120", "40", "80", "--json")
+    assert r.returncode == 1 and "no solution" in r.stderr
+    assert json.loads(r.stdout)["solutions"] == []
+
+
 def test_errata_json():
     r = run("errata", "--json")
     assert r.returncode == 0

@@ -151,11 +151,13 @@ def _fk(args):
             else {m: float(np.degrees(v)) for m, v in s.predicted.items()},
         } for s in sols],
     }
-    if args.json:
-        return out
-    if not sols:
+    if not sols:  # with --json the empty list is printed too, before the error line
+        if args.json:
+            print(json.dumps(out, indent=2))
         raise NoSolutionError("no pose reproduces these inputs"
                               + ("" if args.drop else f" within {args.tol:g} deg"))
+    if args.json:
+        return out
     lines = [f"{len(sols)} solution(s):"]
     for s in out["solutions"]:
         pred = ""
