@@ -5,3 +5,4 @@ root: book/intro
 chapters:
   - file: notebooks/position
   - file: notebooks/errata
+  - file: notebooks/provenance
