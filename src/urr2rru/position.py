@@ -187,68 +187,93 @@ def inverse_kinematics(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEF
                            modes=modes)
 
 
-def _cos_sin_half_tangent(x):
-    """cos x and sin x from t = tan(x/2) (one tan instead of a sin and a cos)."""
-    t = np.tan(0.5 * x)
-    t2 = t * t
-    d = 1.0 + t2
-    np.reciprocal(d, out=d)
-    return (1.0 - t2) * d, 2.0 * t * d
+def _cos_sin_half_tangent(x, c, s, t, u):
+    """cos x -> c and sin x -> s from t = tan(x/2), in place (t, u: work buffers).
+
+    One tan instead of a sin and a cos: cos x = (1 - t^2)/(1 + t^2), sin x = 2t/(1 + t^2).
+    """
+    np.multiply(x, 0.5, out=t)
+    np.tan(t, out=t)
+    np.multiply(t, t, out=u)
+    np.add(u, 1.0, out=c)
+    np.reciprocal(c, out=c)
+    np.multiply(t, c, out=s)
+    s *= 2.0
+    np.subtract(1.0, u, out=u)
+    np.multiply(u, c, out=c)
 
 
-def _input_angles_block(b, g, z, out, design, signs):
-    """Kernel of :func:`input_angles` on one cache-sized block (writes ``out``).
+def _block_is_valid(b, g, z):
+    """Cheap check of a block: finite, |beta|, |gamma| < pi/2, z0 > 0 (reductions only)."""
+    total = b.sum() + g.sum() + z.sum()
+    return bool(np.isfinite(total) and max(b.max(), -b.min(), g.max(), -g.min()) < np.pi / 2
+                and z.min() > 0)
 
-    With t = tan(x/2): cos x = (1 - t^2)/(1 + t^2), sin x = 2t/(1 + t^2) (cheaper
-    than sin and cos). For a chord (h, v) of length r, q = sqrt(4l^2 - r^2), the
-    distal angle is psi = atan2(v r -/+ h q, h r +/- v q), i.e. phi -/+ delta of
-    :func:`inverse_kinematics` without the separate atan2 and acos.
+
+def _input_angles_block(b, g, z, out, design, signs, buffers):
+    """Kernel of :func:`input_angles` on one cache-sized block (writes ``out``, (4, n)).
+
+    For a chord (h, v) of length r, with k = sqrt(4l^2/r^2 - 1) = q/r, the distal
+    angle is psi = atan2(v -/+ h k, h +/- v k): phi -/+ delta of
+    :func:`inverse_kinematics` with one arctan2 and one sqrt (atan2 is invariant
+    to the positive scale r). Every operation writes into preallocated buffers.
     Returns False if some entry of the block is invalid or unreachable.
     """
-    if not (np.isfinite(b).all() and np.isfinite(g).all() and np.isfinite(z).all()):
+    if not _block_is_valid(b, g, z):
         return False
-    if np.abs(b).max(initial=0) >= np.pi / 2 or np.abs(g).max(initial=0) >= np.pi / 2 \
-            or z.min(initial=1) <= 0:
-        return False
+    n = b.size
+    cb, sb, cg, sg, w, x0, h, v, r, k, t, u = (x[:n] for x in buffers)
     l, e1, e2 = design.l, design.e1, design.e2
     L2 = 4 * l * l
-    cb, sb = _cos_sin_half_tangent(b)
-    cg, sg = _cos_sin_half_tangent(g)
-    w = z / cb
-    x0 = w * sb
-    h12 = e2 - e1 * cg
-    es, ecb, esb = e1 * sg, e2 - e1 * cb, e1 * sb
-    chords = ((h12, w - es), (h12, w + es), (ecb + x0, z + esb), (ecb - x0, z - esb))
-    for i, (h, v) in enumerate(chords):
-        r = h * h
-        r += v * v
-        q = L2 - r
-        if q.min(initial=0.0) < -1e-12 * L2:
-            return False
-        np.maximum(q, 0.0, out=q)
-        np.sqrt(q, out=q)
-        np.sqrt(r, out=r)
-        Y = v * r
-        X = h * r
-        hq, vq = h * q, v * q
-        if signs[i] > 0:
-            Y -= hq
-            X += vq
+    _cos_sin_half_tangent(b, cb, sb, t, u)
+    _cos_sin_half_tangent(g, cg, sg, t, u)
+    np.divide(z, cb, out=w)   # w = z0 sec(beta)
+    np.multiply(w, sb, out=x0)  # x0 = z0 tan(beta)
+    for i in range(4):
+        # chords of geometry.branch_chords: (h, v) of branch i
+        if i < 2:
+            np.multiply(cg, -e1, out=h)
+            h += e2
+            np.multiply(sg, e1 if i == 1 else -e1, out=v)
+            v += w
         else:
-            Y += hq
-            X -= vq
-        if i == 1:  # theta23 = pi - psi2: atan2(sin psi, -cos psi)
-            np.negative(X, out=X)
-        np.arctan2(Y, X, out=out[i])  # contiguous row: the SIMD loop applies
+            np.multiply(cb, -e1, out=h)
+            h += e2
+            if i == 2:
+                h += x0
+            else:
+                h -= x0
+            np.multiply(sb, e1 if i == 2 else -e1, out=v)
+            v += z
+        np.multiply(h, h, out=r)
+        np.multiply(v, v, out=t)
+        r += t                       # r = |B_iA_i|^2
+        if r.max() > L2 * (1 + 1e-12) or r.min() <= 0:
+            return False
+        np.divide(L2, r, out=k)
+        k -= 1.0
+        np.maximum(k, 0.0, out=k)
+        np.sqrt(k, out=k)            # k = sqrt(4l^2 - r^2) / r
+        np.multiply(h, k, out=t)
+        np.multiply(v, k, out=u)
+        if signs[i] > 0:             # out: psi = phi - delta
+            np.subtract(v, t, out=t)
+            np.add(h, u, out=u)
+        else:                        # in: psi = phi + delta
+            np.add(v, t, out=t)
+            np.subtract(h, u, out=u)
+        if i == 1:                   # theta23 = pi - psi2: atan2(sin psi, -cos psi)
+            np.negative(u, out=u)
+        np.arctan2(t, u, out=out[i])
     return True
 
 
 def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES,
-                 chunk=32768, threads=2):
+                 chunk=65536, threads=2):
     """The four input angles [theta13, theta23, theta32, theta42] only (eq 20), fast.
 
     The same values as ``inverse_kinematics(...).theta`` (tested to 1e-12 rad),
-    computed block by block in cache-sized chunks, on ``threads`` threads for
+    computed block by block into preallocated buffers, on ``threads`` threads for
     large batches (numpy releases the GIL in its loops). For batch work such
     as grids and benchmarks; invalid or unreachable poses raise the same
     errors as :func:`inverse_kinematics`. Returns shape (..., 4).
@@ -263,17 +288,18 @@ def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_M
     shape = arrays[0].shape
     b, g, z = (np.ascontiguousarray(a).reshape(-1) for a in arrays)
     out = np.empty((4, b.size))  # branch-major: each arctan2 writes a contiguous row
-    starts = range(0, b.size, chunk)
+    starts = list(range(0, b.size, chunk))
 
     def run(part):
+        buffers = [np.empty(min(chunk, b.size)) for _ in range(12)]
         return all(_input_angles_block(b[s:s + chunk], g[s:s + chunk], z[s:s + chunk],
-                                       out[:, s:s + chunk], design, signs) for s in part)
+                                       out[:, s:s + chunk], design, signs, buffers)
+                   for s in part)
 
     if threads > 1 and b.size >= 2 * chunk:
         from concurrent.futures import ThreadPoolExecutor
-        parts = [list(starts)[i::threads] for i in range(threads)]
         with ThreadPoolExecutor(threads) as pool:
-            ok = all(pool.map(run, parts))
+            ok = all(pool.map(run, [starts[i::threads] for i in range(threads)]))
     else:
         ok = run(starts)
     if not ok:  # let the full routine name the pose, the branch and the reason
