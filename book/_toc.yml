@@ -3,6 +3,9 @@
 format: jb-book
 root: book/intro
 chapters:
+  - file: notebooks/mobility
   - file: notebooks/position
+  - file: notebooks/workspace
+  - file: notebooks/transmission
   - file: notebooks/errata
   - file: notebooks/provenance

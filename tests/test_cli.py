@@ -50,6 +50,17 @@ def test_fk_no_solution_json():
     assert json.loads(r.stdout)["solutions"] == []
 
 
+def test_lti_json():
+    from urr2rru.transmission import local_transmission_index
+    r = run("lti", "10", "-15", "560", "--json")
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    ref = local_transmission_index(np.radians(10), np.radians(-15), 560.0)
+    np.testing.assert_allclose(out["lambda"], ref["lambda"], atol=1e-12)
+    assert out["Gamma"] == pytest.approx(float(ref["Gamma"]), abs=1e-12)
+    assert len(out["eta"]) == 6 and out["assumptions"]
+
+
 def test_errata_json():
     r = run("errata", "--json")
     assert r.returncode == 0

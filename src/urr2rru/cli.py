@@ -18,8 +18,9 @@ from .errors import NoSolutionError, Urr2rruError
 
 __all__ = ["main"]
 
-_EXTENSIONS = ()
-"""Modules that add subcommands: each has ``register(subparsers, parser_class)``."""
+_EXTENSIONS = ("_cli_mobility", "_cli_workspace")
+"""Modules of the chapters that add subcommands, each with ``register(subparsers,
+parser_class)`` (imported when the parser is built)."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -86,9 +87,22 @@ def _parser():
     fk.add_argument("--json", action="store_true", help="print JSON")
     _add_design(fk)
 
+    lt = sub.add_parser("lti", help="local transmission index at a pose (§7)")
+    lt.add_argument("beta", type=_number, help="rotation about Y [deg]")
+    lt.add_argument("gamma", type=_number, help="rotation about u [deg]")
+    lt.add_argument("z0", type=_number, help="platform height below the base [mm]")
+    lt.add_argument("--reading", choices=("paper", "best-combination"), default="paper",
+                    help="how the redundancy counts in Γ (default: the paper's minimum)")
+    lt.add_argument("--json", action="store_true", help="print JSON")
+    _add_design(lt)
+    lt.set_defaults(handler=_lti)
+
     er = sub.add_parser("errata", help="the errata registry")
     er.add_argument("--json", action="store_true", help="print JSON")
+    import importlib
     for module in _EXTENSIONS:  # the subcommands of the other chapters
+        if isinstance(module, str):
+            module = importlib.import_module(f"urr2rru.{module}")
         module.register(sub, _Parser)
     return p
 
@@ -167,6 +181,42 @@ def _fk(args):
         lines.append(f"  beta = {s['beta_deg']:9.4f} deg  gamma = {s['gamma_deg']:9.4f} deg  "
                      f"z0 = {s['z0_mm']:9.3f} mm  residual = {s['residual_deg']:.2e} deg  "
                      f"modes {','.join(m or '-' for m in s['modes'])}{pred}")
+    return "\n".join(lines)
+
+
+def _lti(args):
+    from .transmission import COMBINATIONS, local_transmission_index
+    design = _design(args)
+    r = local_transmission_index(np.radians(args.beta), np.radians(args.gamma), args.z0, design,
+                                 reading=args.reading)
+    eta = {}
+    for c, (i, j) in enumerate(COMBINATIONS):
+        drive = [k for k in (1, 2, 3, 4) if k not in (i, j)]
+        eta[f"locked {i},{j}"] = {f"branch {k}": float(r["eta"][c, n])
+                                  for n, k in enumerate(drive)}
+    out = {
+        "pose": {"beta_deg": args.beta, "gamma_deg": args.gamma, "z0_mm": args.z0},
+        "lambda": [float(v) for v in r["lambda"]],
+        "eta": eta,
+        "Gamma": float(r["Gamma"]),
+        "reading": args.reading,
+        "assumptions": [
+            "transmission wrench of branch i: unit force along the chord B_iA_i (reciprocal "
+            "to its passive joints)",
+            "lambda_i = |$I_i o $T_i| / max, max over forces through A_i = l (the link length)",
+            "two branches locked (actuators held): output twist reciprocal to their "
+            "transmission wrenches and to the three independent constraint wrenches",
+            "eta = |$O o $T_k| / |velocity of A_k under $O| for each driving branch k",
+            "Gamma = min of all lambda and eta (paper) or min(min lambda, max over lock "
+            "combinations of the smaller eta) (best-combination)",
+        ],
+    }
+    if args.json:
+        return out
+    lines = [f"lambda = " + ", ".join(f"{v:.4f}" for v in out["lambda"])]
+    for name, vals in eta.items():
+        lines.append(f"  {name}: " + ", ".join(f"eta({k}) = {v:.4f}" for k, v in vals.items()))
+    lines.append(f"Gamma ({args.reading}) = {out['Gamma']:.4f}")
     return "\n".join(lines)
 
 

@@ -38,10 +38,6 @@ class Erratum:
     test: str
 
 
-_PROVIDERS = ()
-"""Functions returning the entries of the other sections (wired in as chapters land)."""
-
-
 def _e(*args):
     return Erratum(*args)
 
@@ -189,12 +185,82 @@ def _position_errata():
     return out
 
 
+def _transmission_errata():
+    from . import printed as pr
+    from . import screws as sc
+    from . import transmission as tr
+    from .geometry import PAPER_DESIGN as D
+    from .mobility import branch_joint_twists
+    from .position import inverse_kinematics
+
+    beta, gamma, z0 = np.radians(10.0), np.radians(-15.0), 560.0
+    sol = inverse_kinematics(beta, gamma, z0, D)
+    th11, prox, th = sol.base_u[0], sol.proximal, sol.theta
+    J = branch_joint_twists(beta, gamma, z0, D)
+    C = pr.constraint_wrenches_eq39_41_printed(th11, th11, beta, prox[2], th[2], prox[3], th[3])
+    c5 = float(np.max(np.abs(sc.reciprocal_product(J[2], C[4]))))
+    c5_fixed = float(np.max(np.abs(sc.reciprocal_product(
+        J[2], np.array([0, 0, 0, np.tan(beta), 0, 1.0])))))
+    T = tr.transmission_wrenches(beta, gamma, z0, D)
+    named = {"C1": C[0], "C2": C[1], "C3": C[2], "T1": T[0], "T2": T[1], "T3": T[2], "T4": T[3]}
+    ranks = sorted({int(sc.system_rank(np.stack([named[n] for n in names]), D.l))
+                    for _, _, names in pr.TABLE3_PRINTED})
+    fixed = sorted({int(sc.system_rank(tr.five_system(lk, beta, gamma, z0, D), D.l))
+                    for lk in tr.COMBINATIONS})
+    _, _, G300 = tr.lti_atlas(pr.LTI_Z0_PRINTED, n=101)
+    share300 = float(np.mean(G300[np.isfinite(G300)] > pr.LTI_GOOD_PRINTED))
+    z_low = 2 * D.l * np.cos(np.radians(50.0))
+    best_inside = max(float(np.nanmax(tr.lti_atlas(z, n=101)[2]))
+                      for z in (z_low + 1.0, 600.0, 700.0))
+    pose = "β = 10°, γ = −15°, z0 = 560 mm"
+    return [
+        _e("eq41-C5-sign", "eq. 41", "§7.1", "The couple of branch 3 has the wrong sign",
+           r"\$_{C5} = (0,0,0;\,-t\beta,0,1)",
+           r"\$_{C5} = (0,0,0;\,t\beta,0,1) \;(= \$_{C1} = \$_{C3} = \$_{C7})",
+           "Branch 3's couple must be normal to its joint axes Y and u = (cβ, 0, −sβ), so along "
+           f"(sβ, 0, cβ). At {pose} the printed $C5 has a reciprocal product up to {c5:.3f} with "
+           f"branch 3's joint twists; the corrected one {c5_fixed:.1e}. The four branches share "
+           "this couple (the common constraint of §2).",
+           "tests/test_transmission.py::test_eq41_C5_sign"),
+        _e("eq42-theta33", "eq. 42", "§7.1", "v of $T3 uses a θ33 the mechanism does not have",
+           r"v = l(s\theta_{31} + s\theta_{33})", r"v = l(s\theta_{31} + s\theta_{32})",
+           "Branch 3 has the link angles θ31, θ32 only (eq 16); with θ32 the printed $T3 is the "
+           "force along the chord B3A3, reciprocal to the branch's passive joints (test).",
+           "tests/test_transmission.py::test_eq42_theta33_and_T4"),
+        _e("eq42-T4-undefined", "eq. 42", "§7.1", "w and m of $T4 are never defined",
+           r"\$_{T4} = (w,0,m;\,0,-e_2m,0)\text{ with } w, m \text{ undefined}",
+           r"w = l(c\theta_{41} - c\theta_{42}),\; m = l(s\theta_{41} + s\theta_{42})",
+           "The list under eq 42 defines a, b, f, g, ss, sss, z, v but not w, m. With w, m the "
+           "chord components of branch 4 (eq 16 as printed), $T4 is the force along B4A4, "
+           "reciprocal to the branch's passive joints (test).",
+           "tests/test_transmission.py::test_eq42_theta33_and_T4"),
+        _e("table3-rank", "Table 3", "§7.1", "The printed 5-systems have rank 4",
+           r"{}^kH = [\$_{Ti}, \$_{Tj}, \$_{C1}, \$_{C2}, \$_{C3}]",
+           r"{}^kH = [\$_{Ti}, \$_{Tj}, \$_{C1}, \$_{C2}, \$_{C6}]",
+           "$C3 (branch 2's couple, −tθ21 with θ21 = θ11) is $C1 again, so every printed 5-system "
+           f"has rank {ranks} (at {pose}): its reciprocal output twist is not unique. The "
+           "mechanism's constraints span three wrenches: the common couple, the force along x1 "
+           f"through O ($C2) and the force along Y through A3 ($C6); with them the rank is {fixed}.",
+           "tests/test_transmission.py::test_table3_rank"),
+        _e("fig10-good-region", "§7.2", "§7.2",
+           "The Γ > 0.7 region is not large, and empty in the workspace of eq 37",
+           "the region with index above 0.7 is large (Fig. 10, z0 = 300 mm)",
+           f"at z0 = 300 mm, {100 * share300:.1f} % of the β–γ atlas has Γ > 0.7; at heights "
+           f"inside eq 37 the largest Γ is {best_inside:.2f}",
+           "With the paper's reading (Γ = min of the four λ and of every η of the six lock "
+           "combinations), computed on a 101 × 101 atlas over −50° ≤ β, γ ≤ 50°. z0 = 300 mm "
+           "itself lies below eq 37's lower bound 2l·cos 50°. The chapter shows the other "
+           "reading (the best lock combination), under which the share is larger.",
+           "tests/test_transmission.py::test_fig10_good_region"),
+    ]
+
+
 @lru_cache(maxsize=None)
 def registry():
     """All errata, in the order of the paper. Computed once per process."""
-    entries = list(_position_errata())
-    for provider in _PROVIDERS:
-        entries += provider()
+    from ._errata_mobility import entries as mobility      # §2
+    from ._errata_workspace import entries as workspace    # §6 (and its checks of §5, §7)
+    entries = [*mobility(), *_position_errata(), *workspace(), *_transmission_errata()]
     ids = [e.id for e in entries]
     assert len(ids) == len(set(ids)), "duplicate erratum id"
     return tuple(entries)
@@ -220,13 +286,18 @@ def markdown(sections=None, ids=None):
             continue
         printed = _as_math(e.printed)
         corrected = _as_math(e.corrected)
-        lines += [f"**`{e.id}`** ({e.where}) — {e.title}", "",
+        lines += [f"**`{e.id}`** ({e.where}) — {_text(e.title)}", "",
                   f"- printed: {printed}", f"- corrected: {corrected}",
-                  f"- evidence: {e.evidence}", f"- test: `{e.test}`", ""]
+                  f"- evidence: {_text(e.evidence)}", f"- test: `{e.test}`", ""]
     return "\n".join(lines)
 
 
 def _as_math(text):
     if "\\" in text or "_" in text or "^" in text:
         return f"${text}$"
-    return text
+    return _text(text)
+
+
+def _text(text):
+    """Plain text for Markdown: a screw's '$' must not open math."""
+    return text.replace("$", r"\$")

@@ -135,3 +135,243 @@ def tool_tip_eq28_printed(beta, gamma, z0, H=50.0):
     """Eq 28 as printed: (H sb cg + z0 tb, -H sg, H cb cg + z0)."""
     sb, cb, sg, cg = np.sin(beta), np.cos(beta), np.sin(gamma), np.cos(gamma)
     return np.stack([H * sb * cg + z0 * np.tan(beta), -H * sg + 0 * z0, H * cb * cg + z0], -1)
+
+
+# ---------------------------------------------------------------------------
+# §7 force/motion transmission (eqs 38–42, Table 3), as printed. Screws are
+# (first triple; second triple) as printed: the paper writes twists (ω; v) and
+# wrenches (f; m), fixed frame.
+# ---------------------------------------------------------------------------
+
+def branch1_twists_eq38_printed(theta11, theta12, theta13, l=400.0, e2=400.0):
+    """Eq 38 as printed: $11..$14 of branch 1 in the fixed frame, shape (4, 6)."""
+    c, s = np.cos(theta11), np.sin(theta11)
+    c12, s12, c13, s13 = np.cos(theta12), np.sin(theta12), np.cos(theta13), np.sin(theta13)
+    return np.array([
+        [c, 0, s, -e2 * s, 0, e2 * c],
+        [0, 1, 0, 0, 0, 0],
+        [c, 0, s, s * (l * c12 - e2), l * s12, c * (e2 - l * c12)],
+        [c, 0, s, s * (l * c12 + l * c13 - e2), l * (s12 + s13), -c * (l * c12 + l * c13 - e2)],
+    ])
+
+
+def constraint_wrenches_eq39_41_printed(theta11, theta21, beta, theta31, theta32, theta41,
+                                        theta42, l=400.0, e2=400.0):
+    """Eqs 39 and 41 as printed: $C1..$C8, shape (8, 6) (ct = cot, t = tan)."""
+    t11, t21, tb = np.tan(theta11), np.tan(theta21), np.tan(beta)
+    ss = t11 * (l * np.cos(theta31) + l * np.cos(theta32) - e2) - l * (np.sin(theta31)
+                                                                       + np.sin(theta32))
+    sss = t11 * (l * np.cos(theta41) - l * np.cos(theta42) + e2) - l * (np.sin(theta41)
+                                                                        + np.sin(theta42))
+    return np.array([
+        [0, 0, 0, -t11, 0, 1],
+        [1 / t11, 0, 1, 0, 0, 0],
+        [0, 0, 0, -t21, 0, 1],
+        [1 / t21, 0, 1, 0, 0, 0],
+        [0, 0, 0, -tb, 0, 1],
+        [0, 1, 0, ss, 0, 0],
+        [0, 0, 0, -t21, 0, 1],
+        [0, 1, 0, sss, 0, 0],
+    ])
+
+
+def transmission_wrenches_eq40_42_printed(theta11, theta12, theta13, theta21, theta22, theta23,
+                                          theta31, theta32, theta33=None, w=None, m=None,
+                                          l=400.0, e2=400.0):
+    """Eqs 40 and 42 as printed: $T1..$T4, shape (4, 6).
+
+    As printed, v = l(sθ31 + sθ33) uses a θ33 that the mechanism does not have, and
+    w, m of $T4 are never defined: they must be passed (``theta33``, ``w``, ``m``);
+    with ``theta33=None`` the call fails, as the printed formula cannot be evaluated.
+    """
+    if theta33 is None or w is None or m is None:
+        raise ValueError("eq 42 as printed needs theta33 (v = l(sθ31 + sθ33)) and the "
+                         "undefined w, m of $T4")
+    a = l * (np.sin(theta12) + np.sin(theta13))
+    b = l * (np.cos(theta12) + np.cos(theta13))
+    f = l * (np.sin(theta22) + np.sin(theta23))
+    g = l * (np.cos(theta22) + np.cos(theta23))
+    z = l * (np.cos(theta31) + np.cos(theta32))
+    v = l * (np.sin(theta31) + np.sin(theta33))
+    c11, s11, c21, s21 = np.cos(theta11), np.sin(theta11), np.cos(theta21), np.sin(theta21)
+    return np.array([
+        [-a * s11, b, a * c11, -a * e2 * c11, 0, -a * e2 * s11],
+        [-f * s21, g, f * c21, f * e2 * c21, 0, f * e2 * s21],
+        [z, 0, v, 0, e2 * v, 0],
+        [w, 0, m, 0, -e2 * m, 0],
+    ])
+
+
+TABLE3_PRINTED = (
+    # (locked branches, driving branches, the 5-system as printed)
+    ((1, 2), (3, 4), ("T1", "T2", "C1", "C2", "C3")),
+    ((1, 3), (2, 4), ("T1", "T3", "C1", "C2", "C3")),
+    ((1, 4), (2, 3), ("T1", "T4", "C1", "C2", "C3")),
+    ((2, 3), (1, 4), ("T2", "T3", "C1", "C2", "C3")),
+    ((2, 4), (1, 3), ("T2", "T4", "C1", "C2", "C3")),
+    ((3, 4), (1, 2), ("T3", "T4", "C1", "C2", "C3")),
+)
+"""Table 3 as printed: locked branches, driving branches, the 5-system of wrenches."""
+
+LTI_Z0_PRINTED = 300.0
+"""§7.2: the height of the LTI atlas, z0 = 300 mm."""
+
+LTI_GOOD_PRINTED = 0.7
+"""§7.2: the region with index above 0.7 is said to be large (Fig. 10)."""
+
+
+# ---------------------------------------------------------------------------
+# What the paper printed in §2 (eqs 1–8), kept exactly as printed (to merge into
+# :mod:`urr2rru.printed`).
+#
+# Screws are 6-tuples in the paper's order (direction; moment), the same order as
+# :mod:`urr2rru.screws` (twists (ω; v), wrenches (f; m)). The paper does not say
+# in which frame eqs 2–5 are written; eq 1 and §2's first sentence put branch
+# 1's screws in the branch frame B1-x1y1z1 (Fig. 3). Nothing here is a result of
+# this package.
+# ---------------------------------------------------------------------------
+
+SECTION2_EQUATION_NUMBERS_PRINTED = (1, 2, 3, 5, 6, 7, 8)
+"""The equation numbers of §2 as printed: there is no eq 4 (eq 5 holds branches 3 and 4)."""
+
+
+def branch1_twists_printed(a13, b13, a14, b14):
+    """Eq 1 as printed: $11 = (1,0,0;0,0,0), $12 = (0,1,0;0,0,0), $13 = (1,0,0;0,a13,b13),
+    $14 = (1,0,0;0,a14,b14). The symbols a13, b13, a14, b14 are not defined in the
+    paper; pass values to evaluate it. Shape (4, 6)."""
+    return np.array([[1, 0, 0, 0, 0, 0], [0, 1, 0, 0, 0, 0],
+                     [1, 0, 0, 0, a13, b13], [1, 0, 0, 0, a14, b14]], dtype=float)
+
+
+BRANCH1_CONSTRAINTS_PRINTED = ((0.0, 0.0, 0.0, 0.0, 0.0, 1.0), (1.0, 0.0, 0.0, 0.0, 0.0, 0.0))
+"""Eq 2: $r11 = (0,0,0;0,0,1), 'a couple perpendicular to the fixed platform';
+$r12 = (1,0,0;0,0,0), 'a force through the U-joint centre B1 parallel to one of
+the revolute axes'."""
+
+BRANCH2_CONSTRAINTS_PRINTED = ((0.0, 0.0, 0.0, 0.0, 0.0, 1.0), (1.0, 0.0, 0.0, 0.0, 0.0, 0.0))
+"""Eq 3: 'branch 2's constraint screws are the same as branch 1's'."""
+
+BRANCH3_CONSTRAINTS_PRINTED = ((0.0, 0.0, 0.0, 0.0, 0.0, 1.0), (0.0, 1.0, 0.0, 0.0, 0.0, 0.0))
+"""Eq 5 (first two lines): $r31 = (0,0,0;0,0,1), $r32 = (0,1,0;0,0,0)."""
+
+BRANCH4_CONSTRAINTS_PRINTED = ((0.0, 0.0, 0.0, 0.0, 0.0, 1.0), (0.0, 1.0, 0.0, 0.0, 0.0, 0.0))
+"""Eq 5 (last two lines): $r41 = (0,0,0;0,0,1), $r42 = (0,1,0;0,0,0)."""
+
+CONSTRAINT_COUPLE_DIRECTION_PRINTED = (0.0, 0.0, 1.0)
+"""Text under eq 2 and the v = 2 argument: the couples are 'perpendicular to the fixed
+platform' (垂直于定平台), i.e. along Z of the fixed frame."""
+
+COMMON_CONSTRAINTS_PRINTED = 1
+"""'the four constraint couples have the same direction, so there is one common
+constraint, λ = 1'."""
+
+ORDER_PRINTED = 5
+"""'the order of the mechanism is 6 - λ = 5'."""
+
+REDUNDANT_CONSTRAINTS_PRINTED = 2
+"""'the two forces through A3, A4 and through B1, B2 are parallel ... so there are two
+parallel redundant constraints, v = 2'."""
+
+GK_COUNTS_PRINTED = {"d": 5, "n": 10, "g": 12, "sum_f": 16, "v": 2}
+"""Eq 7: M = 5 × (10 - 12 - 1) + 4 × 4 + 2 (Σ f_i printed as 4 × 4)."""
+
+MOBILITY_PRINTED = 3
+"""Eq 7's result, 'in this configuration' (在该位型下)."""
+
+MOTIONS_PRINTED = ("rotation about B1B2", "rotation about oA3", "translation along Oo")
+"""Under eq 7: 'one rotation axis is B1B2, one rotation axis is oA3, the translation is
+along Oo'."""
+
+
+def grubler_kutzbach_printed(d, n, g, sum_f, v):
+    """Eq 6 as printed: M = d (n - g - 1) + Σ f_i + v."""
+    return d * (n - g - 1) + sum_f + v
+
+
+def rotation_matrix_printed(beta, gamma):
+    """Eq 8 as printed: R = R_Y(beta) R_u(gamma) =
+    [[cβ, sβsγ, sβcγ], [0, cγ, -sγ], [-sβ, cβsγ, cβcγ]], shape (..., 3, 3)."""
+    b, g = np.broadcast_arrays(np.asarray(beta, float), np.asarray(gamma, float))
+    cb, sb, cg, sg = np.cos(b), np.sin(b), np.cos(g), np.sin(g)
+    return np.stack([np.stack([cb, sb * sg, sb * cg], -1),
+                     np.stack([0 * cb, cg, -sg], -1),
+                     np.stack([-sb, cb * sg, cb * cg], -1)], -2)
+
+__all__ += ['SECTION2_EQUATION_NUMBERS_PRINTED', 'branch1_twists_printed', 'BRANCH1_CONSTRAINTS_PRINTED', 'BRANCH2_CONSTRAINTS_PRINTED', 'BRANCH3_CONSTRAINTS_PRINTED', 'BRANCH4_CONSTRAINTS_PRINTED', 'CONSTRAINT_COUPLE_DIRECTION_PRINTED', 'COMMON_CONSTRAINTS_PRINTED', 'ORDER_PRINTED', 'REDUNDANT_CONSTRAINTS_PRINTED', 'GK_COUNTS_PRINTED', 'grubler_kutzbach_printed', 'MOBILITY_PRINTED', 'MOTIONS_PRINTED', 'rotation_matrix_printed']
+
+
+# ---------------------------------------------------------------------------
+# What the paper printed in §6 (and the §5/§7 pose values §6 is compared with), as printed.
+#
+# To be merged into :mod:`urr2rru.printed`. Nothing here is a result of the package.
+# Angles of the printed values are in degrees (as printed); the functions take radians.
+# ---------------------------------------------------------------------------
+
+JOINT_LIMIT_DEG_PRINTED = 50.0
+"""§6, under eq 36: theta_Timax = 50 deg."""
+
+TOOL_LENGTH_PRINTED = 50.0
+"""§6, above eq 37: H = 50 mm."""
+
+LINK_LENGTH_WORKSPACE_PRINTED = 400.0
+"""§6 (1): link length l = 400 mm."""
+
+WORKSPACE_DIMENSIONS_PRINTED = {"e1": 250.0, "e2": 400.0, "H": 50.0}
+"""§6, above eq 37: e1 = 250 mm, e2 = 400 mm, H = 50 mm [mm]."""
+
+
+SINGULARITY_SEARCH_BOX_PRINTED = {"beta_deg": (-50.0, 50.0), "gamma_deg": (-50.0, 50.0),
+                                  "z0_mm": (250.0, 650.0)}
+"""§5 (2): the box searched for |G| = 0: -50 <= beta, gamma <= 50 deg, 250 <= z0 <= 650 mm."""
+
+Y_EXTENT_CLAIM_PRINTED = "由工作空间图可看出:该机械手在 Y 轴上的空间大小有刀具长度决定。"
+"""§6, after Fig. 9 (and the abstract): the Y extent of the workspace is set by the tool length."""
+
+INTERFERENCE_CLAIM_PRINTED = ("因为该并联机构只有4个分支,并且各分支的驱动关节为转动副, "
+                              "使得各分支之间不可能出现交叉情况,不存在干涉现象")
+"""§6 (2): four branches with revolute actuated joints cannot cross: no interference."""
+
+
+def singularity_exclusion_printed(theta, beta, gamma, z0, x0=None, e1=250.0, e2=400.0):
+    """Eq 35 as printed: left minus right side of each '≠' line (branches 1–4) [mm].
+
+    theta = (..., 4) [theta13, theta23, theta32, theta42] [rad]. Lines as printed:
+
+    - z0 ≠ cb t13 (e2 - e1 cg)
+    - z0 ≠ cb t23 (e1 cg - e2)
+    - z0 ≠ (t32 (e2 - e1 cg) - e1 sb) / (1 - tb t32)
+    - x0 ≠ (e1 sb + t42 (e2 - e1 cb)) / (1 - tb t42)   (the fourth line has x0 on the left)
+
+    ``x0`` defaults to z0 tan(beta) (§3.1). The printed conditions hold (the pose is
+    excluded as singular) where an entry is zero.
+    """
+    theta = np.asarray(theta, float)
+    cb, sb, tb = np.cos(beta), np.sin(beta), np.tan(beta)
+    cg = np.cos(gamma)
+    t = np.tan(theta)
+    z0 = np.asarray(z0, float)
+    x0 = z0 * tb if x0 is None else np.asarray(x0, float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.stack([
+            z0 - cb * t[..., 0] * (e2 - e1 * cg),
+            z0 - cb * t[..., 1] * (e1 * cg - e2),
+            z0 - (t[..., 2] * (e2 - e1 * cg) - e1 * sb) / (1 - tb * t[..., 2]),
+            x0 - (e1 * sb + t[..., 3] * (e2 - e1 * cb)) / (1 - tb * t[..., 3]),
+        ], -1)
+
+
+def joint_angle_printed(q, n):
+    """Eq 36 as printed: theta_Ti = acos(q_i . n_Ti / |q_i|) [rad] (n_Ti taken as given)."""
+    q, n = np.asarray(q, float), np.asarray(n, float)
+    return np.arccos(np.clip(np.einsum("...k,...k->...", q, n) / np.linalg.norm(q, axis=-1),
+                             -1.0, 1.0))
+
+
+def pose_ranges_printed(l=400.0, e1=250.0, e2=400.0, joint_limit_deg=50.0):
+    """Eq 37 as printed: {"beta", "gamma": (-t, t) [rad], "z0": (2l cos t, sqrt(4l^2 -
+    (e2 - e1)^2)) [mm]} with t = theta_Timax."""
+    t = np.radians(joint_limit_deg)
+    return {"beta": (-t, t), "gamma": (-t, t),
+            "z0": (2 * l * np.cos(t), float(np.sqrt(4 * l * l - (e2 - e1) ** 2)))}
+
+__all__ += ['JOINT_LIMIT_DEG_PRINTED', 'TOOL_LENGTH_PRINTED', 'LINK_LENGTH_WORKSPACE_PRINTED', 'WORKSPACE_DIMENSIONS_PRINTED', 'SINGULARITY_SEARCH_BOX_PRINTED', 'Y_EXTENT_CLAIM_PRINTED', 'INTERFERENCE_CLAIM_PRINTED', 'singularity_exclusion_printed', 'joint_angle_printed', 'pose_ranges_printed']

@@ -1,0 +1,137 @@
+"""Benchmark of the LTI atlas (§7, Fig. 10) against a plain scalar implementation.
+
+The baseline computes Γ (the paper's reading) for one pose at a time with the
+math module only: IK of the four branches, the chord forces, the actuated
+twists, the three constraint wrenches, and for each of the six lock
+combinations the output twist as the null vector of a 5×6 system by Gaussian
+elimination. It is checked against ``urr2rru.transmission`` before timing.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from urr2rru.transmission import lti_atlas
+
+L, E1, E2 = 400.0, 250.0, 400.0
+PAIRS = ((1, 2), (1, 3), (1, 4), (2, 3), (2, 4), (3, 4))
+
+
+def _cross(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def _dot(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def _null_vector(rows):
+    """A null vector of a 5x6 matrix (list of lists) by Gaussian elimination."""
+    m = [list(r) for r in rows]
+    pivots, r = [], 0
+    for c in range(6):
+        best = max(range(r, 5), key=lambda i: abs(m[i][c]), default=None)
+        if best is None or abs(m[best][c]) < 1e-12:
+            continue
+        m[r], m[best] = m[best], m[r]
+        p = m[r][c]
+        m[r] = [x / p for x in m[r]]
+        for i in range(5):
+            if i != r and m[i][c] != 0:
+                f = m[i][c]
+                m[i] = [x - f * y for x, y in zip(m[i], m[r])]
+        pivots.append(c)
+        r += 1
+        if r == 5:
+            break
+    free = [c for c in range(6) if c not in pivots][0]
+    x = [0.0] * 6
+    x[free] = 1.0
+    for i, c in enumerate(pivots):
+        x[c] = -m[i][free]
+    return x
+
+
+def gamma_scalar(beta, gamma, z0):
+    """Γ at one pose (paper's reading), plain Python; math.nan if unreachable."""
+    cb, sb, cg, sg = math.cos(beta), math.sin(beta), math.cos(gamma), math.sin(gamma)
+    P = (z0 * sb / cb, 0.0, z0)
+    u, v_ = (cb, 0.0, -sb), (sb * sg, cg, cb * sg)
+    A = [tuple(P[k] + s * ax[k] * E1 for k in range(3))
+         for s, ax in ((-1, v_), (1, v_), (-1, u), (1, u))]
+    B = [(0.0, -E2, 0.0), (0.0, E2, 0.0), (-E2, 0.0, 0.0), (E2, 0.0, 0.0)]
+    x1, y = (cb, 0.0, -sb), (0.0, 1.0, 0.0)
+    axes = (x1, x1, y, y)
+    T, I, lam = [], [], []
+    for i in range(4):
+        d = tuple(A[i][k] - B[i][k] for k in range(3))
+        r = math.sqrt(_dot(d, d))
+        if r > 2 * L:
+            return math.nan
+        f = tuple(c / r for c in d)
+        T.append(f + _cross(A[i], f))
+        # elbow: the outward one, at distance l from B and A, in the branch plane
+        n = _cross(axes[i], f)                 # in-plane normal of the chord
+        out = -1.0 if _dot(n, (B[i][0], B[i][1], 0.0)) < 0 else 1.0
+        h = math.sqrt(max(L * L - r * r / 4, 0.0))
+        E = tuple(B[i][k] + d[k] / 2 + out * h * n[k] for k in range(3))
+        I.append(axes[i] + _cross(E, axes[i]))
+        vA = tuple(I[i][3 + k] + _cross(I[i][:3], A[i])[k] for k in range(3))
+        lam.append(abs(_dot(I[i][:3], T[i][3:]) + _dot(I[i][3:], T[i][:3]))
+                   / math.sqrt(_dot(vA, vA)))
+    couple = (0.0, 0.0, 0.0, sb, 0.0, cb)
+    fx = (cb, 0.0, -sb, 0.0, 0.0, 0.0)
+    fy = y + _cross(A[2], y)
+    worst = min(lam)
+    for i, j in PAIRS:
+        rows = []
+        for w in (T[i - 1], T[j - 1], couple, fx, fy):
+            row = [w[3] / L, w[4] / L, w[5] / L, w[0], w[1], w[2]]
+            norm = math.sqrt(sum(c * c for c in row))
+            rows.append([c / norm for c in row])
+        t = _null_vector(rows)
+        O = t[:3] + [c * L for c in t[3:]]
+        for k in (1, 2, 3, 4):
+            if k in (i, j):
+                continue
+            Tk = T[k - 1]
+            power = abs(_dot(O[:3], Tk[3:]) + _dot(O[3:], Tk[:3]))
+            vA = tuple(O[3 + c] + _cross(O[:3], A[k - 1])[c] for c in range(3))
+            worst = min(worst, power / math.sqrt(_dot(vA, vA)))
+    return worst
+
+
+def run(rng):
+    n = 201
+    beta, gamma, G = lti_atlas(300.0, n=n)  # warm-up and reference
+    idx = rng.integers(0, n, size=(200, 2))
+    err = max(abs(gamma_scalar(beta[i], gamma[j], 300.0) - G[i, j]) for i, j in idx)
+    if not err < 1e-9:
+        raise SystemExit(f"bench_transmission: baseline disagrees with the package ({err:.2e})")
+    best = min(_timed(lambda: lti_atlas(300.0, n=n)) for _ in range(3))
+    sub = [(float(beta[i]), float(gamma[j])) for i, j in rng.integers(0, n, size=(400, 2))]
+    base = min(_timed(lambda: [gamma_scalar(b, g, 300.0) for b, g in sub]) for _ in range(3))
+    per_item, base_item = best / n**2, base / len(sub)
+    return [{
+        "name": "lti_atlas_201x201", "seconds": best, "per_item_us": per_item * 1e6,
+        "ratio_vs_baseline": base_item / per_item, "items": n * n,
+        "baseline_per_item_us": base_item * 1e6, "baseline_items": len(sub),
+        "baseline_check_max_abs_diff": err,
+        "notes": "transmission.lti_atlas at z0 = 300 mm over -50..50 deg (one batched call: "
+                 "IK, screws, 6 stacked 5x6 SVDs per pose); baseline: the same Γ per pose in "
+                 "plain Python (Gaussian elimination), on 400 random grid poses, extrapolated.",
+    }]
+
+
+def _timed(fn):
+    t = time.perf_counter()
+    fn()
+    return time.perf_counter() - t
+
+
+if __name__ == "__main__":
+    for e in run(np.random.default_rng(0)):
+        print(e)

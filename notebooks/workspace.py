@@ -1,0 +1,372 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Workspace (§6): reach, interference, singularity, joint-angle limit, Figs. 7–9
+#
+# Section 6 of the paper bounds the workspace by four conditions — the link
+# length, interference between the branches, the inverse singularities
+# (eq 35) and a joint-angle limit θ_Ti = acos(q_i·n_Ti/|q_i|) ≤ θ_Timax = 50°
+# (eq 36) —, gives the pose ranges it searches (eq 37), draws the flow chart
+# of a Matlab grid search (Fig. 8) and the tool-tip workspace (Fig. 9), and
+# concludes that the workspace's extent along Y is set by the tool length.
+#
+# This chapter derives each condition from the geometry, searches eq 37's box
+# and a wider one on whole grids at once, and compares every printed relation,
+# range and claim with the computation. The paper never defines q_i and n_Ti
+# (Fig. 7 is only described), so the chapter implements every plausible
+# reading and shows how much each changes the workspace. All numbers are
+# computed when the notebook runs (`urr2rru.workspace`); the only typed-in
+# numbers are the paper's, in `urr2rru.printed`. The assembly mode
+# is the one of Table 1: every elbow out.
+
+# %%
+import numpy as np
+import pandas as pd
+from IPython.display import Markdown, display
+
+from urr2rru import plotting as figures
+from urr2rru import printed as printed
+from urr2rru import workspace as W
+from urr2rru.geometry import PAPER_DESIGN as design
+from urr2rru.geometry import Design, branch_chords
+from urr2rru.position import inverse_kinematics
+
+pd.set_option("display.width", 160)
+pd.set_option("display.max_colwidth", 90)
+deg = np.degrees
+design
+
+# %% [markdown]
+# ## 6 (3) Inverse singularities and eq 35
+#
+# Each branch closes its loop by h² + v² − 2l(h cos ψ + v sin ψ) = 0
+# (eqs 21–24), with (h, v) the chord B_iA_i in the branch plane and ψ the
+# distal link's angle. T_ii of §4 is, up to a factor, its derivative in ψ:
+# dF/dψ = 2l(h sin ψ − v cos ψ) = 2l·r·sin(ψ − φ), with (h, v) = r(cos φ, sin φ).
+# It vanishes exactly when the distal link lies along the chord; the proximal
+# link, chord minus distal link, then lies along it too: the branch is
+# **stretched** (r = 2l) or **folded** (r = 0). With the elbow half-angle
+# δ = acos(r/2l), |T_ii|/l² = |sin 2δ| = |sin(bend)|, the sine of the angle
+# between the two links. Checked against central differences of the loop
+# equation at random poses:
+
+# %%
+rng = np.random.default_rng(6)
+b, g = rng.uniform(-0.3, 0.3, 2000), rng.uniform(-0.3, 0.3, 2000)
+z = rng.uniform(560, 760, 2000)
+keep = W.reach_and_regular(b, g, z, design, margin=0.0)
+b, g, z = b[keep], g[keep], z[keep]
+ch = branch_chords(design, b, g, z)
+h, v = ch[..., 0], ch[..., 1]
+_, psi, _ = W.branch_plane_angles(b, g, z, design)
+F = lambda p: h * h + v * v - 2 * design.l * (h * np.cos(p) + v * np.sin(p))  # noqa: E731
+dF = (F(psi + 1e-6) - F(psi - 1e-6)) / 2e-6
+gap = np.abs(W.inverse_singularity_measure(b, g, z, design) - np.abs(dF) / (2 * design.l**2))
+display(Markdown(f"Largest difference between |sin(bend)| and |dF/dψ|/2l² over {b.size} "
+                 f"poses: {gap.max():.1e}."))
+
+# %% [markdown]
+# Eq 35 repeats eqs 31–34 as "z0 ≠ …" conditions. Solving dF/dψ = 0, i.e.
+# tan ψ = v/h, for z0 gives different expressions (`W.singular_loci_residuals`).
+# At poses built by hand where one branch is exactly stretched, the residual
+# of each line — zero if the line describes the singularity:
+
+# %%
+b, g = np.radians([6.0, -4.0, 2.0]), np.radians([-15.0, -20.0, -10.0])  # branch 1 the longest
+hh = design.e2 - design.e1 * np.cos(g)
+z1 = np.cos(b) * (np.sqrt(4 * design.l**2 - hh**2) + design.e1 * np.sin(g)) * (1 - 1e-14)
+theta = inverse_kinematics(b, g, z1, design).theta  # all four branches reach
+pd.DataFrame({
+    "β [°]": deg(b), "γ [°]": deg(g), "z0 [mm] (branch 1 stretched)": z1,
+    "|B1A1| / 2l": np.hypot(*np.moveaxis(branch_chords(design, b, g, z1), -1, 0))[:, 0] / 800,
+    "eq 35 line 1 printed, residual [mm]": printed.singularity_exclusion_printed(
+        theta, b, g, z1)[:, 0],
+    "derived, residual [mm]": W.singular_loci_residuals(theta, b, g, z1, design)[:, 0],
+}).round(4)
+
+# %% [markdown]
+# The printed lines drop the e1·sγ term of a1, a2 (lines 1–2), use cγ for cβ
+# (line 3), and put x0 for z0 with the wrong sign in the denominator (line 4,
+# with a4 corrected; erratum `eq35-singular-loci`). In terms of the geometry
+# the exclusion is simply 0 < |B_iA_i| < 2l. As "≠" conditions they remove a
+# set of measure zero and no grid pose; the search keeps a margin instead: every
+# bend angle in [m, 180° − m], i.e. |T_ii|/l² ≥ sin m:
+
+# %%
+m = W.SINGULARITY_MARGIN
+display(Markdown(
+    f"Margin m = {deg(m):.0f}°: 2l·sin(m/2) = {2 * design.l * np.sin(m / 2):.1f} mm ≤ |B_iA_i| ≤ "
+    f"2l·cos(m/2) = {2 * design.l * np.cos(m / 2):.2f} mm, |T_ii|/l² ≥ {np.sin(m):.3f}."))
+
+# %% [markdown]
+# ## 6 (4) The joint-angle limit, eq 36: readings of q_i and n_Ti
+#
+# Every link is perpendicular to its revolute axes, so n_Ti cannot be a
+# revolute joint's axis — that angle is 90° at every pose:
+
+# %%
+b, g, z = rng.uniform(-0.2, 0.2, 800), rng.uniform(-0.2, 0.2, 800), rng.uniform(650, 750, 800)
+keep = W.reach_and_regular(b, g, z, design)
+b, g, z = b[keep], g[keep], z[keep]
+pts = W.branch_points(b, g, z, design)
+angle_to_axis = deg(printed.joint_angle_printed(pts[:, 2, 1] - pts[:, 2, 0],
+                                                np.array([0.0, 1.0, 0.0])))
+display(Markdown(f"Angle between branch 3's proximal link and its base R axis (Y) over {b.size} "
+                 f"reachable poses: {angle_to_axis.min():.6f}° to {angle_to_axis.max():.6f}°."))
+
+# %% [markdown]
+# n_Ti must be the normal of the joint's mount, the usual meaning of such a
+# cone limit, and q_i the link leaving the joint. The readings implemented
+# (`W.READINGS`):
+#
+# | variant | joints | q_i | n_Ti |
+# |---|---|---|---|
+# | `base` | base joints B1–B4 | proximal link B_i → E_i | +Z (base normal) |
+# | `platform` | platform joints A1–A4 | distal link A_i → E_i | −w (platform normal) |
+# | `ends` | both | both | both |
+# | `middle` | actuated middle joints | distal link | proximal link direction (0 = straight) |
+# | `ujoint` | the two angles of each U joint (B1, B2, A3, A4) | link | axis-by-axis |
+#
+# At β = γ = 0 `ends` keeps both links of every branch within θ_Timax of the
+# vertical — the reading under which eq 37's lower bound 2l·cos θ_Timax makes
+# sense (below). The U joints' two angles multiply to the cone angle
+# (cos θ = cos a·cos b, tested), and at B1, B2 one of them is θ11 = −β, at A3,
+# A4 one is γ: the reading under which eq 37's ±θ_Timax for β and γ are
+# joint limits. Fig. 7 draws the two cone readings on branch 3, from the model:
+
+# %%
+fig = figures.figure7()
+
+# %% [markdown]
+# ## Eq 37: the box searched
+#
+# As printed, and from the geometry. The upper bound √(4l² − (e2 − e1)²) is the
+# true supremum of z0: branches 1, 2 span at least e2 − e1 across and z0 down,
+# for any β, γ; it is attained only at β = γ = 0 with all four branches
+# stretched — a singular pose. The lower bound 2l·cos θ_Timax would be the height
+# of a branch with both links tilted by θ_Timax and no horizontal span; at
+# β = γ = 0 the chord spans e2 − e1 across, and the lowest z0 with both links
+# within θ_Timax of the vertical is l·cos θ_Timax + l·√(1 − ((e2 − e1)/l − sin θ_Timax)²)
+# (one link at the limit; `W.lowest_z0_derived`, tested against brute force).
+
+# %%
+box = W.eq37_box(design)
+pb = printed.pose_ranges_printed()
+pd.DataFrame({
+    "eq 37 printed": [f"±{deg(pb['beta'][1]):.0f}°", f"±{deg(pb['gamma'][1]):.0f}°",
+                      f"{pb['z0'][0]:.1f} mm", f"{pb['z0'][1]:.1f} mm"],
+    "from the geometry": ["search range", "search range",
+                          f"{W.lowest_z0_derived(design):.1f} mm (both links within "
+                          f"{deg(design.joint_limit):.0f}° of vertical, β = γ = 0)",
+                          f"{np.sqrt(4 * design.l**2 - (design.e2 - design.e1)**2):.1f} mm "
+                          "(reach, β = γ = 0, singular)"],
+}, index=["β", "γ", "z0 low", "z0 high"])
+
+# %% [markdown]
+# ## The search (Fig. 8)
+#
+# The flow chart of the search as implemented (`W.search`): the whole grid is
+# evaluated slab by slab as arrays; there is no loop per pose.
+
+# %%
+fig = figures.figure8()
+
+# %% [markdown]
+# Eq 37's box at 1° and 2 mm, and a wider box (|β|, |γ| ≤ 85°,
+# l/100 ≤ z0 ≤ 2l) at 2° and 4 mm to show what eq 37 cuts off. One row per
+# variant: `reach` applies reach and the singularity margin only; every other
+# variant adds one reading of eq 36.
+
+# %%
+res = W.search(*W.grid_axes(box, np.radians(1.0), 2.0), design)
+wide = W.search(*W.grid_axes(W.wide_box(design), np.radians(2.0), 4.0), design)
+
+
+def table(result):
+    rows = {}
+    for v in W.VARIANTS:
+        s = result.summary(v)
+        t = s["tool_tip_mm"]
+        cut = [k for k, hit in s.get("touches_box", {}).items() if hit]
+        fmt = lambda r, f=".1f": "—" if r is None else f"[{r[0]:{f}}, {r[1]:{f}}]"  # noqa: E731
+        rows[v] = {"poses": s["points"], "β [°]": fmt(s["beta_deg"], ".0f"),
+                   "γ [°]": fmt(s["gamma_deg"], ".0f"), "z0 [mm]": fmt(s["z0_mm"]),
+                   "tip X [mm]": fmt(t["x"]), "tip Y [mm]": fmt(t["y"]),
+                   "tip Z [mm]": fmt(t["z"]),
+                   "tip volume [dm³]": round(s["tool_tip_volume_mm3"] / 1e6, 4),
+                   "cut by the box at": ", ".join(cut) or "—"}
+    return pd.DataFrame(rows).T
+
+
+display(Markdown(f"{res.regular.size} + {wide.regular.size} poses searched (timings: "
+                 "`benchmarks/bench_workspace.py`). **Eq 37's box:**"))
+table(res)
+
+# %%
+display(Markdown("**The wider box:**"))
+table(wide)
+
+# %%
+s_reach, s_ends, s_base = (res.summary(v) for v in ("reach", "ends", "base"))
+w_reach = wide.summary("reach")
+display(Markdown(
+    f"In eq 37's box, reach alone gives β within ±{s_reach['beta_deg'][1]:.0f}°, not ±50°; "
+    f"γ is cut by the box at ±{s_reach['gamma_deg'][1]:.0f}° and z0 at its lower bound "
+    f"{s_reach['z0_mm'][0]:.1f} mm. In the wide box reach alone reaches z0 = "
+    f"{w_reach['z0_mm'][0]:.0f} mm (the lowest searched) and |β| = {w_reach['beta_deg'][1]:.0f}°: "
+    f"eq 37 cuts these off. With the cones at both ends the workspace lies well inside "
+    f"eq 37's box: β ∈ ±{s_ends['beta_deg'][1]:.0f}°, γ ∈ ±{s_ends['gamma_deg'][1]:.0f}°, "
+    f"z0 ∈ [{s_ends['z0_mm'][0]:.1f}, {s_ends['z0_mm'][1]:.1f}] mm — its lowest z0 is the "
+    f"derived {W.lowest_z0_derived(design):.1f} mm (to the grid step), not the printed "
+    f"{pb['z0'][0]:.1f} mm (errata `eq37-z0-lower-bound`, `eq37-angle-ranges`). The upper "
+    f"end {s_ends['z0_mm'][1]:.1f} mm is the singularity margin below the printed "
+    f"{pb['z0'][1]:.1f} mm."))
+same = np.array_equal(res.mask("ends"), res.mask("platform"))
+display(Markdown(
+    f"The `ends` and `platform` workspaces are {'identical' if same else 'different'} on this "
+    f"grid: {'the platform cone is always the binding one — whenever the base cone is violated, so is the platform cone' if same else 'both cones bind somewhere'}. "
+    f"`ujoint` has the same β and z0 ranges as `ends` but lets γ reach "
+    f"±{res.summary('ujoint')['gamma_deg'][1]:.0f}°, since it limits γ and the link angle "
+    f"about Y separately instead of their combination."))
+
+# %% [markdown]
+# ### Grid convergence
+#
+# Halving the steps twice (reach and `ends`; pose-space volume with trapezoid
+# weights, tool-tip volume as the sum of |det ∂D/∂(β, γ, z0)| over the cells,
+# det = −H cγ secβ (H cγ + z0 secβ)):
+
+# %%
+rows = []
+for step_deg, step_mm in ((2.0, 4.0), (1.0, 2.0), (0.5, 1.0)):
+    r = W.search(*W.grid_axes(box, np.radians(step_deg), step_mm), design, readings=("ends",))
+    for v in ("reach", "ends"):
+        rows.append({"step": f"{step_deg}°, {step_mm} mm", "variant": v,
+                     "poses": int(r.mask(v).sum()),
+                     "pose volume [deg²·mm]": r.pose_volume(v) * deg(1.0) ** 2,
+                     "tool-tip volume [mm³]": r.tool_tip_volume(v)})
+conv = pd.DataFrame(rows)
+conv["change vs previous step [%]"] = conv.groupby("variant")["tool-tip volume [mm³]"].pct_change() * 100
+del r
+last = conv[conv["step"] == conv["step"].iloc[-1]].set_index("variant")
+display(conv.round(3))
+display(Markdown(
+    "From 1°, 2 mm to 0.5°, 1 mm the tool-tip volume changes by "
+    + ", ".join(f"{last.loc[v, 'change vs previous step [%]']:.2f} % ({v})" for v in last.index)
+    + f": the default grid gives the volumes to better than "
+    f"{np.ceil(last['change vs previous step [%]'].abs().max() * 2) / 2:.1f} %; the changes "
+    "are not monotone because the error comes from the staircase of boundary cells."))
+
+# %% [markdown]
+# ### Interference, §6 (2)
+#
+# The paper argues that four branches with revolute actuated joints cannot
+# cross. Checked as the smallest distance between the link segments of
+# different branches (segments of zero thickness; the platform joints of
+# adjacent branches are √2·e1 apart, an upper bound):
+
+# %%
+coarse = W.search(*W.grid_axes(box, np.radians(2.0), 4.0), design)
+rows = {}
+for name, result, v in (("eq 37 box, reach", coarse, "reach"), ("eq 37 box, ends", coarse, "ends"),
+                        ("wide box, reach", wide, "reach")):
+    bb, gg, zz = result.poses(v)
+    d = W.branch_link_distance(bb, gg, zz, design)
+    k = int(np.nanargmin(d))
+    rows[name] = {"poses": bb.size, "smallest link distance [mm]": d[k],
+                  "at β [°]": deg(bb[k]), "γ [°]": deg(gg[k]), "z0 [mm]": zz[k]}
+display(pd.DataFrame(rows).T.round(1))
+display(Markdown(f"√2·e1 = {np.sqrt(2) * design.e1:.1f} mm. Within eq 37's box the links "
+                 "of different branches stay far apart, so the conclusion holds there; "
+                 "in the wide box they come close at extreme poses."))
+
+# %% [markdown]
+# ## Fig. 9: the tool-tip workspace
+#
+# The reading `ends` (cones at both ends of every branch), coloured by the
+# joint-angle margin θ_Timax − max θ_Ti; in grey the reach-only set (reach and
+# singularity margin), both from eq 37's box at 1°, 2 mm:
+
+# %%
+fig = figures.figure9(res, "ends", rng=np.random.default_rng(9), max_points=3000)
+
+# %% [markdown]
+# How much each reading of eq 36 changes the workspace: the z0 span at each
+# (β, γ), one panel per variant:
+
+# %%
+fig = figures.figure_variants(res)
+
+# %% [markdown]
+# ### "The Y extent is set by the tool length"
+#
+# With y0 = 0 (§3.1), eq 28 gives D_y = −H sin γ: the Y extent of the tool tip
+# is H·(sin γ_max − sin γ_min), and the pose workspace does not depend on H.
+# Searched for several tool lengths:
+
+# %%
+H_values = np.arange(0.0, 201.0, 25.0)
+axes_coarse = W.grid_axes(box, np.radians(1.0), 4.0)
+y_extent, predicted = [], []
+for H in H_values:
+    s = W.search(*axes_coarse, Design(H=H), readings=("ends",)).summary("ends")
+    y_extent.append(s["tool_tip_mm"]["y"][1] - s["tool_tip_mm"]["y"][0])
+    predicted.append(H * (np.sin(np.radians(s["gamma_deg"][1]))
+                          - np.sin(np.radians(s["gamma_deg"][0]))))
+fig = figures.figure_y_extent(H_values, y_extent, predicted)
+display(Markdown(
+    f"Largest difference between the searched Y extent and H·(sin γ_max − sin γ_min): "
+    f"{np.max(np.abs(np.array(y_extent) - predicted)):.1e} mm; at H = 0 the extent is "
+    f"{y_extent[0]:.1f} mm. The claim holds, trivially: the platform origin never leaves the "
+    "XZ plane, so only the tool's tilt by γ moves the tip along Y, and without a tool the "
+    "tool-tip set is a planar region of volume zero (det ∂D/∂pose = 0 at H = 0)."))
+
+# %% [markdown]
+# ## The z0 values of §5 and §7 against §6
+#
+# §7 draws its LTI atlas (Fig. 10) at z0 = 300 mm, "β, γ as in the workspace";
+# §5 searches |G| ≠ 0 over −50° ≤ β, γ ≤ 50°, 250 ≤ z0 ≤ 650 mm:
+
+# %%
+bb, gg = np.meshgrid(np.radians(np.arange(-50, 51, 1.0)), np.radians(np.arange(-50, 51, 1.0)))
+ok300 = W.reach_and_regular(bb, gg, printed.LTI_Z0_PRINTED, design)
+worst = np.where(ok300, W.largest_joint_angle(bb, gg, printed.LTI_Z0_PRINTED, design, "ends"),
+                 np.nan)
+sb = printed.SINGULARITY_SEARCH_BOX_PRINTED
+B5, G5, Z5 = np.meshgrid(np.radians(np.arange(-50, 51, 2.0)), np.radians(np.arange(-50, 51, 2.0)),
+                         np.arange(sb["z0_mm"][0], sb["z0_mm"][1] + 1, 5.0), indexing="ij")
+reach5 = W.reach_and_regular(B5, G5, Z5, design, margin=0.0)
+display(Markdown(
+    f"- z0 = {printed.LTI_Z0_PRINTED:.0f} mm is below eq 37's lower bound {pb['z0'][0]:.1f} mm. "
+    f"The mechanism can be assembled at {int(ok300.sum())} of {ok300.size} (β, γ) of a 1° grid "
+    f"there, but the smallest largest joint angle (cones at both ends) is "
+    f"{deg(np.nanmin(worst)):.1f}°: no pose at that height is in the joint-limited workspace "
+    f"(erratum `lti-z0-outside-workspace`).\n"
+    f"- §5's box: {100 * (1 - reach5.mean()):.0f} % of its poses (2°, 5 mm grid) cannot be "
+    f"assembled at all, and {100 * (Z5 < pb['z0'][0]).mean():.0f} % lie below eq 37's "
+    "z0 range (erratum `singularity-search-box`)."))
+
+# %% [markdown]
+# ## Errata of §6
+#
+# From the errata registry (`urr2rru.errata`), each entry backed by a test in
+# `tests/test_workspace.py` that fails on the printed version (this chapter also
+# checks the z0 values that §5 and §7 use against eq 37):
+
+# %%
+from urr2rru import errata  # noqa: E402
+
+display(Markdown(errata.markdown(ids=["eq35-singular-loci", "eq37-z0-lower-bound",
+                                      "eq37-angle-ranges", "lti-z0-outside-workspace",
+                                      "singularity-search-box"])))

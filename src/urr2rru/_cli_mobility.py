@@ -1,0 +1,93 @@
+"""``urr2rru mobility BETA GAMMA Z0``: the §2 screw analysis at one pose (to wire into
+:mod:`urr2rru.cli` through its ``_EXTENSIONS``).
+
+Degrees and millimetres on the command line; screws in the fixed frame, twists
+(ω; v) and wrenches (f; m) with v, m in mm, each system as a canonical basis
+(reduced row echelon form, :func:`urr2rru.screws.reduced_row_echelon`, each screw
+scaled to a unit direction, :func:`urr2rru.screws.normalize`).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+__all__ = ["register"]
+
+
+def _number(text):
+    import argparse
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"not a finite number: {text!r}")
+    return value
+
+
+def register(subparsers, parser_class):
+    """Add the ``mobility`` subcommand to an argparse subparsers object."""
+    p = subparsers.add_parser("mobility", help="mobility by screw theory at a pose (§2)")
+    p.add_argument("beta", type=_number, help="rotation about Y [deg]")
+    p.add_argument("gamma", type=_number, help="rotation about u [deg]")
+    p.add_argument("z0", type=_number, help="platform height below the base [mm]")
+    p.add_argument("--modes", default="out", help="assembly mode(s), 'out' or 'in' (default out)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    g = p.add_argument_group("design (mm; defaults are the paper's)")
+    g.add_argument("--l", type=_number, default=400.0, help="link length l")
+    g.add_argument("--e1", type=_number, default=250.0, help="platform half-diagonal e1")
+    g.add_argument("--e2", type=_number, default=400.0, help="base half-diagonal e2")
+    p.set_defaults(handler=_mobility)
+    return p
+
+
+def _rounded(a, digits=9):
+    a = np.round(np.asarray(a, float), digits) + 0.0  # -0.0 -> 0.0
+    return a.tolist()
+
+
+def _mobility(args):
+    from . import mobility as mo
+    from . import screws as sc
+    from .geometry import Design, check_pose
+
+    design = Design(l=args.l, e1=args.e1, e2=args.e2)
+    modes = tuple(m.strip() for m in args.modes.split(","))
+    modes = modes[0] if len(modes) == 1 else modes
+    beta, gamma = math.radians(args.beta), math.radians(args.gamma)
+    check_pose(beta, gamma, args.z0)
+    T = mo.branch_joint_twists(beta, gamma, args.z0, design, modes=modes)
+    W = mo.branch_constraint_wrenches(T, design)
+    counts = mo.mobility_counts(T, design)
+    P = mo.platform_twist_system(W, design)
+    claimed = mo.claimed_platform_twists(beta, gamma, args.z0, design)
+    names = ["rotation about B1B2", "rotation about oA3", "translation along Oo"]
+    c = mo.mechanism_counts()
+    out = {
+        "pose": {"beta_deg": args.beta, "gamma_deg": args.gamma, "z0_mm": args.z0},
+        "dof": int(counts.dof),
+        "common_constraints": int(counts.common),
+        "order": int(counts.order),
+        "redundant_constraints": int(counts.redundant),
+        "gk_mobility": int(counts.gk),
+        "gk_counts": {"n": c["n"], "g": c["g"], "sum_f": c["sum_f"]},
+        "twist_basis": _rounded(sc.normalize(sc.reduced_row_echelon(P, design.l))),
+        "constraint_wrenches": [_rounded(sc.normalize(sc.reduced_row_echelon(W[i], design.l)))
+                                for i in range(4)],
+        "claimed_motions_allowed": {n: bool(sc.span_contains(P, claimed[k], design.l))
+                                    for k, n in enumerate(names)},
+        "frame": "fixed O-XYZ; twists (w; v), wrenches (f; m), mm",
+    }
+    if args.json:
+        return out
+    lines = [f"pose: beta = {args.beta:g} deg, gamma = {args.gamma:g} deg, z0 = {args.z0:g} mm",
+             f"  dof = {out['dof']}  (common constraints λ = {out['common_constraints']}, "
+             f"order d = {out['order']}, redundant v = {out['redundant_constraints']}; "
+             f"eq 6: M = {out['gk_mobility']})",
+             "  platform twist basis (w; v) [fixed frame, mm]:"]
+    lines += ["    (" + ", ".join(f"{v:9.4f}" for v in row) + ")" for row in out["twist_basis"]]
+    lines += [f"  {n}: {'allowed' if ok else 'NOT allowed'}"
+              for n, ok in out["claimed_motions_allowed"].items()]
+    return "\n".join(lines)

@@ -1,0 +1,121 @@
+"""``urr2rru workspace``: the workspace search of §6 on a grid (to be wired into cli.py).
+
+Degrees and millimetres on the command line and in the output. With ``--json`` the
+handler returns ``{"grid": {...}, "variants": {"reach": {...}, <reading>: {...}}}``;
+``reach`` applies reach and the singularity exclusion only, every other variant adds
+one reading of the joint-angle limit of eq 36 (see :mod:`urr2rru.workspace`).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from .errors import InvalidPoseError
+
+__all__ = ["register", "workspace_command"]
+
+
+def _number(text):
+    import argparse
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"not a finite number: {text!r}")
+    return value
+
+
+def register(subparsers, parser_class):
+    """Add the ``workspace`` subcommand to an argparse subparsers object."""
+    p = subparsers.add_parser(
+        "workspace", help="workspace search on a pose grid (§6, eqs 35–37)",
+        description="Search the pose box of eq 37 (or a wider one) on a grid and report the "
+                    "reachable ranges, tool-tip extents and volumes of every variant.")
+    p.add_argument("--step-deg", type=_number, default=1.0, help="grid step of beta, gamma "
+                   "[deg] (default 1)")
+    p.add_argument("--step-mm", type=_number, default=2.0, help="grid step of z0 [mm] "
+                   "(default 2)")
+    p.add_argument("--box", choices=("eq37", "wide"), default="eq37",
+                   help="eq37: the printed pose ranges; wide: |beta|, |gamma| <= 85 deg, "
+                        "l/100 <= z0 <= 2l")
+    p.add_argument("--z0-min", type=_number, help="override the box's lowest z0 [mm]")
+    p.add_argument("--z0-max", type=_number, help="override the box's highest z0 [mm]")
+    p.add_argument("--limit-deg", type=_number, default=50.0,
+                   help="joint-angle limit theta_Timax [deg] (default 50)")
+    p.add_argument("--margin-deg", type=_number, default=None,
+                   help="singularity exclusion: every branch's bend angle in "
+                        "[margin, 180 - margin] [deg] (default 5)")
+    p.add_argument("--H", type=_number, default=50.0, help="tool length [mm] (default 50)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(handler=workspace_command)
+    return p
+
+
+def workspace_command(args):
+    """Handler: run the search and summarise every variant."""
+    from .errors import InvalidDesignError
+    from .geometry import Design
+    from . import workspace as W
+    if not 0 < args.limit_deg <= 90:
+        raise InvalidDesignError(f"--limit-deg must be in (0, 90], got {args.limit_deg:g}")
+    design = Design(H=args.H, joint_limit=np.radians(args.limit_deg))
+    margin = W.SINGULARITY_MARGIN if args.margin_deg is None else np.radians(args.margin_deg)
+    box = dict(W.eq37_box(design) if args.box == "eq37" else W.wide_box(design))
+    z_lo, z_hi = box["z0"]
+    if args.z0_min is not None:
+        z_lo = args.z0_min
+    if args.z0_max is not None:
+        z_hi = args.z0_max
+    if not z_lo > 0:
+        raise InvalidPoseError(f"workspace: z0 must be > 0 mm, got lowest z0 = {z_lo:g}")
+    box["z0"] = (z_lo, z_hi)
+    axes = W.grid_axes(box, np.radians(args.step_deg), args.step_mm)
+    t0 = time.perf_counter()
+    res = W.search(*axes, design, margin=margin)
+    seconds = time.perf_counter() - t0
+    grid = {
+        "box": args.box,
+        "beta_deg": [float(np.degrees(axes[0][0])), float(np.degrees(axes[0][-1]))],
+        "gamma_deg": [float(np.degrees(axes[1][0])), float(np.degrees(axes[1][-1]))],
+        "z0_mm": [float(axes[2][0]), float(axes[2][-1])],
+        "step_deg": args.step_deg, "step_mm": args.step_mm,
+        "shape": [int(a.size) for a in axes],
+        "points": int(np.prod([a.size for a in axes])),
+        "joint_limit_deg": args.limit_deg,
+        "singularity_margin_deg": float(np.degrees(margin)),
+        "H_mm": args.H, "assembly_mode": "out", "search_seconds": seconds,
+    }
+    variants = {v: _jsonable(res.summary(v)) for v in W.VARIANTS}
+    out = {"grid": grid, "variants": variants}
+    if args.json:
+        return out
+    lines = [f"grid {'x'.join(map(str, grid['shape']))} = {grid['points']} poses "
+             f"({args.box} box), searched in {seconds:.2f} s"]
+    for v, s in variants.items():
+        if not s["points"]:
+            lines.append(f"  {v:9s} empty")
+            continue
+        t = s["tool_tip_mm"]
+        lines.append(
+            f"  {v:9s} {s['points']:8d} poses  beta {_r(s['beta_deg'])} deg  gamma "
+            f"{_r(s['gamma_deg'])} deg  z0 {_r(s['z0_mm'])} mm  tip x {_r(t['x'])} y "
+            f"{_r(t['y'])} z {_r(t['z'])} mm  V_tip {s['tool_tip_volume_mm3'] / 1e6:.3f} dm^3")
+    return "\n".join(lines)
+
+
+def _r(pair):
+    return f"[{pair[0]:.1f}, {pair[1]:.1f}]"
+
+
+def _jsonable(obj):
+    if isinstance(obj, dict):
+        return {k: _jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_jsonable(v) for v in obj]
+    if isinstance(obj, (np.floating, np.integer, np.bool_)):
+        return obj.item()
+    return obj

@@ -1,0 +1,153 @@
+"""Errata of §6 (eqs 35–37) and of the z0 values §5 and §7 use against it.
+
+To be merged into :mod:`urr2rru.errata`. Evidence is computed by the package when
+:func:`entries` is called (about a second: one search of eq 37's box at 1 deg, 2 mm).
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+
+from .errata import Erratum
+
+__all__ = ["entries"]
+
+_T = "tests/test_workspace.py::"
+
+
+@lru_cache(maxsize=None)
+def _searches():
+    from . import workspace as W
+    from .geometry import PAPER_DESIGN as D
+    box = W.search(*W.grid_axes(W.eq37_box(D), np.radians(1.0), 2.0), D)
+    wide = W.search(*W.grid_axes(W.wide_box(D), np.radians(2.0), 4.0), D)
+    return box, wide
+
+
+def _rng(v, unit, fmt=".0f"):
+    return f"[{v[0]:{fmt}}, {v[1]:{fmt}}] {unit}" if v is not None else "empty"
+
+
+def entries():
+    """The errata of §6, as :class:`urr2rru.errata.Erratum` records."""
+    from . import printed as PW
+    from . import workspace as W
+    from .geometry import PAPER_DESIGN as D
+    from .position import inverse_kinematics
+
+    box, wide = _searches()
+    printed_box = PW.pose_ranges_printed()
+    z_lo_printed = printed_box["z0"][0]
+    out = []
+
+    # eq 35: the singular loci
+    rng = np.random.default_rng(35)
+    b, g = rng.uniform(-0.1, 0.1, 4), -rng.uniform(0.15, 0.35, 4)  # branch 1 the longest
+    h = D.e2 - D.e1 * np.cos(g)
+    z1 = np.cos(b) * (np.sqrt(4 * D.l ** 2 - h * h) + D.e1 * np.sin(g)) * (1 - 1e-14)
+    theta = inverse_kinematics(b, g, z1, D).theta  # every branch reaches
+    pr = np.abs(PW.singularity_exclusion_printed(theta, b, g, z1)[:, 0])
+    de = np.abs(W.singular_loci_residuals(theta, b, g, z1, D)[:, 0])
+    out.append(Erratum(
+        "eq35-singular-loci", "eq. 35", "§6",
+        "The singularity exclusions of eq 35 (= eqs 31–34) are not the loci T_ii = 0",
+        r"z_0 \ne c\beta\, t\theta_{13}(e_2-e_1c\gamma),\; z_0 \ne c\beta\, t\theta_{23}"
+        r"(e_1c\gamma-e_2),\; z_0 \ne \frac{t\theta_{32}(e_2-e_1c\gamma)-e_1s\beta}"
+        r"{1-t\beta t\theta_{32}},\; x_0 \ne \frac{e_1s\beta+t\theta_{42}(e_2-e_1c\beta)}"
+        r"{1-t\beta t\theta_{42}}",
+        r"z_0 \ne c\beta(t\theta_{13}(e_2-e_1c\gamma)+e_1s\gamma),\; z_0 \ne c\beta"
+        r"(t\theta_{23}(e_1c\gamma-e_2)-e_1s\gamma),\; z_0 \ne \frac{t\theta_{32}(e_2-e_1c\beta)"
+        r"-e_1s\beta}{1-t\beta t\theta_{32}},\; z_0 \ne \frac{e_1s\beta+t\theta_{42}(e_2-e_1c"
+        r"\beta)}{1+t\beta t\theta_{42}}"
+        r"\quad(\text{i.e. } 0 < |B_iA_i| < 2l)",
+        "dF/dψ of the loop equation h² + v² − 2l(h cosψ + v sinψ) vanishes where tanψ = v/h, "
+        "i.e. the branch is stretched (|B_iA_i| = 2l) or folded (|B_iA_i| = 0). Lines 1–2 drop "
+        "the e1 sγ term of a1, a2; line 3 has cγ for cβ; line 4 has x0 for z0 and the wrong "
+        "sign in its denominator (for a4 corrected, erratum a4-definition). At 4 random poses "
+        "with branch 1 stretched (the other three reach), the printed line 1 misses by "
+        f"{', '.join(f'{v:.1f}' for v in pr)} mm, the derived one by at most {de.max():.1e} mm; "
+        "the same holds for each branch (test). As '≠' conditions they remove a set of measure "
+        "zero from a grid: the search needs a margin (here every bend angle in "
+        f"[{np.degrees(W.SINGULARITY_MARGIN):.0f}°, {180 - np.degrees(W.SINGULARITY_MARGIN):.0f}°]).",
+        _T + "test_eq35_singular_loci"))
+
+    # eq 37: z0 lower bound
+    z_true = W.lowest_z0_derived(D)
+    ends, reach = box.summary("ends"), wide.summary("reach")
+    base_wide = wide.summary("base")
+    out.append(Erratum(
+        "eq37-z0-lower-bound", "eq. 37", "§6",
+        "2l cos θ_Timax is not the lower bound of z0 under any reading of the joint-angle limit",
+        r"2l\cos\theta_{T_i\max} \le z_0 \quad(= " + f"{z_lo_printed:.1f}" + r"\text{ mm})",
+        r"l\cos\theta_{T_i\max} + l\sqrt{1-\left(\frac{e_2-e_1}{l}-\sin\theta_{T_i\max}\right)^2}"
+        r"\le z_0 \quad(= " + f"{z_true:.1f}" + r"\text{ mm, both links within } "
+        r"\theta_{T_i\max}\text{ of the vertical})",
+        f"2l cos θ_Timax = {z_lo_printed:.1f} mm is the height of a branch whose two links are "
+        "both tilted by θ_Timax, which needs a chord with no horizontal part; at β = γ = 0 the "
+        f"chord has e2 − e1 = {D.e2 - D.e1:.0f} mm across, and the lowest z0 with both links "
+        f"within θ_Timax of the vertical is {z_true:.1f} mm (one link at the limit). The grid "
+        f"search (cones at both ends, any β, γ) finds z0 ≥ {ends['z0_mm'][0]:.1f} mm. Reach "
+        f"alone allows z0 down to {reach['z0_mm'][0]:.0f} mm (wide box), and the base-cone "
+        f"reading down to {base_wide['z0_mm'][0]:.0f} mm: for those readings eq 37 cuts "
+        "reachable poses off; for the others it is not the bound.",
+        _T + "test_eq37_z0_lower_bound"))
+
+    # eq 37: beta, gamma ranges
+    s = {v: box.summary(v) for v in W.VARIANTS}
+    ranges = "; ".join(f"{v}: β {_rng(s[v]['beta_deg'], '°')}, γ {_rng(s[v]['gamma_deg'], '°')}"
+                       for v in W.VARIANTS)
+    out.append(Erratum(
+        "eq37-angle-ranges", "eq. 37", "§6",
+        "The workspace does not reach β = ±θ_Timax; under the joint-angle limit γ stays far "
+        "inside ±θ_Timax",
+        r"-\theta_{T_i\max} \le \beta,\ \gamma \le \theta_{T_i\max}\quad(\pm 50^\circ)",
+        r"\text{a search box only; the reachable ranges in eq 37's } z_0 \text{ range are: } "
+        + r"\beta \in \pm" + f"{s['reach']['beta_deg'][1]:.0f}" + r"^\circ \text{ (reach), } "
+        + r"\beta \in \pm" + f"{s['ends']['beta_deg'][1]:.0f}" + r"^\circ,\ \gamma \in \pm"
+        + f"{s['ends']['gamma_deg'][1]:.0f}" + r"^\circ \text{ (joint cones at both ends)}",
+        "Eq 37 gives these as the ranges of the platform's parameters. In eq 37's own box "
+        f"(grid 1°, 2 mm, elbows out), computed: {ranges}. For β the binding branch is 3 or 4: "
+        "its chord e2 − e1cβ ± z0tβ grows with β.",
+        _T + "test_eq37_angle_ranges"))
+
+    # §7 z0 = 300 mm
+    import math
+    bb, gg = np.meshgrid(np.radians(np.arange(-50, 51, 1.0)), np.radians(np.arange(-50, 51, 1.0)))
+    z = PW.LTI_Z0_PRINTED
+    ok = W.reach_and_regular(bb, gg, z, D)
+    lim = np.where(ok, W.largest_joint_angle(bb, gg, z, D, "ends"), np.nan)
+    out.append(Erratum(
+        "lti-z0-outside-workspace", "§7.2", "§7",
+        "The LTI atlas is drawn at z0 = 300 mm, outside the workspace of §6",
+        r"z_0 = 300\text{ mm},\ \beta,\gamma \text{ as in the workspace}",
+        r"z_0 \text{ inside eq 37's range } [" + f"{z_lo_printed:.0f}, "
+        f"{printed_box['z0'][1]:.0f}" + r"]\text{ mm, e.g. the workspace's}",
+        f"300 mm < 2l cos θ_Timax = {z_lo_printed:.1f} mm, the lower bound of eq 37. At z0 = 300 "
+        f"mm the mechanism can be assembled at {int(ok.sum())} of {ok.size} (β, γ) on a 1° grid "
+        f"over ±50°, but the smallest largest joint angle (cones at both ends) there is "
+        f"{math.degrees(np.nanmin(lim)):.1f}° > 50°: no pose at this height satisfies the "
+        "joint-angle limit.",
+        _T + "test_lti_z0_outside_workspace"))
+
+    # §5 search box
+    b5 = np.radians(np.arange(-50, 51, 2.0))
+    z5 = np.arange(250.0, 651.0, 5.0)
+    B, G, Z = np.meshgrid(b5, b5, z5, indexing="ij")
+    reach5 = W.reach_and_regular(B, G, Z, D, margin=0.0)
+    below = Z < z_lo_printed
+    out.append(Erratum(
+        "singularity-search-box", "§5", "§5",
+        "§5's box for |G| ≠ 0 contains poses the mechanism cannot reach and lies partly below "
+        "eq 37's z0 range",
+        r"-50^\circ \le \beta,\gamma \le 50^\circ,\ 250 \le z_0 \le 650\text{ mm}",
+        r"\text{the reachable part of the workspace, } z_0 \ge 2l\cos\theta_{T_i\max}"
+        r" \text{ (eq 37)}",
+        f"On a 2°, 5 mm grid of that box {100 * (1 - reach5.mean()):.0f} % of the poses cannot "
+        "be assembled (some chord |B_iA_i| > 2l, e.g. β = 50°, z0 = 650 mm: branch 1 spans "
+        f"z0 secβ = {650 / np.cos(np.radians(50)):.0f} mm > 2l = {2 * D.l:.0f} mm): there the "
+        "input angles, hence G, are not real. "
+        f"{100 * below.mean():.0f} % of the box has z0 < 2l cos θ_Timax = {z_lo_printed:.1f} mm.",
+        _T + "test_singularity_search_box"))
+    return out
