@@ -244,10 +244,15 @@ def main(argv=None):
     except Urr2rruError as exc:
         print(f"urr2rru: {exc}", file=sys.stderr)
         return 2
-    if isinstance(result, str):
-        print(result)
-    else:
-        print(json.dumps(result, indent=2, ensure_ascii=False))
+    try:
+        if isinstance(result, str):
+            print(result)
+        else:
+            print(json.dumps(result, indent=2, ensure_ascii=False))
+        sys.stdout.flush()
+    except BrokenPipeError:  # e.g. piped into `head`: not an error of ours
+        import os
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
     return 0
 
 
