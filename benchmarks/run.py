@@ -29,7 +29,7 @@ import urr2rru  # noqa: E402
 from urr2rru.position import forward_kinematics, input_angles, inverse_kinematics  # noqa: E402
 from urr2rru.printed import TABLE1_PRINTED  # noqa: E402
 
-CHAPTER_BENCHMARKS = ("bench_workspace", "bench_transmission")  # modules in benchmarks/ with run(rng)
+CHAPTER_BENCHMARKS = ("bench_velocity", "bench_workspace", "bench_transmission")  # modules in benchmarks/ with run(rng)
 SEED = 20180917
 N_BATCH = 10**6
 N_BASELINE_BATCH = 2 * 10**4

@@ -5,6 +5,8 @@ root: book/intro
 chapters:
   - file: notebooks/mobility
   - file: notebooks/position
+  - file: notebooks/velocity
+  - file: notebooks/singularity
   - file: notebooks/workspace
   - file: notebooks/transmission
   - file: notebooks/errata

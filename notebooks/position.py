@@ -90,7 +90,8 @@ pd.DataFrame({
 })
 
 # %% [markdown]
-# Eqs 20, 24 (and T44, G41, G43 of §4) were written for a4 of the opposite sign,
+# Eqs 20 and 24 were written for a4 of the opposite sign (the velocity chapter
+# finds T44, G41, G43 of §4 consistent with the printed a4),
 # a4 = e2 − e1cβ − z0tanβ, with θ42 measured from −X like θ32 from +X (branch 4
 # as the mirror image of branch 3). That reading is the one that reproduces
 # Table 1 (below); the package uses it. Erratum `a4-definition`.

@@ -266,3 +266,19 @@ def test_fk_agrees_with_multistart_solver(rng, design):
             for x in found:
                 assert any(abs(x[0] - s.beta) < 1e-5 and abs(x[1] - s.gamma) < 1e-5
                            and abs(x[2] - s.z0) < 1e-3 for s in poly), (x, poly)
+
+
+def test_fk_self_motion_surface_is_reported(design):
+    """With e2 = l, z0 = sqrt(l^2 - e1^2) cos(beta) is a self-motion surface of the paper's
+    inputs (the velocity chapter): turning about Y through O keeps all four inputs. The
+    forward kinematics says so instead of returning nothing."""
+    b, g = np.radians(10.0), np.radians(15.0)
+    z0 = np.sqrt(design.l**2 - design.e1**2) * np.cos(b)
+    theta = inverse_kinematics(b, g, z0, design).theta
+    # the self-motion, checked independently: another beta on the surface, same inputs
+    b2 = np.radians(-5.0)
+    theta2 = inverse_kinematics(b2, g, np.sqrt(design.l**2 - design.e1**2) * np.cos(b2),
+                                design).theta
+    np.testing.assert_allclose(theta2, theta, atol=1e-9)
+    with pytest.raises(NoSolutionError, match="self-motion"):
+        forward_kinematics(theta, design)

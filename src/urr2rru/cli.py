@@ -18,7 +18,7 @@ from .errors import NoSolutionError, Urr2rruError
 
 __all__ = ["main"]
 
-_EXTENSIONS = ("_cli_mobility", "_cli_workspace")
+_EXTENSIONS = ("_cli_mobility", "_cli_velocity", "_cli_workspace")
 """Modules of the chapters that add subcommands, each with ``register(subparsers,
 parser_class)`` (imported when the parser is built)."""
 

@@ -89,7 +89,7 @@ def _position_errata():
         r"a_4\text{, } \theta_{42}\text{ measured from } -X)",
         "The printed a4 is the X offset from B4 to A4, consistent with eq 16's "
         "l cθ41 − l cθ42, but eliminating θ41 from it gives a4² + c4² + 2 a4 l cθ42 − 2 c4 l sθ42 "
-        "= 0, not eq 24; eqs 20, 24 (and T44, G4j) hold for a4 of the opposite sign. At the four "
+        "= 0, not eq 24; eqs 20 and 24 hold for a4 of the opposite sign. At the four "
         f"poses that reproduce Table 1, eq 20 with the printed a4 gives θ42 = {_deg(eq20[:, 3])} "
         f"against the printed {_deg(inputs[:, 3])}; with the corrected a4 it gives "
         f"{_deg(eq20_a4[:, 3])}.",
@@ -259,8 +259,10 @@ def _transmission_errata():
 def registry():
     """All errata, in the order of the paper. Computed once per process."""
     from ._errata_mobility import entries as mobility      # §2
+    from ._errata_velocity import entries as velocity      # §4–5 and the abstract
     from ._errata_workspace import entries as workspace    # §6 (and its checks of §5, §7)
-    entries = [*mobility(), *_position_errata(), *workspace(), *_transmission_errata()]
+    entries = [*mobility(), *_position_errata(), *velocity(), *workspace(),
+               *_transmission_errata()]
     ids = [e.id for e in entries]
     assert len(ids) == len(set(ids)), "duplicate erratum id"
     return tuple(entries)

@@ -525,3 +525,109 @@ def figure_y_extent(H_values, y_extent, predicted):
     return fig
 
 __all__ += ['figure7', 'figure8', 'figure9', 'figure_variants', 'figure_y_extent']
+
+
+# --- velocity --------------------------------------------------------------
+
+def figure6(poses, design: Design = PAPER_DESIGN):
+    """Fig. 6: each branch at a computed inverse singularity (T_ii = 0, branch stretched).
+
+    ``poses`` is (4, 3) (beta, gamma, z0), row i the pose where branch i + 1 is
+    fully stretched (:func:`urr2rru.singularity.singular_poses`). The stretched
+    branch is drawn thick, in red.
+    """
+    import matplotlib.pyplot as plt
+
+    from .position import inverse_kinematics
+    from .singularity import reach_ratio
+    use_style()
+    fig = plt.figure(figsize=(10, 8.6))
+    B = base_points(design)
+    r = design.e2 + 0.6 * design.l
+    for i, (b, g, z) in enumerate(poses):
+        ax = fig.add_subplot(2, 2, i + 1, projection="3d")
+        draw_mechanism(ax, b, g, z, design, label="mechanism")
+        sol = inverse_kinematics(b, g, z, design)
+        pts = np.stack([B[i], sol.elbows[i], sol.platform[i]])
+        ax.plot(pts[:, 0], pts[:, 1], pts[:, 2], color=COLORS["printed"], lw=3.0,
+                label=f"branch {i + 1}: B{i + 1}–elbow–A{i + 1} collinear")
+        ax.set_xlim(-r, r)
+        ax.set_ylim(-r, r)
+        ax.set_zlim(2 * design.l + design.H, 0)
+        ax.set_xlabel("X [mm]")
+        ax.set_ylabel("Y [mm]")
+        ax.set_zlabel("Z [mm] (down)")
+        ax.view_init(elev=12, azim=-60 if i < 2 else -10)
+        rr = float(reach_ratio(b, g, z, design)[i])
+        ax.set_title(f"T{i + 1}{i + 1} = 0: β = {np.degrees(b):.1f}°, γ = {np.degrees(g):.1f}°, "
+                     f"z0 = {z:.1f} mm\n|B{i + 1}A{i + 1}|/2l = {rr:.6f}", fontsize=8.5)
+        ax.legend(loc="upper left", fontsize=7)
+    fig.suptitle("Fig. 6 (recomputed): each branch at an inverse singularity — "
+                 "urr2rru.plotting.figure6", fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def sigma_slices(search, key, z_values, vmax=None, title=None, self_motion_height=None):
+    """Maps of sigma_min over (beta, gamma) at a few z0 from a BoxSearch.
+
+    ``key`` is one of 'G_paper', 'G_actuated', 'J_paper', 'J_actuated'; poses that a
+    branch cannot reach are blank (grey). The colour scale is shared. With
+    ``self_motion_height`` w* [mm] the lines beta = +-arccos(z0/w*) of the surface
+    z0 = w* cos(beta) are drawn dashed.
+    """
+    import matplotlib.pyplot as plt
+    use_style()
+    z_values = list(z_values)
+    fig, axes = plt.subplots(1, len(z_values), figsize=(3.3 * len(z_values) + 0.8, 3.4),
+                             squeeze=False, constrained_layout=True)
+    grid = search.sigma[key]
+    vmax = float(np.nanmax(grid)) if vmax is None else vmax
+    extent = [np.degrees(search.gamma[0]), np.degrees(search.gamma[-1]),
+              np.degrees(search.beta[0]), np.degrees(search.beta[-1])]
+    cmap = plt.get_cmap("viridis").copy()
+    cmap.set_bad("#dddddd")
+    image = None
+    for ax, z in zip(axes[0], z_values):
+        k = int(np.argmin(np.abs(search.z0 - z)))
+        image = ax.imshow(grid[:, :, k], origin="lower", extent=extent, aspect="auto",
+                          cmap=cmap, vmin=0.0, vmax=vmax)
+        if self_motion_height is not None and search.z0[k] <= self_motion_height:
+            bs = np.degrees(np.arccos(search.z0[k] / self_motion_height))
+            for sign in (1, -1):
+                ax.axhline(sign * bs, color="white", ls="--", lw=1.0,
+                           label="z0 = w*·cβ (self-motion)" if sign > 0 else None)
+            ax.legend(loc="lower right", fontsize=7)
+        ax.set_title(f"z0 = {search.z0[k]:.0f} mm (grey: unreachable)", fontsize=8.5)
+        ax.set_xlabel("γ [°]")
+        ax.set_ylabel("β [°]")
+        ax.grid(False)
+    fig.colorbar(image, ax=axes[0].tolist(), label=f"σ_min ({key}), dimensionless")
+    fig.suptitle(title or f"§5 forward-singularity measure σ_min({key}) — "
+                 "urr2rru.plotting.sigma_slices", fontsize=10)
+    return fig
+
+
+def jacobian_comparison(beta, J, J_actuated, gamma, z0, title=None):
+    """d/dbeta of the paper's inputs and of the actuated joint angles along a beta sweep.
+
+    ``beta`` (n,) [rad]; ``J``, ``J_actuated`` (n, 4, 3) at (beta, gamma, z0).
+    """
+    import matplotlib.pyplot as plt
+    use_style()
+    fig, ax = plt.subplots(figsize=(7, 3.6), constrained_layout=True)
+    names = ["θ13", "θ23", "θ32", "θ42"]
+    colors = ["#1f5fa8", "#2a9d8f", "#e9a03b", "#d1495b"]
+    for i in range(4):
+        ax.plot(np.degrees(beta), J[:, i, 0], color=colors[i], label=f"∂{names[i]}/∂β (paper)")
+        ax.plot(np.degrees(beta), J_actuated[:, i, 0], color=colors[i], ls="--",
+                label=f"∂φ{i + 1}/∂β (actuated joint)")
+    ax.set_xlabel("β [°]")
+    ax.set_ylabel("column β of J [rad/rad]")
+    ax.legend(ncol=2, fontsize=7)
+    ax.set_title(title or f"§4 paper's inputs vs actuated joints at γ = {np.degrees(gamma):.0f}°, "
+                 f"z0 = {z0:.0f} mm — urr2rru.plotting.jacobian_comparison",
+                 fontsize=9)
+    return fig
+
+__all__ += ['figure6', 'sigma_slices', 'jacobian_comparison']

@@ -418,10 +418,17 @@ def _real_roots_phi(coeffs):
     return np.array(phis)
 
 
-def _solve_trig_linear(A, B, C):
-    """Solutions x of A cos x + B sin x + C = 0 (A, B, C scalars)."""
+class _Continuum(Exception):
+    """A loop equation holds for every value of the remaining angle."""
+
+
+def _solve_trig_linear(A, B, C, scale=1.0):
+    """Solutions x of A cos x + B sin x + C = 0 (A, B, C scalars); raises _Continuum
+    when the equation holds identically (A = B = C = 0 relative to ``scale``)."""
     rho = np.hypot(A, B)
-    if rho == 0:
+    if rho <= 1e-12 * scale:
+        if abs(C) <= 1e-9 * scale:
+            raise _Continuum
         return np.array([])
     ratio = -C / rho
     if abs(ratio) > 1 + 1e-9:
@@ -489,7 +496,7 @@ def _candidates(psi, used, design):
             # third branch: A cos x + B sin x + C = 0 for the other angle
             p0, ps, pc, q0, qs, qc = ct
             A, B, C = pc * w + qc, ps * w + qs, w * w + p0 * w + q0
-            for x in _solve_trig_linear(A, B, C):
+            for x in _solve_trig_linear(A, B, C, scale):
                 beta, gamma = (x, phi) if pair == (0, 1) else (phi, x)
                 out.append((float(beta), float(gamma), float(w)))
     return out
@@ -600,15 +607,22 @@ def forward_kinematics(theta, design: Design = PAPER_DESIGN, drop=None, tol=np.r
             f"input angles must be in radians (|theta| <= 2 pi); got {theta} - did you pass degrees?")
     psi = _paper_to_psi(theta)
     routes = [used] if drop is not None else [(0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)]
-    candidates, degenerate = [], 0
+    candidates, degenerate, continuum = [], 0, 0
     for route in routes:
-        c = _candidates(psi, route, design)
+        try:
+            c = _candidates(psi, route, design)
+        except _Continuum:
+            continuum += 1
+            continue
         if c is None:
             degenerate += 1
             continue
         candidates += c
-    if degenerate == len(routes):
+    if degenerate + continuum == len(routes):
         raise NoSolutionError(
+            "the inputs lie on a self-motion (forward-singular) configuration: the loop "
+            "equations leave one angle free, so a continuum of poses reproduces them"
+            if continuum else
             "the inputs make the loop equations of the sharing branches coincide: the forward "
             "problem has a continuum of solutions (use the redundant input or other inputs)")
     accept = tol if drop is None else 1e-8

@@ -106,6 +106,7 @@ def chord_derivatives(beta, gamma, z0, design: Design = PAPER_DESIGN):
 
 
 def _chord_derivatives(beta, gamma, z0, design):
+    beta, gamma, z0 = np.broadcast_arrays(beta, gamma, z0)
     e1 = design.e1
     cb, sb, cg, sg = np.cos(beta), np.sin(beta), np.cos(gamma), np.sin(gamma)
     sec = 1.0 / cb

@@ -1,0 +1,167 @@
+"""Benchmarks of §4–5: the forward-singularity search of the paper's box, and J per pose.
+
+``run(rng)`` returns entries {"name", "seconds", "per_item_us", "ratio_vs_baseline",
+"items", "baseline_per_item_us", "notes"}; ratio = baseline time per item / package
+time per item, measured in the same run (> 1: the package is faster). The baseline
+is a plain scalar implementation written here (math module only, one pose at a
+time, from the geometry); before timing, it is checked against the package.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from urr2rru.geometry import PAPER_DESIGN
+from urr2rru.singularity import search_box
+from urr2rru.velocity import velocity_matrices
+
+L, E1, E2 = PAPER_DESIGN.l, PAPER_DESIGN.e1, PAPER_DESIGN.e2
+N_BASELINE = 20000
+N_CHECK = 500
+REPEATS = 3
+
+
+def _sym3_min_eigenvalue(a00, a01, a02, a11, a12, a22):
+    """Smallest eigenvalue of a symmetric 3x3 matrix (trigonometric cubic solution)."""
+    q = (a00 + a11 + a22) / 3.0
+    p1 = a01 * a01 + a02 * a02 + a12 * a12
+    b00, b11, b22 = a00 - q, a11 - q, a22 - q
+    p = math.sqrt((b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * p1) / 6.0)
+    if p == 0.0:
+        return q
+    det = (b00 * (b11 * b22 - a12 * a12) - a01 * (a01 * b22 - a12 * a02)
+           + a02 * (a01 * a12 - b11 * a02)) / p ** 3
+    r = max(-1.0, min(1.0, det / 2.0))
+    return q + 2.0 * p * math.cos(math.acos(r) / 3.0 + 2.0 * math.pi / 3.0)
+
+
+def sigma_min_scalar(beta, gamma, z0):
+    """(sigma_min of the paper's G_n, sigma_min of the actuated G_n) at one pose, or None
+    if a branch cannot reach. Elbows out; G_n = G diag(1, 1, l) / l^2."""
+    cb, sb, cg, sg = math.cos(beta), math.sin(beta), math.cos(gamma), math.sin(gamma)
+    w, tb, sec = z0 / cb, sb / cb, 1.0 / cb
+    h12 = E2 - E1 * cg
+    dwdb = z0 * sb * sec * sec
+    branches = (
+        (h12, w - E1 * sg, (0.0, E1 * sg, 0.0), (dwdb, -E1 * cg, sec)),
+        (h12, w + E1 * sg, (0.0, E1 * sg, 0.0), (dwdb, E1 * cg, sec)),
+        (E2 - E1 * cb + z0 * tb, z0 + E1 * sb, (E1 * sb + z0 * sec * sec, 0.0, tb),
+         (E1 * cb, 0.0, 1.0)),
+        (E2 - E1 * cb - z0 * tb, z0 - E1 * sb, (E1 * sb - z0 * sec * sec, 0.0, -tb),
+         (-E1 * cb, 0.0, 1.0)),
+    )
+    rows_paper, rows_act = [], []
+    for h, v, dh, dv in branches:
+        r = math.hypot(h, v)
+        if r > 2.0 * L:
+            return None
+        phi = math.atan2(v, h)
+        delta = math.acos(r / (2.0 * L))
+        ph, pv = L * math.cos(phi + delta), L * math.sin(phi + delta)  # proximal link, "out"
+        rows_paper.append([ph * dh[k] + pv * dv[k] for k in range(3)])
+        rows_act.append([h * dh[k] + v * dv[k] for k in range(3)])
+    out = []
+    for rows in (rows_paper, rows_act):
+        m = [[row[0] / L ** 2, row[1] / L ** 2, row[2] / L] for row in rows]
+        g = [[sum(m[k][i] * m[k][j] for k in range(4)) for j in range(3)] for i in range(3)]
+        lam = _sym3_min_eigenvalue(g[0][0], g[0][1], g[0][2], g[1][1], g[1][2], g[2][2])
+        out.append(math.sqrt(max(lam, 0.0)))
+    return tuple(out)
+
+
+def jacobian_scalar(beta, gamma, z0):
+    """J = T^-1 G (eq 30) at one pose, elbows out, as a list of 4 rows."""
+    cb, sb, cg, sg = math.cos(beta), math.sin(beta), math.cos(gamma), math.sin(gamma)
+    w, tb, sec = z0 / cb, sb / cb, 1.0 / cb
+    h12 = E2 - E1 * cg
+    dwdb = z0 * sb * sec * sec
+    branches = (
+        (h12, w - E1 * sg, (0.0, E1 * sg, 0.0), (dwdb, -E1 * cg, sec), 1.0),
+        (h12, w + E1 * sg, (0.0, E1 * sg, 0.0), (dwdb, E1 * cg, sec), -1.0),
+        (E2 - E1 * cb + z0 * tb, z0 + E1 * sb, (E1 * sb + z0 * sec * sec, 0.0, tb),
+         (E1 * cb, 0.0, 1.0), 1.0),
+        (E2 - E1 * cb - z0 * tb, z0 - E1 * sb, (E1 * sb - z0 * sec * sec, 0.0, -tb),
+         (-E1 * cb, 0.0, 1.0), 1.0),
+    )
+    J = []
+    for h, v, dh, dv, sigma in branches:
+        r = math.hypot(h, v)
+        phi = math.atan2(v, h)
+        delta = math.acos(r / (2.0 * L))
+        psi_d, psi_p = phi - delta, phi + delta
+        # F = h^2 + v^2 - 2 l (h cos psi + v sin psi); dpsi/dx = -F_x / F_psi
+        f_psi = 2.0 * L * (h * math.sin(psi_d) - v * math.cos(psi_d))
+        J.append([-sigma * 2.0 * L * (math.cos(psi_p) * dh[k] + math.sin(psi_p) * dv[k]) / f_psi
+                  for k in range(3)])
+    return J
+
+
+def _best(fn, repeats=REPEATS):
+    best = math.inf
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def run(rng):
+    """Time the box search and the batch Jacobian against the scalar baseline."""
+    # the full grid of the paper's box: check the baseline on grid poses first
+    res = search_box()
+    nb, ng, nz = res.reachable.shape
+    idx = rng.integers(0, [nb, ng, nz], size=(N_BASELINE, 3))
+    poses = [(float(res.beta[i]), float(res.gamma[j]), float(res.z0[k])) for i, j, k in idx]
+    for (i, j, k), pose in zip(idx[:N_CHECK], poses[:N_CHECK]):
+        s = sigma_min_scalar(*pose)
+        if s is None:
+            assert not res.reachable[i, j, k], "baseline and package disagree on reach"
+            continue
+        for value, key in zip(s, ("G_paper", "G_actuated")):
+            ref = res.sigma[key][i, j, k]
+            if not abs(value - ref) <= 1e-7 * max(1.0, abs(ref)):
+                raise AssertionError(f"baseline {key} {value} != package {ref} at {pose}")
+    t_pkg = _best(search_box)
+    t_base = _best(lambda: [sigma_min_scalar(*p) for p in poses], repeats=1)
+    per_pkg = t_pkg / res.size * 1e6
+    per_base = t_base / len(poses) * 1e6
+    out = [{
+        "name": "singularity_box_search_1deg_2mm",
+        "seconds": t_pkg, "per_item_us": per_pkg, "ratio_vs_baseline": per_base / per_pkg,
+        "items": int(res.size), "baseline_per_item_us": per_base,
+        "notes": (f"paper's box -50..50 deg x -50..50 deg x 250..650 mm, 1 deg x 1 deg x 2 mm "
+                  f"grid; sigma_min of the paper's and the actuated G (and J); baseline on "
+                  f"{len(poses)} random grid poses, extrapolated per item; best of {REPEATS}"),
+    }]
+    # J = T^-1 G on 10^5 random poses
+    n = 100000
+    b = rng.uniform(-0.5, 0.5, n)
+    g = rng.uniform(-0.5, 0.5, n)
+    z = rng.uniform(450.0, 600.0, n)
+    ok = velocity_matrices(b, g, z, on_unreachable="nan").reach.max(-1) < 1
+    b, g, z = b[ok], g[ok], z[ok]
+    J = velocity_matrices(b, g, z).J
+    for k in range(N_CHECK):
+        ref = jacobian_scalar(b[k], g[k], z[k])
+        if not np.allclose(ref, J[k], rtol=1e-9, atol=1e-12):
+            raise AssertionError(f"baseline J != package J at pose {k}")
+    t_pkg = _best(lambda: velocity_matrices(b, g, z))
+    m = min(N_BASELINE, b.size)
+    t_base = _best(lambda: [jacobian_scalar(b[k], g[k], z[k]) for k in range(m)], repeats=1)
+    per_pkg, per_base = t_pkg / b.size * 1e6, t_base / m * 1e6
+    out.append({
+        "name": "jacobian_batch_1e5", "seconds": t_pkg, "per_item_us": per_pkg,
+        "ratio_vs_baseline": per_base / per_pkg, "items": int(b.size),
+        "baseline_per_item_us": per_base,
+        "notes": f"velocity_matrices (T, G, J, actuated J) on {b.size} random reachable poses; "
+                 f"baseline J only on {m} poses",
+    })
+    return out
+
+
+if __name__ == "__main__":  # pragma: no cover
+    import json
+    print(json.dumps(run(np.random.default_rng(20180917)), indent=2))

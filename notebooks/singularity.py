@@ -1,0 +1,287 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Singularity analysis (§5): inverse and forward singularities, Fig. 6
+#
+# Section 5 of the paper classifies singularities by the matrices of eq 29:
+# inverse when |T| = 0 (four cases T_ii = 0, solved for z0 in eqs 31–34 and
+# repeated as exclusions in eq 35 of §6), forward when "|G| = 0", combined when
+# both. It reports a numerical search over −50° ≤ β, γ ≤ 50°,
+# 250 ≤ z0 ≤ 650 mm that found |G| ≠ 0, and concludes (§5, §8, Chinese
+# abstract) that only inverse singularities exist; the English abstract says
+# the opposite.
+#
+# This chapter derives the inverse-singularity conditions, gives their
+# geometric meaning, draws Fig. 6 from computed singular poses, and replaces
+# |G| of a 4×3 matrix by its rank, measured by the smallest singular value, on
+# the paper's box at 1° × 1° × 2 mm — for the paper's inputs (absolute
+# distal-link angles) and for the physically actuated middle joints.
+#
+# **What holds, in short:** inverse singularities are exactly the four cases
+# T_ii = 0; the actuated joints have no forward singularity in the box; no
+# combined singularity is found. **What does not:** eqs 31–34 (each one),
+# eq 35, the criterion |G|, the claim that the paper's G is never singular in
+# the box (it has rank 2 on a whole surface, a self-motion of the design
+# e2 = l), and the English abstract.
+
+# %%
+import numpy as np
+import pandas as pd
+import sympy as sp
+from IPython.display import Markdown, display
+
+from urr2rru import errata
+from urr2rru import plotting as vplot
+from urr2rru import printed as pr_velocity
+from urr2rru import singularity as sg
+from urr2rru.geometry import PAPER_DESIGN as design
+from urr2rru.position import inverse_kinematics
+from urr2rru.velocity import velocity_matrices
+
+pd.set_option("display.width", 160)
+pd.set_option("display.max_colwidth", 110)
+
+
+def show_errata(ids):
+    """This chapter's entries of the errata registry."""
+    display(Markdown(errata.markdown(ids=ids)))
+
+
+# %% [markdown]
+# ## 5.1 Inverse singularities: a branch fully stretched
+#
+# In the notation of the velocity chapter, T_ii = σ_i s_i r_i q_i / 2 with
+# r_i = |B_iA_i| the chord, q_i = √(4l² − r_i²), s_i = ±1 the elbow mode and
+# σ_2 = −1 (θ23 is measured from +Y). So **T_ii = 0 exactly when branch i is
+# fully stretched** (r_i = 2l: B_i, the elbow and A_i collinear, the distal
+# link along the chord) — or folded with A_i on B_i (r_i = 0), which no pose
+# of the paper's box comes near. These are the boundaries of each branch's
+# reach: the paper's "boundary singularity". Check on random poses, and the
+# smallest chord over the reachable box:
+
+# %%
+rng = np.random.default_rng(31)
+b, g, z = rng.uniform(-0.6, 0.6, 500), rng.uniform(-0.6, 0.6, 500), rng.uniform(250, 650, 500)
+m = velocity_matrices(b, g, z, on_unreachable="nan")
+r = 2 * design.l * m.reach
+with np.errstate(invalid="ignore"):  # NaN where a branch cannot reach
+    formula = np.array([1, -1, 1, 1]) * r * np.sqrt(4 * design.l ** 2 - r ** 2) / 2
+ok = np.isfinite(m.T)
+display(Markdown(
+    f"max |T − σ r q/2| / max |T| = {np.abs(m.T - formula)[ok].max() / np.abs(m.T[ok]).max():.1e} "
+    f"over {int(ok.all(-1).sum())} reachable random poses; the shortest chord in the box is "
+    f"{2 * design.l * sg.reach_ratio(0.0, 0.0, 250.0).min():.1f} mm (r = 0 never occurs)."))
+
+# %% [markdown]
+# **Eqs 31–34.** Each T_ii is linear in z0; sympy solves T_ii = 0 for z0.
+# Derived (with tθ = tan θ) and printed:
+
+# %%
+conditions = sg.inverse_singularity_conditions_symbolic()
+printed_tex = [r"c\beta\, t\theta_{13}(e_2 - e_1c\gamma)",
+               r"c\beta\, t\theta_{23}(e_1c\gamma - e_2)",
+               r"\frac{t\theta_{32}(e_2 - e_1c\gamma) - e_1s\beta}{1 - t\beta t\theta_{32}}",
+               r"x_0 = \frac{e_1s\beta + t\theta_{42}(e_2 - e_1c\beta)}{1 - t\beta t\theta_{42}}"]
+lines = []
+for i, (expr, ptex) in enumerate(zip(conditions, printed_tex)):
+    lines.append(f"- eq {31 + i}, T{i + 1}{i + 1} = 0: derived $z_0 = {sp.latex(expr)}$; "
+                 f"printed ${'' if i == 3 else 'z_0 = '}{ptex}$")
+display(Markdown("\n".join(lines)))
+
+# %% [markdown]
+# Expanding the derived forms: eq 31 misses +e1sγ inside the bracket, eq 32
+# misses −e1sγ, eq 33 has cγ where cβ belongs, and eq 34 gives z0 (not x0)
+# with denominator 1 + tβtθ42. Numerically, at one computed singular pose per
+# branch (the platform tilted towards branch i, z0 where branch i is stretched,
+# `singularity.singular_poses`; every other branch still reaches), the
+# conditions evaluated at the inputs of that pose:
+
+# %%
+poses = sg.singular_poses(design)
+theta = np.array([inverse_kinematics(*p, design).theta for p in poses])
+derived = np.array([sg.inverse_singularity_height(theta[i], *poses[i, :2])[i] for i in range(4)])
+printed = np.array([pr_velocity.inverse_singularity_printed(theta[i], *poses[i, :2])[i]
+                    for i in range(4)])
+pd.DataFrame({
+    "β [°]": np.degrees(poses[:, 0]), "γ [°]": np.degrees(poses[:, 1]),
+    "z0 [mm]": poses[:, 2],
+    "|B_iA_i| / 2l": [sg.reach_ratio(*p)[i] for i, p in enumerate(poses)],
+    "T_ii / l²": [velocity_matrices(*p).T[i] / design.l ** 2 for i, p in enumerate(poses)],
+    "derived condition [mm]": derived, "printed eqs 31–34 (= eq 35) [mm]": printed,
+}, index=pd.Index([f"branch {i}" for i in range(1, 5)], name="singular pose")).round(6)
+
+# %% [markdown]
+# The derived conditions return the singular z0; none of the printed ones does,
+# and eq 35 of §6, which repeats them as exclusions, therefore excludes none
+# of the singular poses (erratum `eq35-singular-loci`, in the workspace
+# chapter). The simple form of the exclusion is that no branch be fully
+# stretched, |B_iA_i| ≠ 2l.
+#
+# ## Fig. 6
+#
+# Each branch drawn at its computed singular pose (the stretched branch thick
+# and red; its elbow is the midpoint of B_iA_i):
+
+# %%
+fig = vplot.figure6(poses, design)
+
+# %% [markdown]
+# ## 5.2 Forward singularities: the rank of G, not |G|
+#
+# G is 4×3 (four inputs, three degrees of freedom), so |G| does not exist. The
+# platform can move with all four inputs locked exactly when G ẋ = 0 has a
+# solution ẋ ≠ 0, i.e. rank G < 3; the product of the singular values is
+# √det(GᵀG), the root of the sum of the squared 3×3 minors (Cauchy–Binet;
+# tested), which is what "|G|" can sensibly mean. Units differ between columns
+# (β, γ in rad, z0 in mm): the measure is σ_min of the dimensionless
+# G_n = G·diag(1, 1, l)/l² and of J_n = J·diag(1, 1, l) (z0 measured in units
+# of the link length l). Two input sets:
+#
+# - `*_paper`: the paper's inputs θ13, θ23, θ32, θ42 (absolute distal-link angles, G of eq 29);
+# - `*_actuated`: the relative middle-joint angles φ_i that the actuators turn.
+#
+# The search covers the paper's box on the 1° × 1° × 2 mm grid (vectorized, the
+# 3×3 eigenproblem of GᵀG in closed form); poses that some branch cannot reach
+# are excluded:
+
+# %%
+search = sg.search_box(design)  # about a second (benchmarks/bench_velocity.py)
+summary = search.summary()
+display(Markdown(
+    f"{summary['grid']['poses']} grid poses ({' × '.join(map(str, summary['grid']['shape']))}), "
+    f"searched; **{100 * search.reachable_share:.1f}%** of the box is reachable "
+    f"by all four branches (elbows out), the rest lies beyond some branch's reach."))
+pd.DataFrame([{"measure": key, "smallest σ_min": v["sigma_min"], "at β [°]": v["at"]["beta_deg"],
+               "γ [°]": v["at"]["gamma_deg"], "z0 [mm]": v["at"]["z0_mm"],
+               "median condition number": v["condition_median"],
+               "largest condition number": v["condition_max"]}
+              for key, v in summary["measures"].items()]).round({"at β [°]": 1, "γ [°]": 1})
+
+# %% [markdown]
+# (The condition numbers of J also grow towards the reach boundary, where
+# T_ii → 0 and J itself blows up — the inverse singularity; on the grid they stay
+# finite because no grid pose lies exactly on it. σ_min of G measures the
+# forward singularity.) For the actuated joints σ_min stays well
+# away from zero over the whole reachable box. For the paper's inputs it nearly vanishes on the grid. Maps
+# over β–γ at a few heights (grey: unreachable; dashed: the surface explained
+# in the next section):
+
+# %%
+heights = [260.0, 312.0, 450.0, 600.0]
+w_star = sg.parallelogram_height(design)
+fig = vplot.sigma_slices(search, "G_paper", heights, self_motion_height=w_star,
+                         title="§5 σ_min of G_n, the paper's inputs — "
+                               "urr2rru.plotting.sigma_slices")
+
+# %%
+fig = vplot.sigma_slices(search, "G_actuated", heights,
+                         title="§5 σ_min of G_n, the actuated middle joints — "
+                               "urr2rru.plotting.sigma_slices")
+
+# %% [markdown]
+# ### The paper's G is singular on a whole surface: a self-motion
+#
+# The near-zeros of the paper's G lie on one curve of (β, z0) for every γ. It is
+# exact: with e2 = l (400 = 400 mm in the paper), at w = z0 secβ = √(l² − e1²)
+# the joints A3, A4 are at distance l from O, the distal links of branches 3, 4
+# are horizontal, and O-B3-E3-A3 and O-B4-E4-A4 are rhombi of side l. Turning
+# the platform about the Y axis through O then only translates those distal
+# links and leaves the chords of branches 1, 2 unchanged in their turning
+# planes: **all four of the paper's inputs stay constant while β changes** —
+# a finite self-motion, not only an infinitesimal one. The actuated joints of
+# branches 3 and 4 turn along it, so the real machine does not move:
+
+# %%
+sweep = np.radians(np.linspace(-30, 30, 7))
+sol = inverse_kinematics(sweep, np.radians(15.0), w_star * np.cos(sweep), design)
+sv = np.linalg.svd(velocity_matrices(sweep, np.radians(15.0), w_star * np.cos(sweep)).G,
+                   compute_uv=False)
+frame = pd.DataFrame(np.degrees(sol.theta), columns=["θ13 [°]", "θ23 [°]", "θ32 [°]", "θ42 [°]"])
+frame.insert(0, "β [°]", np.degrees(sweep))
+frame.insert(1, "z0 [mm]", w_star * np.cos(sweep))
+frame["φ3 [°] (actuated)"] = np.degrees(sol.joint[:, 2])
+frame["φ4 [°] (actuated)"] = np.degrees(sol.joint[:, 3])
+frame["σ3/σ1 of G"] = sv[:, 2] / sv[:, 0]
+display(frame.round(6))
+lim = np.degrees(np.arccos(search.z0[0] / w_star))
+display(Markdown(
+    f"w* = √(l² − e1²) = {w_star:.2f} mm; the surface z0 = w*·cβ lies inside the box for "
+    f"|β| ≤ {lim:.1f}° (every γ). The grid minimum of the search sits next to it."))
+
+# %% [markdown]
+# It is a property of the design: with e2 ≠ l the rhombi do not close, and the
+# same surface is regular:
+
+# %%
+from urr2rru.geometry import Design  # noqa: E402
+
+rows = []
+for e2 in (380.0, 400.0, 420.0):
+    other = Design(e2=e2)
+    G = velocity_matrices(sweep, np.radians(15.0), w_star * np.cos(sweep), other).G
+    s_ = np.linalg.svd(G, compute_uv=False)
+    rows.append({"e2 [mm]": e2, "largest σ3/σ1 of G on z0 = w*·cβ": (s_[:, 2] / s_[:, 0]).max()})
+pd.DataFrame(rows)
+
+# %% [markdown]
+# ### Combined singularities
+#
+# On the self-motion surface inside the box no branch is stretched, so the
+# paper's G loses rank there without an inverse singularity; and the actuated
+# joints never lose rank. No combined singularity is found — the paper's
+# conclusion holds, though its premise (|G| ≠ 0) does not:
+
+# %%
+surface = sg.forward_measures(*sg.self_motion_surface(design), design)
+display(Markdown(
+    f"On {surface['reach'].size} grid poses of the surface inside the box the largest "
+    f"|B_iA_i|/2l is {np.nanmax(surface['reach']):.3f}."))
+
+# %% [markdown]
+# ## The claims of the paper, checked
+
+# %%
+claims = pr_velocity.SINGULARITY_CLAIMS_PRINTED
+act_min = summary["measures"]["G_actuated"]["sigma_min"]
+pd.DataFrame([
+    {"claim": "inverse singular ⇔ some T_ii = 0 (§5 (1))", "holds": True,
+     "computed": "T_ii = σ s r q/2: zero iff branch i stretched"},
+    {"claim": "eqs 31–34 (and eq 35)", "holds": False,
+     "computed": "none returns the singular z0 (table above)"},
+    {"claim": "|G| decides forward singularity", "holds": False,
+     "computed": "G is 4×3: rank G < 3, σ_min = 0"},
+    {"claim": claims["forward_in_box"], "holds": False,
+     "computed": f"rank G = 2 on z0 = {w_star:.2f}·cβ mm (self-motion)"},
+    {"claim": "same claim for the actuated middle joints (not made by the paper)", "holds": True,
+     "computed": f"σ_min ≥ {act_min:.3f} on the reachable grid"},
+    {"claim": claims["combined"], "holds": True,
+     "computed": "no pose with T_ii = 0 and rank G < 3 found"},
+    {"claim": claims["body"], "holds": False,
+     "computed": "forward singularities of the paper's inputs exist"},
+    {"claim": claims["abstract_en"], "holds": False,
+     "computed": "inverse singularities exist (Fig. 6 poses lie in the box)"},
+])
+
+# %% [markdown]
+# ## Command line
+#
+# `urr2rru singularity --json` prints the summary of the search above (box, grid,
+# reachable share, the smallest σ_min of each measure and where).
+#
+# ## Errata of §5
+
+# %%
+show_errata(["eq31-missing-term", "eq32-missing-term", "eq33-cos-gamma", "eq34-x0-and-sign",
+             "G-determinant-undefined", "no-forward-singularity-claim",
+             "abstract-singularity-type"])

@@ -1,0 +1,248 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # Velocity analysis (§4): T, G and the Jacobian J = T⁻¹G (eqs 29–30)
+#
+# Section 4 of the paper differentiates the loop equations 21–24 and writes the
+# result as T·θ̇ = G·[β̇ γ̇ ż0]ᵀ (eq 29), with T a 4×4 diagonal matrix and G a
+# 4×3 matrix whose entries it prints, then J = T⁻¹G (eq 30).
+#
+# This chapter differentiates the derived loop equations with sympy, generates
+# fast numeric functions from them, compares every printed entry (as printed,
+# with its indices) with the derivation, and validates J against finite
+# differences of the inverse kinematics. It then asks what the inputs are:
+# θ13 … θ42 are absolute angles of the distal links, while the actuated middle
+# revolutes turn by the *relative* angle between the two links of a branch.
+#
+# **What holds, in short:** every printed entry T11 … T44 and G11 … G43 (with
+# the a_i, c_i printed under eq 19, a4 included), up to a common factor −½ that
+# cancels in J. **What does not:** the layout of G (G42 printed where G43
+# belongs), and the reading of θ13 … as the drive parameters: J is not the
+# Jacobian of the actuated joints.
+
+# %%
+import numpy as np
+import pandas as pd
+import sympy as sp
+from IPython.display import Markdown, display
+
+from urr2rru import errata
+from urr2rru import plotting as vplot
+from urr2rru import printed as pr_velocity
+from urr2rru.geometry import PAPER_DESIGN as design
+from urr2rru.geometry import tool_tip
+from urr2rru.position import inverse_kinematics
+from urr2rru.velocity import (tool_tip_jacobian, velocity_matrices, velocity_matrices_lambdified,
+                              velocity_matrices_symbolic)
+
+pd.set_option("display.width", 160)
+pd.set_option("display.max_colwidth", 100)
+
+
+def show_errata(ids):
+    """This chapter's entries of the errata registry."""
+    display(Markdown(errata.markdown(ids=ids)))
+
+
+rng = np.random.default_rng(29)
+beta = rng.uniform(-0.5, 0.5, 400)
+gamma = rng.uniform(-0.5, 0.5, 400)
+z0 = rng.uniform(400.0, 650.0, 400)
+reachable = velocity_matrices(beta, gamma, z0, on_unreachable="nan").reach.max(-1) < 0.97
+beta, gamma, z0 = beta[reachable], gamma[reachable], z0[reachable]
+display(Markdown(f"{beta.size} random reachable poses (seed 29) are used below."))
+
+# %% [markdown]
+# ## 4.1 T and G, derived
+#
+# With F_i the left-hand side of the derived loop equation of branch i
+# (`symbolic.branch_loop_equations()`: branch 4 there is written with eq 16's
+# a4 and the term (a4 + l cθ42)², which as a function of the pose is the
+# corrected reading of eq 24), the total differential is
+# ∂F_i/∂θ_i θ̇_i + ∂F_i/∂x ẋ = 0. The package defines T = −½∂F/∂θ and
+# G = ½∂F/∂x, the scale of the printed entries (see below). Branch 1, derived:
+
+# %%
+T_sym, G_sym = velocity_matrices_symbolic()
+display(Markdown("$T_{11} = " + sp.latex(sp.simplify(T_sym[0])) + "$"))
+display(Markdown("$G_{1\\cdot} = " + sp.latex(G_sym.row(0).applyfunc(sp.factor)) + "$"))
+
+# %% [markdown]
+# The package evaluates T and G with hand-written vectorized formulas
+# (`velocity.velocity_matrices`: T_ii = σ_i s_i r_i q_i/2, G_i = p_i·∂c_i/∂x,
+# with r_i the chord length, q_i = √(4l² − r_i²), p_i the proximal link); the
+# sympy expressions are lambdified once and agree with them:
+
+# %%
+m = velocity_matrices(beta, gamma, z0, design)
+T_lam, G_lam = velocity_matrices_lambdified()(beta, gamma, z0, m.theta, design)
+pd.DataFrame({
+    "quantity": ["T (4 entries)", "G (12 entries)"],
+    "max |hand − sympy| / max |sympy|": [np.abs(m.T - T_lam).max() / np.abs(T_lam).max(),
+                                        np.abs(m.G - G_lam).max() / np.abs(G_lam).max()],
+})
+
+# %% [markdown]
+# ## 4.2 Every printed entry against the derivation
+#
+# The printed entries are transcribed in `urr2rru.printed` and evaluated with
+# the a_i, c_i printed under eq 19. For each entry: the ratio printed/derived
+# over the random poses (1 means equal), against the plain total differential
+# (T = ∂F/∂θ, G = −∂F/∂x, the usual way of moving the terms to the two sides),
+# and, for branch 4, evaluated with the opposite a4 (the reading of eqs 20, 24,
+# erratum `a4-definition`):
+
+# %%
+T_pr = pr_velocity.T_entries_printed(m.theta, beta, gamma, z0)
+G_pr = pr_velocity.G_entries_printed(m.theta, beta, gamma, z0)
+a4_corrected = design.e2 - design.e1 * np.cos(beta) - z0 * np.tan(beta)
+a4_printed = design.e1 * np.cos(beta) - design.e2 + z0 * np.tan(beta)
+T44_other = T_pr[:, 3] + (a4_corrected - a4_printed) * design.l * np.sin(m.theta[:, 3])
+
+
+def ratio_range(printed, derived):
+    keep = np.abs(derived) > 1e-9 * np.abs(derived).max()
+    if not keep.any():
+        return "both 0" if np.abs(printed).max() == 0 else "derived 0, printed ≠ 0"
+    r = printed[keep] / derived[keep]
+    return f"{r.min():.12f} … {r.max():.12f}"
+
+
+rows = [{"entry": f"T{i + 1}{i + 1}", "printed / derived": ratio_range(T_pr[:, i], m.T[:, i]),
+         "printed / (∂F/∂θ)": ratio_range(T_pr[:, i], -2 * m.T[:, i])} for i in range(4)]
+rows += [{"entry": f"G{i + 1}{j + 1}",
+          "printed / derived": ratio_range(G_pr[f"G{i + 1}{j + 1}"], m.G[:, i, j]),
+          "printed / (∂F/∂θ)": ratio_range(G_pr[f"G{i + 1}{j + 1}"], -2 * m.G[:, i, j])}
+         for i in range(4) for j in range(3)]
+rows.append({"entry": "T44 with the opposite a4",
+             "printed / derived": ratio_range(T44_other, m.T[:, 3]), "printed / (∂F/∂θ)": "—"})
+pd.DataFrame(rows).rename(columns={"printed / (∂F/∂θ)": "printed / (∂F/∂θ resp. −∂F/∂x)"})
+
+# %% [markdown]
+# All twelve G entries and all four T entries are right, with a common factor
+# −½ against the plain total differential; it cancels in J = T⁻¹G, so it is
+# not an error of J. Branch 4's entries hold with the a4 printed under eq 19
+# (they differentiate eq 16 correctly), not with the opposite a4 that eqs 20
+# and 24 need: the paper mixes the two readings of a4 between §3 and §4.
+#
+# **The layout of G.** The matrix of eq 29 is printed with the entry names
+# below — G42 twice and no G43 — and G32 = 0, G42 = 0 are printed run into the
+# G31 and G41 lines. Assembled as printed, J = T⁻¹G loses ∂θ42/∂z0:
+
+# %%
+display(pd.DataFrame(pr_velocity.G_MATRIX_LAYOUT_PRINTED, columns=["β", "γ", "z0"],
+                     index=["row 1", "row 2", "row 3", "row 4"]))
+J_printed = pr_velocity.G_matrix_printed(m.theta, beta, gamma, z0) / T_pr[..., None]
+layout = list(pr_velocity.G_MATRIX_LAYOUT_PRINTED)
+layout[3] = ("G41", "G42", "G43")
+J_fixed = pr_velocity.G_matrix_printed(m.theta, beta, gamma, z0, layout=layout) / T_pr[..., None]
+
+# %% [markdown]
+# ## 4.3 J against finite differences of the inverse kinematics
+#
+# Central differences of `inverse_kinematics(...).theta` (step 1e-6 rad, 1e-4 mm),
+# in both assembly modes, and of the two printed assemblies of J:
+
+# %%
+steps = np.array([1e-6, 1e-6, 1e-4])
+
+
+def finite_difference(f):
+    cols = []
+    for j in range(3):
+        d = steps * (np.arange(3) == j)
+        diff = f(beta + d[0], gamma + d[1], z0 + d[2]) - f(beta - d[0], gamma - d[1], z0 - d[2])
+        cols.append(np.pi - np.mod(np.pi - diff, 2 * np.pi) if diff.shape[-1] == 4 else diff)
+    return np.stack(cols, -1) / (2 * steps)
+
+
+rows = []
+for modes in ("out", "in"):
+    fd = finite_difference(lambda *x: inverse_kinematics(*x, design, modes=modes).theta)
+    J = velocity_matrices(beta, gamma, z0, design, modes).J
+    rows.append({"J": f"package, all '{modes}'", "max |J − FD|": np.abs(J - fd).max(),
+                 "max |FD|": np.abs(fd).max()})
+fd_out = finite_difference(lambda *x: inverse_kinematics(*x, design).theta)
+rows.append({"J": "printed entries, printed layout",
+             "max |J − FD|": np.abs(J_printed - fd_out).max(),
+             "max |FD|": np.abs(fd_out).max()})
+rows.append({"J": "printed entries, G43 at (4,3)", "max |J − FD|": np.abs(J_fixed - fd_out).max(),
+             "max |FD|": np.abs(fd_out).max()})
+display(pd.DataFrame(rows))
+err = np.abs(J_printed - fd_out)
+display(Markdown(
+    f"The printed layout's error sits entirely in entry (4, 3): largest elsewhere "
+    f"{np.delete(err.reshape(len(err), -1), 11, axis=1).max():.1e}; there the printed J has 0 "
+    f"where ∂θ42/∂z0 ranges over {fd_out[:, 3, 2].min():.5f} … "
+    f"{fd_out[:, 3, 2].max():.5f} rad/mm."))
+
+# %% [markdown]
+# The tool tip D = P + R[0 0 H]ᵀ (eq 28) moves with ∂D/∂(β, γ, z0)
+# (`velocity.tool_tip_jacobian`), checked the same way:
+
+# %%
+fd_tip = finite_difference(lambda *x: tool_tip(design, *x))
+tip_error = np.abs(tool_tip_jacobian(beta, gamma, z0) - fd_tip).max()
+display(Markdown(f"max |∂D/∂x − FD| = {tip_error:.1e} "
+                 f"(mm/rad, mm/mm), max |∂D/∂x| = {np.abs(fd_tip).max():.1f}."))
+
+# %% [markdown]
+# ## 4.4 What the inputs are: absolute link angles, not joint rotations
+#
+# The paper's actuators are the middle revolutes of the four branches (§1).
+# Such a joint turns by the relative angle φ_i between its two links
+# (`inverse_kinematics(...).joint`), but eq 16 makes θ13, θ23, θ32, θ42 the
+# absolute angles of the distal links (θ13, θ23 measured in branch planes that
+# turn with the platform). Since the chord length r_i = 2l|cos(φ_i/2)| fixes φ_i,
+#
+# $$\dot\varphi_i = -\frac{c_i\cdot\partial c_i/\partial x}{l^2 \sin\varphi_i}\,\dot x,$$
+#
+# the chord c_i in place of the proximal link p_i of G. The difference is the
+# rate of the proximal link, σ_iθ̇_i − φ̇_i = ψ̇_proximal,i (tested). At one pose:
+
+# %%
+pose = (np.radians(8.0), np.radians(-12.0), 480.0)
+one = velocity_matrices(*pose, design)
+fd_joint = finite_difference(lambda *x: inverse_kinematics(*x, design).joint)
+display(Markdown(
+    f"Over the random poses, the actuated-joint Jacobian matches finite differences of "
+    f"`joint` to {np.abs(m.J_actuated - fd_joint).max():.1e}, and differs from J by up to "
+    f"{np.abs(m.J - m.J_actuated).max():.2f} (rad/rad or rad/mm)."))
+branches = pd.Index(["1 (θ13 / φ1)", "2 (θ23 / φ2)", "3 (θ32 / φ3)", "4 (θ42 / φ4)"],
+                    name="branch")
+pd.concat({"J (paper's inputs)": pd.DataFrame(one.J, columns=["β", "γ", "z0 [1/mm]"],
+                                             index=branches),
+           "J_actuated": pd.DataFrame(one.J_actuated, columns=["β", "γ", "z0 [1/mm]"],
+                                      index=branches)}, axis=1).round(5)
+
+# %% [markdown]
+# Along a sweep of β the β columns of the two Jacobians, side by side: they
+# agree nowhere in general. The difference matters for §5: the forward
+# singularity found there is one of the absolute angles only.
+
+# %%
+sweep = np.radians(np.linspace(-40, 40, 81))
+mm = velocity_matrices(sweep, np.radians(10.0), 400.0, design)
+fig = vplot.jacobian_comparison(sweep, mm.J, mm.J_actuated, np.radians(10.0), 400.0)
+
+# %% [markdown]
+# ## Command line
+#
+# `urr2rru jacobian BETA GAMMA Z0 --json` (degrees, mm) prints θ, T, G, J (columns
+# β [rad], γ [rad], z0 [mm]), the actuated-joint Jacobian and ∂D/∂x.
+#
+# ## Errata of §4
+
+# %%
+show_errata(["eq29-G-layout", "inputs-not-actuated-joints"])

@@ -1,0 +1,488 @@
+"""Singularity analysis (paper §5, eqs 31–35): inverse and forward singularities.
+
+Inverse singularity (|T| = 0). By :mod:`urr2rru.velocity`,
+T_ii = sigma_i s_i r_i q_i / 2 with r_i = |B_iA_i| and q_i = sqrt(4l^2 - r_i^2):
+T_ii = 0 exactly when branch i is fully stretched (r_i = 2l, the distal link
+along the chord, B_i, elbow and A_i collinear), or folded with A_i on B_i
+(r_i = 0, outside every pose of the paper's box). It is the boundary of the
+branch's reach: the *boundary singularity* of the paper. Solving T_ii = 0 for
+z0 symbolically gives the corrected eqs 31–34
+(:func:`inverse_singularity_conditions_symbolic`).
+
+Forward singularity. G is 4 x 3, so |G| (§5 (2)) is undefined. The platform can
+move with the four inputs locked exactly when rank G < 3; the measure used here
+is the smallest singular value of G made dimensionless,
+
+    G_n = G diag(1, 1, L) / (l L),   L = l (the link length),
+
+(rows of G in mm^2/rad, mm^2/rad, mm: the z0 column is multiplied by L, all
+entries divided by l L), and of J_n = J diag(1, 1, L) (J = T^-1 G: rad per rad
+and rad per (z0/L)). Since the product of the singular values is
+sqrt(det(G^T G)), the square root of the sum of the squared 3 x 3 minors
+(Cauchy–Binet), sigma_min = 0 is the proper form of "|G| = 0".
+
+Two input sets are checked: the paper's (absolute distal-link angles theta13 …,
+G of eq 29) and the physically actuated relative middle-joint angles
+(``G_actuated = c_i . dc_i/dx``). The box search is vectorized over whole
+z0-slabs of the grid; the 3 x 3 eigenproblem of G^T G is solved in closed form.
+
+Finding: for the paper's design (e2 = l) the paper's G has rank 2 on the whole
+surface z0 = sqrt(l^2 - e1^2) cos(beta) (:func:`parallelogram_height`), a finite
+self-motion with the four printed inputs locked; the actuated joints have no
+rank drop in the paper's box.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from . import printed as pr_velocity
+from .errors import InvalidPoseError
+from .geometry import PAPER_DESIGN, Design, branch_chords, check_pose
+from .position import DEFAULT_MODES, _check_modes
+from .velocity import BRANCH_SIGN
+
+__all__ = [
+    "inverse_singularity_conditions_symbolic",
+    "inverse_singularity_height",
+    "reach_ratio",
+    "stretched_height",
+    "singular_values_4x3",
+    "normalised_matrices",
+    "forward_measures",
+    "BoxSearch",
+    "search_box",
+    "refine_minimum",
+    "parallelogram_height",
+    "PAPER_BOX",
+    "paper_box_search",
+    "singular_poses",
+    "self_motion_surface",
+]
+
+PAPER_BOX = {"beta": tuple(np.radians(pr_velocity.SINGULARITY_BOX_PRINTED["beta_deg"])),
+             "gamma": tuple(np.radians(pr_velocity.SINGULARITY_BOX_PRINTED["gamma_deg"])),
+             "z0": pr_velocity.SINGULARITY_BOX_PRINTED["z0_mm"]}
+"""The box of §5 (2) in radians and millimetres."""
+
+
+# ---------------------------------------------------------------------------
+# Inverse singularities
+# ---------------------------------------------------------------------------
+
+@lru_cache(maxsize=None)
+def inverse_singularity_conditions_symbolic():
+    """T_ii = 0 solved for z0 (sympy): the corrected eqs 31–34, a list of 4 exprs.
+
+    Each T_ii of :func:`urr2rru.velocity.velocity_matrices_symbolic` is linear in
+    z0 (in a1, a2, a3, a4, c3, c4), so each condition has one solution
+    z0 = f_i(beta, gamma, theta_i).
+    """
+    import sympy as sp
+
+    from . import symbolic
+    from .velocity import velocity_matrices_symbolic
+    s = symbolic.symbols()
+    T, _ = velocity_matrices_symbolic()
+    out = []
+    for t in T:
+        sol = sp.solve(sp.expand_trig(t), s["z0"])
+        assert len(sol) == 1
+        out.append(sp.simplify(sol[0]))
+    return out
+
+
+@lru_cache(maxsize=None)
+def _condition_functions():
+    import sympy as sp
+
+    from . import symbolic
+    s = symbolic.symbols()
+    args = [s[n] for n in ("beta", "gamma", "theta13", "theta23", "theta32", "theta42", "e1",
+                           "e2")]
+    return sp.lambdify(args, inverse_singularity_conditions_symbolic(), "numpy")
+
+
+def inverse_singularity_height(theta, beta, gamma, design: Design = PAPER_DESIGN):
+    """The z0 at which T_ii = 0 for the given inputs and angles (corrected eqs 31–34).
+
+    ``theta`` (..., 4) [rad]; returns (..., 4) [mm] (inf/NaN where a condition
+    has no finite solution, e.g. 1 + tan(beta) tan(theta42) = 0).
+    """
+    theta = np.asarray(theta, float)
+    beta, gamma = np.broadcast_arrays(np.asarray(beta, float), np.asarray(gamma, float))
+    f = _condition_functions()
+    with np.errstate(divide="ignore", invalid="ignore"):
+        vals = f(beta, gamma, *(theta[..., i] for i in range(4)), design.e1, design.e2)
+    shape = np.broadcast_shapes(beta.shape, theta.shape[:-1])
+    return np.stack([np.broadcast_to(np.asarray(v, float), shape) for v in vals], -1)
+
+
+def reach_ratio(beta, gamma, z0, design: Design = PAPER_DESIGN):
+    """r_i / (2l) of each branch, (..., 4): > 1 unreachable, = 1 inverse singular."""
+    beta, gamma, z0 = check_pose(beta, gamma, z0)
+    c = branch_chords(design, beta, gamma, z0)
+    return np.hypot(c[..., 0], c[..., 1]) / (2 * design.l)
+
+
+def stretched_height(beta, gamma, branch, design: Design = PAPER_DESIGN):
+    """z0 [mm] at which branch ``branch`` (1..4) is fully stretched, r = 2l (T_ii = 0).
+
+    The chord is affine in z0 at fixed (beta, gamma): (h, v) = (h0 + h1 z0,
+    v0 + v1 z0), so r = 2l is a quadratic in z0; the larger root is returned
+    (the lower boundary of the branch's reach), NaN where it is not positive.
+    """
+    if branch not in (1, 2, 3, 4):
+        raise ValueError(f"branch must be 1..4, got {branch!r}")
+    beta, gamma = np.broadcast_arrays(np.asarray(beta, float), np.asarray(gamma, float))
+    check_pose(beta, gamma, 1.0)
+    c0 = branch_chords(design, beta, gamma, np.zeros_like(beta))[..., branch - 1, :]
+    c1 = branch_chords(design, beta, gamma, np.ones_like(beta))[..., branch - 1, :] - c0
+    a = (c1 ** 2).sum(-1)
+    b = 2 * (c0 * c1).sum(-1)
+    c = (c0 ** 2).sum(-1) - 4 * design.l ** 2
+    disc = b * b - 4 * a * c
+    with np.errstate(invalid="ignore"):
+        z = (-b + np.sqrt(disc)) / (2 * a)
+    return np.where((disc >= 0) & (z > 0), z, np.nan)
+
+
+# ---------------------------------------------------------------------------
+# Forward singularities
+# ---------------------------------------------------------------------------
+
+def _symmetric_eigenvalues_3(A):
+    """Eigenvalues (descending) of symmetric 3x3 matrices (..., 3, 3), closed form
+    (trigonometric solution of the characteristic cubic)."""
+    return _eigenvalues_from_entries(A[..., 0, 0], A[..., 0, 1], A[..., 0, 2], A[..., 1, 1],
+                                     A[..., 1, 2], A[..., 2, 2])
+
+
+def _eigenvalues_from_entries(a00, a01, a02, a11, a12, a22):
+    """:func:`_symmetric_eigenvalues_3` from the six distinct entries, (..., 3)."""
+    q = (a00 + a11 + a22) / 3.0
+    p1 = a01 * a01 + a02 * a02 + a12 * a12
+    b00, b11, b22 = a00 - q, a11 - q, a22 - q
+    p = np.sqrt((b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * p1) / 6.0)
+    safe = np.where(p > 0, p, 1.0)
+    det = (b00 * (b11 * b22 - a12 * a12) - a01 * (a01 * b22 - a12 * a02)
+           + a02 * (a01 * a12 - b11 * a02))
+    r = np.clip(det / (2.0 * safe ** 3), -1.0, 1.0)
+    phi = np.arccos(r) / 3.0
+    l1 = q + 2.0 * p * np.cos(phi)
+    l3 = q + 2.0 * p * np.cos(phi + 2.0 * np.pi / 3.0)
+    l2 = 3.0 * q - l1 - l3
+    return np.stack([l1, l2, l3], -1)
+
+
+def singular_values_4x3(M):
+    """Singular values (descending) of 4x3 matrices (..., 4, 3), vectorized.
+
+    From the eigenvalues of the Gram matrix M^T M in closed form; the smallest is
+    accurate to about 1e-8 of the largest (enough to locate rank drops; tested
+    against numpy.linalg.svd). NaN rows give NaN.
+    """
+    M = np.asarray(M, float)
+    gram = np.einsum("...ki,...kj->...ij", M, M)
+    lam = _symmetric_eigenvalues_3(gram)
+    return np.sqrt(np.maximum(lam, 0.0))
+
+
+def normalised_matrices(T, G, G_actuated, design: Design = PAPER_DESIGN, length=None):
+    """Dimensionless G_n, J_n of the paper's inputs and of the actuated joints.
+
+    G_n = G diag(1, 1, L)/(l L) and J_n = T^-1 G diag(1, 1, L), L = ``length``
+    (default l); for the actuated joints T_act = -l^2 sin(phi) is used, the same
+    |T| as the paper's (see :mod:`urr2rru.velocity`). Returns a dict of (..., 4, 3).
+    """
+    L = design.l if length is None else float(length)
+    scale = np.array([1.0, 1.0, L])
+    Gn = G * scale / (design.l * L)
+    Gan = G_actuated * scale / (design.l * L)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        Jn = G * scale / T[..., None]
+        Jan = G_actuated * scale / (BRANCH_SIGN * T)[..., None]
+    return {"G_paper": Gn, "G_actuated": Gan, "J_paper": Jn, "J_actuated": Jan}
+
+
+def _slab(beta, gamma, z0, design, signs):
+    """Normalised measures on one block of poses (no validation), component-wise.
+
+    The same quantities as :func:`normalised_matrices` + :func:`singular_values_4x3`
+    (tested), written out per branch without stacking (..., 4, 3) arrays: per pose
+    it forms the four 3 x 3 Gram matrices and solves them in closed form.
+    """
+    beta, gamma, z0 = np.broadcast_arrays(beta, gamma, z0)
+    l, e1, e2 = design.l, design.e1, design.e2
+    cb, sb, cg, sg = np.cos(beta), np.sin(beta), np.cos(gamma), np.sin(gamma)
+    sec = 1.0 / cb
+    w, tb = z0 * sec, sb * sec
+    dwdb = w * tb
+    h12 = e2 - e1 * cg
+    x0 = z0 * tb
+    dh3b = e1 * sb + z0 * sec * sec
+    zero = 0.0
+    branches = (
+        (h12, w - e1 * sg, (zero, e1 * sg, zero), (dwdb, -e1 * cg, sec)),
+        (h12, w + e1 * sg, (zero, e1 * sg, zero), (dwdb, e1 * cg, sec)),
+        (e2 - e1 * cb + x0, z0 + e1 * sb, (dh3b, zero, tb), (e1 * cb, zero, 1.0)),
+        (e2 - e1 * cb - x0, z0 - e1 * sb, (dh3b - 2 * z0 * sec * sec, zero, -tb),
+         (-e1 * cb, zero, 1.0)),
+    )
+    scale = (1.0 / l ** 2, 1.0 / l ** 2, 1.0 / l)  # G diag(1, 1, l) / l^2
+    keys = ("G_paper", "G_actuated", "J_paper", "J_actuated")
+    gram = {k: [0.0] * 6 for k in keys}
+    pairs = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
+    reach = None
+    for i, (h, v, dh, dv) in enumerate(branches):
+        r = np.hypot(h, v)
+        reach = r if reach is None else np.maximum(reach, r)
+        q = np.sqrt(np.maximum(4.0 * l * l - r * r, 0.0))
+        k = signs[i] * q / r
+        ph, pv = 0.5 * (h - k * v), 0.5 * (v + k * h)
+        T = BRANCH_SIGN[i] * signs[i] * r * q / 2.0
+        inv_t = 1.0 / T
+        inv_ta = BRANCH_SIGN[i] * inv_t
+        rows = {}
+        rows["G_paper"] = [(ph * dh[c] + pv * dv[c]) * scale[c] for c in range(3)]
+        rows["G_actuated"] = [(h * dh[c] + v * dv[c]) * scale[c] for c in range(3)]
+        rows["J_paper"] = [x * (l * l * inv_t) for x in rows["G_paper"]]
+        rows["J_actuated"] = [x * (l * l * inv_ta) for x in rows["G_actuated"]]
+        for key in keys:
+            row = rows[key]
+            acc = gram[key]
+            for n, (a, b) in enumerate(pairs):
+                acc[n] = acc[n] + row[a] * row[b]
+    ok = reach <= 2.0 * l
+    out = {"reach": reach / (2.0 * l), "reachable": ok}
+    for key in keys:
+        with np.errstate(invalid="ignore", divide="ignore"):
+            lam = _eigenvalues_from_entries(*gram[key])
+        sig = np.sqrt(np.maximum(lam, 0.0))
+        out[key] = np.where(ok[..., None], sig, np.nan)
+    return out
+
+
+def forward_measures(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES):
+    """Singular values of G_n and J_n (paper's inputs and actuated joints) at poses.
+
+    Returns a dict: 'G_paper', 'G_actuated', 'J_paper', 'J_actuated' (..., 3)
+    singular values, descending (NaN where some branch cannot reach); 'reach'
+    (...,) the largest r_i/2l; 'reachable' (...,) bool. Rank G < 3 (forward
+    singularity) where sigma_min = 0.
+    """
+    modes = _check_modes(modes)
+    beta, gamma, z0 = check_pose(beta, gamma, z0)
+    signs = np.array([1.0 if m == "out" else -1.0 for m in modes])
+    return _slab(beta, gamma, z0, design, signs)
+
+
+@dataclass(frozen=True)
+class BoxSearch:
+    """Result of :func:`search_box` on a (n_beta, n_gamma, n_z0) grid.
+
+    Attributes
+    ----------
+    beta, gamma : grid axes [rad]; z0 : grid axis [mm].
+    reachable : bool grid, every branch reaches (r_i <= 2l).
+    reach : largest r_i / 2l on the grid (1 = inverse singular).
+    sigma : dict of grids of the smallest singular value of 'G_paper',
+        'G_actuated', 'J_paper', 'J_actuated' (NaN where unreachable).
+    sigma_max : dict of grids of the largest singular value (same keys).
+    modes : the assembly modes used.
+    """
+
+    beta: np.ndarray
+    gamma: np.ndarray
+    z0: np.ndarray
+    reachable: np.ndarray
+    reach: np.ndarray
+    sigma: dict
+    sigma_max: dict
+    modes: tuple
+
+    def condition(self, key):
+        """Grid of the condition number sigma_max / sigma_min of ``key``."""
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return self.sigma_max[key] / self.sigma[key]
+
+    @property
+    def size(self):
+        """Number of grid poses."""
+        return self.reachable.size
+
+    @property
+    def reachable_share(self):
+        """Fraction of the grid poses that every branch reaches."""
+        return float(self.reachable.mean())
+
+    def minimum(self, key):
+        """(value, (beta [rad], gamma [rad], z0 [mm])) of the smallest sigma[key]."""
+        grid = self.sigma[key]
+        k = np.unravel_index(np.nanargmin(grid), grid.shape)
+        return float(grid[k]), (float(self.beta[k[0]]), float(self.gamma[k[1]]),
+                                float(self.z0[k[2]]))
+
+    def summary(self):
+        """JSON-ready summary in degrees and millimetres."""
+        out = {
+            "box": {"beta_deg": [float(np.degrees(self.beta[0])),
+                                 float(np.degrees(self.beta[-1]))],
+                    "gamma_deg": [float(np.degrees(self.gamma[0])),
+                                  float(np.degrees(self.gamma[-1]))],
+                    "z0_mm": [float(self.z0[0]), float(self.z0[-1])]},
+            "grid": {"beta_step_deg": float(np.degrees(self.beta[1] - self.beta[0])),
+                     "gamma_step_deg": float(np.degrees(self.gamma[1] - self.gamma[0])),
+                     "z0_step_mm": float(self.z0[1] - self.z0[0]),
+                     "shape": list(self.reachable.shape), "poses": int(self.size)},
+            "modes": list(self.modes),
+            "reachable_poses": int(self.reachable.sum()),
+            "reachable_share": self.reachable_share,
+            "measures": {},
+        }
+        for key in ("G_paper", "G_actuated", "J_paper", "J_actuated"):
+            value, (b, g, z) = self.minimum(key)
+            out["measures"][key] = {"sigma_min": value, "at": {
+                "beta_deg": float(np.degrees(b)), "gamma_deg": float(np.degrees(g)),
+                "z0_mm": z}, "condition_max": float(np.nanmax(self.condition(key))),
+                "condition_median": float(np.nanmedian(self.condition(key)))}
+        return out
+
+
+def _axis(lo, hi, step):
+    n = int(round((hi - lo) / step))
+    if n < 1 or not np.isclose(lo + n * step, hi, rtol=0, atol=1e-9 * max(1.0, abs(hi))):
+        raise InvalidPoseError(f"grid: ({lo}, {hi}) is not a whole number of steps {step}")
+    return lo + step * np.arange(n + 1)
+
+
+def search_box(design: Design = PAPER_DESIGN, box=None, step=(np.radians(1.0),
+               np.radians(1.0), 2.0), modes=DEFAULT_MODES, slab=16, threads=2):
+    """Search a (beta, gamma, z0) box on a regular grid for forward singularities.
+
+    ``box`` maps 'beta', 'gamma' [rad] and 'z0' [mm] to (low, high) (default: the
+    paper's, :data:`PAPER_BOX`); ``step`` the grid steps (default 1 deg x 1 deg x
+    2 mm, 2 050 401 poses). Vectorized per slab of ``slab`` z0 values, on
+    ``threads`` threads. Returns
+    :class:`BoxSearch`.
+    """
+    modes = _check_modes(modes)
+    box = dict(PAPER_BOX if box is None else box)
+    b_axis = _axis(*box["beta"], step[0])
+    g_axis = _axis(*box["gamma"], step[1])
+    z_axis = _axis(*box["z0"], step[2])
+    check_pose(b_axis[[0, -1]], g_axis[[0, -1]], z_axis[[0, -1]])
+    signs = np.array([1.0 if m == "out" else -1.0 for m in modes])
+    shape = (b_axis.size, g_axis.size, z_axis.size)
+    keys = ("G_paper", "G_actuated", "J_paper", "J_actuated")
+    sigma = {k: np.empty(shape) for k in keys}
+    sigma_max = {k: np.empty(shape) for k in keys}
+    reach = np.empty(shape)
+    reachable = np.empty(shape, bool)
+    B, Gm = np.meshgrid(b_axis, g_axis, indexing="ij")
+
+    def work(starts):
+        for s in starts:
+            z = z_axis[s:s + slab]
+            with np.errstate(invalid="ignore", divide="ignore"):
+                res = _slab(B[..., None], Gm[..., None], z[None, None, :], design, signs)
+            for k in keys:
+                sigma[k][:, :, s:s + slab] = res[k][..., -1]
+                sigma_max[k][:, :, s:s + slab] = res[k][..., 0]
+            reach[:, :, s:s + slab] = res["reach"]
+            reachable[:, :, s:s + slab] = res["reachable"]
+
+    starts = list(range(0, z_axis.size, slab))
+    if threads > 1 and len(starts) > 1:  # numpy releases the GIL in its loops
+        from concurrent.futures import ThreadPoolExecutor
+        with ThreadPoolExecutor(threads) as pool:
+            list(pool.map(work, [starts[i::threads] for i in range(threads)]))
+    else:
+        work(starts)
+    return BoxSearch(b_axis, g_axis, z_axis, reachable, reach, sigma, sigma_max, modes)
+
+
+def refine_minimum(key, start, design: Design = PAPER_DESIGN, box=None, modes=DEFAULT_MODES):
+    """Minimise sigma_min[key] locally from ``start`` (beta, gamma, z0) within the box,
+    over reachable poses (scipy, bounded). Returns (value, (beta, gamma, z0))."""
+    from scipy.optimize import minimize
+    box = dict(PAPER_BOX if box is None else box)
+    scale = np.array([1.0, 1.0, design.l])
+
+    def f(y):
+        b, g, z = y * scale
+        m = forward_measures(b, g, z, design, modes)
+        v = m[key][..., -1]
+        return float(v) if np.isfinite(v) else 1e3
+
+    bounds = [box["beta"], box["gamma"], (box["z0"][0] / design.l, box["z0"][1] / design.l)]
+    res = minimize(f, np.asarray(start) / scale, method="Nelder-Mead", bounds=bounds,
+                   options={"xatol": 1e-9, "fatol": 1e-12, "maxiter": 4000})
+    return float(res.fun), tuple(float(v) for v in res.x * scale)
+
+
+
+def parallelogram_height(design: Design = PAPER_DESIGN):
+    """w* = sqrt(l^2 - e1^2): the forward-singular height of the paper's inputs [mm].
+
+    When e2 = l (the paper's design: 400 = 400), at w = z0 sec(beta) = w* the
+    platform joints A3, A4 lie at distance l from O, and with the distal links
+    of branches 3, 4 horizontal (theta32 = theta42 = 0, elbows out) the
+    quadrilaterals O-B3-E3-A3 and O-B4-E4-A4 are rhombi of side l. Rotating the
+    platform about the Y axis through O then translates the distal links
+    (their direction E_iA_i = O - B_i stays fixed) and leaves the chords of
+    branches 1, 2 unchanged in their turning planes: a finite self-motion
+    (beta free, z0 = w* cos(beta), gamma fixed) with all four of the paper's
+    inputs locked. Its direction (1, 0, -z0 tan(beta)) spans the null space of
+    G (eq 29): rank G = 2 on the whole surface z0 = w* cos(beta). The relative
+    (actuated) joint angles of branches 3, 4 change along it, so it is no
+    singularity of the actuated joints. Raises InvalidDesignError unless e2 = l.
+    """
+    from .errors import InvalidDesignError
+    if not np.isclose(design.e2, design.l, rtol=1e-12):
+        raise InvalidDesignError(
+            f"design: the parallelogram self-motion needs e2 = l, got e2 = {design.e2:g}, "
+            f"l = {design.l:g} mm")
+    if design.e1 >= design.l:
+        raise InvalidDesignError("design: the parallelogram self-motion needs e1 < l")
+    return float(np.sqrt(design.l ** 2 - design.e1 ** 2))
+
+
+def self_motion_surface(design: Design = PAPER_DESIGN, box=None, step=np.radians(1.0)):
+    """Grid poses of the surface z0 = w* cos(beta) (:func:`parallelogram_height`) inside
+    the box: arrays beta, gamma [rad], z0 [mm] of shape (n,) (1-degree grid in beta, gamma)."""
+    box = dict(PAPER_BOX if box is None else box)
+    w = parallelogram_height(design)
+    B, Gm = np.meshgrid(_axis(*box["beta"], step), _axis(*box["gamma"], step), indexing="ij")
+    Z = w * np.cos(B)
+    keep = (Z >= box["z0"][0]) & (Z <= box["z0"][1])
+    return B[keep], Gm[keep], Z[keep]
+
+
+@lru_cache(maxsize=4)
+def paper_box_search(modes=DEFAULT_MODES):
+    """:func:`search_box` on the paper's box and the benchmark grid (1 deg x 1 deg x
+    2 mm) for the paper's design, computed once per process (about 5 s)."""
+    return search_box(PAPER_DESIGN, modes=tuple(modes))
+
+
+def singular_poses(design: Design = PAPER_DESIGN, angle=0.6):
+    """One computed inverse-singular configuration per branch, (4, 3) (beta, gamma, z0).
+
+    Branch i is made the longest one by tilting the platform towards it (branch 1:
+    gamma = -angle, 2: gamma = +angle, 3: beta = +angle, 4: beta = -angle, the
+    other angle 0), and z0 = :func:`stretched_height` of that branch: branch i is
+    fully stretched (T_ii = 0) while every other branch still reaches.
+    """
+    tilt = [(0.0, -angle), (0.0, angle), (angle, 0.0), (-angle, 0.0)]
+    out = []
+    for i, (b, g) in enumerate(tilt):
+        z = float(stretched_height(b, g, i + 1, design))
+        reach = reach_ratio(b, g, z, design)
+        if not (np.isfinite(z) and np.all(np.delete(reach, i) < 1.0)):
+            raise InvalidPoseError(f"branch {i + 1} is not the first to stretch at tilt {angle}")
+        out.append((b, g, z))
+    return np.array(out)

@@ -1,0 +1,223 @@
+"""Singularity analysis (§5): inverse conditions, forward measures, the box search.
+
+Independent checks: distances of the points from geometry.platform_points (not the
+chords), numpy's SVD, the inverse kinematics along a finite motion, sympy.
+"""
+
+import argparse
+import itertools
+
+import numpy as np
+import pytest
+
+from urr2rru import printed as pv
+from urr2rru._cli_velocity import register
+from urr2rru._errata_velocity import entries
+from urr2rru.errata import WHERE_PATTERN
+from urr2rru.errors import InvalidDesignError, InvalidPoseError
+from urr2rru.geometry import PAPER_DESIGN as D
+from urr2rru.geometry import Design, base_points, platform_points
+from urr2rru.position import inverse_kinematics
+from urr2rru.singularity import (PAPER_BOX, forward_measures, inverse_singularity_height,
+                                 normalised_matrices, parallelogram_height, reach_ratio,
+                                 search_box, self_motion_surface, singular_poses,
+                                 singular_values_4x3, stretched_height)
+from urr2rru.velocity import velocity_matrices
+
+from _helpers import random_poses
+
+
+def distances(b, g, z, design=D):
+    return np.linalg.norm(platform_points(design, b, g, z) - base_points(design), axis=-1)
+
+
+def singular_inputs():
+    poses = singular_poses(D)
+    theta = np.array([inverse_kinematics(*p, D).theta for p in poses])
+    return poses, theta
+
+
+def test_T_vanishes_exactly_when_a_branch_is_stretched(rng):
+    poses, theta = singular_inputs()
+    for i, (b, g, z) in enumerate(poses):
+        assert distances(b, g, z)[i] == pytest.approx(2 * D.l, rel=1e-12)
+        m = velocity_matrices(b, g, z)
+        assert abs(m.T[i]) < 1e-5 * D.l ** 2
+        assert np.all(np.abs(np.delete(m.T, i)) > 1e-2 * D.l ** 2)
+        # the distal link lies along the chord: elbow on the segment B_i A_i, at its middle
+        sol = inverse_kinematics(b, g, z)
+        mid = 0.5 * (base_points(D)[i] + sol.platform[i])
+        np.testing.assert_allclose(sol.elbows[i], mid, atol=1e-3)
+    # and T_ii = -sigma_i l^2 sin(phi_i) at random poses (phi = actuated joint angle)
+    b, g, z = random_poses(rng, 50)
+    m = velocity_matrices(b, g, z)
+    sigma = np.array([1.0, -1.0, 1.0, 1.0])
+    np.testing.assert_allclose(m.T, -sigma * D.l ** 2 * np.sin(m.joint), rtol=1e-9)
+
+
+def _check_condition(i):
+    poses, theta = singular_inputs()
+    b, g, z = poses[i]
+    derived = inverse_singularity_height(theta[i], b, g, D)[i]
+    printed = pv.inverse_singularity_printed(theta[i], b, g)[i]
+    # at r = 2l the IK angle comes from arccos(r/2l) near 1: error ~ sqrt(eps) rad
+    assert derived == pytest.approx(z, rel=2e-6)
+    return printed, z, b
+
+
+def test_eq31_missing_term():
+    printed, z, _ = _check_condition(0)
+    assert abs(printed - z) > 1.0
+
+
+def test_eq32_missing_term():
+    printed, z, _ = _check_condition(1)
+    assert abs(printed - z) > 1.0
+
+
+def test_eq33_cos_gamma():
+    printed, z, _ = _check_condition(2)
+    assert abs(printed - z) > 1.0
+    # at gamma = beta the printed cγ is harmless: the error is exactly cγ for cβ
+    b = 0.3
+    z2 = float(stretched_height(b, b, 3))
+    th = inverse_kinematics(b, b, z2, on_unreachable="nan").theta
+    assert pv.inverse_singularity_printed(th, b, b)[2] == pytest.approx(z2, rel=2e-6)
+
+
+def test_eq34_x0_and_sign():
+    printed, z, b = _check_condition(3)
+    assert abs(printed - z) > 1.0
+    assert abs(printed - z * np.tan(b)) > 1.0  # nor is it x0
+
+
+def test_eq35_excludes_no_singular_pose():
+    """Eq 35 repeats eqs 31-34 (erratum eq35-singular-loci of the workspace chapter)."""
+    poses, theta = singular_inputs()
+    rhs = np.array([pv.inverse_singularity_eq35_printed(theta[i], *poses[i, :2])[i]
+                    for i in range(4)])
+    assert np.all(np.abs(rhs - poses[:, 2]) > 1.0)  # no singular pose is excluded
+    corrected = np.array([inverse_singularity_height(theta[i], *poses[i, :2], D)[i]
+                          for i in range(4)])
+    np.testing.assert_allclose(corrected, poses[:, 2], rtol=2e-6)
+
+
+def test_stretched_height_is_on_the_reach_boundary(rng):
+    b, g = rng.uniform(-0.6, 0.6, (2, 40))
+    for i in range(4):
+        z = stretched_height(b, g, i + 1)
+        ok = np.isfinite(z)
+        assert ok.mean() > 0.9
+        np.testing.assert_allclose(distances(b[ok], g[ok], z[ok])[:, i], 2 * D.l, rtol=1e-10)
+        assert np.all(distances(b[ok], g[ok], z[ok] + 1.0)[:, i] > 2 * D.l)  # beyond: unreachable
+    with pytest.raises(ValueError):
+        stretched_height(0.0, 0.0, 5)
+
+
+def test_singular_values_match_numpy_svd(rng):
+    M = rng.normal(size=(500, 4, 3)) * rng.uniform(0.1, 10, (500, 1, 1))
+    np.testing.assert_allclose(singular_values_4x3(M), np.linalg.svd(M, compute_uv=False),
+                               rtol=1e-10, atol=1e-12 * np.abs(M).max())
+    rank2 = M.copy()
+    rank2[:, :, 2] = rank2[:, :, 0] + 2 * rank2[:, :, 1]
+    assert np.all(singular_values_4x3(rank2)[:, -1] < 1e-6 * np.abs(rank2).max())
+
+
+def test_G_determinant_undefined(rng):
+    b, g, z = random_poses(rng, 20)
+    G = pv.G_matrix_printed(velocity_matrices(b, g, z).theta, b, g, z)
+    with pytest.raises(np.linalg.LinAlgError):
+        np.linalg.det(G)  # the printed criterion |G| cannot be evaluated
+    # its proper form: prod of singular values = sqrt(sum of squared 3x3 minors)
+    G = velocity_matrices(b, g, z).G
+    minors = np.stack([np.linalg.det(G[:, list(rows)]) for rows in
+                       itertools.combinations(range(4), 3)], -1)
+    np.testing.assert_allclose(np.prod(np.linalg.svd(G, compute_uv=False), -1),
+                               np.sqrt((minors ** 2).sum(-1)), rtol=1e-8)
+
+
+def test_no_forward_singularity_claim():
+    # the self-motion: beta sweeps, every printed input stays fixed, the actuated joints move
+    w = parallelogram_height(D)
+    b = np.radians(np.linspace(-35, 35, 15))
+    for g in (0.0, 0.4, -0.7):
+        sol = inverse_kinematics(b, g, w * np.cos(b))
+        assert np.ptp(sol.theta, axis=0).max() < 1e-9
+        assert np.ptp(sol.joint[:, 2:], axis=0).min() > 1.0
+        G = velocity_matrices(b, g, w * np.cos(b)).G
+        s = np.linalg.svd(G, compute_uv=False)
+        assert np.all(s[:, -1] < 1e-10 * s[:, 0])  # rank 2
+    bb, gg, zz = self_motion_surface(D)
+    assert zz.size > 1000 and np.all(reach_ratio(bb, gg, zz).max(-1) < 1)  # inside the box
+    # the coincidence e2 = l: with e2 = 380 mm the same surface is regular
+    other = Design(e2=380.0)
+    s = np.linalg.svd(velocity_matrices(b, 0.3, w * np.cos(b), other).G, compute_uv=False)
+    assert np.all(s[:, -1] > 1e-4 * s[:, 0])
+    with pytest.raises(InvalidDesignError):
+        parallelogram_height(other)
+    # the actuated joints: no rank drop anywhere in the reachable box (coarse grid)
+    res = search_box(step=(np.radians(5.0), np.radians(5.0), 10.0))
+    assert np.nanmin(res.sigma["G_actuated"]) > 0.1
+    assert np.nanmin(res.sigma["G_paper"]) < 0.05 * np.nanmedian(res.sigma["G_paper"])
+
+
+def test_abstract_singularity_type():
+    poses, _ = singular_inputs()
+    lo, hi = PAPER_BOX["z0"]
+    for i, (b, g, z) in enumerate(poses):  # inverse singularities inside the box
+        assert lo <= z <= hi and abs(b) <= PAPER_BOX["beta"][1] and abs(g) <= PAPER_BOX["gamma"][1]
+        assert abs(velocity_matrices(b, g, z).T[i]) < 1e-5 * D.l ** 2
+    w = parallelogram_height(D)  # and forward ones (of the paper's inputs)
+    s = np.linalg.svd(velocity_matrices(0.2, 0.1, w * np.cos(0.2)).G, compute_uv=False)
+    assert s[-1] < 1e-10 * s[0]
+
+
+def test_search_box_matches_pointwise():
+    box = {"beta": (-0.2, 0.2), "gamma": (-0.3, 0.3), "z0": (500.0, 700.0)}
+    res = search_box(box=box, step=(0.1, 0.15, 50.0))
+    B, G, Z = np.meshgrid(res.beta, res.gamma, res.z0, indexing="ij")
+    reach = distances(B, G, Z).max(-1) <= 2 * D.l
+    np.testing.assert_array_equal(res.reachable, reach)
+    assert 0 < reach.mean() < 1
+    m = velocity_matrices(B, G, Z, on_unreachable="nan")
+    mats = normalised_matrices(m.T, m.G, m.G_actuated)
+    for key in ("G_paper", "G_actuated", "J_paper", "J_actuated"):
+        ref = np.full(B.shape, np.nan)
+        ref[reach] = np.linalg.svd(mats[key][reach], compute_uv=False)[:, -1]
+        np.testing.assert_allclose(res.sigma[key], ref, rtol=1e-6, atol=1e-9)
+        big = np.full(B.shape, np.nan)
+        big[reach] = np.linalg.svd(mats[key][reach], compute_uv=False)[:, 0]
+        np.testing.assert_allclose(res.condition(key), big / ref, rtol=1e-5)
+    value, (b, g, z) = res.minimum("G_paper")
+    assert value == pytest.approx(forward_measures(b, g, z)["G_paper"][-1], rel=1e-9)
+    summary = res.summary()
+    assert summary["grid"]["poses"] == B.size
+    assert summary["reachable_share"] == pytest.approx(reach.mean())
+    with pytest.raises(InvalidPoseError):
+        search_box(box=box, step=(0.07, 0.15, 50.0))  # not a whole number of steps
+
+
+def test_cli_singularity_json():
+    p = argparse.ArgumentParser()
+    sub = p.add_subparsers(dest="command", required=True)
+    register(sub, argparse.ArgumentParser)
+    args = p.parse_args(["singularity", "--step-deg", "10", "--step-mm", "50", "--json"])
+    out = args.handler(args)
+    assert out["grid"]["shape"] == [11, 11, 9]
+    assert 0 < out["reachable_share"] < 1
+    assert set(out["measures"]) == {"G_paper", "G_actuated", "J_paper", "J_actuated"}
+    args = p.parse_args(["singularity", "--step-deg", "-1"])
+    with pytest.raises(ValueError):
+        args.handler(args)
+
+
+def test_errata_entries_are_well_formed():
+    es = entries()
+    ids = [e.id for e in es]
+    assert len(ids) == len(set(ids))
+    import pathlib
+    here = pathlib.Path(__file__).parent
+    for e in es:
+        assert WHERE_PATTERN.match(e.where), e.where
+        file, name = e.test.split("::")
+        assert f"def {name}(" in (here.parent / file).read_text(), e.test
