@@ -269,12 +269,13 @@ def _input_angles_block(b, g, z, out, design, signs, buffers):
 
 
 def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES,
-                 chunk=65536, threads=2):
+                 chunk=65536, threads=None):
     """The four input angles [theta13, theta23, theta32, theta42] only (eq 20), fast.
 
     The same values as ``inverse_kinematics(...).theta`` (tested to 1e-12 rad),
     computed block by block into preallocated buffers, on ``threads`` threads for
-    large batches (numpy releases the GIL in its loops). For batch work such
+    large batches (numpy releases the GIL in its loops; default
+    :func:`urr2rru._threads.default_threads`). For batch work such
     as grids and benchmarks; invalid or unreachable poses raise the same
     errors as :func:`inverse_kinematics`. Returns shape (..., 4).
     """
@@ -296,6 +297,9 @@ def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_M
                                        out[:, s:s + chunk], design, signs, buffers)
                    for s in part)
 
+    if threads is None:
+        from ._threads import default_threads
+        threads = default_threads()
     if threads > 1 and b.size >= 2 * chunk:
         from concurrent.futures import ThreadPoolExecutor
         with ThreadPoolExecutor(threads) as pool:

@@ -360,7 +360,7 @@ def _axis(lo, hi, step):
 
 
 def search_box(design: Design = PAPER_DESIGN, box=None, step=(np.radians(1.0),
-               np.radians(1.0), 2.0), modes=DEFAULT_MODES, slab=16, threads=2):
+               np.radians(1.0), 2.0), modes=DEFAULT_MODES, slab=16, threads=None):
     """Search a (beta, gamma, z0) box on a regular grid for forward singularities.
 
     ``box`` maps 'beta', 'gamma' [rad] and 'z0' [mm] to (low, high) (default: the
@@ -396,6 +396,9 @@ def search_box(design: Design = PAPER_DESIGN, box=None, step=(np.radians(1.0),
             reachable[:, :, s:s + slab] = res["reachable"]
 
     starts = list(range(0, z_axis.size, slab))
+    if threads is None:
+        from ._threads import default_threads
+        threads = default_threads()
     if threads > 1 and len(starts) > 1:  # numpy releases the GIL in its loops
         from concurrent.futures import ThreadPoolExecutor
         with ThreadPoolExecutor(threads) as pool:
