@@ -204,10 +204,12 @@ def _cos_sin_half_tangent(x, c, s, t, u):
 
 
 def _block_is_valid(b, g, z):
-    """Cheap check of a block: finite, |beta|, |gamma| < pi/2, z0 > 0 (reductions only)."""
-    total = b.sum() + g.sum() + z.sum()
-    return bool(np.isfinite(total) and max(b.max(), -b.min(), g.max(), -g.min()) < np.pi / 2
-                and z.min() > 0)
+    """Cheap check of a block (reductions only): |beta|, |gamma| < pi/2 and z0 > 0.
+
+    NaN propagates through the reductions (the check fails); a non-finite z0 that
+    passes is caught later by the reach check of the kernel."""
+    extreme = np.array([b.max(), -b.min(), g.max(), -g.min()])
+    return bool(np.max(extreme) < np.pi / 2 and z.min() > 0)
 
 
 def _input_angles_block(b, g, z, out, design, signs, buffers):
@@ -230,29 +232,33 @@ def _input_angles_block(b, g, z, out, design, signs, buffers):
     np.divide(z, cb, out=w)   # w = z0 sec(beta)
     np.multiply(w, sb, out=x0)  # x0 = z0 tan(beta)
     for i in range(4):
-        # chords of geometry.branch_chords: (h, v) of branch i
-        if i < 2:
+        # chords of geometry.branch_chords: (h, v) of branch i (branches 1, 2 share h)
+        if i == 0:
             np.multiply(cg, -e1, out=h)
             h += e2
+        elif i == 2:
+            np.multiply(cb, -e1, out=h)
+            h += e2
+            h += x0
+        elif i == 3:
+            x0 *= 2.0
+            h -= x0                  # e2 - e1 cos(beta) - x0
+        if i < 2:
             np.multiply(sg, e1 if i == 1 else -e1, out=v)
             v += w
         else:
-            np.multiply(cb, -e1, out=h)
-            h += e2
-            if i == 2:
-                h += x0
-            else:
-                h -= x0
             np.multiply(sb, e1 if i == 2 else -e1, out=v)
             v += z
         np.multiply(h, h, out=r)
         np.multiply(v, v, out=t)
         r += t                       # r = |B_iA_i|^2
-        if r.max() > L2 * (1 + 1e-12) or r.min() <= 0:
-            return False
         np.divide(L2, r, out=k)
-        k -= 1.0
-        np.maximum(k, 0.0, out=k)
+        k -= 1.0                     # (4l^2 - r^2) / r^2; < 0 unreachable, inf if r = 0
+        low, high = k.min(), k.max()
+        if not (high < np.inf) or low < -1e-12:
+            return False
+        if low < 0:                  # round-off at full stretch
+            np.maximum(k, 0.0, out=k)
         np.sqrt(k, out=k)            # k = sqrt(4l^2 - r^2) / r
         np.multiply(h, k, out=t)
         np.multiply(v, k, out=u)
@@ -293,9 +299,10 @@ def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_M
 
     def run(part):
         buffers = [np.empty(min(chunk, b.size)) for _ in range(12)]
-        return all(_input_angles_block(b[s:s + chunk], g[s:s + chunk], z[s:s + chunk],
-                                       out[:, s:s + chunk], design, signs, buffers)
-                   for s in part)
+        with np.errstate(all="ignore"):  # invalid values are detected, not warned about
+            return all(_input_angles_block(b[s:s + chunk], g[s:s + chunk], z[s:s + chunk],
+                                           out[:, s:s + chunk], design, signs, buffers)
+                       for s in part)
 
     if threads is None:
         from ._threads import default_threads
