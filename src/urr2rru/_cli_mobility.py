@@ -13,18 +13,9 @@ import math
 
 import numpy as np
 
+from .cli import _add_design, _number
+
 __all__ = ["register"]
-
-
-def _number(text):
-    import argparse
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"not a finite number: {text!r}")
-    return value
 
 
 def register(subparsers, parser_class):
@@ -35,10 +26,7 @@ def register(subparsers, parser_class):
     p.add_argument("z0", type=_number, help="platform height below the base [mm]")
     p.add_argument("--modes", default="out", help="assembly mode(s), 'out' or 'in' (default out)")
     p.add_argument("--json", action="store_true", help="print JSON")
-    g = p.add_argument_group("design (mm; defaults are the paper's)")
-    g.add_argument("--l", type=_number, default=400.0, help="link length l")
-    g.add_argument("--e1", type=_number, default=250.0, help="platform half-diagonal e1")
-    g.add_argument("--e2", type=_number, default=400.0, help="base half-diagonal e2")
+    _add_design(p)
     p.set_defaults(handler=_mobility)
     return p
 

@@ -9,24 +9,15 @@ gamma [rad], z0 [mm].
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 
 from .errors import Urr2rruError
 
+from .cli import _add_design as _design_args
+from .cli import _design, _number
+
 __all__ = ["register", "jacobian_handler", "singularity_handler"]
-
-
-def _number(text):
-    import argparse
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"not a finite number: {text!r}")
-    return value
 
 
 def _modes(text, command):
@@ -37,19 +28,6 @@ def _modes(text, command):
         raise Urr2rruError(f"urr2rru {command}: --modes takes four of 'out'/'in', "
                            f"e.g. out,in,out,out; got {text!r}")
     return modes
-
-
-def _design_args(p):
-    g = p.add_argument_group("design (mm; defaults are the paper's)")
-    g.add_argument("--l", type=_number, default=400.0, help="link length l")
-    g.add_argument("--e1", type=_number, default=250.0, help="platform half-diagonal e1")
-    g.add_argument("--e2", type=_number, default=400.0, help="base half-diagonal e2")
-    g.add_argument("--H", type=_number, default=50.0, help="tool length H")
-
-
-def _design(args):
-    from .geometry import Design
-    return Design(l=args.l, e1=args.e1, e2=args.e2, H=args.H)
 
 
 def register(subparsers, parser_class=None):

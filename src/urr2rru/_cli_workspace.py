@@ -8,25 +8,15 @@ one reading of the joint-angle limit of eq 36 (see :mod:`urr2rru.workspace`).
 
 from __future__ import annotations
 
-import math
 import time
 
 import numpy as np
 
 from .errors import InvalidPoseError
 
+from .cli import _number
+
 __all__ = ["register", "workspace_command"]
-
-
-def _number(text):
-    import argparse
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"not a finite number: {text!r}")
-    return value
 
 
 def register(subparsers, parser_class):

@@ -213,7 +213,7 @@ def _lti(args):
     }
     if args.json:
         return out
-    lines = [f"lambda = " + ", ".join(f"{v:.4f}" for v in out["lambda"])]
+    lines = ["lambda = " + ", ".join(f"{v:.4f}" for v in out["lambda"])]
     for name, vals in eta.items():
         lines.append(f"  {name}: " + ", ".join(f"eta({k}) = {v:.4f}" for k, v in vals.items()))
     lines.append(f"Gamma ({args.reading}) = {out['Gamma']:.4f}")
