@@ -52,6 +52,7 @@ import numpy as np
 
 from .errors import InvalidDesignError, InvalidPoseError
 from .geometry import PAPER_DESIGN, Design, base_points, branch_chords, check_pose, tool_tip
+from .position import _branch_axes
 
 __all__ = [
     "READINGS",
@@ -90,11 +91,6 @@ SINGULARITY_MARGIN = float(np.radians(5.0))
 """Default exclusion margin of the inverse singularity: every branch's bend angle
 (between its two links) must lie in [margin, pi - margin], i.e. |T_ii| / l^2 >=
 sin(margin) = 0.087."""
-
-# Unit vectors of the branch planes (fixed frame): inward horizontal; the downward
-# axis of branches 1, 2 is turned about Y with the platform (theta11 = -beta, eq 11).
-_INWARD = np.array([[0.0, 1.0, 0.0], [0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [-1.0, 0.0, 0.0]])
-
 
 def eq37_box(design: Design = PAPER_DESIGN):
     """The pose ranges of eq 37 for a design: dict of (low, high) [rad, rad, mm].
@@ -285,14 +281,6 @@ def largest_joint_angle(beta, gamma, z0, design: Design = PAPER_DESIGN, reading=
 # Interference: distances between the links of different branches
 # ---------------------------------------------------------------------------
 
-def _branch_axes(beta):
-    beta = np.asarray(beta, float)
-    sb, cb = np.sin(beta), np.cos(beta)
-    zero, one = np.zeros_like(sb), np.ones_like(sb)
-    down12 = np.stack([sb, zero, cb], -1)
-    down34 = np.stack([zero, zero, one], -1)
-    down = np.stack([down12, down12, down34, down34], -2)
-    return np.broadcast_to(_INWARD, down.shape), down
 
 
 def branch_points(beta, gamma, z0, design: Design = PAPER_DESIGN):
