@@ -17,8 +17,8 @@
 # Every error of the paper that a computation of this companion shows, from the
 # machine-readable registry `urr2rru.errata` (also `urr2rru errata --json`).
 # Each entry gives where it is, what was printed, the correction, the evidence
-# (computed when this page was built) and the test that fails on the printed
-# version and passes on the corrected one.
+# (computed when this page was built), the test that fails on the printed
+# version and passes on the corrected one, and the chapter that shows it.
 
 # %%
 import pandas as pd
@@ -32,4 +32,4 @@ pd.DataFrame([{"id": e.id, "where": e.where, "section": e.section, "title": e.ti
 
 # %%
 for section in sorted({e.section for e in entries}):
-    display(Markdown(f"## {section}\n\n" + errata.markdown(sections=[section])))
+    display(Markdown(f"## {section}\n\n" + errata.markdown(sections=[section], links=True)))

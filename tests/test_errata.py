@@ -171,3 +171,13 @@ def test_registry_is_well_formed():
     json.dumps(records())
     ids = {e.id for e in entries}
     assert {"a4-definition", "R2-entries"} <= ids  # the two the users already knew
+
+
+def test_every_entry_names_an_existing_chapter():
+    from urr2rru.errata import chapter_of
+    root = pathlib.Path(__file__).resolve().parents[1]
+    toc = (root / "book" / "_toc.yml").read_text()
+    for e in registry():
+        _, name = chapter_of(e)
+        assert (root / "notebooks" / f"{name}.py").is_file(), (e.id, name)
+        assert f"notebooks/{name}" in toc, (e.id, name)

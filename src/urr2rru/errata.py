@@ -277,9 +277,25 @@ def _cap(text):
     return text[:1].upper() + text[1:]
 
 
-def markdown(sections=None, ids=None):
+CHAPTERS = {"§2": ("Mobility", "mobility"), "§3": ("Position analysis", "position"),
+            "§4": ("Velocity", "velocity"), "§5": ("Singularity", "singularity"),
+            "§6": ("Workspace", "workspace"), "§7": ("Transmission", "transmission"),
+            "abstract": ("Singularity", "singularity")}
+"""The chapter of the book that shows the entries of each section."""
+
+
+def chapter_of(entry):
+    """(title, notebook name) of the chapter where an entry arises."""
+    for prefix, chapter in CHAPTERS.items():
+        if entry.section.startswith(prefix):
+            return chapter
+    return ("Errata", "errata")
+
+
+def markdown(sections=None, ids=None, links=False):
     """The entries (optionally only those whose ``section`` starts with one of
-    ``sections``, or with the given ``ids``) as a Markdown block with math."""
+    ``sections``, or with the given ``ids``) as a Markdown block with math; with
+    ``links``, each names the chapter of the built book that shows it."""
     lines = []
     for e in registry():
         if sections and not any(e.section.startswith(s) for s in sections):
@@ -290,7 +306,11 @@ def markdown(sections=None, ids=None):
         corrected = _as_math(e.corrected)
         lines += [f"**`{e.id}`** ({e.where}) — {_text(e.title)}", "",
                   f"- printed: {printed}", f"- corrected: {corrected}",
-                  f"- evidence: {_text(e.evidence)}", f"- test: `{e.test}`", ""]
+                  f"- evidence: {_text(e.evidence)}", f"- test: `{e.test}`"]
+        if links:  # the built book's pages sit side by side in notebooks/
+            title, name = chapter_of(e)
+            lines.append(f"- shown in: [{title}]({name}.html)")
+        lines.append("")
     return "\n".join(lines)
 
 
