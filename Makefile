@@ -27,6 +27,8 @@ HTML   := book/_build/html
 export JUPYTER_PREFER_ENV_PATH := 1
 export JUPYTER_PLATFORM_DIRS := 1
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
+# Same set/dict order of strings in every run, notebook kernels included.
+export PYTHONHASHSEED := 0
 
 # Run pytest, treating exit code 5 (no tests collected) as success.
 define pytest_allow_empty

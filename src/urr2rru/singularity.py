@@ -44,6 +44,7 @@ from .errors import InvalidPoseError
 from .geometry import PAPER_DESIGN, Design, branch_chords, check_pose
 from .position import DEFAULT_MODES, _check_modes
 from .velocity import BRANCH_SIGN
+from .symbolic import deterministic as _deterministic
 
 __all__ = [
     "inverse_singularity_conditions_symbolic",
@@ -74,6 +75,7 @@ PAPER_BOX = {"beta": tuple(np.radians(pr_velocity.SINGULARITY_BOX_PRINTED["beta_
 # ---------------------------------------------------------------------------
 
 @lru_cache(maxsize=None)
+@_deterministic
 def inverse_singularity_conditions_symbolic():
     """T_ii = 0 solved for z0 (sympy): the corrected eqs 31–34, a list of 4 exprs.
 

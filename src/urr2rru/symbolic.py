@@ -19,11 +19,33 @@ All functions are cached: the derivation runs once per process.
 
 from __future__ import annotations
 
+import functools
 from functools import lru_cache
 
 import sympy as sp
+from sympy.core.random import seed as _sympy_seed
+
+
+def deterministic(function):
+    """Reseed sympy's internal random generator before a derivation.
+
+    Sympy draws random numbers in its algorithms (the evaluation points of
+    multivariate factorization, the order in which assumptions are tried), from a
+    generator that is not seeded: the same derivation then takes 0.1 s in one
+    process and many minutes in another. Seeding it makes every derivation take
+    the same path, and the same time, in every run.
+    """
+    @functools.wraps(function)
+    def wrapper(*args, **kwargs):
+        _sympy_seed(0)
+        return function(*args, **kwargs)
+    return wrapper
+
+
+_sympy_seed(0)  # also for the sympy calls a notebook makes after importing this module
 
 __all__ = [
+    "deterministic",
     "symbols",
     "rotation_matrix_symbolic",
     "loop_closure",
@@ -36,6 +58,7 @@ __all__ = [
 
 
 @lru_cache(maxsize=None)
+@deterministic
 def symbols():
     """The symbols of the derivation, as a dict (angles real, lengths positive)."""
     names_real = ["beta", "gamma", "theta11", "theta12", "theta13", "theta21", "theta22",
@@ -55,6 +78,7 @@ def _rot_x(a):
 
 
 @lru_cache(maxsize=None)
+@deterministic
 def rotation_matrix_symbolic():
     """R_Y(beta) R_u(gamma) from the two elementary rotations (eq 8)."""
     s = symbols()
@@ -62,6 +86,7 @@ def rotation_matrix_symbolic():
 
 
 @lru_cache(maxsize=None)
+@deterministic
 def loop_closure():
     """Eq 17 minus eq 10 for each branch: a list of four 3-vectors that vanish.
 
@@ -96,6 +121,7 @@ def loop_closure():
 
 
 @lru_cache(maxsize=None)
+@deterministic
 def chords_symbolic():
     """The right-hand sides of eq 19 derived from the loop closure.
 
@@ -141,6 +167,7 @@ def chords_symbolic():
 
 
 @lru_cache(maxsize=None)
+@deterministic
 def branch_loop_equations():
     """Eqs 21–24 derived: the proximal angle eliminated from each branch.
 
@@ -163,6 +190,7 @@ def branch_loop_equations():
 
 
 @lru_cache(maxsize=None)
+@deterministic
 def branch_quadratics_in_w():
     """Each loop equation with z0 = w cos(beta), as a polynomial in w.
 
@@ -200,6 +228,7 @@ def _strip_circle_factors(poly, t):
     return poly, count
 
 
+@deterministic
 def pair_resultant(pair, values):
     """Resultant in w of two branches' quadratics, as a polynomial in t = tan(phi/2).
 
@@ -222,6 +251,7 @@ def pair_resultant(pair, values):
 
 
 @lru_cache(maxsize=None)
+@deterministic
 def _eqs21_22_in_w():
     """Eqs 21 and 22 (derived) with z0 = w cos(beta): expressions in w, gamma, theta13/23."""
     s = symbols()
@@ -236,6 +266,7 @@ def _eqs21_22_in_w():
 
 
 @lru_cache(maxsize=None)
+@deterministic
 def eq25_derived():
     """Eq 25 derived: eq 21 minus eq 22 is linear in w = z0 sec(beta), D w = N.
 
@@ -248,6 +279,7 @@ def eq25_derived():
     return sp.factor(-diff.coeff(w, 0)), sp.factor(diff.coeff(w, 1))
 
 
+@deterministic
 def paper_route_polynomial(values):
     """The paper's route of eqs 25–26, followed exactly but with a correct eq 25.
 

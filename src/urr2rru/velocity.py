@@ -49,6 +49,7 @@ import numpy as np
 from .errors import UnreachablePoseError
 from .geometry import PAPER_DESIGN, Design, branch_chords, check_pose
 from .position import DEFAULT_MODES, _check_modes, inverse_kinematics
+from .symbolic import deterministic as _deterministic
 
 __all__ = [
     "POSE_NAMES",
@@ -237,6 +238,7 @@ def scale_columns(matrix, length):
 # ---------------------------------------------------------------------------
 
 @lru_cache(maxsize=None)
+@_deterministic
 def velocity_matrices_symbolic():
     """T, G of eq 29 by differentiating the derived loop equations (sympy).
 
