@@ -11,12 +11,11 @@ subset (same workspace membership for every variant, largest joint angles within
 
 from __future__ import annotations
 
-import gc
 import math
-import time
 import tracemalloc
 
 import numpy as np
+import timing as _timing  # benchmarks/timing.py (run.py puts benchmarks/ on sys.path)
 
 from urr2rru import workspace as W
 from urr2rru.geometry import PAPER_DESIGN
@@ -84,17 +83,8 @@ def baseline_search(poses):
 
 
 def _best(fn, repeats=REPEATS):
-    best = math.inf
-    for _ in range(repeats):
-        gc.collect()
-        gc.disable()
-        try:
-            t0 = time.perf_counter()
-            fn()
-            best = min(best, time.perf_counter() - t0)
-        finally:
-            gc.enable()
-    return best
+    """Best wall time of `repeats` calls of fn() (benchmarks/timing.py)."""
+    return _timing.best_time(fn, repeats)
 
 
 def _check(res, idx, base):

@@ -8,10 +8,8 @@ only; nothing here asserts on them.
 
 from __future__ import annotations
 
-import gc
 import importlib
 import json
-import math
 import os
 import platform
 import sys
@@ -24,6 +22,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 import baseline  # noqa: E402  (benchmarks/baseline.py)
+import timing as _timing  # noqa: E402  (benchmarks/timing.py)
 
 import urr2rru  # noqa: E402
 from urr2rru.position import forward_kinematics, input_angles, inverse_kinematics  # noqa: E402
@@ -52,18 +51,8 @@ ENVIRONMENT = {
 
 
 def best_time(fn, repeats=REPEATS):
-    """Best wall time of `repeats` calls of fn() (garbage collector off while timing)."""
-    best = math.inf
-    for _ in range(repeats):
-        gc.collect()
-        gc.disable()
-        try:
-            t0 = time.perf_counter()
-            fn()
-            best = min(best, time.perf_counter() - t0)
-        finally:
-            gc.enable()
-    return best
+    """Best wall time of `repeats` calls of fn() (benchmarks/timing.py)."""
+    return _timing.best_time(fn, repeats)
 
 
 def sample_poses(rng, n):
