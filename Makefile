@@ -18,6 +18,7 @@ PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.stamp
+KERNEL := $(VENV)/.kernel
 VENDOR := book/_vendor
 MATHJAX_STAMP := $(VENDOR)/mathjax/VERSION
 HTML   := book/_build/html
@@ -39,7 +40,7 @@ endef
 
 .PHONY: .venv venv assets book test unit nbval book-offline book-browser bench lock clean notebooks
 
-.venv venv: $(STAMP)
+.venv venv: $(KERNEL)
 
 # The project itself is installed separately: --require-hashes forbids
 # unhashed requirements, and --no-build-isolation uses the locked setuptools
@@ -56,6 +57,13 @@ $(STAMP): environment.lock pyproject.toml
 	$(BIN)/python -m ipykernel install --sys-prefix --name python3 --display-name "Python 3 (ipykernel)"
 	touch $@
 
+# The compiled batch-IK kernel (optional, see setup.py), rebuilt in place when
+# its source changes; without a C compiler the package uses its numpy kernel.
+$(KERNEL): $(STAMP) setup.py src/urr2rru/_ikkernel.c
+	$(BIN)/python setup.py --quiet build_ext --inplace
+	$(BIN)/python -c "from urr2rru.position import kernel_backend as k; print('batch IK kernel:', k())"
+	touch $@
+
 assets: $(MATHJAX_STAMP)
 
 $(MATHJAX_STAMP): tools/fetch_assets.sh
@@ -64,46 +72,46 @@ $(MATHJAX_STAMP): tools/fetch_assets.sh
 # Built from the repository root (the TOC spans book/ and notebooks/);
 # the output goes to book/_build/html. Always a full build: an incremental
 # one would not re-emit the warnings of unchanged pages, and -W must see them.
-book: $(STAMP) $(MATHJAX_STAMP)
+book: $(KERNEL) $(MATHJAX_STAMP)
 	rm -rf book/_build
 	$(BIN)/jupyter-book build . --config book/_config.yml --toc book/_toc.yml \
 		--path-output book -W -n --keep-going
 	@echo "Book: $(abspath $(HTML)/index.html)"
 
-unit: $(STAMP)
+unit: $(KERNEL)
 	$(call pytest_allow_empty,tests --ignore=tests/test_book_offline.py --ignore=tests/test_book_browser.py)
 
 # nbval compares fresh outputs with those stored in the .ipynb files (images
 # are not compared; object addresses such as matplotlib's reprs are masked).
-nbval: $(STAMP)
+nbval: $(KERNEL)
 	shopt -s nullglob; nbs=(notebooks/*.ipynb); \
 	if [ $${#nbs[@]} -eq 0 ]; then echo "nbval: no notebooks"; exit 0; fi; \
 	$(BIN)/pytest --nbval --nbval-current-env --nbval-sanitize-with tools/nbval_sanitize.cfg \
 		-p no:cacheprovider "$${nbs[@]}"
 
-book-offline: $(STAMP)
+book-offline: $(KERNEL)
 	$(BIN)/pytest tests/test_book_offline.py
 
 # The built book in headless Chromium served on 127.0.0.1 (skipped without
 # chromium unless URR2RRU_REQUIRE_BROWSER=1); screenshots in book/_build/screenshots.
-book-browser: $(STAMP)
+book-browser: $(KERNEL)
 	$(BIN)/pytest tests/test_book_browser.py
 
-test: $(STAMP)
+test: $(KERNEL)
 	$(MAKE) unit
 	$(MAKE) nbval
 	$(MAKE) book
 	$(MAKE) book-offline
 	$(MAKE) book-browser
 
-bench: $(STAMP)
+bench: $(KERNEL)
 	$(BIN)/python benchmarks/run.py
 
 # Chapters are authored as jupytext percent scripts notebooks/NAME.py; this
 # regenerates NAME.ipynb from each and executes it in place, so the stored
 # outputs (which nbval checks) are fresh. Notebooks without a .py are
 # re-executed as they are.
-notebooks: $(STAMP)
+notebooks: $(KERNEL)
 	shopt -s nullglob; \
 	for py in notebooks/*.py; do \
 		$(BIN)/jupytext --to ipynb --update --set-kernel python3 "$$py"; \

@@ -25,7 +25,8 @@ import baseline  # noqa: E402  (benchmarks/baseline.py)
 import timing as _timing  # noqa: E402  (benchmarks/timing.py)
 
 import urr2rru  # noqa: E402
-from urr2rru.position import forward_kinematics, input_angles, inverse_kinematics  # noqa: E402
+from urr2rru.position import (forward_kinematics, input_angles, inverse_kinematics,  # noqa: E402
+                              kernel_backend)
 from urr2rru.printed import TABLE1_PRINTED  # noqa: E402
 
 CHAPTER_BENCHMARKS = ("bench_velocity", "bench_workspace", "bench_transmission")  # modules in benchmarks/ with run(rng)
@@ -47,6 +48,7 @@ ENVIRONMENT = {
     "cpu_count": os.cpu_count(),
     "machine": platform.machine(),
     "OPENBLAS_CORETYPE": os.environ.get("OPENBLAS_CORETYPE"),
+    "ik_kernel": kernel_backend(),
 }
 
 
@@ -135,7 +137,11 @@ def bench_ik_batch(rng, check_err):
     out = []
     for name, fn, what in (
         ("ik_batch_1e6", lambda: input_angles(b, g, z),
-         "input_angles(beta, gamma, z0): the four input angles, as the baseline computes"),
+         f"input_angles(beta, gamma, z0): the four input angles, as the baseline computes "
+         f"(default kernel: {kernel_backend()})"),
+        ("ik_batch_numpy_1e6", lambda: input_angles(b, g, z, backend="numpy"),
+         "input_angles(beta, gamma, z0, backend='numpy'): the numpy kernel, the fallback "
+         "when the compiled one is not built"),
         ("ik_full_batch_1e6", lambda: inverse_kinematics(b, g, z),
          "inverse_kinematics(beta, gamma, z0): also proximal and joint angles, elbow and "
          "platform points (more than the baseline computes)"),
@@ -148,7 +154,8 @@ def bench_ik_batch(rng, check_err):
             f"{REPEATS}). Baseline: scalar loop on the first {len(sub)} poses (best of "
             f"{REPEATS}), extrapolated per item. Target ratio >= 50.",
             baseline_seconds_extrapolated=base / len(sub) * N_BATCH,
-            target_ratio=50, meets_target=bool(ratio >= 50),
+            **({"target_ratio": 50, "meets_target": bool(ratio >= 50)}
+               if name == "ik_batch_1e6" else {}),
             baseline_check_max_abs_diff_rad=check_err))
     return out
 

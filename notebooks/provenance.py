@@ -29,6 +29,7 @@ print(f"urr2rru {info['urr2rru']}")
 print(f"commit: {info['git_commit']}{' (uncommitted changes)' if info['git_dirty'] else ''}")
 print(f"executed: {info['executed_utc']}")
 print(f"python {info['python']}")
+print(f"batch IK kernel: {info['batch_ik_kernel']}")
 
 # %%
 pd.DataFrame(sorted(info["locked"].items()), columns=["package", "locked version"])

@@ -7,9 +7,9 @@ from hypothesis import strategies as st
 from urr2rru import printed as pr
 from urr2rru import symbolic as S
 from urr2rru.errors import InvalidPoseError, NoSolutionError, UnreachablePoseError
-from urr2rru.geometry import Design, base_points, platform_points
+from urr2rru.geometry import Design, base_points, branch_chords, platform_points
 from urr2rru.position import (branch_equation_coefficients, forward_kinematics, input_angles,
-                              inverse_kinematics, loop_closure_residual,
+                              inverse_kinematics, kernel_backend, loop_closure_residual,
                               pair_resultant_polynomial)
 
 from _helpers import random_poses
@@ -216,24 +216,64 @@ def test_fk_other_design(rng):
     assert any(abs(s.beta - beta) < 1e-8 and abs(s.gamma - gamma) < 1e-8 for s in sols)
 
 
-def test_input_angles_equal_full_ik(rng, design):
+def _backends():
+    """Both kernels of input_angles; the compiled one is skipped only if it was not
+    built and URR2RRU_REQUIRE_KERNEL is unset (.ci/run sets it)."""
+    import os
+    compiled = pytest.param("compiled", marks=pytest.mark.skipif(
+        kernel_backend() != "compiled" and not os.environ.get("URR2RRU_REQUIRE_KERNEL"),
+        reason="compiled IK kernel not built"))
+    return ["numpy", compiled]
+
+
+@pytest.mark.parametrize("backend", _backends())
+@pytest.mark.parametrize("dims", [None, (300.0, 120.0, 260.0)])
+def test_input_angles_equal_full_ik(rng, design, backend, dims):
+    if dims is not None:
+        design = Design(l=dims[0], e1=dims[1], e2=dims[2], H=80)
     beta, gamma, z0 = random_poses(rng, 3000)
+    if dims is not None:  # keep the poses reachable by the smaller design
+        z0 = z0 * 0.6
+        ok = np.all(np.hypot(*np.moveaxis(branch_chords(design, beta, gamma, z0), -1, 0))
+                    < 2 * design.l, axis=-1)
+        beta, gamma, z0 = beta[ok], gamma[ok], z0[ok]
+        assert beta.size > 1000
     for modes in ("out", "in", ("in", "out", "out", "in")):
         ref = inverse_kinematics(beta, gamma, z0, design, modes=modes).theta
         for threads, chunk in ((1, 512), (2, 256)):
-            got = input_angles(beta, gamma, z0, design, modes=modes, chunk=chunk, threads=threads)
+            got = input_angles(beta, gamma, z0, design, modes=modes, chunk=chunk,
+                               threads=threads, backend=backend)
             np.testing.assert_allclose(got, ref, atol=1e-12)
-    got = input_angles(beta.reshape(30, 100), gamma.reshape(30, 100), z0.reshape(30, 100))
-    assert got.shape == (30, 100, 4)
+    got = input_angles(beta[:3000].reshape(-1, 10)[:30], gamma[:3000].reshape(-1, 10)[:30],
+                       z0[:3000].reshape(-1, 10)[:30], design, backend=backend)
+    assert got.shape == (30, 10, 4)
 
 
-def test_input_angles_errors(design):
+@pytest.mark.parametrize("backend", _backends())
+def test_input_angles_full_stretch(design, backend):
+    """At full stretch (|B_iA_i| = 2l up to round-off) both kernels clamp, not fail."""
+    # home pose with z0 chosen so that branch 1's chord is exactly 2l long
+    h = design.e2 - design.e1
+    z0 = np.sqrt((2 * design.l) ** 2 - h ** 2)
+    got = input_angles(0.0, 0.0, z0, design, backend=backend)
+    ref = inverse_kinematics(0.0, 0.0, z0, design).theta
+    np.testing.assert_allclose(got, ref, atol=1e-6)
+
+
+@pytest.mark.parametrize("backend", _backends())
+def test_input_angles_errors(design, backend):
     with pytest.raises(UnreachablePoseError, match="branch 1"):
-        input_angles([0.0, 0.1], [0.0, 0.0], [500.0, 900.0], design)
+        input_angles([0.0, 0.1], [0.0, 0.0], [500.0, 900.0], design, backend=backend)
     with pytest.raises(InvalidPoseError, match="not finite"):
-        input_angles([0.0, np.nan], [0.0, 0.0], [500.0, 500.0], design)
+        input_angles([0.0, np.nan], [0.0, 0.0], [500.0, 500.0], design, backend=backend)
+    with pytest.raises(InvalidPoseError, match="not finite"):
+        input_angles([0.0, 0.0], [0.0, 0.0], [500.0, np.inf], design, backend=backend)
     with pytest.raises(InvalidPoseError, match="z0"):
-        input_angles(0.0, 0.0, -3.0, design)
+        input_angles(0.0, 0.0, -3.0, design, backend=backend)
+    with pytest.raises(InvalidPoseError):
+        input_angles(np.pi / 2, 0.0, 500.0, design, backend=backend)
+    with pytest.raises(ValueError, match="backend"):
+        input_angles(0.0, 0.0, 500.0, design, backend="fortran")
 
 
 def test_fk_agrees_with_multistart_solver(rng, design):

@@ -38,6 +38,8 @@ __all__ = [
     "InverseSolution",
     "inverse_kinematics",
     "input_angles",
+    "kernel_backend",
+    "BACKENDS",
     "loop_closure_residual",
     "branch_equation_coefficients",
     "pair_resultant_polynomial",
@@ -274,19 +276,60 @@ def _input_angles_block(b, g, z, out, design, signs, buffers):
     return True
 
 
+def _compiled_kernel():
+    """The compiled kernel module (``_ikkernel.c``), or None if it was not built."""
+    try:
+        from . import _ikkernel
+    except ImportError:
+        return None
+    return _ikkernel
+
+
+BACKENDS = ("auto", "compiled", "numpy")
+"""Kernels of :func:`input_angles`: the compiled one if built, else numpy ("auto")."""
+
+
+def kernel_backend():
+    """Which kernel ``input_angles(..., backend="auto")`` uses: "compiled" or "numpy".
+
+    "compiled" when the optional C kernel (``src/urr2rru/_ikkernel.c``, built at
+    install when a C compiler is available, see ``setup.py``) can be imported.
+    """
+    return "compiled" if _compiled_kernel() is not None else "numpy"
+
+
+def _compiled_block(kernel, design, signs):
+    l, e1, e2 = float(design.l), float(design.e1), float(design.e2)
+    signs = tuple(float(x) for x in signs)
+
+    def block(b, g, z, out, buffers):
+        return kernel.input_angles(b, g, z, out[0], out[1], out[2], out[3],
+                                   l, e1, e2, signs) == 0
+    return block
+
+
 def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES,
-                 chunk=65536, threads=None):
+                 chunk=65536, threads=None, backend="auto"):
     """The four input angles [theta13, theta23, theta32, theta42] only (eq 20), fast.
 
-    The same values as ``inverse_kinematics(...).theta`` (tested to 1e-12 rad),
-    computed block by block into preallocated buffers, on ``threads`` threads for
-    large batches (numpy releases the GIL in its loops; default
-    :func:`urr2rru._threads.default_threads`). For batch work such
-    as grids and benchmarks; invalid or unreachable poses raise the same
-    errors as :func:`inverse_kinematics`. Returns shape (..., 4).
+    The same values as ``inverse_kinematics(...).theta`` (tested to 1e-12 rad,
+    for both kernels), computed block by block, on ``threads`` threads for large
+    batches (both kernels release the GIL; default
+    :func:`urr2rru._threads.default_threads`). ``backend`` is "compiled" (one
+    fused, vectorized C loop per block, ``_ikkernel.c``), "numpy" (ufuncs into
+    preallocated buffers, :func:`_input_angles_block`) or "auto" (the compiled one
+    if it was built, see :func:`kernel_backend`). For batch work such as grids
+    and benchmarks; invalid or unreachable poses raise the same errors as
+    :func:`inverse_kinematics`. Returns shape (..., 4).
     """
     modes = _check_modes(modes)
     signs = [1.0 if m == "out" else -1.0 for m in modes]
+    if backend not in BACKENDS:
+        raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
+    kernel = _compiled_kernel() if backend != "numpy" else None
+    if backend == "compiled" and kernel is None:
+        raise RuntimeError("the compiled IK kernel is not built (no C compiler at install?); "
+                           "use backend='numpy' or 'auto'")
     try:
         arrays = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (beta, gamma, z0)))
     except ValueError:
@@ -294,15 +337,21 @@ def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_M
         raise
     shape = arrays[0].shape
     b, g, z = (np.ascontiguousarray(a).reshape(-1) for a in arrays)
-    out = np.empty((4, b.size))  # branch-major: each arctan2 writes a contiguous row
+    out = np.empty((4, b.size))  # branch-major: each branch writes a contiguous row
     starts = list(range(0, b.size, chunk))
+    if kernel is not None:
+        block = _compiled_block(kernel, design, signs)
+        n_buffers = 0
+    else:
+        def block(b, g, z, out, buffers):
+            return _input_angles_block(b, g, z, out, design, signs, buffers)
+        n_buffers = 12
 
     def run(part):
-        buffers = [np.empty(min(chunk, b.size)) for _ in range(12)]
+        buffers = [np.empty(min(chunk, b.size)) for _ in range(n_buffers)]
         with np.errstate(all="ignore"):  # invalid values are detected, not warned about
-            return all(_input_angles_block(b[s:s + chunk], g[s:s + chunk], z[s:s + chunk],
-                                           out[:, s:s + chunk], design, signs, buffers)
-                       for s in part)
+            return all(block(b[s:s + chunk], g[s:s + chunk], z[s:s + chunk],
+                             out[:, s:s + chunk], buffers) for s in part)
 
     if threads is None:
         from ._threads import default_threads

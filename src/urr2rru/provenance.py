@@ -43,6 +43,11 @@ def git_commit(root=_ROOT):
         return None, None
 
 
+def _kernel():
+    from .position import kernel_backend
+    return kernel_backend()
+
+
 def provenance():
     """A dict describing this build (JSON-ready)."""
     sha, dirty = git_commit()
@@ -52,6 +57,7 @@ def provenance():
         "git_dirty": dirty,
         "python": platform.python_version(),
         "platform": platform.platform(terse=True),
+        "batch_ik_kernel": _kernel(),
         "locked": locked_versions(),
         "executed_utc": _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC"),
     }
