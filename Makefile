@@ -4,6 +4,7 @@
 #   make assets     MathJax 3 from the npm registry into book/_vendor/mathjax
 #   make book       execute the notebooks and build the HTML book (warnings fail)
 #   make test       unit tests, nbval on stored notebooks, book build, offline check
+#   make determinism  two clean book builds, outputs compared (numbers, figure pixels)
 #   make notebooks  notebooks/NAME.py (jupytext percent) -> NAME.ipynb, executed in place
 #   make bench      benchmarks/run.py
 #   make lock       regenerate environment.lock from requirements.in
@@ -38,7 +39,8 @@ define pytest_allow_empty
 	exit $$rc
 endef
 
-.PHONY: .venv venv assets book test unit nbval book-offline book-browser bench lock clean notebooks
+.PHONY: .venv venv assets book test unit nbval book-offline book-browser bench lock clean notebooks \
+	determinism
 
 .venv venv: $(KERNEL)
 
@@ -79,7 +81,8 @@ book: $(KERNEL) $(MATHJAX_STAMP)
 	@echo "Book: $(abspath $(HTML)/index.html)"
 
 unit: $(KERNEL)
-	$(call pytest_allow_empty,tests --ignore=tests/test_book_offline.py --ignore=tests/test_book_browser.py)
+	$(call pytest_allow_empty,tests --ignore=tests/test_book_offline.py \
+		--ignore=tests/test_book_browser.py --ignore=tests/test_book_determinism.py)
 
 # nbval compares fresh outputs with those stored in the .ipynb files (images
 # are not compared; object addresses such as matplotlib's reprs are masked).
@@ -89,8 +92,23 @@ nbval: $(KERNEL)
 	$(BIN)/pytest --nbval --nbval-current-env --nbval-sanitize-with tools/nbval_sanitize.cfg \
 		-p no:cacheprovider "$${nbs[@]}"
 
+# After `make book`: the HTML loads nothing from outside, and the book's fresh
+# execution of the chapters equals the stored notebooks (text and pixels).
 book-offline: $(KERNEL)
-	$(BIN)/pytest tests/test_book_offline.py
+	$(BIN)/pytest tests/test_book_offline.py tests/test_book_determinism.py
+
+# Two clean builds of the book, compared output by output (numbers and figure
+# pixels; tools/nbval_sanitize.cfg lists what may differ). Not part of `make test`
+# (test_book_determinism compares the book build with the stored notebooks).
+determinism: $(KERNEL) $(MATHJAX_STAMP)
+	rm -rf build/determinism && mkdir -p build/determinism
+	$(MAKE) book
+	cp -r book/_build/jupyter_execute build/determinism/first
+	$(MAKE) book
+	$(BIN)/python tools/compare_outputs.py build/determinism/first/notebooks \
+		book/_build/jupyter_execute/notebooks
+	$(BIN)/python tools/compare_outputs.py build/determinism/first/book \
+		book/_build/jupyter_execute/book
 
 # The built book in headless Chromium served on 127.0.0.1 (skipped without
 # chromium unless URR2RRU_REQUIRE_BROWSER=1); screenshots in book/_build/screenshots.

@@ -284,4 +284,4 @@ pd.DataFrame([
 # %%
 show_errata(["eq31-missing-term", "eq32-missing-term", "eq33-cos-gamma", "eq34-x0-and-sign",
              "G-determinant-undefined", "no-forward-singularity-claim",
-             "abstract-singularity-type"])
+             "abstract-singularity-type", "singularity-search-box"])

@@ -1,7 +1,10 @@
 """The built book in a real browser: headless Chromium, served from 127.0.0.1.
 
 For every page of the book: it loads with no failed local request, every
-image it references is fetched, its math is typeset by MathJax (the DOM after
+image it references is fetched and decodes to a non-blank picture (the
+figures and the mechanism diagrams are matplotlib PNGs; the book has no
+mermaid or other script-drawn diagrams), the pages with figures show at least
+as many as their chapter draws, its math is typeset by MathJax (the DOM after
 the scripts ran holds <mjx-container> elements and no raw TeX delimiters), and
 no request leaves the machine (Chromium's network log holds no URL outside
 127.0.0.1). A screenshot of each page goes to book/_build/screenshots/.
@@ -96,6 +99,25 @@ def _page_requests(path):
     return urls
 
 
+def _assert_renders(path, what):
+    """The image file the browser fetched decodes to a non-empty, non-blank picture."""
+    if path.suffix.lower() == ".svg":
+        import xml.etree.ElementTree as ET
+        root = ET.parse(path).getroot()
+        assert len(list(root.iter())) > 5, f"{what}: empty SVG"
+        return
+    import matplotlib.image as mpimg
+    pixels = mpimg.imread(path)
+    assert pixels.shape[0] > 50 and pixels.shape[1] > 50, f"{what}: {pixels.shape}"
+    assert float(pixels[..., :3].std()) > 0.01, f"{what}: blank image"
+
+
+FIGURE_PAGES = {"book/intro.html": 1, "notebooks/mobility.html": 1, "notebooks/position.html": 1,
+                "notebooks/singularity.html": 3, "notebooks/velocity.html": 1,
+                "notebooks/workspace.html": 5, "notebooks/transmission.html": 1}
+"""Pages that draw figures and how many at least (each drawn by urr2rru.plotting)."""
+
+
 @pytest.mark.parametrize("page", _pages())
 def test_page_in_browser(server, page, tmp_path):
     url = f"{server}/{page}"
@@ -123,6 +145,10 @@ def test_page_in_browser(server, page, tmp_path):
             continue
         target = os.path.normpath(base + src.split("?")[0]).replace("\\", "/")
         assert target in fetched, f"{page}: image {src} was not loaded"
+        _assert_renders(HTML / target.lstrip("/"), f"{page}: image {src}")
+    images = [src for src in re.findall(r'<img[^>]+src="([^"]+)"', html)
+              if not src.startswith("data:")]
+    assert len(images) >= FIGURE_PAGES.get(page, 0), f"{page}: {len(images)} figures"
     # math typeset: MathJax containers present, no raw display delimiters left
     source = (HTML / page).read_text()
     if "math notranslate" in source:

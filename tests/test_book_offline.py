@@ -203,3 +203,17 @@ def test_math_pages_use_local_mathjax() -> None:
         ]
         assert local, f"{page.relative_to(HTML)} has math but does not load the vendored MathJax"
     assert math_pages, "no page with math found; the intro page should have some"
+
+
+def test_errata_links_land_on_their_entries() -> None:
+    """Each entry of the errata page links to #erratum-<id> in the chapter that shows
+    it; the chapter's HTML must hold an element with that id (the anchor of the
+    entry's display in the chapter), so the link lands on the entry, not the top."""
+    from urr2rru.errata import anchor, chapter_of, registry
+    page = (HTML / "notebooks" / "errata.html").read_text()
+    links = set(re.findall(r'href="([a-z_]+\.html)#(erratum-[A-Za-z0-9-]+)"', page))
+    expected = {(f"{chapter_of(e)[1]}.html", anchor(e)) for e in registry()}
+    assert expected <= links, sorted(expected - links)[:5]
+    for target, fragment in links:
+        html = (HTML / "notebooks" / target).read_text()
+        assert f'id="{fragment}"' in html, (target, fragment)

@@ -181,3 +181,21 @@ def test_every_entry_names_an_existing_chapter():
         _, name = chapter_of(e)
         assert (root / "notebooks" / f"{name}.py").is_file(), (e.id, name)
         assert f"notebooks/{name}" in toc, (e.id, name)
+
+
+def test_every_entry_is_shown_in_its_chapter():
+    """The errata page links each entry to #erratum-<id> in its chapter: the chapter's
+    stored notebook must display the entry (its outputs hold the anchor), so that the
+    link lands on it. (The stored outputs are what nbval checks against a fresh run.)"""
+    from urr2rru.errata import anchor, chapter_of
+    root = pathlib.Path(__file__).resolve().parents[1]
+    outputs = {}
+    missing = []
+    for e in registry():
+        _, name = chapter_of(e)
+        if name not in outputs:
+            nb = json.loads((root / "notebooks" / f"{name}.ipynb").read_text())
+            outputs[name] = json.dumps([c.get("outputs", []) for c in nb["cells"]])
+        if f'id=\\"{anchor(e)}\\"' not in outputs[name]:
+            missing.append((e.id, name))
+    assert not missing, f"entries not displayed in their chapter: {missing}"

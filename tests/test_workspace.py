@@ -429,6 +429,17 @@ def test_cli_json(design):
     assert isinstance(cli("workspace", "--step-deg", "10", "--step-mm", "50"), str)
 
 
+def test_cli_other_design():
+    """The design options reach the search: eq 37's z0 range of a smaller mechanism,
+    sqrt(4 l^2 - (e2 - e1)^2) at the top, computed here by hand."""
+    out = cli("workspace", "--l", "300", "--e1", "120", "--e2", "260", "--H", "80",
+              "--step-deg", "5", "--step-mm", "10", "--json")
+    assert out["grid"]["design_mm"] == {"l": 300.0, "e1": 120.0, "e2": 260.0, "H": 80.0}
+    top = np.sqrt(4 * 300.0 ** 2 - (260.0 - 120.0) ** 2)
+    assert out["grid"]["z0_mm"][1] <= top + 1e-9 and out["grid"]["z0_mm"][1] > top - 10
+    assert out["variants"]["reach"]["z0_mm"][1] <= top + 1e-9
+
+
 @pytest.mark.parametrize("argv, needle", [
     (("--step-deg", "0"), "step_angle"),
     (("--step-mm", "-2"), "step_length"),

@@ -14,7 +14,7 @@ import numpy as np
 
 from .errors import InvalidPoseError
 
-from .cli import _number
+from .cli import _add_design, _number
 
 __all__ = ["register", "workspace_command"]
 
@@ -39,8 +39,8 @@ def register(subparsers, parser_class):
     p.add_argument("--margin-deg", type=_number, default=None,
                    help="singularity exclusion: every branch's bend angle in "
                         "[margin, 180 - margin] [deg] (default 5)")
-    p.add_argument("--H", type=_number, default=50.0, help="tool length [mm] (default 50)")
     p.add_argument("--json", action="store_true", help="print JSON")
+    _add_design(p)
     p.set_defaults(handler=workspace_command)
     return p
 
@@ -52,7 +52,8 @@ def workspace_command(args):
     from . import workspace as W
     if not 0 < args.limit_deg <= 90:
         raise InvalidDesignError(f"--limit-deg must be in (0, 90], got {args.limit_deg:g}")
-    design = Design(H=args.H, joint_limit=np.radians(args.limit_deg))
+    design = Design(l=args.l, e1=args.e1, e2=args.e2, H=args.H,
+                    joint_limit=np.radians(args.limit_deg))
     margin = W.SINGULARITY_MARGIN if args.margin_deg is None else np.radians(args.margin_deg)
     box = dict(W.eq37_box(design) if args.box == "eq37" else W.wide_box(design))
     z_lo, z_hi = box["z0"]
@@ -77,6 +78,7 @@ def workspace_command(args):
         "points": int(np.prod([a.size for a in axes])),
         "joint_limit_deg": args.limit_deg,
         "singularity_margin_deg": float(np.degrees(margin)),
+        "design_mm": {"l": design.l, "e1": design.e1, "e2": design.e2, "H": design.H},
         "H_mm": args.H, "assembly_mode": "out", "search_seconds": seconds,
     }
     variants = {v: _jsonable(res.summary(v)) for v in W.VARIANTS}

@@ -15,7 +15,7 @@ from functools import lru_cache
 
 import numpy as np
 
-__all__ = ["Erratum", "registry", "records", "WHERE_PATTERN"]
+__all__ = ["Erratum", "registry", "records", "WHERE_PATTERN", "anchor", "chapter_of", "markdown"]
 
 WHERE_PATTERN = re.compile(r"^(eq\. \d+|eqs\. \d+–\d+|Table \d+|Fig\. \d+|§\d+(\.\d+)?|abstract)$")
 
@@ -292,10 +292,19 @@ def chapter_of(entry):
     return ("Errata", "errata")
 
 
+def anchor(entry):
+    """HTML id of an entry where a page shows it (``#erratum-<id>``)."""
+    return f"erratum-{entry.id}"
+
+
 def markdown(sections=None, ids=None, links=False):
     """The entries (optionally only those whose ``section`` starts with one of
-    ``sections``, or with the given ``ids``) as a Markdown block with math; with
-    ``links``, each names the chapter of the built book that shows it."""
+    ``sections``, or with the given ``ids``) as a Markdown block with math.
+
+    Each entry starts with an HTML anchor (:func:`anchor`), so that a page showing
+    it can be linked to the entry itself; with ``links``, each entry links to the
+    place in the chapter of the built book that shows it (the chapter's own
+    display of the entry, next to the computation)."""
     lines = []
     for e in registry():
         if sections and not any(e.section.startswith(s) for s in sections):
@@ -304,12 +313,13 @@ def markdown(sections=None, ids=None, links=False):
             continue
         printed = _as_math(e.printed)
         corrected = _as_math(e.corrected)
-        lines += [f"**`{e.id}`** ({e.where}) — {_text(e.title)}", "",
+        lines += [f'<span id="{anchor(e)}"></span>**`{e.id}`** ({e.where}) — {_text(e.title)}',
+                  "",
                   f"- printed: {printed}", f"- corrected: {corrected}",
                   f"- evidence: {_text(e.evidence)}", f"- test: `{e.test}`"]
         if links:  # the built book's pages sit side by side in notebooks/
             title, name = chapter_of(e)
-            lines.append(f"- shown in: [{title}]({name}.html)")
+            lines.append(f"- shown in: [{title}]({name}.html#{anchor(e)})")
         lines.append("")
     return "\n".join(lines)
 

@@ -35,6 +35,12 @@ COLORS = {"consistent": "#1f5fa8", "printed": "#d1495b", "base": "#555555",
           "platform": "#2a9d8f", "tool": "#e9a03b"}
 
 
+def _credited(title, name):
+    """A title that names the function that drew the figure (once)."""
+    credit = f"urr2rru.plotting.{name}"
+    return title if credit in title else f"{title} — {credit}"
+
+
 def use_style():
     """Apply the book's matplotlib style (rcParams) for the current session."""
     import matplotlib as mpl
@@ -585,8 +591,7 @@ def sigma_slices(search, key, z_values, vmax=None, title=None, self_motion_heigh
     vmax = float(np.nanmax(grid)) if vmax is None else vmax
     extent = [np.degrees(search.gamma[0]), np.degrees(search.gamma[-1]),
               np.degrees(search.beta[0]), np.degrees(search.beta[-1])]
-    cmap = plt.get_cmap("viridis").copy()
-    cmap.set_bad("#dddddd")
+    cmap = plt.get_cmap("viridis").with_extremes(bad="#dddddd")
     image = None
     for ax, z in zip(axes[0], z_values):
         k = int(np.argmin(np.abs(search.z0 - z)))
@@ -603,8 +608,8 @@ def sigma_slices(search, key, z_values, vmax=None, title=None, self_motion_heigh
         ax.set_ylabel("β [°]")
         ax.grid(False)
     fig.colorbar(image, ax=axes[0].tolist(), label=f"σ_min ({key}), dimensionless")
-    fig.suptitle(title or f"§5 forward-singularity measure σ_min({key}) — "
-                 "urr2rru.plotting.sigma_slices", fontsize=10)
+    fig.suptitle(_credited(title or f"§5 forward-singularity measure σ_min({key})",
+                           "sigma_slices"), fontsize=10)
     return fig
 
 
@@ -625,9 +630,9 @@ def jacobian_comparison(beta, J, J_actuated, gamma, z0, title=None):
     ax.set_xlabel("β [°]")
     ax.set_ylabel("column β of J [rad/rad]")
     ax.legend(ncol=2, fontsize=7)
-    ax.set_title(title or f"§4 paper's inputs vs actuated joints at γ = {np.degrees(gamma):.0f}°, "
-                 f"z0 = {z0:.0f} mm — urr2rru.plotting.jacobian_comparison",
-                 fontsize=9)
+    ax.set_title(_credited(title or f"§4 paper's inputs vs actuated joints at "
+                           f"γ = {np.degrees(gamma):.0f}°, z0 = {z0:.0f} mm",
+                           "jacobian_comparison"), fontsize=9)
     return fig
 
 __all__ += ['figure6', 'sigma_slices', 'jacobian_comparison']

@@ -1,0 +1,184 @@
+import matplotlib
+
+matplotlib.use("Agg")  # tests only; the notebooks keep the inline backend
+
+import re  # noqa: E402
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from urr2rru import plotting  # noqa: E402
+from urr2rru import singularity as sg  # noqa: E402
+from urr2rru import tables, transmission  # noqa: E402
+from urr2rru import workspace as W  # noqa: E402
+from urr2rru.geometry import PAPER_DESIGN, Design  # noqa: E402
+from urr2rru.velocity import velocity_matrices  # noqa: E402
+
+# Helpers in plotting.__all__ that draw onto a given axis or set the style; not figures.
+HELPERS = {"use_style", "draw_mechanism", "draw_branch1_screws"}
+CONSTANTS = {"STYLE", "COLORS"}
+
+
+# --- cheap but real inputs (coarse grids), built with the package's own functions ---
+
+def _coarse_workspace(design=PAPER_DESIGN, readings=W.READINGS):
+    # eq 37's box at 10 deg x 10 deg x 40 mm: 11 x 11 x 8 poses
+    axes = W.grid_axes(W.eq37_box(design), np.radians(10.0), 40.0)
+    return W.search(*axes, design, readings=readings)
+
+
+def _figure_mechanism():
+    return plotting.figure_mechanism()
+
+
+def _figure5():
+    return plotting.figure5(tables.table2_analysis())
+
+
+def _atlases():
+    atlases = []
+    for z in (300.0, 650.0):
+        for reading in ("paper", "best-combination"):
+            b, g, G = transmission.lti_atlas(z, PAPER_DESIGN, reading=reading, n=9)
+            atlases.append({"z0": z, "reading": reading, "beta": b, "gamma": g, "Gamma": G})
+    return atlases
+
+
+def _figure10():
+    return plotting.figure10(_atlases()[:3])  # one full row of panels
+
+
+def _figure10_with_blank_panel():
+    return plotting.figure10(_atlases())  # 4 atlases on 3 columns: two panels turned off
+
+
+def _figure3():
+    return plotting.figure3((0.0, 0.0, 550.0), (np.radians(20.0), np.radians(10.0), 500.0),
+                            PAPER_DESIGN)
+
+
+def _figure7():
+    return plotting.figure7()
+
+
+def _figure8():
+    return plotting.figure8()
+
+
+def _figure9():
+    return plotting.figure9(_coarse_workspace(), "ends", rng=np.random.default_rng(9),
+                            max_points=300)
+
+
+def _figure_variants():
+    return plotting.figure_variants(_coarse_workspace())
+
+
+def _figure_y_extent():
+    H_values = np.array([0.0, 100.0, 200.0])
+    y_extent, predicted = [], []
+    for H in H_values:
+        s = _coarse_workspace(Design(H=H), readings=("ends",)).summary("ends")
+        y_extent.append(s["tool_tip_mm"]["y"][1] - s["tool_tip_mm"]["y"][0])
+        predicted.append(H * (np.sin(np.radians(s["gamma_deg"][1]))
+                              - np.sin(np.radians(s["gamma_deg"][0]))))
+    return plotting.figure_y_extent(H_values, y_extent, predicted)
+
+
+def _figure6():
+    return plotting.figure6(sg.singular_poses(PAPER_DESIGN), PAPER_DESIGN)
+
+
+def _sigma_slices():
+    # the paper's box at 10 deg x 10 deg x 50 mm: 11 x 11 x 9 poses
+    search = sg.search_box(PAPER_DESIGN, step=(np.radians(10.0), np.radians(10.0), 50.0),
+                           threads=1)
+    return plotting.sigma_slices(search, "G_paper", [300.0, 450.0, 600.0],
+                                 self_motion_height=sg.parallelogram_height(PAPER_DESIGN))
+
+
+def _jacobian_comparison():
+    sweep = np.radians(np.linspace(-40, 40, 9))
+    gamma, z0 = np.radians(10.0), 400.0
+    mm = velocity_matrices(sweep, gamma, z0, PAPER_DESIGN)
+    return plotting.jacobian_comparison(sweep, mm.J, mm.J_actuated, gamma, z0)
+
+
+# (function name, builder, expected paper figure text or None)
+CASES = [
+    ("figure_mechanism", _figure_mechanism, "Figs. 1, 2, 4"),
+    ("figure5", _figure5, "Fig. 5"),
+    ("figure10", _figure10, "Fig. 10"),
+    ("figure10", _figure10_with_blank_panel, "Fig. 10"),
+    ("figure3", _figure3, "Fig. 3"),
+    ("figure7", _figure7, "Fig. 7"),
+    ("figure8", _figure8, "Fig. 8"),
+    ("figure9", _figure9, "Fig. 9"),
+    ("figure_variants", _figure_variants, None),
+    ("figure_y_extent", _figure_y_extent, None),
+    ("figure6", _figure6, "Fig. 6"),
+    ("sigma_slices", _sigma_slices, None),
+    ("jacobian_comparison", _jacobian_comparison, None),
+]
+
+
+def _titles(fig):
+    texts = []
+    if fig._suptitle is not None:
+        texts.append(fig._suptitle.get_text())
+    texts += [ax.get_title() for ax in fig.axes]
+    return texts
+
+
+def _is_colorbar(ax):
+    return getattr(ax, "_colorbar", None) is not None
+
+
+def _is_off(ax):
+    # Axes3D hides its 2-D frame (axison is False) and keeps its own switch
+    return not (ax._axis3don if ax.name == "3d" else ax.axison)
+
+
+@pytest.mark.parametrize("name, build, fig_number", CASES,
+                         ids=[f"{c[0]}-{c[1].__name__.lstrip('_')}" for c in CASES])
+def test_figure_caption_and_labels(name, build, fig_number):
+    fig = build()
+    try:
+        assert isinstance(fig, matplotlib.figure.Figure)
+        titles = _titles(fig)
+        caption = " | ".join(titles)
+        assert f"urr2rru.plotting.{name}" in caption, caption
+        if fig_number is not None:
+            # "Fig. 1" must not be satisfied by "Fig. 10"
+            assert re.search(re.escape(fig_number) + r"(?!\d)", caption), caption
+        checked = 0
+        for ax in fig.axes:
+            if _is_colorbar(ax) or _is_off(ax):
+                continue  # colorbars carry their own label; flow charts/blank panels are off
+            if not ax.has_data():
+                continue
+            checked += 1
+            assert ax.get_xlabel().strip(), (name, ax.get_title())
+            assert ax.get_ylabel().strip(), (name, ax.get_title())
+            if ax.name == "3d":
+                assert ax.get_zlabel().strip(), (name, ax.get_title())
+        if name != "figure8":  # the flow chart is the only figure without data axes
+            assert checked, f"{name}: no data axes were checked"
+    finally:
+        plt.close(fig)
+
+
+def test_caption_cases_cover_every_figure_function():
+    figure_functions = {n for n in plotting.__all__
+                        if n not in HELPERS | CONSTANTS and callable(getattr(plotting, n))}
+    # a new public callable in plotting must either be a figure with a case here or a helper
+    assert {c[0] for c in CASES} == figure_functions
+    assert all(n in plotting.__all__ for n in HELPERS)
+
+
+def test_custom_titles_keep_the_credit():
+    """A caller's own title still names the function that drew the figure."""
+    from urr2rru.plotting import _credited
+    assert _credited("σ_min", "sigma_slices") == "σ_min — urr2rru.plotting.sigma_slices"
+    assert _credited("x — urr2rru.plotting.sigma_slices", "sigma_slices").count("urr2rru") == 1
