@@ -21,15 +21,12 @@
 # version and passes on the corrected one, and the chapter that shows it.
 
 # %%
-import pandas as pd
 from IPython.display import Markdown, display
 
 from urr2rru import errata
 
-entries = errata.registry()
-pd.DataFrame([{"id": e.id, "where": e.where, "section": e.section, "title": e.title}
-              for e in entries])
+display(Markdown(errata.index_markdown()))
 
 # %%
-for section in sorted({e.section for e in entries}):
+for section in errata.section_order():
     display(Markdown(f"## {section}\n\n" + errata.markdown(sections=[section], links=True)))

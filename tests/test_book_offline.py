@@ -217,3 +217,7 @@ def test_errata_links_land_on_their_entries() -> None:
     for target, fragment in links:
         html = (HTML / "notebooks" / target).read_text()
         assert f'id="{fragment}"' in html, (target, fragment)
+    # the index at the top of the page links to the entries on the page itself
+    local = set(re.findall(r'href="#(erratum-[A-Za-z0-9-]+)"', page))
+    assert {f for _, f in expected} == local
+    assert all(f'id="{f}"' in page for f in local)

@@ -199,3 +199,18 @@ def test_every_entry_is_shown_in_its_chapter():
         if f'id=\\"{anchor(e)}\\"' not in outputs[name]:
             missing.append((e.id, name))
     assert not missing, f"entries not displayed in their chapter: {missing}"
+
+
+def test_index_lists_every_entry_once_in_section_order():
+    from urr2rru.errata import anchor, index_markdown, section_order
+    rows = [r for r in index_markdown().splitlines()[2:]]
+    entries = registry()
+    assert len(rows) == len(entries)
+    for e in entries:
+        assert sum(f"(#{anchor(e)})" in r for r in rows) == 1, e.id
+    # sections appear in the paper's order: numerically, §3.4 before §4 and §7 last
+    order = section_order()
+    numbers = [tuple(int(x) for x in s.lstrip("§").split(".")) for s in order]
+    assert numbers == sorted(numbers)
+    seen = [r.split("|")[4].strip() for r in rows]
+    assert seen == sorted(seen, key=order.index)

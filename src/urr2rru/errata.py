@@ -15,7 +15,8 @@ from functools import lru_cache
 
 import numpy as np
 
-__all__ = ["Erratum", "registry", "records", "WHERE_PATTERN", "anchor", "chapter_of", "markdown"]
+__all__ = ["Erratum", "registry", "records", "WHERE_PATTERN", "anchor", "chapter_of", "markdown",
+           "index_markdown", "section_order"]
 
 WHERE_PATTERN = re.compile(r"^(eq\. \d+|eqs\. \d+–\d+|Table \d+|Fig\. \d+|§\d+(\.\d+)?|abstract)$")
 
@@ -321,6 +322,27 @@ def markdown(sections=None, ids=None, links=False):
             title, name = chapter_of(e)
             lines.append(f"- shown in: [{title}]({name}.html#{anchor(e)})")
         lines.append("")
+    return "\n".join(lines)
+
+
+def section_order(entries=None):
+    """The sections of the entries, in the paper's order (§2 … §7, then the abstract)."""
+    entries = registry() if entries is None else entries
+    def key(section):
+        m = re.match(r"§(\d+)(?:\.(\d+))?", section)
+        return (0, int(m[1]), int(m[2] or 0)) if m else (1, 0, 0)
+    return sorted({e.section for e in entries}, key=lambda s: (key(s), s))
+
+
+def index_markdown():
+    """A Markdown table of every entry (id linked to its anchor on the same page,
+    where, section, full title), in the order of :func:`section_order`."""
+    entries = registry()
+    rank = {s: i for i, s in enumerate(section_order(entries))}
+    lines = ["| | erratum | where | section | what |", "|---|---|---|---|---|"]
+    for n, e in enumerate(sorted(entries, key=lambda e: rank[e.section]), 1):
+        title = _text(e.title).replace("|", "\\|")
+        lines.append(f"| {n} | [`{e.id}`](#{anchor(e)}) | {e.where} | {e.section} | {title} |")
     return "\n".join(lines)
 
 
