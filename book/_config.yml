@@ -98,6 +98,10 @@ sphinx:
     # Whatever kernel a notebook names, run it with `python3`, which is the
     # kernelspec `make .venv` installs into the venv (the venv's python).
     nb_kernel_rgx_aliases: {".*": python3}
+    # Markdown that cells display (IPython.display.Markdown: the errata entries,
+    # summaries) is parsed as MyST, with the extensions above: $math$ and tables.
+    # (The default, commonmark, leaves $...$ as text.)
+    nb_render_markdown_format: myst
     # No require.js / @jupyter-widgets/html-manager from a CDN.
     nb_ipywidgets_js: {}
     intersphinx_mapping: {}   # nothing fetched at build time

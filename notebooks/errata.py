@@ -20,13 +20,13 @@
 # (computed when this page was built), the test that fails on the printed
 # version and passes on the corrected one, and the chapter that shows it.
 
-# %%
+# %% tags=["remove-input"]
 from IPython.display import Markdown, display
 
 from urr2rru import errata
 
 display(Markdown(errata.index_markdown()))
 
-# %%
+# %% tags=["remove-input"]
 for section in errata.section_order():
     display(Markdown(f"## {section}\n\n" + errata.markdown(sections=[section], links=True)))

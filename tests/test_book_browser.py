@@ -154,6 +154,12 @@ def test_page_in_browser(server, page, tmp_path):
     if "math notranslate" in source:
         assert "<mjx-container" in html, f"{page}: math not typeset"
         assert "\\[" not in re.sub(r"<(script|pre|code)[\s\S]*?</\1>", "", html), page
+    # no TeX left as text: "$\\…", "$^", "$_" or "${" outside code means math that the
+    # Markdown of a cell's output did not hand to MathJax
+    visible = re.sub(r"<[^>]+>", " ",
+                     re.sub(r"<(script|pre|code|style)[\s\S]*?</\1>", "", html))
+    raw = re.findall(r".{0,30}\$[\\^_{].{0,30}", visible)
+    assert not raw, f"{page}: untypeset TeX {raw[:3]}"
     SHOTS.mkdir(parents=True, exist_ok=True)
     shot = SHOTS / (page.replace("/", "_").removesuffix(".html") + ".png")
     r = _chromium(["--virtual-time-budget=15000", "--window-size=1280,2000",

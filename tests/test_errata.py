@@ -207,7 +207,7 @@ def test_index_lists_every_entry_once_in_section_order():
     entries = registry()
     assert len(rows) == len(entries)
     for e in entries:
-        assert sum(f"(#{anchor(e)})" in r for r in rows) == 1, e.id
+        assert sum(f'href="#{anchor(e)}"' in r for r in rows) == 1, e.id
     # sections appear in the paper's order: numerically, §3.4 before §4 and §7 last
     order = section_order()
     numbers = [tuple(int(x) for x in s.lstrip("§").split(".")) for s in order]

@@ -305,7 +305,9 @@ def markdown(sections=None, ids=None, links=False):
     Each entry starts with an HTML anchor (:func:`anchor`), so that a page showing
     it can be linked to the entry itself; with ``links``, each entry links to the
     place in the chapter of the built book that shows it (the chapter's own
-    display of the entry, next to the computation)."""
+    display of the entry, next to the computation). Anchors and links are raw
+    HTML, not MyST targets and references: an entry may be shown on several
+    pages, and a MyST label must be unique in the book."""
     lines = []
     for e in registry():
         if sections and not any(e.section.startswith(s) for s in sections):
@@ -320,7 +322,7 @@ def markdown(sections=None, ids=None, links=False):
                   f"- evidence: {_text(e.evidence)}", f"- test: `{e.test}`"]
         if links:  # the built book's pages sit side by side in notebooks/
             title, name = chapter_of(e)
-            lines.append(f"- shown in: [{title}]({name}.html#{anchor(e)})")
+            lines.append(f'- shown in: <a href="{name}.html#{anchor(e)}">{title}</a>')
         lines.append("")
     return "\n".join(lines)
 
@@ -336,13 +338,15 @@ def section_order(entries=None):
 
 def index_markdown():
     """A Markdown table of every entry (id linked to its anchor on the same page,
-    where, section, full title), in the order of :func:`section_order`."""
+    where, section, full title), in the order of :func:`section_order`. The links
+    are raw HTML, like those of :func:`markdown`."""
     entries = registry()
     rank = {s: i for i, s in enumerate(section_order(entries))}
     lines = ["| | erratum | where | section | what |", "|---|---|---|---|---|"]
     for n, e in enumerate(sorted(entries, key=lambda e: rank[e.section]), 1):
         title = _text(e.title).replace("|", "\\|")
-        lines.append(f"| {n} | [`{e.id}`](#{anchor(e)}) | {e.where} | {e.section} | {title} |")
+        lines.append(f'| {n} | <a href="#{anchor(e)}"><code>{e.id}</code></a> | {e.where} '
+                     f'| {e.section} | {title} |')
     return "\n".join(lines)
 
 
