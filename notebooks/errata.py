@@ -18,7 +18,8 @@
 # machine-readable registry `urr2rru.errata` (also `urr2rru errata --json`).
 # Each entry gives where it is, what was printed, the correction, the evidence
 # (computed when this page was built), the test that fails on the printed
-# version and passes on the corrected one, and the chapter that shows it.
+# version and passes on the corrected one (its source in a dropdown), and a link
+# to the place in its chapter that shows it.
 
 # %% tags=["remove-input"]
 from IPython.display import Markdown, display

@@ -214,3 +214,16 @@ def test_index_lists_every_entry_once_in_section_order():
     assert numbers == sorted(numbers)
     seen = [r.split("|")[4].strip() for r in rows]
     assert seen == sorted(seen, key=order.index)
+
+
+def test_every_entry_shows_its_test_source():
+    """The errata page shows each entry's test in a dropdown: the source is found, it
+    is the named function, and it asserts something."""
+    from urr2rru.errata import backing_test_source, markdown
+    for e in registry():
+        source = backing_test_source(e)
+        name = e.test.split("::")[1].split("[")[0]
+        assert source is not None, e.id
+        assert f"def {name}(" in source and "assert" in source, e.id
+    page = markdown(links=True)
+    assert page.count(":::{dropdown} source of test_") == len(registry())

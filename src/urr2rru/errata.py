@@ -16,7 +16,7 @@ from functools import lru_cache
 import numpy as np
 
 __all__ = ["Erratum", "registry", "records", "WHERE_PATTERN", "anchor", "chapter_of", "markdown",
-           "index_markdown", "section_order"]
+           "index_markdown", "section_order", "backing_test_source"]
 
 WHERE_PATTERN = re.compile(r"^(eq\. \d+|eqs\. \d+–\d+|Table \d+|Fig\. \d+|§\d+(\.\d+)?|abstract)$")
 
@@ -300,7 +300,8 @@ def anchor(entry):
 
 def markdown(sections=None, ids=None, links=False):
     """The entries (optionally only those whose ``section`` starts with one of
-    ``sections``, or with the given ``ids``) as a Markdown block with math.
+    ``sections``, or with the given ``ids``) as a Markdown block with math (MyST:
+    with ``links``, each entry also holds its test's source in a dropdown).
 
     Each entry starts with an HTML anchor (:func:`anchor`), so that a page showing
     it can be linked to the entry itself; with ``links``, each entry links to the
@@ -323,6 +324,11 @@ def markdown(sections=None, ids=None, links=False):
         if links:  # the built book's pages sit side by side in notebooks/
             title, name = chapter_of(e)
             lines.append(f'- shown in: <a href="{name}.html#{anchor(e)}">{title}</a>')
+            source = backing_test_source(e)
+            if source is not None:
+                test_name = e.test.split("::")[1]
+                lines += ["", f":::{{dropdown}} source of {test_name}", "```python", source,
+                          "```", ":::"]
         lines.append("")
     return "\n".join(lines)
 
@@ -348,6 +354,27 @@ def index_markdown():
         lines.append(f'| {n} | <a href="#{anchor(e)}"><code>{e.id}</code></a> | {e.where} '
                      f'| {e.section} | {title} |')
     return "\n".join(lines)
+
+
+_REPO = __import__("pathlib").Path(__file__).resolve().parents[2]
+
+
+def backing_test_source(entry, root=_REPO):
+    """The source of the test that backs an entry (its function, decorators
+    included), read from the repository's ``tests/``; None where the package is
+    installed without its repository."""
+    import ast
+    path, _, name = entry.test.partition("::")
+    name = name.split("[")[0]
+    file = root / path
+    if not file.is_file():
+        return None
+    text = file.read_text()
+    for node in ast.walk(ast.parse(text)):
+        if isinstance(node, ast.FunctionDef) and node.name == name:
+            start = min([d.lineno for d in node.decorator_list] + [node.lineno])
+            return "\n".join(text.splitlines()[start - 1:node.end_lineno])
+    return None
 
 
 def _as_math(text):
