@@ -3,12 +3,13 @@
 #   make .venv      venv from environment.lock (hash-checked) + editable package
 #   make assets     MathJax 3 from the npm registry into book/_vendor/mathjax
 #   make book       execute the notebooks and build the HTML book (warnings fail)
-#   make test       unit tests, nbval on stored notebooks, book build, offline check
+#   make test       unit tests, nbval on stored notebooks, book build, offline +
+#                   determinism checks, headless-Chromium test
 #   make determinism  two clean book builds, outputs compared (numbers, figure pixels)
 #   make notebooks  notebooks/NAME.py (jupytext percent) -> NAME.ipynb, executed in place
 #   make bench      benchmarks/run.py
 #   make lock       regenerate environment.lock from requirements.in
-#   make clean      remove book/_build and book/_vendor
+#   make clean      remove book/_build, book/_vendor and build/ (determinism copies)
 
 SHELL := /bin/bash
 .SHELLFLAGS := -euo pipefail -c
@@ -147,4 +148,4 @@ lock: requirements.in
 	$$uv pip compile --generate-hashes --python-version 3.11 requirements.in -o environment.lock
 
 clean:
-	rm -rf book/_build $(VENDOR)
+	rm -rf book/_build $(VENDOR) build
