@@ -315,11 +315,8 @@ def markdown(sections=None, ids=None, links=False):
             continue
         if ids and e.id not in ids:
             continue
-        printed = _as_math(e.printed)
-        corrected = _as_math(e.corrected)
         lines += [f'<span id="{anchor(e)}"></span>**`{e.id}`** ({e.where}) — {_text(e.title)}',
-                  "",
-                  f"- printed: {printed}", f"- corrected: {corrected}",
+                  "", *_field("printed", e.printed), *_field("corrected", e.corrected),
                   f"- evidence: {_text(e.evidence)}", f"- test: `{e.test}`"]
         if links:  # the built book's pages sit side by side in notebooks/
             title, name = chapter_of(e)
@@ -377,10 +374,22 @@ def backing_test_source(entry, root=_REPO):
     return None
 
 
-def _as_math(text):
-    if "\\" in text or "_" in text or "^" in text:
-        return f"${text}$"
-    return _text(text)
+DISPLAY_MATH_FROM = 60
+"""Formulas longer than this (characters of TeX), matrices and fractions are set
+as display math on their own line (it scrolls instead of running past the column)."""
+
+
+def _is_math(text):
+    return "\\" in text or "_" in text or "^" in text
+
+
+def _field(label, text):
+    """Markdown list item of a printed or corrected form: inline or display math, or text."""
+    if not _is_math(text):
+        return [f"- {label}: {_text(text)}"]
+    if len(text) <= DISPLAY_MATH_FROM and "bmatrix" not in text and "\\frac" not in text:
+        return [f"- {label}: ${text}$"]
+    return [f"- {label}:", "", "  $$", f"  {text}", "  $$", ""]
 
 
 def _text(text):
