@@ -15,19 +15,9 @@ import numpy as np
 from .errors import Urr2rruError
 
 from .cli import _add_design as _design_args
-from .cli import _design, _number
+from .cli import _design, _modes, _number
 
 __all__ = ["register", "jacobian_handler", "singularity_handler"]
-
-
-def _modes(text, command):
-    modes = tuple(m.strip() for m in text.split(","))
-    if len(modes) == 1:
-        modes = modes * 4
-    if len(modes) != 4 or any(m not in ("out", "in") for m in modes):
-        raise Urr2rruError(f"urr2rru {command}: --modes takes four of 'out'/'in', "
-                           f"e.g. out,in,out,out; got {text!r}")
-    return modes
 
 
 def register(subparsers, parser_class=None):

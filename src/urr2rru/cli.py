@@ -56,6 +56,17 @@ def _add_design(p):
     g.add_argument("--H", type=_number, default=50.0, help="tool length H")
 
 
+def _modes(text, command):
+    """--modes "out,in,out,out" (or one mode for all four branches) -> a 4-tuple."""
+    modes = tuple(m.strip() for m in text.split(","))
+    if len(modes) == 1:
+        modes = modes * 4
+    if len(modes) != 4 or any(m not in ("out", "in") for m in modes):
+        raise Urr2rruError(f"{command}: --modes takes four of 'out'/'in', "
+                           f"e.g. out,in,out,out; got {text!r}")
+    return modes
+
+
 def _design(args):
     from .geometry import Design
     return Design(l=args.l, e1=args.e1, e2=args.e2, H=args.H)
@@ -110,11 +121,7 @@ def _parser():
 def _ik(args):
     from .geometry import tool_tip
     from .position import inverse_kinematics
-    modes = tuple(m.strip() for m in args.modes.split(","))
-    if len(modes) == 1:
-        modes = modes * 4
-    if len(modes) != 4 or any(m not in ("out", "in") for m in modes):
-        raise _UsageError("urr2rru ik: --modes takes four of 'out'/'in', e.g. out,in,out,out")
+    modes = _modes(args.modes, "ik")
     design = _design(args)
     b, g = np.radians(args.beta), np.radians(args.gamma)
     sol = inverse_kinematics(b, g, args.z0, design, modes=modes)

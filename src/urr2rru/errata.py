@@ -9,9 +9,11 @@ built (:func:`registry`), never typed in.
 
 from __future__ import annotations
 
+import ast
 import re
 from dataclasses import asdict, dataclass
 from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 
@@ -353,14 +355,13 @@ def index_markdown():
     return "\n".join(lines)
 
 
-_REPO = __import__("pathlib").Path(__file__).resolve().parents[2]
+_REPO = Path(__file__).resolve().parents[2]
 
 
 def backing_test_source(entry, root=_REPO):
     """The source of the test that backs an entry (its function, decorators
     included), read from the repository's ``tests/``; None where the package is
     installed without its repository."""
-    import ast
     path, _, name = entry.test.partition("::")
     name = name.split("[")[0]
     file = root / path
