@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from urr2rru import printed as pr
@@ -155,6 +155,10 @@ pose_strategy = st.tuples(st.floats(-0.6, 0.6), st.floats(-0.6, 0.6), st.floats(
 @settings(max_examples=60, deadline=None)
 @given(pose_strategy, st.sampled_from(["out", ("out", "in", "out", "out"),
                                        ("out", "out", "out", "in")]))
+# found by hypothesis: at gamma ~ 0 branches 1 and 2 are mirror images and the
+# resultant's polynomial products had trailing zeros trimmed (shapes clashed)
+@example((0.054166569388386376, 2.220446049250313e-16, 437.7260705566721), "out")
+@example((0.1, 0.0, 500.0), "out")
 def test_round_trip_ik_fk(pose, modes):
     """IK then FK (all four inputs, and each three) gives the pose back among the solutions."""
     design = Design()
