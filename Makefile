@@ -3,7 +3,8 @@
 #   make .venv      venv from environment.lock (hash-checked) + editable package
 #   make assets     MathJax 3 from the npm registry into book/_vendor/mathjax
 #   make book       execute the notebooks and build the HTML book (warnings fail)
-#   make test       unit tests, nbval on stored notebooks, book build, offline +
+#   make lint       ruff (the rules in pyproject.toml) over the whole repository
+#   make test       lint, unit tests, nbval on stored notebooks, book build, offline +
 #                   determinism checks, headless-Chromium test
 #   make determinism  two clean book builds, outputs compared (numbers, figure pixels)
 #   make notebooks  notebooks/NAME.py (jupytext percent) -> NAME.ipynb, executed in place
@@ -40,8 +41,8 @@ define pytest_allow_empty
 	exit $$rc
 endef
 
-.PHONY: .venv venv assets book test unit nbval book-offline book-browser bench lock clean notebooks \
-	determinism
+.PHONY: .venv venv assets book test lint unit nbval book-offline book-browser bench lock clean \
+	notebooks determinism
 
 .venv venv: $(KERNEL)
 
@@ -81,6 +82,9 @@ book: $(KERNEL) $(MATHJAX_STAMP)
 		--path-output book -W -n --keep-going
 	@echo "Book: $(abspath $(HTML)/index.html)"
 
+lint: $(STAMP)
+	$(BIN)/ruff check .
+
 unit: $(KERNEL)
 	$(call pytest_allow_empty,tests --ignore=tests/test_book_offline.py \
 		--ignore=tests/test_book_browser.py --ignore=tests/test_book_determinism.py)
@@ -117,6 +121,7 @@ book-browser: $(KERNEL)
 	$(BIN)/pytest tests/test_book_browser.py
 
 test: $(KERNEL)
+	$(MAKE) lint
 	$(MAKE) unit
 	$(MAKE) nbval
 	$(MAKE) book

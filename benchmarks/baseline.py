@@ -155,7 +155,11 @@ def _branch_input_error(x, i, theta_i, l, e1, e2):
     return best
 
 
-def fk_multistart(theta, l=L, e1=E1, e2=E2, tol=math.radians(0.01), starts=START_GRID):
+FK_TOLERANCE = math.radians(0.01)
+"""Accepted input residual of a forward solution [rad] (Table 1's rounding)."""
+
+
+def fk_multistart(theta, l=L, e1=E1, e2=E2, tol=FK_TOLERANCE, starts=START_GRID):
     """Forward kinematics of one input set by multistart Newton.
 
     ``theta`` = (theta13, theta23, theta32, theta42) [rad]. Newton on the loop

@@ -15,10 +15,11 @@ import math
 import tracemalloc
 
 import numpy as np
-import timing as _timing  # benchmarks/timing.py (run.py puts benchmarks/ on sys.path)
 
+import timing as _timing  # benchmarks/timing.py (run.py puts benchmarks/ on sys.path)
 from urr2rru import workspace as W
 from urr2rru.geometry import PAPER_DESIGN
+from urr2rru.grid import pose_axes
 
 L, E1, E2 = PAPER_DESIGN.l, PAPER_DESIGN.e1, PAPER_DESIGN.e2
 LIMIT = PAPER_DESIGN.joint_limit
@@ -106,7 +107,7 @@ def _check(res, idx, base):
 
 def run(rng):
     """Time the default grid (eq 37's box, 1 deg, 2 mm) and the baseline on a random subset."""
-    axes = W.grid_axes(W.eq37_box(PAPER_DESIGN), math.radians(1.0), 2.0)
+    axes = pose_axes(W.eq37_box(PAPER_DESIGN), math.radians(1.0), 2.0)
     shape = tuple(a.size for a in axes)
     n = int(np.prod(shape))
     res = W.search(*axes)

@@ -23,13 +23,15 @@ sys.path.insert(0, str(HERE))
 
 import baseline  # noqa: E402  (benchmarks/baseline.py)
 import timing as _timing  # noqa: E402  (benchmarks/timing.py)
-
 import urr2rru  # noqa: E402
-from urr2rru.position import (forward_kinematics, input_angles, inverse_kinematics,  # noqa: E402
-                              kernel_backend)
+from urr2rru.position import forward_kinematics  # noqa: E402
+from urr2rru.position import input_angles  # noqa: E402
+from urr2rru.position import inverse_kinematics  # noqa: E402
+from urr2rru.position import kernel_backend  # noqa: E402
 from urr2rru.printed import TABLE1_PRINTED  # noqa: E402
 
-CHAPTER_BENCHMARKS = ("bench_velocity", "bench_workspace", "bench_transmission")  # modules in benchmarks/ with run(rng)
+# modules in benchmarks/ with run(rng)
+CHAPTER_BENCHMARKS = ("bench_velocity", "bench_workspace", "bench_transmission")
 SEED = 20180917
 N_BATCH = 10**6
 N_BASELINE_BATCH = 2 * 10**4

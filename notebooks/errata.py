@@ -22,12 +22,19 @@
 # to the place in its chapter that shows it.
 
 # %% tags=["remove-input"]
-from IPython.display import Markdown, display
+import sys
 
-from urr2rru import errata
+from IPython.display import Markdown
+from IPython.display import display
 
-display(Markdown(errata.index_markdown()))
+from urr2rru.errata import render
+
+sys.path.insert(0, "../tools")  # the book's own code (reads tests/)
+from bookdata import erratum_test_source  # noqa: E402
+
+display(Markdown(render.index_markdown()))
 
 # %% tags=["remove-input"]
-for section in errata.section_order():
-    display(Markdown(f"## {section}\n\n" + errata.markdown(sections=[section], links=True)))
+for section in render.section_order():
+    display(Markdown(f"## {section}\n\n" + render.markdown(sections=[section], links=True,
+                                                            test_source=erratum_test_source)))

@@ -40,15 +40,19 @@
 # %%
 import numpy as np
 import pandas as pd
-from IPython.display import Markdown, display
+from IPython.display import Markdown
+from IPython.display import display
 
-from urr2rru import plotting
-from urr2rru import printed as pm
-from urr2rru import errata
 from urr2rru import mobility as mo
 from urr2rru import screws as sc
+from urr2rru.errata import render as errata_render
+from urr2rru.figures import mobility as figures_mobility
+from urr2rru.formatting import format_small
+from urr2rru.formatting import rounded
 from urr2rru.geometry import PAPER_DESIGN as design
+from urr2rru.paper import mobility as paper_mobility
 from urr2rru.position import inverse_kinematics
+from urr2rru.symbolic import evaluate_printed
 
 pd.set_option("display.width", 160)
 HOME = (0.0, 0.0, 550.0)
@@ -57,7 +61,7 @@ COLS = ["ω1 | f1", "ω2 | f2", "ω3 | f3", "v1 | m1", "v2 | m2", "v3 | m3"]
 
 
 def screw_frame(screws, names):
-    return pd.DataFrame(mo.rounded(screws), index=names, columns=COLS)
+    return pd.DataFrame(rounded(screws), index=names, columns=COLS)
 
 
 design
@@ -92,7 +96,7 @@ def eq1_table(pose):
     tb = mo.to_branch_frames(mo.branch_joint_twists(*pose), pose[0])[0]
     sol = inverse_kinematics(*pose)
     t12, t13, l = sol.proximal[0], sol.theta[0], design.l
-    printed = pm.branch1_twists_printed(l * np.sin(t12), -l * np.cos(t12),
+    printed = paper_mobility.branch1_twists_printed(l * np.sin(t12), -l * np.cos(t12),
                                         l * (np.sin(t12) + np.sin(t13)),
                                         -l * (np.cos(t12) + np.cos(t13)))
     frame = screw_frame(tb, ["$11", "$12", "$13", "$14"])
@@ -126,19 +130,19 @@ screw_frame(T_tilt.reshape(16, 6), [f"${i}{k}" for i in range(1, 5) for k in ran
 # exactly when its reciprocal product with all four joint twists is zero.
 
 # %%
-PRINTED = [pm.BRANCH1_CONSTRAINTS_PRINTED, pm.BRANCH2_CONSTRAINTS_PRINTED,
-           pm.BRANCH3_CONSTRAINTS_PRINTED, pm.BRANCH4_CONSTRAINTS_PRINTED]
+PRINTED = [paper_mobility.BRANCH1_CONSTRAINTS_PRINTED, paper_mobility.BRANCH2_CONSTRAINTS_PRINTED,
+           paper_mobility.BRANCH3_CONSTRAINTS_PRINTED, paper_mobility.BRANCH4_CONSTRAINTS_PRINTED]
 EQ = ["2", "2", "3", "3", "5", "5", "5", "5"]
 NAMES = [f"$r{i}{k}" for i in range(1, 5) for k in range(1, 3)]
 branch_twists = {pose: mo.to_branch_frames(mo.branch_joint_twists(*pose), pose[0])
                  for pose in (HOME, TILTED)}
 rows = []
-for n, (name, eq) in enumerate(zip(NAMES, EQ)):
+for n, (_name, eq) in enumerate(zip(NAMES, EQ)):
     w = np.array(PRINTED[n // 2][n % 2])
     row = {"eq": eq, "printed (branch frame)": tuple(w.astype(int).tolist())}
     for label, pose in (("home", HOME), ("tilted", TILTED)):
         r = mo.reciprocity_residual(branch_twists[pose][n // 2], w[None])
-        row[f"max |∘ $ij| at {label}"] = mo.format_small(r)
+        row[f"max |∘ $ij| at {label}"] = format_small(r)
     rows.append(row)
 display(Markdown("Each printed wrench against its branch's joint twists (the product is in "
                  "mm for a force, dimensionless for a couple):"),
@@ -192,7 +196,7 @@ display(Markdown(
     f"Over {b.size} random poses (seed 2018, |β|, |γ| ≤ {np.degrees(0.5):.1f}°, z0 in "
     f"[{z.min():.0f}, {z.max():.0f}] mm): closed form = SVD span at "
     f"{int(same.all(axis=-1).sum())} poses; largest |closed form ∘ $ij|: "
-    f"{mo.format_small(mo.reciprocity_residual(Tb, C).max())} mm; smallest "
+    f"{format_small(mo.reciprocity_residual(Tb, C).max())} mm; smallest "
     f"|printed eq 5 force ∘ $3j|: "
     f"{mo.reciprocity_residual(Tb[:, 2], np.array(PRINTED[2])[1:]).min():.1f} mm."))
 
@@ -210,7 +214,7 @@ display(Markdown(
 # %%
 counts = mo.mobility_counts(T)
 mech = mo.mechanism_counts()
-p = pm.GK_COUNTS_PRINTED
+p = paper_mobility.GK_COUNTS_PRINTED
 
 
 def span(a):
@@ -219,8 +223,9 @@ def span(a):
 
 
 pd.DataFrame({
-    "printed": [pm.COMMON_CONSTRAINTS_PRINTED, p["d"], p["v"], p["n"], p["g"], p["sum_f"],
-                pm.MOBILITY_PRINTED, pm.MOBILITY_PRINTED],
+    "printed": [paper_mobility.COMMON_CONSTRAINTS_PRINTED, p["d"], p["v"], p["n"], p["g"],
+                p["sum_f"],
+                paper_mobility.MOBILITY_PRINTED, paper_mobility.MOBILITY_PRINTED],
     f"computed, {b.size} random poses": [span(counts.common), span(counts.order),
                                          span(counts.redundant), mech["n"], mech["g"],
                                          mech["sum_f"], span(counts.gk), span(counts.dof)],
@@ -248,9 +253,9 @@ bt = TILTED[0]
 off = np.degrees(np.arccos(min(1.0, common[3:] @ [np.sin(bt), 0, np.cos(bt)])))
 display(Markdown(
     f"At the tilted pose (β = {np.degrees(bt):.0f}°) the common constraint, in the fixed "
-    f"frame, is (f; m) = {tuple(mo.rounded(common, 3).tolist())}: a couple "
+    f"frame, is (f; m) = {tuple(rounded(common, 3).tolist())}: a couple "
     f"{np.degrees(np.arccos(common[5])):.1f}° from Z and "
-    f"{mo.format_small(off, 1e-3)}° from (sβ, 0, cβ)."))
+    f"{format_small(off, 1e-3)}° from (sβ, 0, cβ)."))
 
 # %% [markdown]
 # ## The platform's motion
@@ -266,9 +271,9 @@ claimed = mo.claimed_platform_twists(b, g, z)
 rates = mo.pose_rate_twists(b, g, z)
 W8 = W.reshape(-1, 8, 6)
 rows = {name: {"allowed at (of poses)": int(sc.span_contains(P, claimed[:, k], design.l).sum()),
-               "max |∘ constraints| [mm]": mo.format_small(
+               "max |∘ constraints| [mm]": format_small(
                    mo.reciprocity_residual(claimed[:, k:k + 1], W8).max())}
-        for k, name in enumerate(pm.MOTIONS_PRINTED)}
+        for k, name in enumerate(paper_mobility.MOTIONS_PRINTED)}
 together = sc.system_rank(np.concatenate([P, claimed], -2), design.l) == 3
 rows["the three together span it"] = {
     "allowed at (of poses)": int((together & (sc.system_rank(claimed, design.l) == 3)).sum()),
@@ -276,7 +281,7 @@ rows["the three together span it"] = {
 rows["d/dt (β, γ, z0) with eq 8 and P = (z0 tanβ, 0, z0)"] = {
     "allowed at (of poses)": int((sc.system_rank(np.concatenate([P, rates], -2), design.l)
                                   == 3).sum()),
-    "max |∘ constraints| [mm]": mo.format_small(mo.reciprocity_residual(rates, W8).max())}
+    "max |∘ constraints| [mm]": format_small(mo.reciprocity_residual(rates, W8).max())}
 display(Markdown(f"{b.size} random poses:"), pd.DataFrame(rows).T)
 
 # %% [markdown]
@@ -301,15 +306,15 @@ screw_frame(sc.normalize(sc.reduced_row_echelon(mo.platform_twist_system(W_tilt)
 # printed matrix is that product:
 
 # %%
-Rp = pm.rotation_matrix_printed(b, g)
+Rp = evaluate_printed(paper_mobility.ROTATION_MATRIX_PRINTED, beta=b, gamma=g)
 Ry = mo.rotation_matrix(b, 0 * b) @ mo.rotation_matrix(0 * b, g)  # elementary rotations
 normal = np.cross([0.0, 1.0, 0.0], Rp[..., :, 0])
 allowed_off = np.abs(np.einsum("kij,kj->ki", P[..., :3], normal)).max()
 display(Markdown(
-    f"Largest |eq 8 − R_Y(β)R_X(γ)|: {mo.format_small(np.abs(Rp - Ry).max())}. Largest "
-    f"|allowed ω · (Y × u)|: {mo.format_small(allowed_off)}; rank of the allowed ω: "
+    f"Largest |eq 8 − R_Y(β)R_X(γ)|: {format_small(np.abs(Rp - Ry).max())}. Largest "
+    f"|allowed ω · (Y × u)|: {format_small(allowed_off)}; rank of the allowed ω: "
     f"{span(np.linalg.matrix_rank(P[..., :3]))}. Off-plane part of ω for unit β̇, γ̇: "
-    f"{mo.format_small(np.abs(mo.angular_velocity_off_plane(b, g, 'Yu')).max())} with "
+    f"{format_small(np.abs(mo.angular_velocity_off_plane(b, g, 'Yu')).max())} with "
     f"R_Y(β)R_u(γ), up to {np.abs(mo.angular_velocity_off_plane(b, g, 'uY')).max():.2f} "
     f"with R_u(γ)R_Y(β), over the {b.size} random poses."))
 
@@ -331,12 +336,12 @@ for pose in (HOME, TILTED, (-0.25, 0.35, 600.0)):
     db, dz = np.degrees(f["beta_change"]), f["z0_change"]
     start = f"({np.degrees(pose[0]):.1f}°, {np.degrees(pose[1]):.1f}°, {pose[2]:.0f} mm)"
     rows.append({"start (β, γ, z0)": start,
-                 "max loop residual": mo.format_small(f["residual"], 1e-12),
+                 "max loop residual": format_small(f["residual"], 1e-12),
                  "Δβ range [°]": f"{db[0]:+.1f} … {db[1]:+.1f}",
                  "Δz0 range [mm]": f"{dz[0]:+.1f} … {dz[1]:+.1f}",
-                 "max |y0| [mm]": mo.format_small(f["y0"]),
-                 "max |x0 − z0 tanβ| [mm]": mo.format_small(f["x0_minus_z0_tan_beta"]),
-                 "max |u·Y|": mo.format_small(f["uY"], 1e-12),
+                 "max |y0| [mm]": format_small(f["y0"]),
+                 "max |x0 − z0 tanβ| [mm]": format_small(f["x0_minus_z0_tan_beta"]),
+                 "max |u·Y|": format_small(f["uY"], 1e-12),
                  "rank ∂(loops)/∂q": f["jacobian_rank"]})
 pd.DataFrame(rows)
 
@@ -357,7 +362,7 @@ pd.DataFrame(rows)
 # the tilted pose, where the couple leans from Z by β.
 
 # %%
-fig = plotting.figure3(HOME, TILTED, design)
+fig = figures_mobility.figure3(HOME, TILTED, design)
 
 # %% [markdown]
 # ## Errata of §2
@@ -366,4 +371,4 @@ fig = plotting.figure3(HOME, TILTED, design)
 # the counts: the computation agrees with them.
 
 # %%
-display(Markdown(errata.markdown(sections=["§2"])))
+display(Markdown(errata_render.markdown(sections=["§2"])))

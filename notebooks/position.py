@@ -36,12 +36,23 @@
 # %%
 import numpy as np
 import pandas as pd
-from IPython.display import Markdown, display
+import sympy as sp
+from IPython.display import Markdown
+from IPython.display import display
 
-from urr2rru import errata, plotting, printed, symbolic, tables
+from urr2rru import symbolic
+from urr2rru.errata import render as errata_render
+from urr2rru.figures import position as figures_position
 from urr2rru.geometry import PAPER_DESIGN as design
-from urr2rru.position import forward_kinematics, inverse_kinematics, pair_resultant_polynomial
+from urr2rru.geometry import paper_symbols
+from urr2rru.geometry import tool_tip
+from urr2rru.paper import position as paper_position
+from urr2rru.position import examples
+from urr2rru.position import inverse_kinematics
+from urr2rru.position import pair_resultant_polynomial
+from urr2rru.symbolic import evaluate_printed
 
+symbolic.seed_sympy()  # this chapter calls sympy itself
 pd.set_option("display.width", 160)
 pd.set_option("display.max_colwidth", 120)
 design
@@ -62,11 +73,11 @@ k = symbolic.chords_symbolic()
 s = symbolic.symbols()
 rng = np.random.default_rng(3)
 b, g, z = rng.uniform(-0.4, 0.4, 50), rng.uniform(-0.4, 0.4, 50), rng.uniform(400, 600, 50)
-printed_k = printed.coefficients_printed(b, g, z)
+printed_k = paper_position.coefficients_printed(b, g, z)
 args = [s["beta"], s["gamma"], s["z0"], s["e1"], s["e2"]]
 rows = []
 for name, expr in k.items():
-    val = symbolic.sp.lambdify(args, expr, "numpy")(b, g, z, design.e1, design.e2) * np.ones_like(b)
+    val = sp.lambdify(args, expr, "numpy")(b, g, z, design.e1, design.e2) * np.ones_like(b)
     rows.append({"symbol": name, "derived from the vector loop": str(expr),
                  "printed = derived": bool(np.allclose(val, printed_k[name]))})
 pd.DataFrame(rows)
@@ -79,14 +90,14 @@ pd.DataFrame(rows)
 # %%
 derived24 = symbolic.branch_loop_equations()[3]
 a4, c4, l, t42 = k["a4"], k["c4"], s["l"], s["theta42"]
-printed24 = a4**2 + c4**2 - 2 * a4 * l * symbolic.sp.cos(t42) - 2 * c4 * l * symbolic.sp.sin(t42)
+printed24 = a4**2 + c4**2 - 2 * a4 * l * sp.cos(t42) - 2 * c4 * l * sp.sin(t42)
 pd.DataFrame({
     "eq 24 with": ["a4 as printed", "a4 → −a4"],
     "derived − printed (simplified)": [
-        str(symbolic.sp.factor(symbolic.sp.simplify(symbolic.sp.expand(derived24 - printed24)))),
-        str(symbolic.sp.simplify(symbolic.sp.expand(
-            derived24 - (a4**2 + c4**2 + 2 * a4 * l * symbolic.sp.cos(t42)
-                         - 2 * c4 * l * symbolic.sp.sin(t42)))))],
+        str(sp.factor(sp.simplify(sp.expand(derived24 - printed24)))),
+        str(sp.simplify(sp.expand(
+            derived24 - (a4**2 + c4**2 + 2 * a4 * l * sp.cos(t42)
+                         - 2 * c4 * l * sp.sin(t42)))))],
 })
 
 # %% [markdown]
@@ -105,17 +116,17 @@ pd.DataFrame({
 # give:
 
 # %%
-t1 = tables.table1_analysis()
+t1 = examples.table1_analysis()
 pose = np.array([(x[2][0].beta, x[2][0].gamma, x[2][0].z0) for x in t1])
 bb, gg, zz = pose.T
-eq20 = np.degrees(printed.inverse_kinematics_printed(bb, gg, zz))
-eq20_a4 = np.degrees(printed.inverse_kinematics_printed(
-    bb, gg, zz, a4=design.e2 - design.e1 * np.cos(bb) - zz * np.tan(bb)))
+eq20 = np.degrees(paper_position.inverse_kinematics_printed(bb, gg, zz))
+eq20_a4 = np.degrees(paper_position.inverse_kinematics_printed(
+    bb, gg, zz, a4=paper_symbols(design, bb, gg, zz)["a4"]))
 out_ = np.degrees(inverse_kinematics(bb, gg, zz, design, modes="out").theta)
 in_ = np.degrees(inverse_kinematics(bb, gg, zz, design, modes="in").theta)
 frame = {}
-for i, name in enumerate(tables.BRANCH_LABELS):
-    frame[(name, "Table 1")] = np.array(printed.TABLE1_PRINTED)[:, i]
+for i, name in enumerate(figures_position.BRANCH_LABELS):
+    frame[(name, "Table 1")] = np.array(paper_position.TABLE1_PRINTED)[:, i]
     frame[(name, "eq 20 printed")] = eq20[:, i]
     frame[(name, "out")] = out_[:, i]
     frame[(name, "in")] = in_[:, i]
@@ -148,17 +159,17 @@ except ValueError as exc:
 
 # %%
 N, D = symbolic.eq25_derived()
-display(Markdown(f"derived eq 25: $z_0\\sec\\beta = {symbolic.sp.latex(N / D)}$"))
+display(Markdown(f"derived eq 25: $z_0\\sec\\beta = {sp.latex(N / D)}$"))
 
 # %%
 sol_in = inverse_kinematics(bb, gg, zz, design).theta
-f25 = symbolic.sp.lambdify([s["gamma"], s["theta13"], s["theta23"], s["e1"], s["e2"], s["l"]],
+f25 = sp.lambdify([s["gamma"], s["theta13"], s["theta23"], s["e1"], s["e2"], s["l"]],
                            [N, D])
 num, den = (np.asarray(v, float) for v in f25(gg, sol_in[:, 0], sol_in[:, 1], design.e1,
                                               design.e2, design.l))
 zero = np.abs(den) < 1e-9 * design.l  # 0/0 at symmetric inputs (row 3)
 with np.errstate(divide="ignore", invalid="ignore"):
-    printed25 = printed.z0_sec_beta_printed(gg, sol_in[:, 0], sol_in[:, 1])
+    printed25 = paper_position.z0_sec_beta_printed(gg, sol_in[:, 0], sol_in[:, 1])
     derived25 = num / den
 pd.DataFrame({
     "z0 secβ (true)": (zz / np.cos(bb)).round(2),
@@ -180,10 +191,10 @@ pd.DataFrame({
 # for one input pair with rational sines:
 
 # %%
-R = symbolic.sp.Rational
+R = sp.Rational
 vals = {s["e1"]: 250, s["e2"]: 400, s["l"]: 400,
-        symbolic.sp.sin(s["theta13"]): R(3, 5), symbolic.sp.cos(s["theta13"]): R(4, 5),
-        symbolic.sp.sin(s["theta23"]): R(12, 13), symbolic.sp.cos(s["theta23"]): R(-5, 13)}
+        sp.sin(s["theta13"]): R(3, 5), sp.cos(s["theta13"]): R(4, 5),
+        sp.sin(s["theta23"]): R(12, 13), sp.cos(s["theta23"]): R(-5, 13)}
 exact, _ = symbolic.pair_resultant((0, 1), vals)
 route = symbolic.paper_route_polynomial(vals)
 pd.DataFrame({
@@ -191,7 +202,7 @@ pd.DataFrame({
                                    "paper's route ÷ (1 + t²)"],
     "degree": [exact.degree(), route["raw"].degree(), route["reduced"].degree()],
     "same roots as the resultant": ["—", "plus t = ±i",
-                                    bool(symbolic.sp.cancel(route["reduced"].as_expr()
+                                    bool(sp.cancel(route["reduced"].as_expr()
                                                             / exact.as_expr()).is_number)],
 })
 
@@ -211,7 +222,8 @@ pd.Series(degrees).value_counts().rename("random input pairs").rename_axis("degr
 # %%
 deg = max(degrees)
 display(Markdown(
-    f"The true degree is **{deg}**, against the printed {printed.FK_DEGREE_PRINTED}. With the "
+    f"The true degree is **{deg}**, against the printed {paper_position.FK_DEGREE_PRINTED}. With "
+    "the "
     f"third branch (two solutions for the remaining angle) the three-input forward problem has "
     f"up to {deg} × 2 = {2 * deg} complex solutions (erratum `fk-degree`)."))
 
@@ -241,14 +253,14 @@ pd.DataFrame([{
 # against the printed ones:
 
 # %%
-tables.table1_frame()
+figures_position.table1_frame()
 
 # %% [markdown]
 # **Table 2 does not.** Side by side with the consistent poses, with the reason
 # of every disagreement:
 
 # %%
-tables.table2_frame()
+figures_position.table2_frame()
 
 # %% [markdown]
 # Where rows 1 and 2 come from: dropping one input at a time, every real root
@@ -258,7 +270,7 @@ tables.table2_frame()
 # checks eq 24 (or checks it with the printed a4) finds them:
 
 # %%
-tables.roots_frame()
+figures_position.roots_frame()
 
 # %% [markdown]
 # Row 3 as printed (z0 = 880.74 mm) lies beyond the reach of every branch; with
@@ -273,7 +285,7 @@ tables.roots_frame()
 # mechanisms are real configurations, but not those of the Table 1 inputs.
 
 # %%
-fig = plotting.figure5(tables.table2_analysis())
+fig = figures_position.figure5(examples.table2_analysis())
 
 # %% [markdown]
 # ### Tool tip (§3.4)
@@ -283,9 +295,11 @@ fig = plotting.figure5(tables.table2_analysis())
 
 # %%
 pd.DataFrame({
-    "P + R d (package)": plotting.tool_tip(design, bb, gg, zz)[:, 2],
-    "eq 27 printed": printed.tool_tip_eq27_printed(bb, gg, zz)[:, 2],
-    "eq 28 printed": printed.tool_tip_eq28_printed(bb, gg, zz)[:, 2],
+    "P + R d (package)": tool_tip(design, bb, gg, zz)[:, 2],
+    "eq 27 printed": evaluate_printed(paper_position.TOOL_TIP_EQ27_PRINTED, beta=bb, gamma=gg,
+                                      z0=zz, H=design.H)[:, 2],
+    "eq 28 printed": evaluate_printed(paper_position.TOOL_TIP_EQ28_PRINTED, beta=bb, gamma=gg,
+                                      z0=zz, H=design.H)[:, 2],
 }, index=pd.Index([1, 2, 3, 4], name="Table 1 row")).round(3).rename_axis(
     columns="tool tip Z [mm]")
 
@@ -296,4 +310,4 @@ pd.DataFrame({
 # fails on the printed version:
 
 # %%
-display(Markdown(errata.markdown(sections=["§3"])))
+display(Markdown(errata_render.markdown(sections=["§3"])))

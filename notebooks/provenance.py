@@ -20,9 +20,12 @@
 # with `pip install --require-hashes`.
 
 # %%
+import sys
+
 import pandas as pd
 
-from urr2rru.provenance import provenance
+sys.path.insert(0, "../tools")  # the book's own code (reads the repository)
+from bookdata import provenance  # noqa: E402
 
 info = provenance()
 print(f"urr2rru {info['urr2rru']}")

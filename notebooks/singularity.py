@@ -39,12 +39,16 @@
 import numpy as np
 import pandas as pd
 import sympy as sp
-from IPython.display import Markdown, display
+from IPython.display import Markdown
+from IPython.display import display
 
-from urr2rru import errata
-from urr2rru import plotting as vplot
-from urr2rru import printed as pr_velocity
 from urr2rru import singularity as sg
+from urr2rru import symbolic
+from urr2rru.errata import render as errata_render
+from urr2rru.figures import singularity as figures_singularity
+from urr2rru.paper import singularity as paper_singularity
+
+symbolic.seed_sympy()  # this chapter calls sympy itself
 from urr2rru.geometry import PAPER_DESIGN as design
 from urr2rru.position import inverse_kinematics
 from urr2rru.velocity import velocity_matrices
@@ -55,7 +59,7 @@ pd.set_option("display.max_colwidth", 110)
 
 def show_errata(ids):
     """This chapter's entries of the errata registry."""
-    display(Markdown(errata.markdown(ids=ids)))
+    display(Markdown(errata_render.markdown(ids=ids)))
 
 
 # %% [markdown]
@@ -88,7 +92,7 @@ display(Markdown(
 # Derived (with tθ = tan θ) and printed:
 
 # %%
-conditions = sg.inverse_singularity_conditions_symbolic()
+conditions = symbolic.inverse_singularity_conditions_symbolic()
 printed_tex = [r"c\beta\, t\theta_{13}(e_2 - e_1c\gamma)",
                r"c\beta\, t\theta_{23}(e_1c\gamma - e_2)",
                r"\frac{t\theta_{32}(e_2 - e_1c\gamma) - e_1s\beta}{1 - t\beta t\theta_{32}}",
@@ -111,7 +115,7 @@ display(Markdown("\n".join(lines)))
 poses = sg.singular_poses(design)
 theta = np.array([inverse_kinematics(*p, design).theta for p in poses])
 derived = np.array([sg.inverse_singularity_height(theta[i], *poses[i, :2])[i] for i in range(4)])
-printed = np.array([pr_velocity.inverse_singularity_printed(theta[i], *poses[i, :2])[i]
+printed = np.array([paper_singularity.inverse_singularity_printed(theta[i], *poses[i, :2])[i]
                     for i in range(4)])
 pd.DataFrame({
     "β [°]": np.degrees(poses[:, 0]), "γ [°]": np.degrees(poses[:, 1]),
@@ -134,7 +138,7 @@ pd.DataFrame({
 # and red; its elbow is the midpoint of B_iA_i):
 
 # %%
-fig = vplot.figure6(poses, design)
+fig = figures_singularity.figure6(poses, design)
 
 # %% [markdown]
 # ## 5.2 Forward singularities: the rank of G, not |G|
@@ -173,21 +177,22 @@ pd.DataFrame([{"measure": key, "smallest σ_min": v["sigma_min"], "at β [°]": 
 # T_ii → 0 and J itself blows up — the inverse singularity; on the grid they stay
 # finite because no grid pose lies exactly on it. σ_min of G measures the
 # forward singularity.) For the actuated joints σ_min stays well
-# away from zero over the whole reachable box. For the paper's inputs it nearly vanishes on the grid. Maps
+# away from zero over the whole reachable box. For the paper's inputs it nearly
+# vanishes on the grid. Maps
 # over β–γ at a few heights (grey: unreachable; dashed: the surface explained
 # in the next section):
 
 # %%
 heights = [260.0, 312.0, 450.0, 600.0]
 w_star = sg.parallelogram_height(design)
-fig = vplot.sigma_slices(search, "G_paper", heights, self_motion_height=w_star,
+fig = figures_singularity.sigma_slices(search, "G_paper", heights, self_motion_height=w_star,
                          title="§5 σ_min of G_n, the paper's inputs — "
-                               "urr2rru.plotting.sigma_slices")
+                               "urr2rru.figures.singularity.sigma_slices")
 
 # %%
-fig = vplot.sigma_slices(search, "G_actuated", heights,
+fig = figures_singularity.sigma_slices(search, "G_actuated", heights,
                          title="§5 σ_min of G_n, the actuated middle joints — "
-                               "urr2rru.plotting.sigma_slices")
+                               "urr2rru.figures.singularity.sigma_slices")
 
 # %% [markdown]
 # ### The paper's G is singular on a whole surface: a self-motion
@@ -252,26 +257,8 @@ display(Markdown(
 # ## The claims of the paper, checked
 
 # %%
-claims = pr_velocity.SINGULARITY_CLAIMS_PRINTED
-act_min = summary["measures"]["G_actuated"]["sigma_min"]
-pd.DataFrame([
-    {"claim": "inverse singular ⇔ some T_ii = 0 (§5 (1))", "holds": True,
-     "computed": "T_ii = σ s r q/2: zero iff branch i stretched"},
-    {"claim": "eqs 31–34 (and eq 35)", "holds": False,
-     "computed": "none returns the singular z0 (table above)"},
-    {"claim": "|G| decides forward singularity", "holds": False,
-     "computed": "G is 4×3: rank G < 3, σ_min = 0"},
-    {"claim": claims["forward_in_box"], "holds": False,
-     "computed": f"rank G = 2 on z0 = {w_star:.2f}·cβ mm (self-motion)"},
-    {"claim": "same claim for the actuated middle joints (not made by the paper)", "holds": True,
-     "computed": f"σ_min ≥ {act_min:.3f} on the reachable grid"},
-    {"claim": claims["combined"], "holds": True,
-     "computed": "no pose with T_ii = 0 and rank G < 3 found"},
-    {"claim": claims["body"], "holds": False,
-     "computed": "forward singularities of the paper's inputs exist"},
-    {"claim": claims["abstract_en"], "holds": False,
-     "computed": "inverse singularities exist (Fig. 6 poses lie in the box)"},
-])
+# (each verdict computed: urr2rru.errata.singularity, also `urr2rru claims --json`)
+errata_render.claims_frame(chapter="notebooks/singularity")
 
 # %% [markdown]
 # ## Command line

@@ -37,12 +37,18 @@
 # %%
 import numpy as np
 import pandas as pd
-from IPython.display import Markdown, display
+from IPython.display import Markdown
+from IPython.display import display
 
-from urr2rru import errata, plotting, printed, screws, transmission
+from urr2rru import screws
+from urr2rru import transmission
+from urr2rru.errata import render as errata_render
+from urr2rru.figures import transmission as figures_transmission
 from urr2rru.geometry import PAPER_DESIGN as design
 from urr2rru.mobility import branch_joint_twists
+from urr2rru.paper import transmission as paper_transmission
 from urr2rru.position import inverse_kinematics
+from urr2rru.workspace import eq37_box
 
 pd.set_option("display.width", 160)
 beta, gamma, z0 = np.radians(10.0), np.radians(-15.0), 560.0
@@ -59,7 +65,7 @@ J = branch_joint_twists(beta, gamma, z0, design)
 
 # %%
 cols = ["ω1", "ω2", "ω3", "v1 [mm]", "v2 [mm]", "v3 [mm]"]
-eq38 = printed.branch1_twists_eq38_printed(th11, prox[0], th[0])
+eq38 = paper_transmission.branch1_twists_eq38_printed(th11, prox[0], th[0])
 pd.concat({"eq 38 printed": pd.DataFrame(eq38, columns=cols, index=["$11", "$12", "$13", "$14"]),
            "computed": pd.DataFrame(J[0], columns=cols, index=["$11", "$12", "$13", "$14"])},
           axis=1).round(3)
@@ -69,7 +75,8 @@ pd.concat({"eq 38 printed": pd.DataFrame(eq38, columns=cols, index=["$11", "$12"
 # branch (largest |reciprocal product|; zero for a true constraint):
 
 # %%
-C = printed.constraint_wrenches_eq39_41_printed(th11, th11, beta, prox[2], th[2], prox[3], th[3])
+C = paper_transmission.constraint_wrenches_eq39_41_printed(th11, th11, beta, prox[2], th[2],
+                                                         prox[3], th[3])
 owner = [1, 1, 2, 2, 3, 3, 4, 4]
 pd.DataFrame({
     "wrench": [f"$C{k + 1}" for k in range(8)], "branch": owner,
@@ -88,7 +95,8 @@ pd.DataFrame({
 # %%
 w = design.l * (np.cos(prox[3]) - np.cos(th[3]))
 m = design.l * (np.sin(prox[3]) + np.sin(th[3]))
-T_pr = printed.transmission_wrenches_eq40_42_printed(th11, prox[0], th[0], th11, prox[1], th[1],
+T_pr = paper_transmission.transmission_wrenches_eq40_42_printed(th11, prox[0], th[0], th11,
+                                                                prox[1], th[1],
                                                      prox[2], th[2], theta33=th[2], w=w, m=m)
 T = transmission.transmission_wrenches(beta, gamma, z0, design)
 unit = T_pr / np.linalg.norm(T_pr[:, :3], axis=1, keepdims=True)
@@ -108,7 +116,7 @@ pd.DataFrame({"printed (normalised) = computed": [bool(np.allclose(unit[i], T[i]
 named = {"C1": C[0], "C2": C[1], "C3": C[2], "T1": T[0], "T2": T[1], "T3": T[2], "T4": T[3]}
 O, cond = transmission.output_twists(beta, gamma, z0, design)
 rows = []
-for c, (locked, driving, names) in enumerate(printed.TABLE3_PRINTED):
+for c, (locked, driving, names) in enumerate(paper_transmission.TABLE3_PRINTED):
     rows.append({
         "locked": locked, "driving": driving, "printed 5-system": ", ".join(names),
         "printed rank": int(screws.system_rank(np.stack([named[n] for n in names]), design.l)),
@@ -141,42 +149,41 @@ display(Markdown(" · ".join(f"Γ ({r}) = **{v['Gamma']:.4f}**" for r, v in read
 # and at heights inside the range that eq 37 gives for z0, under both readings:
 
 # %%
-z_low = 2 * design.l * np.cos(np.radians(50.0))  # eq 37's lower bound of z0
-heights = [printed.LTI_Z0_PRINTED, round(z_low + 36), 650.0]
+z_low = eq37_box(design)["z0"][0]  # eq 37's lower bound of z0
+heights = [paper_transmission.LTI_Z0_PRINTED, round(z_low + 36), 650.0]
 atlases = []
 for z in heights:
     for reading in ("paper", "best-combination"):
         b_, g_, G = transmission.lti_atlas(z, design, reading=reading)
         atlases.append({"z0": z, "reading": reading, "beta": b_, "gamma": g_, "Gamma": G})
-fig = plotting.figure10(atlases)
+fig = figures_transmission.figure10(atlases)
 
 # %%
 pd.DataFrame([{
     "z0 [mm]": a["z0"], "reading": a["reading"],
     "reachable share": round(float(np.isfinite(a["Gamma"]).mean()), 3),
-    "share Γ > 0.7 (of reachable)": round(float(np.mean(a["Gamma"][np.isfinite(a["Gamma"])]
-                                                         > printed.LTI_GOOD_PRINTED)), 3),
+    "share Γ > 0.7 (of reachable)": round(float(np.mean(
+        a["Gamma"][np.isfinite(a["Gamma"])] > paper_transmission.LTI_GOOD_PRINTED)), 3),
     "largest Γ": round(float(np.nanmax(a["Gamma"])), 3),
 } for a in atlases])
 
 # %%
-share = {(a["z0"], a["reading"]): float(np.mean(a["Gamma"][np.isfinite(a["Gamma"])] > 0.7))
-         for a in atlases}
-inside = [a for a in atlases if a["z0"] >= z_low]
-best_inside = {r: max(float(np.nanmax(a["Gamma"])) for a in inside if a["reading"] == r)
-               for r in ("paper", "best-combination")}
+z_printed, good = paper_transmission.LTI_Z0_PRINTED, paper_transmission.LTI_GOOD_PRINTED
+share = {r: transmission.good_transmission_share(z_printed, design, good, reading=r)
+         for r in transmission.READINGS}
+best_inside = {r: transmission.largest_gamma_inside_eq37(design, reading=r)[0]
+               for r in transmission.READINGS}
 display(Markdown(
-    f"**The claim.** At the paper's z0 = {printed.LTI_Z0_PRINTED:.0f} mm and with its own "
-    f"definition of Γ, the region with Γ > 0.7 covers "
-    f"{100 * share[(printed.LTI_Z0_PRINTED, 'paper')]:.1f} % of the atlas "
-    f"({100 * share[(printed.LTI_Z0_PRINTED, 'best-combination')]:.1f} % if the redundancy is "
-    f"used at its best). At the heights inside eq 37 shown here, the largest Γ is "
+    f"**The claim.** At the paper's z0 = {z_printed:.0f} mm and with its own "
+    f"definition of Γ, the region with Γ > {good} covers {100 * share['paper']:.1f} % of the "
+    f"atlas ({100 * share['best-combination']:.1f} % if the redundancy is used at its best). "
+    f"Inside eq 37 (atlases at 12 heights spanning its z0 range), the largest Γ is "
     f"{best_inside['paper']:.3f} (paper's reading) and {best_inside['best-combination']:.3f} "
-    f"(best combination): the region with Γ > 0.7 is "
-    f"{'empty' if best_inside['paper'] <= 0.7 else 'not empty'} under the paper's reading."))
+    f"(best combination): the region with Γ > {good} is "
+    f"{'empty' if best_inside['paper'] <= good else 'not empty'} under the paper's reading."))
 
 # %% [markdown]
 # ## Errata of §7
 
 # %%
-display(Markdown(errata.markdown(sections=["§7"])))
+display(Markdown(errata_render.markdown(sections=["§7"])))

@@ -35,24 +35,31 @@
 import numpy as np
 import pandas as pd
 import sympy as sp
-from IPython.display import Markdown, display
+from IPython.display import Markdown
+from IPython.display import display
 
-from urr2rru import errata
-from urr2rru import plotting as vplot
-from urr2rru import printed as pr_velocity
+from urr2rru.errata import render as errata_render
+from urr2rru.figures import velocity as figures_velocity
 from urr2rru.geometry import PAPER_DESIGN as design
+from urr2rru.geometry import paper_symbols
 from urr2rru.geometry import tool_tip
+from urr2rru.paper import position as paper_position
+from urr2rru.paper import velocity as paper_velocity
 from urr2rru.position import inverse_kinematics
-from urr2rru.velocity import (tool_tip_jacobian, velocity_matrices, velocity_matrices_lambdified,
-                              velocity_matrices_symbolic)
+from urr2rru.symbolic import seed_sympy
+from urr2rru.symbolic import velocity_matrices_lambdified
+from urr2rru.symbolic import velocity_matrices_symbolic
+from urr2rru.velocity import tool_tip_jacobian
+from urr2rru.velocity import velocity_matrices
 
+seed_sympy()  # this chapter calls sympy itself
 pd.set_option("display.width", 160)
 pd.set_option("display.max_colwidth", 100)
 
 
 def show_errata(ids):
     """This chapter's entries of the errata registry."""
-    display(Markdown(errata.markdown(ids=ids)))
+    display(Markdown(errata_render.markdown(ids=ids)))
 
 
 rng = np.random.default_rng(29)
@@ -104,10 +111,10 @@ pd.DataFrame({
 # erratum `a4-definition`):
 
 # %%
-T_pr = pr_velocity.T_entries_printed(m.theta, beta, gamma, z0)
-G_pr = pr_velocity.G_entries_printed(m.theta, beta, gamma, z0)
-a4_corrected = design.e2 - design.e1 * np.cos(beta) - z0 * np.tan(beta)
-a4_printed = design.e1 * np.cos(beta) - design.e2 + z0 * np.tan(beta)
+T_pr = paper_velocity.T_entries_printed(m.theta, beta, gamma, z0)
+G_pr = paper_velocity.G_entries_printed(m.theta, beta, gamma, z0)
+a4_corrected = paper_symbols(design, beta, gamma, z0)["a4"]
+a4_printed = paper_position.coefficients_printed(beta, gamma, z0)["a4"]
 T44_other = T_pr[:, 3] + (a4_corrected - a4_printed) * design.l * np.sin(m.theta[:, 3])
 
 
@@ -141,12 +148,12 @@ pd.DataFrame(rows).rename(columns={"printed / (∂F/∂θ)": "printed / (∂F/�
 # G31 and G41 lines. Assembled as printed, J = T⁻¹G loses ∂θ42/∂z0:
 
 # %%
-display(pd.DataFrame(pr_velocity.G_MATRIX_LAYOUT_PRINTED, columns=["β", "γ", "z0"],
+display(pd.DataFrame(paper_velocity.G_MATRIX_LAYOUT_PRINTED, columns=["β", "γ", "z0"],
                      index=["row 1", "row 2", "row 3", "row 4"]))
-J_printed = pr_velocity.G_matrix_printed(m.theta, beta, gamma, z0) / T_pr[..., None]
-layout = list(pr_velocity.G_MATRIX_LAYOUT_PRINTED)
+J_printed = paper_velocity.G_matrix_printed(m.theta, beta, gamma, z0) / T_pr[..., None]
+layout = list(paper_velocity.G_MATRIX_LAYOUT_PRINTED)
 layout[3] = ("G41", "G42", "G43")
-J_fixed = pr_velocity.G_matrix_printed(m.theta, beta, gamma, z0, layout=layout) / T_pr[..., None]
+J_fixed = paper_velocity.G_matrix_printed(m.theta, beta, gamma, z0, layout=layout) / T_pr[..., None]
 
 # %% [markdown]
 # ## 4.3 J against finite differences of the inverse kinematics
@@ -169,7 +176,7 @@ def finite_difference(f):
 
 rows = []
 for modes in ("out", "in"):
-    fd = finite_difference(lambda *x: inverse_kinematics(*x, design, modes=modes).theta)
+    fd = finite_difference(lambda *x, m=modes: inverse_kinematics(*x, design, modes=m).theta)
     J = velocity_matrices(beta, gamma, z0, design, modes).J
     rows.append({"J": f"package, all '{modes}'", "max |J − FD|": np.abs(J - fd).max(),
                  "max |FD|": np.abs(fd).max()})
@@ -234,7 +241,7 @@ pd.concat({"J (paper's inputs)": pd.DataFrame(one.J, columns=["β", "γ", "z0 [1
 # %%
 sweep = np.radians(np.linspace(-40, 40, 81))
 mm = velocity_matrices(sweep, np.radians(10.0), 400.0, design)
-fig = vplot.jacobian_comparison(sweep, mm.J, mm.J_actuated, np.radians(10.0), 400.0)
+fig = figures_velocity.jacobian_comparison(sweep, mm.J, mm.J_actuated, np.radians(10.0), 400.0)
 
 # %% [markdown]
 # ## Command line

@@ -33,13 +33,18 @@
 # %%
 import numpy as np
 import pandas as pd
-from IPython.display import Markdown, display
+from IPython.display import Markdown
+from IPython.display import display
 
-from urr2rru import plotting as figures
-from urr2rru import printed as printed
 from urr2rru import workspace as W
+from urr2rru.figures import workspace as figures_workspace
 from urr2rru.geometry import PAPER_DESIGN as design
-from urr2rru.geometry import Design, branch_chords
+from urr2rru.geometry import Design
+from urr2rru.geometry import branch_chords
+from urr2rru.grid import pose_axes
+from urr2rru.paper import singularity as paper_singularity
+from urr2rru.paper import transmission as paper_transmission
+from urr2rru.paper import workspace as paper_workspace
 from urr2rru.position import inverse_kinematics
 
 pd.set_option("display.width", 160)
@@ -90,7 +95,7 @@ theta = inverse_kinematics(b, g, z1, design).theta  # all four branches reach
 pd.DataFrame({
     "β [°]": deg(b), "γ [°]": deg(g), "z0 [mm] (branch 1 stretched)": z1,
     "|B1A1| / 2l": np.hypot(*np.moveaxis(branch_chords(design, b, g, z1), -1, 0))[:, 0] / 800,
-    "eq 35 line 1 printed, residual [mm]": printed.singularity_exclusion_printed(
+    "eq 35 line 1 printed, residual [mm]": paper_workspace.singularity_exclusion_printed(
         theta, b, g, z1)[:, 0],
     "derived, residual [mm]": W.singular_loci_residuals(theta, b, g, z1, design)[:, 0],
 }).round(4)
@@ -120,7 +125,7 @@ b, g, z = rng.uniform(-0.2, 0.2, 800), rng.uniform(-0.2, 0.2, 800), rng.uniform(
 keep = W.reach_and_regular(b, g, z, design)
 b, g, z = b[keep], g[keep], z[keep]
 pts = W.branch_points(b, g, z, design)
-angle_to_axis = deg(printed.joint_angle_printed(pts[:, 2, 1] - pts[:, 2, 0],
+angle_to_axis = deg(paper_workspace.joint_angle_printed(pts[:, 2, 1] - pts[:, 2, 0],
                                                 np.array([0.0, 1.0, 0.0])))
 display(Markdown(f"Angle between branch 3's proximal link and its base R axis (Y) over {b.size} "
                  f"reachable poses: {angle_to_axis.min():.6f}° to {angle_to_axis.max():.6f}°."))
@@ -146,7 +151,7 @@ display(Markdown(f"Angle between branch 3's proximal link and its base R axis (Y
 # joint limits. Fig. 7 draws the two cone readings on branch 3, from the model:
 
 # %%
-fig = figures.figure7()
+fig = figures_workspace.figure7()
 
 # %% [markdown]
 # ## Eq 37: the box searched
@@ -162,7 +167,7 @@ fig = figures.figure7()
 
 # %%
 box = W.eq37_box(design)
-pb = printed.pose_ranges_printed()
+pb = paper_workspace.pose_ranges_printed()
 pd.DataFrame({
     "eq 37 printed": [f"±{deg(pb['beta'][1]):.0f}°", f"±{deg(pb['gamma'][1]):.0f}°",
                       f"{pb['z0'][0]:.1f} mm", f"{pb['z0'][1]:.1f} mm"],
@@ -180,7 +185,7 @@ pd.DataFrame({
 # evaluated slab by slab as arrays; there is no loop per pose.
 
 # %%
-fig = figures.figure8()
+fig = figures_workspace.figure8()
 
 # %% [markdown]
 # Eq 37's box at 1° and 2 mm, and a wider box (|β|, |γ| ≤ 85°,
@@ -189,8 +194,8 @@ fig = figures.figure8()
 # variant adds one reading of eq 36.
 
 # %%
-res = W.search(*W.grid_axes(box, np.radians(1.0), 2.0), design)
-wide = W.search(*W.grid_axes(W.wide_box(design), np.radians(2.0), 4.0), design)
+res = W.search(*pose_axes(box, np.radians(1.0), 2.0), design)
+wide = W.search(*pose_axes(W.wide_box(design), np.radians(2.0), 4.0), design)
 
 
 def table(result):
@@ -233,9 +238,12 @@ display(Markdown(
     f"end {s_ends['z0_mm'][1]:.1f} mm is the singularity margin below the printed "
     f"{pb['z0'][1]:.1f} mm."))
 same = np.array_equal(res.mask("ends"), res.mask("platform"))
+BINDING = {True: "the platform cone is always the binding one — whenever the base cone is "
+                 "violated, so is the platform cone",
+           False: "both cones bind somewhere"}
 display(Markdown(
     f"The `ends` and `platform` workspaces are {'identical' if same else 'different'} on this "
-    f"grid: {'the platform cone is always the binding one — whenever the base cone is violated, so is the platform cone' if same else 'both cones bind somewhere'}. "
+    f"grid: {BINDING[same]}. "
     f"`ujoint` has the same β and z0 ranges as `ends` but lets γ reach "
     f"±{res.summary('ujoint')['gamma_deg'][1]:.0f}°, since it limits γ and the link angle "
     f"about Y separately instead of their combination."))
@@ -250,14 +258,15 @@ display(Markdown(
 # %%
 rows = []
 for step_deg, step_mm in ((2.0, 4.0), (1.0, 2.0), (0.5, 1.0)):
-    r = W.search(*W.grid_axes(box, np.radians(step_deg), step_mm), design, readings=("ends",))
+    r = W.search(*pose_axes(box, np.radians(step_deg), step_mm), design, readings=("ends",))
     for v in ("reach", "ends"):
         rows.append({"step": f"{step_deg}°, {step_mm} mm", "variant": v,
                      "poses": int(r.mask(v).sum()),
                      "pose volume [deg²·mm]": r.pose_volume(v) * deg(1.0) ** 2,
                      "tool-tip volume [mm³]": r.tool_tip_volume(v)})
 conv = pd.DataFrame(rows)
-conv["change vs previous step [%]"] = conv.groupby("variant")["tool-tip volume [mm³]"].pct_change() * 100
+conv["change vs previous step "
+     "[%]"] = conv.groupby("variant")["tool-tip volume [mm³]"].pct_change() * 100
 del r
 last = conv[conv["step"] == conv["step"].iloc[-1]].set_index("variant")
 display(conv.round(3))
@@ -277,7 +286,7 @@ display(Markdown(
 # adjacent branches are √2·e1 apart, an upper bound):
 
 # %%
-coarse = W.search(*W.grid_axes(box, np.radians(2.0), 4.0), design)
+coarse = W.search(*pose_axes(box, np.radians(2.0), 4.0), design)
 rows = {}
 for name, result, v in (("eq 37 box, reach", coarse, "reach"), ("eq 37 box, ends", coarse, "ends"),
                         ("wide box, reach", wide, "reach")):
@@ -299,14 +308,14 @@ display(Markdown(f"√2·e1 = {np.sqrt(2) * design.e1:.1f} mm. Within eq 37's bo
 # singularity margin), both from eq 37's box at 1°, 2 mm:
 
 # %%
-fig = figures.figure9(res, "ends", rng=np.random.default_rng(9), max_points=3000)
+fig = figures_workspace.figure9(res, "ends", rng=np.random.default_rng(9), max_points=3000)
 
 # %% [markdown]
 # How much each reading of eq 36 changes the workspace: the z0 span at each
 # (β, γ), one panel per variant:
 
 # %%
-fig = figures.figure_variants(res)
+fig = figures_workspace.figure_variants(res)
 
 # %% [markdown]
 # ### "The Y extent is set by the tool length"
@@ -317,14 +326,14 @@ fig = figures.figure_variants(res)
 
 # %%
 H_values = np.arange(0.0, 201.0, 25.0)
-axes_coarse = W.grid_axes(box, np.radians(1.0), 4.0)
+axes_coarse = pose_axes(box, np.radians(1.0), 4.0)
 y_extent, predicted = [], []
 for H in H_values:
     s = W.search(*axes_coarse, Design(H=H), readings=("ends",)).summary("ends")
     y_extent.append(s["tool_tip_mm"]["y"][1] - s["tool_tip_mm"]["y"][0])
     predicted.append(H * (np.sin(np.radians(s["gamma_deg"][1]))
                           - np.sin(np.radians(s["gamma_deg"][0]))))
-fig = figures.figure_y_extent(H_values, y_extent, predicted)
+fig = figures_workspace.figure_y_extent(H_values, y_extent, predicted)
 display(Markdown(
     f"Largest difference between the searched Y extent and H·(sin γ_max − sin γ_min): "
     f"{np.max(np.abs(np.array(y_extent) - predicted)):.1e} mm; at H = 0 the extent is "
@@ -340,15 +349,17 @@ display(Markdown(
 
 # %%
 bb, gg = np.meshgrid(np.radians(np.arange(-50, 51, 1.0)), np.radians(np.arange(-50, 51, 1.0)))
-ok300 = W.reach_and_regular(bb, gg, printed.LTI_Z0_PRINTED, design)
-worst = np.where(ok300, W.largest_joint_angle(bb, gg, printed.LTI_Z0_PRINTED, design, "ends"),
+ok300 = W.reach_and_regular(bb, gg, paper_transmission.LTI_Z0_PRINTED, design)
+z300 = paper_transmission.LTI_Z0_PRINTED
+worst = np.where(ok300, W.largest_joint_angle(bb, gg, z300, design, "ends"),
                  np.nan)
-sb = printed.SINGULARITY_SEARCH_BOX_PRINTED
+sb = paper_singularity.SINGULARITY_BOX_PRINTED
 B5, G5, Z5 = np.meshgrid(np.radians(np.arange(-50, 51, 2.0)), np.radians(np.arange(-50, 51, 2.0)),
                          np.arange(sb["z0_mm"][0], sb["z0_mm"][1] + 1, 5.0), indexing="ij")
 reach5 = W.reach_and_regular(B5, G5, Z5, design, margin=0.0)
 display(Markdown(
-    f"- z0 = {printed.LTI_Z0_PRINTED:.0f} mm is below eq 37's lower bound {pb['z0'][0]:.1f} mm. "
+    f"- z0 = {paper_transmission.LTI_Z0_PRINTED:.0f} mm is below eq 37's lower bound "
+    f"{pb['z0'][0]:.1f} mm. "
     f"The mechanism can be assembled at {int(ok300.sum())} of {ok300.size} (β, γ) of a 1° grid "
     f"there, but the smallest largest joint angle (cones at both ends) is "
     f"{deg(np.nanmin(worst)):.1f}°: no pose at that height is in the joint-limited workspace "
@@ -365,8 +376,8 @@ display(Markdown(
 # checks the z0 values that §5 and §7 use against eq 37):
 
 # %%
-from urr2rru import errata  # noqa: E402
+from urr2rru.errata import render as errata_render  # noqa: E402
 
-display(Markdown(errata.markdown(ids=["eq35-singular-loci", "eq37-z0-lower-bound",
+display(Markdown(errata_render.markdown(ids=["eq35-singular-loci", "eq37-z0-lower-bound",
                                       "eq37-angle-ranges", "lti-z0-outside-workspace",
                                       "singularity-search-box"])))

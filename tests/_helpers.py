@@ -1,6 +1,8 @@
 import numpy as np
 
-from urr2rru.geometry import PAPER_DESIGN, base_points, platform_points
+from urr2rru.geometry import PAPER_DESIGN
+from urr2rru.geometry import base_points
+from urr2rru.geometry import platform_points
 
 
 def random_poses(rng, n, design=PAPER_DESIGN, margin=0.97):
@@ -15,3 +17,12 @@ def random_poses(rng, n, design=PAPER_DESIGN, margin=0.97):
         ok = np.all(d <= margin * 2 * design.l, axis=-1)
         out = [np.concatenate([o, v[ok]]) for o, v in zip(out, (beta, gamma, z0))]
     return tuple(o[:n] for o in out)
+
+
+def run_handler(argv):
+    """Parse a command line with the package's parser and return its handler's result
+    (a dict for --json, else text), raising the package's errors as they come."""
+    from urr2rru.cli import parser
+
+    args = parser().parse_args(list(argv))
+    return args.handler(args)

@@ -108,7 +108,8 @@ def _assert_renders(path, what):
         return
     import matplotlib.image as mpimg
     pixels = mpimg.imread(path)
-    assert pixels.shape[0] > 50 and pixels.shape[1] > 50, f"{what}: {pixels.shape}"
+    assert pixels.shape[0] > 50, f"{what}: {pixels.shape}"
+    assert pixels.shape[1] > 50, f"{what}: {pixels.shape}"
     assert float(pixels[..., :3].std()) > 0.01, f"{what}: blank image"
 
 
@@ -164,10 +165,13 @@ def test_page_in_browser(server, page, tmp_path):
     shot = SHOTS / (page.replace("/", "_").removesuffix(".html") + ".png")
     r = _chromium(["--virtual-time-budget=15000", "--window-size=1280,2000",
                    f"--screenshot={shot}", url])
-    assert r.returncode == 0 and shot.is_file() and shot.stat().st_size > 10_000
+    assert r.returncode == 0
+    assert shot.is_file()
+    assert shot.stat().st_size > 10_000
 
 
 def test_pages_found():
     pages = _pages()
-    assert "book/intro.html" in pages and "notebooks/position.html" in pages
+    assert "book/intro.html" in pages
+    assert "notebooks/position.html" in pages
     json.dumps(pages)

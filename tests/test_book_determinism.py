@@ -31,7 +31,8 @@ def test_book_execution_equals_stored_notebooks():
     diffs, counts, names = compare_outputs.compare_dirs(ROOT / "notebooks", EXECUTED)
     stored = sorted(p.name for p in (ROOT / "notebooks").glob("*.ipynb"))
     assert names == stored, "the book did not execute every stored notebook"
-    assert counts["images"] > 0 and counts["texts"] > 0
+    assert counts["images"] > 0
+    assert counts["texts"] > 0
     assert not diffs, "\n".join(diffs[:20])
 
 
@@ -56,4 +57,5 @@ def test_comparison_detects_a_changed_number(tmp_path):
         break
     (tmp_path / "position.ipynb").write_text(json.dumps(nb))
     diffs, _ = compare_outputs.compare_notebook(src, tmp_path / "position.ipynb")
-    assert len(diffs) == 1 and "differs" in diffs[0]
+    assert len(diffs) == 1
+    assert "differs" in diffs[0]

@@ -1,5 +1,9 @@
-from urr2rru.claims import claims, frame
-from urr2rru.errata import WHERE_PATTERN, registry
+from urr2rru.errata import WHERE_PATTERN
+from urr2rru.errata import claim_records
+from urr2rru.errata import claims
+from urr2rru.errata import registry
+from urr2rru.errata import verdicts
+from urr2rru.errata.render import claims_frame
 
 
 def test_claims_are_well_formed():
@@ -8,9 +12,10 @@ def test_claims_are_well_formed():
     for c in claims():
         assert c.id not in seen
         seen.add(c.id)
-        assert c.verdict in ("holds", "holds with corrections", "wrong"), c
+        assert verdicts()[c.id] in ("holds", "holds with corrections", "wrong"), c
         assert WHERE_PATTERN.match(c.where), c.where
         assert set(c.errata) <= ids, (c.id, set(c.errata) - ids)
         # a claim that needs corrections or is wrong names the errata that say why
-        assert c.verdict == "holds" or c.errata, c.id
-    assert len(frame()) == len(claims())
+        assert verdicts()[c.id] == "holds" or c.errata, c.id
+    assert len(claims_frame()) == len(claims())
+    assert [r["verdict"] for r in claim_records()] == [verdicts()[c.id] for c in claims()]

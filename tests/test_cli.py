@@ -46,7 +46,8 @@ def test_fk_drop_predicts():
 
 def test_fk_no_solution_json():
     r = run("fk", "20", "120", "40", "80", "--json")
-    assert r.returncode == 1 and "no solution" in r.stderr
+    assert r.returncode == 1
+    assert "no solution" in r.stderr
     assert json.loads(r.stdout)["solutions"] == []
 
 
@@ -58,7 +59,8 @@ def test_lti_json():
     ref = local_transmission_index(np.radians(10), np.radians(-15), 560.0)
     np.testing.assert_allclose(out["lambda"], ref["lambda"], atol=1e-12)
     assert out["Gamma"] == pytest.approx(float(ref["Gamma"]), abs=1e-12)
-    assert len(out["eta"]) == 6 and out["assumptions"]
+    assert len(out["eta"]) == 6
+    assert out["assumptions"]
 
 
 def test_errata_json():
@@ -68,7 +70,7 @@ def test_errata_json():
     assert {"id", "where", "printed", "corrected", "evidence", "test"} <= set(entries[0])
 
 
-@pytest.mark.parametrize("args, code, needle", [
+@pytest.mark.parametrize(("args", "code", "needle"), [
     (("ik", "0", "0", "900"), 2, "branch 1 cannot reach"),
     (("ik", "0", "0", "-5"), 2, "z0 must be > 0"),
     (("ik", "nan", "0", "500"), 2, "not a finite number"),

@@ -13,16 +13,21 @@ import pytest
 import sympy as sp
 from scipy.spatial.transform import Rotation
 
-from urr2rru import printed as pr
-from urr2rru import symbolic as S
-from urr2rru.errata import WHERE_PATTERN, records, registry
-from urr2rru.geometry import PAPER_DESIGN as D
-from urr2rru.geometry import platform_points
-from urr2rru.position import forward_kinematics, inverse_kinematics, loop_closure_residual
-
 from _helpers import random_poses
+from urr2rru import symbolic as S
+from urr2rru.errata import WHERE_PATTERN
+from urr2rru.errata import records
+from urr2rru.errata import registry
+from urr2rru.geometry import PAPER_DESIGN as D
+from urr2rru.geometry import paper_symbols
+from urr2rru.geometry import platform_points
+from urr2rru.paper import position as pp
+from urr2rru.position import forward_kinematics
+from urr2rru.position import inverse_kinematics
+from urr2rru.position import loop_closure_residual
+from urr2rru.symbolic import evaluate_printed
 
-TABLE1 = np.array(pr.TABLE1_PRINTED)
+TABLE1 = np.array(pp.TABLE1_PRINTED)
 
 
 def consistent_poses():
@@ -39,12 +44,13 @@ def test_R2_entries(rng):
         th21, th22, th23 = sol.base_u[k, 1], sol.proximal[k, 1], sol.theta[k, 1]
         local = D.l * np.array([0, np.cos(th22) + np.cos(th23), np.sin(th22) + np.sin(th23)])
         p2 = np.array([0, D.e2, 0])
-        printed = pr.R2_printed(th21, th22)
-        corrected = pr.R2_printed(th21, th21)
+        printed = evaluate_printed(pp.R2_PRINTED, theta21=th21, theta22=th22)
+        corrected = evaluate_printed(pp.R2_PRINTED, theta21=th21, theta22=th21)
         assert np.linalg.norm(printed @ local + p2 - A2[k]) > 1.0
         assert not np.allclose(printed.T @ printed, np.eye(3), atol=1e-3)
         np.testing.assert_allclose(corrected @ local + p2, A2[k], atol=1e-9)
-        np.testing.assert_allclose(corrected, pr.R1_printed(th21))  # same form as eq 11
+        np.testing.assert_allclose(  # the same form as eq 11
+            corrected, evaluate_printed(pp.R1_PRINTED, theta11=th21), atol=1e-15)
 
 
 def test_a4_definition():
@@ -61,9 +67,9 @@ def test_a4_definition():
         b = np.array([x.beta for x in sols])
         g = np.array([x.gamma for x in sols])
         z = np.array([x.z0 for x in sols])
-        printed = np.degrees(pr.inverse_kinematics_printed(b, g, z)[:, 3])
-        corrected = np.degrees(pr.inverse_kinematics_printed(
-            b, g, z, a4=D.e2 - D.e1 * np.cos(b) - z * np.tan(b))[:, 3])
+        printed = np.degrees(pp.inverse_kinematics_printed(b, g, z)[:, 3])
+        corrected = np.degrees(pp.inverse_kinematics_printed(
+            b, g, z, a4=paper_symbols(D, b, g, z)["a4"])[:, 3])
         assert not np.any(np.abs(printed - row[3]) <= 1.0)  # NaN: branch 4 unreachable
         assert np.nanmin(np.abs(corrected - row[3])) < 0.01
 
@@ -72,8 +78,8 @@ def test_eq20_theta23_root():
     for row, sols in zip(TABLE1, consistent_poses()):
         x = min(sols, key=lambda s: s.residual)
         b, g, z = x.beta, x.gamma, x.z0
-        printed = np.degrees(pr.inverse_kinematics_printed(b, g, z)[1])
-        k = pr.coefficients_printed(b, g, z)
+        printed = np.degrees(pp.inverse_kinematics_printed(b, g, z)[1])
+        k = pp.coefficients_printed(b, g, z)
         a, c = k["a2"], k["c2"]
         plus = np.degrees(2 * np.arctan((2 * D.l * a + np.sqrt((a * a + c * c) * (
             4 * D.l**2 - a * a - c * c))) / (a * a + c * c + 2 * D.l * c)))
@@ -92,7 +98,7 @@ def test_eq25_extra_term(rng):
     th = inverse_kinematics(beta, gamma, z0, D).theta
     w = z0 / np.cos(beta)
     derived = f(gamma, th[:, 0], th[:, 1], D.e1, D.e2, D.l)
-    printed = pr.z0_sec_beta_printed(gamma, th[:, 0], th[:, 1])
+    printed = pp.z0_sec_beta_printed(gamma, th[:, 0], th[:, 1])
     np.testing.assert_allclose(derived, w, rtol=1e-9)
     assert np.all(np.abs(printed - w) > 1.0)
     # the printed numerator is the derived one plus exactly -4 e1 e2 cos(gamma)
@@ -120,11 +126,13 @@ def test_fk_degree():
             sp.sin(s["theta13"]): R(3, 5), sp.cos(s["theta13"]): R(4, 5),
             sp.sin(s["theta23"]): R(12, 13), sp.cos(s["theta23"]): R(-5, 13)}
     exact, circles = S.pair_resultant((0, 1), vals)
-    assert exact.degree() != pr.FK_DEGREE_PRINTED
-    assert exact.degree() == 6 and circles == 0
+    assert exact.degree() != pp.FK_DEGREE_PRINTED
+    assert exact.degree() == 6
+    assert circles == 0
     route = S.paper_route_polynomial(vals)
-    assert route["raw"].degree() == pr.FK_DEGREE_PRINTED  # the paper's octic ...
-    assert route["circle"] == 1 and route["reduced"].degree() == 6  # ... = (1 + t^2) sextic
+    assert route["raw"].degree() == pp.FK_DEGREE_PRINTED  # the paper's octic ...
+    assert route["circle"] == 1
+    assert route["reduced"].degree() == 6
     ratio = sp.cancel(route["reduced"].as_expr() / exact.as_expr())
     assert ratio.is_number  # the same sextic up to a constant
 
@@ -132,11 +140,12 @@ def test_fk_degree():
 @pytest.mark.parametrize("row", [1, 2, 3, 4])
 def test_table2_row(row):
     inputs = np.radians(TABLE1[row - 1])
-    b, g, z = pr.TABLE2_PRINTED[row - 1]
+    b, g, z = pp.TABLE2_PRINTED[row - 1]
     closure = np.abs(loop_closure_residual(inputs, np.radians(b), np.radians(g), z, D))
     assert np.max(closure) > 5.0  # mm: the printed pose does not close the four loops
     entry = {e.id: e for e in registry()}[f"table2-row{row}"]
-    bc, gc, zc = (float(v.split("=")[1].strip(" °mm")) for v in entry.corrected.split(","))
+    bc, gc, zc = (float(v.split("=")[1].replace("°", "").replace("mm", ""))
+                  for v in entry.corrected.split(","))
     closure = np.abs(loop_closure_residual(inputs, np.radians(bc), np.radians(gc), zc, D))
     # the corrected pose, rounded to 0.01 as printed, closes all four loops to rounding
     assert np.max(closure) < 0.2
@@ -147,8 +156,11 @@ def test_eq27_third_row(rng):
     R = Rotation.from_euler("YX", np.stack([beta, gamma], -1)).as_matrix()
     P = np.stack([z0 * np.tan(beta), 0 * z0, z0], -1)
     tip = P + D.H * R[:, :, 2]
-    assert np.all(np.abs(pr.tool_tip_eq27_printed(beta, gamma, z0)[:, 2] - tip[:, 2]) > 1e-3)
-    np.testing.assert_allclose(pr.tool_tip_eq28_printed(beta, gamma, z0), tip, atol=1e-9)
+    values = {"beta": beta, "gamma": gamma, "z0": z0, "H": D.H}
+    tip27 = evaluate_printed(pp.TOOL_TIP_EQ27_PRINTED, **values)
+    assert np.all(np.abs(tip27[:, 2] - tip[:, 2]) > 1e-3)
+    tip28 = evaluate_printed(pp.TOOL_TIP_EQ28_PRINTED, **values)
+    np.testing.assert_allclose(tip28, tip, atol=1e-9)
 
 
 def _test_ids():
@@ -167,14 +179,16 @@ def test_registry_is_well_formed():
     for e in entries:
         assert WHERE_PATTERN.match(e.where), e.where
         assert e.test.split("[")[0] in known, e.test
-        assert e.printed and e.corrected and e.evidence
+        assert e.printed
+        assert e.corrected
+        assert e.evidence
     json.dumps(records())
     ids = {e.id for e in entries}
     assert {"a4-definition", "R2-entries"} <= ids  # the two the users already knew
 
 
 def test_every_entry_names_an_existing_chapter():
-    from urr2rru.errata import chapter_of
+    from urr2rru.errata.render import chapter_of
     root = pathlib.Path(__file__).resolve().parents[1]
     toc = (root / "book" / "_toc.yml").read_text()
     for e in registry():
@@ -187,7 +201,8 @@ def test_every_entry_is_shown_in_its_chapter():
     """The errata page links each entry to #erratum-<id> in its chapter: the chapter's
     stored notebook must display the entry (its outputs hold the anchor), so that the
     link lands on it. (The stored outputs are what nbval checks against a fresh run.)"""
-    from urr2rru.errata import anchor, chapter_of
+    from urr2rru.errata.render import anchor
+    from urr2rru.errata.render import chapter_of
     root = pathlib.Path(__file__).resolve().parents[1]
     outputs = {}
     missing = []
@@ -202,7 +217,9 @@ def test_every_entry_is_shown_in_its_chapter():
 
 
 def test_index_lists_every_entry_once_in_section_order():
-    from urr2rru.errata import anchor, index_markdown, section_order
+    from urr2rru.errata.render import anchor
+    from urr2rru.errata.render import index_markdown
+    from urr2rru.errata.render import section_order
     rows = [r for r in index_markdown().splitlines()[2:]]
     entries = registry()
     assert len(rows) == len(entries)
@@ -219,11 +236,13 @@ def test_index_lists_every_entry_once_in_section_order():
 def test_every_entry_shows_its_test_source():
     """The errata page shows each entry's test in a dropdown: the source is found, it
     is the named function, and it asserts something."""
-    from urr2rru.errata import backing_test_source, markdown
+    from bookdata import erratum_test_source as backing_test_source
+    from urr2rru.errata.render import markdown
     for e in registry():
         source = backing_test_source(e)
         name = e.test.split("::")[1].split("[")[0]
         assert source is not None, e.id
-        assert f"def {name}(" in source and "assert" in source, e.id
-    page = markdown(links=True)
+        assert f"def {name}(" in source, e.id
+        assert "assert" in source, e.id
+    page = markdown(links=True, test_source=backing_test_source)
     assert page.count(":::{dropdown} source of test_") == len(registry())

@@ -8,32 +8,44 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
-from urr2rru import plotting  # noqa: E402
 from urr2rru import singularity as sg  # noqa: E402
-from urr2rru import tables, transmission  # noqa: E402
+from urr2rru import transmission  # noqa: E402
 from urr2rru import workspace as W  # noqa: E402
-from urr2rru.geometry import PAPER_DESIGN, Design  # noqa: E402
+from urr2rru.figures import mechanism as figures_mechanism  # noqa: E402
+from urr2rru.figures import mobility as figures_mobility  # noqa: E402
+from urr2rru.figures import position as figures_position  # noqa: E402
+from urr2rru.figures import singularity as figures_singularity  # noqa: E402
+from urr2rru.figures import transmission as figures_transmission  # noqa: E402
+from urr2rru.figures import velocity as figures_velocity  # noqa: E402
+from urr2rru.figures import workspace as figures_workspace  # noqa: E402
+from urr2rru.geometry import PAPER_DESIGN  # noqa: E402
+from urr2rru.geometry import Design  # noqa: E402
+from urr2rru.grid import pose_axes  # noqa: E402
+from urr2rru.position import examples  # noqa: E402
 from urr2rru.velocity import velocity_matrices  # noqa: E402
 
-# Helpers in plotting.__all__ that draw onto a given axis or set the style; not figures.
-HELPERS = {"use_style", "draw_mechanism", "draw_branch1_screws"}
-CONSTANTS = {"STYLE", "COLORS"}
+FIGURE_MODULES = (figures_mechanism, figures_mobility, figures_position, figures_velocity,
+                  figures_singularity, figures_workspace, figures_transmission)
+# Public names of the figure modules that are not figures: helpers that draw onto a given
+# axis, and the compared tables.
+HELPERS = {"draw_mechanism", "draw_branch1_screws"}
+TABLES = {"BRANCH_LABELS", "table1_frame", "table2_frame", "roots_frame"}
 
 
 # --- cheap but real inputs (coarse grids), built with the package's own functions ---
 
 def _coarse_workspace(design=PAPER_DESIGN, readings=W.READINGS):
     # eq 37's box at 10 deg x 10 deg x 40 mm: 11 x 11 x 8 poses
-    axes = W.grid_axes(W.eq37_box(design), np.radians(10.0), 40.0)
+    axes = pose_axes(W.eq37_box(design), np.radians(10.0), 40.0)
     return W.search(*axes, design, readings=readings)
 
 
 def _figure_mechanism():
-    return plotting.figure_mechanism()
+    return figures_mechanism.figure_mechanism()
 
 
 def _figure5():
-    return plotting.figure5(tables.table2_analysis())
+    return figures_position.figure5(examples.table2_analysis())
 
 
 def _atlases():
@@ -46,33 +58,34 @@ def _atlases():
 
 
 def _figure10():
-    return plotting.figure10(_atlases()[:3])  # one full row of panels
+    return figures_transmission.figure10(_atlases()[:3])  # one full row of panels
 
 
 def _figure10_with_blank_panel():
-    return plotting.figure10(_atlases())  # 4 atlases on 3 columns: two panels turned off
+    # 4 atlases on 3 columns: two panels turned off
+    return figures_transmission.figure10(_atlases())
 
 
 def _figure3():
-    return plotting.figure3((0.0, 0.0, 550.0), (np.radians(20.0), np.radians(10.0), 500.0),
+    return figures_mobility.figure3((0.0, 0.0, 550.0), (np.radians(20.0), np.radians(10.0), 500.0),
                             PAPER_DESIGN)
 
 
 def _figure7():
-    return plotting.figure7()
+    return figures_workspace.figure7()
 
 
 def _figure8():
-    return plotting.figure8()
+    return figures_workspace.figure8()
 
 
 def _figure9():
-    return plotting.figure9(_coarse_workspace(), "ends", rng=np.random.default_rng(9),
+    return figures_workspace.figure9(_coarse_workspace(), "ends", rng=np.random.default_rng(9),
                             max_points=300)
 
 
 def _figure_variants():
-    return plotting.figure_variants(_coarse_workspace())
+    return figures_workspace.figure_variants(_coarse_workspace())
 
 
 def _figure_y_extent():
@@ -83,18 +96,18 @@ def _figure_y_extent():
         y_extent.append(s["tool_tip_mm"]["y"][1] - s["tool_tip_mm"]["y"][0])
         predicted.append(H * (np.sin(np.radians(s["gamma_deg"][1]))
                               - np.sin(np.radians(s["gamma_deg"][0]))))
-    return plotting.figure_y_extent(H_values, y_extent, predicted)
+    return figures_workspace.figure_y_extent(H_values, y_extent, predicted)
 
 
 def _figure6():
-    return plotting.figure6(sg.singular_poses(PAPER_DESIGN), PAPER_DESIGN)
+    return figures_singularity.figure6(sg.singular_poses(PAPER_DESIGN), PAPER_DESIGN)
 
 
 def _sigma_slices():
     # the paper's box at 10 deg x 10 deg x 50 mm: 11 x 11 x 9 poses
     search = sg.search_box(PAPER_DESIGN, step=(np.radians(10.0), np.radians(10.0), 50.0),
                            threads=1)
-    return plotting.sigma_slices(search, "G_paper", [300.0, 450.0, 600.0],
+    return figures_singularity.sigma_slices(search, "G_paper", [300.0, 450.0, 600.0],
                                  self_motion_height=sg.parallelogram_height(PAPER_DESIGN))
 
 
@@ -102,7 +115,7 @@ def _jacobian_comparison():
     sweep = np.radians(np.linspace(-40, 40, 9))
     gamma, z0 = np.radians(10.0), 400.0
     mm = velocity_matrices(sweep, gamma, z0, PAPER_DESIGN)
-    return plotting.jacobian_comparison(sweep, mm.J, mm.J_actuated, gamma, z0)
+    return figures_velocity.jacobian_comparison(sweep, mm.J, mm.J_actuated, gamma, z0)
 
 
 # (function name, builder, expected paper figure text or None)
@@ -140,7 +153,7 @@ def _is_off(ax):
     return not (ax._axis3don if ax.name == "3d" else ax.axison)
 
 
-@pytest.mark.parametrize("name, build, fig_number", CASES,
+@pytest.mark.parametrize(("name", "build", "fig_number"), CASES,
                          ids=[f"{c[0]}-{c[1].__name__.lstrip('_')}" for c in CASES])
 def test_figure_caption_and_labels(name, build, fig_number):
     fig = build()
@@ -148,7 +161,7 @@ def test_figure_caption_and_labels(name, build, fig_number):
         assert isinstance(fig, matplotlib.figure.Figure)
         titles = _titles(fig)
         caption = " | ".join(titles)
-        assert f"urr2rru.plotting.{name}" in caption, caption
+        assert re.search(rf"urr2rru\.figures\.\w+\.{name}(?!\w)", caption), caption
         if fig_number is not None:
             # "Fig. 1" must not be satisfied by "Fig. 10"
             assert re.search(re.escape(fig_number) + r"(?!\d)", caption), caption
@@ -170,15 +183,17 @@ def test_figure_caption_and_labels(name, build, fig_number):
 
 
 def test_caption_cases_cover_every_figure_function():
-    figure_functions = {n for n in plotting.__all__
-                        if n not in HELPERS | CONSTANTS and callable(getattr(plotting, n))}
-    # a new public callable in plotting must either be a figure with a case here or a helper
+    public = {n for m in FIGURE_MODULES for n in m.__all__}
+    figure_functions = public - HELPERS - TABLES
+    # a new public function of a figure module must be a figure with a case here or a helper
     assert {c[0] for c in CASES} == figure_functions
-    assert all(n in plotting.__all__ for n in HELPERS)
+    assert HELPERS | TABLES <= public
 
 
 def test_custom_titles_keep_the_credit():
     """A caller's own title still names the function that drew the figure."""
-    from urr2rru.plotting import _credited
-    assert _credited("σ_min", "sigma_slices") == "σ_min — urr2rru.plotting.sigma_slices"
-    assert _credited("x — urr2rru.plotting.sigma_slices", "sigma_slices").count("urr2rru") == 1
+    from urr2rru.figures.style import credited
+    assert credited("σ_min", "singularity.sigma_slices") == \
+        "σ_min — urr2rru.figures.singularity.sigma_slices"
+    once = credited("x — urr2rru.figures.singularity.sigma_slices", "singularity.sigma_slices")
+    assert once.count("urr2rru") == 1

@@ -2,11 +2,17 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from urr2rru.errors import InvalidDesignError, InvalidPoseError
-from urr2rru.geometry import (Design, base_points, branch_chords, check_pose, platform_origin,
-                              platform_points, rotation_matrix, tool_tip)
-
 from _helpers import random_poses
+from urr2rru.errors import InvalidDesignError
+from urr2rru.errors import InvalidPoseError
+from urr2rru.geometry import Design
+from urr2rru.geometry import base_points
+from urr2rru.geometry import branch_chords
+from urr2rru.geometry import check_pose
+from urr2rru.geometry import platform_origin
+from urr2rru.geometry import platform_points
+from urr2rru.geometry import rotation_matrix
+from urr2rru.geometry import tool_tip
 
 
 def test_rotation_is_intrinsic_Y_then_u(rng):
@@ -40,7 +46,8 @@ def test_base_points_eq15(design):
     assert B.shape == (4, 3)
     np.testing.assert_allclose(np.linalg.norm(B, axis=1), design.e2)
     assert np.all(B[:, 2] == 0)
-    assert B[1, 1] > 0 and B[3, 0] > 0  # Y along OB2, X along OB4
+    assert B[1, 1] > 0
+    assert B[3, 0] > 0
 
 
 def test_tool_tip_eq28_hand_case(design):
@@ -69,7 +76,7 @@ def test_branch_chords_match_points(rng, design):
                                atol=1e-9)
 
 
-@pytest.mark.parametrize("kwargs, match", [
+@pytest.mark.parametrize(("kwargs", "match"), [
     ({"l": 0}, "l must be positive"),
     ({"e1": -1}, "e1 must be positive"),
     ({"e2": float("nan")}, "e2 must be finite"),
@@ -83,7 +90,7 @@ def test_invalid_design(kwargs, match):
         Design(**kwargs)
 
 
-@pytest.mark.parametrize("pose, match", [
+@pytest.mark.parametrize(("pose", "match"), [
     ((np.nan, 0, 500), "beta is not finite"),
     ((0, 0, -1), "z0 must be > 0"),
     ((30, 0, 500), "radians"),

@@ -2,7 +2,6 @@
 motion and eq 8, each checked against an independent computation; plus one test
 per §2 erratum (fails on the printed version, passes on the corrected one)."""
 
-import argparse
 import json
 
 import numpy as np
@@ -10,16 +9,21 @@ import pytest
 from scipy.linalg import null_space
 from scipy.spatial.transform import Rotation
 
-from urr2rru import _cli_mobility, _errata_mobility
-from urr2rru import printed as pm
+from _helpers import random_poses
+from _helpers import run_handler
+from urr2rru import cli
 from urr2rru import mobility as mo
 from urr2rru import screws as sc
-from urr2rru.errata import WHERE_PATTERN
-from urr2rru.errors import InvalidDesignError, InvalidPoseError, UnreachablePoseError
-from urr2rru.geometry import base_points, platform_origin, platform_points, rotation_matrix
+from urr2rru.errors import InvalidDesignError
+from urr2rru.errors import InvalidPoseError
+from urr2rru.errors import UnreachablePoseError
+from urr2rru.geometry import base_points
+from urr2rru.geometry import platform_origin
+from urr2rru.geometry import platform_points
+from urr2rru.geometry import rotation_matrix
+from urr2rru.paper import mobility as pm
 from urr2rru.position import inverse_kinematics
-
-from _helpers import random_poses
+from urr2rru.symbolic import evaluate_printed
 
 L = 400.0
 
@@ -36,7 +40,8 @@ def test_topology_and_counts_against_loop_count():
     assert c["g"] - c["n"] + 1 == 4 - 1
     # every joint freedom is one joint twist of the model, and none is idle (rank 4)
     T = mo.branch_joint_twists(0.1, 0.2, 520.0)
-    assert T.shape[:2] == (4, 4) and c["sum_f"] == T.shape[0] * T.shape[1]
+    assert T.shape[:2] == (4, 4)
+    assert c["sum_f"] == T.shape[0] * T.shape[1]
     assert np.all(sc.system_rank(T, L) == 4)
     with pytest.raises(InvalidDesignError, match="cannot read"):
         mo.branch_topology("2URX-2RRU")
@@ -47,7 +52,8 @@ def test_gk_printed_counts_match_derived():
     for key in ("n", "g", "sum_f"):
         assert c[key] == pm.GK_COUNTS_PRINTED[key]
     p = pm.GK_COUNTS_PRINTED
-    assert pm.grubler_kutzbach_printed(p["d"], p["n"], p["g"], p["sum_f"], p["v"]) \
+    assert evaluate_printed(pm.GK_FORMULA_PRINTED, d=p["d"], n=p["n"], g=p["g"],
+                            sum_f=p["sum_f"], v=p["v"]) \
         == pm.MOBILITY_PRINTED == mo.grubler_kutzbach(5, 10, 12, 16, 2)
 
 
@@ -121,7 +127,8 @@ def test_eq3_same_system_in_fixed_frame(poses):
     u = rotation_matrix(b, g)[..., :, 0]
     f1, f2 = sc.line_wrench(u, B[0]), sc.line_wrench(u, B[1])
     for i in (0, 1):
-        assert np.all(sc.span_contains(W[:, i], f1, L)) and np.all(sc.span_contains(W[:, i], f2, L))
+        assert np.all(sc.span_contains(W[:, i], f1, L))
+        assert np.all(sc.span_contains(W[:, i], f2, L))
     assert np.all(sc.system_rank(np.concatenate([W[:, 0], W[:, 1]], -2), L) == 2)
     assert np.all(sc.system_rank(np.concatenate([W[:, 2], W[:, 3]], -2), L) == 2)
     assert np.all(sc.system_rank(np.concatenate([W[:, 0], W[:, 2]], -2), L) == 3)
@@ -137,7 +144,8 @@ def test_counts_at_general_poses(poses):
     assert np.all(c.common == pm.COMMON_CONSTRAINTS_PRINTED)
     assert np.all(c.order == pm.ORDER_PRINTED)
     assert np.all(c.redundant == pm.REDUNDANT_CONSTRAINTS_PRINTED)
-    assert np.all(c.dof == 3) and np.all(c.gk == c.dof)
+    assert np.all(c.dof == 3)
+    assert np.all(c.gk == c.dof)
 
 
 def test_common_constraint_is_couple_along_z1(poses):
@@ -212,7 +220,7 @@ def test_finite_motion_parasitic_relations(rng):
 
 def test_eq8_against_scipy_and_constraint(poses):
     b, g, z = poses
-    R8 = pm.rotation_matrix_printed(b, g)
+    R8 = evaluate_printed(pm.ROTATION_MATRIX_PRINTED, beta=b, gamma=g)
     ref = Rotation.from_euler("YX", np.stack([b, g], -1)).as_matrix()  # intrinsic: R_Y R_u
     np.testing.assert_allclose(R8, ref, atol=1e-12)
     np.testing.assert_allclose(rotation_matrix(b, g), ref, atol=1e-12)
@@ -291,31 +299,17 @@ def test_eq4_missing():
     assert consecutive(nums[:3] + [n - 1 for n in nums[3:]])
 
 
-def test_errata_entries_well_formed():
-    es = _errata_mobility.entries()
-    ids = [e.id for e in es]
-    assert len(ids) == len(set(ids))
-    names = {n for n in globals() if n.startswith("test_")}
-    for e in es:
-        assert WHERE_PATTERN.match(e.where), e.where
-        path, name = e.test.split("::")
-        assert path == "tests/test_mobility.py" and name in names
-
-
 # --- CLI ------------------------------------------------------------------------------
 
 def _run(argv):
-    p = argparse.ArgumentParser()
-    sub = p.add_subparsers(dest="command", required=True)
-    _cli_mobility.register(sub, argparse.ArgumentParser)
-    args = p.parse_args(argv)
-    return args.handler(args)
+    return run_handler(argv)
 
 
 def test_cli_mobility_json():
     out = _run(["mobility", "12", "-8", "520", "--json"])
     json.dumps(out)
-    assert out["dof"] == 3 and out["common_constraints"] == 1
+    assert out["dof"] == 3
+    assert out["common_constraints"] == 1
     assert out["redundant_constraints"] == 2
     basis = np.array(out["twist_basis"])
     assert basis.shape == (3, 6)
@@ -323,7 +317,8 @@ def test_cli_mobility_json():
     claimed = mo.claimed_platform_twists(b, g, 520.0)
     assert sc.system_rank(np.concatenate([basis, claimed]), L) == 3
     text = _run(["mobility", "0", "0", "550"])
-    assert isinstance(text, str) and "3" in text
+    assert isinstance(text, str)
+    assert "3" in text
 
 
 def test_cli_mobility_bad_input():
@@ -351,7 +346,7 @@ def test_angular_velocity_off_plane_against_finite_differences(poses):
     h = 1e-6
     for order, seq, args in (("Yu", "YX", lambda bb, gg: (bb, gg)),
                              ("uY", "XY", lambda bb, gg: (gg, bb))):
-        def R(bb, gg):
+        def R(bb, gg, seq=seq, args=args):
             return Rotation.from_euler(seq, np.stack(args(bb, gg), -1)).as_matrix()
         u = R(b, g)[..., :, 0]
         n = np.cross([0, 1.0, 0], u)
@@ -369,17 +364,18 @@ def test_angular_velocity_off_plane_against_finite_differences(poses):
 
 def test_finite_motion_check_summary():
     f = mo.finite_motion_check(0.2, 0.1, 520.0, samples=4)
-    assert f["residual"] < 1e-12 and f["jacobian_rank"] == 13
+    assert f["residual"] < 1e-12
+    assert f["jacobian_rank"] == 13
     assert f["beta_change"][1] - f["beta_change"][0] > 1e-3  # the pose really moved
-    assert max(f["y0"], f["x0_minus_z0_tan_beta"]) < 1e-8 and f["uY"] < 1e-10
+    assert max(f["y0"], f["x0_minus_z0_tan_beta"]) < 1e-8
+    assert f["uY"] < 1e-10
 
 
-def test_cli_wired_into_main(monkeypatch, capsys):
-    """Through urr2rru.cli.main with the module registered as an extension."""
-    from urr2rru import cli
-    monkeypatch.setattr(cli, "_EXTENSIONS", (_cli_mobility,))
+def test_cli_wired_into_main(capsys):
+    """Through urr2rru.cli.main."""
     assert cli.main(["mobility", "5", "-10", "550", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
-    assert out["dof"] == 3 and len(out["twist_basis"]) == 3
+    assert out["dof"] == 3
+    assert len(out["twist_basis"]) == 3
     assert cli.main(["mobility", "0", "0", "5000"]) == 2
     assert "cannot reach" in capsys.readouterr().err

@@ -4,25 +4,27 @@ matplotlib.use("Agg")  # tests only; the notebooks keep the inline backend
 
 import numpy as np  # noqa: E402
 
-from urr2rru import plotting  # noqa: E402
+from urr2rru.figures import mechanism as figures_mechanism  # noqa: E402
+from urr2rru.figures import position as figures_position  # noqa: E402
 from urr2rru.geometry import base_points  # noqa: E402
-from urr2rru.tables import table2_analysis  # noqa: E402
+from urr2rru.position.examples import table2_analysis  # noqa: E402
 
 
 def test_figure5_panels_and_caption():
-    fig = plotting.figure5(table2_analysis())
+    fig = figures_position.figure5(table2_analysis())
     assert "Fig. 5" in fig._suptitle.get_text()
-    assert "urr2rru.plotting.figure5" in fig._suptitle.get_text()
+    assert "urr2rru.figures.position.figure5" in fig._suptitle.get_text()
     assert len(fig.axes) == 4
     for ax in fig.axes:
-        assert ax.get_xlabel() == "X [mm]" and "Z [mm]" in ax.get_zlabel()
+        assert ax.get_xlabel() == "X [mm]"
+        assert "Z [mm]" in ax.get_zlabel()
 
 
 def test_draw_mechanism_draws_the_model(design):
     import matplotlib.pyplot as plt
     fig = plt.figure()
     ax = fig.add_subplot(projection="3d")
-    sol = plotting.draw_mechanism(ax, 0.1, -0.2, 550.0, design)
+    sol = figures_mechanism.draw_mechanism(ax, 0.1, -0.2, 550.0, design)
     # every branch polyline starts at its base joint and ends at its platform joint
     lines = [np.array(line.get_data_3d()).T for line in ax.get_lines()]
     B = base_points(design)
@@ -33,5 +35,5 @@ def test_draw_mechanism_draws_the_model(design):
 
 
 def test_figure_mechanism_caption():
-    fig = plotting.figure_mechanism()
+    fig = figures_mechanism.figure_mechanism()
     assert "figure_mechanism" in fig.axes[0].get_title()

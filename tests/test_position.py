@@ -1,18 +1,31 @@
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import example, given, settings
+from hypothesis import example
+from hypothesis import given
+from hypothesis import settings
 from hypothesis import strategies as st
 
-from urr2rru import printed as pr
-from urr2rru import symbolic as S
-from urr2rru.errors import InvalidPoseError, NoSolutionError, UnreachablePoseError
-from urr2rru.geometry import Design, base_points, branch_chords, platform_points
-from urr2rru.position import (branch_equation_coefficients, forward_kinematics, input_angles,
-                              inverse_kinematics, kernel_backend, loop_closure_residual,
-                              pair_resultant_polynomial)
-
 from _helpers import random_poses
+from urr2rru import symbolic as S
+from urr2rru.errors import InvalidPoseError
+from urr2rru.errors import NoSolutionError
+from urr2rru.errors import UnreachablePoseError
+from urr2rru.geometry import STRETCH_TOLERANCE
+from urr2rru.geometry import Design
+from urr2rru.geometry import base_points
+from urr2rru.geometry import branch_chords
+from urr2rru.geometry import paper_symbols
+from urr2rru.geometry import platform_points
+from urr2rru.paper import position as pp
+from urr2rru.position import branch_equation_coefficients
+from urr2rru.position import forward_kinematics
+from urr2rru.position import input_angles
+from urr2rru.position import inverse_kinematics
+from urr2rru.position import kernel_backend
+from urr2rru.position import loop_closure_residual
+from urr2rru.position import pair_resultant_polynomial
+from urr2rru.singularity import stretched_height
 
 
 def test_ik_closes_every_loop(rng, design):
@@ -63,7 +76,8 @@ def test_out_mode_puts_elbows_outside(rng, design):
 def test_ik_is_vectorized_like_a_loop(rng, design):
     beta, gamma, z0 = random_poses(rng, 25)
     batch = inverse_kinematics(beta.reshape(5, 5), gamma.reshape(5, 5), z0.reshape(5, 5), design)
-    assert batch.theta.shape == (5, 5, 4) and batch.elbows.shape == (5, 5, 4, 3)
+    assert batch.theta.shape == (5, 5, 4)
+    assert batch.elbows.shape == (5, 5, 4, 3)
     for k in range(25):
         one = inverse_kinematics(beta[k], gamma[k], z0[k], design)
         np.testing.assert_allclose(batch.theta.reshape(25, 4)[k], one.theta, atol=0)
@@ -74,8 +88,8 @@ def test_ik_matches_printed_eq20_where_it_is_right(rng, design):
     for theta42 with the corrected a4 (erratum a4-definition); theta23 needs the '+' root."""
     beta, gamma, z0 = random_poses(rng, 100)
     sol = inverse_kinematics(beta, gamma, z0, design)
-    a4 = design.e2 - design.e1 * np.cos(beta) - z0 * np.tan(beta)
-    eq20 = pr.inverse_kinematics_printed(beta, gamma, z0, a4=a4)
+    a4 = paper_symbols(design, beta, gamma, z0)["a4"]
+    eq20 = pp.inverse_kinematics_printed(beta, gamma, z0, a4=a4)
     np.testing.assert_allclose(sol.theta[:, [0, 2, 3]], eq20[:, [0, 2, 3]], atol=1e-10)
     inner = inverse_kinematics(beta, gamma, z0, design, modes="in")
     np.testing.assert_allclose(inner.theta[:, 1], eq20[:, 1], atol=1e-10)
@@ -88,10 +102,12 @@ def test_unreachable_names_branch(design):
         inverse_kinematics(b, 0.0, 880.74, design)
     with pytest.raises(UnreachablePoseError) as exc:
         inverse_kinematics([0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [500.0, 900.0, 950.0], design)
-    assert exc.value.branch == 1 and exc.value.index == (1,)
+    assert exc.value.branch == 1
+    assert exc.value.index == (1,)
     assert "2 of 3 poses" in str(exc.value)
     nan = inverse_kinematics([0.0, 0.0], [0.0, 0.0], [500.0, 900.0], design, on_unreachable="nan")
-    assert np.all(np.isfinite(nan.theta[0])) and np.all(np.isnan(nan.theta[1]))
+    assert np.all(np.isfinite(nan.theta[0]))
+    assert np.all(np.isnan(nan.theta[1]))
 
 
 def test_ik_rejects_bad_input(design):
@@ -132,7 +148,8 @@ def test_resultant_polynomial_against_sympy(pair, design):
             sp.sin(s[names[0]]): sa, sp.cos(s[names[0]]): ca,
             sp.sin(s[names[1]]): sb, sp.cos(s[names[1]]): cb}
     exact, circles = S.pair_resultant(pair, vals)
-    assert circles == 0 and exact.degree() == 6
+    assert circles == 0
+    assert exact.degree() == 6
     th_a, th_b = np.arctan2(3, 4), np.arctan2(12, -5)
     psi_b = np.pi - th_b if pair == (0, 1) else th_b
     num = pair_resultant_polynomial(th_a, psi_b, pair, design)
@@ -141,12 +158,13 @@ def test_resultant_polynomial_against_sympy(pair, design):
 
 
 def test_fk_recovers_table1_poses_uniquely(design):
-    for row in pr.TABLE1_PRINTED:
+    for row in pp.TABLE1_PRINTED:
         sols = forward_kinematics(np.radians(row), design)
         assert len(sols) == 1
         s = sols[0]
         assert s.modes == ("out",) * 4
-        assert np.degrees(s.residual) < 0.005 and s.closure_mm < 0.05
+        assert np.degrees(s.residual) < 0.005
+        assert s.closure_mm < 0.05
 
 
 pose_strategy = st.tuples(st.floats(-0.6, 0.6), st.floats(-0.6, 0.6), st.floats(380.0, 700.0))
@@ -170,7 +188,8 @@ def test_round_trip_ik_fk(pose, modes):
     for drop in (None, 1, 2, 3, 4):
         sols = forward_kinematics(theta, design, drop=drop, tol=1e-9)
         d = [max(abs(s.beta - beta), abs(s.gamma - gamma), abs(s.z0 - z0) / 1000) for s in sols]
-        assert d and min(d) < 1e-7, (drop, sols)
+        assert d, (drop, sols)
+        assert min(d) < 1e-7, (drop, sols)
         for s in sols:  # certified by back-substitution
             assert s.residual < 1e-8
         if drop is not None:
@@ -228,6 +247,20 @@ def _backends():
         kernel_backend() != "compiled" and not os.environ.get("URR2RRU_REQUIRE_KERNEL"),
         reason="compiled IK kernel not built"))
     return ["numpy", compiled]
+
+
+@pytest.mark.parametrize("backend", _backends())
+def test_kernels_share_the_stretch_tolerance(backend):
+    """The compiled kernel's reach limit is the package's one stretch tolerance, and both
+    kernels accept a pose stretched within it and refuse one just beyond."""
+    if backend == "compiled":
+        from urr2rru import _ikkernel
+        assert _ikkernel.K2_LIMIT == -2 * STRETCH_TOLERANCE
+    z = stretched_height(0.0, 0.0, 1)  # every branch stretched at beta = gamma = 0
+    np.testing.assert_allclose(input_angles([0.0], [0.0], [z], backend=backend),
+                               inverse_kinematics(0.0, 0.0, z).theta[None], atol=1e-6)
+    with pytest.raises(UnreachablePoseError, match="branch 1"):
+        input_angles([0.0], [0.0], [z * (1 + 1e-9)], backend=backend)
 
 
 @pytest.mark.parametrize("backend", _backends())

@@ -1,6 +1,13 @@
+import sys
 from importlib.metadata import version
+from pathlib import Path
 
-from urr2rru.provenance import MAIN_DEPENDENCIES, git_commit, locked_versions, provenance
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
+
+from bookdata import MAIN_DEPENDENCIES  # noqa: E402
+from bookdata import git_commit  # noqa: E402
+from bookdata import locked_versions  # noqa: E402
+from bookdata import provenance  # noqa: E402
 
 
 def test_locked_versions_are_the_installed_ones():
@@ -14,5 +21,6 @@ def test_locked_versions_are_the_installed_ones():
 def test_provenance_fields():
     info = provenance()
     sha, _ = git_commit()
-    assert info["git_commit"] == sha and (sha is None or len(sha) == 40)
+    assert info["git_commit"] == sha
+    assert (sha is None or len(sha) == 40)
     assert info["executed_utc"].endswith("UTC")

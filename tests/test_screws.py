@@ -3,7 +3,8 @@ lines, reciprocal of reciprocal), each against an independent computation."""
 
 import numpy as np
 import pytest
-from scipy.linalg import expm, null_space
+from scipy.linalg import expm
+from scipy.linalg import null_space
 from scipy.spatial.transform import Rotation
 
 from urr2rru import screws as sc

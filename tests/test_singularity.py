@@ -4,27 +4,34 @@ Independent checks: distances of the points from geometry.platform_points (not t
 chords), numpy's SVD, the inverse kinematics along a finite motion, sympy.
 """
 
-import argparse
 import itertools
 
 import numpy as np
 import pytest
 
-from urr2rru import printed as pv
-from urr2rru._cli_velocity import register
-from urr2rru._errata_velocity import entries
-from urr2rru.errata import WHERE_PATTERN
-from urr2rru.errors import InvalidDesignError, InvalidPoseError
-from urr2rru.geometry import PAPER_DESIGN as D
-from urr2rru.geometry import Design, base_points, platform_points
-from urr2rru.position import inverse_kinematics
-from urr2rru.singularity import (PAPER_BOX, forward_measures, inverse_singularity_height,
-                                 normalised_matrices, parallelogram_height, reach_ratio,
-                                 search_box, self_motion_surface, singular_poses,
-                                 singular_values_4x3, stretched_height)
-from urr2rru.velocity import velocity_matrices
-
 from _helpers import random_poses
+from _helpers import run_handler
+from urr2rru.errors import InvalidDesignError
+from urr2rru.errors import InvalidOptionError
+from urr2rru.geometry import PAPER_DESIGN as D
+from urr2rru.geometry import Design
+from urr2rru.geometry import base_points
+from urr2rru.geometry import platform_points
+from urr2rru.paper import singularity as ps
+from urr2rru.paper import velocity as pv
+from urr2rru.position import inverse_kinematics
+from urr2rru.singularity import PAPER_BOX
+from urr2rru.singularity import forward_measures
+from urr2rru.singularity import inverse_singularity_height
+from urr2rru.singularity import normalised_matrices
+from urr2rru.singularity import parallelogram_height
+from urr2rru.singularity import reach_ratio
+from urr2rru.singularity import search_box
+from urr2rru.singularity import self_motion_surface
+from urr2rru.singularity import singular_poses
+from urr2rru.singularity import singular_values_4x3
+from urr2rru.singularity import stretched_height
+from urr2rru.velocity import velocity_matrices
 
 
 def distances(b, g, z, design=D):
@@ -59,7 +66,7 @@ def _check_condition(i):
     poses, theta = singular_inputs()
     b, g, z = poses[i]
     derived = inverse_singularity_height(theta[i], b, g, D)[i]
-    printed = pv.inverse_singularity_printed(theta[i], b, g)[i]
+    printed = ps.inverse_singularity_printed(theta[i], b, g)[i]
     # at r = 2l the IK angle comes from arccos(r/2l) near 1: error ~ sqrt(eps) rad
     assert derived == pytest.approx(z, rel=2e-6)
     return printed, z, b
@@ -82,7 +89,7 @@ def test_eq33_cos_gamma():
     b = 0.3
     z2 = float(stretched_height(b, b, 3))
     th = inverse_kinematics(b, b, z2, on_unreachable="nan").theta
-    assert pv.inverse_singularity_printed(th, b, b)[2] == pytest.approx(z2, rel=2e-6)
+    assert ps.inverse_singularity_printed(th, b, b)[2] == pytest.approx(z2, rel=2e-6)
 
 
 def test_eq34_x0_and_sign():
@@ -94,7 +101,7 @@ def test_eq34_x0_and_sign():
 def test_eq35_excludes_no_singular_pose():
     """Eq 35 repeats eqs 31-34 (erratum eq35-singular-loci of the workspace chapter)."""
     poses, theta = singular_inputs()
-    rhs = np.array([pv.inverse_singularity_eq35_printed(theta[i], *poses[i, :2])[i]
+    rhs = np.array([ps.inverse_singularity_printed(theta[i], *poses[i, :2])[i]
                     for i in range(4)])
     assert np.all(np.abs(rhs - poses[:, 2]) > 1.0)  # no singular pose is excluded
     corrected = np.array([inverse_singularity_height(theta[i], *poses[i, :2], D)[i]
@@ -110,7 +117,7 @@ def test_stretched_height_is_on_the_reach_boundary(rng):
         assert ok.mean() > 0.9
         np.testing.assert_allclose(distances(b[ok], g[ok], z[ok])[:, i], 2 * D.l, rtol=1e-10)
         assert np.all(distances(b[ok], g[ok], z[ok] + 1.0)[:, i] > 2 * D.l)  # beyond: unreachable
-    with pytest.raises(ValueError):
+    with pytest.raises(InvalidOptionError, match="branch must be 1..4"):
         stretched_height(0.0, 0.0, 5)
 
 
@@ -148,7 +155,8 @@ def test_no_forward_singularity_claim():
         s = np.linalg.svd(G, compute_uv=False)
         assert np.all(s[:, -1] < 1e-10 * s[:, 0])  # rank 2
     bb, gg, zz = self_motion_surface(D)
-    assert zz.size > 1000 and np.all(reach_ratio(bb, gg, zz).max(-1) < 1)  # inside the box
+    assert zz.size > 1000
+    assert np.all(reach_ratio(bb, gg, zz).max(-1) < 1)
     # the coincidence e2 = l: with e2 = 380 mm the same surface is regular
     other = Design(e2=380.0)
     s = np.linalg.svd(velocity_matrices(b, 0.3, w * np.cos(b), other).G, compute_uv=False)
@@ -165,7 +173,9 @@ def test_abstract_singularity_type():
     poses, _ = singular_inputs()
     lo, hi = PAPER_BOX["z0"]
     for i, (b, g, z) in enumerate(poses):  # inverse singularities inside the box
-        assert lo <= z <= hi and abs(b) <= PAPER_BOX["beta"][1] and abs(g) <= PAPER_BOX["gamma"][1]
+        assert lo <= z <= hi
+        assert abs(b) <= PAPER_BOX["beta"][1]
+        assert abs(g) <= PAPER_BOX["gamma"][1]
         assert abs(velocity_matrices(b, g, z).T[i]) < 1e-5 * D.l ** 2
     w = parallelogram_height(D)  # and forward ones (of the paper's inputs)
     s = np.linalg.svd(velocity_matrices(0.2, 0.1, w * np.cos(0.2)).G, compute_uv=False)
@@ -193,31 +203,21 @@ def test_search_box_matches_pointwise():
     summary = res.summary()
     assert summary["grid"]["poses"] == B.size
     assert summary["reachable_share"] == pytest.approx(reach.mean())
-    with pytest.raises(InvalidPoseError):
-        search_box(box=box, step=(0.07, 0.15, 50.0))  # not a whole number of steps
+    # the one grid rule (urr2rru.grid.axis): a range that is not a whole number of steps
+    # gets the smallest number of points whose spacing is at most the step, ends included
+    odd = search_box(box=box, step=(0.07, 0.15, 50.0))
+    assert odd.beta[0] == box["beta"][0]
+    assert odd.beta[-1] == box["beta"][1]
+    assert odd.beta.size == 7
+    assert np.diff(odd.beta).max() <= 0.07
 
 
 def test_cli_singularity_json():
-    p = argparse.ArgumentParser()
-    sub = p.add_subparsers(dest="command", required=True)
-    register(sub, argparse.ArgumentParser)
-    args = p.parse_args(["singularity", "--step-deg", "10", "--step-mm", "50", "--json"])
-    out = args.handler(args)
+    out = run_handler(["singularity", "--step-deg", "10", "--step-mm", "50", "--json"])
     assert out["grid"]["shape"] == [11, 11, 9]
     assert 0 < out["reachable_share"] < 1
     assert set(out["measures"]) == {"G_paper", "G_actuated", "J_paper", "J_actuated"}
-    args = p.parse_args(["singularity", "--step-deg", "-1"])
-    with pytest.raises(ValueError):
-        args.handler(args)
+    with pytest.raises(InvalidOptionError, match="--step-deg must be positive"):
+        run_handler(["singularity", "--step-deg", "-1"])
 
 
-def test_errata_entries_are_well_formed():
-    es = entries()
-    ids = [e.id for e in es]
-    assert len(ids) == len(set(ids))
-    import pathlib
-    here = pathlib.Path(__file__).parent
-    for e in es:
-        assert WHERE_PATTERN.match(e.where), e.where
-        file, name = e.test.split("::")
-        assert f"def {name}(" in (here.parent / file).read_text(), e.test

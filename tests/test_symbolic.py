@@ -1,12 +1,12 @@
 import numpy as np
 import sympy as sp
 
-from urr2rru import printed as pr
+from _helpers import random_poses
 from urr2rru import symbolic as S
 from urr2rru.geometry import PAPER_DESIGN as D
-from urr2rru.geometry import branch_chords, rotation_matrix
-
-from _helpers import random_poses
+from urr2rru.geometry import branch_chords
+from urr2rru.geometry import rotation_matrix
+from urr2rru.paper import position as pp
 
 
 def test_rotation_symbolic_is_eq8(rng):
@@ -23,7 +23,7 @@ def test_derived_chords_match_printed_eq19_except_a4(rng):
     k = S.chords_symbolic()
     args = [s["beta"], s["gamma"], s["z0"], s["e1"], s["e2"]]
     beta, gamma, z0 = random_poses(rng, 20)
-    printed = pr.coefficients_printed(beta, gamma, z0)
+    printed = pp.coefficients_printed(beta, gamma, z0)
     ch = branch_chords(D, beta, gamma, z0)
     numeric = {"c1": ch[:, 0, 0], "a1": ch[:, 0, 1], "c2": -ch[:, 1, 0], "a2": ch[:, 1, 1],
                "a3": ch[:, 2, 0], "c3": ch[:, 2, 1], "a4": -ch[:, 3, 0], "c4": ch[:, 3, 1]}
@@ -43,7 +43,7 @@ def test_printed_eqs_21_to_23_are_derived(rng):
     for i in range(3):
         f = sp.lambdify([s[n] for n in names], derived[i], "numpy")
         val = f(beta, gamma, z0, D.e1, D.e2, D.l, th[:, 0], th[:, 1], th[:, 2], th[:, 3])
-        np.testing.assert_allclose(val, pr.loop_equations_printed(th, beta, gamma, z0)[:, i],
+        np.testing.assert_allclose(val, pp.loop_equations_printed(th, beta, gamma, z0)[:, i],
                                    rtol=1e-9, atol=1e-6)
 
 

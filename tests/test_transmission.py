@@ -4,16 +4,19 @@ computations (chord geometry, finite differences of the inverse kinematics)."""
 import numpy as np
 import pytest
 
-from urr2rru import printed as pr
+from _helpers import random_poses
 from urr2rru import screws as sc
 from urr2rru import transmission as tr
+from urr2rru.errors import InvalidOptionError
 from urr2rru.geometry import PAPER_DESIGN as D
-from urr2rru.geometry import (base_points, branch_chords, platform_origin, platform_points,
-                              rotation_matrix)
+from urr2rru.geometry import base_points
+from urr2rru.geometry import branch_chords
+from urr2rru.geometry import platform_origin
+from urr2rru.geometry import platform_points
+from urr2rru.geometry import rotation_matrix
 from urr2rru.mobility import branch_joint_twists
+from urr2rru.paper import transmission as pt
 from urr2rru.position import inverse_kinematics
-
-from _helpers import random_poses
 
 
 def test_transmission_wrenches_reciprocal_to_passive_joints(rng):
@@ -122,7 +125,7 @@ def test_readings_order(rng):
     paper = tr.local_transmission_index(beta, gamma, z0, D)["Gamma"]
     best = tr.local_transmission_index(beta, gamma, z0, D, reading="best-combination")["Gamma"]
     assert np.all(best >= paper - 1e-15)
-    with pytest.raises(ValueError):
+    with pytest.raises(InvalidOptionError, match="reading"):
         tr.local_transmission_index(0.0, 0.0, 500.0, D, reading="mean")
 
 
@@ -135,7 +138,7 @@ def _pose_angles(beta, gamma, z0):
 
 def test_eq38_printed_branch1_twists():
     sol, th11, prox, th = _pose_angles(0.2, -0.3, 520.0)
-    printed = pr.branch1_twists_eq38_printed(th11, prox[0], th[0])
+    printed = pt.branch1_twists_eq38_printed(th11, prox[0], th[0])
     J = branch_joint_twists(0.2, -0.3, 520.0, D)[0]
     np.testing.assert_allclose(printed, J, atol=1e-9)  # holds as printed
 
@@ -148,7 +151,7 @@ def test_eq41_C5_sign():
     beta, gamma, z0 = 0.2, -0.3, 520.0
     sol, th11, prox, th = _pose_angles(beta, gamma, z0)
     J = branch_joint_twists(beta, gamma, z0, D)
-    C = pr.constraint_wrenches_eq39_41_printed(th11, th11, beta, prox[2], th[2], prox[3], th[3])
+    C = pt.constraint_wrenches_eq39_41_printed(th11, th11, beta, prox[2], th[2], prox[3], th[3])
     owner = [0, 0, 1, 1, 2, 2, 3, 3]
     for k in range(8):
         residual = _reciprocal_to_branch(C[k], J, owner[k])
@@ -165,11 +168,11 @@ def test_eq42_theta33_and_T4():
     sol, th11, prox, th = _pose_angles(beta, gamma, z0)
     J = branch_joint_twists(beta, gamma, z0, D)
     with pytest.raises(ValueError, match="theta33"):
-        pr.transmission_wrenches_eq40_42_printed(th11, prox[0], th[0], th11, prox[1], th[1],
+        pt.transmission_wrenches_eq40_42_printed(th11, prox[0], th[0], th11, prox[1], th[1],
                                                  prox[2], th[2])
     w = D.l * (np.cos(prox[3]) - np.cos(th[3]))
     m = D.l * (np.sin(prox[3]) + np.sin(th[3]))
-    T = pr.transmission_wrenches_eq40_42_printed(th11, prox[0], th[0], th11, prox[1], th[1],
+    T = pt.transmission_wrenches_eq40_42_printed(th11, prox[0], th[0], th11, prox[1], th[1],
                                                  prox[2], th[2], theta33=th[2], w=w, m=m)
     ours = tr.transmission_wrenches(beta, gamma, z0, D)
     for i in range(4):  # each printed (corrected) T_i is our unit chord force, scaled
@@ -182,10 +185,10 @@ def test_eq42_theta33_and_T4():
 def test_table3_rank():
     beta, gamma, z0 = 0.2, -0.3, 520.0
     sol, th11, prox, th = _pose_angles(beta, gamma, z0)
-    C = pr.constraint_wrenches_eq39_41_printed(th11, th11, beta, prox[2], th[2], prox[3], th[3])
+    C = pt.constraint_wrenches_eq39_41_printed(th11, th11, beta, prox[2], th[2], prox[3], th[3])
     T = tr.transmission_wrenches(beta, gamma, z0, D)
     named = {"C1": C[0], "C2": C[1], "C3": C[2], "T1": T[0], "T2": T[1], "T3": T[2], "T4": T[3]}
-    for locked, _, names in pr.TABLE3_PRINTED:
+    for locked, _, names in pt.TABLE3_PRINTED:
         printed = np.stack([named[n] for n in names])
         assert sc.system_rank(printed, D.l) == 4  # C3 = C1: rank-deficient
         corrected = tr.five_system(locked, beta, gamma, z0, D)
@@ -195,10 +198,10 @@ def test_table3_rank():
 def test_fig10_good_region():
     """At z0 = 300 mm a minority of the atlas has Γ > 0.7, and inside the z0 range of
     eq 37 (from 2l cos 50°) no reachable pose does."""
-    _, _, G = tr.lti_atlas(pr.LTI_Z0_PRINTED, n=41)
-    share = np.mean(G[np.isfinite(G)] > pr.LTI_GOOD_PRINTED)
+    _, _, G = tr.lti_atlas(pt.LTI_Z0_PRINTED, n=41)
+    share = np.mean(G[np.isfinite(G)] > pt.LTI_GOOD_PRINTED)
     assert 0 < share < 0.5
     z_low = 2 * D.l * np.cos(np.radians(50.0))
     for z0 in (z_low + 1, 600.0, 700.0):
         _, _, G = tr.lti_atlas(z0, n=41)
-        assert np.nanmax(G) < pr.LTI_GOOD_PRINTED
+        assert np.nanmax(G) < pt.LTI_GOOD_PRINTED

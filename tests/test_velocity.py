@@ -7,23 +7,29 @@ O(h^2 |f'''|) + O(eps |f| / h): h = 1e-6 rad (and 1e-4 mm) gives ~1e-9, so the
 tolerances are 1e-6 relative to the largest entry.
 """
 
-import argparse
 
 import numpy as np
 import pytest
 
-from urr2rru import printed as pv
-from urr2rru import printed as pr
-from urr2rru import symbolic as S
-from urr2rru._cli_velocity import register
-from urr2rru.errors import InvalidPoseError, UnreachablePoseError
-from urr2rru.geometry import PAPER_DESIGN as D
-from urr2rru.geometry import branch_chords, tool_tip
-from urr2rru.position import inverse_kinematics, loop_closure_residual
-from urr2rru.velocity import (chord_derivatives, tool_tip_jacobian, velocity_matrices,
-                              velocity_matrices_lambdified)
-
 from _helpers import random_poses
+from _helpers import run_handler
+from urr2rru import symbolic as S
+from urr2rru.errors import InvalidOptionError
+from urr2rru.errors import InvalidPoseError
+from urr2rru.errors import UnreachablePoseError
+from urr2rru.geometry import PAPER_DESIGN as D
+from urr2rru.geometry import branch_chords
+from urr2rru.geometry import chord_derivatives
+from urr2rru.geometry import paper_symbols
+from urr2rru.geometry import tool_tip
+from urr2rru.paper import position as pp
+from urr2rru.paper import velocity as pv
+from urr2rru.position import inverse_kinematics
+from urr2rru.position import loop_closure_residual
+from urr2rru.symbolic import evaluate_printed
+from urr2rru.symbolic import velocity_matrices_lambdified
+from urr2rru.velocity import tool_tip_jacobian
+from urr2rru.velocity import velocity_matrices
 
 STEPS = np.array([1e-6, 1e-6, 1e-4])
 
@@ -87,7 +93,7 @@ def test_loop_equations_vanish_in_the_corrected_reading(rng):
 def test_chord_derivatives_match_finite_differences(rng):
     b, g, z = random_poses(rng, 50)
     fd = finite_difference(lambda *x: branch_chords(D, *x), b, g, z)
-    np.testing.assert_allclose(chord_derivatives(b, g, z, D), fd, atol=1e-6)
+    np.testing.assert_allclose(chord_derivatives(D, b, g, z), fd, atol=1e-6)
 
 
 def test_tool_tip_jacobian_matches_finite_differences(rng):
@@ -95,7 +101,8 @@ def test_tool_tip_jacobian_matches_finite_differences(rng):
     fd = finite_difference(lambda *x: tool_tip(D, *x), b, g, z)
     np.testing.assert_allclose(tool_tip_jacobian(b, g, z, D), fd, atol=1e-6)
     # the printed eq 28 differentiated the same way agrees (it is right)
-    fd28 = finite_difference(lambda *x: pr.tool_tip_eq28_printed(*x), b, g, z)
+    fd28 = finite_difference(lambda b_, g_, z_: evaluate_printed(
+        pp.TOOL_TIP_EQ28_PRINTED, beta=b_, gamma=g_, z0=z_, H=D.H), b, g, z)
     np.testing.assert_allclose(tool_tip_jacobian(b, g, z, D), fd28, atol=1e-6)
 
 
@@ -118,7 +125,7 @@ def test_printed_entries_equal_the_derivation_with_the_printed_a4(rng):
                        S.sp.diff(F[0], s["theta13"]), "numpy")
     np.testing.assert_allclose(T[:, 0] / dF(b, g, z, m.theta[:, 0], D.l, D.e1, D.e2), -0.5)
     # T44 with a4 of the opposite sign (the reading of eqs 20, 24) is wrong
-    a4c = D.e2 - D.e1 * np.cos(b) - z * np.tan(b)
+    a4c = paper_symbols(D, b, g, z)["a4"]
     t44_c = a4c * D.l * np.sin(m.theta[:, 3]) + (z - D.e1 * np.sin(b)) * D.l * np.cos(m.theta[:, 3])
     assert np.all(np.abs(t44_c - m.T[:, 3]) > 1e-3 * np.abs(m.T[:, 3]))
 
@@ -161,17 +168,14 @@ def test_bad_input_raises():
     with pytest.raises(UnreachablePoseError, match="branch"):
         velocity_matrices(0.0, 0.0, 1000.0)
     m = velocity_matrices([0.0, 0.0], 0.0, [500.0, 1000.0], on_unreachable="nan")
-    assert np.all(np.isfinite(m.J[0])) and np.all(np.isnan(m.J[1]))
-    with pytest.raises(ValueError):
+    assert np.all(np.isfinite(m.J[0]))
+    assert np.all(np.isnan(m.J[1]))
+    with pytest.raises(InvalidOptionError, match="modes"):
         velocity_matrices(0.0, 0.0, 500.0, modes="sideways")
 
 
 def _cli(argv):
-    p = argparse.ArgumentParser()
-    sub = p.add_subparsers(dest="command", required=True)
-    register(sub, argparse.ArgumentParser)
-    args = p.parse_args(argv)
-    return args.handler(args)
+    return run_handler(argv)
 
 
 def test_cli_jacobian_json():
@@ -180,7 +184,8 @@ def test_cli_jacobian_json():
     fd = finite_difference(lambda *x: inverse_kinematics(*x, D).theta, b, g, z)
     np.testing.assert_allclose(out["J"], fd, atol=1e-6 * np.abs(fd).max())
     np.testing.assert_allclose(out["theta_deg"], np.degrees(inverse_kinematics(b, g, z).theta))
-    assert len(out["T"]) == 4 and np.shape(out["G"]) == (4, 3)
+    assert len(out["T"]) == 4
+    assert np.shape(out["G"]) == (4, 3)
     with pytest.raises(ValueError, match="modes"):
         _cli(["jacobian", "5", "-10", "550", "--modes", "up"])
     with pytest.raises(UnreachablePoseError):

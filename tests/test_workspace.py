@@ -5,21 +5,27 @@ urr2rru.position's inverse kinematics and the rotation matrix (vector geometry),
 finite differences, brute force over link angles, a boundary-mesh volume.
 """
 
-import argparse
 import math
-import pathlib
 
 import numpy as np
 import pytest
 
-from urr2rru import printed as PW
-from urr2rru import workspace as W
-from urr2rru.errata import WHERE_PATTERN
-from urr2rru.errors import InvalidDesignError, InvalidPoseError
-from urr2rru.geometry import Design, branch_chords, rotation_matrix, tool_tip
-from urr2rru.position import inverse_kinematics
-
 from _helpers import random_poses
+from _helpers import run_handler
+from urr2rru import workspace as W
+from urr2rru.errors import InvalidDesignError
+from urr2rru.errors import InvalidOptionError
+from urr2rru.errors import InvalidPoseError
+from urr2rru.geometry import Design
+from urr2rru.geometry import branch_chords
+from urr2rru.geometry import rotation_matrix
+from urr2rru.geometry import tool_tip
+from urr2rru.grid import pose_axes
+from urr2rru.paper import mechanism as pmech
+from urr2rru.paper import singularity as ps
+from urr2rru.paper import transmission as pt
+from urr2rru.paper import workspace as pw
+from urr2rru.position import inverse_kinematics
 
 DEG = np.pi / 180
 
@@ -46,7 +52,7 @@ def reference_angles(design, beta, gamma, z0):
 # --- the pieces --------------------------------------------------------------------------
 
 def test_eq37_box_is_the_printed_one(design):
-    box, printed = W.eq37_box(design), PW.pose_ranges_printed()
+    box, printed = W.eq37_box(design), pw.pose_ranges_printed()
     for k in box:
         np.testing.assert_allclose(box[k], printed[k], rtol=1e-15)
     # hand values: 2 * 400 * cos 50 deg, sqrt(800^2 - 150^2)
@@ -55,15 +61,18 @@ def test_eq37_box_is_the_printed_one(design):
 
 
 def test_grid_axes_spacing_and_errors():
-    b, g, z = W.grid_axes({"beta": (-0.1, 0.1), "gamma": (0, 0), "z0": (500, 510)}, 0.03, 2.0)
-    assert b[0] == -0.1 and b[-1] == 0.1 and np.diff(b).max() <= 0.03 + 1e-15
-    assert g.size == 1 and z.size == 6
-    with pytest.raises(InvalidPoseError, match="step_angle"):
-        W.grid_axes(W.eq37_box(), 0.0, 2.0)
+    b, g, z = pose_axes({"beta": (-0.1, 0.1), "gamma": (0, 0), "z0": (500, 510)}, 0.03, 2.0)
+    assert b[0] == -0.1
+    assert b[-1] == 0.1
+    assert np.diff(b).max() <= 0.03 + 1e-15
+    assert g.size == 1
+    assert z.size == 6
+    with pytest.raises(InvalidOptionError, match="step of beta"):
+        pose_axes(W.eq37_box(), 0.0, 2.0)
     with pytest.raises(InvalidPoseError, match="z0"):
-        W.grid_axes({"beta": (0, 0), "gamma": (0, 0), "z0": (-10, 5)}, 0.1, 1.0)
-    with pytest.raises(InvalidPoseError, match="low <= high"):
-        W.grid_axes({"beta": (0.2, 0.1), "gamma": (0, 0), "z0": (5, 6)}, 0.1, 1.0)
+        pose_axes({"beta": (0, 0), "gamma": (0, 0), "z0": (-10, 5)}, 0.1, 1.0)
+    with pytest.raises(InvalidOptionError, match="low <= high"):
+        pose_axes({"beta": (0.2, 0.1), "gamma": (0, 0), "z0": (5, 6)}, 0.1, 1.0)
 
 
 def test_branch_points_are_those_of_the_inverse_kinematics(rng, design):
@@ -101,7 +110,7 @@ def test_revolute_axis_reading_is_always_90_degrees(rng, design):
     b, g, z = random_poses(rng, 100)
     P = W.branch_points(b, g, z, design)
     axis = np.broadcast_to([0.0, 1.0, 0.0], P[..., 2, 0, :].shape)  # R axes of branch 3
-    ang = np.degrees(PW.joint_angle_printed(P[..., 2, 1, :] - P[..., 2, 0, :], axis))
+    ang = np.degrees(pw.joint_angle_printed(P[..., 2, 1, :] - P[..., 2, 0, :], axis))
     np.testing.assert_allclose(ang, 90.0, atol=1e-9)
 
 
@@ -169,7 +178,7 @@ def test_eq35_singular_loci(rng, design):
     for i, (b, g, z) in enumerate(stretched_poses(design, rng)):
         theta = inverse_kinematics(b, g, z, design).theta  # every branch reaches
         derived = W.singular_loci_residuals(theta, b, g, z, design)[:, i]
-        printed = PW.singularity_exclusion_printed(theta, b, g, z)[:, i]
+        printed = pw.singularity_exclusion_printed(theta, b, g, z)[:, i]
         np.testing.assert_allclose(derived, 0, atol=0.05)  # mm; sqrt-sensitive near r = 2l
         assert np.all(np.abs(printed) > 0.5)
     # and away from the singularity the derived residuals do not vanish
@@ -202,7 +211,7 @@ def test_segment_distance_brute_force(rng):
 
 
 def test_links_of_different_branches_stay_apart_in_the_eq37_box(design):
-    res = W.search(*W.grid_axes(W.eq37_box(design), 5 * DEG, 20.0), design)
+    res = W.search(*pose_axes(W.eq37_box(design), 5 * DEG, 20.0), design)
     b, g, z = res.poses("reach")
     d = W.branch_link_distance(b, g, z, design)
     assert np.all(d > 100.0)
@@ -245,7 +254,7 @@ def mesh_volume(design, box, n=40):
 
 def test_tool_tip_volume_against_boundary_mesh(design):
     box = {"beta": (-0.3, 0.2), "gamma": (-0.25, 0.35), "z0": (520.0, 700.0)}
-    axes = W.grid_axes(box, 0.01, 4.0)
+    axes = pose_axes(box, 0.01, 4.0)
     full = W.WorkspaceResult(*axes, regular=np.ones([a.size for a in axes], bool), largest={},
                              design=design)
     ref = mesh_volume(design, box)
@@ -255,7 +264,7 @@ def test_tool_tip_volume_against_boundary_mesh(design):
 
 
 def test_search_agrees_with_pointwise_evaluation(design):
-    axes = W.grid_axes({"beta": (-0.6, 0.6), "gamma": (-0.7, 0.7), "z0": (300, 800)},
+    axes = pose_axes({"beta": (-0.6, 0.6), "gamma": (-0.7, 0.7), "z0": (300, 800)},
                        0.1, 25.0)
     res = W.search(*axes, design, chunk=500)  # several slabs
     B, G, Z = np.meshgrid(*axes, indexing="ij")
@@ -272,7 +281,7 @@ def test_search_agrees_with_pointwise_evaluation(design):
 
 
 def test_reachable_points_really_close_their_loops(design):
-    res = W.search(*W.grid_axes(W.eq37_box(design), 4 * DEG, 10.0), design)
+    res = W.search(*pose_axes(W.eq37_box(design), 4 * DEG, 10.0), design)
     b, g, z = res.poses("reach")
     s = inverse_kinematics(b, g, z, design)  # raises if a branch cannot reach
     assert np.isfinite(s.theta).all()
@@ -284,7 +293,7 @@ def test_reachable_points_really_close_their_loops(design):
 
 def test_y_extent_is_set_by_the_tool_length(design):
     """Eq 28 with y0 = 0: D_y = -H sin(gamma): the Y extent is H (sin gmax - sin gmin)."""
-    axes = W.grid_axes(W.eq37_box(design), 4 * DEG, 10.0)
+    axes = pose_axes(W.eq37_box(design), 4 * DEG, 10.0)
     extents = []
     for H in (0.0, 25.0, 50.0, 100.0):
         res = W.search(*axes, Design(H=H))
@@ -323,16 +332,16 @@ def brute_lowest_z0(design, n=200001):
 
 
 def test_eq37_z0_lower_bound(design):
-    printed = PW.pose_ranges_printed()["z0"][0]
+    printed = pw.pose_ranges_printed()["z0"][0]
     brute = brute_lowest_z0(design)
     assert abs(printed - brute) > 50.0          # printed 2l cos 50 deg is not the bound
     assert W.lowest_z0_derived(design) == pytest.approx(brute, abs=1e-3)
     # the search (closed-form joint angles, any beta, gamma) agrees within one grid step
-    res = W.search(*W.grid_axes(W.eq37_box(design), 1 * DEG, 1.0), design,
+    res = W.search(*pose_axes(W.eq37_box(design), 1 * DEG, 1.0), design,
                    readings=("ends",))
     assert res.summary("ends")["z0_mm"][0] == pytest.approx(brute, abs=1.0)
     # while reach alone goes below the printed bound (eq 37 cuts it off)
-    ax = W.grid_axes({"beta": (0, 0), "gamma": (0, 0), "z0": (10, 800)}, 1.0, 10.0)
+    ax = pose_axes({"beta": (0, 0), "gamma": (0, 0), "z0": (10, 800)}, 1.0, 10.0)
     assert W.search(*ax, design).summary("reach")["z0_mm"][0] < printed
 
 
@@ -355,21 +364,21 @@ def brute_largest_beta(design, z0):
 
 
 def test_eq37_angle_ranges(design):
-    printed = PW.pose_ranges_printed()
+    printed = pw.pose_ranges_printed()
     z_low = printed["z0"][0]
     beta_reach = brute_largest_beta(design, z_low)
     assert beta_reach < printed["beta"][1] - 15 * DEG     # +-50 deg cannot be reached in the box
-    res = W.search(*W.grid_axes(W.eq37_box(design), 1 * DEG, 2.0), design)
+    res = W.search(*pose_axes(W.eq37_box(design), 1 * DEG, 2.0), design)
     for v in W.VARIANTS:
         s = res.summary(v)
         assert s["beta_deg"][1] <= np.degrees(beta_reach) + 1e-9
     lim = res.summary("ends")
-    assert lim["gamma_deg"][1] < 0.5 * PW.JOINT_LIMIT_DEG_PRINTED
+    assert lim["gamma_deg"][1] < 0.5 * pmech.DIMENSIONS_PRINTED["joint_limit_deg"]
 
 
 def test_lti_z0_outside_workspace(design):
-    z = PW.LTI_Z0_PRINTED
-    box = PW.pose_ranges_printed()
+    z = pt.LTI_Z0_PRINTED
+    box = pw.pose_ranges_printed()
     assert not box["z0"][0] <= z <= box["z0"][1]
     # under the joint-angle limit (ends) no pose at z0 = 300 mm is in the workspace:
     # checked with the vector-geometry reference on a (beta, gamma) grid at z0 = 300 mm
@@ -377,41 +386,23 @@ def test_lti_z0_outside_workspace(design):
     ok = W.reach_and_regular(b, g, z, design)
     assert ok.any()                               # the mechanism reaches there
     ref = reference_angles(design, b[ok], g[ok], np.full(ok.sum(), z))["ends"]
-    assert np.all(ref.max(-1) > PW.JOINT_LIMIT_DEG_PRINTED)
+    assert np.all(ref.max(-1) > pmech.DIMENSIONS_PRINTED["joint_limit_deg"])
 
 
 def test_singularity_search_box(design):
-    box = PW.SINGULARITY_SEARCH_BOX_PRINTED
+    box = ps.SINGULARITY_BOX_PRINTED
     # hand case: beta = 50 deg, z0 = 650 mm: branch 1 spans z0 sec(beta) = 1011 mm > 2l
     b = math.radians(box["beta_deg"][1])
     assert box["z0_mm"][1] / math.cos(b) > 2 * design.l
     assert not W.reach_and_regular(b, 0.0, box["z0_mm"][1], design, margin=0.0)
     # and part of it lies below eq 37's lower bound
-    assert box["z0_mm"][0] < PW.pose_ranges_printed()["z0"][0]
-
-
-def test_errata_entries_are_well_formed():
-    from urr2rru._errata_workspace import entries
-    es = entries()
-    ids = [e.id for e in es]
-    assert len(ids) == len(set(ids)) and all(i == i.lower() and " " not in i for i in ids)
-    here = pathlib.Path(__file__).read_text()
-    for e in es:
-        assert WHERE_PATTERN.match(e.where), e.where
-        path, name = e.test.split("::")
-        assert path == "tests/test_workspace.py" and f"def {name}(" in here
-        assert e.evidence and e.printed and e.corrected
+    assert box["z0_mm"][0] < pw.pose_ranges_printed()["z0"][0]
 
 
 # --- CLI -------------------------------------------------------------------------------
 
 def cli(*argv):
-    from urr2rru._cli_workspace import register
-    p = argparse.ArgumentParser(prog="urr2rru")
-    sub = p.add_subparsers(dest="command", required=True)
-    register(sub, argparse.ArgumentParser)
-    args = p.parse_args(list(argv))
-    return args.handler(args)
+    return run_handler(argv)
 
 
 def test_cli_json(design):
@@ -419,7 +410,7 @@ def test_cli_json(design):
     assert set(out["variants"]) == set(W.VARIANTS)
     assert out["grid"]["points"] == np.prod(out["grid"]["shape"])
     reach = out["variants"]["reach"]
-    for name, v in out["variants"].items():
+    for _name, v in out["variants"].items():
         assert {"points", "beta_deg", "gamma_deg", "z0_mm", "tool_tip_mm"} <= set(v)
         assert v["points"] <= reach["points"]
         if v["points"]:
@@ -436,15 +427,16 @@ def test_cli_other_design():
               "--step-deg", "5", "--step-mm", "10", "--json")
     assert out["grid"]["design_mm"] == {"l": 300.0, "e1": 120.0, "e2": 260.0, "H": 80.0}
     top = np.sqrt(4 * 300.0 ** 2 - (260.0 - 120.0) ** 2)
-    assert out["grid"]["z0_mm"][1] <= top + 1e-9 and out["grid"]["z0_mm"][1] > top - 10
+    assert out["grid"]["z0_mm"][1] <= top + 1e-9
+    assert out["grid"]["z0_mm"][1] > top - 10
     assert out["variants"]["reach"]["z0_mm"][1] <= top + 1e-9
 
 
-@pytest.mark.parametrize("argv, needle", [
-    (("--step-deg", "0"), "step_angle"),
-    (("--step-mm", "-2"), "step_length"),
-    (("--box", "wide", "--z0-min", "-1"), "z0"),
+@pytest.mark.parametrize(("argv", "error", "needle"), [
+    (("--step-deg", "0"), InvalidOptionError, "--step-deg"),
+    (("--step-mm", "-2"), InvalidOptionError, "--step-mm"),
+    (("--box", "wide", "--z0-min", "-1"), InvalidPoseError, "z0"),
 ])
-def test_cli_bad_input(argv, needle):
-    with pytest.raises(InvalidPoseError, match=needle):
+def test_cli_bad_input(argv, error, needle):
+    with pytest.raises(error, match=needle):
         cli("workspace", *argv, "--json")

@@ -1,4 +1,43 @@
 """urr2rru: a reproducible companion to Wang & Zhang (2018), kinematics of the
-redundantly actuated 2URR-2RRU parallel mechanism."""
+redundantly actuated 2URR-2RRU parallel mechanism.
+
+The public API: the design (:class:`Design`, :data:`PAPER_DESIGN`), the position
+analysis (:func:`inverse_kinematics`, :func:`input_angles`, :func:`forward_kinematics`),
+the velocity matrices (:func:`velocity_matrices`), the singularity and workspace searches
+(:func:`search_box`, :func:`workspace_search`), the transmission index
+(:func:`local_transmission_index`) and the error types. Everything else is in the
+section modules (``urr2rru.position``, ``urr2rru.workspace`` ...) and in the layers that
+mirror the paper's sections: ``urr2rru.paper`` (printed values), ``urr2rru.errata``,
+``urr2rru.figures``, ``urr2rru.cli``.
+"""
+
+from .errors import DerivationError
+from .errors import InvalidDesignError
+from .errors import InvalidOptionError
+from .errors import InvalidPoseError
+from .errors import NoSolutionError
+from .errors import UnreachablePoseError
+from .errors import Urr2rruError
+from .geometry import DEFAULT_MODES
+from .geometry import MODES
+from .geometry import PAPER_DESIGN
+from .geometry import Design
+from .position import ForwardSolution
+from .position import InverseSolution
+from .position import forward_kinematics
+from .position import input_angles
+from .position import inverse_kinematics
+from .singularity import search_box
+from .transmission import local_transmission_index
+from .velocity import velocity_matrices
+from .workspace import WorkspaceResult
+from .workspace import search as workspace_search
 
 __version__ = "0.1.0"
+
+__all__ = ["DEFAULT_MODES", "MODES", "PAPER_DESIGN", "DerivationError", "Design",
+           "ForwardSolution", "InvalidDesignError", "InvalidOptionError", "InvalidPoseError",
+           "InverseSolution", "NoSolutionError", "UnreachablePoseError", "Urr2rruError",
+           "WorkspaceResult", "__version__", "forward_kinematics", "input_angles",
+           "inverse_kinematics", "local_transmission_index", "search_box", "velocity_matrices",
+           "workspace_search"]

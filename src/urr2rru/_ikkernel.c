@@ -2,9 +2,10 @@
  * Compiled kernel of urr2rru.position.input_angles: the four input angles of
  * the 2URR-2RRU mechanism (paper eq 20) for a block of poses, in one fused loop.
  *
- * The formulas are those of position._input_angles_block (the numpy kernel,
- * which stays the reference and the fallback; the tests compare both with
- * inverse_kinematics). For branch i with chord (h, v) of squared length r2,
+ * The one deliberate second copy of the chords of urr2rru.geometry.chord_components
+ * and of the distal link of urr2rru.geometry.branch_links (the numpy kernel of
+ * urr2rru.position.kernel uses those, and stays the fallback; the tests compare both
+ * kernels with inverse_kinematics). For branch i with chord (h, v) of squared length r2,
  * k = s_i sqrt(4 l^2 / r2 - 1) (s_i = +1 elbow out, -1 elbow in) and the distal
  * angle is psi = atan2(v - h k, h + v k); theta23 = pi - psi_2.
  *
@@ -27,9 +28,12 @@ __attribute__((simd("notinbranch"))) double tan(double);
 #define URR2RRU_CLONES
 #endif
 
-/* 1 if a branch cannot span its chord: (4l^2 - r^2)/r^2 < 0 beyond round-off,
-   r = 0, or NaN */
-static inline int unreachable(double k2) { return !((k2 >= -1e-12) & (k2 < HUGE_VAL)); }
+/* The reach limit on k2 = (4l^2 - r^2)/r^2: -2 * urr2rru.geometry.STRETCH_TOLERANCE
+   (r <= 2l (1 + tol)); exported as K2_LIMIT and held to the Python constant by a test. */
+#define K2_LIMIT (-2e-12)
+
+/* 1 if a branch cannot span its chord: k2 below the limit, r = 0, or NaN */
+static inline int unreachable(double k2) { return !((k2 >= K2_LIMIT) & (k2 < HUGE_VAL)); }
 
 /* sqrt of (4l^2 - r^2)/r^2, with round-off at full stretch clamped to 0 */
 static inline double stretch(double k2) { return sqrt(k2 > 0.0 ? k2 : 0.0); }
@@ -119,4 +123,12 @@ static struct PyModuleDef module = {
     "Compiled kernel of urr2rru.position.input_angles (see _ikkernel.c).", -1, methods,
 };
 
-PyMODINIT_FUNC PyInit__ikkernel(void) { return PyModule_Create(&module); }
+PyMODINIT_FUNC PyInit__ikkernel(void)
+{
+    PyObject *m = PyModule_Create(&module);
+    if (m != NULL && PyModule_AddObject(m, "K2_LIMIT", PyFloat_FromDouble(K2_LIMIT)) < 0) {
+        Py_DECREF(m);
+        return NULL;
+    }
+    return m;
+}

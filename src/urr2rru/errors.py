@@ -20,6 +20,11 @@ class InvalidPoseError(Urr2rruError):
     where radians are expected."""
 
 
+class InvalidOptionError(Urr2rruError):
+    """A keyword option has a value outside its documented choices or range (an
+    assembly mode, a reading, a kernel backend, a block size, a grid step ...)."""
+
+
 class UnreachablePoseError(Urr2rruError):
     """A branch cannot close its loop at the requested pose: the distance
     from its base joint to its platform joint exceeds the reach 2l."""
@@ -32,3 +37,9 @@ class UnreachablePoseError(Urr2rruError):
 
 class NoSolutionError(Urr2rruError):
     """A forward problem has no real solution that satisfies the inputs."""
+
+
+class DerivationError(Urr2rruError):
+    """An invariant of a symbolic derivation does not hold (a bug, or a sympy that
+    simplifies differently): raised instead of a bare ``assert``, which ``python -O``
+    would drop."""

@@ -12,24 +12,44 @@ P = (z0 tan(beta), 0, z0) (the parasitic motion of §3.1).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from dataclasses import field
 
 import numpy as np
 
-from .errors import InvalidDesignError, InvalidPoseError
+from .errors import InvalidDesignError
+from .errors import InvalidOptionError
+from .errors import InvalidPoseError
+from .paper.mechanism import DIMENSIONS_PRINTED
 
-__all__ = [
-    "Design",
-    "PAPER_DESIGN",
-    "check_pose",
-    "rotation_matrix",
-    "platform_origin",
-    "base_points",
-    "platform_points_local",
-    "platform_points",
-    "tool_tip",
-    "branch_chords",
-]
+__all__ = ["BRANCH_INPUT_NAMES", "BRANCH_SIGN", "DEFAULT_MODES", "MODES", "PAPER_DESIGN", "Design",
+           "base_points", "branch_angles_from_inputs", "branch_chords", "branch_links",
+           "branch_plane_axes", "check_modes", "check_pose", "chord_components",
+           "chord_derivative_components", "chord_derivatives", "mode_signs", "paper_symbols",
+           "platform_origin", "platform_points", "platform_points_local", "rotation_matrix",
+           "STRETCH_TOLERANCE", "inputs_from_branch_angles", "tool_tip", "wrap_angle"]
+
+MODES = ("out", "in")
+"""Assembly modes of a branch: the elbow (the actuated middle joint) on the outer side of
+the chord B_iA_i, away from the central axis ("out", the mode of Table 1), or inner ("in")."""
+
+DEFAULT_MODES = ("out", "out", "out", "out")
+"""The assembly mode of the paper's Table 1: every elbow outwards."""
+
+BRANCH_INPUT_NAMES = ("theta13", "theta23", "theta32", "theta42")
+"""The paper's input angles, one per branch (eq 20)."""
+
+BRANCH_SIGN = np.array([1.0, -1.0, 1.0, 1.0])
+"""sigma_i = d theta_i / d psi_i: the paper's input of branch i against the branch-plane
+angle psi_i of its distal link (theta23 = pi - psi_2 is measured from +Y, see
+:mod:`urr2rru.position`)."""
+
+STRETCH_TOLERANCE = 1e-12
+"""Relative tolerance on r_i / 2l, the one of the whole package: a chord up to
+2l (1 + tol) long counts as fully stretched (round-off at full stretch); a longer one
+cannot be spanned by the two links (the branch cannot reach)."""
+
+_INWARD = np.array([[0.0, 1.0, 0.0], [0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [-1.0, 0.0, 0.0]])
 
 
 @dataclass(frozen=True)
@@ -50,11 +70,11 @@ class Design:
         Largest joint transmission angle theta_Timax [rad] (paper: 50 deg, §6).
     """
 
-    l: float = 400.0
-    e1: float = 250.0
-    e2: float = 400.0
-    H: float = 50.0
-    joint_limit: float = field(default=float(np.radians(50.0)))
+    l: float = DIMENSIONS_PRINTED["l"]
+    e1: float = DIMENSIONS_PRINTED["e1"]
+    e2: float = DIMENSIONS_PRINTED["e2"]
+    H: float = DIMENSIONS_PRINTED["H"]
+    joint_limit: float = field(default=float(np.radians(DIMENSIONS_PRINTED["joint_limit_deg"])))
 
     def __post_init__(self):
         for name in ("l", "e1", "e2", "H", "joint_limit"):
@@ -62,7 +82,8 @@ class Design:
             try:
                 value = float(value)
             except (TypeError, ValueError):
-                raise InvalidDesignError(f"design: {name} must be a number, got {value!r}") from None
+                raise InvalidDesignError(f"design: {name} must be a number, got "
+                                         f"{value!r}") from None
             if not np.isfinite(value):
                 raise InvalidDesignError(f"design: {name} must be finite, got {value}")
             object.__setattr__(self, name, value)
@@ -86,8 +107,48 @@ class Design:
 
 
 PAPER_DESIGN = Design()
-"""The dimensions used in the paper: l = 400, e1 = 250, e2 = 400, H = 50 mm,
-joint limit 50 deg."""
+"""The dimensions used in the paper (:data:`urr2rru.paper.mechanism.DIMENSIONS_PRINTED`:
+l = 400, e1 = 250, e2 = 400, H = 50 mm, joint limit 50 deg)."""
+
+
+def check_modes(modes):
+    """Validate assembly modes: one of :data:`MODES` for all four branches, or four of them.
+
+    Returns the 4-tuple. Raises :class:`InvalidPoseError` naming what was given.
+    """
+    if isinstance(modes, str):
+        modes = (modes,) * 4
+    try:
+        modes = tuple(modes)
+    except TypeError:
+        raise InvalidOptionError(f"modes must be four of {MODES}, got {modes!r}") from None
+    if len(modes) != 4 or any(m not in MODES for m in modes):
+        raise InvalidOptionError(f"modes must be four of {MODES}, got {modes!r}")
+    return modes
+
+
+def mode_signs(modes):
+    """s_i = +1 for an elbow-out branch, -1 for elbow-in, shape (4,) (modes already checked)."""
+    return np.array([1.0 if m == "out" else -1.0 for m in modes])
+
+
+def wrap_angle(angle):
+    """Angles wrapped to (-pi, pi]."""
+    return np.pi - np.mod(np.pi - np.asarray(angle, float), 2 * np.pi)
+
+
+def inputs_from_branch_angles(psi):
+    """The paper's inputs [theta13, theta23, theta32, theta42] from the branch-plane angles
+    psi_i of the distal links, (..., 4) [rad]: theta_i = psi_i, but theta23 = pi - psi_2
+    (measured from +Y, :data:`BRANCH_SIGN`); wrapped to (-pi, pi]."""
+    psi = np.asarray(psi, float)
+    return wrap_angle(np.where(BRANCH_SIGN < 0, np.pi - psi, psi))
+
+
+def branch_angles_from_inputs(theta):
+    """The inverse of :func:`inputs_from_branch_angles` (not wrapped), (..., 4) [rad]."""
+    theta = np.asarray(theta, float)
+    return np.where(BRANCH_SIGN < 0, np.pi - theta, theta)
 
 
 def check_pose(beta, gamma, z0):
@@ -176,28 +237,124 @@ def tool_tip(design: Design, beta, gamma, z0):
     return platform_origin(beta, z0) + design.H * R[..., :, 2]
 
 
-def branch_chords(design: Design, beta, gamma, z0):
-    """Each branch's chord B_i -> A_i in its own branch plane, shape (..., 4, 2).
+def branch_plane_axes(beta):
+    """Inward horizontal and downward unit vectors of the four branch planes in the fixed
+    frame, (..., 4, 3) each.
 
-    Component 0 is horizontal, positive towards the mechanism's centre;
-    component 1 is vertical, positive downwards (along Z). In the paper's
-    symbols (eq 19, with a4 corrected, see the errata):
+    Branches 3, 4 lie in the XZ plane (inward +X, -X; down +Z). The planes of branches
+    1, 2 contain Y (inward +Y, -Y) and turn about it by theta11 = theta21 = -beta
+    (eq 11), so their downward axis is (sin beta, 0, cos beta).
+    """
+    beta = np.asarray(beta, float)
+    sb, cb = np.sin(beta), np.cos(beta)
+    zero, one = np.zeros_like(sb), np.ones_like(sb)
+    down12 = np.stack([sb, zero, cb], -1)
+    down34 = np.stack([zero, zero, one], -1)
+    down = np.stack([down12, down12, down34, down34], -2)
+    return np.broadcast_to(_INWARD, down.shape), down
 
-    - branch 1: (c1, a1) = (e2 - e1 cos(gamma), z0 sec(beta) - e1 sin(gamma))
-    - branch 2: (-c2, a2) = (e2 - e1 cos(gamma), z0 sec(beta) + e1 sin(gamma))
+
+def chord_components(design: Design, cb, sb, cg, sg, z0):
+    """The four chords B_i -> A_i in their branch planes from the cosines and sines of
+    beta and gamma: a tuple of four (h_i, v_i) (arrays broadcast together).
+
+    The one numeric home of eq 19 (a4 corrected, see the errata); h is horizontal,
+    positive towards the mechanism's centre, v vertical, positive downwards (along Z).
+    With w = z0 sec(beta) and x0 = z0 tan(beta), in the paper's symbols:
+
+    - branch 1: (c1, a1) = (e2 - e1 cos(gamma), w - e1 sin(gamma))
+    - branch 2: (-c2, a2) = (e2 - e1 cos(gamma), w + e1 sin(gamma))
     - branch 3: (a3, c3) = (e2 - e1 cos(beta) + x0, z0 + e1 sin(beta))
     - branch 4: (a4, c4) = (e2 - e1 cos(beta) - x0, z0 - e1 sin(beta))
 
-    Branches 1, 2 lie in planes turned about Y by theta11 = theta21 = -beta
-    (eq 11), which is why their vertical component is z0 sec(beta) - ...;
-    branches 3, 4 lie in the XZ plane.
+    Branches 1, 2 lie in planes turned about Y by theta11 = theta21 = -beta (eq 11),
+    which is why their vertical component is w - ...; branches 3, 4 lie in the XZ plane.
+    Batch kernels that already hold the trigonometric values call this directly;
+    :func:`branch_chords` stacks it.
+    """
+    e1, e2 = design.e1, design.e2
+    w = z0 / cb
+    x0 = w * sb
+    h12 = e2 - e1 * cg
+    h34 = e2 - e1 * cb
+    es, esb = e1 * sg, e1 * sb
+    return ((h12, w - es), (h12, w + es), (h34 + x0, z0 + esb), (h34 - x0, z0 - esb))
+
+
+def branch_chords(design: Design, beta, gamma, z0):
+    """Each branch's chord B_i -> A_i in its own branch plane, shape (..., 4, 2).
+
+    Component 0 is horizontal (towards the centre), component 1 vertical (down): the
+    values of :func:`chord_components` (eq 19, a4 corrected), stacked.
     """
     beta, gamma, z0 = np.broadcast_arrays(*(np.asarray(v, float) for v in (beta, gamma, z0)))
-    e1, e2 = design.e1, design.e2
-    cb, sb, cg, sg = np.cos(beta), np.sin(beta), np.cos(gamma), np.sin(gamma)
-    w = z0 / cb
-    x0 = z0 * np.tan(beta)
-    h12 = e2 - e1 * cg
-    h = np.stack([h12, h12, e2 - e1 * cb + x0, e2 - e1 * cb - x0], -1)
-    v = np.stack([w - e1 * sg, w + e1 * sg, z0 + e1 * sb, z0 - e1 * sb], -1)
-    return np.stack([h, v], -1)
+    parts = chord_components(design, np.cos(beta), np.sin(beta), np.cos(gamma), np.sin(gamma),
+                             z0)
+    return np.stack([np.stack(np.broadcast_arrays(h, v), -1) for h, v in parts], -2)
+
+
+def chord_derivative_components(design: Design, cb, sb, cg, sg, z0):
+    """d(h_i, v_i)/d(beta, gamma, z0) of the four chords, from the cosines and sines:
+    a tuple of four ((dh/dbeta, dh/dgamma, dh/dz0), (dv/dbeta, dv/dgamma, dv/dz0)).
+
+    Differentiated by hand from :func:`chord_components` (tested against finite
+    differences); entries that vanish are the scalar 0.0.
+    """
+    e1 = design.e1
+    sec = 1.0 / cb
+    tb = sb * sec
+    dw_db = z0 * tb * sec      # d(z0 sec(beta))/d(beta)
+    dx_db = z0 * sec * sec     # d(z0 tan(beta))/d(beta)
+    eg, egc, ebs, ebc = e1 * sg, e1 * cg, e1 * sb, e1 * cb
+    return (((0.0, eg, 0.0), (dw_db, -egc, sec)),
+            ((0.0, eg, 0.0), (dw_db, egc, sec)),
+            ((ebs + dx_db, 0.0, tb), (ebc, 0.0, 1.0)),
+            ((ebs - dx_db, 0.0, -tb), (-ebc, 0.0, 1.0)))
+
+
+def chord_derivatives(design: Design, beta, gamma, z0):
+    """d(h_i, v_i)/d(beta, gamma, z0) of the four chords, shape (..., 4, 2, 3): the values
+    of :func:`chord_derivative_components`, stacked."""
+    beta, gamma, z0 = np.broadcast_arrays(*(np.asarray(v, float) for v in (beta, gamma, z0)))
+    parts = chord_derivative_components(design, np.cos(beta), np.sin(beta), np.cos(gamma),
+                                        np.sin(gamma), z0)
+    shape = beta.shape
+    return np.stack([np.stack([np.stack([np.broadcast_to(c, shape) for c in row], -1)
+                               for row in branch], -2) for branch in parts], -3)
+
+
+def branch_links(design: Design, h, v, signs):
+    """The two links of a branch in its plane, from its chord (h, v) and mode sign(s).
+
+    Returns (p_h, p_v, d_h, d_v): the proximal link p = E - B and the distal link
+    d = A - E (elbow E), each of length l. With r = |(h, v)| and
+    k = s sqrt(4l^2 / r^2 - 1) (s = +1 elbow out, -1 elbow in, :func:`mode_signs`),
+
+        p = ((h - k v) / 2, (v + k h) / 2),    d = (h, v) - p,
+
+    the chord direction turned by +/- delta, cos(delta) = r / 2l (the elbow half-angle).
+    Vectorized; ``signs`` broadcasts against h and v. Where r > 2l (1 + tol)
+    (:data:`STRETCH_TOLERANCE`) the branch cannot reach: NaN; within the tolerance the
+    branch is straight (k = 0). At r = 0 (A on B) the links are undefined: inf/NaN.
+    """
+    two_l = 2.0 * design.l
+    with np.errstate(divide="ignore", invalid="ignore"):
+        k2 = two_l * two_l / (h * h + v * v) - 1.0
+        k2 = np.where((k2 < 0) & (k2 >= -2.0 * STRETCH_TOLERANCE), 0.0, k2)
+        k = signs * np.sqrt(k2)
+    p_h = 0.5 * (h - k * v)
+    p_v = 0.5 * (v + k * h)
+    return p_h, p_v, h - p_h, v - p_v
+
+
+def paper_symbols(design: Design, beta, gamma, z0):
+    """The a_i, c_i of eq 19 from the chords (a4 corrected, see the errata): a dict of
+    arrays 'a1', 'c1', ..., 'a4', 'c4' [mm].
+
+    Branches 1, 2: l s12 + l s13 = a1 (vertical), l c12 + l c13 = c1 (horizontal, c2
+    of the opposite sign); branches 3, 4: a_i horizontal, c_i vertical. The one home of
+    the corrected a4 = e2 - e1 cos(beta) - z0 tan(beta).
+    """
+    c = branch_chords(design, beta, gamma, z0)
+    return {"a1": c[..., 0, 1], "c1": c[..., 0, 0], "a2": c[..., 1, 1], "c2": -c[..., 1, 0],
+            "a3": c[..., 2, 0], "c3": c[..., 2, 1], "a4": c[..., 3, 0], "c4": c[..., 3, 1]}

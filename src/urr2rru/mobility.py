@@ -30,40 +30,24 @@ import numpy as np
 
 from . import screws as sc
 from .errors import InvalidDesignError
-from .geometry import PAPER_DESIGN, Design, base_points, platform_origin, platform_points
+from .errors import InvalidOptionError
+from .geometry import PAPER_DESIGN
+from .geometry import Design
+from .geometry import base_points
+from .geometry import branch_chords
+from .geometry import platform_origin
+from .geometry import platform_points
 from .geometry import rotation_matrix
-from .position import inverse_kinematics
+from .position.inverse import inverse_kinematics
 
-__all__ = [
-    "MECHANISM",
-    "JOINT_FREEDOMS",
-    "branch_topology",
-    "mechanism_counts",
-    "grubler_kutzbach",
-    "branch_frames",
-    "branch_joint_twists",
-    "to_branch_frames",
-    "branch_constraint_wrenches",
-    "platform_twist_system",
-    "constraint_wrenches_closed_form",
-    "reciprocity_residual",
-    "MobilityCounts",
-    "mobility_counts",
-    "claimed_platform_twists",
-    "pose_rate_twists",
-    "angular_velocity_off_plane",
-    "SERIAL_ORDER",
-    "LoopReference",
-    "loop_reference",
-    "branch_platform_poses",
-    "loop_closure_error",
-    "loop_closure_jacobian",
-    "close_loops",
-    "pose_parameters",
-    "finite_motion_check",
-    "rounded",
-    "format_small",
-]
+__all__ = ["MECHANISM", "JOINT_FREEDOMS", "branch_topology", "mechanism_counts",
+           "grubler_kutzbach", "branch_frames", "branch_joint_twists", "to_branch_frames",
+           "branch_constraint_wrenches", "platform_twist_system",
+           "constraint_wrenches_closed_form", "reciprocity_residual", "MobilityCounts",
+           "mobility_counts", "claimed_platform_twists", "pose_rate_twists",
+           "angular_velocity_off_plane", "SERIAL_ORDER", "LoopReference", "loop_reference",
+           "branch_platform_poses", "loop_closure_error", "loop_closure_jacobian", "close_loops",
+           "pose_parameters", "finite_motion_check"]
 
 MECHANISM = "2URR-2RRU"
 """The mechanism's name (§1): counts of identical branches and their joints, base first."""
@@ -180,7 +164,6 @@ def constraint_wrenches_closed_form(beta, gamma, z0, design: Design = PAPER_DESI
     (a4 with its sign corrected).
     """
     beta, gamma, z0 = np.broadcast_arrays(*(np.asarray(a, float) for a in (beta, gamma, z0)))
-    from .geometry import branch_chords
     ch = branch_chords(design, beta, gamma, z0)
     zero, one = np.zeros_like(beta), np.ones_like(beta)
     sb, cb = np.sin(beta), np.cos(beta)
@@ -295,7 +278,7 @@ def angular_velocity_off_plane(beta, gamma, order="Yu"):
         R = Rx @ rotation_matrix(beta, 0 * gamma)
         w_beta, w_gamma = Rx[..., :, 1], np.broadcast_to([1.0, 0.0, 0.0], Y.shape)
     else:
-        raise ValueError("order must be 'Yu' (eq 8) or 'uY'")
+        raise InvalidOptionError(f"order must be 'Yu' (eq 8) or 'uY', got {order!r}")
     n = np.cross(Y, R[..., :, 0])
     n = n / np.linalg.norm(n, axis=-1, keepdims=True)
     return np.stack([np.einsum("...i,...i->...", w, n) for w in (w_beta, w_gamma)], -1)
@@ -436,17 +419,3 @@ def finite_motion_check(beta, gamma, z0, design: Design = PAPER_DESIGN, samples=
             "x0_minus_z0_tan_beta": float(np.abs(pp["x0_minus_z0_tan_beta"]).max()),
             "uY": float(np.abs(pp["uY"]).max()),
             "jacobian_rank": int(np.sum(sv > 1e-7 * sv[0]))}
-
-
-def rounded(values, digits=3):
-    """Round for display so that round-off cannot flip a printed digit or a sign:
-    entries below 10^-digits / 2 become +0.0 (no -0.0)."""
-    a = np.round(np.asarray(values, float), digits)
-    return np.where(np.abs(a) < 0.5 * 10.0 ** -digits, 0.0, a)
-
-
-def format_small(value, tol=1e-9):
-    """'< tol' for round-off-sized values (so that printed text does not depend on the
-    last bits of floating point), else 3 significant digits."""
-    value = float(value)
-    return f"< {tol:.0e}" if abs(value) < tol else f"{value:.3g}"

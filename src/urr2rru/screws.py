@@ -28,30 +28,11 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = [
-    "DEFAULT_TOLERANCE",
-    "skew",
-    "line_twist",
-    "line_wrench",
-    "couple",
-    "translation",
-    "pitch",
-    "screw_axis",
-    "reciprocal_product",
-    "adjoint",
-    "transform_twist",
-    "transform_wrench",
-    "rigid_inverse",
-    "system_rank",
-    "reciprocal_system",
-    "span_intersection",
-    "span_contains",
-    "twist_exponential",
-    "rotation_exponential",
-    "spatial_twist",
-    "reduced_row_echelon",
-    "normalize",
-]
+__all__ = ["DEFAULT_TOLERANCE", "skew", "line_twist", "line_wrench", "couple", "translation",
+           "pitch", "screw_axis", "reciprocal_product", "adjoint", "transform_twist",
+           "transform_wrench", "rigid_inverse", "system_rank", "reciprocal_system",
+           "span_intersection", "span_contains", "twist_exponential", "rotation_exponential",
+           "spatial_twist", "reduced_row_echelon", "normalize"]
 
 DEFAULT_TOLERANCE = 1e-9
 """Relative tolerance on singular values (of the dimensionless screw matrix)

@@ -35,38 +35,33 @@ rank drop in the paper's box.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 
-from . import printed as pr_velocity
+from . import geometry as geo
+from .errors import InvalidDesignError
+from .errors import InvalidOptionError
 from .errors import InvalidPoseError
-from .geometry import PAPER_DESIGN, Design, branch_chords, check_pose
-from .position import DEFAULT_MODES, _check_modes
-from .velocity import BRANCH_SIGN
-from .symbolic import deterministic as _deterministic
+from .geometry import DEFAULT_MODES
+from .geometry import PAPER_DESIGN
+from .geometry import Design
+from .geometry import check_modes
+from .geometry import check_pose
+from .geometry import mode_signs
+from .grid import axis
+from .grid import pose_axes
+from .paper.singularity import SINGULARITY_BOX_PRINTED
+from .parallel import fan_out
 
-__all__ = [
-    "inverse_singularity_conditions_symbolic",
-    "inverse_singularity_height",
-    "reach_ratio",
-    "stretched_height",
-    "singular_values_4x3",
-    "normalised_matrices",
-    "forward_measures",
-    "BoxSearch",
-    "search_box",
-    "refine_minimum",
-    "parallelogram_height",
-    "PAPER_BOX",
-    "paper_box_search",
-    "singular_poses",
-    "self_motion_surface",
-]
+__all__ = ["DEFAULT_STEP", "inverse_singularity_height", "reach_ratio", "stretched_height",
+           "singular_values_4x3", "normalised_matrices", "forward_measures", "BoxSearch",
+           "search_box", "refine_minimum", "parallelogram_height", "PAPER_BOX", "paper_box_search",
+           "singular_poses", "self_motion_surface"]
 
-PAPER_BOX = {"beta": tuple(np.radians(pr_velocity.SINGULARITY_BOX_PRINTED["beta_deg"])),
-             "gamma": tuple(np.radians(pr_velocity.SINGULARITY_BOX_PRINTED["gamma_deg"])),
-             "z0": pr_velocity.SINGULARITY_BOX_PRINTED["z0_mm"]}
+PAPER_BOX = {"beta": tuple(np.radians(SINGULARITY_BOX_PRINTED["beta_deg"])),
+             "gamma": tuple(np.radians(SINGULARITY_BOX_PRINTED["gamma_deg"])),
+             "z0": SINGULARITY_BOX_PRINTED["z0_mm"]}
 """The box of §5 (2) in radians and millimetres."""
 
 
@@ -74,59 +69,38 @@ PAPER_BOX = {"beta": tuple(np.radians(pr_velocity.SINGULARITY_BOX_PRINTED["beta_
 # Inverse singularities
 # ---------------------------------------------------------------------------
 
-@lru_cache(maxsize=None)
-@_deterministic
-def inverse_singularity_conditions_symbolic():
-    """T_ii = 0 solved for z0 (sympy): the corrected eqs 31–34, a list of 4 exprs.
-
-    Each T_ii of :func:`urr2rru.velocity.velocity_matrices_symbolic` is linear in
-    z0 (in a1, a2, a3, a4, c3, c4), so each condition has one solution
-    z0 = f_i(beta, gamma, theta_i).
-    """
-    import sympy as sp
-
-    from . import symbolic
-    from .velocity import velocity_matrices_symbolic
-    s = symbolic.symbols()
-    T, _ = velocity_matrices_symbolic()
-    out = []
-    for t in T:
-        sol = sp.solve(sp.expand_trig(t), s["z0"])
-        assert len(sol) == 1
-        out.append(sp.simplify(sol[0]))
-    return out
-
-
-@lru_cache(maxsize=None)
-def _condition_functions():
-    import sympy as sp
-
-    from . import symbolic
-    s = symbolic.symbols()
-    args = [s[n] for n in ("beta", "gamma", "theta13", "theta23", "theta32", "theta42", "e1",
-                           "e2")]
-    return sp.lambdify(args, inverse_singularity_conditions_symbolic(), "numpy")
-
-
 def inverse_singularity_height(theta, beta, gamma, design: Design = PAPER_DESIGN):
-    """The z0 at which T_ii = 0 for the given inputs and angles (corrected eqs 31–34).
+    """The z0 at which T_ii = 0 for the given inputs and angles (corrected eqs 31–34) [mm].
 
-    ``theta`` (..., 4) [rad]; returns (..., 4) [mm] (inf/NaN where a condition
-    has no finite solution, e.g. 1 + tan(beta) tan(theta42) = 0).
+    ``theta`` (..., 4) [theta13, theta23, theta32, theta42] [rad] (the paper's convention,
+    a4 corrected: theta42 from -X). From dF/dpsi = 0, i.e. tan psi_i = v_i / h_i:
+
+    - z0 = cb (t13 (e2 - e1 cg) + e1 sg)
+    - z0 = cb (t23 (e1 cg - e2) - e1 sg)
+    - z0 = (t32 (e2 - e1 cb) - e1 sb) / (1 - tb t32)
+    - z0 = (e1 sb + t42 (e2 - e1 cb)) / (1 + tb t42)
+
+    Returns (..., 4) (inf/NaN where a condition has no finite solution, e.g.
+    1 + tan(beta) tan(theta42) = 0). The numeric form of
+    :func:`urr2rru.symbolic.inverse_singularity_conditions_symbolic` (tested against it).
     """
     theta = np.asarray(theta, float)
-    beta, gamma = np.broadcast_arrays(np.asarray(beta, float), np.asarray(gamma, float))
-    f = _condition_functions()
+    e1, e2 = design.e1, design.e2
+    cb, sb, tb = np.cos(beta), np.sin(beta), np.tan(beta)
+    cg, sg = np.cos(gamma), np.sin(gamma)
+    t = np.tan(theta)
     with np.errstate(divide="ignore", invalid="ignore"):
-        vals = f(beta, gamma, *(theta[..., i] for i in range(4)), design.e1, design.e2)
-    shape = np.broadcast_shapes(beta.shape, theta.shape[:-1])
-    return np.stack([np.broadcast_to(np.asarray(v, float), shape) for v in vals], -1)
+        return np.stack(np.broadcast_arrays(
+            cb * (t[..., 0] * (e2 - e1 * cg) + e1 * sg),
+            cb * (t[..., 1] * (e1 * cg - e2) - e1 * sg),
+            (t[..., 2] * (e2 - e1 * cb) - e1 * sb) / (1 - tb * t[..., 2]),
+            (e1 * sb + t[..., 3] * (e2 - e1 * cb)) / (1 + tb * t[..., 3])), -1)
 
 
 def reach_ratio(beta, gamma, z0, design: Design = PAPER_DESIGN):
     """r_i / (2l) of each branch, (..., 4): > 1 unreachable, = 1 inverse singular."""
     beta, gamma, z0 = check_pose(beta, gamma, z0)
-    c = branch_chords(design, beta, gamma, z0)
+    c = geo.branch_chords(design, beta, gamma, z0)
     return np.hypot(c[..., 0], c[..., 1]) / (2 * design.l)
 
 
@@ -138,11 +112,11 @@ def stretched_height(beta, gamma, branch, design: Design = PAPER_DESIGN):
     (the lower boundary of the branch's reach), NaN where it is not positive.
     """
     if branch not in (1, 2, 3, 4):
-        raise ValueError(f"branch must be 1..4, got {branch!r}")
+        raise InvalidOptionError(f"branch must be 1..4, got {branch!r}")
     beta, gamma = np.broadcast_arrays(np.asarray(beta, float), np.asarray(gamma, float))
     check_pose(beta, gamma, 1.0)
-    c0 = branch_chords(design, beta, gamma, np.zeros_like(beta))[..., branch - 1, :]
-    c1 = branch_chords(design, beta, gamma, np.ones_like(beta))[..., branch - 1, :] - c0
+    c0 = geo.branch_chords(design, beta, gamma, np.zeros_like(beta))[..., branch - 1, :]
+    c1 = geo.branch_chords(design, beta, gamma, np.ones_like(beta))[..., branch - 1, :] - c0
     a = (c1 ** 2).sum(-1)
     b = 2 * (c0 * c1).sum(-1)
     c = (c0 ** 2).sum(-1) - 4 * design.l ** 2
@@ -206,8 +180,12 @@ def normalised_matrices(T, G, G_actuated, design: Design = PAPER_DESIGN, length=
     Gan = G_actuated * scale / (design.l * L)
     with np.errstate(divide="ignore", invalid="ignore"):
         Jn = G * scale / T[..., None]
-        Jan = G_actuated * scale / (BRANCH_SIGN * T)[..., None]
+        Jan = G_actuated * scale / (geo.BRANCH_SIGN * T)[..., None]
     return {"G_paper": Gn, "G_actuated": Gan, "J_paper": Jn, "J_actuated": Jan}
+
+
+_KEYS = ("G_paper", "G_actuated", "J_paper", "J_actuated")
+_PAIRS = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
 
 
 def _slab(beta, gamma, z0, design, signs):
@@ -218,51 +196,31 @@ def _slab(beta, gamma, z0, design, signs):
     it forms the four 3 x 3 Gram matrices and solves them in closed form.
     """
     beta, gamma, z0 = np.broadcast_arrays(beta, gamma, z0)
-    l, e1, e2 = design.l, design.e1, design.e2
-    cb, sb, cg, sg = np.cos(beta), np.sin(beta), np.cos(gamma), np.sin(gamma)
-    sec = 1.0 / cb
-    w, tb = z0 * sec, sb * sec
-    dwdb = w * tb
-    h12 = e2 - e1 * cg
-    x0 = z0 * tb
-    dh3b = e1 * sb + z0 * sec * sec
-    zero = 0.0
-    branches = (
-        (h12, w - e1 * sg, (zero, e1 * sg, zero), (dwdb, -e1 * cg, sec)),
-        (h12, w + e1 * sg, (zero, e1 * sg, zero), (dwdb, e1 * cg, sec)),
-        (e2 - e1 * cb + x0, z0 + e1 * sb, (dh3b, zero, tb), (e1 * cb, zero, 1.0)),
-        (e2 - e1 * cb - x0, z0 - e1 * sb, (dh3b - 2 * z0 * sec * sec, zero, -tb),
-         (-e1 * cb, zero, 1.0)),
-    )
+    l = design.l
+    trig = (np.cos(beta), np.sin(beta), np.cos(gamma), np.sin(gamma), z0)
+    chords = geo.chord_components(design, *trig)
+    derivs = geo.chord_derivative_components(design, *trig)
     scale = (1.0 / l ** 2, 1.0 / l ** 2, 1.0 / l)  # G diag(1, 1, l) / l^2
-    keys = ("G_paper", "G_actuated", "J_paper", "J_actuated")
-    gram = {k: [0.0] * 6 for k in keys}
-    pairs = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
+    gram = {k: [0.0] * 6 for k in _KEYS}
     reach = None
-    for i, (h, v, dh, dv) in enumerate(branches):
+    for i, ((h, v), (dh, dv)) in enumerate(zip(chords, derivs)):
         r = np.hypot(h, v)
         reach = r if reach is None else np.maximum(reach, r)
-        q = np.sqrt(np.maximum(4.0 * l * l - r * r, 0.0))
-        k = signs[i] * q / r
-        ph, pv = 0.5 * (h - k * v), 0.5 * (v + k * h)
-        T = BRANCH_SIGN[i] * signs[i] * r * q / 2.0
-        inv_t = 1.0 / T
-        inv_ta = BRANCH_SIGN[i] * inv_t
-        rows = {}
-        rows["G_paper"] = [(ph * dh[c] + pv * dv[c]) * scale[c] for c in range(3)]
-        rows["G_actuated"] = [(h * dh[c] + v * dv[c]) * scale[c] for c in range(3)]
+        ph, pv, _, _ = geo.branch_links(design, h, v, signs[i])
+        cross = h * pv - v * ph                # c_i x p_i: T_ii = sigma_i cross
+        inv_t = geo.BRANCH_SIGN[i] / cross
+        rows = {"G_paper": [(ph * dh[c] + pv * dv[c]) * scale[c] for c in range(3)],
+                "G_actuated": [(h * dh[c] + v * dv[c]) * scale[c] for c in range(3)]}
         rows["J_paper"] = [x * (l * l * inv_t) for x in rows["G_paper"]]
-        rows["J_actuated"] = [x * (l * l * inv_ta) for x in rows["G_actuated"]]
-        for key in keys:
-            row = rows[key]
-            acc = gram[key]
-            for n, (a, b) in enumerate(pairs):
+        rows["J_actuated"] = [x * (l * l / cross) for x in rows["G_actuated"]]
+        for key in _KEYS:
+            row, acc = rows[key], gram[key]
+            for n, (a, b) in enumerate(_PAIRS):
                 acc[n] = acc[n] + row[a] * row[b]
     ok = reach <= 2.0 * l
     out = {"reach": reach / (2.0 * l), "reachable": ok}
-    for key in keys:
-        with np.errstate(invalid="ignore", divide="ignore"):
-            lam = _eigenvalues_from_entries(*gram[key])
+    for key in _KEYS:
+        lam = _eigenvalues_from_entries(*gram[key])
         sig = np.sqrt(np.maximum(lam, 0.0))
         out[key] = np.where(ok[..., None], sig, np.nan)
     return out
@@ -276,10 +234,10 @@ def forward_measures(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAU
     (...,) the largest r_i/2l; 'reachable' (...,) bool. Rank G < 3 (forward
     singularity) where sigma_min = 0.
     """
-    modes = _check_modes(modes)
+    modes = check_modes(modes)
     beta, gamma, z0 = check_pose(beta, gamma, z0)
-    signs = np.array([1.0 if m == "out" else -1.0 for m in modes])
-    return _slab(beta, gamma, z0, design, signs)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return _slab(beta, gamma, z0, design, mode_signs(modes))
 
 
 @dataclass(frozen=True)
@@ -354,15 +312,12 @@ class BoxSearch:
         return out
 
 
-def _axis(lo, hi, step):
-    n = int(round((hi - lo) / step))
-    if n < 1 or not np.isclose(lo + n * step, hi, rtol=0, atol=1e-9 * max(1.0, abs(hi))):
-        raise InvalidPoseError(f"grid: ({lo}, {hi}) is not a whole number of steps {step}")
-    return lo + step * np.arange(n + 1)
+DEFAULT_STEP = (float(np.radians(1.0)), float(np.radians(1.0)), 2.0)
+"""The default grid of :func:`search_box`: 1° × 1° × 2 mm (the benchmark grid)."""
 
 
-def search_box(design: Design = PAPER_DESIGN, box=None, step=(np.radians(1.0),
-               np.radians(1.0), 2.0), modes=DEFAULT_MODES, slab=16, threads=None):
+def search_box(design: Design = PAPER_DESIGN, box=None, step=DEFAULT_STEP, modes=DEFAULT_MODES,
+               slab=16, threads=None):
     """Search a (beta, gamma, z0) box on a regular grid for forward singularities.
 
     ``box`` maps 'beta', 'gamma' [rad] and 'z0' [mm] to (low, high) (default: the
@@ -371,13 +326,12 @@ def search_box(design: Design = PAPER_DESIGN, box=None, step=(np.radians(1.0),
     ``threads`` threads. Returns
     :class:`BoxSearch`.
     """
-    modes = _check_modes(modes)
+    modes = check_modes(modes)
     box = dict(PAPER_BOX if box is None else box)
-    b_axis = _axis(*box["beta"], step[0])
-    g_axis = _axis(*box["gamma"], step[1])
-    z_axis = _axis(*box["z0"], step[2])
-    check_pose(b_axis[[0, -1]], g_axis[[0, -1]], z_axis[[0, -1]])
-    signs = np.array([1.0 if m == "out" else -1.0 for m in modes])
+    b_axis, g_axis, z_axis = pose_axes(box, step[0], step[2])
+    if step[1] != step[0]:
+        g_axis = axis(*box["gamma"], step[1], "gamma")
+    signs = mode_signs(modes)
     shape = (b_axis.size, g_axis.size, z_axis.size)
     keys = ("G_paper", "G_actuated", "J_paper", "J_actuated")
     sigma = {k: np.empty(shape) for k in keys}
@@ -397,23 +351,15 @@ def search_box(design: Design = PAPER_DESIGN, box=None, step=(np.radians(1.0),
             reach[:, :, s:s + slab] = res["reach"]
             reachable[:, :, s:s + slab] = res["reachable"]
 
-    starts = list(range(0, z_axis.size, slab))
-    if threads is None:
-        from ._threads import default_threads
-        threads = default_threads()
-    if threads > 1 and len(starts) > 1:  # numpy releases the GIL in its loops
-        from concurrent.futures import ThreadPoolExecutor
-        with ThreadPoolExecutor(threads) as pool:
-            list(pool.map(work, [starts[i::threads] for i in range(threads)]))
-    else:
-        work(starts)
+    fan_out(work, range(0, z_axis.size, slab), threads)  # numpy releases the GIL
     return BoxSearch(b_axis, g_axis, z_axis, reachable, reach, sigma, sigma_max, modes)
 
 
 def refine_minimum(key, start, design: Design = PAPER_DESIGN, box=None, modes=DEFAULT_MODES):
     """Minimise sigma_min[key] locally from ``start`` (beta, gamma, z0) within the box,
     over reachable poses (scipy, bounded). Returns (value, (beta, gamma, z0))."""
-    from scipy.optimize import minimize
+    from scipy.optimize import minimize  # deliberate: scipy.optimize costs 1 s to import
+
     box = dict(PAPER_BOX if box is None else box)
     scale = np.array([1.0, 1.0, design.l])
 
@@ -446,7 +392,6 @@ def parallelogram_height(design: Design = PAPER_DESIGN):
     (actuated) joint angles of branches 3, 4 change along it, so it is no
     singularity of the actuated joints. Raises InvalidDesignError unless e2 = l.
     """
-    from .errors import InvalidDesignError
     if not np.isclose(design.e2, design.l, rtol=1e-12):
         raise InvalidDesignError(
             f"design: the parallelogram self-motion needs e2 = l, got e2 = {design.e2:g}, "
@@ -456,18 +401,19 @@ def parallelogram_height(design: Design = PAPER_DESIGN):
     return float(np.sqrt(design.l ** 2 - design.e1 ** 2))
 
 
-def self_motion_surface(design: Design = PAPER_DESIGN, box=None, step=np.radians(1.0)):
+def self_motion_surface(design: Design = PAPER_DESIGN, box=None, step=DEFAULT_STEP[0]):
     """Grid poses of the surface z0 = w* cos(beta) (:func:`parallelogram_height`) inside
     the box: arrays beta, gamma [rad], z0 [mm] of shape (n,) (1-degree grid in beta, gamma)."""
     box = dict(PAPER_BOX if box is None else box)
     w = parallelogram_height(design)
-    B, Gm = np.meshgrid(_axis(*box["beta"], step), _axis(*box["gamma"], step), indexing="ij")
+    B, Gm = np.meshgrid(axis(*box["beta"], step, "beta"), axis(*box["gamma"], step, "gamma"),
+                        indexing="ij")
     Z = w * np.cos(B)
     keep = (Z >= box["z0"][0]) & (Z <= box["z0"][1])
     return B[keep], Gm[keep], Z[keep]
 
 
-@lru_cache(maxsize=4)
+@cache
 def paper_box_search(modes=DEFAULT_MODES):
     """:func:`search_box` on the paper's box and the benchmark grid (1 deg x 1 deg x
     2 mm) for the paper's design, computed once per process (about 5 s)."""

@@ -20,10 +20,23 @@ All functions are cached: the derivation runs once per process.
 from __future__ import annotations
 
 import functools
-from functools import lru_cache
+from functools import cache
 
+import numpy as np
 import sympy as sp
 from sympy.core.random import seed as _sympy_seed
+
+from .errors import DerivationError
+from .geometry import BRANCH_INPUT_NAMES
+from .geometry import PAPER_DESIGN
+from .geometry import Design
+from .geometry import check_pose
+
+
+def seed_sympy():
+    """Seed sympy's internal random generator (what :func:`deterministic` does before
+    every derivation). A notebook that calls sympy itself calls this once first."""
+    _sympy_seed(0)
 
 
 def deterministic(function):
@@ -37,27 +50,18 @@ def deterministic(function):
     """
     @functools.wraps(function)
     def wrapper(*args, **kwargs):
-        _sympy_seed(0)
+        seed_sympy()
         return function(*args, **kwargs)
     return wrapper
 
-
-_sympy_seed(0)  # also for the sympy calls a notebook makes after importing this module
-
-__all__ = [
-    "deterministic",
-    "symbols",
-    "rotation_matrix_symbolic",
-    "loop_closure",
-    "chords_symbolic",
-    "branch_loop_equations",
-    "branch_quadratics_in_w",
-    "pair_resultant",
-    "paper_route_polynomial",
-]
+__all__ = ["branch_loop_equations", "branch_quadratics_in_w", "chords_symbolic", "deterministic",
+           "eq25_derived", "evaluate_printed", "inverse_singularity_conditions_symbolic",
+           "loop_closure", "pair_resultant", "paper_route_polynomial", "printed_expression",
+           "rotation_matrix_symbolic", "seed_sympy", "symbols", "velocity_matrices_lambdified",
+           "velocity_matrices_symbolic"]
 
 
-@lru_cache(maxsize=None)
+@cache
 @deterministic
 def symbols():
     """The symbols of the derivation, as a dict (angles real, lengths positive)."""
@@ -69,6 +73,12 @@ def symbols():
     return out
 
 
+def _require(condition, what):
+    """Raise :class:`DerivationError` unless an invariant of a derivation holds."""
+    if not condition:
+        raise DerivationError(f"symbolic derivation: {what}")
+
+
 def _rot_y(a):
     return sp.Matrix([[sp.cos(a), 0, sp.sin(a)], [0, 1, 0], [-sp.sin(a), 0, sp.cos(a)]])
 
@@ -77,7 +87,7 @@ def _rot_x(a):
     return sp.Matrix([[1, 0, 0], [0, sp.cos(a), -sp.sin(a)], [0, sp.sin(a), sp.cos(a)]])
 
 
-@lru_cache(maxsize=None)
+@cache
 @deterministic
 def rotation_matrix_symbolic():
     """R_Y(beta) R_u(gamma) from the two elementary rotations (eq 8)."""
@@ -85,7 +95,7 @@ def rotation_matrix_symbolic():
     return _rot_y(s["beta"]) * _rot_x(s["gamma"])
 
 
-@lru_cache(maxsize=None)
+@cache
 @deterministic
 def loop_closure():
     """Eq 17 minus eq 10 for each branch: a list of four 3-vectors that vanish.
@@ -120,7 +130,7 @@ def loop_closure():
     return [frames[i] * local[i] + p[i] - platform[i] for i in range(4)]
 
 
-@lru_cache(maxsize=None)
+@cache
 @deterministic
 def chords_symbolic():
     """The right-hand sides of eq 19 derived from the loop closure.
@@ -150,7 +160,8 @@ def chords_symbolic():
         loop = sp.Matrix([sp.expand(e).subs({lZ: Z, lY: Y}) for e in loop])
         sol = sp.solve([loop[1], loop[2]], [Y, Z], dict=True)[0]
         # the x component must then vanish identically (theta11 = -beta is consistent)
-        assert sp.simplify(loop[0].subs(sol)) == 0
+        _require(sp.simplify(loop[0].subs(sol)) == 0,
+                 f"branch {i + 1}: the loop's x component does not vanish for theta_i1 = -beta")
         out[f"a{i + 1}"] = sp.simplify(sol[Z])
         out[f"c{i + 1}"] = sp.simplify(sol[Y])
     for i, (n1, n2, sign) in enumerate([("theta31", "theta32", 1), ("theta41", "theta42", -1)],
@@ -160,13 +171,14 @@ def chords_symbolic():
         lZ = s["l"] * sp.sin(s[n1]) + s["l"] * sp.sin(s[n2])
         loop = sp.Matrix([sp.expand(e).subs({lX: X, lZ: Z}) for e in loops[i]])
         sol = sp.solve([loop[0], loop[2]], [X, Z], dict=True)[0]
-        assert sp.simplify(loop[1]) == 0
+        _require(sp.simplify(loop[1]) == 0,
+                 f"branch {i + 1}: the loop's y component does not vanish")
         out[f"a{i + 1}"] = sp.simplify(sol[X])
         out[f"c{i + 1}"] = sp.simplify(sol[Z])
     return out
 
 
-@lru_cache(maxsize=None)
+@cache
 @deterministic
 def branch_loop_equations():
     """Eqs 21–24 derived: the proximal angle eliminated from each branch.
@@ -189,7 +201,7 @@ def branch_loop_equations():
     return [sp.expand(e) for e in eqs]
 
 
-@lru_cache(maxsize=None)
+@cache
 @deterministic
 def branch_quadratics_in_w():
     """Each loop equation with z0 = w cos(beta), as a polynomial in w.
@@ -250,7 +262,7 @@ def pair_resultant(pair, values):
     return _strip_circle_factors(sp.Poly(sp.expand(num), t), t)
 
 
-@lru_cache(maxsize=None)
+@cache
 @deterministic
 def _eqs21_22_in_w():
     """Eqs 21 and 22 (derived) with z0 = w cos(beta): expressions in w, gamma, theta13/23."""
@@ -265,7 +277,7 @@ def _eqs21_22_in_w():
     return e21, e22
 
 
-@lru_cache(maxsize=None)
+@cache
 @deterministic
 def eq25_derived():
     """Eq 25 derived: eq 21 minus eq 22 is linear in w = z0 sec(beta), D w = N.
@@ -275,7 +287,7 @@ def eq25_derived():
     w = symbols()["w"]
     e21, e22 = _eqs21_22_in_w()
     diff = sp.expand(e21 - e22)
-    assert sp.Poly(diff, w).degree() == 1
+    _require(sp.Poly(diff, w).degree() == 1, "eq 21 - eq 22 is not linear in w")
     return sp.factor(-diff.coeff(w, 0)), sp.factor(diff.coeff(w, 1))
 
 
@@ -303,3 +315,113 @@ def paper_route_polynomial(values):
     raw = sp.Poly(sp.expand(sp.cancel(num)), t)
     reduced, circle = _strip_circle_factors(raw, t)
     return {"N": N, "D": D, "raw": raw, "reduced": reduced, "circle": circle}
+
+
+# ---------------------------------------------------------------------------
+# §4–5: T, G of eq 29 and the inverse-singularity conditions, derived
+# ---------------------------------------------------------------------------
+
+@cache
+@deterministic
+def velocity_matrices_symbolic():
+    """T, G of eq 29 by differentiating the derived loop equations (sympy).
+
+    Uses :func:`branch_loop_equations` (branch 4 there is written with eq 16's
+    a4 = e1 cb - e2 + z0 tb and the term (a4 + l c42)^2, which as a function of the
+    pose and theta42 is the corrected reading of eq 24). Returns (T_diagonal: list of
+    4 exprs, G: 4x3 sympy Matrix) with T = -1/2 dF/dtheta and G = 1/2 dF/d(beta,
+    gamma, z0) (the paper's scale).
+    """
+    s = symbols()
+    F = branch_loop_equations()
+    inputs = [s[n] for n in BRANCH_INPUT_NAMES]
+    x = [s["beta"], s["gamma"], s["z0"]]
+    T = [sp.simplify(-sp.diff(F[i], inputs[i]) / 2) for i in range(4)]
+    G = sp.Matrix(4, 3, lambda i, j: sp.simplify(sp.diff(F[i], x[j]) / 2))
+    return T, G
+
+
+@cache
+def velocity_matrices_lambdified():
+    """Numeric (numpy) functions of the symbolic T and G, cached.
+
+    Returns f(beta, gamma, z0, theta (..., 4), design) -> (T (..., 4), G (..., 4, 3)).
+    """
+    s = symbols()
+    T, G = velocity_matrices_symbolic()
+    args = [s[n] for n in ("beta", "gamma", "z0", *BRANCH_INPUT_NAMES, "l", "e1", "e2")]
+    fT = sp.lambdify(args, T, "numpy")
+    fG = sp.lambdify(args, [list(G.row(i)) for i in range(4)], "numpy")
+
+    def evaluate(beta, gamma, z0, theta, design: Design = PAPER_DESIGN):
+        beta, gamma, z0 = check_pose(beta, gamma, z0)
+        theta = np.asarray(theta, float)
+        a = (beta, gamma, z0, *(theta[..., i] for i in range(4)), design.l, design.e1,
+             design.e2)
+        shape = beta.shape
+        Tv = np.stack([np.broadcast_to(np.asarray(t, float), shape) for t in fT(*a)], -1)
+        Gv = np.stack([np.stack([np.broadcast_to(np.asarray(g, float), shape) for g in row], -1)
+                       for row in fG(*a)], -2)
+        return Tv, Gv
+
+    return evaluate
+
+
+@cache
+@deterministic
+def inverse_singularity_conditions_symbolic():
+    """T_ii = 0 solved for z0 (sympy): the corrected eqs 31–34, a list of 4 exprs.
+
+    Each T_ii of :func:`velocity_matrices_symbolic` is linear in z0 (in a1, a2, a3,
+    a4, c3, c4), so each condition has one solution z0 = f_i(beta, gamma, theta_i);
+    :func:`urr2rru.singularity.inverse_singularity_height` is its numeric form (tested
+    against it).
+    """
+    s = symbols()
+    T, _ = velocity_matrices_symbolic()
+    out = []
+    for i, t in enumerate(T):
+        sol = sp.solve(sp.expand_trig(t), s["z0"])
+        _require(len(sol) == 1, f"T{i + 1}{i + 1} = 0 has {len(sol)} solutions in z0, not 1")
+        out.append(sp.simplify(sol[0]))
+    return out
+
+
+# ---------------------------------------------------------------------------
+# Printed formulas kept as text (the paper/ layer): parse and evaluate
+# ---------------------------------------------------------------------------
+
+_NOTATION = {"c": sp.cos, "s": sp.sin, "t": sp.tan, "sec": sp.sec, "sqrt": sp.sqrt}
+
+
+def printed_expression(text):
+    """A printed formula of the paper/ layer (text in the paper's notation: ``c``, ``s``,
+    ``t`` for cos, sin, tan; the symbols of :func:`symbols`, plus H) as a sympy
+    expression."""
+    names = dict(symbols())
+    names["H"] = sp.Symbol("H", positive=True)
+    return sp.sympify(text, locals={**names, **_NOTATION})
+
+
+@functools.lru_cache(maxsize=64)
+def _printed_function(entries, names):
+    flat = np.array(entries, dtype=object)
+    exprs = [printed_expression(t) for t in flat.ravel()]
+    args = [printed_expression(n) for n in names]
+    return flat.shape, sp.lambdify(args, exprs, "numpy")
+
+
+def evaluate_printed(entries, **values):
+    """Evaluate a printed formula (a string, or nested tuples of strings such as a
+    matrix) at numbers or arrays given by keyword (``beta=..., gamma=...``).
+
+    Returns an array of shape (..., *shape of entries) with the batch dimensions of the
+    values leading (like every function of the package).
+    """
+    single = isinstance(entries, str)
+    names = tuple(sorted(values))
+    shape, f = _printed_function((entries,) if single else entries, names)
+    vals = np.broadcast_arrays(*(np.asarray(values[n], float) for n in names))
+    out = [np.broadcast_to(np.asarray(v, float), vals[0].shape) for v in f(*vals)]
+    out = np.stack(out, -1).reshape(vals[0].shape + shape)
+    return out[..., 0] if single else out

@@ -25,29 +25,26 @@ The index is that of Wang, Wu & Liu (2010, Mech. Mach. Theory 45(10)):
 
 from __future__ import annotations
 
+from functools import cache
 from itertools import combinations
 
 import numpy as np
 
 from . import screws as sc
-from .geometry import PAPER_DESIGN, Design, base_points, platform_origin, rotation_matrix
+from .errors import InvalidOptionError
+from .geometry import PAPER_DESIGN
+from .geometry import Design
+from .geometry import base_points
+from .geometry import platform_origin
+from .geometry import rotation_matrix
 from .mobility import branch_joint_twists
-from .position import inverse_kinematics
+from .position.inverse import inverse_kinematics
+from .workspace.conditions import eq37_box
 
-__all__ = [
-    "ACTUATED_JOINT",
-    "COMBINATIONS",
-    "actuated_twists",
-    "passive_twists",
-    "transmission_wrenches",
-    "mechanism_constraint_wrenches",
-    "five_system",
-    "output_twists",
-    "input_transmission_index",
-    "output_transmission_index",
-    "local_transmission_index",
-    "lti_atlas",
-]
+__all__ = ["ACTUATED_JOINT", "COMBINATIONS", "actuated_twists", "passive_twists",
+           "transmission_wrenches", "mechanism_constraint_wrenches", "five_system",
+           "output_twists", "input_transmission_index", "output_transmission_index",
+           "local_transmission_index", "lti_atlas"]
 
 ACTUATED_JOINT = (2, 2, 1, 1)
 """Index of the actuated middle joint in each branch's joint list of
@@ -56,6 +53,9 @@ x at A; branches 3, 4: y at B, y at E, y at A, u at A)."""
 
 COMBINATIONS = tuple(combinations((1, 2, 3, 4), 2))
 """The six pairs of locked branches, in the order of Table 3."""
+
+READINGS = ("paper", "best-combination")
+"""How the redundancy counts in Γ (see :func:`local_transmission_index`)."""
 
 
 def _actuated_from(beta, elbows):
@@ -224,12 +224,16 @@ def local_transmission_index(beta, gamma, z0, design: Design = PAPER_DESIGN, mod
     elif reading == "best-combination":
         gamma_index = np.minimum(lam.min(-1), eta.min(-1).max(-1))
     else:
-        raise ValueError("reading must be 'paper' or 'best-combination'")
+        raise InvalidOptionError(f"reading must be one of {READINGS}, got {reading!r}")
     return {"lambda": lam, "eta": eta, "conditioning": cond, "Gamma": gamma_index}
 
 
-def lti_atlas(z0, design: Design = PAPER_DESIGN, beta_range=np.radians((-50.0, 50.0)),
-              gamma_range=np.radians((-50.0, 50.0)), n=201, reading="paper"):
+ATLAS_RANGE = (float(np.radians(-50.0)), float(np.radians(50.0)))
+"""β and γ range of the atlas of Fig. 10 [rad] ("as in the workspace", §7.2: ±50°)."""
+
+
+def lti_atlas(z0, design: Design = PAPER_DESIGN, beta_range=ATLAS_RANGE, gamma_range=ATLAS_RANGE,
+              n=201, reading="paper"):
     """Γ over a β–γ grid at a height z0 (Fig. 10), batched over the whole grid.
 
     Poses that a branch cannot reach are NaN. Returns (beta [rad] (n,), gamma [rad]
@@ -246,3 +250,36 @@ def lti_atlas(z0, design: Design = PAPER_DESIGN, beta_range=np.radians((-50.0, 5
         out[ok] = local_transmission_index(B[ok], G[ok], Z[ok], design, reading=reading,
                                            conditioning=False)["Gamma"]
     return beta, gamma, out
+
+
+@cache
+def _atlas(z0, design, n, reading):
+    beta, gamma, G = lti_atlas(z0, design, n=n, reading=reading)
+    for a in (beta, gamma, G):
+        a.flags.writeable = False
+    return beta, gamma, G
+
+
+def good_transmission_share(z0, design: Design = PAPER_DESIGN, threshold=0.7, n=201,
+                            reading="paper"):
+    """Share of the reachable poses of the β–γ atlas at height z0 (:func:`lti_atlas`, n × n
+    over ±50°) with Γ > ``threshold`` (the paper's 0.7, §7.2). Cached per arguments."""
+    G = _atlas(float(z0), design, int(n), reading)[2]
+    reachable = G[np.isfinite(G)]
+    return float(np.mean(reachable > threshold)) if reachable.size else 0.0
+
+
+def largest_gamma_inside_eq37(design: Design = PAPER_DESIGN, reading="paper", n=101, count=12):
+    """The largest Γ over atlases (n × n over ±50°) at ``count`` heights evenly spaced over
+    eq 37's z0 range (:func:`urr2rru.workspace.eq37_box`), and the height where it occurs.
+
+    The one computation behind "the largest Γ inside eq 37" wherever the book states it.
+    Returns (Gamma, z0 [mm]); (nan, nan) if no pose of these atlases is reachable.
+    """
+    low, high = eq37_box(design)["z0"]
+    best, where = -np.inf, np.nan
+    for z in np.linspace(low, high, count):
+        G = _atlas(float(z), design, int(n), reading)[2]
+        if np.isfinite(G).any() and np.nanmax(G) > best:
+            best, where = float(np.nanmax(G)), float(z)
+    return (best, where) if np.isfinite(best) else (np.nan, np.nan)

@@ -42,31 +42,29 @@ mm^2 per rad (beta, gamma) and mm (z0).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 
-from .errors import UnreachablePoseError
-from .geometry import PAPER_DESIGN, Design, branch_chords, check_pose
-from .position import DEFAULT_MODES, _check_modes, inverse_kinematics
-from .symbolic import deterministic as _deterministic
+from .errors import InvalidOptionError
+from .geometry import BRANCH_SIGN
+from .geometry import DEFAULT_MODES
+from .geometry import PAPER_DESIGN
+from .geometry import Design
+from .geometry import branch_chords
+from .geometry import branch_links
+from .geometry import check_modes
+from .geometry import check_pose
+from .geometry import chord_derivatives
+from .geometry import inputs_from_branch_angles
+from .geometry import mode_signs
+from .geometry import wrap_angle
+from .position.inverse import unreachable_error
 
-__all__ = [
-    "POSE_NAMES",
-    "VelocityMatrices",
-    "chord_derivatives",
-    "velocity_matrices",
-    "input_jacobian",
-    "actuated_joint_jacobian",
-    "tool_tip_jacobian",
-    "scale_columns",
-    "velocity_matrices_symbolic",
-    "velocity_matrices_lambdified",
-]
+__all__ = ["POSE_NAMES", "VelocityMatrices", "actuated_joint_jacobian", "input_jacobian",
+           "scale_columns", "tool_tip_jacobian", "velocity_matrices"]
 
 POSE_NAMES = ("beta", "gamma", "z0")
-BRANCH_SIGN = np.array([1.0, -1.0, 1.0, 1.0])
-"""sigma_i: d theta_i / d psi_i (theta23 = pi - psi_2)."""
+"""The pose coordinates, the columns of G and J."""
 
 
 @dataclass(frozen=True)
@@ -95,54 +93,6 @@ class VelocityMatrices:
     reach: np.ndarray
 
 
-def chord_derivatives(beta, gamma, z0, design: Design = PAPER_DESIGN):
-    """d(h_i, v_i)/d(beta, gamma, z0) of the four chords, shape (..., 4, 2, 3).
-
-    Differentiated by hand from :func:`urr2rru.geometry.branch_chords` (eq 19 with
-    the corrected a4: h = (c1, -c2, a3, a4), v = (a1, a2, c3, c4)); tested against
-    finite differences.
-    """
-    beta, gamma, z0 = (np.asarray(v, float) for v in np.broadcast_arrays(beta, gamma, z0))
-    return _chord_derivatives(beta, gamma, z0, design)
-
-
-def _chord_derivatives(beta, gamma, z0, design):
-    beta, gamma, z0 = np.broadcast_arrays(beta, gamma, z0)
-    e1 = design.e1
-    cb, sb, cg, sg = np.cos(beta), np.sin(beta), np.cos(gamma), np.sin(gamma)
-    sec = 1.0 / cb
-    dw_db = z0 * sb * sec * sec
-    zero = np.zeros_like(cb)
-    one = np.ones_like(cb)
-    rows = [
-        ((zero, e1 * sg, zero), (dw_db, -e1 * cg, sec)),
-        ((zero, e1 * sg, zero), (dw_db, e1 * cg, sec)),
-        ((e1 * sb + z0 * sec * sec, zero, sb * sec), (e1 * cb, zero, one)),
-        ((e1 * sb - z0 * sec * sec, zero, -sb * sec), (-e1 * cb, zero, one)),
-    ]
-    return np.stack([np.stack([np.stack(c, -1) for c in r], -2) for r in rows], -3)
-
-
-def _branch_terms(chords, design, signs):
-    """Proximal link p, T diagonal, r, q from the chords (algebraic, no trig).
-
-    p = (h - s v q / r, v + s h q / r) / 2 is the proximal link E - B: the chord
-    direction turned by s*delta (cos delta = r / 2l, sin delta = q / 2l), times l.
-    Returns p (..., 4, 2), T (..., 4), r, q (..., 4).
-    """
-    h, v = chords[..., 0], chords[..., 1]
-    r = np.hypot(h, v)
-    q = np.sqrt(np.maximum(4.0 * design.l ** 2 - r * r, 0.0))
-    k = signs * q / r
-    p = 0.5 * np.stack([h - k * v, v + k * h], -1)
-    T = BRANCH_SIGN * signs * r * q / 2.0
-    return p, T, r, q
-
-
-def _wrap(angle):
-    return np.pi - np.mod(np.pi - angle, 2 * np.pi)
-
-
 def velocity_matrices(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES,
                       on_unreachable="raise"):
     """T, G (eq 29), J = T^-1 G (eq 30) and the actuated-joint Jacobian, vectorized.
@@ -162,32 +112,34 @@ def velocity_matrices(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFA
     T and G follow the paper's sign and scale (T = -1/2 dF/dtheta, G = 1/2 dF/dx of
     eqs 21–24). J and J_actuated are infinite where T_ii = 0 (inverse singularity).
     """
-    modes = _check_modes(modes)
+    modes = check_modes(modes)
     if on_unreachable not in ("raise", "nan"):
-        raise ValueError("on_unreachable must be 'raise' or 'nan'")
+        raise InvalidOptionError(f"on_unreachable must be 'raise' or 'nan', got {on_unreachable!r}")
     beta, gamma, z0 = check_pose(beta, gamma, z0)
-    signs = np.array([1.0 if m == "out" else -1.0 for m in modes])
+    signs = mode_signs(modes)
     chords = branch_chords(design, beta, gamma, z0)
-    reach = np.hypot(chords[..., 0], chords[..., 1]) / (2 * design.l)
-    bad = reach > 1 + 1e-12
-    if bad.any():
-        if on_unreachable == "raise":
-            inverse_kinematics(beta, gamma, z0, design, modes=modes)  # names branch and pose
-            raise UnreachablePoseError("a branch cannot reach a pose")  # pragma: no cover
-        chords = np.where(bad[..., None], np.nan, chords)
-    dc = _chord_derivatives(beta, gamma, z0, design)
-    p, T, r, q = _branch_terms(chords, design, signs)
+    h, v = chords[..., 0], chords[..., 1]
+    r = np.hypot(h, v)
+    error = unreachable_error(design, chords)
+    if error is not None and on_unreachable == "raise":
+        raise error
+    with np.errstate(invalid="ignore"):  # NaN where unreachable (on_unreachable="nan")
+        p_h, p_v, d_h, d_v = branch_links(design, h, v, signs)
+    dc = chord_derivatives(design, beta, gamma, z0)
+    p = np.stack([p_h, p_v], -1)
+    cross = h * p_v - v * p_h  # c_i x p_i = s_i r_i q_i / 2
+    T = BRANCH_SIGN * cross     # T_ii = sigma_i (c_i x p_i)
     G = np.einsum("...ik,...ikj->...ij", p, dc)
     G_act = np.einsum("...ik,...ikj->...ij", chords, dc)
     with np.errstate(divide="ignore", invalid="ignore"):
         J = G / T[..., None]
-        J_act = 2.0 * signs[:, None] * G_act / (r * q)[..., None]
-    h, v = chords[..., 0], chords[..., 1]
-    psi_d = np.arctan2(v - p[..., 1], h - p[..., 0])
-    psi_p = np.arctan2(p[..., 1], p[..., 0])
-    theta = _wrap(np.where(BRANCH_SIGN < 0, np.pi - psi_d, psi_d))
-    return VelocityMatrices(T=T, G=G, J=J, G_actuated=G_act, J_actuated=J_act, theta=theta,
-                            joint=_wrap(psi_d - psi_p), reach=reach)
+        # dphi/dx = -(c . dc/dx) / (l^2 sin phi) and l^2 sin phi = p x d = -(c x p)
+        J_act = G_act / cross[..., None]
+    psi_d = np.arctan2(d_v, d_h)
+    psi_p = np.arctan2(p_v, p_h)
+    return VelocityMatrices(T=T, G=G, J=J, G_actuated=G_act, J_actuated=J_act,
+                            theta=inputs_from_branch_angles(psi_d),
+                            joint=wrap_angle(psi_d - psi_p), reach=r / (2 * design.l))
 
 
 def input_jacobian(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES):
@@ -231,60 +183,3 @@ def scale_columns(matrix, length):
     out = np.array(matrix, float, copy=True)
     out[..., 2] *= length
     return out
-
-
-# ---------------------------------------------------------------------------
-# Symbolic derivation (sympy) and its numeric form
-# ---------------------------------------------------------------------------
-
-@lru_cache(maxsize=None)
-@_deterministic
-def velocity_matrices_symbolic():
-    """T, G of eq 29 by differentiating the derived loop equations (sympy).
-
-    Uses :func:`urr2rru.symbolic.branch_loop_equations` (branch 4 there is written
-    with eq 16's a4 = e1 cb - e2 + z0 tb and the term (a4 + l c42)^2, which as a
-    function of the pose and theta42 is the corrected reading of eq 24). Returns
-    (T_diagonal: list of 4 exprs, G: 4x3 sympy Matrix) with T = -1/2 dF/dtheta and
-    G = 1/2 dF/d(beta, gamma, z0) (the paper's scale).
-    """
-    import sympy as sp
-
-    from . import symbolic
-    s = symbolic.symbols()
-    F = symbolic.branch_loop_equations()
-    inputs = [s[n] for n in ("theta13", "theta23", "theta32", "theta42")]
-    x = [s["beta"], s["gamma"], s["z0"]]
-    T = [sp.simplify(-sp.diff(F[i], inputs[i]) / 2) for i in range(4)]
-    G = sp.Matrix(4, 3, lambda i, j: sp.simplify(sp.diff(F[i], x[j]) / 2))
-    return T, G
-
-
-@lru_cache(maxsize=None)
-def velocity_matrices_lambdified():
-    """Numeric (numpy) functions of the symbolic T and G, cached.
-
-    Returns f(beta, gamma, z0, theta (..., 4), design) -> (T (..., 4), G (..., 4, 3)).
-    """
-    import sympy as sp
-
-    from . import symbolic
-    s = symbolic.symbols()
-    T, G = velocity_matrices_symbolic()
-    args = [s[n] for n in ("beta", "gamma", "z0", "theta13", "theta23", "theta32", "theta42",
-                           "l", "e1", "e2")]
-    fT = sp.lambdify(args, T, "numpy")
-    fG = sp.lambdify(args, [list(G.row(i)) for i in range(4)], "numpy")
-
-    def evaluate(beta, gamma, z0, theta, design: Design = PAPER_DESIGN):
-        beta, gamma, z0 = check_pose(beta, gamma, z0)
-        theta = np.asarray(theta, float)
-        a = (beta, gamma, z0, *(theta[..., i] for i in range(4)), design.l, design.e1,
-             design.e2)
-        shape = beta.shape
-        Tv = np.stack([np.broadcast_to(np.asarray(t, float), shape) for t in fT(*a)], -1)
-        Gv = np.stack([np.stack([np.broadcast_to(np.asarray(g, float), shape) for g in row], -1)
-                       for row in fG(*a)], -2)
-        return Tv, Gv
-
-    return evaluate

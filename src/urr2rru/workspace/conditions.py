@@ -1,4 +1,5 @@
-"""Workspace (paper §6, eqs 35–37): reach, interference, singularity, joint-angle limit.
+"""Workspace conditions (paper §6 (1)–(4), eqs 35–37): reach, interference, singularity,
+joint-angle limit.
 
 The workspace is searched in pose space (beta, gamma, z0) on a grid, in the
 assembly mode of Table 1 (every elbow ``"out"``), under four conditions:
@@ -41,41 +42,29 @@ assembly mode of Table 1 (every elbow ``"out"``), under four conditions:
      about Y relative to the platform. (Hooke: cos(cone angle) = product of the
      cosines of the two, which ties this reading to ``"base"``/``"platform"``.)
 
-Angles in radians, lengths in millimetres, degrees only in :func:`summary`.
+Angles in radians, lengths in millimetres. The grid search is :mod:`.search`.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import numpy as np
 
-from .errors import InvalidDesignError, InvalidPoseError
-from .geometry import PAPER_DESIGN, Design, base_points, branch_chords, check_pose, tool_tip
-from .position import _branch_axes
+from ..errors import InvalidDesignError
+from ..errors import InvalidOptionError
+from ..geometry import PAPER_DESIGN
+from ..geometry import Design
+from ..geometry import base_points
+from ..geometry import branch_chords
+from ..geometry import branch_links
+from ..geometry import check_pose
+from ..position.inverse import inverse_kinematics
+from ..singularity import inverse_singularity_height
 
-__all__ = [
-    "READINGS",
-    "VARIANTS",
-    "SINGULARITY_MARGIN",
-    "READING_LABELS",
-    "eq37_box",
-    "lowest_z0_derived",
-    "wide_box",
-    "grid_axes",
-    "branch_plane_angles",
-    "inverse_singularity_measure",
-    "singular_loci_residuals",
-    "reach_and_regular",
-    "joint_angles",
-    "largest_joint_angle",
-    "branch_points",
-    "segment_distance",
-    "branch_link_distance",
-    "tool_tip_jacobian_determinant",
-    "WorkspaceResult",
-    "search",
-]
+__all__ = ["READINGS", "VARIANTS", "SINGULARITY_MARGIN", "READING_LABELS", "eq37_box",
+           "lowest_z0_derived", "wide_box", "branch_plane_angles", "inverse_singularity_measure",
+           "singular_loci_residuals", "reach_and_regular", "joint_angles", "largest_joint_angle",
+           "branch_points", "segment_distance", "branch_link_distance",
+           "tool_tip_jacobian_determinant"]
 
 READINGS = ("base", "platform", "ends", "middle", "ujoint")
 VARIANTS = ("reach",) + READINGS
@@ -103,7 +92,11 @@ def eq37_box(design: Design = PAPER_DESIGN):
             "z0": (2 * l * np.cos(t), float(np.sqrt(4 * l * l - (design.e2 - design.e1) ** 2)))}
 
 
-def wide_box(design: Design = PAPER_DESIGN, angle=np.radians(85.0)):
+WIDE_ANGLE = float(np.radians(85.0))
+"""The half-width of :func:`wide_box` in β and γ [rad]."""
+
+
+def wide_box(design: Design = PAPER_DESIGN, angle=WIDE_ANGLE):
     """A box wider than eq 37, to show what eq 37 cuts off: |beta|, |gamma| <= angle,
     l/100 <= z0 <= 2l (the reach bound of every branch's vertical span)."""
     return {"beta": (-angle, angle), "gamma": (-angle, angle),
@@ -130,27 +123,6 @@ def lowest_z0_derived(design: Design = PAPER_DESIGN):
     return float(l * np.cos(t) + l * np.sqrt(1 - (abs(h) / l - np.sin(t)) ** 2))
 
 
-def grid_axes(box, step_angle, step_length):
-    """Three 1-D grid axes covering a box {"beta", "gamma", "z0": (low, high)}, ends included.
-
-    Steps in radians and millimetres; the number of points is the smallest that keeps the
-    spacing at most the step. Raises InvalidPoseError for non-positive steps or empty ranges.
-    """
-    for name, step in (("step_angle", step_angle), ("step_length", step_length)):
-        if not (np.isfinite(step) and step > 0):
-            raise InvalidPoseError(f"grid: {name} must be a positive finite number, got {step}")
-    axes = []
-    for name, step in (("beta", step_angle), ("gamma", step_angle), ("z0", step_length)):
-        low, high = (float(v) for v in box[name])
-        if not (np.isfinite(low) and np.isfinite(high) and high >= low):
-            raise InvalidPoseError(f"grid: {name} range must be finite with low <= high, "
-                                   f"got ({low}, {high})")
-        n = int(np.ceil((high - low) / step - 1e-9)) + 1
-        axes.append(np.linspace(low, high, n))
-    check_pose(axes[0][[0, -1]], axes[1][[0, -1]], axes[2][[0, -1]])
-    return tuple(axes)
-
-
 def branch_plane_angles(beta, gamma, z0, design: Design = PAPER_DESIGN):
     """Chord length and link angles of each branch in its plane, elbow-out mode (eq 19).
 
@@ -161,11 +133,9 @@ def branch_plane_angles(beta, gamma, z0, design: Design = PAPER_DESIGN):
     """
     chords = branch_chords(design, beta, gamma, z0)
     h, v = chords[..., 0], chords[..., 1]
-    r = np.hypot(h, v)
-    phi = np.arctan2(v, h)
     with np.errstate(invalid="ignore"):
-        delta = np.arccos(np.where(r <= 2 * design.l, r / (2 * design.l), np.nan))
-    return r, phi - delta, phi + delta
+        p_h, p_v, d_h, d_v = branch_links(design, h, v, 1.0)
+    return np.hypot(h, v), np.arctan2(d_v, d_h), np.arctan2(p_v, p_h)
 
 
 def inverse_singularity_measure(beta, gamma, z0, design: Design = PAPER_DESIGN):
@@ -190,24 +160,15 @@ def singular_loci_residuals(theta, beta, gamma, z0, design: Design = PAPER_DESIG
     - z0 = (t32 (e2 - e1 cb) - e1 sb) / (1 - tb t32)
     - z0 = (e1 sb + t42 (e2 - e1 cb)) / (1 + tb t42)
 
-    Zero where the branch is singular at (beta, gamma, z0) with these inputs.
+    Zero where the branch is singular at (beta, gamma, z0) with these inputs
+    (:func:`urr2rru.singularity.inverse_singularity_height`).
     """
-    theta = np.asarray(theta, float)
-    e1, e2 = design.e1, design.e2
-    cb, sb, tb = np.cos(beta), np.sin(beta), np.tan(beta)
-    cg, sg = np.cos(gamma), np.sin(gamma)
-    t = np.tan(theta)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        z = np.stack([
-            cb * (t[..., 0] * (e2 - e1 * cg) + e1 * sg),
-            cb * (t[..., 1] * (e1 * cg - e2) - e1 * sg),
-            (t[..., 2] * (e2 - e1 * cb) - e1 * sb) / (1 - tb * t[..., 2]),
-            (e1 * sb + t[..., 3] * (e2 - e1 * cb)) / (1 + tb * t[..., 3]),
-        ], -1)
-    return np.asarray(z0, float)[..., None] - z
+    return np.asarray(z0, float)[..., None] - inverse_singularity_height(theta, beta, gamma,
+                                                                          design)
 
 
-def _check_margin(margin):
+def check_margin(margin):
+    """Validate a singularity margin [rad]: in [0, pi/2)."""
     if not (np.isfinite(margin) and 0 <= margin < np.pi / 2):
         raise InvalidDesignError(f"singularity margin must be in [0, pi/2) rad, got {margin}")
 
@@ -219,7 +180,7 @@ def reach_and_regular(beta, gamma, z0, design: Design = PAPER_DESIGN,
     True where 2l sin(margin/2) <= |B_iA_i| <= 2l cos(margin/2) for all four branches
     (bend angle in [margin, pi - margin]); with margin = 0: 0 < r <= 2l. Shape (...).
     """
-    _check_margin(margin)
+    check_margin(margin)
     r = np.hypot(*np.moveaxis(branch_chords(design, beta, gamma, z0), -1, 0))
     two_l = 2 * design.l
     if margin == 0:
@@ -255,7 +216,7 @@ def _joint_angles_from_plane(beta, gamma, psi_d, psi_p, reading):
         return np.stack([b, angle(half - psi_p[..., 0]), b, angle(half - psi_p[..., 1]),
                          g, angle(beta[..., 0] + psi_d[..., 2] - half),
                          g, angle(beta[..., 0] - psi_d[..., 3] + half)], -1)
-    raise ValueError(f"reading must be one of {READINGS}, got {reading!r}")
+    raise InvalidOptionError(f"reading must be one of {READINGS}, got {reading!r}")
 
 
 def joint_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, reading="ends"):
@@ -266,7 +227,7 @@ def joint_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, reading="ends")
     branch cannot reach. Elbow-out mode.
     """
     if reading not in READINGS:
-        raise ValueError(f"reading must be one of {READINGS}, got {reading!r}")
+        raise InvalidOptionError(f"reading must be one of {READINGS}, got {reading!r}")
     beta, gamma, z0 = check_pose(beta, gamma, z0)
     _, psi_d, psi_p = branch_plane_angles(beta, gamma, z0, design)
     return _joint_angles_from_plane(beta, gamma, psi_d, psi_p, reading)
@@ -288,14 +249,9 @@ def branch_points(beta, gamma, z0, design: Design = PAPER_DESIGN):
 
     Axis -2 is (B, E, A). Elbow-out mode; NaN where unreachable.
     """
-    beta, gamma, z0 = check_pose(beta, gamma, z0)
-    chords = branch_chords(design, beta, gamma, z0)
-    _, _, psi_p = branch_plane_angles(beta, gamma, z0, design)
-    inward, down = _branch_axes(beta)
-    B = np.broadcast_to(base_points(design), inward.shape)
-    E = B + design.l * (np.cos(psi_p)[..., None] * inward + np.sin(psi_p)[..., None] * down)
-    A = B + chords[..., 0, None] * inward + chords[..., 1, None] * down
-    return np.stack([B, E, A], -2)
+    sol = inverse_kinematics(beta, gamma, z0, design, modes="out", on_unreachable="nan")
+    B = np.broadcast_to(base_points(design), sol.elbows.shape)
+    return np.stack([B, sol.elbows, sol.platform], -2)
 
 
 def segment_distance(p0, p1, q0, q1):
@@ -363,216 +319,3 @@ def tool_tip_jacobian_determinant(beta, gamma, z0, design: Design = PAPER_DESIGN
     return -H * np.cos(gamma) * sec * (H * np.cos(gamma) + z0 * sec)
 
 
-# ---------------------------------------------------------------------------
-# The grid search (Fig. 8)
-# ---------------------------------------------------------------------------
-
-@dataclass
-class WorkspaceResult:
-    """The workspace on a grid of poses.
-
-    Attributes
-    ----------
-    beta, gamma, z0 : 1-D grid axes [rad, rad, mm].
-    regular : bool (nb, ng, nz): reachable and away from the inverse singularity.
-    largest : dict reading -> float32 (nb, ng, nz), the largest joint angle under
-        that reading [rad], NaN where not ``regular``.
-    design, margin : what was searched.
-    """
-
-    beta: np.ndarray
-    gamma: np.ndarray
-    z0: np.ndarray
-    regular: np.ndarray
-    largest: dict
-    design: Design = PAPER_DESIGN
-    margin: float = SINGULARITY_MARGIN
-    readings: tuple = field(default=READINGS)
-
-    @property
-    def cell(self):
-        """Grid spacing (dbeta, dgamma, dz0) [rad, rad, mm] (0 on a one-point axis)."""
-        return tuple(float(a[1] - a[0]) if a.size > 1 else 0.0
-                     for a in (self.beta, self.gamma, self.z0))
-
-    def _weights(self):
-        """Trapezoid weights of the three axes (half a cell at each end of an axis)."""
-        out = []
-        for a in (self.beta, self.gamma, self.z0):
-            w = np.gradient(a) if a.size > 1 else np.zeros(1)
-            if a.size > 1:
-                w[0], w[-1] = (a[1] - a[0]) / 2, (a[-1] - a[-2]) / 2
-            out.append(w)
-        return out
-
-    def mask(self, variant="ends", limit=None):
-        """Boolean (nb, ng, nz) of the poses in a variant's workspace.
-
-        ``variant`` is "reach" or a reading; ``limit`` the joint-angle limit [rad]
-        (default: the design's theta_Timax).
-        """
-        if variant == "reach":
-            return self.regular
-        if variant not in self.largest:
-            raise ValueError(f"variant must be one of {('reach',) + tuple(self.largest)}, "
-                             f"got {variant!r}")
-        limit = self.design.joint_limit if limit is None else limit
-        with np.errstate(invalid="ignore"):
-            return self.largest[variant] <= np.float32(limit)
-
-    def poses(self, variant="ends", limit=None):
-        """The workspace poses as three 1-D arrays (beta, gamma, z0)."""
-        ib, ig, iz = np.nonzero(self.mask(variant, limit))
-        return self.beta[ib], self.gamma[ig], self.z0[iz]
-
-    def pose_volume(self, variant="ends", limit=None):
-        """Pose-space volume [rad^2 mm]: the poses counted with trapezoid cell weights."""
-        wb, wg, wz = self._weights()
-        m = self.mask(variant, limit)
-        return float(np.einsum("ijk,i,j,k->", m.astype(float), wb, wg, wz))
-
-    def tool_tip_volume(self, variant="ends", limit=None):
-        """Volume of the tool-tip point set [mm^3]: sum of |det dD/dpose| x cell weight.
-
-        Exact in the limit of a fine grid when the map pose -> tool tip is one to
-        one on the workspace (its determinant never vanishes for H > 0, |gamma| < 90°).
-        """
-        wb, wg, wz = self._weights()
-        ib, ig, iz = np.nonzero(self.mask(variant, limit))
-        if ib.size == 0:
-            return 0.0
-        det = tool_tip_jacobian_determinant(self.beta[ib], self.gamma[ig], self.z0[iz],
-                                            self.design)
-        return float(np.sum(np.abs(det) * wb[ib] * wg[ig] * wz[iz]))
-
-    def touches_box(self, variant="ends", limit=None):
-        """Which faces of the searched box the workspace touches (cut off by the box)."""
-        m = self.mask(variant, limit)
-        faces = {}
-        for k, name in enumerate(("beta", "gamma", "z0")):
-            first = np.take(m, 0, axis=k)
-            last = np.take(m, -1, axis=k)
-            faces[f"{name}_low"] = bool(first.any())
-            faces[f"{name}_high"] = bool(last.any())
-        return faces
-
-    def summary(self, variant="ends", limit=None):
-        """JSON-ready summary: points, ranges (degrees, mm), tool-tip extents, volumes."""
-        b, g, z = self.poses(variant, limit)
-        out = {"points": int(b.size), "reading": READING_LABELS.get(variant, variant)}
-        if b.size == 0:
-            out.update(beta_deg=None, gamma_deg=None, z0_mm=None,
-                       tool_tip_mm={"x": None, "y": None, "z": None},
-                       pose_volume_deg2_mm=0.0, tool_tip_volume_mm3=0.0)
-            return out
-        tip = tool_tip(self.design, b, g, z)
-
-        def rng(v):
-            return [float(np.min(v)), float(np.max(v))]
-
-        out.update(
-            beta_deg=rng(np.degrees(b)), gamma_deg=rng(np.degrees(g)), z0_mm=rng(z),
-            tool_tip_mm={"x": rng(tip[:, 0]), "y": rng(tip[:, 1]), "z": rng(tip[:, 2])},
-            pose_volume_deg2_mm=self.pose_volume(variant, limit) * np.degrees(1.0) ** 2,
-            tool_tip_volume_mm3=self.tool_tip_volume(variant, limit),
-            touches_box=self.touches_box(variant, limit))
-        return out
-
-
-def _search_block(cb, sb, cg, sg, z, design, lo, hi, readings):
-    """Kernel of :func:`search` on one slab: ok mask and, per reading, the smallest cosine.
-
-    No trigonometric function per pose: with cos(delta) = r / 2l, sin(delta) =
-    sqrt(1 - cos^2), (cos phi, sin phi) = (h, v) / r, the link angles' sines and
-    cosines are sin psi_p = v/2l + h sin(delta)/r, sin psi_d = v/2l - h sin(delta)/r,
-    cos psi_d = h/2l + v sin(delta)/r. Every joint angle of every reading is an
-    arccos of such a product (see :func:`_joint_angles_from_plane`), so the largest is
-    arccos of the smallest cosine (for "middle", 2 arccos of the smallest r / 2l).
-    """
-    l, e1, e2 = design.l, design.e1, design.e2
-    inv = 1.0 / (2 * l)
-    w = z / cb
-    x0 = w * sb
-    h12 = e2 - e1 * cg + 0 * w
-    es = e1 * sg
-    ecb, esb = e2 - e1 * cb, e1 * sb
-    chords = ((h12, w - es), (h12, w + es), (ecb + x0, z + esb), (ecb - x0, z - esb))
-    ok = None
-    sp, sd, cd, cmax = [], [], [], None
-    for h, v in chords:
-        r = np.sqrt(h * h + v * v)
-        good = (r <= hi) & (r >= lo) & (r > 0)
-        ok = good if ok is None else ok & good
-        c = r * inv
-        cmin_branch = c
-        with np.errstate(divide="ignore", invalid="ignore"):
-            k = np.sqrt(np.maximum(1.0 - c * c, 0.0)) / r
-        sp.append(v * inv + h * k)
-        sd.append(v * inv - h * k)
-        cd.append(h * inv + v * k)
-        cmax = cmin_branch if cmax is None else np.minimum(cmax, cmin_branch)
-    out = {}
-    need = set(readings)
-    base = plat = None
-    if need & {"base", "ends"}:
-        base = np.minimum(np.minimum(sp[0], sp[1]) * cb, np.minimum(sp[2], sp[3]))
-    s3 = sd[2] * cb + cd[2] * sb  # sin(psi_d3 + beta)
-    s4 = sd[3] * cb - cd[3] * sb  # sin(psi_d4 - beta)
-    if need & {"platform", "ends"}:
-        plat = np.minimum(np.minimum(sd[0] * cg - cd[0] * sg, sd[1] * cg + cd[1] * sg),
-                          cg * np.minimum(s3, s4))
-    for reading in readings:
-        if reading == "base":
-            out[reading] = base
-        elif reading == "platform":
-            out[reading] = plat
-        elif reading == "ends":
-            out[reading] = np.minimum(base, plat)
-        elif reading == "middle":
-            out[reading] = cmax
-        elif reading == "ujoint":
-            out[reading] = np.minimum(np.minimum(np.minimum(cb, cg), np.minimum(sp[0], sp[1])),
-                                      np.minimum(s3, s4))
-    return np.broadcast_to(ok, np.broadcast_shapes(ok.shape, cb.shape)), out
-
-
-def search(beta_axis, gamma_axis, z0_axis, design: Design = PAPER_DESIGN,
-           margin=SINGULARITY_MARGIN, readings=READINGS, chunk=1 << 16):
-    """Search the grid beta_axis x gamma_axis x z0_axis (Fig. 8), vectorized.
-
-    Evaluates the reach and singularity conditions and the largest joint angle of
-    every reading on whole slabs of about ``chunk`` poses at a time (one numpy
-    pass per slab, no loop per pose; peak memory grows with ``chunk``, not with the
-    grid). Returns a :class:`WorkspaceResult`.
-    """
-    _check_margin(margin)
-    for r in readings:
-        if r not in READINGS:
-            raise ValueError(f"reading must be one of {READINGS}, got {r!r}")
-    axes = [np.asarray(a, float).ravel() for a in (beta_axis, gamma_axis, z0_axis)]
-    if any(a.size == 0 for a in axes):
-        raise InvalidPoseError("grid: every axis needs at least one value")
-    b_ax, g_ax, z_ax = axes
-    check_pose(b_ax, 0.0, 1.0)
-    check_pose(0.0, g_ax, 1.0)
-    check_pose(0.0, 0.0, z_ax)
-    nb, ng, nz = b_ax.size, g_ax.size, z_ax.size
-    regular = np.zeros((nb, ng, nz), bool)
-    largest = {r: np.full((nb, ng, nz), np.nan, np.float32) for r in readings}
-    per = max(1, int(chunk) // (ng * nz))
-    two_l = 2 * design.l
-    lo = 0.0 if margin == 0 else two_l * np.sin(margin / 2)
-    hi = two_l if margin == 0 else two_l * np.cos(margin / 2)
-    cg, sg = np.cos(g_ax)[:, None], np.sin(g_ax)[:, None]
-    z = z_ax[None, :]
-    for s in range(0, nb, per):
-        b = b_ax[s:s + per, None, None]
-        ok, mins = _search_block(np.cos(b), np.sin(b), cg, sg, z, design, lo, hi, readings)
-        regular[s:s + per] = ok
-        for reading, m in mins.items():
-            ang = np.arccos(np.clip(m, -1.0, 1.0))
-            if reading == "middle":
-                ang *= 2
-            largest[reading][s:s + per] = np.where(ok, ang, np.nan)
-    return WorkspaceResult(b_ax, g_ax, z_ax, regular, largest, design, float(margin),
-                           tuple(readings))

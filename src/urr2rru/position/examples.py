@@ -1,4 +1,4 @@
-"""The paper's Tables 1 and 2, recomputed and compared cell by cell (§3.3).
+"""The numerical examples of §3.3: the paper's Tables 1 and 2, recomputed.
 
 Table 1 lists four sets of the four inputs; Table 2 the forward solutions the
 paper reports for them. The mechanism has three degrees of freedom, so each
@@ -10,16 +10,21 @@ problem); :func:`table2_analysis` explains each printed Table 2 pose against it.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 
-from .geometry import PAPER_DESIGN, Design, branch_chords
-from .position import MODES, forward_kinematics, inverse_kinematics
-from .printed import TABLE1_PRINTED, TABLE2_PRINTED
+from ..geometry import MODES
+from ..geometry import PAPER_DESIGN
+from ..geometry import Design
+from ..geometry import branch_chords
+from ..paper.position import TABLE1_PRINTED
+from ..paper.position import TABLE2_PRINTED
+from .forward import forward_kinematics
+from .inverse import inverse_kinematics
 
-__all__ = ["RowAnalysis", "table1_analysis", "table2_analysis", "implied_inputs_deg",
-           "TABLE1_TOLERANCE_DEG"]
+__all__ = ["TABLE1_TOLERANCE_DEG", "RowAnalysis", "implied_inputs_deg", "table1_analysis",
+           "table2_analysis"]
 
 TABLE1_TOLERANCE_DEG = 0.01
 """Inputs are printed to 0.01 deg; a pose is accepted when it reproduces every
@@ -55,7 +60,7 @@ def _close(a, b, tol):
     return bool(np.isfinite(a) and abs(a - b) <= tol)
 
 
-@lru_cache(maxsize=None)
+@cache
 def table1_analysis(design: Design = PAPER_DESIGN):
     """For each Table 1 row, every pose that reproduces its four printed inputs.
 
@@ -68,7 +73,7 @@ def table1_analysis(design: Design = PAPER_DESIGN):
     return out
 
 
-@lru_cache(maxsize=None)
+@cache
 def table2_analysis(design: Design = PAPER_DESIGN):
     """Explain each printed Table 2 row against the consistent pose of its Table 1 row."""
     rows = []
@@ -129,75 +134,3 @@ def _verdict(inputs, printed, sols, reach, implied, matches, mirror, roots):
     if abs(good[2] - z) > 0.005 and abs(round(good[2] - z) % 100) == 0 and abs(good[2] - z) > 50:
         parts.append(f"z0 differs by {z - good[2]:+.0f} mm, a typo in one digit")
     return "; ".join(parts) + ". Consistent: " + _fmt_pose(*good)
-
-
-_T1_NAMES = ("θ13 [°]", "θ23 [°]", "θ32 [°]", "θ42 [°]")
-_T2_NAMES = ("β [°]", "γ [°]", "z0 [mm]")
-
-
-def table1_frame(design: Design = PAPER_DESIGN):
-    """Table 1 cell by cell: printed input, the input recomputed at the pose that
-    reproduces the row (its exact inverse kinematics), the difference and a verdict."""
-    import pandas as pd
-    rows = []
-    for k, inputs, sols in table1_analysis(design):
-        s = sols[0]
-        recomputed = np.degrees(inverse_kinematics(s.beta, s.gamma, s.z0, design).theta)
-        for name, p, r in zip(_T1_NAMES, inputs, recomputed):
-            d = r - p
-            ok = abs(d) <= TABLE1_TOLERANCE_DEG
-            rows.append({"row": k, "cell": name, "printed": f"{p:.2f}", "recomputed": f"{r:.4f}",
-                         "Δ": f"{d:+.4f}", "agrees": "yes" if ok else "no",
-                         "why": "within the 0.01° of the printed digits" if ok else
-                         "outside the printed precision"})
-    return pd.DataFrame(rows)
-
-
-def table2_frame(design: Design = PAPER_DESIGN):
-    """Table 2 cell by cell: printed value, the consistent value, agreement and why."""
-    import pandas as pd
-    out = []
-    for r in table2_analysis(design):
-        s = r.solutions[0]
-        good = (np.degrees(s.beta), np.degrees(s.gamma), s.z0)
-        why_row = r.verdict.split(". Consistent")[0]
-        for name, p, g in zip(_T2_NAMES, r.printed_pose, good):
-            ok = abs(p - g) <= 0.005 + 1e-9
-            if ok:
-                why = "agrees to the printed digits"
-            elif np.sign(p) == -np.sign(g) and abs(abs(p) - abs(g)) <= 0.005:
-                why = "sign flipped"
-            elif np.sign(p) == -np.sign(g) and abs(abs(p) - abs(g)) < 0.05:
-                why = "sign flipped and last digit off"
-            elif abs(round(p - g) % 100) == 0 and abs(p - g) > 50:
-                why = "one digit wrong"
-            else:
-                why = "another root"
-            out.append({"row": r.row, "cell": name, "printed": f"{p:.2f}",
-                        "recomputed": f"{g:.2f}", "agrees": "yes" if ok else "no",
-                        "why": why, "row explanation": why_row})
-    return pd.DataFrame(out)
-
-
-def roots_frame(design: Design = PAPER_DESIGN):
-    """Every real root of the three-input problems of each Table 1 row (drop one input)."""
-    import pandas as pd
-    out = []
-    for r in table2_analysis(design):
-        for drop, sols in r.three_input_roots.items():
-            for s in sols:
-                pred = s.predicted
-                out.append({
-                    "row": r.row, "dropped": BRANCH_LABELS[drop - 1],
-                    "β [°]": round(float(np.degrees(s.beta)), 2),
-                    "γ [°]": round(float(np.degrees(s.gamma)), 2),
-                    "z0 [mm]": round(s.z0, 2),
-                    "modes": "/".join(m or "–" for m in s.modes),
-                    "predicted (out) [°]": "unreachable" if pred is None
-                    else f"{np.degrees(pred['out']):.2f}",
-                    "printed [°]": f"{r.inputs_deg[drop - 1]:.2f}",
-                })
-    return pd.DataFrame(out)
-
-
-BRANCH_LABELS = ("θ13", "θ23", "θ32", "θ42")

@@ -1,28 +1,41 @@
-"""Errata of §6 (eqs 35–37) and of the z0 values §5 and §7 use against it.
-
-To be merged into :mod:`urr2rru.errata`. Evidence is computed by the package when
-:func:`entries` is called (about a second: one search of eq 37's box at 1 deg, 2 mm).
-"""
+"""Errata and claims of §6 (workspace, eqs 35–37) and of the z0 values §5 and §7 use
+against it. Evidence is computed by the package when called (about a second: one search
+of eq 37's box at 1 deg, 2 mm)."""
 
 from __future__ import annotations
 
-from functools import lru_cache
+import math
+from functools import cache
 
 import numpy as np
 
-from .errata import Erratum
+from .. import workspace as W
+from ..formatting import format_small
+from ..geometry import PAPER_DESIGN as D
+from ..geometry import tool_tip
+from ..grid import pose_axes
+from ..paper import transmission as pt
+from ..paper import workspace as PW
+from ..paper.singularity import SINGULARITY_BOX_PRINTED
+from ..position import inverse_kinematics
+from ..singularity import stretched_height
+from .entry import Erratum
+from .entry import claim_maker
 
-__all__ = ["entries"]
+__all__ = ["claims", "errata", "paper_workspace_searches"]
+
+_claim = claim_maker(PW.CLAIMS_PRINTED, "notebooks/workspace")
 
 _T = "tests/test_workspace.py::"
 
 
-@lru_cache(maxsize=None)
-def _searches():
-    from . import workspace as W
-    from .geometry import PAPER_DESIGN as D
-    box = W.search(*W.grid_axes(W.eq37_box(D), np.radians(1.0), 2.0), D)
-    wide = W.search(*W.grid_axes(W.wide_box(D), np.radians(2.0), 4.0), D)
+@cache
+def paper_workspace_searches():
+    """The two searches the evidence rests on, for the paper's design: eq 37's box on a
+    1° × 1° × 2 mm grid and the wide box (:func:`urr2rru.workspace.wide_box`) on
+    2° × 2° × 4 mm; computed once per process."""
+    box = W.search(*pose_axes(W.eq37_box(D), np.radians(1.0), 2.0), D)
+    wide = W.search(*pose_axes(W.wide_box(D), np.radians(2.0), 4.0), D)
     return box, wide
 
 
@@ -30,14 +43,9 @@ def _rng(v, unit, fmt=".0f"):
     return f"[{v[0]:{fmt}}, {v[1]:{fmt}}] {unit}" if v is not None else "empty"
 
 
-def entries():
-    """The errata of §6, as :class:`urr2rru.errata.Erratum` records."""
-    from . import printed as PW
-    from . import workspace as W
-    from .geometry import PAPER_DESIGN as D
-    from .position import inverse_kinematics
-
-    box, wide = _searches()
+def errata():
+    """The §6 errata, a list of :class:`~urr2rru.errata.entry.Erratum`."""
+    box, wide = paper_workspace_searches()
     printed_box = PW.pose_ranges_printed()
     z_lo_printed = printed_box["z0"][0]
     out = []
@@ -45,8 +53,7 @@ def entries():
     # eq 35: the singular loci
     rng = np.random.default_rng(35)
     b, g = rng.uniform(-0.1, 0.1, 4), -rng.uniform(0.15, 0.35, 4)  # branch 1 the longest
-    h = D.e2 - D.e1 * np.cos(g)
-    z1 = np.cos(b) * (np.sqrt(4 * D.l ** 2 - h * h) + D.e1 * np.sin(g)) * (1 - 1e-14)
+    z1 = stretched_height(b, g, 1, D)  # branch 1 fully stretched
     theta = inverse_kinematics(b, g, z1, D).theta  # every branch reaches
     pr = np.abs(PW.singularity_exclusion_printed(theta, b, g, z1)[:, 0])
     de = np.abs(W.singular_loci_residuals(theta, b, g, z1, D)[:, 0])
@@ -67,11 +74,13 @@ def entries():
         "the e1 sγ term of a1, a2; line 3 has cγ for cβ; line 4 has x0 for z0 and the wrong "
         "sign in its denominator (for a4 corrected, erratum a4-definition). At 4 random poses "
         "with branch 1 stretched (the other three reach), the printed line 1 misses by "
-        f"{', '.join(f'{v:.1f}' for v in pr)} mm, the derived one by at most {de.max():.1e} mm; "
+        f"{', '.join(f'{v:.1f}' for v in pr)} mm, the derived one by "
+        f"{format_small(de.max(), 1e-3)} mm; "
         "the same holds for each branch (test). As '≠' conditions they remove a set of measure "
         "zero from a grid: the search needs a margin (here every bend angle in "
-        f"[{np.degrees(W.SINGULARITY_MARGIN):.0f}°, {180 - np.degrees(W.SINGULARITY_MARGIN):.0f}°]).",
-        _T + "test_eq35_singular_loci"))
+        f"[{np.degrees(W.SINGULARITY_MARGIN):.0f}°, "
+        f"{180 - np.degrees(W.SINGULARITY_MARGIN):.0f}°]).",
+        _T + "test_eq35_singular_loci", severity="formula"))
 
     # eq 37: z0 lower bound
     z_true = W.lowest_z0_derived(D)
@@ -92,7 +101,7 @@ def entries():
         f"alone allows z0 down to {reach['z0_mm'][0]:.0f} mm (wide box), and the base-cone "
         f"reading down to {base_wide['z0_mm'][0]:.0f} mm: for those readings eq 37 cuts "
         "reachable poses off; for the others it is not the bound.",
-        _T + "test_eq37_z0_lower_bound"))
+        _T + "test_eq37_z0_lower_bound", severity="result"))
 
     # eq 37: beta, gamma ranges
     s = {v: box.summary(v) for v in W.VARIANTS}
@@ -110,12 +119,11 @@ def entries():
         "Eq 37 gives these as the ranges of the platform's parameters. In eq 37's own box "
         f"(grid 1°, 2 mm, elbows out), computed: {ranges}. For β the binding branch is 3 or 4: "
         "its chord e2 − e1cβ ± z0tβ grows with β.",
-        _T + "test_eq37_angle_ranges"))
+        _T + "test_eq37_angle_ranges", severity="result"))
 
     # §7 z0 = 300 mm
-    import math
     bb, gg = np.meshgrid(np.radians(np.arange(-50, 51, 1.0)), np.radians(np.arange(-50, 51, 1.0)))
-    z = PW.LTI_Z0_PRINTED
+    z = pt.LTI_Z0_PRINTED
     ok = W.reach_and_regular(bb, gg, z, D)
     lim = np.where(ok, W.largest_joint_angle(bb, gg, z, D, "ends"), np.nan)
     out.append(Erratum(
@@ -129,11 +137,12 @@ def entries():
         f"over ±50°, but the smallest largest joint angle (cones at both ends) there is "
         f"{math.degrees(np.nanmin(lim)):.1f}° > 50°: no pose at this height satisfies the "
         "joint-angle limit.",
-        _T + "test_lti_z0_outside_workspace"))
+        _T + "test_lti_z0_outside_workspace", severity="result"))
 
     # §5 search box
-    b5 = np.radians(np.arange(-50, 51, 2.0))
-    z5 = np.arange(250.0, 651.0, 5.0)
+    box5 = SINGULARITY_BOX_PRINTED
+    b5 = np.radians(np.arange(box5["beta_deg"][0], box5["beta_deg"][1] + 1, 2.0))
+    z5 = np.arange(box5["z0_mm"][0], box5["z0_mm"][1] + 1, 5.0)
     B, G, Z = np.meshgrid(b5, b5, z5, indexing="ij")
     reach5 = W.reach_and_regular(B, G, Z, D, margin=0.0)
     below = Z < z_lo_printed
@@ -149,5 +158,33 @@ def entries():
         f"z0 secβ = {650 / np.cos(np.radians(50)):.0f} mm > 2l = {2 * D.l:.0f} mm): there the "
         "input angles, hence G, are not real. "
         f"{100 * below.mean():.0f} % of the box has z0 < 2l cos θ_Timax = {z_lo_printed:.1f} mm.",
-        _T + "test_singularity_search_box"))
+        _T + "test_singularity_search_box", severity="result"))
     return out
+
+
+def claims():
+    """The claims of §6 with computed verdicts, a list of :class:`~urr2rru.errata.entry.Claim`."""
+    rng = np.random.default_rng(3)
+    b, g = rng.uniform(-0.5, 0.5, 50), rng.uniform(-0.5, 0.5, 50)
+    z = rng.uniform(500.0, 700.0, 50)
+    dy = float(np.max(np.abs(tool_tip(D, b, g, z)[..., 1] + D.H * np.sin(g))))
+    box, _ = paper_workspace_searches()
+    printed = PW.pose_ranges_printed()
+    found = {v: box.summary(v) for v in ("reach", "ends")}
+    z_lo = min(s["z0_mm"][0] for s in found.values())
+    beta_hi = max(s["beta_deg"][1] for s in found.values())
+    ranges_ok = (abs(z_lo - printed["z0"][0]) <= 2.0
+                 and abs(beta_hi - np.degrees(printed["beta"][1])) <= 1.0)
+    return [
+        _claim("y-extent", dy < 1e-9,
+               "the tool tip's Y is −H sin γ exactly (largest "
+               f"deviation {dy:.0e} mm): with "
+               "y0 = 0 the Y extent is H (sin γmax − sin γmin)",
+               (), {"largest_deviation_mm": dy}),
+        _claim("pose-ranges", ranges_ok,
+               "neither the z0 bounds nor the ±50° ranges are those of the searched "
+               "workspace",
+               ("eq37-z0-lower-bound", "eq37-angle-ranges"),
+               {"lowest_z0_found_mm": z_lo, "lowest_z0_printed_mm": printed["z0"][0],
+                "largest_beta_found_deg": beta_hi}),
+    ]

@@ -1,5 +1,4 @@
-"""``urr2rru mobility BETA GAMMA Z0``: the §2 screw analysis at one pose (to wire into
-:mod:`urr2rru.cli` through its ``_EXTENSIONS``).
+"""``urr2rru mobility BETA GAMMA Z0``: the §2 screw analysis at one pose.
 
 Degrees and millimetres on the command line; screws in the fixed frame, twists
 (ω; v) and wrenches (f; m) with v, m in mm, each system as a canonical basis
@@ -9,26 +8,21 @@ scaled to a unit direction, :func:`urr2rru.screws.normalize`).
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-from .cli import _add_design, _number
+from .. import mobility as mo
+from .. import screws as sc
+from ..geometry import check_pose
+from .arguments import design_from
+from .arguments import modes_from
+from .arguments import pose_command
 
-__all__ = ["register"]
+__all__ = ["mobility", "register"]
 
 
-def register(subparsers, parser_class):
-    """Add the ``mobility`` subcommand to an argparse subparsers object."""
-    p = subparsers.add_parser("mobility", help="mobility by screw theory at a pose (§2)")
-    p.add_argument("beta", type=_number, help="rotation about Y [deg]")
-    p.add_argument("gamma", type=_number, help="rotation about u [deg]")
-    p.add_argument("z0", type=_number, help="platform height below the base [mm]")
-    p.add_argument("--modes", default="out", help="assembly mode(s), 'out' or 'in' (default out)")
-    p.add_argument("--json", action="store_true", help="print JSON")
-    _add_design(p)
-    p.set_defaults(handler=_mobility)
-    return p
+def register(subparsers):
+    """Add ``mobility``."""
+    pose_command(subparsers, "mobility", "mobility by screw theory at a pose (§2)", mobility)
 
 
 def _rounded(a, digits=9):
@@ -36,15 +30,11 @@ def _rounded(a, digits=9):
     return a.tolist()
 
 
-def _mobility(args):
-    from . import mobility as mo
-    from . import screws as sc
-    from .geometry import Design, check_pose
-
-    design = Design(l=args.l, e1=args.e1, e2=args.e2)
-    modes = tuple(m.strip() for m in args.modes.split(","))
-    modes = modes[0] if len(modes) == 1 else modes
-    beta, gamma = math.radians(args.beta), math.radians(args.gamma)
+def mobility(args):
+    """``urr2rru mobility``: dof, constraints and twist basis at a pose (§2)."""
+    design = design_from(args)
+    modes = modes_from(args)
+    beta, gamma = np.radians(args.beta), np.radians(args.gamma)
     check_pose(beta, gamma, args.z0)
     T = mo.branch_joint_twists(beta, gamma, args.z0, design, modes=modes)
     W = mo.branch_constraint_wrenches(T, design)

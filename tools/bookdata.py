@@ -1,26 +1,44 @@
-"""Where a build of the book comes from: package version, git commit, locked
-dependency versions, interpreter and the time the notebooks ran."""
+"""What the book needs from the repository itself (the package never reads repository
+files): the source of the test behind each erratum, and the provenance of a build (git
+commit, locked dependency versions).
+
+The chapters import it with ``sys.path.insert(0, "../tools")`` (they run in notebooks/).
+"""
 
 from __future__ import annotations
 
+import ast
 import datetime as _dt
 import platform
 import re
 import subprocess
 from pathlib import Path
 
-from . import __version__
-
-__all__ = ["MAIN_DEPENDENCIES", "locked_versions", "git_commit", "provenance"]
+ROOT = Path(__file__).resolve().parents[1]
+"""The repository root."""
 
 MAIN_DEPENDENCIES = ("numpy", "scipy", "sympy", "matplotlib", "pandas", "jupyter-book",
                      "sphinx", "myst-nb", "nbval", "pytest", "hypothesis")
 """The dependencies whose locked versions the provenance page shows."""
 
-_ROOT = Path(__file__).resolve().parents[2]
+
+def erratum_test_source(entry, root=ROOT):
+    """The source of the test that backs an erratum (its function, decorators included),
+    read from the repository's ``tests/``; None if the file or function is missing."""
+    path, _, name = entry.test.partition("::")
+    name = name.split("[")[0]
+    file = Path(root) / path
+    if not file.is_file():
+        return None
+    text = file.read_text()
+    for node in ast.walk(ast.parse(text)):
+        if isinstance(node, ast.FunctionDef) and node.name == name:
+            start = min([d.lineno for d in node.decorator_list] + [node.lineno])
+            return "\n".join(text.splitlines()[start - 1:node.end_lineno])
+    return None
 
 
-def locked_versions(lock=_ROOT / "environment.lock", names=MAIN_DEPENDENCIES):
+def locked_versions(lock=ROOT / "environment.lock", names=MAIN_DEPENDENCIES):
     """Pinned versions of ``names`` read from ``environment.lock`` (name -> version)."""
     text = Path(lock).read_text()
     out = {}
@@ -30,7 +48,7 @@ def locked_versions(lock=_ROOT / "environment.lock", names=MAIN_DEPENDENCIES):
     return out
 
 
-def git_commit(root=_ROOT):
+def git_commit(root=ROOT):
     """(commit hash, dirty flag) of the working tree, or (None, None) outside git."""
     try:
         sha = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True,
@@ -43,21 +61,19 @@ def git_commit(root=_ROOT):
         return None, None
 
 
-def _kernel():
-    from .position import kernel_backend
-    return kernel_backend()
-
-
 def provenance():
     """A dict describing this build (JSON-ready)."""
+    import urr2rru
+    from urr2rru.position import kernel_backend
+
     sha, dirty = git_commit()
     return {
-        "urr2rru": __version__,
+        "urr2rru": urr2rru.__version__,
         "git_commit": sha,
         "git_dirty": dirty,
         "python": platform.python_version(),
         "platform": platform.platform(terse=True),
-        "batch_ik_kernel": _kernel(),
+        "batch_ik_kernel": kernel_backend(),
         "locked": locked_versions(),
-        "executed_utc": _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC"),
+        "executed_utc": _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%d %H:%M:%S UTC"),
     }

@@ -1,4 +1,4 @@
-"""``urr2rru workspace``: the workspace search of §6 on a grid (to be wired into cli.py).
+"""``urr2rru workspace``: the workspace search of §6 on a grid.
 
 Degrees and millimetres on the command line and in the output. With ``--json`` the
 handler returns ``{"grid": {...}, "variants": {"reach": {...}, <reading>: {...}}}``;
@@ -12,48 +12,49 @@ import time
 
 import numpy as np
 
-from .errors import InvalidPoseError
+from .. import workspace as W
+from ..errors import InvalidDesignError
+from ..errors import InvalidPoseError
+from ..grid import pose_axes
+from .arguments import add_design
+from .arguments import add_json
+from .arguments import design_from
+from .arguments import jsonable
+from .arguments import number
+from .arguments import positive
 
-from .cli import _add_design, _number
-
-__all__ = ["register", "workspace_command"]
+__all__ = ["register", "workspace"]
 
 
-def register(subparsers, parser_class):
-    """Add the ``workspace`` subcommand to an argparse subparsers object."""
+def register(subparsers):
+    """Add ``workspace``."""
     p = subparsers.add_parser(
         "workspace", help="workspace search on a pose grid (§6, eqs 35–37)",
         description="Search the pose box of eq 37 (or a wider one) on a grid and report the "
                     "reachable ranges, tool-tip extents and volumes of every variant.")
-    p.add_argument("--step-deg", type=_number, default=1.0, help="grid step of beta, gamma "
+    p.add_argument("--step-deg", type=number, default=1.0, help="grid step of beta, gamma "
                    "[deg] (default 1)")
-    p.add_argument("--step-mm", type=_number, default=2.0, help="grid step of z0 [mm] "
+    p.add_argument("--step-mm", type=number, default=2.0, help="grid step of z0 [mm] "
                    "(default 2)")
     p.add_argument("--box", choices=("eq37", "wide"), default="eq37",
                    help="eq37: the printed pose ranges; wide: |beta|, |gamma| <= 85 deg, "
                         "l/100 <= z0 <= 2l")
-    p.add_argument("--z0-min", type=_number, help="override the box's lowest z0 [mm]")
-    p.add_argument("--z0-max", type=_number, help="override the box's highest z0 [mm]")
-    p.add_argument("--limit-deg", type=_number, default=50.0,
-                   help="joint-angle limit theta_Timax [deg] (default 50)")
-    p.add_argument("--margin-deg", type=_number, default=None,
+    p.add_argument("--z0-min", type=number, help="override the box's lowest z0 [mm]")
+    p.add_argument("--z0-max", type=number, help="override the box's highest z0 [mm]")
+    p.add_argument("--margin-deg", type=number, default=None,
                    help="singularity exclusion: every branch's bend angle in "
                         "[margin, 180 - margin] [deg] (default 5)")
-    p.add_argument("--json", action="store_true", help="print JSON")
-    _add_design(p)
-    p.set_defaults(handler=workspace_command)
-    return p
+    add_json(p)
+    add_design(p, joint_limit=True)
+    p.set_defaults(handler=workspace)
 
 
-def workspace_command(args):
-    """Handler: run the search and summarise every variant."""
-    from .errors import InvalidDesignError
-    from .geometry import Design
-    from . import workspace as W
+def workspace(args):
+    """``urr2rru workspace``: run the search and summarise every variant."""
     if not 0 < args.limit_deg <= 90:
         raise InvalidDesignError(f"--limit-deg must be in (0, 90], got {args.limit_deg:g}")
-    design = Design(l=args.l, e1=args.e1, e2=args.e2, H=args.H,
-                    joint_limit=np.radians(args.limit_deg))
+    design = design_from(args)
+    positive(args, "step_deg", "step_mm")
     margin = W.SINGULARITY_MARGIN if args.margin_deg is None else np.radians(args.margin_deg)
     box = dict(W.eq37_box(design) if args.box == "eq37" else W.wide_box(design))
     z_lo, z_hi = box["z0"]
@@ -64,7 +65,7 @@ def workspace_command(args):
     if not z_lo > 0:
         raise InvalidPoseError(f"workspace: z0 must be > 0 mm, got lowest z0 = {z_lo:g}")
     box["z0"] = (z_lo, z_hi)
-    axes = W.grid_axes(box, np.radians(args.step_deg), args.step_mm)
+    axes = pose_axes(box, np.radians(args.step_deg), args.step_mm)
     t0 = time.perf_counter()
     res = W.search(*axes, design, margin=margin)
     seconds = time.perf_counter() - t0
@@ -81,7 +82,7 @@ def workspace_command(args):
         "design_mm": {"l": design.l, "e1": design.e1, "e2": design.e2, "H": design.H},
         "H_mm": args.H, "assembly_mode": "out", "search_seconds": seconds,
     }
-    variants = {v: _jsonable(res.summary(v)) for v in W.VARIANTS}
+    variants = {v: jsonable(res.summary(v)) for v in W.VARIANTS}
     out = {"grid": grid, "variants": variants}
     if args.json:
         return out
@@ -101,13 +102,3 @@ def workspace_command(args):
 
 def _r(pair):
     return f"[{pair[0]:.1f}, {pair[1]:.1f}]"
-
-
-def _jsonable(obj):
-    if isinstance(obj, dict):
-        return {k: _jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_jsonable(v) for v in obj]
-    if isinstance(obj, (np.floating, np.integer, np.bool_)):
-        return obj.item()
-    return obj

@@ -1,0 +1,157 @@
+"""The arguments every subcommand shares: the pose (degrees, millimetres), the design, the
+assembly modes and ``--json``; the parser that reports a usage error in one line."""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+import numpy as np
+
+from ..errors import InvalidOptionError
+from ..geometry import BRANCH_INPUT_NAMES
+from ..geometry import MODES
+from ..geometry import PAPER_DESIGN
+from ..geometry import Design
+
+__all__ = ["Parser", "UsageError", "add_design", "add_json", "add_modes", "add_pose",
+           "design_from", "input_angle", "jsonable", "modes_from", "number", "pose_command",
+           "pose_header", "pose_inputs", "pose_radians", "positive"]
+
+
+class UsageError(Exception):
+    """A command line argparse cannot read (exit status 2)."""
+
+
+class Parser(argparse.ArgumentParser):
+    """An ArgumentParser whose errors are one line (no usage dump)."""
+
+    def error(self, message):
+        raise UsageError(f"{self.prog}: {message}")
+
+
+def number(text):
+    """A finite number (argparse type)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"not a finite number: {text!r}")
+    return value
+
+
+def input_angle(text):
+    """An input angle [deg], or '-' (also '_' or 'x') for the input that --drop ignores."""
+    if text in ("-", "_", "x"):
+        return float("nan")
+    return number(text)
+
+
+def add_pose(parser):
+    """Positional BETA GAMMA Z0 (degrees, degrees, millimetres)."""
+    parser.add_argument("beta", type=number, help="rotation about Y [deg]")
+    parser.add_argument("gamma", type=number, help="rotation about u [deg]")
+    parser.add_argument("z0", type=number, help="platform height below the base [mm]")
+
+
+def pose_radians(args):
+    """(beta [rad], gamma [rad], z0 [mm]) of the parsed pose."""
+    return np.radians(args.beta), np.radians(args.gamma), args.z0
+
+
+def add_design(parser, joint_limit=False):
+    """--l, --e1, --e2, --H [mm] (defaults: the paper's) and, if asked, --limit-deg."""
+    g = parser.add_argument_group("design (mm; defaults are the paper's)")
+    g.add_argument("--l", type=number, default=PAPER_DESIGN.l, help="link length l")
+    g.add_argument("--e1", type=number, default=PAPER_DESIGN.e1, help="platform half-diagonal e1")
+    g.add_argument("--e2", type=number, default=PAPER_DESIGN.e2, help="base half-diagonal e2")
+    g.add_argument("--H", type=number, default=PAPER_DESIGN.H, help="tool length H")
+    if joint_limit:
+        g.add_argument("--limit-deg", type=number,
+                       default=float(np.degrees(PAPER_DESIGN.joint_limit)),
+                       help="joint-angle limit theta_Timax [deg] (default: the paper's 50)")
+
+
+def design_from(args):
+    """The Design of the parsed design options."""
+    limit = getattr(args, "limit_deg", None)
+    extra = {} if limit is None else {"joint_limit": float(np.radians(limit))}
+    return Design(l=args.l, e1=args.e1, e2=args.e2, H=args.H, **extra)
+
+
+def add_modes(parser):
+    """--modes: the assembly mode of each branch."""
+    parser.add_argument("--modes", default="out,out,out,out",
+                        help="assembly mode of each branch, 'out' or 'in', or one for all four "
+                             "(default: out,out,out,out, the mode of the paper's Table 1)")
+
+
+def modes_from(args):
+    """--modes "out,in,out,out" (or one mode for all four branches) -> a 4-tuple."""
+    modes = tuple(m.strip() for m in args.modes.split(","))
+    if len(modes) == 1:
+        modes = modes * 4
+    if len(modes) != 4 or any(m not in MODES for m in modes):
+        raise InvalidOptionError(f"{args.command}: --modes takes four of 'out'/'in', "
+                           f"e.g. out,in,out,out; got {args.modes!r}")
+    return modes
+
+
+def positive(args, *names):
+    """Raise InvalidOptionError unless every option ``names`` (dest names) is > 0; the
+    message names the option as typed (``--step-deg``) and its value."""
+    for name in names:
+        value = getattr(args, name)
+        if not value > 0:
+            raise InvalidOptionError(f"{args.command}: --{name.replace('_', '-')} must be "
+                                     f"positive, got {value:g}")
+
+
+def pose_command(subparsers, name, help, handler, modes=True):
+    """A subcommand on one pose: BETA GAMMA Z0, --modes (if ``modes``), --json and the
+    design options. Returns the parser, for the subcommand's own options."""
+    p = subparsers.add_parser(name, help=help)
+    add_pose(p)
+    if modes:
+        add_modes(p)
+    add_json(p)
+    add_design(p)
+    p.set_defaults(handler=handler)
+    return p
+
+
+def pose_inputs(args):
+    """(beta [rad], gamma [rad], z0 [mm], design, modes) of a pose command's arguments."""
+    return (*pose_radians(args), design_from(args), modes_from(args))
+
+
+def pose_header(args, modes, theta):
+    """The part every pose command's JSON starts with: the pose as typed, the modes and the
+    input angles [deg] (``theta`` [rad], (4,))."""
+    return {"pose": {"beta_deg": args.beta, "gamma_deg": args.gamma, "z0_mm": args.z0},
+            "modes": list(modes),
+            "theta_deg": [float(v) for v in np.degrees(theta)],
+            "theta_names": list(BRANCH_INPUT_NAMES)}
+
+
+def jsonable(obj):
+    """``obj`` with numpy scalars and arrays turned into Python numbers and lists, tuples
+    into lists, and non-finite floats into None (strict JSON, RFC 8259, has no NaN or
+    Infinity; a command states the reason for a missing value beside it)."""
+    if isinstance(obj, dict):
+        return {str(k): jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple, np.ndarray)):
+        return [jsonable(v) for v in obj]
+    if isinstance(obj, (np.bool_, bool)):
+        return bool(obj)
+    if isinstance(obj, (np.integer, int)):
+        return int(obj)
+    if isinstance(obj, (np.floating, float)):
+        return float(obj) if math.isfinite(obj) else None
+    return obj
+
+
+def add_json(parser):
+    """--json: print JSON instead of text."""
+    parser.add_argument("--json", action="store_true", help="print JSON")

@@ -1,0 +1,110 @@
+"""``urr2rru ik`` and ``urr2rru fk``: the position analysis of §3 on the command line.
+
+Degrees and millimetres on the command line and in the output."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+
+from ..errors import NoSolutionError
+from ..geometry import BRANCH_INPUT_NAMES
+from ..geometry import tool_tip
+from ..position import forward_kinematics
+from ..position import inverse_kinematics
+from .arguments import UsageError
+from .arguments import add_design
+from .arguments import add_json
+from .arguments import design_from
+from .arguments import input_angle
+from .arguments import number
+from .arguments import pose_command
+from .arguments import pose_header
+from .arguments import pose_inputs
+
+__all__ = ["fk", "ik", "register"]
+
+
+def register(subparsers):
+    """Add ``ik`` and ``fk``."""
+    pose_command(subparsers, "ik", "inverse kinematics of a pose (§3.1)", ik)
+    p = subparsers.add_parser("fk", help="forward kinematics: every assembly mode for the inputs")
+    for name in BRANCH_INPUT_NAMES:
+        p.add_argument(name, type=input_angle,
+                       help=f"{name} [deg] ('-' for the input that --drop ignores)")
+    p.add_argument("--drop", type=int, choices=(1, 2, 3, 4),
+                   help="ignore this branch's input and predict it")
+    p.add_argument("--tol", type=number, default=0.01,
+                   help="accepted input residual [deg] for four inputs (default 0.01)")
+    add_json(p)
+    add_design(p)
+    p.set_defaults(handler=fk)
+
+
+def ik(args):
+    """``urr2rru ik``: the inverse kinematics of a pose (eqs 19–20)."""
+    b, g, z0, design, modes = pose_inputs(args)
+    sol = inverse_kinematics(b, g, z0, design, modes=modes)
+    out = {
+        **pose_header(args, modes, sol.theta),
+        "proximal_deg": [float(v) for v in np.degrees(sol.proximal)],
+        "proximal_names": ["theta12", "theta22", "theta31", "theta41"],
+        "joint_deg": [float(v) for v in np.degrees(sol.joint)],
+        "elbows_mm": sol.elbows.tolist(),
+        "platform_points_mm": sol.platform.tolist(),
+        "tool_tip_mm": tool_tip(design, b, g, args.z0).tolist(),
+        "design": {"l": design.l, "e1": design.e1, "e2": design.e2, "H": design.H},
+    }
+    if args.json:
+        return out
+    lines = [f"pose: beta = {args.beta:g} deg, gamma = {args.gamma:g} deg, z0 = {args.z0:g} mm"
+             f"  (modes {','.join(modes)})"]
+    for name, v in zip(out["theta_names"], out["theta_deg"]):
+        lines.append(f"  {name} = {v:10.4f} deg")
+    lines.append("  tool tip = (" + ", ".join(f"{v:.3f}" for v in out["tool_tip_mm"]) + ") mm")
+    return "\n".join(lines)
+
+
+def fk(args):
+    """``urr2rru fk``: every assembly mode that reproduces the inputs (§3.2)."""
+    design = design_from(args)
+    theta_deg = [getattr(args, name) for name in BRANCH_INPUT_NAMES]
+    missing = [i + 1 for i, v in enumerate(theta_deg) if math.isnan(v)]
+    if missing and (args.drop is None or missing != [args.drop]):
+        raise UsageError("urr2rru fk: an input given as '-' must be the one named by --drop")
+    sols = forward_kinematics(np.radians(theta_deg), design, drop=args.drop,
+                              tol=np.radians(args.tol))
+    out = {
+        "inputs_deg": [None if math.isnan(v) else v for v in theta_deg],
+        "drop": args.drop,
+        "tol_deg": args.tol,
+        "solutions": [{
+            "beta_deg": float(np.degrees(s.beta)),
+            "gamma_deg": float(np.degrees(s.gamma)),
+            "z0_mm": s.z0,
+            "residual_deg": float(np.degrees(s.residual)),
+            "closure_mm": s.closure_mm,
+            "modes": list(s.modes),
+            "predicted_deg": None if s.predicted is None
+            else {m: float(np.degrees(v)) for m, v in s.predicted.items()},
+        } for s in sols],
+    }
+    if not sols:  # with --json the empty list is printed too, before the error line
+        if args.json:
+            print(json.dumps(out, indent=2))
+        raise NoSolutionError("no pose reproduces these inputs"
+                              + ("" if args.drop else f" within {args.tol:g} deg"))
+    if args.json:
+        return out
+    lines = [f"{len(sols)} solution(s):"]
+    for s in out["solutions"]:
+        pred = ""
+        if s["predicted_deg"] is not None:
+            pred = "  predicted theta: " + ", ".join(
+                f"{m} {v:.4f}" for m, v in s["predicted_deg"].items())
+        lines.append(f"  beta = {s['beta_deg']:9.4f} deg  gamma = {s['gamma_deg']:9.4f} deg  "
+                     f"z0 = {s['z0_mm']:9.3f} mm  residual = {s['residual_deg']:.2e} deg  "
+                     f"modes {','.join(m or '-' for m in s['modes'])}{pred}")
+    return "\n".join(lines)

@@ -1,0 +1,98 @@
+"""The two record types of the registry: an :class:`Erratum` (an error of the paper) and a
+:class:`Claim` (a claim of the paper with a verdict computed from the errata and named
+computations)."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from dataclasses import field
+
+__all__ = ["SEVERITIES", "VERDICTS", "WHERE_PATTERN", "Claim", "Erratum", "claim_maker",
+           "verdict"]
+
+WHERE_PATTERN = re.compile(r"^(eq\. \d+|eqs\. \d+–\d+|Table \d+|Fig\. \d+|§\d+(\.\d+)?|abstract)$")
+"""The forms of an entry's ``where``: an equation, a range of equations, a table, a
+figure, a section or the abstract."""
+
+VERDICTS = ("holds", "holds with corrections", "wrong")
+"""A claim's verdict: it holds as printed; it holds once the errata it names are applied;
+it does not hold."""
+
+SEVERITIES = ("typo", "formula", "result", "conclusion", "ambiguity")
+"""How much an erratum matters: ``typo`` a slip that changes no result; ``formula`` a
+printed formula is wrong, but the paper's results do not use it or survive it;
+``result`` a printed number, table or figure is wrong; ``conclusion`` a claim the paper
+draws is wrong; ``ambiguity`` the paper can be read in several ways (the entry states the
+readings and which one each chapter implements)."""
+
+FATAL = ("result", "conclusion")
+"""Severities that a correction cannot repair: a claim resting on one is wrong."""
+
+
+@dataclass(frozen=True)
+class Erratum:
+    """One error of the paper.
+
+    ``printed`` and ``corrected`` are LaTeX (math mode) or plain text; ``evidence`` is
+    computed when the registry is built; ``test`` is a pytest node id relative to the
+    repository root (the test fails on the printed version).
+    """
+
+    id: str
+    where: str
+    section: str
+    title: str
+    printed: str
+    corrected: str
+    evidence: str
+    test: str
+    severity: str
+
+
+@dataclass(frozen=True)
+class Claim:
+    """A claim of the paper and what the computation says of it.
+
+    ``holds_as_printed`` is computed by the caller from the package: the claim, as the
+    paper states it, is confirmed. ``errata`` names the registry entries that explain a
+    failure; ``evidence`` maps names to the computed numbers the verdict rests on;
+    ``summary`` says it in a sentence. The verdict follows (:func:`verdict`).
+    """
+
+    id: str
+    where: str
+    statement: str
+    chapter: str
+    holds_as_printed: bool
+    summary: str
+    errata: tuple = ()
+    evidence: dict = field(default_factory=dict)
+
+
+def verdict(claim, severities):
+    """The verdict of a claim, from its computed check and the severities of its errata
+    (``severities``: id -> severity of the registry).
+
+    'holds' when the computation confirms the claim as printed; otherwise 'wrong' when
+    one of its errata is a ``result`` or ``conclusion`` error (or it names none), and
+    'holds with corrections' when all of its errata can be corrected (typo, formula,
+    ambiguity).
+    """
+    if claim.holds_as_printed:
+        return VERDICTS[0]
+    if claim.errata and not any(severities[i] in FATAL for i in claim.errata):
+        return VERDICTS[1]
+    return VERDICTS[2]
+
+
+def claim_maker(printed, chapter):
+    """A function ``make(id, holds_as_printed, summary, errata=(), evidence=None)`` that
+    builds the :class:`Claim` ``id`` of a section: where and what the paper claims come
+    from the paper layer's ``printed`` table (id -> (where, statement)), the chapter is
+    the section's."""
+    def make(id, holds_as_printed, summary, errata=(), evidence=None):
+        where, statement = printed[id]
+        return Claim(id, where, statement, chapter, bool(holds_as_printed), summary,
+                     tuple(errata), dict(evidence or {}))
+    return make

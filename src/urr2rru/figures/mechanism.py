@@ -1,0 +1,89 @@
+"""Figures of §1: the mechanism drawn from the model (Figs. 1, 2 and 4)."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from ..geometry import PAPER_DESIGN
+from ..geometry import Design
+from ..geometry import base_points
+from ..geometry import platform_origin
+from ..geometry import rotation_matrix
+from ..geometry import tool_tip
+from ..position import inverse_kinematics
+from .style import COLORS
+from .style import arrow3d
+from .style import setup_3d
+from .style import use_style
+
+__all__ = ["draw_mechanism", "figure_mechanism"]
+
+
+def draw_mechanism(ax, beta, gamma, z0, design: Design = PAPER_DESIGN, modes="out",
+                   color=None, linestyle="-", label=None, alpha=1.0, show_base=True):
+    """Draw the mechanism at one pose on a 3-D axis (base, platform, branches, tool).
+
+    Z points down in the paper's frame; the axis is inverted so the picture
+    shows the platform hanging below the base. Returns the InverseSolution.
+    """
+    sol = inverse_kinematics(beta, gamma, z0, design, modes=modes)
+    color = color or COLORS["consistent"]
+    B = base_points(design)
+    if show_base:
+        sq = B[[0, 2, 1, 3, 0]]
+        ax.plot(sq[:, 0], sq[:, 1], sq[:, 2], color=COLORS["base"], lw=1.2)
+        ax.scatter(B[:, 0], B[:, 1], B[:, 2], color=COLORS["base"], s=8)
+    A = sol.platform
+    sq = A[[0, 2, 1, 3, 0]]
+    ax.plot(sq[:, 0], sq[:, 1], sq[:, 2], color=color, lw=1.6, ls=linestyle, alpha=alpha,
+            label=label)
+    for i in range(4):
+        pts = np.stack([B[i], sol.elbows[i], A[i]])
+        ax.plot(pts[:, 0], pts[:, 1], pts[:, 2], color=color, lw=1.0, ls=linestyle, alpha=alpha)
+        ax.scatter(*sol.elbows[i], color=color, s=10, alpha=alpha)
+    o = platform_origin(beta, z0)
+    tip = tool_tip(design, beta, gamma, z0)
+    ax.plot([o[0], tip[0]], [o[1], tip[1]], [o[2], tip[2]], color=COLORS["tool"], lw=2.0,
+            ls=linestyle, alpha=alpha)
+    return sol
+
+
+EXAMPLE_POSE = (float(np.radians(10.0)), float(np.radians(-15.0)), 560.0)
+"""The pose the mechanism is drawn at on the landing page (β, γ [rad], z0 [mm])."""
+
+
+def figure_mechanism(beta=EXAMPLE_POSE[0], gamma=EXAMPLE_POSE[1], z0=EXAMPLE_POSE[2],
+                     design: Design = PAPER_DESIGN):
+    """Figs. 1, 2 and 4 redrawn from the model: the mechanism at a pose, the fixed
+    frame O-XYZ (Z down), the moving frame o-uvw, the joints B_i, A_i and the elbows,
+    with each branch's input angle. Returns the Figure."""
+    use_style()
+    fig = plt.figure(figsize=(8.5, 7.0))
+    ax = fig.add_subplot(projection="3d")
+    sol = draw_mechanism(ax, beta, gamma, z0, design, label="links (elbows: actuated joints)")
+    B = base_points(design)
+    for i in range(4):
+        ax.text(*(B[i] * 1.12 + [0, 0, -25]), f"B{i + 1}", color=COLORS["base"], fontsize=9)
+        ax.text(*(sol.platform[i] + [0, 0, 35]), f"A{i + 1}", color=COLORS["consistent"],
+                fontsize=9)
+        theta = np.degrees(sol.theta[i])
+        name = ("θ13", "θ23", "θ32", "θ42")[i]
+        ax.text(*(sol.elbows[i] + [0, 0, -30]), f"{name} = {theta:.1f}°", fontsize=7.5,
+                color="#333333")
+    a = 0.45 * design.e2
+    for k, name in enumerate("XYZ"):
+        arrow3d(ax, (0, 0, 0), a * np.eye(3)[k], "#222222", name)
+    R = rotation_matrix(beta, gamma)
+    o = platform_origin(beta, z0)
+    for k, name in enumerate("uvw"):
+        arrow3d(ax, o, 0.8 * design.e1 * R[:, k], COLORS["platform"], name)
+    ax.text(0, 0, -40, "O", fontsize=9)
+    ax.text(*(o + [0, 0, -40]), "o", fontsize=9, color=COLORS["platform"])
+    setup_3d(ax, design)
+    ax.legend(loc="upper left")
+    ax.set_title("Figs. 1, 2, 4 (redrawn from the model): 2URR-2RRU at β = "
+                 f"{np.degrees(beta):.0f}°, γ = {np.degrees(gamma):.0f}°, z0 = {z0:.0f} mm — "
+                 "urr2rru.figures.mechanism.figure_mechanism", fontsize=9)
+    fig.tight_layout()
+    return fig

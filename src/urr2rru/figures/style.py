@@ -1,0 +1,59 @@
+"""The one style of every figure of the book (matplotlib): rcParams, colours, the 3-D
+frame of the mechanism drawings and the credit line that names the function that drew
+a figure."""
+
+from __future__ import annotations
+
+import matplotlib as mpl
+import numpy as np
+
+__all__ = ["COLORS", "STYLE", "arrow3d", "credited", "setup_3d", "use_style"]
+
+
+STYLE = {
+    "figure.dpi": 110,
+    "savefig.dpi": 110,
+    "font.size": 9,
+    "axes.titlesize": 10,
+    "axes.labelsize": 9,
+    "legend.fontsize": 8,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+}
+"""The rcParams every figure of the book uses."""
+
+
+COLORS = {"consistent": "#1f5fa8", "printed": "#d1495b", "base": "#555555",
+          "platform": "#2a9d8f", "tool": "#e9a03b"}
+
+
+def use_style():
+    """Apply the book's matplotlib style (rcParams) for the current session."""
+    mpl.rcParams.update(STYLE)
+
+
+def credited(title, name):
+    """A title that names the function that drew the figure (``name`` relative to
+    :mod:`urr2rru.figures`, e.g. "position.figure5"), once."""
+    credit = f"urr2rru.figures.{name}"
+    return title if credit in title else f"{title} — {credit}"
+
+
+def setup_3d(ax, design):
+    """Limits, labels and view of a 3-D drawing of the mechanism (Z down)."""
+    r = design.e2 + 0.6 * design.l
+    ax.set_xlim(-r, r)
+    ax.set_ylim(-r, r)
+    ax.set_zlim(2 * design.l + design.H, 0)  # Z down
+    ax.set_xlabel("X [mm]")
+    ax.set_ylabel("Y [mm]")
+    ax.set_zlabel("Z [mm] (down)")
+    ax.view_init(elev=18, azim=-60)
+
+
+def arrow3d(ax, origin, vector, color, label=None, lw=1.6):
+    """An arrow from ``origin`` along ``vector`` on a 3-D axis, labelled at its tip."""
+    ax.quiver(*origin, *vector, color=color, lw=lw, arrow_length_ratio=0.15)
+    if label:
+        tip = np.asarray(origin) + 1.12 * np.asarray(vector)
+        ax.text(*tip, label, color=color, fontsize=9, ha="center", va="center")

@@ -1,0 +1,274 @@
+"""Figures of §6 (workspace): the joint-angle constraint (Fig. 7), the search's flow chart
+(Fig. 8), the tool-tip workspace (Fig. 9) and the comparison of the readings."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.patches import FancyBboxPatch
+from matplotlib.patches import Polygon
+from matplotlib.patches import Wedge
+
+from .. import workspace as W
+from ..geometry import PAPER_DESIGN
+from ..geometry import Design
+from ..geometry import rotation_matrix
+from ..geometry import tool_tip
+from .style import COLORS
+from .style import use_style
+
+__all__ = ["figure7", "figure8", "figure9", "figure_variants", "figure_y_extent"]
+
+
+_VARIANT_COLORS = {"reach": "#9a9a9a", "base": "#1f5fa8", "platform": "#2a9d8f",
+                   "ends": "#d1495b", "middle": "#6a4c93", "ujoint": "#e9a03b"}
+
+
+def _arc(ax, center, a0, a1, radius, **kw):
+    """Arc in the (X, Z) drawing plane between directions a0, a1 (angles from +X, rad)."""
+    t = np.linspace(a0, a1, 40)
+    ax.plot(center[0] + radius * np.cos(t), center[1] + radius * np.sin(t), **kw)
+
+
+FIGURE7_POSE = (float(np.radians(-5.0)), 660.0)
+"""The pose branch 3 is drawn at in Fig. 7 (β [rad], z0 [mm]; γ = 0)."""
+
+
+def figure7(beta=FIGURE7_POSE[0], z0=FIGURE7_POSE[1], design: Design = PAPER_DESIGN):
+    """Fig. 7: the joint-angle constraint of eq 36, drawn from the model on branch 3.
+
+    Branch 3 lies in the XZ plane; at gamma = 0 the platform normal w is in that plane
+    too. At the base joint B3: q = B3 -> E3 (proximal link), n = +Z; at the platform
+    joint A3: q = A3 -> E3 (distal link), n = -w. The shaded wedges are the cones
+    theta_Ti <= theta_Timax; the arcs the angles theta_Ti at this pose.
+    """
+    use_style()
+    pts = W.branch_points(beta, 0.0, z0, design)[2]           # (B, E, A) of branch 3
+    ang = np.degrees(W.joint_angles(beta, 0.0, z0, design, "ends"))
+    w = rotation_matrix(beta, 0.0)[:, 2]
+    B, E, A = (p[[0, 2]] for p in pts)                       # (X, Z)
+    tmax = np.degrees(design.joint_limit)
+    fig, ax = plt.subplots(figsize=(7.2, 6.4))
+    s = 0.45 * design.l
+    for origin, n, q, label, theta in (
+            (B, np.array([0.0, 1.0]), E - B, "base joint B3 (R)", ang[2]),
+            (A, -w[[0, 2]], E - A, "platform joint A3 (U)", ang[6])):
+        n_ang = np.degrees(np.arctan2(n[1], n[0]))
+        ax.add_patch(Wedge(origin, s, n_ang - tmax, n_ang + tmax, color=COLORS["platform"],
+                           alpha=0.15, lw=0))
+        ax.annotate("", origin + s * n, origin, arrowprops=dict(arrowstyle="-|>",
+                    color=COLORS["base"], lw=1.5))
+        ax.text(*(origin + 1.05 * s * n), r"$n_{T}$", color=COLORS["base"], ha="center")
+        qn = q / np.linalg.norm(q)
+        ax.annotate("", origin + 0.8 * s * qn, origin, arrowprops=dict(arrowstyle="-|>",
+                    color=COLORS["printed"], lw=1.5))
+        ax.text(*(origin + 0.85 * s * qn + np.array([12, 0])), r"$q_i$",
+                color=COLORS["printed"])
+        q_ang = np.degrees(np.arctan2(qn[1], qn[0]))
+        _arc(ax, origin, np.radians(min(n_ang, q_ang)), np.radians(max(n_ang, q_ang)),
+             0.3 * s, color="k", lw=1)
+        mid = np.radians((n_ang + q_ang) / 2)
+        ax.text(origin[0] + 0.36 * s * np.cos(mid), origin[1] + 0.36 * s * np.sin(mid),
+                rf"$\theta_T$ = {theta:.1f}°", fontsize=8)
+        ax.text(origin[0] + 0.08 * s, origin[1] - 0.08 * s, label, fontsize=8, ha="left")
+    ax.plot(*np.stack([B, E, A]).T, "-o", color=COLORS["consistent"], lw=2.5, ms=5,
+            label="branch 3 (links B3E3, E3A3)")
+    # platform edge through A3 along u (in the XZ plane), base line through B3
+    u = rotation_matrix(beta, 0.0)[:, 0][[0, 2]]
+    ax.plot(*np.stack([A - 0.15 * design.e1 * u, A + 1.2 * design.e1 * u]).T,
+            color=COLORS["platform"], lw=4, alpha=0.6, label="platform (along u)")
+    ax.plot([B[0] - 60, B[0] + 2 * design.e2], [0, 0], color=COLORS["base"], lw=4, alpha=0.5,
+            label="base")
+    ax.plot([], [], color=COLORS["platform"], alpha=0.3, lw=8,
+            label=rf"cone $\theta_{{Ti}} \leq \theta_{{Ti\max}}$ = {tmax:.0f}°")
+    ax.set_aspect("equal")
+    ax.invert_yaxis()
+    ax.set_xlabel("X [mm]")
+    ax.set_ylabel("Z [mm] (down)")
+    ax.legend(loc="lower right")
+    ax.set_title(f"Fig. 7 (from the model): joint-angle constraint, eq 36, branch 3 at "
+                 f"β = {np.degrees(beta):.0f}°, γ = 0, z0 = {z0:.0f} mm\n"
+                 "urr2rru.figures.workspace.figure7", fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+FIGURE8_STEPS = """
+term: start: design l, e1, e2, H, θ_Timax; reading of eq 36; margin m
+box: pose grid over the box of eq 37 (or a wider box):
+  β, γ ∈ [−θ_Timax, θ_Timax], z0 ∈ [2l cos θ_Timax, √(4l² − (e2 − e1)²)]
+box: take the next slab of poses (whole arrays, no loop per pose)
+box: chords B_iA_i of the four branches (eqs 10, 17, 19)
+decision: 2l sin(m/2) ≤ |B_iA_i| ≤ 2l cos(m/2), all i ?
+  (reach §6 (1); away from T_ii = 0, eq 35)
+box: link angles ψ_p, ψ_d, elbows out (eq 20);
+  joint angles θ_Ti = acos(q_i·n_Ti/|q_i|) (eq 36)
+decision: max θ_Ti ≤ θ_Timax ?
+box: keep the pose; tool tip D = P + R·(0, 0, H) (eq 28)
+box: all slabs done?  then: interference check (link distances,
+  §6 (2)); ranges, tool-tip extents, volume
+term: end: the workspace (Fig. 9)
+"""
+"""The boxes of the flow chart of Fig. 8, top to bottom: ``kind: text``, continuation lines
+indented (kind: term, box or decision)."""
+
+FIGURE8_HEIGHTS = (14.6, 13.0, 11.4, 9.8, 8.1, 6.3, 4.6, 3.0, 1.5, 0.2)
+"""The height of each box of Fig. 8 on the drawing (no unit)."""
+
+
+def _flow_steps(text):
+    """(text, kind) of each box of a flow chart written as in :data:`FIGURE8_STEPS`."""
+    steps = []
+    for line in text.strip("\n").splitlines():
+        if line.startswith("  "):
+            steps[-1][0] += "\n" + line.strip()
+        else:
+            kind, _, body = line.partition(": ")
+            steps.append([body, kind])
+    return [tuple(s) for s in steps]
+
+
+def figure8():
+    """Fig. 8: flow chart of the numerical workspace search (as implemented in search)."""
+    use_style()
+    fig, ax = plt.subplots(figsize=(7.8, 10.0))
+    ax.set_xlim(-0.4, 10.2)
+    ax.set_ylim(-0.2, 15.4)
+    ax.axis("off")
+    x = 4.6
+    steps = [(y, text, kind) for y, (text, kind) in
+             zip(FIGURE8_HEIGHTS, _flow_steps(FIGURE8_STEPS), strict=True)]
+    half_w, half_h, dia_w, dia_h = 3.7, 0.42, 3.5, 0.72
+    for y, text, kind in steps:
+        if kind == "decision":
+            ax.add_patch(Polygon([[x - dia_w, y], [x, y + dia_h], [x + dia_w, y],
+                                  [x, y - dia_h]], closed=True, fc="#fdf1dc",
+                                 ec=COLORS["tool"], lw=1.2))
+        else:
+            style = "round,pad=0.12,rounding_size=0.35" if kind == "term" else "square,pad=0.12"
+            ax.add_patch(FancyBboxPatch((x - half_w, y - half_h), 2 * half_w, 2 * half_h,
+                                        boxstyle=style,
+                                        fc="#e8f0fa" if kind == "box" else "#dff3ef",
+                                        ec=COLORS["consistent"], lw=1.2))
+        ax.text(x, y, text, ha="center", va="center", fontsize=8)
+    arrow = dict(arrowstyle="-|>", color="#333333", lw=1.2, mutation_scale=12)
+    ext = {y: (dia_h if k == "decision" else half_h + 0.12) for y, _, k in steps}
+    ys = [st[0] for st in steps]
+    for y0, y1 in zip(ys[:-1], ys[1:]):
+        ax.annotate("", (x, y1 + ext[y1]), (x, y0 - ext[y0]), arrowprops=arrow)
+    for y in (8.1, 4.6):
+        ax.text(x + 0.12, y - dia_h - 0.3, "yes", fontsize=8)
+        ax.annotate("", (8.9, y), (x + dia_w, y), arrowprops=arrow)
+        ax.text(x + dia_w + 0.25, y + 0.12, "no", fontsize=8)
+    ax.plot([9.3, 9.3], [4.6, 8.1], color="#333333", lw=1.2)
+    ax.text(9.3, 6.35, "discard\npose", ha="center", va="center", fontsize=8,
+            bbox=dict(fc="#fbe3e6", ec=COLORS["printed"]))
+    # loop back: from "all slabs done?" (no) to "take the next slab", on the left
+    left = x - half_w - 0.12
+    ax.plot([left, 0.1, 0.1], [1.5, 1.5, 11.4], color="#333333", lw=1.2)
+    ax.annotate("", (left, 11.4), (0.1, 11.4), arrowprops=arrow)
+    ax.text(0.2, 1.75, "no: next slab", fontsize=8)
+    ax.text(x + 0.12, 1.5 - half_h - 0.45, "yes", fontsize=8)
+    ax.set_title("Fig. 8 (redrawn): flow chart of the workspace search — "
+                 "urr2rru.figures.workspace.figure8", fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def figure9(result, variant="ends", rng=None, max_points=6000):
+    """Fig. 9: the tool-tip workspace in 3-D and its XY, XZ, YZ projections.
+
+    Points of ``variant`` coloured by the joint-angle margin theta_Timax - max theta_Ti
+    [deg] (how far each pose is from the limit); the reach-only set (reach + singularity)
+    in grey behind, to show what the joint-angle limit removes. At most ``max_points`` of
+    each set are drawn (a random subset, ``rng`` for reproducibility).
+    """
+    use_style()
+    rng = np.random.default_rng(0) if rng is None else rng
+    design = result.design
+
+    def points(v):
+        b, g, z = result.poses(v)
+        idx = np.arange(b.size)
+        if b.size > max_points:
+            idx = np.sort(rng.choice(b.size, max_points, replace=False))
+        return b[idx], g[idx], z[idx]
+
+    b, g, z = points(variant)
+    tip = tool_tip(design, b, g, z)
+    ib = np.searchsorted(result.beta, b)
+    ig = np.searchsorted(result.gamma, g)
+    iz = np.searchsorted(result.z0, z)
+    margin = np.degrees(design.joint_limit - result.largest[variant][ib, ig, iz]) \
+        if variant != "reach" else z
+    rb, rg, rz = points("reach")
+    grey = tool_tip(design, rb, rg, rz)
+    fig = plt.figure(figsize=(11.0, 8.8))
+    fig.subplots_adjust(left=0.07, right=0.86, bottom=0.07, top=0.9, wspace=0.32, hspace=0.3)
+    ax = fig.add_subplot(2, 2, 1, projection="3d")
+    sc = ax.scatter(tip[:, 0], tip[:, 1], tip[:, 2], c=margin, s=2, cmap="viridis",
+                    rasterized=True)
+    ax.set_xlabel("X [mm]")
+    ax.set_ylabel("Y [mm]")
+    ax.set_zlabel("Z [mm] (down)", labelpad=6)
+    ax.invert_zaxis()
+    ax.view_init(elev=22, azim=-55)
+    ax.set_title(f"3-D, {W.READING_LABELS[variant]}", fontsize=8.5)
+    for k, (i, j, name) in enumerate(((0, 1, "XY"), (0, 2, "XZ"), (1, 2, "YZ"))):
+        a = fig.add_subplot(2, 2, k + 2)
+        a.scatter(grey[:, i], grey[:, j], s=1, color=_VARIANT_COLORS["reach"], alpha=0.25,
+                  rasterized=True, label="reach + singularity only")
+        a.scatter(tip[:, i], tip[:, j], s=1.5, c=margin, cmap="viridis", rasterized=True,
+                  label=W.READING_LABELS[variant])
+        a.set_xlabel("XYZ"[i] + " [mm]")
+        a.set_ylabel("XYZ"[j] + " [mm]" + (" (down)" if j == 2 else ""))
+        if j == 2:
+            a.invert_yaxis()
+        a.set_title(f"{name} projection", fontsize=8.5)
+        if k == 0:
+            a.legend(loc="upper right", markerscale=6)
+    cb = fig.colorbar(sc, cax=fig.add_axes([0.89, 0.25, 0.015, 0.5]))
+    cb.set_label("θ_Timax − max θ_Ti [°]" if variant != "reach" else "z0 [mm]")
+    fig.suptitle(f"Fig. 9 (recomputed): tool-tip workspace, H = {design.H:g} mm — "
+                 "urr2rru.figures.workspace.figure9", fontsize=10)
+    return fig
+
+
+def figure_variants(result):
+    """The (beta, gamma) footprint of every variant: the z0 span [mm] of the workspace at
+    each (beta, gamma), one panel per variant (accompanies Fig. 9)."""
+    use_style()
+    fig, axes = plt.subplots(2, 3, figsize=(10.5, 7.0), sharex=True, sharey=True)
+    fig.subplots_adjust(hspace=0.35, right=0.8)
+    dz = result.cell[2]
+    ext = np.degrees([result.gamma[0], result.gamma[-1], result.beta[0], result.beta[-1]])
+    span_max = dz * result.z0.size
+    for a, v in zip(axes.ravel(), W.VARIANTS):
+        span = result.mask(v).sum(-1) * dz
+        im = a.imshow(np.where(span > 0, span, np.nan), origin="lower", extent=ext,
+                      aspect="auto", vmin=0, vmax=span_max, cmap="viridis")
+        a.set_title(f"{v}:\n{W.READING_LABELS[v]}", fontsize=8)
+        a.set_xlabel("γ [°]")
+        a.set_ylabel("β [°]")
+    cb = fig.colorbar(im, cax=fig.add_axes([0.83, 0.2, 0.015, 0.6]))
+    cb.set_label("z0 span of the workspace [mm]")
+    fig.suptitle("Workspace footprint in (β, γ) per reading of eq 36 — "
+                 "urr2rru.figures.workspace.figure_variants", fontsize=10)
+    return fig
+
+
+def figure_y_extent(H_values, y_extent, predicted):
+    """Y extent of the tool-tip workspace against the tool length H (§6's claim)."""
+    use_style()
+    fig, ax = plt.subplots(figsize=(6.2, 3.8))
+    ax.plot(H_values, predicted, "-", color=COLORS["consistent"],
+            label="H (sin γ_max − sin γ_min), eq 28")
+    ax.plot(H_values, y_extent, "o", color=COLORS["printed"], ms=4,
+            label="searched workspace (cones at both ends)")
+    ax.set_xlabel("tool length H [mm]")
+    ax.set_ylabel("Y extent of the tool tip [mm]")
+    ax.legend()
+    ax.set_title("Y extent against tool length (§6, Fig. 9 claim) — "
+                 "urr2rru.figures.workspace.figure_y_extent", fontsize=9)
+    fig.tight_layout()
+    return fig

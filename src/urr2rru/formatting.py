@@ -1,0 +1,44 @@
+"""Numbers as text, for the book, the errata evidence and the command line: one home for
+how a computed value is shown (so that round-off never changes a printed digit)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["degrees_list", "format_small", "millimetres_list", "pose_text", "rounded", "signed"]
+
+
+def rounded(values, digits=3):
+    """Round for display so that round-off cannot flip a printed digit or a sign:
+    entries below 10^-digits / 2 become +0.0 (no -0.0)."""
+    a = np.round(np.asarray(values, float), digits)
+    return np.where(np.abs(a) < 0.5 * 10.0 ** -digits, 0.0, a)
+
+
+def format_small(value, tol=1e-9):
+    """'< tol' for round-off-sized values (so that printed text does not depend on the
+    last bits of floating point), else 3 significant digits."""
+    value = float(value)
+    return f"< {tol:.0e}" if abs(value) < tol else f"{value:.3g}"
+
+
+def signed(value, digits=0):
+    """A number with a typographic minus (U+2212) when negative: '−15', '10'."""
+    text = f"{float(value):.{digits}f}"
+    return "\u2212" + text[1:] if text.startswith("-") and float(text) != 0 else text.lstrip("-")
+
+
+def pose_text(beta, gamma, z0, digits=0):
+    """A pose (β, γ [rad], z0 [mm]) as 'β = 10°, γ = −15°, z0 = 560 mm'."""
+    return (f"β = {signed(np.degrees(beta), digits)}°, γ = {signed(np.degrees(gamma), digits)}°, "
+            f"z0 = {signed(z0, digits)} mm")
+
+
+def degrees_list(radians_or_degrees, digits=2):
+    """Angles already in degrees as '12.40°, 30.99°' (one or many)."""
+    return ", ".join(f"{v:.{digits}f}°" for v in np.atleast_1d(radians_or_degrees))
+
+
+def millimetres_list(values, digits=2, unit=" mm"):
+    """Lengths as '603.02 mm, 684.28 mm' (one or many)."""
+    return ", ".join(f"{v:.{digits}f}{unit}" for v in np.atleast_1d(values))

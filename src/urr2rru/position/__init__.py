@@ -1,0 +1,22 @@
+"""Position analysis (paper §3): the inverse kinematics (§3.1, :mod:`.inverse`), its fast
+batch kernel (:mod:`.kernel`), the forward kinematics (§3.2, :mod:`.forward`) and the
+numerical examples of §3.3, Tables 1–2 recomputed (:mod:`.examples`)."""
+
+from ..geometry import BRANCH_INPUT_NAMES
+from ..geometry import DEFAULT_MODES
+from ..geometry import MODES
+from .forward import ForwardSolution
+from .forward import branch_equation_coefficients
+from .forward import forward_kinematics
+from .forward import pair_resultant_polynomial
+from .inverse import InverseSolution
+from .inverse import inverse_kinematics
+from .inverse import loop_closure_residual
+from .kernel import BACKENDS
+from .kernel import input_angles
+from .kernel import kernel_backend
+
+__all__ = ["BACKENDS", "BRANCH_INPUT_NAMES", "DEFAULT_MODES", "MODES", "ForwardSolution",
+           "InverseSolution", "branch_equation_coefficients", "forward_kinematics", "input_angles",
+           "inverse_kinematics", "kernel_backend", "loop_closure_residual",
+           "pair_resultant_polynomial"]

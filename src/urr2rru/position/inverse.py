@@ -1,0 +1,174 @@
+"""Inverse position kinematics (paper §3.1, eqs 16–20).
+
+Every branch is a planar two-link chain of equal links l in its branch plane
+(eq 16). In that plane the chord from the base joint B_i to the platform joint
+A_i has a horizontal component h_i (towards the mechanism's centre) and a
+vertical one v_i (downwards), see :func:`urr2rru.geometry.branch_chords`. With
+psi_i the absolute angle of the distal link measured from the inward horizontal
+towards Z, eliminating the proximal link gives the scalar loop equation of the
+branch (eqs 21–24)
+
+    h_i^2 + v_i^2 - 2 l (h_i cos psi_i + v_i sin psi_i) = 0.
+
+The paper's input angles are psi measured from its own branch axes (eq 16):
+theta13 = psi_1, theta23 = pi - psi_2 (measured from +Y, branch 2 points to -Y),
+theta32 = psi_3 and theta42 = psi_4 (measured from -X, the reading under which
+eqs 20 and 24 hold, see erratum ``a4-definition``).
+
+Assembly modes. Each branch closes in two ways: the elbow (the actuated middle
+joint) lies on the outer side of the chord B_iA_i, away from the central axis
+(``"out"``), or on the inner side (``"in"``). The mode that reproduces the
+paper's Table 1 is ``"out"`` for all four branches; in the signs of eq 20 it is
+the printed '-' root for theta13, theta32, theta42 but the '+' root for theta23.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import InvalidOptionError
+from ..errors import UnreachablePoseError
+from ..geometry import DEFAULT_MODES
+from ..geometry import PAPER_DESIGN
+from ..geometry import STRETCH_TOLERANCE
+from ..geometry import Design
+from ..geometry import base_points
+from ..geometry import branch_angles_from_inputs
+from ..geometry import branch_chords
+from ..geometry import branch_links
+from ..geometry import branch_plane_axes
+from ..geometry import check_modes
+from ..geometry import check_pose
+from ..geometry import inputs_from_branch_angles
+from ..geometry import mode_signs
+from ..geometry import wrap_angle
+
+__all__ = ["InverseSolution", "inverse_kinematics", "loop_closure_residual", "unreachable_error"]
+
+
+@dataclass(frozen=True)
+class InverseSolution:
+    """Joint angles and points of the four branches at a batch of poses.
+
+    Attributes
+    ----------
+    theta : (..., 4) actuated input angles [rad] in the paper's convention,
+        [theta13, theta23, theta32, theta42] (eq 20): the absolute angle of each
+        branch's distal link (eq 16).
+    proximal : (..., 4) absolute angles of the proximal links [rad],
+        [theta12, theta22, theta31, theta41] in the conventions of eq 16
+        (theta41 measured from +X, as printed in eq 16).
+    base_u : (..., 2) rotation of the branch planes of the URR branches about Y,
+        [theta11, theta21] = [-beta, -beta] in the convention of eqs 11–12.
+    joint : (..., 4) relative angle of each actuated middle joint [rad]: distal
+        link angle minus proximal link angle, in the branch plane.
+    elbows : (..., 4, 3) middle-joint (elbow) points in the fixed frame [mm].
+    platform : (..., 4, 3) platform joint points A_i in the fixed frame [mm].
+    modes : the assembly mode of each branch.
+    """
+
+    theta: np.ndarray
+    proximal: np.ndarray
+    base_u: np.ndarray
+    joint: np.ndarray
+    elbows: np.ndarray
+    platform: np.ndarray
+    modes: tuple
+
+
+def unreachable_error(design: Design, chords):
+    """The :class:`UnreachablePoseError` for the first branch that cannot span its chord
+    (``chords`` (..., 4, 2) of :func:`urr2rru.geometry.branch_chords`), or None.
+
+    A chord longer than 2l (1 + :data:`urr2rru.geometry.STRETCH_TOLERANCE`) cannot be
+    spanned by the two links; a chord of length 0 (A_i on B_i) leaves the branch angle
+    undefined. The message names the branch, the length against 2l and, for a batch,
+    how many poses and the first index.
+    """
+    r = np.hypot(chords[..., 0], chords[..., 1])
+    bad = ~(r <= 2 * design.l * (1 + STRETCH_TOLERANCE)) | (r == 0)
+    if not bad.any():
+        return None
+    for i in range(4):
+        bad_i = bad[..., i]
+        if bad_i.any():
+            first = tuple(int(k) for k in np.argwhere(bad_i)[0]) if bad_i.ndim else ()
+            dist = float(r[..., i][bad_i].flat[0])
+            why = (f"A{i + 1} coincides with B{i + 1}, the branch angle is undefined"
+                   if dist == 0 else
+                   f"|B{i + 1}A{i + 1}| = {dist:.3f} mm > 2l = {2 * design.l:g} mm, the two "
+                   "links cannot span it")
+            count = (f" ({int(bad_i.sum())} of {bad_i.size} poses, first at index {first})"
+                     if bad_i.ndim else "")
+            return UnreachablePoseError(f"branch {i + 1} cannot reach the pose: {why}{count}",
+                                        branch=i + 1, index=first)
+    return None  # pragma: no cover
+
+
+def inverse_kinematics(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES,
+                       on_unreachable="raise"):
+    """Inverse position kinematics (eqs 19–20), vectorized over poses.
+
+    Parameters
+    ----------
+    beta, gamma : array_like
+        Platform rotations about Y and about u [rad] (eq 8); broadcast together.
+    z0 : array_like
+        Height of the platform origin below the base [mm], > 0.
+    design : Design
+        Dimensions (default: the paper's).
+    modes : str or sequence of 4 str
+        Assembly mode of each branch, ``"out"`` (default, reproduces Table 1)
+        or ``"in"``.
+    on_unreachable : {"raise", "nan"}
+        ``"raise"`` (default) raises :class:`UnreachablePoseError` naming the
+        first branch that cannot reach; ``"nan"`` marks those entries with NaN
+        (explicit opt-in for batch searches such as the workspace).
+
+    Returns
+    -------
+    InverseSolution
+    """
+    modes = check_modes(modes)
+    if on_unreachable not in ("raise", "nan"):
+        raise InvalidOptionError(f"on_unreachable must be 'raise' or 'nan', got {on_unreachable!r}")
+    beta, gamma, z0 = check_pose(beta, gamma, z0)
+    chords = branch_chords(design, beta, gamma, z0)
+    error = unreachable_error(design, chords)
+    if error is not None and on_unreachable == "raise":
+        raise error
+    h, v = chords[..., 0], chords[..., 1]
+    with np.errstate(invalid="ignore"):  # NaN where unreachable (on_unreachable="nan")
+        p_h, p_v, d_h, d_v = branch_links(design, h, v, mode_signs(modes))
+    psi_d = np.arctan2(d_v, d_h)
+    psi_p = np.arctan2(p_v, p_h)
+    theta = inputs_from_branch_angles(psi_d)
+    flip_p = np.array([False, True, False, True])  # theta22 from +Y, theta41 from +X (eq 16)
+    proximal = wrap_angle(np.where(flip_p, np.pi - psi_p, psi_p))
+    inward, down = branch_plane_axes(beta)
+    B = base_points(design)
+    elbows = B + p_h[..., None] * inward + p_v[..., None] * down
+    platform = B + h[..., None] * inward + v[..., None] * down
+    base_u = np.stack([-beta, -beta], -1)
+    return InverseSolution(theta=theta, proximal=proximal, base_u=base_u,
+                           joint=wrap_angle(psi_d - psi_p), elbows=elbows, platform=platform,
+                           modes=modes)
+
+
+def loop_closure_residual(theta, beta, gamma, z0, design: Design = PAPER_DESIGN):
+    """Back-substitution check of a pose against input angles, in millimetres.
+
+    For each branch, go back from the platform joint A_i along the distal link
+    at the given input angle to the elbow, and return |elbow - B_i| - l: zero
+    exactly when the inputs close the loop at this pose (in some mode). Uses
+    only the geometry (eqs 10, 16, 17), not the inverse-kinematics formulas.
+    Shape (..., 4).
+    """
+    chords = branch_chords(design, beta, gamma, z0)
+    psi = branch_angles_from_inputs(theta)
+    l = design.l
+    eh = chords[..., 0] - l * np.cos(psi)
+    ev = chords[..., 1] - l * np.sin(psi)
+    return np.hypot(eh, ev) - l

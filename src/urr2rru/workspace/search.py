@@ -1,0 +1,230 @@
+"""The workspace search of paper §6 (Fig. 8) on a grid of poses, and its result.
+
+Every condition is that of :mod:`.conditions`, evaluated on whole slabs of the grid in
+one pass (no loop per pose).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from dataclasses import field
+
+import numpy as np
+
+from ..errors import InvalidOptionError
+from ..geometry import PAPER_DESIGN
+from ..geometry import Design
+from ..geometry import branch_links
+from ..geometry import check_pose
+from ..geometry import chord_components
+from ..geometry import tool_tip
+from .conditions import READING_LABELS
+from .conditions import READINGS
+from .conditions import SINGULARITY_MARGIN
+from .conditions import check_margin
+from .conditions import tool_tip_jacobian_determinant
+
+__all__ = ["WorkspaceResult", "search"]
+
+
+@dataclass
+class WorkspaceResult:
+    """The workspace on a grid of poses.
+
+    Attributes
+    ----------
+    beta, gamma, z0 : 1-D grid axes [rad, rad, mm].
+    regular : bool (nb, ng, nz): reachable and away from the inverse singularity.
+    largest : dict reading -> float32 (nb, ng, nz), the largest joint angle under
+        that reading [rad], NaN where not ``regular``.
+    design, margin : what was searched.
+    """
+
+    beta: np.ndarray
+    gamma: np.ndarray
+    z0: np.ndarray
+    regular: np.ndarray
+    largest: dict
+    design: Design = PAPER_DESIGN
+    margin: float = SINGULARITY_MARGIN
+    readings: tuple = field(default=READINGS)
+
+    @property
+    def cell(self):
+        """Grid spacing (dbeta, dgamma, dz0) [rad, rad, mm] (0 on a one-point axis)."""
+        return tuple(float(a[1] - a[0]) if a.size > 1 else 0.0
+                     for a in (self.beta, self.gamma, self.z0))
+
+    def _weights(self):
+        """Trapezoid weights of the three axes (half a cell at each end of an axis)."""
+        out = []
+        for a in (self.beta, self.gamma, self.z0):
+            w = np.gradient(a) if a.size > 1 else np.zeros(1)
+            if a.size > 1:
+                w[0], w[-1] = (a[1] - a[0]) / 2, (a[-1] - a[-2]) / 2
+            out.append(w)
+        return out
+
+    def mask(self, variant="ends", limit=None):
+        """Boolean (nb, ng, nz) of the poses in a variant's workspace.
+
+        ``variant`` is "reach" or a reading; ``limit`` the joint-angle limit [rad]
+        (default: the design's theta_Timax).
+        """
+        if variant == "reach":
+            return self.regular
+        if variant not in self.largest:
+            raise InvalidOptionError(f"variant must be one of {('reach',) + tuple(self.largest)}, "
+                             f"got {variant!r}")
+        limit = self.design.joint_limit if limit is None else limit
+        with np.errstate(invalid="ignore"):
+            return self.largest[variant] <= np.float32(limit)
+
+    def poses(self, variant="ends", limit=None):
+        """The workspace poses as three 1-D arrays (beta, gamma, z0)."""
+        ib, ig, iz = np.nonzero(self.mask(variant, limit))
+        return self.beta[ib], self.gamma[ig], self.z0[iz]
+
+    def pose_volume(self, variant="ends", limit=None):
+        """Pose-space volume [rad^2 mm]: the poses counted with trapezoid cell weights."""
+        wb, wg, wz = self._weights()
+        m = self.mask(variant, limit)
+        return float(np.einsum("ijk,i,j,k->", m.astype(float), wb, wg, wz))
+
+    def tool_tip_volume(self, variant="ends", limit=None):
+        """Volume of the tool-tip point set [mm^3]: sum of |det dD/dpose| x cell weight.
+
+        Exact in the limit of a fine grid when the map pose -> tool tip is one to
+        one on the workspace (its determinant never vanishes for H > 0, |gamma| < 90°).
+        """
+        wb, wg, wz = self._weights()
+        ib, ig, iz = np.nonzero(self.mask(variant, limit))
+        if ib.size == 0:
+            return 0.0
+        det = tool_tip_jacobian_determinant(self.beta[ib], self.gamma[ig], self.z0[iz],
+                                            self.design)
+        return float(np.sum(np.abs(det) * wb[ib] * wg[ig] * wz[iz]))
+
+    def touches_box(self, variant="ends", limit=None):
+        """Which faces of the searched box the workspace touches (cut off by the box)."""
+        m = self.mask(variant, limit)
+        faces = {}
+        for k, name in enumerate(("beta", "gamma", "z0")):
+            first = np.take(m, 0, axis=k)
+            last = np.take(m, -1, axis=k)
+            faces[f"{name}_low"] = bool(first.any())
+            faces[f"{name}_high"] = bool(last.any())
+        return faces
+
+    def summary(self, variant="ends", limit=None):
+        """JSON-ready summary: points, ranges (degrees, mm), tool-tip extents, volumes."""
+        b, g, z = self.poses(variant, limit)
+        out = {"points": int(b.size), "reading": READING_LABELS.get(variant, variant)}
+        if b.size == 0:
+            out.update(beta_deg=None, gamma_deg=None, z0_mm=None,
+                       tool_tip_mm={"x": None, "y": None, "z": None},
+                       pose_volume_deg2_mm=0.0, tool_tip_volume_mm3=0.0)
+            return out
+        tip = tool_tip(self.design, b, g, z)
+
+        def rng(v):
+            return [float(np.min(v)), float(np.max(v))]
+
+        out.update(
+            beta_deg=rng(np.degrees(b)), gamma_deg=rng(np.degrees(g)), z0_mm=rng(z),
+            tool_tip_mm={"x": rng(tip[:, 0]), "y": rng(tip[:, 1]), "z": rng(tip[:, 2])},
+            pose_volume_deg2_mm=self.pose_volume(variant, limit) * np.degrees(1.0) ** 2,
+            tool_tip_volume_mm3=self.tool_tip_volume(variant, limit),
+            touches_box=self.touches_box(variant, limit))
+        return out
+
+
+def _search_block(cb, sb, cg, sg, z, design, lo, hi, readings):
+    """Kernel of :func:`search` on one slab: ok mask and, per reading, the smallest cosine.
+
+    No trigonometric function per pose: the link angles' sines and cosines are the
+    links of :func:`urr2rru.geometry.branch_links` over l (sin psi_p = p_v / l,
+    sin psi_d = d_v / l, cos psi_d = d_h / l). Every joint angle of every reading is an
+    arccos of such a product (see :func:`_joint_angles_from_plane`), so the largest is
+    arccos of the smallest cosine (for "middle", 2 arccos of the smallest r / 2l).
+    """
+    inv_l = 1.0 / design.l
+    ok = None
+    sp, sd, cd, cmax = [], [], [], None
+    for h, v in chord_components(design, cb, sb, cg, sg, z):
+        r = np.sqrt(h * h + v * v)
+        good = (r <= hi) & (r >= lo) & (r > 0)
+        ok = good if ok is None else ok & good
+        p_h, p_v, d_h, d_v = branch_links(design, h, v, 1.0)  # elbow out
+        sp.append(p_v * inv_l)       # sin psi_p
+        sd.append(d_v * inv_l)       # sin psi_d
+        cd.append(d_h * inv_l)       # cos psi_d
+        c = r * (0.5 * inv_l)        # r / 2l = cos(bend / 2)
+        cmax = c if cmax is None else np.minimum(cmax, c)
+    out = {}
+    need = set(readings)
+    base = plat = None
+    if need & {"base", "ends"}:
+        base = np.minimum(np.minimum(sp[0], sp[1]) * cb, np.minimum(sp[2], sp[3]))
+    s3 = sd[2] * cb + cd[2] * sb  # sin(psi_d3 + beta)
+    s4 = sd[3] * cb - cd[3] * sb  # sin(psi_d4 - beta)
+    if need & {"platform", "ends"}:
+        plat = np.minimum(np.minimum(sd[0] * cg - cd[0] * sg, sd[1] * cg + cd[1] * sg),
+                          cg * np.minimum(s3, s4))
+    for reading in readings:
+        if reading == "base":
+            out[reading] = base
+        elif reading == "platform":
+            out[reading] = plat
+        elif reading == "ends":
+            out[reading] = np.minimum(base, plat)
+        elif reading == "middle":
+            out[reading] = cmax
+        elif reading == "ujoint":
+            out[reading] = np.minimum(np.minimum(np.minimum(cb, cg), np.minimum(sp[0], sp[1])),
+                                      np.minimum(s3, s4))
+    return np.broadcast_to(ok, np.broadcast_shapes(ok.shape, cb.shape)), out
+
+
+def search(beta_axis, gamma_axis, z0_axis, design: Design = PAPER_DESIGN,
+           margin=SINGULARITY_MARGIN, readings=READINGS, chunk=1 << 16):
+    """Search the grid beta_axis x gamma_axis x z0_axis (Fig. 8), vectorized.
+
+    Evaluates the reach and singularity conditions and the largest joint angle of
+    every reading on whole slabs of about ``chunk`` poses at a time (one numpy
+    pass per slab, no loop per pose; peak memory grows with ``chunk``, not with the
+    grid). Returns a :class:`WorkspaceResult`.
+    """
+    check_margin(margin)
+    for r in readings:
+        if r not in READINGS:
+            raise InvalidOptionError(f"reading must be one of {READINGS}, got {r!r}")
+    axes = [np.asarray(a, float).ravel() for a in (beta_axis, gamma_axis, z0_axis)]
+    if any(a.size == 0 for a in axes):
+        raise InvalidOptionError("grid: every axis needs at least one value")
+    b_ax, g_ax, z_ax = axes
+    check_pose(b_ax, 0.0, 1.0)
+    check_pose(0.0, g_ax, 1.0)
+    check_pose(0.0, 0.0, z_ax)
+    nb, ng, nz = b_ax.size, g_ax.size, z_ax.size
+    regular = np.zeros((nb, ng, nz), bool)
+    largest = {r: np.full((nb, ng, nz), np.nan, np.float32) for r in readings}
+    per = max(1, int(chunk) // (ng * nz))
+    two_l = 2 * design.l
+    lo = 0.0 if margin == 0 else two_l * np.sin(margin / 2)
+    hi = two_l if margin == 0 else two_l * np.cos(margin / 2)
+    cg, sg = np.cos(g_ax)[:, None], np.sin(g_ax)[:, None]
+    z = z_ax[None, :]
+    for s in range(0, nb, per):
+        b = b_ax[s:s + per, None, None]
+        with np.errstate(divide="ignore", invalid="ignore"):  # unreachable: NaN, masked
+            ok, mins = _search_block(np.cos(b), np.sin(b), cg, sg, z, design, lo, hi,
+                                     readings)
+        regular[s:s + per] = ok
+        for reading, m in mins.items():
+            ang = np.arccos(np.clip(m, -1.0, 1.0))
+            if reading == "middle":
+                ang *= 2
+            largest[reading][s:s + per] = np.where(ok, ang, np.nan)
+    return WorkspaceResult(b_ax, g_ax, z_ax, regular, largest, design, float(margin),
+                           tuple(readings))
