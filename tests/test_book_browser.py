@@ -64,6 +64,7 @@ def server():
     thread.start()
     yield f"http://127.0.0.1:{httpd.server_address[1]}"
     httpd.shutdown()
+    httpd.server_close()
 
 
 def _pages():
@@ -116,7 +117,7 @@ def _assert_renders(path, what):
 FIGURE_PAGES = {"book/intro.html": 1, "notebooks/mobility.html": 1, "notebooks/position.html": 1,
                 "notebooks/singularity.html": 3, "notebooks/velocity.html": 1,
                 "notebooks/workspace.html": 5, "notebooks/transmission.html": 1}
-"""Pages that draw figures and how many at least (each drawn by urr2rru.plotting)."""
+"""Pages that draw figures and how many at least (each drawn by urr2rru.figures)."""
 
 
 @pytest.mark.parametrize("page", _pages())

@@ -209,9 +209,9 @@ def test_errata_links_land_on_their_entries() -> None:
     """Each entry of the errata page links to #erratum-<id> in the chapter that shows
     it; the chapter's HTML must hold an element with that id (the anchor of the
     entry's display in the chapter), so the link lands on the entry, not the top."""
-    from urr2rru.errata import anchor
-    from urr2rru.errata import chapter_of
     from urr2rru.errata import registry
+    from urr2rru.errata.render import anchor
+    from urr2rru.errata.render import chapter_of
     page = (HTML / "notebooks" / "errata.html").read_text()
     links = set(re.findall(r'href="([a-z_]+\.html)#(erratum-[A-Za-z0-9-]+)"', page))
     expected = {(f"{chapter_of(e)[1]}.html", anchor(e)) for e in registry()}
