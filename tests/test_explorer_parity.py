@@ -199,8 +199,15 @@ def test_edge_of_reach(compared):
 
 
 def _max_angle_error(rows, key):
-    diffs = [np.abs(np.angle(np.exp(1j * (_array(j[key]) - p[key])))) for _, p, j in rows]
-    return float(np.max(diffs))
+    """Largest |JS - package| [rad]; both wrap to (-pi, pi], so the raw difference, except
+    within 1e-9 of the cut at +-pi, where round-off may put the two on either side."""
+    worst = 0.0
+    for _, p, j in rows:
+        diff = _array(j[key]) - p[key]
+        at_cut = np.abs(p[key]) > np.pi - 1e-9
+        diff = np.where(at_cut, np.angle(np.exp(1j * diff)), diff)
+        worst = max(worst, float(np.max(np.abs(diff))))
+    return worst
 
 
 @pytest.mark.parametrize("key", ["theta", "proximal", "joint"])
