@@ -1,0 +1,511 @@
+"""The explorer page (book/explorer.md) in headless Chromium, served from 127.0.0.1.
+
+Chromium is driven through its DevTools protocol (a websocket, websocket-client),
+with every host but 127.0.0.1 made unresolvable (--host-resolver-rules): the page
+must work with the network off. Checked:
+
+- it loads with no console error or uncaught exception, no failed local request
+  and no request leaving the machine; plotly.js is fetched once, from _static/;
+- the numbers it shows (read back from the DOM) are the package's at the pose and
+  design read back from its controls, to the digits shown; at the opening pose
+  the input angles are Table 1's first row as printed;
+- dragging a slider (mouse events), typing a design value and switching a
+  branch's mode change the drawing (plotly's trace data and the pixels) and the
+  numbers, which stay the package's;
+- an unreachable pose shows the package's message naming the branch, greys the
+  view at the last reachable pose and strikes its numbers out;
+- the copied command line, run through the CLI, gives the numbers on the page;
+- the two columns stack at 420 px without horizontal scrolling;
+- the update time (performance.now() in the page): the computation and the DOM,
+  and the whole update with plotly's redraw (written to book/_build/screenshots/).
+
+Skipped when the book (with its explorer page) is not built or Chromium is missing,
+unless URR2RRU_REQUIRE_BROWSER=1, which turns a skip into a failure.
+"""
+
+from __future__ import annotations
+
+import base64
+import http.server
+import io
+import json
+import os
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from functools import partial
+from pathlib import Path
+from urllib.parse import urlsplit
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+HTML = ROOT / "book" / "_build" / "html"
+PAGE = "book/explorer.html"
+SHOTS = ROOT / "book" / "_build" / "screenshots"
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+REQUIRE = os.environ.get("URR2RRU_REQUIRE_BROWSER") == "1"
+
+if not (HTML / PAGE).is_file() or CHROMIUM is None:
+    why = f"{PAGE} not built" if not (HTML / PAGE).is_file() else "chromium not installed"
+    if REQUIRE:
+        pytest.fail(f"browser test required but {why}", pytrace=False)
+    pytest.skip(why, allow_module_level=True)
+
+import websocket  # noqa: E402  (websocket-client, in the lock)
+
+from urr2rru.errors import UnreachablePoseError  # noqa: E402
+from urr2rru.geometry import Design, branch_chords, tool_tip  # noqa: E402
+from urr2rru.position import inverse_kinematics  # noqa: E402
+from urr2rru.printed import TABLE1_PRINTED  # noqa: E402
+from urr2rru.singularity import stretched_height  # noqa: E402
+from urr2rru.transmission import local_transmission_index  # noqa: E402
+
+# As tests/test_book_browser.py (Chromium's autofill service, which sends the form
+# signatures of any page with input fields to Google, off), plus: the remote-debugging
+# websocket, software WebGL opted into (there is no GPU; the fallback is otherwise
+# deprecated with a warning), and no name resolution except 127.0.0.1 (the network is
+# off for the page).
+FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+         "--disable-component-update", "--disable-sync", "--no-first-run",
+         "--disable-default-apps", "--disable-extensions", "--hide-scrollbars",
+         "--disable-features=AutofillServerCommunication",
+         "--enable-unsafe-swiftshader", "--remote-debugging-port=0",
+         "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1"]
+# Console messages that are not the page's: the browser's own favicon request, and
+# pydata-sphinx-theme's notice on a first visit (no stored light/dark mode yet).
+FOREIGN_CONSOLE = (re.compile(r"favicon\.ico"), re.compile(r"^Got invalid theme mode: \."))
+
+
+class _Handler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+
+
+class DevTools:
+    """A minimal DevTools-protocol client: one page target, events kept in a list."""
+
+    def __init__(self, extra_flags=(), url_timeout=30):
+        self.profile = tempfile.TemporaryDirectory()
+        self.proc = subprocess.Popen(
+            [CHROMIUM, *FLAGS, *extra_flags, f"--user-data-dir={self.profile.name}",
+             "about:blank"],
+            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+            text=True)
+        self.stderr, found = [], threading.Event()
+
+        def drain():
+            for line in self.proc.stderr:
+                self.stderr.append(line)
+                if "DevTools listening on" in line:
+                    found.set()
+        threading.Thread(target=drain, daemon=True).start()
+        if not found.wait(url_timeout):
+            self.close()
+            raise RuntimeError("chromium did not start: " + "".join(self.stderr)[-2000:])
+        ws_url = re.search(r"ws://\S+", "".join(self.stderr)).group(0)
+        self.ws = websocket.create_connection(ws_url, timeout=60, suppress_origin=True)
+        self.next_id, self.events = 0, []
+        target = self.send("Target.createTarget", url="about:blank")["targetId"]
+        self.session = self.send("Target.attachToTarget", targetId=target,
+                                 flatten=True)["sessionId"]
+
+    def send(self, method, session=None, **params):
+        self.next_id += 1
+        message = {"id": self.next_id, "method": method, "params": params}
+        if session:
+            message["sessionId"] = session
+        self.ws.send(json.dumps(message))
+        while True:
+            reply = json.loads(self.ws.recv())
+            if reply.get("id") == self.next_id:
+                if "error" in reply:
+                    raise RuntimeError(f"{method}: {reply['error']}")
+                return reply["result"]
+            if "method" in reply:
+                self.events.append(reply)
+
+    def page(self, method, **params):
+        return self.send(method, self.session, **params)
+
+    def js(self, expression):
+        """Evaluate in the page (promises awaited), return the JSON-able value."""
+        result = self.page("Runtime.evaluate", expression=expression, awaitPromise=True,
+                           returnByValue=True)
+        if "exceptionDetails" in result:
+            raise RuntimeError(f"{expression[:80]}: {result['exceptionDetails']}")
+        return result["result"].get("value")
+
+    def wait(self, expression, timeout=30.0):
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            if self.js(expression):
+                return
+            time.sleep(0.05)
+        raise AssertionError(f"timed out waiting for {expression}")
+
+    def screenshot(self, selector=None):
+        clip = {}
+        if selector:
+            r = self.js(f"(() => {{ const r = document.querySelector('{selector}')"
+                        ".getBoundingClientRect(); return {x: r.x + scrollX, y: r.y + scrollY,"
+                        " width: r.width, height: r.height}; })()")
+            clip = {"clip": {**r, "scale": 1}}
+        data = self.page("Page.captureScreenshot", format="png", captureBeyondViewport=True,
+                         **clip)["data"]
+        return base64.b64decode(data)
+
+    def close(self):
+        try:
+            self.send("Browser.close")
+        except Exception:  # noqa: BLE001 (already gone)
+            pass
+        try:
+            self.proc.wait(10)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait()
+        self.profile.cleanup()
+
+
+@pytest.fixture(scope="module")
+def server():
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0),
+                                            partial(_Handler, directory=str(HTML)))
+    threading.Thread(target=httpd.serve_forever, daemon=True).start()
+    yield f"http://127.0.0.1:{httpd.server_address[1]}"
+    httpd.shutdown()
+
+
+def open_explorer(server, extra_flags=()):
+    b = DevTools(extra_flags)
+    for domain in ("Runtime", "Log", "Network", "Page"):
+        b.page(f"{domain}.enable")
+    b.page("Emulation.setDeviceMetricsOverride", width=1280, height=1000, deviceScaleFactor=1,
+           mobile=False)
+    b.page("Page.navigate", url=f"{server}/{PAGE}")
+    b.wait("document.getElementById('urr-explorer')?.dataset.view === 'ready'", 60)
+    b.wait("document.readyState === 'complete'")
+    return b
+
+
+@pytest.fixture(scope="module")
+def browser(server):
+    b = open_explorer(server)
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    (SHOTS / "explorer_wide.png").write_bytes(b.screenshot())
+    yield b
+    b.close()
+
+
+# ---------------------------------------------------------------------------
+# Reading the page back, and the package's answer at the page's state
+# ---------------------------------------------------------------------------
+
+def state(b):
+    """Pose [deg, mm], design [mm] and modes as the page's controls hold them."""
+    return b.js("""(() => { const v = (k) => Number(document.getElementById(`urr-${k}-value`).value);
+      return {beta: v('beta'), gamma: v('gamma'), z0: v('z0'), l: v('l'), e1: v('e1'),
+              e2: v('e2'), H: v('H'),
+              modes: [1, 2, 3, 4].map((k) => document.getElementById(`urr-mode-${k}`).value)};
+    })()""")
+
+
+def shown(b):
+    """Every number cell of the page (data-q -> text) and the explorer's data attributes."""
+    return b.js("""(() => { const root = document.getElementById('urr-explorer');
+      const q = {}; root.querySelectorAll('[data-q]').forEach((e) => { q[e.dataset.q] = e.textContent; });
+      return {q, data: {...root.dataset}, status: document.getElementById('urr-status').textContent,
+              command: document.getElementById('urr-command').textContent,
+              stale: root.classList.contains('urr-is-stale')}; })()""")
+
+
+def drawing(b):
+    """The plotly traces' coordinates and line colour scales, as drawn."""
+    return b.js("""(() => document.getElementById('urr-view').data.map((t) => ({
+      x: t.x, y: t.y, z: t.z, colorscale: t.line ? t.line.colorscale : null,
+      facecolor: t.facecolor || null})))()""")
+
+
+def package(s):
+    design = Design(l=s["l"], e1=s["e1"], e2=s["e2"], H=s["H"])
+    b, g, z, modes = np.radians(s["beta"]), np.radians(s["gamma"]), s["z0"], tuple(s["modes"])
+    chords = branch_chords(design, b, g, z)
+    margin = 2 * design.l - np.hypot(chords[:, 0], chords[:, 1])
+    stretch = np.array([stretched_height(b, g, k, design) for k in (1, 2, 3, 4)]) - z
+    try:
+        sol = inverse_kinematics(b, g, z, design, modes=modes)
+    except UnreachablePoseError as exc:
+        return {"error": exc, "margin": margin, "stretch": stretch}
+    lti = local_transmission_index(b, g, z, design, modes=modes)
+    return {"theta": np.degrees(sol.theta), "margin": margin, "stretch": stretch,
+            "lambda": lti["lambda"], "eta": lti["eta"], "Gamma": float(lti["Gamma"]),
+            "tip": tool_tip(design, b, g, z)}
+
+
+def assert_numbers_are_the_package(q, p, stale=False):
+    """Each shown number equals the package's to the digits shown (half a unit of the last
+    digit); the margins always, the rest unless they are the stale last reachable pose."""
+    def close(text, value, what):
+        digits = len(text.split(".")[1]) if "." in text else 0
+        assert abs(float(text) - value) <= 0.5 * 10.0 ** -digits + 1e-9, (what, text, value)
+    for i in range(4):
+        close(q[f"margin-{i + 1}"], p["margin"][i], f"2l - r, branch {i + 1}")
+        if np.isfinite(p["stretch"][i]):
+            close(q[f"stretch-{i + 1}"], p["stretch"][i], f"stretch, branch {i + 1}")
+        else:
+            assert q[f"stretch-{i + 1}"] == "—"
+    if stale:
+        return
+    for i in range(4):
+        close(q[f"theta-{i + 1}"], p["theta"][i], f"theta, branch {i + 1}")
+        close(q[f"lambda-{i + 1}"], p["lambda"][i], f"lambda, branch {i + 1}")
+    for c in range(6):
+        for k in range(2):
+            close(q[f"eta-{c}-{k}"], p["eta"][c, k], f"eta {c} {k}")
+    close(q["Gamma"], p["Gamma"], "Gamma")
+    for text, value in zip(q["tip"].split(","), p["tip"], strict=True):
+        close(text.strip(), value, "tool tip")
+
+
+def set_value(b, key, value):
+    """Type a value into a control's number field (an 'input' event, as typing does)."""
+    before = int(b.js("document.getElementById('urr-explorer').dataset.updates"))
+    b.js(f"""(() => {{ const e = document.getElementById('urr-{key}-value'); e.value = '{value}';
+      e.dispatchEvent(new Event('input', {{bubbles: true}})); }})()""")
+    b.wait(f"Number(document.getElementById('urr-explorer').dataset.updates) > {before}")
+
+
+def set_mode(b, branch, mode):
+    b.js(f"""(() => {{ const e = document.getElementById('urr-mode-{branch}'); e.value = '{mode}';
+      e.dispatchEvent(new Event('change', {{bubbles: true}})); }})()""")
+
+
+def changed_pixels(png_a, png_b):
+    import matplotlib.image as mpimg
+    a, c = (mpimg.imread(io.BytesIO(p), format="png")[..., :3] for p in (png_a, png_b))
+    assert a.shape == c.shape
+    return float(np.mean(np.any(np.abs(a - c) > 0.05, axis=-1)))
+
+
+# ---------------------------------------------------------------------------
+# Tests
+# ---------------------------------------------------------------------------
+
+def test_loads_offline_without_errors(browser):
+    errors = []
+    for e in browser.events:
+        m, p = e["method"], e.get("params", {})
+        if m == "Runtime.exceptionThrown":
+            errors.append(p["exceptionDetails"].get("exception", {}).get("description")
+                          or p["exceptionDetails"]["text"])
+        elif m == "Runtime.consoleAPICalled" and p["type"] in ("error", "assert"):
+            errors.append(" ".join(str(a.get("value", a.get("description"))) for a in p["args"]))
+        elif m == "Log.entryAdded" and p["entry"]["level"] == "error":
+            errors.append(f"{p['entry']['text']} {p['entry'].get('url', '')}")
+    errors = [e for e in errors if not any(r.search(e) for r in FOREIGN_CONSOLE)]
+    assert not errors, errors
+    urls = [e["params"]["request"]["url"] for e in browser.events
+            if e["method"] == "Network.requestWillBeSent"]
+    assert any(u.endswith(PAGE) for u in urls), "the requests were not recorded"
+    outside = [u for u in urls if urlsplit(u).hostname not in ("127.0.0.1", None)
+               and not u.startswith(("data:", "blob:"))]
+    assert not outside, outside
+    failed = [(e["params"]["response"]["url"], e["params"]["response"]["status"])
+              for e in browser.events if e["method"] == "Network.responseReceived"
+              and e["params"]["response"]["status"] >= 400
+              and not e["params"]["response"]["url"].endswith("/favicon.ico")]
+    assert not failed, failed
+    plotly = [u for u in urls if u.endswith("/plotly.min.js")]
+    assert len(plotly) == 1, plotly
+    assert "/_static/plotly/plotly.min.js" in plotly[0], plotly
+    assert browser.js("document.querySelectorAll('script[src*=\"plotly.min.js\"]').length") == 1
+    assert browser.js("document.querySelectorAll('#urr-view canvas').length") > 0
+
+
+def _netlog_requests(path):
+    """URLs requested on behalf of the page, from Chromium's net log (as
+    tests/test_book_browser.py reads it: the request's network isolation key or its
+    initiator is the local server). It sees what the browser fetches for the page outside
+    the page's own DevTools view, e.g. services triggered by its content."""
+    log = json.loads(Path(path).read_text(errors="replace"))
+    names = {v: k for k, v in log["constants"]["logEventTypes"].items()}
+    urls = set()
+    for event in log["events"]:
+        params = event.get("params") or {}
+        if names.get(event["type"]) != "URL_REQUEST_START_JOB" or "url" not in params:
+            continue
+        if "127.0.0.1" in str(params.get("network_isolation_key", "")) + str(
+                params.get("initiator", "")):
+            urls.add(params["url"])
+    return urls
+
+
+def test_no_request_leaves_the_machine(server, tmp_path):
+    """Loaded and used (a slider moved, a mode switched) in a browser of its own that logs
+    its network activity: nothing but 127.0.0.1 is requested."""
+    netlog = tmp_path / "net.json"
+    b = open_explorer(server, [f"--log-net-log={netlog}"])
+    try:
+        set_value(b, "z0", 640)
+        set_mode(b, 3, "in")
+        b.wait("document.getElementById('urr-command').textContent.includes('out,out,in,out')")
+    finally:
+        b.close()
+    urls = _netlog_requests(netlog)
+    assert any(u.endswith(PAGE) for u in urls), "the net log did not record the page"
+    outside = sorted(u for u in urls if urlsplit(u).hostname not in ("127.0.0.1", None))
+    assert not outside, outside
+
+
+def test_opening_pose_is_table1_row1(browser):
+    s, page = state(browser), shown(browser)
+    assert page["data"]["reachable"] == "true"
+    assert "All four branches reach" in page["status"]
+    printed = TABLE1_PRINTED[0]
+    for i in range(4):
+        assert abs(float(page["q"][f"theta-{i + 1}"]) - printed[i]) <= 0.01, (i, page["q"])
+    assert_numbers_are_the_package(page["q"], package(s))
+
+
+def test_slider_drag_changes_drawing_and_numbers(browser):
+    before = shown(browser), drawing(browser), browser.screenshot("#urr-view")
+    updates = int(before[0]["data"]["updates"])
+    r = browser.js("""(() => { const e = document.getElementById('urr-beta'); e.scrollIntoView({block: 'center'});
+      const r = e.getBoundingClientRect(); return {x: r.x, y: r.y + r.height / 2, w: r.width}; })()""")
+    for kind, frac in (("mousePressed", 0.54), ("mouseMoved", 0.56), ("mouseMoved", 0.58),
+                       ("mouseReleased", 0.58)):
+        browser.page("Input.dispatchMouseEvent", type=kind, x=r["x"] + frac * r["w"], y=r["y"],
+                     button="left", buttons=0 if kind == "mouseReleased" else 1, clickCount=1)
+    browser.wait(f"Number(document.getElementById('urr-explorer').dataset.updates) > {updates}")
+    browser.js("new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)))")
+    s, page = state(browser), shown(browser)
+    assert s["beta"] > 0, s  # the thumb went right of the middle (beta from -8.32 deg)
+    assert page["q"]["theta-1"] != before[0]["q"]["theta-1"]
+    assert page["q"]["Gamma"] != before[0]["q"]["Gamma"]
+    assert page["command"] != before[0]["command"]
+    assert drawing(browser) != before[1]
+    assert changed_pixels(before[2], browser.screenshot("#urr-view")) > 0.002
+    assert_numbers_are_the_package(page["q"], package(s))
+
+
+def test_design_and_mode_change_numbers(browser):
+    set_value(browser, "l", 450)
+    s, page = state(browser), shown(browser)
+    assert s["l"] == 450
+    assert_numbers_are_the_package(page["q"], package(s))
+    theta23 = page["q"]["theta-2"]
+    set_mode(browser, 2, "in")
+    browser.wait("document.getElementById('urr-command').textContent.includes('out,in,out,out')")
+    s, page = state(browser), shown(browser)
+    assert page["q"]["theta-2"] != theta23
+    assert_numbers_are_the_package(page["q"], package(s))
+    set_mode(browser, 2, "out")
+    set_value(browser, "l", 400)
+
+
+def test_unreachable_pose_names_the_branch(browser):
+    reachable = drawing(browser)
+    set_value(browser, "z0", 1250)
+    s, page = state(browser), shown(browser)
+    p = package(s)
+    assert "error" in p, "the test pose should be out of reach"
+    message = str(p["error"])
+    assert page["data"]["reachable"] == "false"
+    assert page["status"].startswith(message[0].upper() + message[1:]), page["status"]
+    assert f"branch {p['error'].branch}" in page["status"].lower()
+    assert page["stale"]
+    failing = browser.js(f"document.querySelector('[data-q=\"margin-{p['error'].branch}\"]')"
+                         ".classList.contains('urr-negative')")
+    assert failing
+    assert_numbers_are_the_package(page["q"], p, stale=True)
+    grey = drawing(browser)
+    for now, then in zip(grey, reachable, strict=True):  # the last reachable pose, greyed
+        assert (now["x"], now["y"], now["z"]) == (then["x"], then["y"], then["z"])
+        if now["colorscale"]:
+            assert {c for _, c in now["colorscale"]} == {"#b9c0c8"}
+        if now["facecolor"]:
+            assert set(now["facecolor"]) == {"#b9c0c8"}
+    (SHOTS / "explorer_unreachable.png").write_bytes(browser.screenshot())
+    set_value(browser, "z0", 610.94)
+    assert shown(browser)["data"]["reachable"] == "true"
+    assert drawing(browser) == reachable
+
+
+def test_command_line_is_equivalent(browser):
+    set_value(browser, "gamma", 12.5)
+    page, s = shown(browser), state(browser)
+    argv = shlex.split(page["command"])
+    assert argv[:2] == ["urr2rru", "ik"]
+    run = subprocess.run([sys.executable, "-m", "urr2rru", *argv[1:], "--json"],
+                         capture_output=True, text=True, timeout=60, check=False)
+    assert run.returncode == 0, run.stderr
+    out = json.loads(run.stdout)
+    assert out["modes"] == s["modes"]
+    for i, theta in enumerate(out["theta_deg"]):
+        assert abs(float(page["q"][f"theta-{i + 1}"]) - theta) <= 0.005 + 1e-9
+    browser.page("Browser.grantPermissions", permissions=["clipboardReadWrite",
+                                                          "clipboardSanitizedWrite"])
+    browser.js("document.getElementById('urr-copy').click()")
+    browser.wait("document.getElementById('urr-copied').textContent !== ''")
+    note = browser.js("document.getElementById('urr-copied').textContent")
+    assert note in ("Copied.", "Selected: press Ctrl+C."), note
+    set_value(browser, "gamma", 30.99)
+
+
+def test_columns_stack_when_narrow(browser):
+    boxes = """(() => { const r = (s) => document.querySelector(s).getBoundingClientRect();
+      const v = r('.urr-viewbox'), c = r('.urr-controls'), n = r('.urr-numbers');
+      return {view: [v.left, v.right, v.top, v.bottom], controls: [c.left, c.right, c.top, c.bottom],
+              numbers: [n.left, n.right, n.top, n.bottom], scroll: document.documentElement.scrollWidth,
+              width: innerWidth}; })()"""
+    wide = browser.js(boxes)
+    assert wide["controls"][0] >= wide["view"][1] - 1, wide  # side by side
+    try:
+        browser.page("Emulation.setDeviceMetricsOverride", width=420, height=900,
+                     deviceScaleFactor=1, mobile=False)
+        browser.js("new Promise((done) => setTimeout(done, 300))")
+        narrow = browser.js(boxes)
+        assert narrow["controls"][2] >= narrow["view"][3] - 1, narrow  # stacked
+        assert narrow["numbers"][2] >= narrow["controls"][3] - 1, narrow
+        assert narrow["scroll"] <= narrow["width"] + 1, narrow  # no horizontal scrolling
+        (SHOTS / "explorer_narrow.png").write_bytes(browser.screenshot())
+    finally:
+        browser.page("Emulation.setDeviceMetricsOverride", width=1280, height=1000,
+                     deviceScaleFactor=1, mobile=False)
+        browser.js("new Promise((done) => setTimeout(done, 300))")
+
+
+def test_update_time(browser):
+    """Each update as a reader makes it (an input event on a slider), timed in the page:
+    computation + DOM (every one well under 50 ms), the whole synchronous update with
+    Plotly.react, and until the next animation frame (software WebGL here, no GPU)."""
+    times = browser.js("""(async () => {
+      const root = document.getElementById('urr-explorer'), out = [];
+      const frame = () => new Promise((done) => requestAnimationFrame(done));
+      for (let i = 0; i < 40; i++) {
+        const key = ['z0', 'beta', 'gamma', 'l'][i % 4];
+        const value = {z0: 560 + 3 * i, beta: -8 + 0.4 * i, gamma: 30 - 0.5 * i, l: 400 + i}[key];
+        const e = document.getElementById(`urr-${key}`);
+        const t0 = performance.now();
+        e.value = value; e.dispatchEvent(new Event('input', {bubbles: true}));
+        const t1 = performance.now();
+        await frame();
+        out.push({compute: Number(root.dataset.computeMs), draw: Number(root.dataset.drawMs),
+                  update: t1 - t0, frame: performance.now() - t0});
+      }
+      return out; })()""")
+    summary = {k: {"median": float(np.median([t[k] for t in times])),
+                   "max": float(np.max([t[k] for t in times]))}
+               for k in ("compute", "draw", "update", "frame")}
+    (SHOTS / "explorer_timing.json").write_text(json.dumps({"summary": summary, "updates": times},
+                                                           indent=1))
+    print("explorer update times [ms]:", json.dumps(summary))
+    assert summary["compute"]["max"] < 10, summary      # kinematics + numbers + DOM
+    assert summary["update"]["median"] < 50, summary    # + Plotly.react
