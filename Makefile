@@ -1,7 +1,8 @@
 # Build, test and book targets for urr2rru.
 #
 #   make .venv      venv from environment.lock (hash-checked) + editable package
-#   make assets     MathJax 3 from the npm registry into book/_vendor/mathjax
+#   make assets     MathJax 3 from the npm registry into book/_vendor/mathjax, plotly.js
+#                   from the locked plotly package into book/_vendor/plotly
 #   make book       execute the notebooks and build the HTML book (warnings fail)
 #   make test       unit tests, nbval on stored notebooks, book build, offline +
 #                   determinism checks, headless-Chromium test
@@ -23,6 +24,7 @@ STAMP  := $(VENV)/.stamp
 KERNEL := $(VENV)/.kernel
 VENDOR := book/_vendor
 MATHJAX_STAMP := $(VENDOR)/mathjax/VERSION
+PLOTLY_STAMP := $(VENDOR)/plotly/VERSION
 HTML   := book/_build/html
 
 # Jupyter: use the venv's paths first (kernelspec installed into the venv),
@@ -67,15 +69,20 @@ $(KERNEL): $(STAMP) setup.py src/urr2rru/_ikkernel.c
 	$(BIN)/python -c "from urr2rru.position import kernel_backend as k; print('batch IK kernel:', k())"
 	touch $@
 
-assets: $(MATHJAX_STAMP)
+assets: $(MATHJAX_STAMP) $(PLOTLY_STAMP)
 
 $(MATHJAX_STAMP): tools/fetch_assets.sh
 	tools/fetch_assets.sh $(VENDOR)/mathjax
 
+# plotly.js for the explorer (and the interactive figures): the bundle inside the
+# locked plotly Python package, sha256-checked; served as _static/plotly/.
+$(PLOTLY_STAMP): tools/fetch_plotly.sh $(STAMP)
+	tools/fetch_plotly.sh $(BIN)/python $(VENDOR)/plotly
+
 # Built from the repository root (the TOC spans book/ and notebooks/);
 # the output goes to book/_build/html. Always a full build: an incremental
 # one would not re-emit the warnings of unchanged pages, and -W must see them.
-book: $(KERNEL) $(MATHJAX_STAMP)
+book: $(KERNEL) $(MATHJAX_STAMP) $(PLOTLY_STAMP)
 	rm -rf book/_build
 	$(BIN)/jupyter-book build . --config book/_config.yml --toc book/_toc.yml \
 		--path-output book -W -n --keep-going
@@ -83,7 +90,8 @@ book: $(KERNEL) $(MATHJAX_STAMP)
 
 unit: $(KERNEL)
 	$(call pytest_allow_empty,tests --ignore=tests/test_book_offline.py \
-		--ignore=tests/test_book_browser.py --ignore=tests/test_book_determinism.py)
+		--ignore=tests/test_book_browser.py --ignore=tests/test_book_determinism.py \
+		--ignore=tests/test_explorer_browser.py)
 
 # nbval compares fresh outputs with those stored in the .ipynb files (images
 # are not compared; object addresses such as matplotlib's reprs are masked).
@@ -101,7 +109,7 @@ book-offline: $(KERNEL)
 # Two clean builds of the book, compared output by output (numbers and figure
 # pixels; tools/nbval_sanitize.cfg lists what may differ). Not part of `make test`
 # (test_book_determinism compares the book build with the stored notebooks).
-determinism: $(KERNEL) $(MATHJAX_STAMP)
+determinism: $(KERNEL) $(MATHJAX_STAMP) $(PLOTLY_STAMP)
 	rm -rf build/determinism && mkdir -p build/determinism
 	$(MAKE) book
 	cp -r book/_build/jupyter_execute build/determinism/first
@@ -114,7 +122,7 @@ determinism: $(KERNEL) $(MATHJAX_STAMP)
 # The built book in headless Chromium served on 127.0.0.1 (skipped without
 # chromium unless URR2RRU_REQUIRE_BROWSER=1); screenshots in book/_build/screenshots.
 book-browser: $(KERNEL)
-	$(BIN)/pytest tests/test_book_browser.py
+	$(BIN)/pytest tests/test_book_browser.py tests/test_explorer_browser.py
 
 test: $(KERNEL)
 	$(MAKE) unit

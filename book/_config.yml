@@ -93,7 +93,9 @@ sphinx:
     # book/_vendor/mathjax is copied to _static/mathjax; a relative
     # mathjax_path is resolved against _static. MathJax finds its fonts and
     # extensions relative to the URL of this script.
-    html_static_path: [book/_vendor]
+    # book/explorer (the explorer page's modules and CSS) is copied to _static/ too,
+    # and book/_vendor/plotly to _static/plotly (loaded by _static/plotly-loader.mjs).
+    html_static_path: [book/_vendor, book/explorer]
     mathjax_path: mathjax/tex-chtml.js
     # Whatever kernel a notebook names, run it with `python3`, which is the
     # kernelspec `make .venv` installs into the venv (the venv's python).

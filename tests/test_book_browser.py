@@ -43,7 +43,8 @@ if not (HTML / "index.html").is_file() or CHROMIUM is None:
 
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
          "--disable-component-update", "--disable-sync", "--no-first-run",
-         "--disable-default-apps", "--disable-extensions", "--hide-scrollbars"]
+         "--disable-default-apps", "--disable-extensions", "--hide-scrollbars",
+         "--disable-features=AutofillServerCommunication"]
 
 
 class _Handler(http.server.SimpleHTTPRequestHandler):
