@@ -61,9 +61,11 @@ if not (HTML / PAGE).is_file() or CHROMIUM is None:
 import websocket  # noqa: E402  (websocket-client, in the lock)
 
 from urr2rru.errors import UnreachablePoseError  # noqa: E402
-from urr2rru.geometry import Design, branch_chords, tool_tip  # noqa: E402
+from urr2rru.geometry import Design  # noqa: E402
+from urr2rru.geometry import branch_chords  # noqa: E402
+from urr2rru.geometry import tool_tip  # noqa: E402
+from urr2rru.paper.position import TABLE1_PRINTED  # noqa: E402
 from urr2rru.position import inverse_kinematics  # noqa: E402
-from urr2rru.printed import TABLE1_PRINTED  # noqa: E402
 from urr2rru.singularity import stretched_height  # noqa: E402
 from urr2rru.transmission import local_transmission_index  # noqa: E402
 

@@ -36,8 +36,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from urr2rru.errors import InvalidDesignError, InvalidPoseError, UnreachablePoseError
-from urr2rru.geometry import Design, branch_chords, tool_tip
+from urr2rru.errors import InvalidDesignError
+from urr2rru.errors import InvalidPoseError
+from urr2rru.errors import UnreachablePoseError
+from urr2rru.geometry import Design
+from urr2rru.geometry import branch_chords
+from urr2rru.geometry import tool_tip
 from urr2rru.position import inverse_kinematics
 from urr2rru.singularity import stretched_height
 from urr2rru.transmission import local_transmission_index
