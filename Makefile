@@ -3,8 +3,11 @@
 #   make .venv      venv from environment.lock (hash-checked) + editable package
 #   make assets     MathJax 3 from the npm registry into book/_vendor/mathjax
 #   make book       execute the notebooks and build the HTML book (warnings fail)
+#   make pdf        the whole book as one PDF (xelatex), after `make book` without
+#                   executing anything again; copied into the HTML (footer link)
+#   make book-pdf   check the PDF: every caption, heading and erratum id, no ?? refs
 #   make test       unit tests, nbval on stored notebooks, book build, offline +
-#                   determinism checks, headless-Chromium test
+#                   determinism checks, headless-Chromium test, PDF (if xelatex)
 #   make determinism  two clean book builds, outputs compared (numbers, figure pixels)
 #   make notebooks  notebooks/NAME.py (jupytext percent) -> NAME.ipynb, executed in place
 #   make bench      benchmarks/run.py
@@ -24,6 +27,7 @@ KERNEL := $(VENV)/.kernel
 VENDOR := book/_vendor
 MATHJAX_STAMP := $(VENDOR)/mathjax/VERSION
 HTML   := book/_build/html
+PDF    := book/_build/latex/urr2rru.pdf
 
 # Jupyter: use the venv's paths first (kernelspec installed into the venv),
 # silence the platformdirs migration notice and debugpy's frozen-modules notice.
@@ -41,7 +45,7 @@ define pytest_allow_empty
 endef
 
 .PHONY: .venv venv assets book test unit nbval book-offline book-browser bench lock clean notebooks \
-	determinism
+	determinism pdf book-pdf
 
 .venv venv: $(KERNEL)
 
@@ -81,9 +85,31 @@ book: $(KERNEL) $(MATHJAX_STAMP)
 		--path-output book -W -n --keep-going
 	@echo "Book: $(abspath $(HTML)/index.html)"
 
+# The whole book as one PDF: Jupyter Book 1's LaTeX route (xelatex; book/_config.yml
+# `latex:` and `sphinx.config.latex_*`, book/latex/, book/_ext/). It shares the Sphinx
+# environment (book/_build/.doctrees) of `make book`: after it, nothing is read or
+# executed again and the PDF shows the very outputs of the HTML build; alone, it
+# executes the notebooks once. TeX stops at the first error instead of prompting.
+# The PDF is then copied to the root of the HTML, whose footer links it.
+pdf: $(KERNEL)
+	rm -f $(PDF)
+	LATEXOPTS="-interaction=nonstopmode -halt-on-error" \
+		$(BIN)/jupyter-book build . --config book/_config.yml --toc book/_toc.yml \
+		--path-output book --builder pdflatex -W -n --keep-going
+	test -s $(PDF)
+	if [ -d $(HTML) ]; then cp $(PDF) $(HTML)/urr2rru.pdf; fi
+	@echo "PDF: $(abspath $(PDF))"
+
+# After `make pdf` (and `make book`): pdftotext finds every caption, heading and
+# erratum id; no undefined reference, lost glyph or TeX error (skipped without the
+# PDF unless URR2RRU_REQUIRE_PDF=1).
+book-pdf: $(KERNEL)
+	$(BIN)/pytest tests/test_book_pdf.py
+
 unit: $(KERNEL)
 	$(call pytest_allow_empty,tests --ignore=tests/test_book_offline.py \
-		--ignore=tests/test_book_browser.py --ignore=tests/test_book_determinism.py)
+		--ignore=tests/test_book_browser.py --ignore=tests/test_book_determinism.py \
+		--ignore=tests/test_book_pdf.py)
 
 # nbval compares fresh outputs with those stored in the .ipynb files (images
 # are not compared; object addresses such as matplotlib's reprs are masked).
@@ -116,12 +142,16 @@ determinism: $(KERNEL) $(MATHJAX_STAMP)
 book-browser: $(KERNEL)
 	$(BIN)/pytest tests/test_book_browser.py
 
+# The PDF is built when xelatex is there (or required: URR2RRU_REQUIRE_PDF=1).
 test: $(KERNEL)
 	$(MAKE) unit
 	$(MAKE) nbval
 	$(MAKE) book
+	if command -v xelatex >/dev/null 2>&1 || [ "$${URR2RRU_REQUIRE_PDF:-0}" = 1 ]; then \
+		$(MAKE) pdf; else echo "make test: no xelatex, no PDF"; fi
 	$(MAKE) book-offline
 	$(MAKE) book-browser
+	$(MAKE) book-pdf
 
 bench: $(KERNEL)
 	$(BIN)/python benchmarks/run.py

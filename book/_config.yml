@@ -53,12 +53,23 @@ parse:
     - linkify
     - substitution
 
+# The PDF book (`make pdf`): Jupyter Book 1's LaTeX route, xelatex (Unicode and
+# Chinese text), one document from the same TOC: book/_build/latex/urr2rru.pdf.
+latex:
+  latex_engine: xelatex
+  latex_documents:
+    targetname: urr2rru.tex
+
 html:
   use_repository_button: false
   use_issues_button: false
   use_edit_page_button: false
   use_multitoc_numbering: true
   home_page_in_navbar: true
+  # The PDF of the whole book, which `make pdf` copies to the root of the HTML: every
+  # page sits one level below the root (book/intro.html, notebooks/*.html).
+  extra_footer: |
+    <p><a href="../urr2rru.pdf" download>The whole book as one PDF</a> (<code>make pdf</code>)</p>
   baseurl: ""
   favicon: ""
   comments:
@@ -77,6 +88,10 @@ launch_buttons:
   thebe: false
 
 sphinx:
+  # book/_ext/latex_html_tables.py: HTML tables of cell outputs (pandas frames,
+  # Stylers) and raw HTML tables become real tables in the PDF (LaTeX builder only).
+  local_extensions:
+    latex_html_tables: _ext
   config:
     # JB1's default extension list without sphinx_thebe, which puts the
     # unpkg.com URL of thebe in every page (loaded on a launch-button click).
@@ -90,6 +105,7 @@ sphinx:
       - sphinx.ext.intersphinx
       - sphinx_design
       - sphinx_book_theme
+      - latex_html_tables   # book/_ext (local_extensions above puts it on sys.path)
     # book/_vendor/mathjax is copied to _static/mathjax; a relative
     # mathjax_path is resolved against _static. MathJax finds its fonts and
     # extensions relative to the URL of this script.
@@ -106,3 +122,19 @@ sphinx:
     nb_ipywidgets_js: {}
     intersphinx_mapping: {}   # nothing fetched at build time
     suppress_warnings: [myst.domains]
+    # PDF (LaTeX builder only). book/latex/ holds the preamble and a stand-in for
+    # bbm.sty (see each file); DejaVu (fonts-dejavu-core/-extra) has every Greek
+    # letter and operator the prose types as Unicode (FreeSerif, Sphinx's default
+    # for xelatex, is not installed).
+    latex_additional_files: [book/latex/urr2rru-book.sty, book/latex/bbm.sty]
+    latex_use_xindy: false   # makeindex (texlive-binaries) instead of the xindy package
+    # Merged header cells (pandas column groups) as LaTeX's own \multicolumn: Sphinx's
+    # replacement sizes them as shares of the text width, too wide in a scaled table.
+    latex_use_latex_multicolumn: true
+    latex_elements:
+      papersize: a4paper
+      fontpkg: |
+        \setmainfont{DejaVu Serif}
+        \setsansfont{DejaVu Sans}
+        \setmonofont{DejaVu Sans Mono}[Scale=0.9]
+      preamble: \usepackage{urr2rru-book}
