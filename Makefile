@@ -5,8 +5,12 @@
 #                   from the locked plotly package into book/_vendor/plotly
 #   make book       execute the notebooks and build the HTML book (warnings fail)
 #   make lint       ruff (the rules in pyproject.toml) over the whole repository
-#   make test       lint, unit tests, nbval on stored notebooks, book build, offline +
-#                   determinism checks, headless-Chromium test
+#   make pdf        the whole book as one PDF (xelatex), after `make book` without
+#                   executing anything again; copied into the HTML (footer link)
+#   make book-pdf   check the PDF: every caption, heading and erratum id, no ?? refs
+#   make test       lint, unit tests, book build (its execution compared with the stored
+#                   notebooks), offline check, headless-Chromium test, PDF (if xelatex)
+#   make nbval      nbval on the stored notebooks (one more execution of every chapter)
 #   make determinism  two clean book builds, outputs compared (numbers, figure pixels)
 #   make notebooks  notebooks/NAME.py (jupytext percent) -> NAME.ipynb, executed in place
 #   make bench      benchmarks/run.py
@@ -27,6 +31,7 @@ VENDOR := book/_vendor
 MATHJAX_STAMP := $(VENDOR)/mathjax/VERSION
 PLOTLY_STAMP := $(VENDOR)/plotly/VERSION
 HTML   := book/_build/html
+PDF    := book/_build/latex/urr2rru.pdf
 
 # Jupyter: use the venv's paths first (kernelspec installed into the venv),
 # silence the platformdirs migration notice and debugpy's frozen-modules notice.
@@ -44,7 +49,7 @@ define pytest_allow_empty
 endef
 
 .PHONY: .venv venv assets book test lint unit nbval book-offline book-browser bench lock clean \
-	notebooks determinism
+	notebooks determinism pdf book-pdf
 
 .venv venv: $(KERNEL)
 
@@ -92,10 +97,31 @@ book: $(KERNEL) $(MATHJAX_STAMP) $(PLOTLY_STAMP)
 lint: $(STAMP)
 	$(BIN)/ruff check .
 
+# The whole book as one PDF: Jupyter Book 1's LaTeX route (xelatex; book/_config.yml
+# `latex:` and `sphinx.config.latex_*`, book/latex/, book/_ext/). It shares the Sphinx
+# environment (book/_build/.doctrees) of `make book`: after it, nothing is read or
+# executed again and the PDF shows the very outputs of the HTML build; alone, it
+# executes the notebooks once. TeX stops at the first error instead of prompting.
+# The PDF is then copied to the root of the HTML, whose footer links it.
+pdf: $(KERNEL)
+	rm -f $(PDF)
+	LATEXOPTS="-interaction=nonstopmode -halt-on-error" \
+		$(BIN)/jupyter-book build . --config book/_config.yml --toc book/_toc.yml \
+		--path-output book --builder pdflatex -W -n --keep-going
+	test -s $(PDF)
+	if [ -d $(HTML) ]; then cp $(PDF) $(HTML)/urr2rru.pdf; fi
+	@echo "PDF: $(abspath $(PDF))"
+
+# After `make pdf` (and `make book`): pdftotext finds every caption, heading and
+# erratum id; no undefined reference, lost glyph or TeX error (skipped without the
+# PDF unless URR2RRU_REQUIRE_PDF=1).
+book-pdf: $(KERNEL)
+	$(BIN)/pytest tests/test_book_pdf.py
+
 unit: $(KERNEL)
 	$(call pytest_allow_empty,tests --ignore=tests/test_book_offline.py \
 		--ignore=tests/test_book_browser.py --ignore=tests/test_book_determinism.py \
-		--ignore=tests/test_explorer_browser.py)
+		--ignore=tests/test_explorer_browser.py --ignore=tests/test_book_pdf.py)
 
 # nbval compares fresh outputs with those stored in the .ipynb files (images
 # are not compared; object addresses such as matplotlib's reprs are masked).
@@ -128,13 +154,19 @@ determinism: $(KERNEL) $(MATHJAX_STAMP) $(PLOTLY_STAMP)
 book-browser: $(KERNEL)
 	$(BIN)/pytest tests/test_book_browser.py tests/test_explorer_browser.py
 
+# The PDF is built when xelatex is there (or required: URR2RRU_REQUIRE_PDF=1).
+# nbval is not part of it: book-offline's determinism test compares the book build's
+# execution of every chapter with the stored notebooks (text and figure pixels), what
+# nbval would check with one more execution of the whole book.
 test: $(KERNEL)
 	$(MAKE) lint
 	$(MAKE) unit
-	$(MAKE) nbval
 	$(MAKE) book
+	if command -v xelatex >/dev/null 2>&1 || [ "$${URR2RRU_REQUIRE_PDF:-0}" = 1 ]; then \
+		$(MAKE) pdf; else echo "make test: no xelatex, no PDF"; fi
 	$(MAKE) book-offline
 	$(MAKE) book-browser
+	$(MAKE) book-pdf
 
 bench: $(KERNEL)
 	$(BIN)/python benchmarks/run.py
