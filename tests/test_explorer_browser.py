@@ -168,11 +168,14 @@ class DevTools:
             self.send("Browser.close")
         except Exception:  # noqa: BLE001 (already gone)
             pass
+        if getattr(self, "ws", None) is not None:
+            self.ws.close()
         try:
             self.proc.wait(10)
         except subprocess.TimeoutExpired:
             self.proc.kill()
             self.proc.wait()
+        self.proc.stderr.close()  # the drain thread ends at EOF; no file left open
         self.profile.cleanup()
 
 
@@ -183,6 +186,7 @@ def server():
     threading.Thread(target=httpd.serve_forever, daemon=True).start()
     yield f"http://127.0.0.1:{httpd.server_address[1]}"
     httpd.shutdown()
+    httpd.server_close()
 
 
 def open_explorer(server, extra_flags=()):
