@@ -68,11 +68,13 @@ $(STAMP): environment.lock pyproject.toml
 	$(BIN)/python -m ipykernel install --sys-prefix --name python3 --display-name "Python 3 (ipykernel)"
 	touch $@
 
-# The compiled batch-IK kernel (optional, see setup.py), rebuilt in place when
-# its source changes; without a C compiler the package uses its numpy kernel.
-$(KERNEL): $(STAMP) setup.py src/urr2rru/_ikkernel.c
+# The compiled kernels (optional, see setup.py: the batch IK, and the transmission,
+# velocity, singularity and forward kinematics), rebuilt in place when their sources
+# change; without a C compiler the package uses its numpy code.
+$(KERNEL): $(STAMP) setup.py src/urr2rru/_ikkernel.c src/urr2rru/_kernels.c
 	$(BIN)/python setup.py --quiet build_ext --inplace
 	$(BIN)/python -c "from urr2rru.position import kernel_backend as k; print('batch IK kernel:', k())"
+	$(BIN)/python -c "from urr2rru.compiled import kernel_backend as k; print('other kernels:', k())"
 	touch $@
 
 assets: $(MATHJAX_STAMP) $(PLOTLY_STAMP)

@@ -1,23 +1,32 @@
-"""Build of the one compiled part: the batch inverse-kinematics kernel.
+"""Build of the compiled parts: the batch inverse-kinematics kernel and the other kernels.
 
-Everything else is in pyproject.toml. The kernel (src/urr2rru/_ikkernel.c) is an
-optional extension (setuptools' ``optional=True``): if it cannot be compiled (no C
-compiler), setuptools warns and installs the package without it, and
-urr2rru.position.input_angles uses its numpy kernel (same results, slower; see
-urr2rru.position.kernel_backend). .ci/run sets URR2RRU_REQUIRE_KERNEL=1, so that a
-kernel that fails to build fails CI instead of skipping its tests.
+Everything else is in pyproject.toml. Both are optional extensions (setuptools'
+``optional=True``): if one cannot be compiled (no C compiler), setuptools warns and
+installs the package without it, and the package uses its numpy code (same results,
+slower):
+
+- ``src/urr2rru/_ikkernel.c``: :func:`urr2rru.position.input_angles` (see
+  ``urr2rru.position.kernel_backend``);
+- ``src/urr2rru/_kernels.c``: the transmission indices, velocity matrices, singularity
+  measures and forward kinematics (see ``urr2rru.compiled.kernel_backend``).
+
+.ci/run sets URR2RRU_REQUIRE_KERNEL=1, so that a kernel that fails to build fails CI
+instead of skipping its tests.
 """
 
 from setuptools import Extension
 from setuptools import setup
 
+# -fno-math-errno lets GCC vectorize sqrt; the arithmetic stays IEEE (no -ffast-math).
+# -fopenmp-simd honours the loops' `#pragma omp simd` without OpenMP threads.
+FLAGS = ["-O3", "-fno-math-errno", "-fopenmp-simd"]
+
 setup(
-    ext_modules=[Extension(
-        "urr2rru._ikkernel", ["src/urr2rru/_ikkernel.c"],
-        # -fno-math-errno lets GCC vectorize sqrt; the arithmetic stays IEEE (no -ffast-math)
-        extra_compile_args=["-O3", "-fno-math-errno", "-fopenmp-simd"],
-        # Debian's libm.so links libmvec, which the vectorized loop calls
-        libraries=["m"],
-        optional=True,
-    )],
+    ext_modules=[
+        # Debian's libm.so links libmvec, which the vectorized loops call
+        Extension("urr2rru._ikkernel", ["src/urr2rru/_ikkernel.c"], extra_compile_args=FLAGS,
+                  libraries=["m"], optional=True),
+        Extension("urr2rru._kernels", ["src/urr2rru/_kernels.c"], extra_compile_args=FLAGS,
+                  libraries=["m"], optional=True),
+    ],
 )

@@ -22,17 +22,22 @@ def default_threads():
     return 1 if "ipykernel" in sys.modules else min(2, os.cpu_count() or 1)
 
 
-def fan_out(work, items, threads=None):
-    """Run ``work(part)`` on ``threads`` round-robin parts of ``items`` and return the
-    list of the results (one per part; a single part when one thread suffices).
+def fan_out(work, items, threads=None, dynamic=False):
+    """Run ``work(part)`` on ``threads`` threads and return the list of the results.
 
-    ``threads`` defaults to :func:`default_threads`; with one thread, or fewer than two
-    items, ``work`` runs in the calling thread.
+    By default the items are split into ``threads`` round-robin parts, one result per
+    part (a single part when one thread suffices). With ``dynamic`` each item is a part
+    of its own, handed out to the threads one at a time (one result per item): a thread
+    that the shared machine delays then takes fewer items instead of holding the call
+    back. ``threads`` defaults to :func:`default_threads`; with one thread, or fewer than
+    two items, ``work`` runs in the calling thread.
     """
     items = list(items)
     threads = default_threads() if threads is None else int(threads)
     if threads <= 1 or len(items) < 2:
-        return [work(items)]
+        return [work([item]) for item in items] if dynamic else [work(items)]
     threads = min(threads, len(items))
     with ThreadPoolExecutor(threads) as pool:
+        if dynamic:
+            return list(pool.map(lambda item: work([item]), items))
         return list(pool.map(work, [items[i::threads] for i in range(threads)]))

@@ -23,8 +23,14 @@ sqrt(det(G^T G)), the square root of the sum of the squared 3 x 3 minors
 
 Two input sets are checked: the paper's (absolute distal-link angles theta13 …,
 G of eq 29) and the physically actuated relative middle-joint angles
-(``G_actuated = c_i . dc_i/dx``). The box search is vectorized over whole
-z0-slabs of the grid; the 3 x 3 eigenproblem of G^T G is solved in closed form.
+(``G_actuated = c_i . dc_i/dx``). Per pose the four branches' rows are accumulated into
+the four 3 x 3 Gram matrices G^T G, whose eigenproblem is solved in closed form (the
+trigonometric solution of the characteristic cubic), with the reach test fused in; no
+(..., 4, 3) array is formed. The compiled kernel (``urr2rru._kernels.singularity_grid``)
+fills the result grids of the box search row by row (beta fixed; cos and sin of the axes
+computed once), on two threads; without it numpy takes one beta row and a slab of z0 at
+a time (:func:`_slab`). Either way the memory is the result plus one block; the two are
+held together by a parity test.
 
 Finding: for the paper's design (e2 = l) the paper's G has rank 2 on the whole
 surface z0 = sqrt(l^2 - e1^2) cos(beta) (:func:`parallelogram_height`), a finite
@@ -39,6 +45,7 @@ from functools import cache
 
 import numpy as np
 
+from . import compiled
 from . import geometry as geo
 from .errors import InvalidDesignError
 from .errors import InvalidOptionError
@@ -202,11 +209,12 @@ def _slab(beta, gamma, z0, design, signs):
     derivs = geo.chord_derivative_components(design, *trig)
     scale = (1.0 / l ** 2, 1.0 / l ** 2, 1.0 / l)  # G diag(1, 1, l) / l^2
     gram = {k: [0.0] * 6 for k in _KEYS}
-    reach = None
+    reach, ok = None, True
     for i, ((h, v), (dh, dv)) in enumerate(zip(chords, derivs)):
         r = np.hypot(h, v)
         reach = r if reach is None else np.maximum(reach, r)
         ph, pv, _, _ = geo.branch_links(design, h, v, signs[i])
+        ok = ok & np.isfinite(ph)  # branch_links is NaN beyond the reach (and at r = 0)
         cross = h * pv - v * ph                # c_i x p_i: T_ii = sigma_i cross
         inv_t = geo.BRANCH_SIGN[i] / cross
         rows = {"G_paper": [(ph * dh[c] + pv * dv[c]) * scale[c] for c in range(3)],
@@ -217,7 +225,6 @@ def _slab(beta, gamma, z0, design, signs):
             row, acc = rows[key], gram[key]
             for n, (a, b) in enumerate(_PAIRS):
                 acc[n] = acc[n] + row[a] * row[b]
-    ok = reach <= 2.0 * l
     out = {"reach": reach / (2.0 * l), "reachable": ok}
     for key in _KEYS:
         lam = _eigenvalues_from_entries(*gram[key])
@@ -226,18 +233,40 @@ def _slab(beta, gamma, z0, design, signs):
     return out
 
 
-def forward_measures(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES):
+def forward_measures(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES,
+                     backend="auto"):
     """Singular values of G_n and J_n (paper's inputs and actuated joints) at poses.
 
-    Returns a dict: 'G_paper', 'G_actuated', 'J_paper', 'J_actuated' (..., 3)
-    singular values, descending (NaN where some branch cannot reach); 'reach'
-    (...,) the largest r_i/2l; 'reachable' (...,) bool. Rank G < 3 (forward
-    singularity) where sigma_min = 0.
+    Returns a dict: 'G_paper', 'G_actuated', 'J_paper', 'J_actuated' (..., 3) singular
+    values, descending (NaN where some branch cannot reach); 'reach' (...,) the largest
+    r_i/2l; 'reachable' (...,) bool. Rank G < 3 (forward singularity) where sigma_min = 0.
+    ``backend``: "auto" (compiled if built), "compiled" or "numpy" (:mod:`urr2rru.compiled`).
     """
+    kernel = compiled.kernels(backend)
     modes = check_modes(modes)
     beta, gamma, z0 = check_pose(beta, gamma, z0)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        return _slab(beta, gamma, z0, design, mode_signs(modes))
+    if kernel is None:
+        with np.errstate(invalid="ignore", divide="ignore"):  # unreachable poses are NaN
+            return _slab(beta, gamma, z0, design, mode_signs(modes))
+    shape = beta.shape
+    b, g, z = (np.ascontiguousarray(a).reshape(-1) for a in (beta, gamma, z0))
+    n = b.size
+    sig, reach, reachable = np.empty((n, 4, 3)), np.empty(n), np.empty(n, np.uint8)
+    trig = (np.cos(b), np.sin(b), np.cos(g), np.sin(g))
+    signs = tuple(float(x) for x in mode_signs(modes))
+    for s in range(0, n, _BLOCK):
+        sl = slice(s, s + _BLOCK)
+        kernel.singularity_poses(*(t[sl] for t in trig), z[sl], sig[sl], reach[sl],
+                                 reachable[sl], float(design.l), float(design.e1),
+                                 float(design.e2), signs)
+    out = {"reach": reach.reshape(shape), "reachable": reachable.astype(bool).reshape(shape)}
+    for m, key in enumerate(_KEYS):
+        out[key] = sig[:, m].reshape(shape + (3,))
+    return out
+
+
+_BLOCK = 8192
+_ROWS_PER_TASK = 4
 
 
 @dataclass(frozen=True)
@@ -317,15 +346,18 @@ DEFAULT_STEP = (float(np.radians(1.0)), float(np.radians(1.0)), 2.0)
 
 
 def search_box(design: Design = PAPER_DESIGN, box=None, step=DEFAULT_STEP, modes=DEFAULT_MODES,
-               slab=16, threads=None):
+               slab=16, threads=None, backend="auto"):
     """Search a (beta, gamma, z0) box on a regular grid for forward singularities.
 
     ``box`` maps 'beta', 'gamma' [rad] and 'z0' [mm] to (low, high) (default: the
     paper's, :data:`PAPER_BOX`); ``step`` the grid steps (default 1 deg x 1 deg x
-    2 mm, 2 050 401 poses). Vectorized per slab of ``slab`` z0 values, on
-    ``threads`` threads. Returns
-    :class:`BoxSearch`.
+    2 mm, 2 050 401 poses; :func:`urr2rru.grid.pose_axes`). The compiled kernel fills the
+    result grids 4 beta rows at a time, handed out to ``threads`` threads (default
+    :func:`urr2rru.parallel.default_threads`); numpy takes one beta row and ``slab`` z0
+    values at a time. ``backend``: "auto", "compiled" or "numpy". The memory is the
+    result plus one block. Returns :class:`BoxSearch`.
     """
+    kernel = compiled.kernels(backend)
     modes = check_modes(modes)
     box = dict(PAPER_BOX if box is None else box)
     b_axis, g_axis, z_axis = pose_axes(box, step[0], step[2])
@@ -333,25 +365,36 @@ def search_box(design: Design = PAPER_DESIGN, box=None, step=DEFAULT_STEP, modes
         g_axis = axis(*box["gamma"], step[1], "gamma")
     signs = mode_signs(modes)
     shape = (b_axis.size, g_axis.size, z_axis.size)
-    keys = ("G_paper", "G_actuated", "J_paper", "J_actuated")
-    sigma = {k: np.empty(shape) for k in keys}
-    sigma_max = {k: np.empty(shape) for k in keys}
+    sigma = {k: np.empty(shape) for k in _KEYS}
+    sigma_max = {k: np.empty(shape) for k in _KEYS}
     reach = np.empty(shape)
     reachable = np.empty(shape, bool)
-    B, Gm = np.meshgrid(b_axis, g_axis, indexing="ij")
+    if kernel is not None:
+        grids = [g for k in _KEYS for g in (sigma[k], sigma_max[k])]
+        trig = (np.cos(b_axis), np.sin(b_axis), np.cos(g_axis), np.sin(g_axis))
+        args = (float(design.l), float(design.e1), float(design.e2),
+                tuple(float(x) for x in signs))
 
-    def work(starts):
-        for s in starts:
-            z = z_axis[s:s + slab]
-            with np.errstate(invalid="ignore", divide="ignore"):
-                res = _slab(B[..., None], Gm[..., None], z[None, None, :], design, signs)
-            for k in keys:
-                sigma[k][:, :, s:s + slab] = res[k][..., -1]
-                sigma_max[k][:, :, s:s + slab] = res[k][..., 0]
-            reach[:, :, s:s + slab] = res["reach"]
-            reachable[:, :, s:s + slab] = res["reachable"]
+        def work(rows):
+            for r0 in rows:
+                kernel.singularity_grid(*trig, z_axis, *grids, reach, reachable.view(np.uint8),
+                                        r0, min(r0 + _ROWS_PER_TASK, shape[0]), *args)
 
-    fan_out(work, range(0, z_axis.size, slab), threads)  # numpy releases the GIL
+        tasks = range(0, shape[0], _ROWS_PER_TASK)
+    else:
+        def work(tasks):
+            for i, s in tasks:
+                z = z_axis[s:s + slab]
+                with np.errstate(invalid="ignore", divide="ignore"):
+                    res = _slab(b_axis[i], g_axis[:, None], z[None, :], design, signs)
+                for k in _KEYS:
+                    sigma[k][i, :, s:s + slab] = res[k][..., -1]
+                    sigma_max[k][i, :, s:s + slab] = res[k][..., 0]
+                reach[i, :, s:s + slab] = res["reach"]
+                reachable[i, :, s:s + slab] = res["reachable"]
+
+        tasks = [(i, s) for i in range(shape[0]) for s in range(0, z_axis.size, slab)]
+    fan_out(work, tasks, threads, dynamic=True)  # the kernels release the GIL
     return BoxSearch(b_axis, g_axis, z_axis, reachable, reach, sigma, sigma_max, modes)
 
 

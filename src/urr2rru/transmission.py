@@ -21,6 +21,35 @@ The index is that of Wang, Wu & Liu (2010, Mech. Mach. Theory 45(10)):
   |velocity of A_k under $O|: η_k = |cos| of the angle between the force and
   the velocity of the point it acts on;
 - the overall index Γ is the minimum of all of them (the paper's reading).
+
+Two computations. The **screw computation** (:func:`transmission_wrenches`,
+:func:`five_system`, :func:`output_twists`, :func:`screw_transmission_indices`) builds
+the screws and takes the generalized cross product of each 5-system (Table 3): the
+reference, and what the chapter shows. The **closed form**
+(:func:`transmission_indices`, used by :func:`local_transmission_index`,
+:func:`lti_atlas` and everything below them) writes the same indices with the chords of
+eq 19 (tested against the screws to 1e-10):
+
+- the platform's twists are those of pose rates x' = (β', γ', z0') (reciprocal to the
+  three constraint wrenches); the power of $T_i on the twist of x' is the rate of the
+  chord length, dr_i/dt = N_i · x' / r_i with N_i = c_i · dc_i/dx
+  (:func:`urr2rru.geometry.chord_components`, :func:`chord_derivative_components`);
+- λ_i = sqrt(1 − (r_i / 2l)²);
+- with branches i, j locked, x_O ∝ N_i × N_j. Two locks have a fixed direction: N_1, N_2
+  are both normal to (1, 0, −z0 tan β) (locks 1, 2: x_O the rotation about Y through O),
+  N_3, N_4 have no γ component (locks 3, 4: x_O = (0, 1, 0), the rotation about u); where
+  N_1 ∥ N_2 (or N_3 ∥ N_4) these directions are the limit and η is continuous. The other
+  four locks lose rank on curves, where η is NaN (flagged when the sine of the angle
+  between the dimensionless normals (N_β, N_γ, l N_z) is at most :data:`PARALLEL`);
+- η_k = |N_k · x_O| / (r_k |v_{A_k}|), |v_{A_k}|² = (dh_k·x_O)² + (dv_k·x_O)², plus
+  (v_k β'_O)² for branches 1, 2, whose planes turn with β;
+- the ``conditioning`` of each lock is that sine (0 where the lock leaves the platform
+  two freedoms): the closed-form counterpart of σ5/σ1 of its 5-system, which
+  :func:`output_twists` still returns.
+
+None of this depends on the assembly modes (the mirror elbow transmits alike). The
+closed form runs in the compiled kernel ``urr2rru._kernels.transmission`` when it was
+built, else in numpy; the two are held together by a parity test.
 """
 
 from __future__ import annotations
@@ -30,21 +59,30 @@ from itertools import combinations
 
 import numpy as np
 
+from . import compiled
 from . import screws as sc
 from .errors import InvalidOptionError
+from .errors import UnreachablePoseError
 from .geometry import PAPER_DESIGN
 from .geometry import Design
 from .geometry import base_points
+from .geometry import branch_links
+from .geometry import check_modes
+from .geometry import check_pose
+from .geometry import chord_components
+from .geometry import chord_derivative_components
 from .geometry import platform_origin
 from .geometry import rotation_matrix
 from .mobility import branch_joint_twists
 from .position.inverse import inverse_kinematics
 from .workspace.conditions import eq37_box
 
-__all__ = ["ACTUATED_JOINT", "COMBINATIONS", "actuated_twists", "passive_twists",
-           "transmission_wrenches", "mechanism_constraint_wrenches", "five_system",
-           "output_twists", "input_transmission_index", "output_transmission_index",
-           "local_transmission_index", "lti_atlas"]
+__all__ = ["ACTUATED_JOINT", "ATLAS_RANGE", "COMBINATIONS", "DRIVING", "PARALLEL", "READINGS",
+           "actuated_twists", "five_system", "good_transmission_share",
+           "input_transmission_index", "largest_gamma_inside_eq37", "local_transmission_index",
+           "lti_atlas", "mechanism_constraint_wrenches", "output_transmission_index",
+           "output_twists", "passive_twists", "screw_transmission_indices",
+           "transmission_indices", "transmission_wrenches"]
 
 ACTUATED_JOINT = (2, 2, 1, 1)
 """Index of the actuated middle joint in each branch's joint list of
@@ -56,6 +94,14 @@ COMBINATIONS = tuple(combinations((1, 2, 3, 4), 2))
 
 READINGS = ("paper", "best-combination")
 """How the redundancy counts in Γ (see :func:`local_transmission_index`)."""
+
+DRIVING = tuple(tuple(k for k in range(4) if k + 1 not in pair) for pair in COMBINATIONS)
+"""The driving branches (0-based, increasing) of each lock combination."""
+
+PARALLEL = 1e-8
+"""A lock leaves the platform two freedoms (η NaN) where the sine of the angle between
+the dimensionless normals of its branches is at most this: x_O = N_i × N_j has lost about
+half its digits there."""
 
 
 def _actuated_from(beta, elbows):
@@ -171,8 +217,10 @@ def _point_velocity(twist, point):
     return twist[..., 3:] + np.cross(twist[..., :3], point)
 
 
-def _indices(beta, gamma, z0, design, modes, conditioning=True):
-    """λ (..., 4), η (..., 6, 2) and the 5-systems' conditioning (..., 6), from one IK."""
+def screw_transmission_indices(beta, gamma, z0, design: Design = PAPER_DESIGN, modes="out"):
+    """λ (..., 4), η (..., 6, 2) and the 5-systems' conditioning σ5/σ1 (..., 6) by the
+    screw computation (one IK, the wrenches, the generalized cross products of the
+    5-systems): the reference of the closed form :func:`transmission_indices`."""
     sol = inverse_kinematics(beta, gamma, z0, design, modes=modes)
     beta = np.asarray(beta, float) + 0 * sol.theta[..., 0]
     A = sol.platform
@@ -180,33 +228,169 @@ def _indices(beta, gamma, z0, design, modes, conditioning=True):
     T = _chord_forces(design, A)
     C = mechanism_constraint_wrenches(beta, gamma, z0, design)
     lam = np.abs(sc.reciprocal_product(I, T)) / np.linalg.norm(_point_velocity(I, A), axis=-1)
-    O, cond = _null_twist(_systems(T, C), design.l, conditioning)
+    O, cond = _null_twist(_systems(T, C), design.l)
     eta = []
-    for c, (i, j) in enumerate(COMBINATIONS):
-        drive = [k - 1 for k in (1, 2, 3, 4) if k not in (i, j)]
+    for c, drive in enumerate(DRIVING):
         Oc = O[..., c, None, :]
-        power = np.abs(sc.reciprocal_product(Oc, T[..., drive, :]))
-        best = np.linalg.norm(_point_velocity(Oc, A[..., drive, :]), axis=-1)
+        power = np.abs(sc.reciprocal_product(Oc, T[..., list(drive), :]))
+        best = np.linalg.norm(_point_velocity(Oc, A[..., list(drive), :]), axis=-1)
         eta.append(power / best)
     return lam, np.stack(eta, -2), cond
 
 
+# ---------------------------------------------------------------------------
+# The closed form (the implementation): numpy and the compiled kernel
+# ---------------------------------------------------------------------------
+
+_BLOCK = 4096
+
+
+def _sine(a, b, length):
+    """Sine of the angle between 3-vectors a, b (tuples of arrays) in the metric
+    (x_β, x_γ, l x_z) (dimensionless normals), and their cross product a × b."""
+    u = (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+    l2 = length * length
+    na = a[0] * a[0] + a[1] * a[1] + l2 * a[2] * a[2]
+    nb = b[0] * b[0] + b[1] * b[1] + l2 * b[2] * b[2]
+    return np.sqrt((l2 * (u[0] * u[0] + u[1] * u[1]) + u[2] * u[2]) / (na * nb)), u
+
+
+def _closed_form_numpy(b, g, z, design):
+    """λ (n, 4), η (n, 6, 2), the locks' sines (n, 6) and the poses out of reach (n,) on
+    flat pose arrays, in closed form (numpy): the first copy of the compiled kernel."""
+    trig = (np.cos(b), np.sin(b), np.cos(g), np.sin(g), z)
+    chords = chord_components(design, *trig)
+    derivs = chord_derivative_components(design, *trig)
+    shape = b.shape
+    h = [np.broadcast_to(c[0], shape) for c in chords]
+    v = [np.broadcast_to(c[1], shape) for c in chords]
+    dh = [tuple(np.broadcast_to(x, shape) for x in d[0]) for d in derivs]
+    dv = [tuple(np.broadcast_to(x, shape) for x in d[1]) for d in derivs]
+    r2 = [h[k] * h[k] + v[k] * v[k] for k in range(4)]
+    bad = np.zeros(shape, bool)
+    for k in range(4):  # geometry.branch_links is NaN beyond the reach (and at r = 0)
+        bad |= ~np.isfinite(branch_links(design, h[k], v[k], 1.0)[0])
+    four_l2 = 4.0 * design.l ** 2
+    lam = np.stack([np.sqrt(np.maximum(1.0 - r2[k] / four_l2, 0.0)) for k in range(4)], -1)
+    N = [tuple(h[k] * dh[k][j] + v[k] * dv[k][j] for j in range(3)) for k in range(4)]
+    zero, one = np.zeros(shape), np.ones(shape)
+    directions, sines = [], []
+    for i, j in ((0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)):
+        sine, x = _sine(N[i], N[j], design.l)
+        sines.append(sine)
+        if (i, j) == (0, 1):    # the rotation about Y through O
+            x = (one, zero, -z * trig[1] / trig[0])
+        elif (i, j) == (2, 3):  # the rotation about u
+            x = (zero, one, zero)
+        else:
+            flag = np.where(sine <= PARALLEL, np.nan, 1.0)
+            x = tuple(c * flag for c in x)
+        directions.append(x)
+    eta = np.empty(shape + (6, 2))
+    for c, drive in enumerate(DRIVING):
+        x = directions[c]
+        for m, k in enumerate(drive):
+            a = dh[k][0] * x[0] + dh[k][1] * x[1] + dh[k][2] * x[2]
+            d = dv[k][0] * x[0] + dv[k][1] * x[1] + dv[k][2] * x[2]
+            speed2 = a * a + d * d
+            if k < 2:  # the plane of branches 1, 2 turns with beta
+                speed2 = speed2 + (v[k] * x[0]) ** 2
+            eta[..., c, m] = np.abs(h[k] * a + v[k] * d) / np.sqrt(r2[k] * speed2)
+    sine = np.stack(sines, -1)
+    for a in (lam, eta, sine):
+        a[bad] = np.nan
+    return lam, eta, sine, bad
+
+
+def _gamma(lam, eta, reading):
+    if reading == "paper":
+        return np.minimum(lam.min(-1), eta.min((-1, -2)))
+    return np.minimum(lam.min(-1), eta.min(-1).max(-1))
+
+
+def _check_reading(reading):
+    if not isinstance(reading, str) or reading not in READINGS:
+        raise InvalidOptionError(f"reading must be one of {READINGS}, got {reading!r}")
+
+
+def _flat_indices(b, g, z, design, kernel, full, readings):
+    """The closed form on flat poses, block by block (blocks of :data:`_BLOCK` poses stay
+    in the cache): (lam (n, 4), eta (n, 6, 2), sine (n, 6)) or Nones without ``full``,
+    {reading: Gamma (n,)} and the number of poses out of reach."""
+    n = b.size
+    lam, eta, sine = ((np.empty((n, 4)), np.empty((n, 6, 2)), np.empty((n, 6))) if full
+                      else (None, None, None))
+    gam = {r: np.empty(n) for r in READINGS}  # the compiled kernel writes both readings
+    l, e1, e2 = float(design.l), float(design.e1), float(design.e2)
+    bad = 0
+    with np.errstate(invalid="ignore", divide="ignore"):
+        for s in range(0, n, _BLOCK):
+            sl = slice(s, s + _BLOCK)
+            if kernel is not None:
+                if full:
+                    kernel.transmission(b[sl], g[sl], z[sl], lam[sl], eta[sl], sine[sl], None,
+                                        None, l, e1, e2)
+                bad += kernel.transmission(b[sl], g[sl], z[sl], None, None, None,
+                                           gam["paper"][sl], gam["best-combination"][sl],
+                                           l, e1, e2)
+                continue
+            lb, eb, sb, out = _closed_form_numpy(b[sl], g[sl], z[sl], design)
+            bad += int(out.sum())
+            if full:
+                lam[sl], eta[sl], sine[sl] = lb, eb, sb
+            for r in readings:
+                gam[r][sl] = _gamma(lb, eb, r)
+    return (lam, eta, sine), {r: gam[r] for r in readings}, bad
+
+
+def transmission_indices(beta, gamma, z0, design: Design = PAPER_DESIGN, readings=READINGS,
+                         on_unreachable="raise", backend="auto"):
+    """λ, η, the locks' conditioning and Γ of each reading at poses, in closed form.
+
+    ``on_unreachable``: "raise" (default, :class:`UnreachablePoseError` naming the branch)
+    or "nan" (every index of a pose out of reach is NaN). ``backend``: "auto" (compiled if
+    built), "compiled" or "numpy" (:mod:`urr2rru.compiled`). Returns a dict: ``lambda``
+    (..., 4), ``eta`` (..., 6, 2; :data:`COMBINATIONS`, driving branches increasing),
+    ``conditioning`` (..., 6) and ``Gamma`` {reading: (...)}.
+    """
+    kernel = compiled.kernels(backend)
+    readings = tuple(readings)
+    for r in readings:
+        _check_reading(r)
+    if on_unreachable not in ("raise", "nan"):
+        raise InvalidOptionError(f"on_unreachable must be 'raise' or 'nan', got "
+                                 f"{on_unreachable!r}")
+    beta, gamma, z0 = check_pose(beta, gamma, z0)
+    shape = beta.shape
+    b, g, z = (np.ascontiguousarray(a, dtype=float).reshape(-1) for a in (beta, gamma, z0))
+    (lam, eta, sine), gam, bad = _flat_indices(b, g, z, design, kernel, True, readings)
+    if bad and on_unreachable == "raise":
+        inverse_kinematics(beta, gamma, z0, design)  # names the branch and the pose
+        raise UnreachablePoseError("a branch cannot reach a pose")  # pragma: no cover
+    return {"lambda": lam.reshape(shape + (4,)), "eta": eta.reshape(shape + (6, 2)),
+            "conditioning": sine.reshape(shape + (6,)),
+            "Gamma": {r: v.reshape(shape) for r, v in gam.items()}}
+
+
 def input_transmission_index(beta, gamma, z0, design: Design = PAPER_DESIGN, modes="out"):
-    """λ_i (eq 43) of the four branches, (..., 4)."""
-    return _indices(beta, gamma, z0, design, modes)[0]
+    """λ_i (eq 43) of the four branches, (..., 4) (closed form; ``modes`` validated, the
+    index does not depend on it)."""
+    check_modes(modes)
+    return transmission_indices(beta, gamma, z0, design, readings=())["lambda"]
 
 
 def output_transmission_index(beta, gamma, z0, design: Design = PAPER_DESIGN, modes="out"):
     """η (eq 44) for each lock combination and each of its two driving branches,
-    (..., 6, 2), driving branches in increasing order; and the 5-systems'
-    conditioning (..., 6)."""
-    _, eta, cond = _indices(beta, gamma, z0, design, modes)
-    return eta, cond
+    (..., 6, 2), driving branches in increasing order; and the locks' conditioning
+    (..., 6) (closed form, :func:`transmission_indices`)."""
+    check_modes(modes)
+    res = transmission_indices(beta, gamma, z0, design, readings=())
+    return res["eta"], res["conditioning"]
 
 
 def local_transmission_index(beta, gamma, z0, design: Design = PAPER_DESIGN, modes="out",
                              reading="paper", conditioning=True):
-    """Γ and its parts at poses.
+    """Γ and its parts at poses (§7, eqs 43–44), in closed form.
 
     ``reading`` says how the redundancy counts:
 
@@ -216,16 +400,18 @@ def local_transmission_index(beta, gamma, z0, design: Design = PAPER_DESIGN, mod
       of its two driving branches) — the redundancy used at its best.
 
     Returns a dict with ``lambda`` (..., 4), ``eta`` (..., 6, 2), ``conditioning``
-    (..., 6; None without ``conditioning``) and ``Gamma`` (...).
+    (..., 6: the sine of the angle between the locked branches' dimensionless normals,
+    see the module docstring; None without ``conditioning``) and ``Gamma`` (...). The
+    same λ, η, Γ as the screw computation (:func:`screw_transmission_indices`, tested to
+    1e-10). ``modes`` is validated; the indices do not depend on it. Poses out of reach
+    raise :class:`UnreachablePoseError`.
     """
-    lam, eta, cond = _indices(beta, gamma, z0, design, modes, conditioning)
-    if reading == "paper":
-        gamma_index = np.minimum(lam.min(-1), eta.min((-1, -2)))
-    elif reading == "best-combination":
-        gamma_index = np.minimum(lam.min(-1), eta.min(-1).max(-1))
-    else:
-        raise InvalidOptionError(f"reading must be one of {READINGS}, got {reading!r}")
-    return {"lambda": lam, "eta": eta, "conditioning": cond, "Gamma": gamma_index}
+    check_modes(modes)
+    _check_reading(reading)
+    res = transmission_indices(beta, gamma, z0, design, readings=(reading,))
+    return {"lambda": res["lambda"], "eta": res["eta"],
+            "conditioning": res["conditioning"] if conditioning else None,
+            "Gamma": res["Gamma"][reading]}
 
 
 ATLAS_RANGE = (float(np.radians(-50.0)), float(np.radians(50.0)))
@@ -233,22 +419,25 @@ ATLAS_RANGE = (float(np.radians(-50.0)), float(np.radians(50.0)))
 
 
 def lti_atlas(z0, design: Design = PAPER_DESIGN, beta_range=ATLAS_RANGE, gamma_range=ATLAS_RANGE,
-              n=201, reading="paper"):
-    """Γ over a β–γ grid at a height z0 (Fig. 10), batched over the whole grid.
+              n=201, reading="paper", backend="auto"):
+    """Γ over a β–γ grid at a height z0 (Fig. 10), streamed in blocks of poses.
 
     Poses that a branch cannot reach are NaN. Returns (beta [rad] (n,), gamma [rad]
-    (n,), Gamma (n, n) indexed [i_beta, i_gamma]).
+    (n,), Gamma (n, n) indexed [i_beta, i_gamma]). Memory: the result plus one block.
     """
+    kernel = compiled.kernels(backend)
+    _check_reading(reading)
     beta = np.linspace(*beta_range, n)
     gamma = np.linspace(*gamma_range, n)
-    B, G = np.meshgrid(beta, gamma, indexing="ij")
-    Z = np.full_like(B, float(z0))
-    sol = inverse_kinematics(B, G, Z, design, on_unreachable="nan")
-    ok = np.all(np.isfinite(sol.theta), -1)
-    out = np.full(B.shape, np.nan)
-    if ok.any():
-        out[ok] = local_transmission_index(B[ok], G[ok], Z[ok], design, reading=reading,
-                                           conditioning=False)["Gamma"]
+    check_pose(beta[[0, -1]], gamma[[0, -1]], float(z0))
+    out = np.empty((n, n))
+    rows = max(1, _BLOCK // n)
+    for s in range(0, n, rows):
+        b = np.repeat(beta[s:s + rows], n)
+        g = np.tile(gamma, b.size // n)
+        z = np.full(b.size, float(z0))
+        _, gam, _ = _flat_indices(b, g, z, design, kernel, False, (reading,))
+        out[s:s + rows] = gam[reading].reshape(-1, n)
     return beta, gamma, out
 
 

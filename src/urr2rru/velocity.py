@@ -37,6 +37,14 @@ pose with a bent branch (dtheta_i - dphi_i = dpsi_p,i).
 
 Units: J columns are rad/rad (beta, gamma) and rad/mm (z0); T in mm^2, G in
 mm^2 per rad (beta, gamma) and mm (z0).
+
+Kernels: :func:`velocity_matrices` runs the compiled ``urr2rru._kernels.velocity`` when
+it was built (the formulas above written out per pose, one fused loop per block of
+poses, on two threads: no (..., 4, 3) temporaries), else numpy (the stacked arrays of
+the same formulas); the two are held together by a parity test. In closed form per
+branch, with k_i = s_i q_i / r_i: T_ii = sigma_i s_i r_i q_i / 2, J_i = G_i / T_ii,
+J_act,i = 2 s_i G_act,i / (r_i q_i), and the relative joint angle
+phi_i = atan2(-2 k_i, 1 - k_i^2).
 """
 
 from __future__ import annotations
@@ -45,7 +53,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import compiled
 from .errors import InvalidOptionError
+from .errors import UnreachablePoseError
 from .geometry import BRANCH_SIGN
 from .geometry import DEFAULT_MODES
 from .geometry import PAPER_DESIGN
@@ -58,6 +68,7 @@ from .geometry import chord_derivatives
 from .geometry import inputs_from_branch_angles
 from .geometry import mode_signs
 from .geometry import wrap_angle
+from .parallel import fan_out
 from .position.inverse import unreachable_error
 
 __all__ = ["POSE_NAMES", "VelocityMatrices", "actuated_joint_jacobian", "input_jacobian",
@@ -93,8 +104,13 @@ class VelocityMatrices:
     reach: np.ndarray
 
 
+_BLOCK = 8192
+_FIELDS = ("T", "G", "J", "G_actuated", "J_actuated", "theta", "joint", "reach")
+_MATRICES = ("G", "J", "G_actuated", "J_actuated")
+
+
 def velocity_matrices(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES,
-                      on_unreachable="raise"):
+                      on_unreachable="raise", backend="auto", threads=None):
     """T, G (eq 29), J = T^-1 G (eq 30) and the actuated-joint Jacobian, vectorized.
 
     Parameters
@@ -103,7 +119,13 @@ def velocity_matrices(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFA
     design : Design
     modes : assembly modes, as in :func:`urr2rru.position.inverse_kinematics`.
     on_unreachable : {"raise", "nan"}
-        Unreachable poses raise :class:`UnreachablePoseError` (default) or give NaN.
+        Unreachable poses raise :class:`UnreachablePoseError` (default) or give NaN (the
+        entries of a branch that cannot reach; its ``reach`` is kept).
+    backend : {"auto", "compiled", "numpy"}
+        The compiled kernel if it was built ("auto"), or either one (:mod:`urr2rru.compiled`).
+    threads : worker threads of the compiled kernel (default
+        :func:`urr2rru.parallel.default_threads`); blocks of 8192 poses are handed out one
+        at a time.
 
     Returns
     -------
@@ -112,10 +134,54 @@ def velocity_matrices(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFA
     T and G follow the paper's sign and scale (T = -1/2 dF/dtheta, G = 1/2 dF/dx of
     eqs 21–24). J and J_actuated are infinite where T_ii = 0 (inverse singularity).
     """
+    kernel = compiled.kernels(backend)
     modes = check_modes(modes)
     if on_unreachable not in ("raise", "nan"):
         raise InvalidOptionError(f"on_unreachable must be 'raise' or 'nan', got {on_unreachable!r}")
     beta, gamma, z0 = check_pose(beta, gamma, z0)
+    if kernel is None:
+        return _velocity_numpy(beta, gamma, z0, design, modes, on_unreachable)
+    shape = beta.shape
+    b, g, z = (np.ascontiguousarray(a).reshape(-1) for a in (beta, gamma, z0))
+    n = b.size
+    out = _allocate(n)
+    l, e1, e2 = float(design.l), float(design.e1), float(design.e2)
+    signs = tuple(float(x) for x in mode_signs(modes))
+
+    def work(starts):
+        bad = 0
+        for s in starts:
+            sl = slice(s, s + _BLOCK)
+            bad += kernel.velocity(b[sl], g[sl], z[sl], *(out[f][sl] for f in _FIELDS), l, e1,
+                                   e2, signs)
+        return bad
+
+    bad = sum(fan_out(work, range(0, n, _BLOCK), threads, dynamic=True))
+    if bad and on_unreachable == "raise":
+        raise (unreachable_error(design, branch_chords(design, beta, gamma, z0))
+               or UnreachablePoseError("a branch cannot reach a pose"))
+    return VelocityMatrices(**{f: out[f].reshape(shape + ((4, 3) if f in _MATRICES else (4,)))
+                               for f in _FIELDS})
+
+
+def _allocate(n):
+    """The eight outputs of the compiled kernel, (n, 12) or (n, 4) each, C-contiguous: T,
+    theta, joint, reach as parts of one buffer and G, J, G_actuated, J_actuated one each,
+    so that from 10^5 poses on every allocation is at least 4 MB (numpy asks for huge
+    pages from 4 MB on: fresh memory, 512 bytes a pose, is the cost of this kernel) and
+    below glibc's 32 MB mmap threshold up to 2.6 10^5 poses (freed memory is then reused
+    by the next call)."""
+    out = {}
+    small = np.empty(16 * n)
+    for k, f in enumerate(("T", "theta", "joint", "reach")):
+        out[f] = small[4 * k * n:4 * (k + 1) * n].reshape(n, 4)
+    for f in _MATRICES:
+        out[f] = np.empty((n, 12))
+    return out
+
+
+def _velocity_numpy(beta, gamma, z0, design, modes, on_unreachable):
+    """:func:`velocity_matrices` with numpy (validated inputs): stacked (..., 4, 3) arrays."""
     signs = mode_signs(modes)
     chords = branch_chords(design, beta, gamma, z0)
     h, v = chords[..., 0], chords[..., 1]
@@ -123,14 +189,16 @@ def velocity_matrices(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFA
     error = unreachable_error(design, chords)
     if error is not None and on_unreachable == "raise":
         raise error
-    with np.errstate(invalid="ignore"):  # NaN where unreachable (on_unreachable="nan")
+    with np.errstate(invalid="ignore", divide="ignore"):  # NaN where unreachable ("nan")
         p_h, p_v, d_h, d_v = branch_links(design, h, v, signs)
+    reachable = np.isfinite(p_h)
+    h, v = np.where(reachable, h, np.nan), np.where(reachable, v, np.nan)
     dc = chord_derivatives(design, beta, gamma, z0)
     p = np.stack([p_h, p_v], -1)
     cross = h * p_v - v * p_h  # c_i x p_i = s_i r_i q_i / 2
     T = BRANCH_SIGN * cross     # T_ii = sigma_i (c_i x p_i)
     G = np.einsum("...ik,...ikj->...ij", p, dc)
-    G_act = np.einsum("...ik,...ikj->...ij", chords, dc)
+    G_act = np.einsum("...ik,...ikj->...ij", np.stack([h, v], -1), dc)
     with np.errstate(divide="ignore", invalid="ignore"):
         J = G / T[..., None]
         # dphi/dx = -(c . dc/dx) / (l^2 sin phi) and l^2 sin phi = p x d = -(c x p)

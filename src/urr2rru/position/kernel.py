@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..compiled import BACKENDS
+from ..compiled import select
 from ..errors import InvalidOptionError
 from ..errors import UnreachablePoseError
 from ..geometry import BRANCH_SIGN
@@ -32,10 +34,6 @@ except ImportError:  # pragma: no cover - depends on the build
     _ikkernel = None
 
 __all__ = ["BACKENDS", "input_angles", "kernel_backend"]
-
-BACKENDS = ("auto", "compiled", "numpy")
-"""Kernels of :func:`input_angles`: the compiled one if built, else numpy ("auto")."""
-
 
 def kernel_backend():
     """Which kernel ``input_angles(..., backend="auto")`` uses: "compiled" or "numpy".
@@ -101,11 +99,7 @@ def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_M
     """
     modes = check_modes(modes)
     signs = mode_signs(modes)
-    if backend not in BACKENDS:
-        raise InvalidOptionError(f"backend must be one of {BACKENDS}, got {backend!r}")
-    if backend == "compiled" and _ikkernel is None:
-        raise InvalidOptionError("the compiled IK kernel is not built (no C compiler at "
-                               "install?); use backend='numpy' or 'auto'")
+    kernel = select(backend, _ikkernel, "the compiled IK kernel (_ikkernel.c) is")
     if isinstance(chunk, bool) or not isinstance(chunk, (int, np.integer)) or chunk < 1:
         raise InvalidOptionError(f"chunk must be a positive integer, got {chunk!r}")
     try:
@@ -116,7 +110,7 @@ def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_M
     shape = arrays[0].shape
     b, g, z = (np.ascontiguousarray(a).reshape(-1) for a in arrays)
     out = np.empty((4, b.size))  # branch-major: each branch writes a contiguous row
-    if backend != "numpy" and _ikkernel is not None:
+    if kernel is not None:
         block = _compiled_block(design, signs)
     else:
         def block(b, g, z, out):

@@ -1,0 +1,45 @@
+"""The optional compiled kernels and the choice of backend: one home.
+
+``_kernels.c`` (transmission §7, velocity §4, singularity §5, forward kinematics §3.2) and
+``_ikkernel.c`` (the batch inverse kinematics) are optional C extensions built by
+``setup.py`` like any setuptools extension; without a C compiler the package installs
+without them and uses its numpy code (the first implementation, to which each compiled
+kernel is held by a parity test). Every function with a ``backend`` option accepts
+:data:`BACKENDS` and asks :func:`select` for the module to call.
+"""
+
+from __future__ import annotations
+
+from .errors import InvalidOptionError
+
+try:  # the optional compiled kernels (see setup.py); without them numpy runs
+    from . import _kernels
+except ImportError:  # pragma: no cover - depends on the build
+    _kernels = None
+
+__all__ = ["BACKENDS", "kernel_backend", "kernels", "select"]
+
+BACKENDS = ("auto", "compiled", "numpy")
+"""Backends of the batch kernels: the compiled one if it was built, else numpy ("auto")."""
+
+
+def kernel_backend():
+    """Which backend "auto" uses for the kernels of ``_kernels.c``: "compiled" or "numpy"."""
+    return "compiled" if _kernels is not None else "numpy"
+
+
+def select(backend, module, what="the compiled kernels (_kernels.c) are"):
+    """The compiled ``module`` to call for ``backend`` (one of :data:`BACKENDS`), or None
+    for numpy. Raises :class:`InvalidOptionError` for another value, or for "compiled"
+    when ``module`` was not built."""
+    if not isinstance(backend, str) or backend not in BACKENDS:
+        raise InvalidOptionError(f"backend must be one of {BACKENDS}, got {backend!r}")
+    if backend == "compiled" and module is None:
+        raise InvalidOptionError(f"{what} not built (no C compiler at install?); use "
+                                 "backend='numpy' or 'auto'")
+    return None if backend == "numpy" else module
+
+
+def kernels(backend="auto"):
+    """The ``_kernels`` module for ``backend``, or None for numpy (:func:`select`)."""
+    return select(backend, _kernels)
