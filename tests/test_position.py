@@ -18,6 +18,7 @@ from urr2rru.geometry import branch_chords
 from urr2rru.geometry import paper_symbols
 from urr2rru.geometry import platform_points
 from urr2rru.paper import position as pp
+from urr2rru.position import INPUT_TOLERANCE
 from urr2rru.position import branch_equation_coefficients
 from urr2rru.position import forward_kinematics
 from urr2rru.position import input_angles
@@ -158,8 +159,12 @@ def test_resultant_polynomial_against_sympy(pair, design):
 
 
 def test_fk_recovers_table1_poses_uniquely(design):
+    """Table 1's inputs are rounded to 0.01 deg: with that precision stated each row has
+    exactly one pose; taken as exact inputs (the default) none, since the four rounded
+    inputs are not consistent to round-off."""
     for row in pp.TABLE1_PRINTED:
-        sols = forward_kinematics(np.radians(row), design)
+        assert forward_kinematics(np.radians(row), design) == []
+        sols = forward_kinematics(np.radians(row), design, tol=INPUT_TOLERANCE)
         assert len(sols) == 1
         s = sols[0]
         assert s.modes == ("out",) * 4

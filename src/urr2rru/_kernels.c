@@ -1021,9 +1021,9 @@ typedef struct {
 #define SOLUTION_BOUND 12
 
 /* forward._certify: the solution at a polished candidate s->beta, s->gamma, s->z0 with
-   loop residuals f (of the branches used), or 0 when some input used is reproduced
-   neither within `precision` (inverse kinematics in its better mode) nor by its loop
-   equation to round-off. Fills modes, residual, closure, predictions, G_n and the
+   loop residuals f = F / (2l)^2 (of the branches used), or 0 when some input used is
+   reproduced neither within `precision` (inverse kinematics in its better mode) nor by
+   its loop equation to round-off (F / (2 l r) <= EXACT_LOOP_RESIDUAL). Fills modes, residual, closure, predictions, G_n and the
    conditioning (sigma_min of the G_n rows used). */
 static int certify(const FKParams *P, const double theta[4], const int *used, int m,
                    int dropped, double precision, const double f[4], Solution *s)
@@ -1043,7 +1043,9 @@ static int certify(const FKParams *P, const double theta[4], const int *used, in
         int best_in = e_in < e_out;
         s->modes[i] = (int8_t)best_in;
         double e = best_in ? e_in : e_out;
-        if (!(e <= precision || fabs(f[r]) <= EXACT_LOOP_RESIDUAL)) return 0;
+        /* the loop equation F_i / (2 l r_i) = r_i / 2l - cos(psi_i - phi_i) to round-off */
+        double loop = fabs(f[r]) * 2.0 * l / hypot(c.h[i], c.v[i]);
+        if (!(e <= precision || loop <= EXACT_LOOP_RESIDUAL)) return 0;
         res = e > res ? e : res;
         double eh = c.h[i] - l * P->cpsi[i], ev = c.v[i] - l * P->spsi[i];
         double gap = fabs(hypot(eh, ev) - l);
@@ -1212,7 +1214,8 @@ static int fk_set(const FKParams *base, const double theta[4], const double *phi
         /* |f_i| <= (r_i / 2l) |theta_IK,i - theta_i| <= |theta_IK,i - theta_i| in either
            mode (F = 2 l r (cos(psi_IK - phi) - cos(psi - phi)), |cos a - cos b| <= |a - b|):
            a loop residual above the precision (and above round-off) cannot pass */
-        if (fmax > precision * (1 + 1e-6) + 1e-14 && fmax > EXACT_LOOP_RESIDUAL) continue;
+        if (fmax > precision * (1 + 1e-6) + 1e-14 && fmax > EXACT_LOOP_RESIDUAL * (1 + 1e-9))
+            continue;
         Solution *s = &sols[ns];
         s->beta = x[0];
         s->gamma = wrap(x[1]);
@@ -1321,15 +1324,16 @@ static int aberth6(const double c[7], double re[6], double im[6])
     return all;
 }
 
-/* _new_forward._real_roots for one sextic: writes phis[7] (NaN padded) and returns 0,
-   1 if identically zero (degenerate), 2 if the numpy path must take it (degree drop or
+/* forward.real_roots_phi for one sextic whose terms are of size `natural` ((2l)^4):
+   writes phis[7] (NaN padded) and returns 0, 1 if it vanishes (degenerate: its largest
+   coefficient at most 1e-12 natural), 2 if the numpy path must take it (degree drop or
    no convergence). */
-static int sextic_phis(const double c[7], double phis[7])
+static int sextic_phis(const double c[7], double phis[7], double natural)
 {
     for (int k = 0; k < 7; k++) phis[k] = NAN;
     double scale = 0.0;
     for (int k = 0; k < 7; k++) scale = fabs(c[k]) > scale ? fabs(c[k]) : scale;
-    if (scale == 0.0 || !isfinite(scale)) return 1;
+    if (!(scale > 1e-12 * natural && scale > 0.0) || !isfinite(scale)) return 1;
     for (int k = 0; k < 7; k++)
         if (c[k] != c[k]) return 1;
     if (!(fabs(c[6] / scale) > 1e-13)) return 2;
@@ -1410,7 +1414,8 @@ static PyObject *py_fk_solve(PyObject *self, PyObject *args)
                     int needed = dropped < 0 || (slot == 0 ? dropped >= 2 : dropped < 2);
                     if (!needed) continue;
                     pair_sextic(&c[2 * slot], &c[2 * slot + 1], coeffs + 7 * slot);
-                    int st = sextic_phis(coeffs + 7 * slot, phis + 7 * slot);
+                    int st = sextic_phis(coeffs + 7 * slot, phis + 7 * slot,
+                                         (2 * l) * (2 * l) * (2 * l) * (2 * l));
                     if (st == 1) dg[slot] = 1;
                     if (st == 2) defer = 1;
                 }

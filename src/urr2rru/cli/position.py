@@ -37,7 +37,8 @@ def register(subparsers):
     p.add_argument("--drop", type=int, choices=(1, 2, 3, 4),
                    help="ignore this branch's input and predict it")
     p.add_argument("--tol", type=number, default=0.01,
-                   help="accepted input residual [deg] for four inputs (default 0.01)")
+                   help="precision of the four inputs [deg] (default 0.01, Table 1's "
+                        "rounding); three inputs (--drop) are solved exactly")
     add_json(p)
     add_design(p)
     p.set_defaults(handler=fk)
@@ -89,6 +90,7 @@ def fk(args):
             "modes": list(s.modes),
             "predicted_deg": None if s.predicted is None
             else {m: float(np.degrees(v)) for m, v in s.predicted.items()},
+            "conditioning": s.conditioning,
         } for s in sols],
     }
     if not sols:  # with --json the empty list is printed too, before the error line
@@ -106,5 +108,6 @@ def fk(args):
                 f"{m} {v:.4f}" for m, v in s["predicted_deg"].items())
         lines.append(f"  beta = {s['beta_deg']:9.4f} deg  gamma = {s['gamma_deg']:9.4f} deg  "
                      f"z0 = {s['z0_mm']:9.3f} mm  residual = {s['residual_deg']:.2e} deg  "
+                     f"conditioning = {s['conditioning']:.3g}  "
                      f"modes {','.join(m or '-' for m in s['modes'])}{pred}")
     return "\n".join(lines)

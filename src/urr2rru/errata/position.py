@@ -109,7 +109,8 @@ def errata():
 
     # eq 25
     w_true = z / np.cos(b)
-    f_pr = pr.z0_sec_beta_printed(g, np.radians(inputs[:, 0]), np.radians(inputs[:, 1]))
+    with np.errstate(divide="ignore", invalid="ignore"):  # row 3: gamma = 0, f is 0/0
+        f_pr = pr.z0_sec_beta_printed(g, np.radians(inputs[:, 0]), np.radians(inputs[:, 1]))
     out.append(Erratum(
         "eq25-extra-term", "eq. 25", "§3.2", "Spurious −4e1e2cγ in the numerator of f(γ)",
         r"f(\gamma) = \frac{u_4 + u_5 - 4e_1e_2c\gamma}{4e_1s\gamma + "

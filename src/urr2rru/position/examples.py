@@ -28,7 +28,8 @@ __all__ = ["TABLE1_TOLERANCE_DEG", "RowAnalysis", "implied_inputs_deg", "table1_
 
 TABLE1_TOLERANCE_DEG = 0.01
 """Inputs are printed to 0.01 deg; a pose is accepted when it reproduces every
-printed input within this tolerance (twice the rounding half-unit)."""
+printed input within this tolerance (twice the rounding half-unit): the stated
+precision of the forward problem (:data:`urr2rru.position.forward.INPUT_TOLERANCE`)."""
 
 
 def implied_inputs_deg(pose_deg, design: Design = PAPER_DESIGN, modes="out"):

@@ -1,14 +1,50 @@
-"""Forward position kinematics (paper §3.2–3.3, eqs 21–26): every assembly mode for inputs.
+"""Forward position kinematics (paper §3.2): every assembly mode for given inputs, for one
+input set (:func:`forward_kinematics`) or many at once (:func:`forward_kinematics_batch`).
 
-With w = z0 sec(beta), the loop equation of each branch is a monic quadratic
-in w whose coefficients are linear in (1, sin phi, cos phi), phi = gamma for
-branches 1, 2 and phi = beta for branches 3, 4:
+Method. With w = z0 sec(beta), the loop equation of each branch is a monic quadratic in w
+whose coefficients are linear in (1, sin phi, cos phi), phi = gamma for branches 1, 2 and
+phi = beta for branches 3, 4 (:func:`branch_equation_coefficients`):
 
     w^2 + (p0 + ps sin phi + pc cos phi) w + (q0 + qs sin phi + qc cos phi) = 0.
 
-Branches 1 and 2 thus involve (w, gamma) only, branches 3 and 4 (w, beta)
-only. The resultant of two such quadratics in w is a trigonometric polynomial
-of degree 3 in phi: a polynomial of degree 6 in t = tan(phi/2).
+Branches 1 and 2 thus involve (w, gamma) only, branches 3 and 4 (w, beta) only. The
+resultant of two such quadratics in w is a trigonometric polynomial of degree 3 in phi: a
+polynomial of degree 6 in t = tan(phi/2) (:func:`pair_resultant_polynomial`). Each real
+root phi gives w from the pair's quadratics, and the third branch's equation, linear in
+the cosine and sine of the other angle, gives that angle. With all four inputs the four
+routes (1,2,3), (1,2,4), (3,4,1), (3,4,2) are followed (the two polynomials serve two
+routes each); with ``drop`` the one route of the three remaining inputs. Candidates in the
+domain (w > 0, |beta|, |gamma| < 90 deg) are polished by Gauss-Newton on the loop
+equations of the inputs used (analytic Jacobian) and then certified.
+
+Certification (issue 12). ``tol`` states the precision of the inputs [rad]: by default
+:data:`EXACT_PRECISION` (1e-12 rad) for exact inputs (floating-point values, e.g. from the
+inverse kinematics), or e.g. 0.01 deg for inputs rounded as in Table 1
+(:data:`INPUT_TOLERANCE`; the CLI's default). A polished candidate is a solution when
+every input used is reproduced: by the inverse kinematics of the candidate in some mode
+within ``tol``, or because its loop equation holds to round-off, F_i / (2 l r_i) =
+r_i / 2l - cos(psi_i - phi_i) below :data:`EXACT_LOOP_RESIDUAL` (at a stretched branch the
+input angle is an ill-conditioned function of the pose, the loop equation is not;
+divided by the chord length r_i it does not hold trivially where A_i nears B_i). Three
+inputs (``drop``) make a square system, whose solutions are exact roots: they are
+certified at :data:`EXACT_PRECISION` whatever ``tol``. Two solutions are the same when
+the inputs cannot tell them apart at that precision: when the dimensionless Jacobian
+G_n = G diag(1, 1, l) / l^2 of eq 29 (the derivative of the loop closures / l by
+(beta, gamma, z0 / l)) maps their difference to less than the precision (at least
+:data:`MERGE_EXACT`) at both, the better one is kept. At most :data:`SOLUTION_BOUND` are
+returned. Each carries its ``conditioning``: the smallest singular value of G_n over the
+branches used (the forward-singularity measure of §5 at that pose and in its modes; 0 on
+a forward singularity, where the inputs do not fix the pose and the pose error is about
+input error / conditioning). A pair resultant that vanishes up to round-off (below 1e-12
+of (2l)^4) is degenerate: where every route is degenerate or leaves an angle free, the
+inputs lie on a self-motion and NoSolutionError says so. Everything is dimensionless:
+the scale of the design does not matter.
+
+Kernels. The per-set solve (roots, candidates, polish, certification, merging) is the
+compiled ``urr2rru._kernels.fk_solve`` when it was built (Aberth-Ehrlich roots of the
+sextics; sets it cannot take, a degree drop or no convergence, go to numpy's eigenvalues
+of the companion matrices); else the Python reference of this module on numpy's roots. The
+two are held together by a parity test.
 """
 
 from __future__ import annotations
@@ -17,6 +53,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import compiled
+from ..errors import InvalidDesignError
 from ..errors import InvalidOptionError
 from ..errors import InvalidPoseError
 from ..errors import NoSolutionError
@@ -25,36 +63,63 @@ from ..geometry import MODES
 from ..geometry import PAPER_DESIGN
 from ..geometry import Design
 from ..geometry import branch_angles_from_inputs
-from ..geometry import branch_chords
+from ..geometry import chord_components
+from ..geometry import chord_derivative_components
 from ..geometry import wrap_angle
+from ..parallel import default_threads
+from ..parallel import fan_out
 from .inverse import inverse_kinematics
 from .inverse import loop_closure_residual
 
+__all__ = ["EXACT_LOOP_RESIDUAL", "EXACT_PRECISION", "INPUT_TOLERANCE", "MERGE_EXACT",
+           "SOLUTION_BOUND",
+           "ForwardBatch", "ForwardSolution", "branch_equation_coefficients",
+           "forward_kinematics", "forward_kinematics_batch", "pair_resultant_polynomial",
+           "pair_resultants", "real_roots_phi"]
+
 INPUT_TOLERANCE = float(np.radians(0.01))
-"""Default accepted |theta_IK - theta_input| of the redundant forward problem [rad]: 0.01°,
-the rounding of the paper's Table 1."""
+"""The precision of the paper's Table 1 inputs, printed to 0.01 deg [rad]: the ``tol`` of
+the recomputed Table 1 (:mod:`urr2rru.position.examples`) and of ``urr2rru fk``."""
 
-__all__ = ["INPUT_TOLERANCE", "ForwardSolution", "branch_equation_coefficients",
-           "forward_kinematics", "pair_resultant_polynomial"]
+EXACT_PRECISION = 1e-12
+"""The precision of exact inputs [rad] (floating-point values, e.g. from the inverse
+kinematics: their round-off is about 1e-15): the default ``tol``."""
 
-#
-# With w = z0 sec(beta), the loop equation of each branch is a monic quadratic
-# in w whose coefficients are linear in (1, sin phi, cos phi), phi = gamma for
-# branches 1, 2 and phi = beta for branches 3, 4:
-#
-#     w^2 + (p0 + ps sin phi + pc cos phi) w + (q0 + qs sin phi + qc cos phi) = 0.
-#
-# Branches 1 and 2 thus involve (w, gamma) only, branches 3 and 4 (w, beta)
-# only. The resultant of two such quadratics in w is a trigonometric polynomial
-# of degree 3 in phi: a polynomial of degree 6 in t = tan(phi/2).
+EXACT_LOOP_RESIDUAL = 1e-13
+"""|F_i| / (2 l r_i) at which a loop equation holds to round-off (the polish stops at
+|F_i| / (2l)^2 below 1e-15): about 1e-13 of 2l in loop closure."""
+
+MERGE_EXACT = 1e-12
+"""The merging scale of exact inputs: |G_n dx| below it is round-off of the polish."""
+
+SOLUTION_BOUND = 12
+"""Most solutions a forward problem can have: 6 roots of the sextic, each with one w and
+two values of the third branch's angle (a solution of four inputs solves any three)."""
+
+_SLOTS = 16
+_TASK = 256
+_CONTINUUM, _DEGENERATE, _DEFERRED = -1, -2, -4
+_MESSAGES = {
+    _CONTINUUM: "the inputs lie on a self-motion (forward-singular) configuration: the loop "
+                "equations leave one angle free, so a continuum of poses reproduces them",
+    _DEGENERATE: "the inputs make the loop equations of the sharing branches coincide: the "
+                 "forward problem has a continuum of solutions (use the redundant input or "
+                 "other inputs)",
+}
+_ROUTES_ALL = (((0, 1), 2), ((0, 1), 3), ((2, 3), 0), ((2, 3), 1))
+
+
+# ---------------------------------------------------------------------------
+# The loop equations as quadratics in w, the pair resultants and their roots
+# ---------------------------------------------------------------------------
 
 def branch_equation_coefficients(psi, branch_index, design: Design = PAPER_DESIGN):
-    """Coefficients (p0, ps, pc, q0, qs, qc) of a branch's loop equation.
+    """Coefficients (p0, ps, pc, q0, qs, qc) of a branch's loop equation in w.
 
-    ``psi`` is the branch-plane distal angle (see module docstring);
-    ``branch_index`` is 0..3. Derived by hand from
-    :func:`urr2rru.geometry.branch_chords` and tested against the symbolic
-    derivation of :mod:`urr2rru.symbolic`.
+    ``psi`` is the branch-plane angle of the distal link (see :mod:`urr2rru.position`;
+    :func:`urr2rru.geometry.branch_angles_from_inputs`), any shape; ``branch_index`` is
+    0..3. Derived by hand from :func:`urr2rru.geometry.chord_components` and tested
+    against the symbolic derivation of :mod:`urr2rru.symbolic`.
     """
     l, e1, e2 = design.l, design.e1, design.e2
     cp, sp = np.cos(psi), np.sin(psi)
@@ -72,81 +137,304 @@ def branch_equation_coefficients(psi, branch_index, design: Design = PAPER_DESIG
     raise InvalidOptionError(f"branch_index must be 0..3, got {branch_index!r}")
 
 
-def _trig_to_poly(c0, cs, cc):
-    """c0 + cs sin + cc cos, times (1 + t^2), as a polynomial in t (low order first)."""
-    return np.array([c0 + cc, 2 * cs, c0 - cc])
+def _trig_poly(c0, cs, cc):
+    """c0 + cs sin + cc cos, times (1 + t^2), as coefficients in t (..., 3), low first."""
+    return np.stack(np.broadcast_arrays(c0 + cc, 2 * cs, c0 - cc), -1)
 
 
-def _trig_eval(coeffs, phi):
-    c0, cs, cc = coeffs
-    return c0 + cs * np.sin(phi) + cc * np.cos(phi)
+def _poly_mul(a, b):
+    """Products of polynomials (..., m) and (..., n), low order first, (..., m + n - 1);
+    no trailing zero is trimmed (numpy.polymul's did at symmetric poses, gamma = 0)."""
+    shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1])
+    out = np.zeros(shape + (a.shape[-1] + b.shape[-1] - 1,))
+    for i in range(a.shape[-1]):
+        out[..., i:i + b.shape[-1]] += a[..., i, None] * b
+    return out
+
+
+def _resultant(psi_a, psi_b, branches, design):
+    pa = branch_equation_coefficients(psi_a, branches[0], design)
+    pb = branch_equation_coefficients(psi_b, branches[1], design)
+    P1, Q1 = _trig_poly(*pa[:3]), _trig_poly(*pa[3:])
+    P2, Q2 = _trig_poly(*pb[:3]), _trig_poly(*pb[3:])
+    dq = Q1 - Q2
+    return (_poly_mul(_poly_mul(dq, dq), np.array([1.0, 0.0, 1.0]))
+            + _poly_mul(P1 - P2, _poly_mul(P1, Q2) - _poly_mul(P2, Q1)))
 
 
 def pair_resultant_polynomial(psi_a, psi_b, branches, design: Design = PAPER_DESIGN):
     """Resultant in w of two branches sharing the angle phi, as a polynomial in t.
 
-    Res = (q1 - q2)^2 + (p1 - p2)(p1 q2 - p2 q1) is the resultant of the two
-    monic quadratics w^2 + p_i w + q_i; multiplied by (1 + t^2)^3 it is a
-    polynomial of degree <= 6 in t = tan(phi / 2). Returns its coefficients,
-    lowest order first. ``branches`` is (0, 1) (phi = gamma) or (2, 3)
-    (phi = beta).
+    Res = (q1 - q2)^2 + (p1 - p2)(p1 q2 - p2 q1) is the resultant of the two monic
+    quadratics w^2 + p_i w + q_i; multiplied by (1 + t^2)^3 it is a polynomial of degree
+    <= 6 in t = tan(phi / 2). Returns its 7 coefficients, lowest order first (shape
+    (..., 7) for array angles). ``branches`` is (0, 1) (phi = gamma) or (2, 3) (phi = beta).
     """
-    pa = branch_equation_coefficients(psi_a, branches[0], design)
-    pb = branch_equation_coefficients(psi_b, branches[1], design)
-    P1, Q1 = _trig_to_poly(*pa[:3]), _trig_to_poly(*pa[3:])
-    P2, Q2 = _trig_to_poly(*pb[:3]), _trig_to_poly(*pb[3:])
-    mul = np.convolve  # polynomial product, low order first; unlike polymul it never
-    # trims trailing zeros (polymul did at symmetric poses, e.g. gamma = 0: shapes clashed)
-    h = np.array([1.0, 0.0, 1.0])
-    dq = Q1 - Q2
-    res = mul(mul(dq, dq), h) + mul(P1 - P2, mul(P1, Q2) - mul(P2, Q1))
-    out = np.zeros(7)
-    out[: len(res)] = res
+    return _resultant(np.asarray(psi_a, float), np.asarray(psi_b, float), branches, design)
+
+
+def pair_resultants(theta, design: Design = PAPER_DESIGN):
+    """The resultants of the pairs 1-2 (phi = gamma) and 3-4 (phi = beta) of input sets
+    ``theta`` (..., 4) [rad] (:func:`pair_resultant_polynomial`): (..., 2, 7)."""
+    psi = branch_angles_from_inputs(theta)
+    return np.stack([_resultant(psi[..., a], psi[..., b], (a, b), design)
+                     for a, b in ((0, 1), (2, 3))], -2)
+
+
+def _phis_from_roots(roots):
+    """phi = 2 atan(Re t) of the roots that count as real (|Im t| <= 1e-6 max(1, |t|))."""
+    real = np.abs(roots.imag) <= 1e-6 * np.maximum(1.0, np.abs(roots))
+    return np.where(real, 2 * np.arctan(roots.real), np.nan)
+
+
+def real_roots_phi(coeffs, scale=0.0):
+    """Real roots phi in (-pi, pi] of polynomials in t = tan(phi/2) (..., 7), low order first.
+
+    Returns (phis (..., 7), NaN-padded, and degenerate (...) bool: the polynomial is
+    identically zero, or its largest coefficient is at most 1e-12 ``scale``, the size of
+    the polynomial's terms (a resultant that vanishes up to round-off: (2l)^4 for
+    :func:`pair_resultants`). Coefficients below 1e-13 of the largest count as zero; a
+    degree drop adds phi = pi (t = infinity); a root is real when |Im t| <= 1e-6 max(1, |t|).
+    Degree-6 polynomials share one batched eigenvalue call on their companion matrices
+    (the matrices of numpy.roots); the others take numpy.roots one by one.
+    """
+    c = np.asarray(coeffs, float)
+    shape = c.shape[:-1]
+    c = c.reshape(-1, 7)
+    phis = np.full(c.shape, np.nan)
+    with np.errstate(invalid="ignore"):
+        top = np.max(np.abs(c), -1)
+    degenerate = ~(np.isfinite(top) & (top > 1e-12 * scale) & (top > 0))
+    ok = ~degenerate
+    cn = np.zeros_like(c)
+    cn[ok] = c[ok] / top[ok, None]
+    big = np.abs(cn) > 1e-13
+    degenerate |= ok & ~big.any(-1)
+    generic = ~degenerate & big[:, 6]
+    if generic.any():
+        p = cn[generic]
+        companion = np.zeros((p.shape[0], 6, 6))
+        companion[:, 0, :] = -p[:, 5::-1] / p[:, 6:7]
+        companion[:, 1:, :-1] = np.eye(5)
+        phis[generic, :6] = _phis_from_roots(np.linalg.eigvals(companion))
+    for k in np.flatnonzero(~degenerate & ~generic):
+        top = int(np.flatnonzero(big[k])[-1])
+        roots = np.roots(cn[k, :top + 1][::-1]) if top > 0 else np.array([])
+        found = _phis_from_roots(np.asarray(roots, complex))
+        phis[k, :found.size] = found
+        phis[k, 6] = np.pi  # the degree dropped: t = infinity, phi = pi, is a root
+    return phis.reshape(shape + (7,)), degenerate.reshape(shape)
+
+
+# ---------------------------------------------------------------------------
+# The Python reference of the per-set solve (the compiled fk_solve is its copy)
+# ---------------------------------------------------------------------------
+
+def _loop_equations(x, psi, used, design):
+    """f = F_i / (2l)^2 of the branches ``used`` and the Jacobian df/d(beta, gamma, w)
+    (m, 3), with z0 = w cos(beta) in the chords of eq 19 (eqs 21-24)."""
+    beta, gamma, w = x
+    cb, sb, cg, sg = np.cos(beta), np.sin(beta), np.cos(gamma), np.sin(gamma)
+    trig = (cb, sb, cg, sg, w * cb)
+    scale = 1.0 / (2 * design.l) ** 2
+    f, J = [], []
+    for i in used:
+        h, v = chord_components(design, *trig)[i]
+        dh, dv = chord_derivative_components(design, *trig)[i]
+        # d/d(beta, gamma, w) at fixed w from d/d(beta, gamma, z0): z0 = w cos(beta)
+        dh = (dh[0] - w * sb * dh[2], dh[1], cb * dh[2])
+        dv = (dv[0] - w * sb * dv[2], dv[1], cb * dv[2])
+        a = 2 * h - 2 * design.l * np.cos(psi[i])
+        b = 2 * v - 2 * design.l * np.sin(psi[i])
+        f.append((h * h + v * v - 2 * design.l * (h * np.cos(psi[i]) + v * np.sin(psi[i])))
+                 * scale)
+        J.append([(a * dh[k] + b * dv[k]) * scale for k in range(3)])
+    return np.array(f, float), np.array(J, float)
+
+
+def _polish(x, psi, used, design, iterations=8):
+    """Gauss-Newton on the loop equations of ``used`` (lstsq steps): stops when
+    max |f| < 1e-15, when a step is not finite or raises |f|, or after a step below 1e-15
+    relative (round-off). Returns (x, f)."""
+    x = np.array(x, float)
+    f, J = _loop_equations(x, psi, used, design)
+    for _ in range(iterations):
+        if np.max(np.abs(f)) < 1e-15:
+            break
+        step = np.linalg.lstsq(J, -f, rcond=None)[0]
+        x_new = x + step
+        if not np.all(np.isfinite(x_new)):
+            break
+        f_new, J_new = _loop_equations(x_new, psi, used, design)
+        if np.linalg.norm(f_new) > np.linalg.norm(f):
+            break
+        tiny = np.all(np.abs(step) <= 1e-15 * np.maximum(np.abs(x), 1.0))
+        x, f, J = x_new, f_new, J_new
+        if tiny:
+            break
+    return x, f
+
+
+def _solve_trig_linear(A, B, C, scale):
+    """x with A cos x + B sin x + C = 0; None for a continuum (A = B = C = 0)."""
+    rho = np.hypot(A, B)
+    if rho <= 1e-12 * scale:
+        return None if abs(C) <= 1e-9 * scale else []
+    ratio = -C / rho
+    if abs(ratio) > 1 + 1e-9:
+        return []
+    d = np.arccos(np.clip(ratio, -1, 1))
+    base = np.arctan2(B, A)
+    return [float(wrap_angle(base + d)), float(wrap_angle(base - d))]
+
+
+def _route_candidates(psi, pair, third, phis, design):
+    """Candidates (beta, gamma, w) of one route; None for a continuum."""
+    ca = branch_equation_coefficients(psi[pair[0]], pair[0], design)
+    cb = branch_equation_coefficients(psi[pair[1]], pair[1], design)
+    p0, ps, pc, q0, qs, qc = branch_equation_coefficients(psi[third], third, design)
+    scale = (2 * design.l) ** 2
+    out = []
+    for phi in phis[np.isfinite(phis)]:
+        sp, cp = np.sin(phi), np.cos(phi)
+        pa, qa = ca[0] + ca[1] * sp + ca[2] * cp, ca[3] + ca[4] * sp + ca[5] * cp
+        pb, qb = cb[0] + cb[1] * sp + cb[2] * cp, cb[3] + cb[4] * sp + cb[5] * cp
+        disc = pa * pa - 4 * qa
+        if disc < -1e-9 * scale:
+            continue
+        sq = np.sqrt(max(disc, 0.0))
+        for w in dict.fromkeys(((-pa + sq) / 2, (-pa - sq) / 2)):
+            if abs(w * w + pb * w + qb) > 1e-6 * scale:
+                continue
+            xs = _solve_trig_linear(pc * w + qc, ps * w + qs, w * w + p0 * w + q0, scale)
+            if xs is None:
+                return None
+            for x in xs:
+                out.append((x, float(phi), float(w)) if pair == (0, 1) else
+                           (float(phi), x, float(w)))
     return out
 
 
-def _real_roots_phi(coeffs):
-    """Real roots phi in (-pi, pi] of a polynomial in t = tan(phi/2) (low order first)."""
-    scale = np.max(np.abs(coeffs))
-    if scale == 0 or not np.isfinite(scale):
-        return None  # identically zero: degenerate
-    c = coeffs / scale
-    if np.all(np.abs(c) < 1e-13):
-        return None
-    nz = np.nonzero(np.abs(c) > 1e-13)[0]
-    top = nz[-1]
-    roots = np.roots(c[: top + 1][::-1]) if top > 0 else np.array([])
-    phis = [2 * np.arctan(t.real) for t in roots if abs(t.imag) <= 1e-6 * max(1.0, abs(t))]
-    if top < len(c) - 1:  # degree dropped: t = infinity, phi = pi, is a root
-        phis.append(np.pi)
-    return np.array(phis)
+def _normalised_g(beta, gamma, z0, modes, design):
+    """G_n = G diag(1, 1, l) / l^2 (4, 3) at a pose in ``modes`` (None: "out")."""
+    from ..velocity import scale_columns  # noqa: I001 - velocity imports position.inverse
+    from ..velocity import velocity_matrices
+    filled = tuple(m or "out" for m in modes)
+    G = velocity_matrices(beta, gamma, z0, design, filled, on_unreachable="nan").G
+    return scale_columns(G, design.l) / design.l ** 2
 
 
-class _Continuum(Exception):
-    """A loop equation holds for every value of the remaining angle."""
+def _certify(x, f, theta, used, dropped, precision, design):
+    """The solution at a polished candidate (beta, gamma, w) with loop residuals f, or None.
+
+    Returns (beta, gamma, z0, residual, closure, predicted (2,), modes (4,), G_n (4, 3),
+    conditioning)."""
+    beta, gamma = float(x[0]), float(wrap_angle(x[1]))
+    z0 = float(x[2] * np.cos(x[0]))
+    sols = [inverse_kinematics(beta, gamma, z0, design, modes=m, on_unreachable="nan").theta
+            for m in MODES]
+    chords = chord_components(design, np.cos(beta), np.sin(beta), np.cos(gamma),
+                              np.sin(gamma), z0)
+    modes, res = [None] * 4, 0.0
+    for r, i in enumerate(used):
+        errs = [abs(float(wrap_angle(s[i] - theta[i]))) for s in sols]
+        errs = [e if np.isfinite(e) else np.inf for e in errs]
+        best = int(errs[1] < errs[0])
+        modes[i] = MODES[best]
+        loop = abs(f[r]) * 2 * design.l / np.hypot(*chords[i])  # F_i / (2 l r_i)
+        if not (errs[best] <= precision or loop <= EXACT_LOOP_RESIDUAL):
+            return None
+        res = max(res, errs[best])
+    closure = np.abs(loop_closure_residual(theta, beta, gamma, z0, design))
+    predicted = (np.nan, np.nan)
+    if dropped >= 0:
+        values = (float(sols[0][dropped]), float(sols[1][dropped]))
+        if np.all(np.isfinite(values)):
+            predicted = values
+    gn = _normalised_g(beta, gamma, z0, modes, design)
+    conditioning = float(np.linalg.svd(gn[list(used)], compute_uv=False)[-1])
+    return (beta, gamma, z0, res, float(np.max(closure[list(used)])), predicted,
+            tuple(modes), gn, conditioning)
 
 
-def _solve_trig_linear(A, B, C, scale=1.0):
-    """Solutions x of A cos x + B sin x + C = 0 (A, B, C scalars); raises _Continuum
-    when the equation holds identically (A = B = C = 0 relative to ``scale``)."""
-    rho = np.hypot(A, B)
-    if rho <= 1e-12 * scale:
-        if abs(C) <= 1e-9 * scale:
-            raise _Continuum
-        return np.array([])
-    ratio = -C / rho
-    if abs(ratio) > 1 + 1e-9:
-        return np.array([])
-    d = np.arccos(np.clip(ratio, -1, 1))
-    base = np.arctan2(B, A)
-    return wrap_angle(np.array([base + d, base - d]))
+def _order(solution):
+    """Sort key: residual (to 1e-12 rad, below which it is round-off), then height."""
+    return (np.floor(solution[3] * 1e12 + 0.5), -solution[2])
 
 
-def _quadratic_in_w(coeffs, phi):
-    p = _trig_eval(coeffs[:3], phi)
-    q = _trig_eval(coeffs[3:], phi)
-    return p, q
+def _same_solution(a, b, used, merge, length):
+    """Whether the inputs cannot tell solutions a and b apart: |G_n dx| < merge at both, dx
+    the difference in (beta, gamma, z0 / l), and |dx| < sqrt(merge) (where the
+    linearization holds: its error is of order |dx|^2)."""
+    dx = np.array([a[0] - b[0], float(wrap_angle(a[1] - b[1])), (a[2] - b[2]) / length])
+    if np.max(np.abs(dx)) >= np.sqrt(merge):
+        return False
+    rows = list(used)
+    return bool(np.max(np.abs(a[7][rows] @ dx)) < merge
+                and np.max(np.abs(b[7][rows] @ dx)) < merge)
 
+
+def _solve_set_python(theta, phis, degenerate, dropped, precision, design):
+    """One input set, given the real roots of its pair resultants (as fk_solve).
+
+    Returns (status, solutions): status >= 0 the number of solutions, or _CONTINUUM /
+    _DEGENERATE; solutions as :func:`_certify`, sorted by :func:`_order`, merged, at most
+    :data:`SOLUTION_BOUND`.
+    """
+    psi = branch_angles_from_inputs(theta)
+    used = tuple(i for i in range(4) if i != dropped)
+    if dropped < 0:
+        routes = _ROUTES_ALL
+    else:
+        pair = (0, 1) if dropped >= 2 else (2, 3)
+        routes = ((pair, [i for i in used if i not in pair][0]),)
+    candidates, failed, continuum = [], 0, 0
+    for pair, third in routes:
+        slot = 0 if pair == (0, 1) else 1
+        if degenerate[slot]:
+            failed += 1
+            continue
+        got = _route_candidates(psi, pair, third, phis[slot], design)
+        if got is None:
+            failed += 1
+            continuum += 1
+            continue
+        candidates += got
+    if failed == len(routes):
+        return (_CONTINUUM if continuum else _DEGENERATE), []
+    unique = []
+    for c in candidates:  # the routes find the same roots: polish each once
+        if c[2] <= 0 or abs(c[0]) >= np.pi / 2 or abs(wrap_angle(c[1])) >= np.pi / 2:
+            continue
+        if not any(abs(c[0] - u[0]) < 1e-6 and abs(wrap_angle(c[1] - u[1])) < 1e-6
+                   and abs(c[2] - u[2]) < 1e-4 for u in unique):
+            unique.append(c)
+    certified = []
+    for c in unique:
+        x, f = _polish(c, psi, used, design)
+        if not (abs(x[0]) < np.pi / 2 and x[2] > 0 and abs(wrap_angle(x[1])) < np.pi / 2):
+            continue
+        # |f_i| <= |theta_IK,i - theta_i| in either mode, and |f_i| <= F_i / (2 l r_i):
+        # beyond the precision and round-off it cannot pass
+        fmax = float(np.max(np.abs(f)))
+        if fmax > precision * (1 + 1e-6) + 1e-14 and fmax > EXACT_LOOP_RESIDUAL * (1 + 1e-9):
+            continue
+        s = _certify(x, f, theta, used, dropped, precision, design)
+        if s is not None:
+            certified.append(s)
+    certified.sort(key=_order)
+    merge = max(precision, MERGE_EXACT)
+    kept = []
+    for s in certified:
+        if not any(_same_solution(k, s, used, merge, design.l) for k in kept):
+            kept.append(s)
+    kept = kept[:SOLUTION_BOUND]
+    return len(kept), kept
+
+
+# ---------------------------------------------------------------------------
+# Results, validation, the batch and the single set
+# ---------------------------------------------------------------------------
 
 @dataclass(frozen=True)
 class ForwardSolution:
@@ -159,10 +447,14 @@ class ForwardSolution:
         (None for a dropped branch).
     residual : largest |theta_IK - theta_input| over the branches used [rad].
     closure_mm : largest loop-closure residual over the branches used [mm]
-        (:func:`loop_closure_residual`).
+        (:func:`urr2rru.position.loop_closure_residual`).
     predicted : for a dropped branch, its input angle in each mode [rad]
         ({"out": ..., "in": ...}), or None if that branch cannot reach the pose;
         None when no branch is dropped.
+    conditioning : the smallest singular value of the dimensionless G_n = G diag(1, 1, l)
+        / l^2 (eq 29) over the branches used, in the solution's modes: how well the inputs
+        fix the pose (0 on a forward singularity; a pose error of about input error /
+        conditioning, in rad and z0 / l).
     """
 
     beta: float
@@ -172,187 +464,244 @@ class ForwardSolution:
     residual: float
     closure_mm: float
     predicted: dict | None
+    conditioning: float
 
 
-def _candidates(psi, used, design):
-    """Candidate poses (beta, gamma, w) solving the loop equations of `used` (3 branches)."""
-    pair = (0, 1) if {0, 1} <= set(used) else (2, 3)
-    third = [b for b in used if b not in pair][0]
-    poly = pair_resultant_polynomial(psi[pair[0]], psi[pair[1]], pair, design)
-    phis = _real_roots_phi(poly)
-    if phis is None:
-        return None
-    ca = branch_equation_coefficients(psi[pair[0]], pair[0], design)
-    cb = branch_equation_coefficients(psi[pair[1]], pair[1], design)
-    ct = branch_equation_coefficients(psi[third], third, design)
-    scale = (2 * design.l) ** 2
-    out = []
-    for phi in phis:
-        pa, qa = _quadratic_in_w(ca, phi)
-        pb, qb = _quadratic_in_w(cb, phi)
-        disc = pa * pa - 4 * qa
-        if disc < -1e-9 * scale:
-            continue
-        sq = np.sqrt(max(disc, 0.0))
-        for w in {(-pa + sq) / 2, (-pa - sq) / 2}:
-            if abs(w * w + pb * w + qb) > 1e-6 * scale:
-                continue
-            # third branch: A cos x + B sin x + C = 0 for the other angle
-            p0, ps, pc, q0, qs, qc = ct
-            A, B, C = pc * w + qc, ps * w + qs, w * w + p0 * w + q0
-            for x in _solve_trig_linear(A, B, C, scale):
-                beta, gamma = (x, phi) if pair == (0, 1) else (phi, x)
-                out.append((float(beta), float(gamma), float(w)))
+@dataclass(frozen=True)
+class ForwardBatch:
+    """Forward kinematics of N input sets (:func:`forward_kinematics_batch`).
+
+    Attributes
+    ----------
+    theta : (N, 4) the inputs [rad] (a dropped input replaced by 0 where not finite).
+    drop : None or 1..4, the branch whose input was not used.
+    count : (N,) int, the number of solutions of each set; -1 where the inputs lie on a
+        self-motion (continuum), -2 where the loop equations of the sharing branches
+        coincide (degenerate): :meth:`solutions` raises NoSolutionError for those.
+    beta, gamma [rad], z0 [mm], residual [rad], closure [mm], conditioning : (N, K) per
+        solution slot (K = :data:`SOLUTION_BOUND`), in the order of
+        :func:`forward_kinematics`; NaN beyond count.
+    predicted : (N, K, 2) the dropped input in modes "out", "in" (NaN if none).
+    modes : (N, K, 4) int8, 0 "out", 1 "in", -1 the dropped branch.
+    """
+
+    theta: np.ndarray
+    drop: int | None
+    count: np.ndarray
+    beta: np.ndarray
+    gamma: np.ndarray
+    z0: np.ndarray
+    residual: np.ndarray
+    closure: np.ndarray
+    conditioning: np.ndarray
+    predicted: np.ndarray
+    modes: np.ndarray
+
+    def __len__(self):
+        return int(self.count.shape[0])
+
+    def solutions(self, i):
+        """The solutions of set ``i`` as :class:`ForwardSolution` (the list
+        :func:`forward_kinematics` returns); raises :class:`NoSolutionError` for a
+        continuum."""
+        n = int(self.count[i])
+        if n < 0:
+            raise NoSolutionError(_MESSAGES[n])
+        out = []
+        for j in range(n):
+            pred = self.predicted[i, j]
+            predicted = None if self.drop is None or not np.all(np.isfinite(pred)) else {
+                "out": float(pred[0]), "in": float(pred[1])}
+            out.append(ForwardSolution(
+                float(self.beta[i, j]), float(self.gamma[i, j]), float(self.z0[i, j]),
+                tuple(None if m < 0 else MODES[m] for m in self.modes[i, j]),
+                float(self.residual[i, j]), float(self.closure[i, j]), predicted,
+                float(self.conditioning[i, j])))
+        return out
+
+    def all_solutions(self):
+        """:meth:`solutions` of every set (None for a continuum)."""
+        return [self.solutions(i) if self.count[i] >= 0 else None for i in range(len(self))]
+
+
+def _check_options(design, drop, tol):
+    """The 0-based dropped branch (-1 for none) and the precision [rad]."""
+    if not isinstance(design, Design):
+        raise InvalidDesignError(f"design must be a urr2rru.Design, got {design!r}")
+    integer = isinstance(drop, (int, np.integer)) and not isinstance(drop, (bool, np.bool_))
+    if drop is not None and not (integer and drop in (1, 2, 3, 4)):
+        raise InvalidOptionError(f"drop must be None or a branch 1..4, got {drop!r}")
+    number = isinstance(tol, (int, float, np.integer, np.floating)) and not isinstance(
+        tol, (bool, np.bool_))
+    if not (number and np.isfinite(tol) and tol > 0):
+        raise InvalidOptionError(f"tol must be a positive finite number of radians (the "
+                                 f"precision of the inputs), got {tol!r}")
+    dropped = -1 if drop is None else int(drop) - 1
+    # three inputs make a square system: its solutions are exact roots whatever tol
+    return dropped, (EXACT_PRECISION if dropped >= 0 else float(tol))
+
+
+def _check_inputs(theta):
+    """Validated input sets (N, 4) [rad] (a copy)."""
+    try:
+        theta = np.array(theta, dtype=float, copy=True)
+    except (TypeError, ValueError):
+        raise InvalidPoseError(f"forward kinematics needs input angles, got {theta!r}") from None
+    if theta.ndim != 2 or theta.shape[1] != 4:
+        raise InvalidPoseError(f"forward kinematics needs input sets of 4 angles (N, 4), got "
+                               f"shape {theta.shape}")
+    return theta
+
+
+def _check_values(theta, dropped):
+    """The inputs used must be finite radians; a dropped one may be anything (set to 0)."""
+    if dropped >= 0:
+        column = theta[:, dropped]
+        column[~np.isfinite(column)] = 0.0
+    used = [i for i in range(4) if i != dropped]
+    bad = ~np.isfinite(theta[:, used])
+    if bad.any():
+        k, j = np.argwhere(bad)[0]
+        where = f" (set {k})" if theta.shape[0] > 1 else ""
+        raise InvalidPoseError(f"input {BRANCH_INPUT_NAMES[used[j]]} is not finite{where}")
+    big = np.abs(theta) > 2 * np.pi + 1e-9
+    if big.any():
+        k = int(np.argwhere(big)[0, 0])
+        where = f" (set {k})" if theta.shape[0] > 1 else ""
+        raise InvalidPoseError(f"input angles must be in radians (|theta| <= 2 pi); got "
+                               f"{theta[k]}{where} - did you pass degrees?")
+    return np.ascontiguousarray(theta)
+
+
+def _needed_slots(dropped):
+    return (0, 1) if dropped < 0 else ((0,) if dropped >= 2 else (1,))
+
+
+def _numpy_roots(theta, dropped, design):
+    """phis (n, 14) and degenerate (n, 2) int8 of the needed pair resultants (numpy)."""
+    coeffs = pair_resultants(theta, design)
+    phis = np.full(theta.shape[:1] + (2, 7), np.nan)
+    degenerate = np.zeros(theta.shape[:1] + (2,), np.int8)
+    for slot in _needed_slots(dropped):
+        phis[:, slot], degenerate[:, slot] = real_roots_phi(coeffs[:, slot],
+                                                            (2 * design.l) ** 4)
+    return np.ascontiguousarray(phis.reshape(-1, 14)), degenerate
+
+
+def _allocate(n):
+    k = SOLUTION_BOUND
+    out = {key: np.full((n, k), np.nan) for key in
+           ("beta", "gamma", "z0", "residual", "closure", "conditioning")}
+    out.update(predicted=np.full((n, k, 2), np.nan), modes=np.full((n, k, 4), -1, np.int8),
+               count=np.zeros(n, np.int64))
     return out
 
 
-def _residual_vector(x, psi, used, design):
-    beta, gamma, w = x
-    chords = branch_chords(design, beta, gamma, w * np.cos(beta))
-    l = design.l
-    h, v = chords[..., 0], chords[..., 1]
-    f = (h * h + v * v - 2 * l * (h * np.cos(psi) + v * np.sin(psi))) / (2 * l) ** 2
-    return f[list(used)]
+def _solve_numpy(theta, dropped, precision, design, out):
+    phis, degenerate = _numpy_roots(theta, dropped, design)
+    phis = phis.reshape(-1, 2, 7)
+    for s in range(theta.shape[0]):
+        status, sols = _solve_set_python(theta[s], phis[s], degenerate[s], dropped, precision,
+                                         design)
+        out["count"][s] = status
+        for j, (b, g, z, r, c, p, m, _, k) in enumerate(sols):
+            out["beta"][s, j], out["gamma"][s, j], out["z0"][s, j] = b, g, z
+            out["residual"][s, j], out["closure"][s, j], out["conditioning"][s, j] = r, c, k
+            out["predicted"][s, j] = p
+            out["modes"][s, j] = [-1 if x is None else MODES.index(x) for x in m]
 
 
-def _polish(x, psi, used, design, iterations=8):
-    """Gauss–Newton on the loop equations of `used` (finite-difference Jacobian)."""
-    x = np.array(x, float)
-    for _ in range(iterations):
-        f = _residual_vector(x, psi, used, design)
-        if np.max(np.abs(f)) < 1e-15:
-            break
-        J = np.empty((len(used), 3))
-        steps = np.array([1e-7, 1e-7, 1e-7 * max(1.0, abs(x[2]))])
-        for k in range(3):
-            dx = np.zeros(3)
-            dx[k] = steps[k]
-            J[:, k] = (_residual_vector(x + dx, psi, used, design)
-                       - _residual_vector(x - dx, psi, used, design)) / (2 * steps[k])
-        step, *_ = np.linalg.lstsq(J, -f, rcond=None)
-        x_new = x + step
-        if not np.all(np.isfinite(x_new)):
-            break
-        if np.linalg.norm(_residual_vector(x_new, psi, used, design)) > np.linalg.norm(f):
-            break
-        x = x_new
-    return x
+def _run_compiled(kernel, theta, phis, degenerate, dropped, precision, design, out, s0, s1):
+    kernel.fk_solve(theta, phis, degenerate, out["beta"], out["gamma"], out["z0"],
+                    out["residual"], out["closure"], out["conditioning"], out["predicted"],
+                    out["modes"], out["count"], dropped, float(precision), s0, s1,
+                    float(design.l), float(design.e1), float(design.e2))
 
 
-def _certify(beta, gamma, z0, theta, used, design):
-    """Modes, angle residual, closure residual and predictions at a candidate pose."""
-    sols = {m: inverse_kinematics(beta, gamma, z0, design, modes=m, on_unreachable="nan")
-            for m in MODES}
-    modes, res = [], 0.0
-    for i in range(4):
-        if i not in used:
-            modes.append(None)
-            continue
-        errs = {m: abs(wrap_angle(sols[m].theta[i] - theta[i])) for m in MODES}
-        errs = {m: (e if np.isfinite(e) else np.inf) for m, e in errs.items()}
-        best = min(errs, key=errs.get)
-        modes.append(best)
-        res = max(res, errs[best])
-    closure = np.abs(loop_closure_residual(np.nan_to_num(theta), beta, gamma, z0, design))
-    closure = float(np.max(closure[list(used)]))
-    dropped = [i for i in range(4) if i not in used]
-    predicted = None
-    if dropped:
-        i = dropped[0]
-        vals = {m: float(sols[m].theta[i]) for m in MODES}
-        predicted = None if not np.all(np.isfinite(list(vals.values()))) else vals
-    return tuple(modes), float(res), closure, predicted
+def _solve_compiled(kernel, theta, dropped, precision, design, threads, out):
+    n = theta.shape[0]
+
+    def work(parts):
+        for s in parts:
+            _run_compiled(kernel, theta, None, None, dropped, precision, design, out, s,
+                          min(s + _TASK, n))
+
+    fan_out(work, range(0, n, _TASK), threads, dynamic=True)
+    deferred = np.flatnonzero(out["count"] == _DEFERRED)
+    if deferred.size:  # the roots the Aberth iteration left to numpy
+        sub = np.ascontiguousarray(theta[deferred])
+        phis, degenerate = _numpy_roots(sub, dropped, design)
+        part = _allocate(deferred.size)
+        _run_compiled(kernel, sub, phis, degenerate, dropped, precision, design, part, 0,
+                      deferred.size)
+        for key, value in part.items():
+            out[key][deferred] = value
 
 
-def forward_kinematics(theta, design: Design = PAPER_DESIGN, drop=None, tol=INPUT_TOLERANCE):
+def forward_kinematics_batch(theta, design: Design = PAPER_DESIGN, drop=None,
+                             tol=EXACT_PRECISION, backend="auto", threads=None):
+    """Forward kinematics of many input sets at once: every real assembly mode of each.
+
+    Parameters
+    ----------
+    theta : (N, 4) inputs [theta13, theta23, theta32, theta42] [rad] (Table 1 convention).
+    design, drop, tol : as :func:`forward_kinematics` (the same for every set).
+    backend : "auto" (compiled if built), "compiled" or "numpy" (:mod:`urr2rru.compiled`).
+    threads : worker threads (default :func:`urr2rru.parallel.default_threads`); sets go to
+        them 256 at a time.
+
+    Returns
+    -------
+    ForwardBatch; ``batch.solutions(i)`` equals ``forward_kinematics(theta[i], ...)``.
+    """
+    kernel = compiled.kernels(backend)
+    dropped, precision = _check_options(design, drop, tol)
+    theta = _check_values(_check_inputs(theta), dropped)
+    out = _allocate(theta.shape[0])
+    if theta.shape[0]:
+        if kernel is None:
+            _solve_numpy(theta, dropped, precision, design, out)
+        else:
+            threads = default_threads() if threads is None else max(1, int(threads))
+            _solve_compiled(kernel, theta, dropped, precision, design, threads, out)
+    return ForwardBatch(theta=theta, drop=None if drop is None else int(drop), **out)
+
+
+def forward_kinematics(theta, design: Design = PAPER_DESIGN, drop=None, tol=EXACT_PRECISION,
+                       backend="auto"):
     """Forward position kinematics: every real assembly mode for given inputs.
 
     Parameters
     ----------
     theta : sequence of 4 floats
-        Inputs [theta13, theta23, theta32, theta42] [rad] (Table 1 convention).
-        With ``drop`` the dropped entry is ignored (it may be NaN).
+        Inputs [theta13, theta23, theta32, theta42] [rad] (Table 1 convention). With
+        ``drop`` the dropped entry is ignored (it may be NaN).
     design : Design
     drop : None or 1..4
-        Branch whose input is not used; its value is then predicted for each
-        solution. With ``None`` the redundant system of all four inputs is
-        solved and a solution is kept when every input is reproduced within
-        ``tol``.
+        Branch whose input is not used; its value is then predicted for each solution.
+        With None the redundant system of all four inputs is solved.
     tol : float
-        Largest accepted |theta_IK - theta_input| [rad] for the redundant
-        system (default 0.01 deg, the rounding of Table 1). Solutions of three
-        inputs are exact up to round-off and are kept when within 1e-8 rad.
+        The precision of the inputs [rad], finite and > 0: :data:`EXACT_PRECISION`
+        (default, 1e-12) for exact inputs; e.g. :data:`INPUT_TOLERANCE` (0.01 deg) for
+        inputs rounded as Table 1's. A pose is a solution when every input is reproduced
+        within it (see the module docstring); three inputs (``drop``) make a square
+        system, whose solutions are exact roots.
+    backend : "auto", "compiled" or "numpy" (:mod:`urr2rru.compiled`).
 
     Returns
     -------
-    list of ForwardSolution, sorted by residual, with z0 > 0 and |beta| < 90 deg.
-
-    Method: the two branches that share an angle (1–2 share gamma, 3–4 share
-    beta) give, by a resultant in w = z0 sec(beta), a polynomial of degree 6 in
-    tan(phi/2) (:func:`pair_resultant_polynomial`); its real roots give w, and
-    the third branch's equation, linear in the cosine and sine of the other
-    angle, gives that angle. Each candidate is polished by Gauss–Newton on the
-    loop equations and certified by back-substitution.
+    list of :class:`ForwardSolution`, at most :data:`SOLUTION_BOUND`, sorted by residual
+    (below 1e-12 rad, round-off, by height, highest first), with z0 > 0 and |beta|,
+    |gamma| < 90 deg; each with its ``conditioning``. Raises :class:`NoSolutionError`
+    when every route is degenerate or a continuum (self-motion), InvalidPoseError for
+    inputs that are not 4 finite angles in radians, InvalidOptionError for a bad ``drop``,
+    ``tol`` or ``backend``, InvalidDesignError for a ``design`` that is not a Design.
     """
-    theta = np.asarray(theta, dtype=float)
-    if theta.shape != (4,):
-        raise InvalidPoseError(f"forward kinematics needs 4 input angles, got shape {theta.shape}")
-    if drop is not None:
-        if drop not in (1, 2, 3, 4):
-            raise InvalidOptionError(f"drop must be 1..4 or None, got {drop!r}")
-        theta = theta.copy()
-        theta[drop - 1] = 0.0 if not np.isfinite(theta[drop - 1]) else theta[drop - 1]
-    used = tuple(i for i in range(4) if drop is None or i != drop - 1)
-    bad = ~np.isfinite(theta[list(used)])
-    if bad.any():
-        raise InvalidPoseError(f"input {BRANCH_INPUT_NAMES[used[int(np.argmax(bad))]]} is not "
-                               "finite")
-    if np.any(np.abs(theta) > 2 * np.pi + 1e-9):
-        raise InvalidPoseError(
-            f"input angles must be in radians (|theta| <= 2 pi); got {theta} - did you pass "
-            "degrees?")
-    psi = branch_angles_from_inputs(theta)
-    routes = [used] if drop is not None else [(0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)]
-    candidates, degenerate, continuum = [], 0, 0
-    for route in routes:
-        try:
-            c = _candidates(psi, route, design)
-        except _Continuum:
-            continuum += 1
-            continue
-        if c is None:
-            degenerate += 1
-            continue
-        candidates += c
-    if degenerate + continuum == len(routes):
-        raise NoSolutionError(
-            "the inputs lie on a self-motion (forward-singular) configuration: the loop "
-            "equations leave one angle free, so a continuum of poses reproduces them"
-            if continuum else
-            "the inputs make the loop equations of the sharing branches coincide: the forward "
-            "problem has a continuum of solutions (use the redundant input or other inputs)")
-    accept = tol if drop is None else 1e-8
-    unique = []
-    for c in candidates:  # the four routes find the same roots: polish each once
-        if c[2] <= 0 or abs(c[0]) >= np.pi / 2 or abs(wrap_angle(c[1])) >= np.pi / 2:
-            continue
-        if not any(abs(c[0] - u[0]) < 1e-6 and abs(wrap_angle(c[1] - u[1])) < 1e-6
-                   and abs(c[2] - u[2]) < 1e-4 for u in unique):
-            unique.append(c)
-    solutions = []
-    for beta, gamma, w in unique:
-        beta, gamma, w = _polish((beta, gamma, w), psi, used, design)
-        if not (abs(beta) < np.pi / 2 and w > 0 and abs(wrap_angle(gamma)) < np.pi / 2):
-            continue
-        gamma = float(wrap_angle(gamma))
-        z0 = float(w * np.cos(beta))
-        modes, res, closure, predicted = _certify(beta, gamma, z0, theta, used, design)
-        if res > accept:
-            continue
-        if any(abs(beta - s.beta) < 1e-7 and abs(gamma - s.gamma) < 1e-7
-               and abs(z0 - s.z0) < 1e-5 for s in solutions):
-            continue
-        solutions.append(ForwardSolution(float(beta), gamma, z0, modes, res, closure, predicted))
-    # residuals below 1e-9 rad are round-off: ties broken by height, highest first
-    solutions.sort(key=lambda s: (round(s.residual, 9), -s.z0))
-    return solutions
+    try:
+        shape = np.shape(theta)
+    except ValueError:
+        shape = None
+    if shape != (4,):
+        raise InvalidPoseError(f"forward kinematics needs 4 input angles, got shape {shape}")
+    return forward_kinematics_batch(np.reshape(theta, (1, 4)), design, drop, tol, backend,
+                                    1).solutions(0)
