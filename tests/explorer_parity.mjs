@@ -26,6 +26,7 @@ function run({ pose, design, modes }) {
       lambda: t.lambda,
       eta: t.eta,
       Gamma: t.Gamma,
+      conditioning: t.conditioning,
       evaluateGamma: e.transmission.Gamma,
     };
   } catch (err) {

@@ -10,19 +10,23 @@ module by one Node process (tests/explorer_parity.mjs), and compared:
 - the input angles, proximal and joint angles to 1e-9 rad, the elbows to
   l * 1e-9 mm (an angle error times the link), the platform points, tool tip,
   reach margins and stretched heights to 1e-9 mm;
-- lambda_1..4 to 1e-9 everywhere; eta (6 lock pairs x 2 driving branches) and
-  Gamma to 1e-9 wherever the package's 5-systems are conditioned better than
-  1e-6 (the output twist is the null vector of a 5 x 6 system; its direction
-  moves by about eps / conditioning under round-off, 2e-10 at 1e-6; below it
-  the twist is not unique and neither side's value means anything);
+- lambda_1..4 and each lock's conditioning (the sine of the angle between the
+  locked branches' normals) to 1e-9 everywhere; eta (6 lock pairs x 2 driving
+  branches) and Gamma to 1e-9 wherever the lock is conditioned better than 1e-6
+  (x_O = N_i x N_j moves by about eps / conditioning under round-off, 2e-10 at
+  1e-6), and NaN at the same places everywhere else (a lock that leaves two
+  freedoms, conditioning <= 1e-8, is NaN on both sides; locks 1-2 and 3-4 keep
+  their fixed directions through their rank-deficient surfaces on both sides:
+  hand cases on that surface and on a curve where lock 1-3 loses rank);
 - the errors: the module throws exactly where the package raises, the same
   kind (UnreachablePoseError, InvalidPoseError, InvalidDesignError); an
   unreachable pose names the same branch, with the same message.
 
-The transmission indices are computed differently on the two sides (screws and
-5 x 5 minors in Python, a closed form over pose rates in JavaScript), so their
-agreement is also a check of both. Node is required (it is, like npm for the
-MathJax assets, a build requirement of the book).
+The transmission indices are computed differently on the two sides (the chords and
+their derivatives in Python, held to the screw computation in
+test_transmission_kernel.py; the platform points' Jacobian in JavaScript), so their
+agreement is also a check of both. Node is required (it is, like npm for the MathJax
+assets, a build requirement of the book).
 """
 
 from __future__ import annotations
@@ -44,6 +48,7 @@ from urr2rru.geometry import branch_chords
 from urr2rru.geometry import tool_tip
 from urr2rru.position import inverse_kinematics
 from urr2rru.singularity import stretched_height
+from urr2rru.transmission import PARALLEL
 from urr2rru.transmission import local_transmission_index
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -113,6 +118,35 @@ def _hand_cases():
     return cases
 
 
+def _degenerate_lock_cases():
+    """The paper's design on the surface where lock 1-2 loses rank (N_1 parallel to N_2:
+    h e1 sin^2 g = cos g (w^2 - e1^2 sin^2 g), w = z0 sec b) and at a point of the curve
+    where lock 1-3 does (found by least squares on N_1 x N_3)."""
+    from scipy.optimize import least_squares
+
+    from urr2rru.geometry import PAPER_DESIGN
+    from urr2rru.geometry import chord_derivatives
+
+    d = PAPER_DESIGN
+    cases = []
+    for b, g in ((0.1, 0.75), (-0.3, 0.6), (0.2, -0.7)):
+        sg, cg = np.sin(abs(g)), np.cos(g)
+        h = d.e2 - d.e1 * cg
+        z = np.sqrt(d.e1**2 * sg**2 + h * d.e1 * sg**2 / cg) * np.cos(b)
+        cases.append((b, g, float(z)))
+
+    def cross(x):
+        N = np.einsum("ik,ikj->ij", branch_chords(d, *x), chord_derivatives(d, *x))
+        return np.cross(N[0], N[2]) / np.linalg.norm(N[0]) / np.linalg.norm(N[2])
+
+    x = least_squares(cross, [-0.7, 0.5, 180.0], x_scale=[1.0, 1.0, 100.0], xtol=1e-15,
+                      ftol=1e-15, gtol=1e-15).x
+    cases.append(tuple(float(v) for v in x))
+    paper = {"l": d.l, "e1": d.e1, "e2": d.e2, "H": d.H}
+    return [{"kind": "lock", "pose": {"beta": b, "gamma": g, "z0": z}, "design": paper,
+             "modes": MODE_SETS[0]} for b, g, z in cases]
+
+
 def _package_answer(case):
     p, m = case["pose"], tuple(case["modes"])
     try:
@@ -143,7 +177,8 @@ def compared(tmp_path_factory):
     if NODE is None:
         pytest.fail("node not found: the explorer parity test needs Node (>= 18)")
     rng = np.random.default_rng(20260416)
-    cases = _random_cases(rng, 2400) + _edge_of_reach_cases(rng) + _hand_cases()
+    cases = (_random_cases(rng, 2400) + _edge_of_reach_cases(rng) + _hand_cases()
+             + _degenerate_lock_cases())
     path = tmp_path_factory.mktemp("explorer") / "cases.json"
     path.write_text(json.dumps(cases))
     run = subprocess.run([NODE, str(SCRIPT), str(path)], capture_output=True, text=True,
@@ -257,3 +292,32 @@ def test_output_transmission_index_and_gamma(compared):
     assert eta <= TOL_INDEX
     assert gamma <= TOL_INDEX
     assert all(j["evaluateGamma"] == j["Gamma"] for p, j in conditioned)
+    # NaN (a lock that leaves two freedoms) at the same places, away from the threshold
+    for _, p, j in rows:
+        clear = np.abs(np.log10(p["conditioning"] / PARALLEL)) > 1.0
+        np.testing.assert_array_equal(np.isnan(_array(j["eta"]))[clear],
+                                      np.isnan(p["eta"])[clear])
+
+
+def test_lock_conditioning(compared):
+    rows = _reachable(compared)
+    err = max(float(np.max(np.abs(_array(j["conditioning"]) - p["conditioning"])))
+              for _, p, j in rows)
+    assert err <= TOL_INDEX
+
+
+def test_rank_deficient_locks_agree(compared):
+    """On the surface where lock 1-2 loses rank both sides keep its fixed direction (eta
+    finite and equal); on the curve where lock 1-3 does both flag it (NaN), and Gamma of
+    the paper's reading is NaN on both."""
+    locks = [(p, j) for c, p, j in _reachable(compared) if c["kind"] == "lock"]
+    assert len(locks) == 4
+    for p, j in locks[:3]:
+        assert p["conditioning"][0] < 1e-9
+        np.testing.assert_allclose(_array(j["eta"])[0], p["eta"][0], rtol=0, atol=1e-8)
+    p, j = locks[3]
+    assert p["conditioning"][1] <= PARALLEL
+    assert np.all(np.isnan(p["eta"][1]))
+    assert np.all(np.isnan(_array(j["eta"])[1]))
+    assert np.isnan(float(p["Gamma"]))
+    assert j["Gamma"] is None

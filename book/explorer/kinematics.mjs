@@ -328,14 +328,23 @@ export function inverseKinematics(pose, design = PAPER_DESIGN, modes = DEFAULT_M
 // Transmission (urr2rru.transmission.local_transmission_index, reading "paper")
 // ---------------------------------------------------------------------------
 //
-// Closed form of the package's screw computation. The transmission wrench of branch k
-// is the unit force f_k along the chord through A_k; its power on the platform twist of
-// pose rates x' = (beta', gamma', z0') is f_k . (dA_k/dx) x' = M_k . x' (M_k = dr_k/dx).
-// Locking branches i, j leaves the twist reciprocal to both of their wrenches and to the
-// constraint wrenches, i.e. the pose rates with M_i . x' = M_j . x' = 0: x_O = M_i x M_j.
-// Then eta_k = |f_k . v_k| / |v_k| with v_k = (dA_k/dx) x_O (the cosine between the
-// force and the velocity of its point), and lambda_k = sin(delta_k), cos(delta_k) =
-// r_k / 2l (the moment arm of the chord force about the actuated axis over its maximum l).
+// The closed form of the package (urr2rru.transmission.transmission_indices). The
+// transmission wrench of branch k is the unit force f_k along the chord through A_k; its
+// power on the platform twist of pose rates x' = (beta', gamma', z0') is
+// f_k . (dA_k/dx) x' = M_k . x' (M_k = dr_k/dx). Locking branches i, j leaves the twist
+// reciprocal to both of their wrenches and to the constraint wrenches, i.e. the pose rates
+// with M_i . x' = M_j . x' = 0: x_O = M_i x M_j, except for two locks whose direction the
+// geometry fixes (locks 1, 2: the rotation about Y through O, x_O = (1, 0, -z0 tan beta);
+// locks 3, 4: the rotation about u, x_O = (0, 1, 0)), continuous where M_i and M_j are
+// parallel. Each lock's conditioning is the sine of the angle between M_i and M_j in the
+// metric (beta, gamma, z0 / l); where it is at most PARALLEL (1e-8) the other four locks
+// leave the platform two freedoms and their eta is NaN. Then eta_k = |f_k . v_k| / |v_k|
+// with v_k = (dA_k/dx) x_O (the cosine between the force and the velocity of its point),
+// and lambda_k = sin(delta_k), cos(delta_k) = r_k / 2l (the moment arm of the chord force
+// about the actuated axis over its maximum l).
+
+/** urr2rru.transmission.PARALLEL */
+export const PARALLEL = 1e-8;
 
 const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
   a[0] * b[1] - a[1] * b[0]];
@@ -372,9 +381,16 @@ function indices(pose, design, s) {
   });
   const M = J.map((Jk, k) => Jk.map((column) => dot(f[k], column)));
   const lambda = s.delta.map(Math.sin);
-  const eta = [], outputRates = [];
+  const eta = [], outputRates = [], conditioning = [];
+  const metric = (a) => [a[0], a[1], design.l * a[2]];
   for (const [i, j] of COMBINATIONS) {
-    const x = cross(M[i - 1], M[j - 1]);
+    const a = metric(M[i - 1]), b = metric(M[j - 1]);
+    const sine = norm(cross(a, b)) / (norm(a) * norm(b));
+    conditioning.push(sine);
+    let x;
+    if (i === 1 && j === 2) x = [1, 0, -pose.z0 * Math.tan(pose.beta)];
+    else if (i === 3 && j === 4) x = [0, 1, 0];
+    else x = sine <= PARALLEL ? [NaN, NaN, NaN] : cross(M[i - 1], M[j - 1]);
     outputRates.push(x);
     const pair = [];
     for (let k = 0; k < 4; k++) {
@@ -384,25 +400,27 @@ function indices(pose, design, s) {
     }
     eta.push(pair);
   }
-  return { lambda, eta, outputRates, M };
+  return { lambda, eta, outputRates, conditioning, M };
 }
 
 /**
  * Local transmission index at one pose, the paper's reading (§7.2, eqs 43-44).
  *
- * @returns {{lambda: number[], eta: number[][], Gamma: number, outputRates: number[][]}}
+ * @returns {{lambda: number[], eta: number[][], Gamma: number, outputRates: number[][],
+ *   conditioning: number[]}}
  *   lambda [4]; eta [6][2] for the lock pairs COMBINATIONS, driving branches in increasing
- *   order; Gamma = min(lambda, eta); outputRates [6] the pose rates (beta', gamma', z0') of
- *   each output twist, up to scale.
+ *   order (NaN for a lock that leaves two freedoms); Gamma = min(lambda, eta) (NaN then);
+ *   outputRates [6] the pose rates (beta', gamma', z0') of each output twist, up to scale;
+ *   conditioning [6] each lock's sine (see above).
  * @throws {UnreachablePoseError} as inverseKinematics.
  */
 export function transmission(pose, design = PAPER_DESIGN, modes = DEFAULT_MODES) {
   const d = checkDesign(design);
   const p = checkPose(pose);
   const s = solve(p, d, checkModes(modes));
-  const { lambda, eta, outputRates } = indices(p, d, s);
+  const { lambda, eta, outputRates, conditioning } = indices(p, d, s);
   const Gamma = Math.min(...lambda, ...eta.flat());
-  return { lambda, eta, Gamma, outputRates };
+  return { lambda, eta, Gamma, outputRates, conditioning };
 }
 
 /**
