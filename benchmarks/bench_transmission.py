@@ -10,11 +10,12 @@ elimination. It is checked against ``urr2rru.transmission`` before timing.
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 
+import timing as _timing  # benchmarks/timing.py (run.py puts benchmarks/ on sys.path)
 from urr2rru.transmission import lti_atlas
+from urr2rru.transmission import screw_transmission_indices
 
 L, E1, E2 = 400.0, 250.0, 400.0
 PAIRS = ((1, 2), (1, 3), (1, 4), (2, 3), (2, 4), (3, 4))
@@ -111,25 +112,35 @@ def run(rng):
     err = max(abs(gamma_scalar(beta[i], gamma[j], 300.0) - G[i, j]) for i, j in idx)
     if not err < 1e-9:
         raise SystemExit(f"bench_transmission: baseline disagrees with the package ({err:.2e})")
-    best = min(_timed(lambda: lti_atlas(300.0, n=n)) for _ in range(3))
+    # the screw computation (the reference of the closed form) on 4000 grid poses
+    ij = rng.integers(0, n, size=(4000, 2))
+    lam, eta, _ = screw_transmission_indices(beta[ij[:, 0]], gamma[ij[:, 1]], 300.0)
+    G_screws = np.minimum(lam.min(-1), eta.min((-1, -2)))
+    err_screws = float(np.nanmax(np.abs(G[ij[:, 0], ij[:, 1]] - G_screws)))
     sub = [(float(beta[i]), float(gamma[j])) for i, j in rng.integers(0, n, size=(400, 2))]
-    base = min(_timed(lambda: [gamma_scalar(b, g, 300.0) for b, g in sub]) for _ in range(3))
+    best, best_best, base = _timing.best_times(
+        [lambda: lti_atlas(300.0, n=n),
+         lambda: lti_atlas(300.0, n=n, reading="best-combination"),
+         lambda: [gamma_scalar(b, g, 300.0) for b, g in sub]], 5)
     per_item, base_item = best / n**2, base / len(sub)
     return [{
         "name": "lti_atlas_201x201", "seconds": best, "per_item_us": per_item * 1e6,
         "ratio_vs_baseline": base_item / per_item, "items": n * n,
         "baseline_per_item_us": base_item * 1e6, "baseline_items": len(sub),
         "baseline_check_max_abs_diff": err,
-        "notes": "transmission.lti_atlas at z0 = 300 mm over -50..50 deg (one batched call: "
-                 "IK, screws, 6 stacked 5x6 SVDs per pose); baseline: the same Γ per pose in "
-                 "plain Python (Gaussian elimination), on 400 random grid poses, extrapolated.",
+        "screw_computation_max_abs_diff": err_screws,
+        "best_combination_seconds": best_best,
+        "target_ratio": 200, "meets_target": bool(base_item / per_item >= 200),
+        "peak_memory_mb": _timing.peak_memory_mb(lambda: lti_atlas(300.0, n=n)),
+        "notes": "urr2rru.transmission.lti_atlas at z0 = 300 mm over -50..50 deg (closed "
+                 "forms of λ, η, Γ per pose, compiled, blocks of 4096 poses; the "
+                 "best-combination reading costs the same, best_combination_seconds); checked "
+                 "against the screw computation (transmission.screw_transmission_indices on "
+                 "4000 grid poses, screw_computation_max_abs_diff) and the baseline: the same "
+                 "Γ per pose in "
+                 "plain Python (screws, Gaussian elimination), on 400 random grid poses, "
+                 "extrapolated; best of 5, package and baseline timed in turn.",
     }]
-
-
-def _timed(fn):
-    t = time.perf_counter()
-    fn()
-    return time.perf_counter() - t
 
 
 if __name__ == "__main__":

@@ -10,10 +10,10 @@ time, from the geometry); before timing, it is checked against the package.
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 
+import timing as _timing  # benchmarks/timing.py (run.py puts benchmarks/ on sys.path)
 from urr2rru.geometry import PAPER_DESIGN
 from urr2rru.singularity import search_box
 from urr2rru.velocity import velocity_matrices
@@ -21,7 +21,7 @@ from urr2rru.velocity import velocity_matrices
 L, E1, E2 = PAPER_DESIGN.l, PAPER_DESIGN.e1, PAPER_DESIGN.e2
 N_BASELINE = 20000
 N_CHECK = 500
-REPEATS = 3
+REPEATS = 5
 
 
 def _sym3_min_eigenvalue(a00, a01, a02, a11, a12, a22):
@@ -99,15 +99,6 @@ def jacobian_scalar(beta, gamma, z0):
     return J
 
 
-def _best(fn, repeats=REPEATS):
-    best = math.inf
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
-
-
 def run(rng):
     """Time the box search and the batch Jacobian against the scalar baseline."""
     # the full grid of the paper's box: check the baseline on grid poses first
@@ -124,17 +115,23 @@ def run(rng):
             ref = res.sigma[key][i, j, k]
             if not abs(value - ref) <= 1e-7 * max(1.0, abs(ref)):
                 raise AssertionError(f"baseline {key} {value} != package {ref} at {pose}")
-    t_pkg = _best(search_box)
-    t_base = _best(lambda: [sigma_min_scalar(*p) for p in poses], repeats=1)
+    t_pkg, t_base = _timing.best_times([search_box,
+                                        lambda: [sigma_min_scalar(*p) for p in poses]], REPEATS)
     per_pkg = t_pkg / res.size * 1e6
     per_base = t_base / len(poses) * 1e6
     out = [{
         "name": "singularity_box_search_1deg_2mm",
         "seconds": t_pkg, "per_item_us": per_pkg, "ratio_vs_baseline": per_base / per_pkg,
         "items": int(res.size), "baseline_per_item_us": per_base,
-        "notes": (f"paper's box -50..50 deg x -50..50 deg x 250..650 mm, 1 deg x 1 deg x 2 mm "
-                  f"grid; sigma_min of the paper's and the actuated G (and J); baseline on "
-                  f"{len(poses)} random grid poses, extrapolated per item; best of {REPEATS}"),
+        "target_ratio": 100, "meets_target": bool(per_base / per_pkg >= 100),
+        "peak_memory_mb": _timing.peak_memory_mb(search_box),
+        "result_mb": (9 * 8 + 1) * res.size / 1e6,
+        "notes": (f"urr2rru.singularity.search_box: paper's box -50..50 deg x -50..50 deg "
+                  f"x 250..650 mm, 1 deg x 1 deg x 2 mm grid; sigma_min and sigma_max of the "
+                  f"paper's and the actuated G and J (8 float64 grids, reach, reachable: the "
+                  f"result, result_mb); baseline (sigma_min of the two G only) on "
+                  f"{len(poses)} random grid poses, extrapolated per item; best of {REPEATS}, "
+                  "package and baseline timed in turn"),
     }]
     # J = T^-1 G on 10^5 random poses
     n = 100000
@@ -148,16 +145,22 @@ def run(rng):
         ref = jacobian_scalar(b[k], g[k], z[k])
         if not np.allclose(ref, J[k], rtol=1e-9, atol=1e-12):
             raise AssertionError(f"baseline J != package J at pose {k}")
-    t_pkg = _best(lambda: velocity_matrices(b, g, z))
     m = min(N_BASELINE, b.size)
-    t_base = _best(lambda: [jacobian_scalar(b[k], g[k], z[k]) for k in range(m)], repeats=1)
+    t_pkg, t_base = _timing.best_times(
+        [lambda: velocity_matrices(b, g, z),
+         lambda: [jacobian_scalar(b[k], g[k], z[k]) for k in range(m)]], REPEATS)
     per_pkg, per_base = t_pkg / b.size * 1e6, t_base / m * 1e6
     out.append({
         "name": "jacobian_batch_1e5", "seconds": t_pkg, "per_item_us": per_pkg,
         "ratio_vs_baseline": per_base / per_pkg, "items": int(b.size),
         "baseline_per_item_us": per_base,
-        "notes": f"velocity_matrices (T, G, J, actuated J) on {b.size} random reachable poses; "
-                 f"baseline J only on {m} poses",
+        "target_ratio": 100, "meets_target": bool(per_base / per_pkg >= 100),
+        "peak_memory_mb": _timing.peak_memory_mb(lambda: velocity_matrices(b, g, z)),
+        "result_mb": 64 * 8 * b.size / 1e6,
+        "notes": f"urr2rru.velocity.velocity_matrices (T, G, J, G_actuated, J_actuated, "
+                 f"theta, joint, reach: 64 float64 per pose, result_mb) on {b.size} random "
+                 f"reachable poses; baseline J only on {m} poses; best of {REPEATS}, package "
+                 "and baseline timed in turn",
     })
     return out
 

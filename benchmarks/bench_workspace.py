@@ -116,8 +116,8 @@ def run(rng):
     poses = [(float(axes[0][i]), float(axes[1][j]), float(axes[2][k])) for i, j, k in idx]
     worst = _check(res, idx, baseline_search(poses))
 
-    seconds = _best(lambda: W.search(*axes))
-    base_s = _best(lambda: baseline_search(poses))
+    seconds, base_s = _timing.best_times([lambda: W.search(*axes),
+                                          lambda: baseline_search(poses)], REPEATS)
     tracemalloc.start()
     W.search(*axes)
     _, peak = tracemalloc.get_traced_memory()
@@ -138,13 +138,14 @@ def run(rng):
         "peak_memory_mb": peak / 1e6,
         "grid_shape": list(shape),
         "reachable_fraction": reach_fraction,
-        "target_ratio": 50,
-        "meets_target": bool(base_per / per >= 50),
+        "target_ratio": 150,
+        "meets_target": bool(base_per / per >= 150),
         "repeats": REPEATS,
         "notes": ("urr2rru.workspace.search on eq 37's box at 1 deg, 2 mm (reach, singularity "
                   "margin 5 deg, largest joint angle of the 5 readings), one call, best of "
                   f"{REPEATS}. Baseline: scalar per-pose loop (math module, points and dot "
-                  f"products) on {len(poses)} random grid poses, best of {REPEATS}, "
+                  f"products) on {len(poses)} random grid poses, best of {REPEATS} (timed in "
+                  "turn with the package), "
                   "extrapolated per pose; checked against the package first. Peak memory: "
                   "tracemalloc during one search of the default grid (includes the result "
                   "arrays: one bool and five float32 per pose)."),

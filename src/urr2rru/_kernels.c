@@ -430,12 +430,14 @@ enum { V_T = 0, V_G = 4, V_J = 16, V_GA = 28, V_JA = 40, V_TH = 52, V_JT = 56, V
         double inv_t = 1.0 / t, inv_a = 2.0 * (sk) / (r * q);                          \
         rows[V_T + k][i] = t * nan_if;                                                 \
         VELOCITY_COLUMN(k, 0) VELOCITY_COLUMN(k, 1) VELOCITY_COLUMN(k, 2)              \
-        /* distal link c - p: psi_d = atan2(v - kk h, h + kk v); theta23 = pi - psi_2 */ \
-        double th = atan2(v - kk * h, (sigma) * (h + kk * v));                        \
-        rows[V_TH + k][i] = th == -PI ? PI : th;                                       \
-        /* joint = psi_d - psi_p = -2 s delta = atan2(-2 kk, 1 - kk^2) */              \
-        double jt = atan2(-2.0 * kk, 1.0 - kk * kk);                                   \
-        rows[V_JT + k][i] = (jt == -PI ? PI : jt) * nan_if;                            \
+        /* the distal link turns from the chord by the half fold delta = acos(r / 2l): \
+           psi_d = atan2(v, h) - s delta (theta23 = pi - psi_2), wrapped to (-pi, pi]; \
+           joint = psi_d - psi_p = -2 s delta */                                       \
+        double delta = acos(ratio > 1.0 ? 1.0 : ratio);                                \
+        double psi_d = atan2(v, h) - (sk) * delta;                                     \
+        double th = (sigma) > 0 ? psi_d : PI - psi_d;                                  \
+        rows[V_TH + k][i] = th > PI ? th - TWO_PI : (th <= -PI ? th + TWO_PI : th);    \
+        rows[V_JT + k][i] = -2.0 * (sk) * delta * nan_if;                              \
     }
 
 #define VELOCITY_COLUMN(k, j)                                                          \

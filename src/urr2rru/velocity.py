@@ -43,8 +43,8 @@ it was built (the formulas above written out per pose, one fused loop per block 
 poses, on two threads: no (..., 4, 3) temporaries), else numpy (the stacked arrays of
 the same formulas); the two are held together by a parity test. In closed form per
 branch, with k_i = s_i q_i / r_i: T_ii = sigma_i s_i r_i q_i / 2, J_i = G_i / T_ii,
-J_act,i = 2 s_i G_act,i / (r_i q_i), and the relative joint angle
-phi_i = atan2(-2 k_i, 1 - k_i^2).
+J_act,i = 2 s_i G_act,i / (r_i q_i), the input from the half fold delta_i = acos(r_i / 2l),
+psi_i = atan2(v_i, h_i) - s_i delta_i, and the relative joint angle phi_i = -2 s_i delta_i.
 """
 
 from __future__ import annotations
