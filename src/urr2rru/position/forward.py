@@ -534,8 +534,9 @@ def _check_options(design, drop, tol):
     number = isinstance(tol, (int, float, np.integer, np.floating)) and not isinstance(
         tol, (bool, np.bool_))
     if not (number and np.isfinite(tol) and tol > 0):
+        shown = f"{float(tol):g}" if number else repr(tol)
         raise InvalidOptionError(f"tol must be a positive finite number of radians (the "
-                                 f"precision of the inputs), got {tol!r}")
+                                 f"precision of the inputs), got {shown}")
     dropped = -1 if drop is None else int(drop) - 1
     # three inputs make a square system: its solutions are exact roots whatever tol
     return dropped, (EXACT_PRECISION if dropped >= 0 else float(tol))
