@@ -31,11 +31,74 @@ from urr2rru.singularity import self_motion_surface
 from urr2rru.singularity import singular_poses
 from urr2rru.singularity import singular_values_4x3
 from urr2rru.singularity import stretched_height
+from urr2rru.singularity import tilt_line_reach_limit
+from urr2rru.singularity import tilt_stationary_heights
 from urr2rru.velocity import velocity_matrices
 
 
 def distances(b, g, z, design=D):
     return np.linalg.norm(platform_points(design, b, g, z) - base_points(design), axis=-1)
+
+
+def ik_jacobian(beta, gamma, z0, design=D, key="theta", h=(1e-6, 1e-6, 1e-3)):
+    """d(inputs)/d(beta, gamma, z0) by central differences of the inverse kinematics, the
+    z0 column scaled by l (independent of eq 29); ``key`` "theta" (the paper's inputs) or
+    "joint" (the actuated relative angles)."""
+    x = np.array([beta, gamma, z0], float)
+
+    def f(y):
+        return np.asarray(getattr(inverse_kinematics(*y, design), key), float)
+    cols = [(f(x + hk * e) - f(x - hk * e)) / (2 * hk) for hk, e in zip(h, np.eye(3))]
+    return np.stack(cols, -1) * np.array([1.0, 1.0, design.l])
+
+
+def proximal_parallel_defect(z0, design=D):
+    """sin of the angle between branch 3's proximal link B3E3 and OA3 at beta = gamma = 0
+    (signed, in the XZ plane), from the points of the inverse kinematics."""
+    sol = inverse_kinematics(0.0, 0.0, z0, design)
+    p = sol.elbows[2] - base_points(design)[2]
+    a = sol.platform[2]
+    return (p[0] * a[2] - p[2] * a[0]) / (np.linalg.norm(p) * np.linalg.norm(a))
+
+
+@pytest.mark.parametrize("design", [D, Design(e2=380.0), Design(l=300.0, e1=120.0, e2=260.0)])
+def test_tilt_stationary_heights(design):
+    """The closed form (a cubic in z0²) against the geometric condition found by root
+    bracketing on the points, the first column of G (eq 29) and finite differences of the
+    inverse kinematics, for three designs."""
+    heights = tilt_stationary_heights(design)
+    assert heights.size >= 1
+    # the geometric condition, bracketed on a fine scan of the points (an independent route)
+    reach = np.sqrt(4 * design.l ** 2 - (design.e2 - design.e1) ** 2)
+    z = np.linspace(1.0, reach - 1e-6, 4001)
+    d = np.array([proximal_parallel_defect(v, design) for v in z])
+    crossings = z[:-1][np.sign(d[:-1]) != np.sign(d[1:])]
+    assert crossings.size == heights.size
+    np.testing.assert_allclose(heights, crossings, atol=z[1] - z[0])
+    for h in heights:
+        assert abs(proximal_parallel_defect(h, design)) < 1e-9
+        gammas = [g for g in np.radians([-20.0, -5.0, 0.0, 10.0, 25.0])
+                  if np.all(reach_ratio(0.0, g, np.array([h, h + 10.0]), design) < 0.99)]
+        assert len(gammas) >= 3
+        for gamma in gammas:
+            G = velocity_matrices(0.0, gamma, h, design).G
+            assert np.abs(G[:, 0]).max() < 1e-7 * np.abs(G).max()   # the beta column
+            J = ik_jacobian(0.0, gamma, h, design)
+            s = np.linalg.svd(J, compute_uv=False)
+            assert s[-1] < 1e-6 * s[0]                    # FD error ~1e-8 relative
+            s_off = np.linalg.svd(ik_jacobian(0.0, gamma, h + 10.0, design), compute_uv=False)
+            assert s_off[-1] > 1e-3 * s_off[0]            # a genuine, localised drop
+
+
+def test_tilt_line_reach_limit():
+    z = tilt_stationary_heights(D)[-1]
+    g = float(tilt_line_reach_limit(z, D))
+    assert 0 < g < PAPER_BOX["gamma"][1]
+    r = reach_ratio(0.0, np.array([g, -g]), z, D)
+    np.testing.assert_allclose([r[0, 1], r[1, 0]], 1.0, atol=1e-12)   # branch 2, branch 1
+    assert np.all(reach_ratio(0.0, 0.999 * g, z, D) < 1.0)
+    assert np.any(reach_ratio(0.0, 1.001 * g, z, D) > 1.0)
+    assert np.isnan(tilt_line_reach_limit(100.0, D))   # low enough: never stretched
 
 
 def singular_inputs():
@@ -163,6 +226,24 @@ def test_no_forward_singularity_claim():
     assert np.all(s[:, -1] > 1e-4 * s[:, 0])
     with pytest.raises(InvalidDesignError):
         parallelogram_height(other)
+    # the second locus: the line beta = 0, z0 = z* ~ 643 mm, every gamma, which the grid
+    # misses; checked on finite differences of the inverse kinematics (not eq 29)
+    z_line = [h for h in tilt_stationary_heights(D) if not np.isclose(h, w)]
+    assert len(z_line) == 1
+    z_line = z_line[0]
+    assert PAPER_BOX["z0"][0] < 642.0 < z_line < 644.0 < PAPER_BOX["z0"][1]
+    for g in np.radians([-25.0, 0.0, 25.0]):
+        s = np.linalg.svd(ik_jacobian(0.0, g, z_line), compute_uv=False)
+        assert s[-1] < 1e-6 * s[0]
+        s_act = np.linalg.svd(ik_jacobian(0.0, g, z_line, key="joint"), compute_uv=False)
+        assert s_act[-1] > 0.05 * s_act[0]            # the actuated joints are regular there
+    # ... and it ends on the reach boundary inside the box: a combined singularity
+    g_end = float(tilt_line_reach_limit(z_line, D))
+    assert g_end < PAPER_BOX["gamma"][1]
+    assert distances(0.0, g_end, z_line)[1] == pytest.approx(2 * D.l, abs=1e-9)
+    near = g_end - 1e-7
+    s = np.linalg.svd(ik_jacobian(0.0, near, z_line, h=(1e-9, 1e-9, 1e-6)), compute_uv=False)
+    assert s[-1] < 1e-4 * s[0]
     # the actuated joints: no rank drop anywhere in the reachable box (coarse grid)
     res = search_box(step=(np.radians(5.0), np.radians(5.0), 10.0))
     assert np.nanmin(res.sigma["G_actuated"]) > 0.1

@@ -57,7 +57,8 @@ from .parallel import fan_out
 __all__ = ["DEFAULT_STEP", "inverse_singularity_height", "reach_ratio", "stretched_height",
            "singular_values_4x3", "normalised_matrices", "forward_measures", "BoxSearch",
            "search_box", "refine_minimum", "parallelogram_height", "PAPER_BOX", "paper_box_search",
-           "singular_poses", "self_motion_surface"]
+           "singular_poses", "self_motion_surface", "tilt_stationary_heights",
+           "tilt_line_reach_limit"]
 
 PAPER_BOX = {"beta": tuple(np.radians(SINGULARITY_BOX_PRINTED["beta_deg"])),
              "gamma": tuple(np.radians(SINGULARITY_BOX_PRINTED["gamma_deg"])),
@@ -411,6 +412,60 @@ def self_motion_surface(design: Design = PAPER_DESIGN, box=None, step=DEFAULT_ST
     Z = w * np.cos(B)
     keep = (Z >= box["z0"][0]) & (Z <= box["z0"][1])
     return B[keep], Gm[keep], Z[keep]
+
+
+def tilt_stationary_heights(design: Design = PAPER_DESIGN):
+    """The heights z0 [mm] at which, at beta = 0, a tilt beta' leaves all four of the
+    paper's inputs unchanged to first order: the first column of G (eq 29) vanishes, so
+    rank G <= 2 on the whole line beta = 0, z0 = z*, for every reachable gamma.
+
+    Elbow-out mode (Table 1's). At beta = 0 the first column of G is (0, 0, G31, G41):
+    branches 1, 2 see beta only through w = z0 sec(beta), whose derivative is 0 there.
+    In the plane of branch 3 (h along +X from B3, v down) the chord is c = (h, z0) with
+    h = e2 - e1, its beta-derivative dc/dbeta = (z0, e1) (both independent of gamma), and
+    G31 = p . dc/dbeta with p = E3 - B3 the proximal link: G31 = 0 exactly when p is
+    normal to (z0, e1), i.e. parallel to OA3 = (-e1, z0). Geometrically, a rotation of
+    the platform about Y through O moves A3 normal to OA3, and a rotation of the proximal
+    link about B3 moves E3 normal to B3E3: if the two are parallel, the distal link
+    translates and theta32 does not change. Branch 4 mirrors branch 3 (same chord,
+    dc/dbeta = -(z0, e1)): G41 = -G31.
+
+    Closed form: with p = l (-e1, z0) / rho, rho = sqrt(e1^2 + z0^2) (the elbow out,
+    the proximal link leaning outwards along OA3), the closure |c - p| = l reads
+    rho (h^2 + z0^2) = 2 l (z0^2 - h e1), and squared, with u = z0^2,
+
+        (e1^2 + u) (h^2 + u)^2 = 4 l^2 (u - h e1)^2,    u > h e1,
+
+    a cubic in u. Its roots with u > h e1 whose pose every branch reaches are returned,
+    ascending ((0,) array if none). For the paper's design (e2 = l) one root is the
+    self-motion height :func:`parallelogram_height` (the rhombus O-B3-E3-A3 has B3E3
+    parallel to OA3); the other is an isolated line of rank drop.
+    """
+    e1, l = design.e1, design.l
+    h = design.e2 - e1
+    cubic = (np.polynomial.Polynomial([e1 * e1, 1.0]) * np.polynomial.Polynomial([h * h, 1.0]) ** 2
+             - 4 * l * l * np.polynomial.Polynomial([-h * e1, 1.0]) ** 2)
+    roots = cubic.roots()
+    u = np.sort(roots[np.abs(roots.imag) <= 1e-9 * np.abs(roots).max()].real)
+    u = u[(u > h * e1) & (h * h + u <= 4 * l * l)]
+    return np.sqrt(u)
+
+
+def tilt_line_reach_limit(z0, design: Design = PAPER_DESIGN):
+    """The |gamma| [rad] at which branch 2 (gamma > 0; branch 1 for gamma < 0) is fully
+    stretched at beta = 0 and height ``z0`` [mm]: where a line beta = 0, z0 = const
+    (:func:`tilt_stationary_heights`) meets the reach boundary. NaN if it never does.
+
+    At beta = 0 branch 2's chord is (e2 - e1 cos(gamma), z0 + e1 sin(gamma)) (eq 19), so
+    |B2A2| = 2l reads 2 e1 (z0 sin(gamma) - e2 cos(gamma)) = 4l^2 - e1^2 - e2^2 - z0^2,
+    i.e. R sin(gamma - phi) = K with R = 2 e1 sqrt(z0^2 + e2^2), phi = atan2(e2, z0).
+    Branches 3, 4 do not depend on gamma at beta = 0.
+    """
+    e1, e2, l = design.e1, design.e2, design.l
+    z0 = np.asarray(z0, float)
+    k = (4 * l * l - e1 * e1 - e2 * e2 - z0 * z0) / (2 * e1 * np.hypot(z0, e2))
+    with np.errstate(invalid="ignore"):
+        return np.where(np.abs(k) <= 1, np.arctan2(e2, z0) + np.arcsin(k), np.nan)
 
 
 @cache
