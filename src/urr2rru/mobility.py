@@ -45,7 +45,8 @@ __all__ = ["MECHANISM", "JOINT_FREEDOMS", "branch_topology", "mechanism_counts",
            "branch_constraint_wrenches", "platform_twist_system",
            "constraint_wrenches_closed_form", "reciprocity_residual", "MobilityCounts",
            "mobility_counts", "claimed_platform_twists", "pose_rate_twists",
-           "angular_velocity_off_plane", "SERIAL_ORDER", "LoopReference", "loop_reference",
+           "angular_velocity_off_plane", "SERIAL_ORDER", "SERIAL_ORDER_X_BASE_FIXED",
+           "LoopReference", "loop_reference",
            "branch_platform_poses", "loop_closure_error", "loop_closure_jacobian", "close_loops",
            "pose_parameters", "finite_motion_check"]
 
@@ -294,6 +295,11 @@ branches 1, 2 has its base-fixed axis y_i = $i2 first, then x_i = $i1 (the branc
 plane turns about Y, eq 11); branches 3, 4 are in order, the U's platform-fixed axis
 u = $i4 last. Needed for finite motion (products of exponentials), not for twists."""
 
+SERIAL_ORDER_X_BASE_FIXED = ((0, 1, 2, 3), (0, 1, 2, 3), (0, 1, 2, 3), (0, 1, 2, 3))
+"""The other reading of the U joints at B1, B2 (eq 1's order taken as base to platform):
+x_i = $i1 base-fixed, y_i = $i2 on the cross. The same twists at the reference, a
+different finite motion (see the mobility chapter and the erratum u-joint-base-axis)."""
+
 
 @dataclass(frozen=True)
 class LoopReference:
@@ -301,30 +307,35 @@ class LoopReference:
 
     twists: (4, 4, 6) joint twists at the reference, fixed frame;
     rotation (3, 3), origin (3,) [mm]: the platform pose M at the reference
-    (all joint displacements zero); length_scale: l [mm].
+    (all joint displacements zero); length_scale: l [mm]; order: the base-to-platform
+    order of each branch's joints (default :data:`SERIAL_ORDER`).
     """
 
     twists: np.ndarray
     rotation: np.ndarray
     origin: np.ndarray
     length_scale: float
+    order: tuple = SERIAL_ORDER
 
 
-def loop_reference(beta, gamma, z0, design: Design = PAPER_DESIGN, modes="out"):
-    """The reference of :class:`LoopReference` at one pose (scalars)."""
+def loop_reference(beta, gamma, z0, design: Design = PAPER_DESIGN, modes="out",
+                   order=SERIAL_ORDER):
+    """The reference of :class:`LoopReference` at one pose (scalars), with the joints of
+    each branch multiplied in ``order`` (base to platform)."""
     return LoopReference(branch_joint_twists(beta, gamma, z0, design, modes),
-                         rotation_matrix(beta, gamma), platform_origin(beta, z0), design.l)
+                         rotation_matrix(beta, gamma), platform_origin(beta, z0), design.l,
+                         tuple(tuple(o) for o in order))
 
 
 def branch_platform_poses(q, reference: LoopReference):
     """Platform pose reached through each branch, T_i = e^{[S_i1] q_i1} … e^{[S_i4] q_i4} M
     (Modern Robotics eq 4.14), for joint displacements q (..., 4, 4) [rad] of the
-    joints $i1 … $i4 (multiplied in the base-to-platform order of SERIAL_ORDER).
+    joints $i1 … $i4 (multiplied in the base-to-platform order ``reference.order``).
     Returns R (..., 4, 3, 3) and p (..., 4, 3) [mm] in the fixed frame."""
     q = np.asarray(q, float)
     R = np.broadcast_to(np.eye(3), q.shape[:-1] + (3, 3))
     p = np.zeros(q.shape[:-1] + (3,))
-    order = np.array(SERIAL_ORDER)
+    order = np.array(reference.order)
     for step in range(4):
         k = order[:, step]
         Rk, pk = sc.twist_exponential(reference.twists[np.arange(4), k, :],
@@ -396,26 +407,30 @@ def pose_parameters(rotation, origin):
 
 
 def finite_motion_check(beta, gamma, z0, design: Design = PAPER_DESIGN, samples=20, sigma=0.08,
-                        seed=7):
+                        seed=7, order=SERIAL_ORDER):
     """Open the loops at a pose by random joint perturbations (normal, ``sigma`` rad
     on each of the 16 joints, fixed ``seed``) and close them again (:func:`close_loops`).
 
     Returns a dict over the ``samples`` closed configurations: the largest loop
     residual, the ranges of the changes of beta [rad] and z0 [mm] reached, the
     largest |y0|, |x0 - z0 tan(beta)| [mm] and |u·Y| (see :func:`pose_parameters`),
-    and the rank of the 18x16 loop Jacobian at the first one (relative
-    tolerance 1e-7 on its singular values; finite-difference error ~1e-12).
+    the rank of the 18x16 loop Jacobian at the first one and the ranks found over all
+    of them (sorted, without repeats; relative tolerance 1e-7 on the singular values;
+    finite-difference error ~1e-12). ``order`` is the joints' base-to-platform order
+    (:data:`SERIAL_ORDER`, or a reading such as :data:`SERIAL_ORDER_X_BASE_FIXED`).
     """
-    ref = loop_reference(beta, gamma, z0, design)
+    ref = loop_reference(beta, gamma, z0, design, order=order)
     q0 = np.random.default_rng(seed).normal(0.0, sigma, (samples, 4, 4))
     q, residual = close_loops(q0, ref)
     R, p = branch_platform_poses(q, ref)
     pp = pose_parameters(R[:, 0], p[:, 0])
-    sv = np.linalg.svd(loop_closure_jacobian(q[0], ref), compute_uv=False)
+    sv = np.linalg.svd(loop_closure_jacobian(q, ref), compute_uv=False)
+    ranks = np.sum(sv > 1e-7 * sv[:, :1], axis=-1)
     return {"residual": float(residual.max()),
             "beta_change": (float((pp["beta"] - beta).min()), float((pp["beta"] - beta).max())),
             "z0_change": (float((pp["z0"] - z0).min()), float((pp["z0"] - z0).max())),
             "y0": float(np.abs(pp["y0"]).max()),
             "x0_minus_z0_tan_beta": float(np.abs(pp["x0_minus_z0_tan_beta"]).max()),
             "uY": float(np.abs(pp["uY"]).max()),
-            "jacobian_rank": int(np.sum(sv > 1e-7 * sv[0]))}
+            "jacobian_rank": int(ranks[0]),
+            "jacobian_ranks": sorted({int(r) for r in ranks})}
