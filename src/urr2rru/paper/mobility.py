@@ -11,7 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["CLAIMS_PRINTED", "BRANCH1_CONSTRAINTS_PRINTED", "BRANCH2_CONSTRAINTS_PRINTED",
+__all__ = ["CLAIMS_PRINTED", "QUOTES_PRINTED",
+           "BRANCH1_CONSTRAINTS_PRINTED", "BRANCH2_CONSTRAINTS_PRINTED",
            "BRANCH3_CONSTRAINTS_PRINTED", "BRANCH4_CONSTRAINTS_PRINTED",
            "COMMON_CONSTRAINTS_PRINTED", "CONSTRAINT_COUPLE_DIRECTION_PRINTED",
            "GK_COUNTS_PRINTED", "GK_FORMULA_PRINTED", "MOBILITY_PRINTED", "MOTIONS_PRINTED",
@@ -86,3 +87,14 @@ CLAIMS_PRINTED = {
 }
 """The claims of mobility the book checks: id -> (where, what the paper claims, in a sentence
 close to its words). The verdicts are computed in :mod:`urr2rru.errata.mobility`."""
+
+
+QUOTES_PRINTED = {
+    # eq 1 lists x1 first; §3.1: x1 is along "one of" the U's axes
+    "u-joint-base-axis": (r"\$_{11} = (1,0,0;0,0,0) \\ \$_{12} = (0,1,0;0,0,0)",
+                          "x_1, x_2 轴线方向与万向铰中的一个转动副轴 线重合"),
+    # under eq 7: "3 dof in this configuration"
+    "dof-in-this-configuration": ("即:2URR-2RRU并联机构在该位型下具有3个自 由度",),
+}
+"""The phrases behind the ambiguity entries of §2, as printed: erratum id -> exact
+substrings of the paper's text (see :mod:`urr2rru.paper.mechanism`)."""

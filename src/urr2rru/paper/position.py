@@ -15,7 +15,8 @@ from .mechanism import DIMENSIONS_PRINTED
 
 _D = DIMENSIONS_PRINTED  # the defaults of the functions below: the paper's dimensions
 
-__all__ = ["CLAIMS_PRINTED", "FK_DEGREE_PRINTED", "TABLE1_PRINTED", "R1_PRINTED", "R2_PRINTED",
+__all__ = ["CLAIMS_PRINTED", "FK_DEGREE_PRINTED", "FK_INPUT_COUNT_PRINTED", "QUOTES_PRINTED",
+           "TABLE1_PRINTED", "R1_PRINTED", "R2_PRINTED",
            "TABLE2_PRINTED", "TOOL_TIP_EQ27_PRINTED", "TOOL_TIP_EQ28_PRINTED",
            "coefficients_printed", "inverse_kinematics_printed", "loop_equations_printed",
            "z0_sec_beta_printed"]
@@ -40,6 +41,29 @@ TABLE2_PRINTED = (
 
 FK_DEGREE_PRINTED = 8
 """§3.2: 'finally reduces to a univariate equation of the eighth degree in gamma'."""
+
+FK_INPUT_COUNT_PRINTED = 3
+"""§3.2: the forward problem is given '3 个输入运动参数' (3 input parameters), and lists
+four: θ13, θ23, θ32, θ42."""
+
+QUOTES_PRINTED = {
+    # §3.2: "3 input parameters", four listed
+    "fk-input-count": ("已知机构的 3 个输入运动参数 θ_{13} 、 θ_{23} 、 θ_{32} 、 θ_{42}",),
+    # §3.3: the inputs said to be chosen arbitrarily
+    "arbitrary-inputs": (
+        "任意选取几组输入参数(θ_{13} 、 θ_{23} 、 θ_{32} 、 θ_{42})的数值,本文可以通过等式"
+        "($21 \\sim 24$)求解",
+        "本研究选取4组任意的输入参数"),
+    # eq 26: f1, f2 never defined
+    "eq26-undefined": (r"$f_1(\gamma) + f_2(\gamma) = 0$",),
+    # §3.1: branch frames 1, 2 "turn about Y by theta11, theta21"
+    "theta11-sense": ("2分别绕固定坐标系的Y轴转动 θ₁₁和 θ₂₁角度",),
+    # §3.3: the forward solutions "from eqs 21-24"
+    "fk-equations-used": (r"本文可以通过等式($21 \sim 24$)求解", "代入到等式(21~24)中"),
+}
+"""The phrases of §3 behind the text errata and ambiguity entries of
+:mod:`urr2rru.errata.position`, as printed: erratum id -> exact substrings of the paper's
+text (see :mod:`urr2rru.paper.mechanism`)."""
 
 def coefficients_printed(beta, gamma, z0, e1=_D["e1"], e2=_D["e2"]):
     """a1, c1, ..., a4, c4 as printed under eq 19 (a4 uses x0 = z0 tan(beta))."""
@@ -128,6 +152,9 @@ CLAIMS_PRINTED = {
                "four sets of input angles of the mechanism"),
     "table2": ("Table 2",
                "the forward solutions of the four input sets"),
+    "fk-arbitrary-inputs": ("§3.3",
+                            "for arbitrarily chosen values of the four inputs θ13, θ23, θ32, "
+                            "θ42, eqs 21–24 give the platform's pose"),
 }
 """The claims of position the book checks: id -> (where, what the paper claims, in a sentence
 close to its words). The verdicts are computed in :mod:`urr2rru.errata.position`."""

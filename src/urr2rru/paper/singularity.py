@@ -9,7 +9,8 @@ from .mechanism import DIMENSIONS_PRINTED
 
 _D = DIMENSIONS_PRINTED  # the defaults of the functions below: the paper's dimensions
 
-__all__ = ["CLAIMS_PRINTED", "SINGULARITY_BOX_PRINTED", "SINGULARITY_CLAIMS_PRINTED",
+__all__ = ["CLAIMS_PRINTED", "QUOTES_PRINTED",
+           "SINGULARITY_BOX_PRINTED", "SINGULARITY_CLAIMS_PRINTED",
            "inverse_singularity_printed"]
 
 SINGULARITY_BOX_PRINTED = {"beta_deg": (-50.0, 50.0), "gamma_deg": (-50.0, 50.0),
@@ -47,6 +48,15 @@ def inverse_singularity_printed(theta, beta, gamma, e1=_D["e1"], e2=_D["e2"]):
             (t32 * (e2 - e1 * cg) - e1 * sb) / (1 - tb * t32),
             (e1 * sb + t42 * (e2 - e1 * cb)) / (1 - tb * t42),
         ], -1)
+
+
+QUOTES_PRINTED = {
+    # eq 34: x0 on the left (the only one of eqs 31-35 with x0)
+    "eq34-x0-and-sign": (r"x_0 = \frac{e_1 s \beta + t \theta_{42} (e_2 - e_1 c \beta)}"
+                         r"{(1 - t \beta t \theta_{42})}",),
+}
+"""Phrases of §5 as printed: erratum id -> exact substrings of the paper's text (see
+:mod:`urr2rru.paper.mechanism`)."""
 
 
 CLAIMS_PRINTED = {

@@ -10,7 +10,8 @@ from .mechanism import DIMENSIONS_PRINTED
 
 _D = DIMENSIONS_PRINTED  # the defaults of the functions below: the paper's dimensions
 
-__all__ = ["CLAIMS_PRINTED", "LTI_GOOD_PRINTED", "LTI_Z0_PRINTED", "TABLE3_PRINTED",
+__all__ = ["CLAIMS_PRINTED", "LTI_GOOD_PRINTED", "LTI_INDEX_RANGE_PRINTED", "LTI_Z0_PRINTED",
+           "QUOTES_PRINTED", "TABLE3_PRINTED",
            "branch1_twists_eq38_printed", "constraint_wrenches_eq39_41_printed",
            "transmission_wrenches_eq40_42_printed"]
 
@@ -86,6 +87,28 @@ LTI_Z0_PRINTED = 300.0
 
 LTI_GOOD_PRINTED = 0.7
 """§7.2: the region with index above 0.7 is said to be large (Fig. 10)."""
+
+LTI_INDEX_RANGE_PRINTED = 6
+"""§7.2, under eq 44: 'i = 1 ~ 6' for λ_i ('the i-th branch') and for η_i."""
+
+QUOTES_PRINTED = {
+    # eq 39 ($C2) and eq 41 ($C4): a cotangent, undefined at theta11 = 0 (beta = 0)
+    "eq39-C2-cot": (r"\$_{c2} = (ct\theta_{11},0,1;0,0,0)", r"\$_{C4} = (ct\theta_{21},0,1;0,0,0)"),
+    # §7.2: lambda_i per branch, i = 1 ~ 6
+    "lambda-index-range": ("λ_i —第*i*个分支关于**\\$**_n与**\\$**_n的功率系数,*i* = 1 ~ 6",),
+    # eq 44 and its definition: eta_i pairs $O_i (combination i) with $T_i (branch i)
+    "eq44-output-index": ("η_i —第*i*个分支关于**\\$**_{oi}与**\\$**_n的功率系数,*i* = 1 ~ 6",
+                          r"\boldsymbol{\eta}_{i} = \frac{|\boldsymbol{s}_{0i} \circ "
+                          r"\boldsymbol{s}_{Ti}|}"),
+    # §7.2: the overall index named gamma, the pose angle's symbol
+    "overall-index-symbol": (r"因此定义总体性能指标为 $\gamma = \min{\lambda_i, \eta_i}$",),
+    # §7.2: min over which indices (four inputs, six lock combinations)?
+    "lti-aggregation": (r"\gamma = \min{\lambda_i, \eta_i}",),
+    # eq 43 (eq 44 alike): the maximum the power is divided by
+    "lti-max-normalisation": (r"|\$_{li} \circ \$_{Ti}|_{\max}",),
+}
+"""The phrases of §7 behind its text errata and ambiguity entries, as printed: erratum id ->
+exact substrings of the paper's text (see :mod:`urr2rru.paper.mechanism`)."""
 
 
 CLAIMS_PRINTED = {
