@@ -1,3 +1,6 @@
+import os
+from pathlib import Path
+
 import numpy as np
 
 from urr2rru.geometry import PAPER_DESIGN
@@ -26,3 +29,38 @@ def run_handler(argv):
 
     args = parser().parse_args(list(argv))
     return args.handler(args)
+
+
+def paper_text_path():
+    """The paper's text file, or None: $URR2RRU_PAPER_TEXT, else <repo>/../shared/paper/*.txt,
+    else shared/paper/*.txt in any ancestor directory of the repository, else
+    /work/shared/paper/*.txt. The text is not part of the repository."""
+    env = os.environ.get("URR2RRU_PAPER_TEXT")
+    if env:
+        return Path(env)
+    repo = Path(__file__).resolve().parents[1]
+    folders = [repo.parent / "shared" / "paper"]
+    folders += [p / "shared" / "paper" for p in repo.parents]
+    folders.append(Path("/work/shared/paper"))
+    for folder in folders:
+        files = sorted(folder.glob("*.txt")) if folder.is_dir() else []
+        if files:
+            return files[0]
+    return None
+
+
+def paper_text():
+    """The paper's text (for the tests of the text errata). Skips the calling test when the
+    text is not found, unless URR2RRU_REQUIRE_PAPER=1 (CI on a machine that has it): then
+    a missing text fails."""
+    import pytest
+
+    path = paper_text_path()
+    if path is None or not path.is_file():
+        reason = ("the paper's text was not found (set URR2RRU_PAPER_TEXT to its file, or put "
+                  "it in shared/paper/ beside the repository)" if path is None else
+                  f"URR2RRU_PAPER_TEXT={path} is not a file")
+        if os.environ.get("URR2RRU_REQUIRE_PAPER") == "1":
+            pytest.fail(reason + "; URR2RRU_REQUIRE_PAPER=1 requires it")
+        pytest.skip(reason)
+    return path.read_text(encoding="utf-8")

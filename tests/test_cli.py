@@ -67,7 +67,10 @@ def test_errata_json():
     r = run("errata", "--json")
     assert r.returncode == 0
     entries = json.loads(r.stdout)
-    assert {"id", "where", "printed", "corrected", "evidence", "test"} <= set(entries[0])
+    assert {"id", "where", "printed", "corrected", "evidence", "test", "severity", "affects",
+            "readings"} <= set(entries[0])
+    assert all(isinstance(a["wrong"], bool) for e in entries for a in e["affects"])
+    assert any(e["severity"] == "ambiguity" and e["readings"] for e in entries)
 
 
 @pytest.mark.parametrize(("args", "code", "needle"), [

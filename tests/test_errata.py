@@ -15,6 +15,7 @@ from scipy.spatial.transform import Rotation
 
 from _helpers import random_poses
 from urr2rru import symbolic as S
+from urr2rru.errata import SEVERITIES
 from urr2rru.errata import WHERE_PATTERN
 from urr2rru.errata import records
 from urr2rru.errata import registry
@@ -182,7 +183,11 @@ def test_registry_is_well_formed():
         assert e.printed
         assert e.corrected
         assert e.evidence
-    json.dumps(records())
+    json.dumps(records(), allow_nan=False)  # strict JSON: no NaN or Infinity
+    for r in records():
+        assert r["severity"] in SEVERITIES
+        assert all(set(a) == {"item", "wrong", "how"} for a in r["affects"])
+        assert all(set(x) == {"label", "statement", "chapters"} for x in r["readings"])
     ids = {e.id for e in entries}
     assert {"a4-definition", "R2-entries"} <= ids  # the two the users already knew
 
@@ -225,9 +230,11 @@ def test_index_lists_every_entry_once_in_section_order():
     assert len(rows) == len(entries)
     for e in entries:
         assert sum(f'href="#{anchor(e)}"' in r for r in rows) == 1, e.id
-    # sections appear in the paper's order: numerically, §3.4 before §4 and §7 last
+    # sections appear in the paper's order: the front matter, then numerically (§3.4
+    # before §4, §7 last)
     order = section_order()
-    numbers = [tuple(int(x) for x in s.lstrip("§").split(".")) for s in order]
+    assert order[0] == "front matter"
+    numbers = [tuple(int(x) for x in s.lstrip("§").split(".")) for s in order[1:]]
     assert numbers == sorted(numbers)
     seen = [r.split("|")[4].strip() for r in rows]
     assert seen == sorted(seen, key=order.index)
@@ -246,3 +253,19 @@ def test_every_entry_shows_its_test_source():
         assert "assert" in source, e.id
     page = markdown(links=True, test_source=backing_test_source)
     assert page.count(":::{dropdown} source of test_") == len(registry())
+
+
+def test_markdown_shows_severity_affects_and_readings():
+    """Each entry's Markdown states its severity, what it affects (each item wrong or not)
+    and, for an ambiguity, its readings with the chapters implementing them."""
+    from urr2rru.errata.render import markdown
+    for e in registry():
+        page = markdown(ids=[e.id])
+        assert f"- severity: {e.severity}" in page, e.id
+        for a in e.affects:
+            assert f"  - {a.item} ({'wrong' if a.wrong else 'not wrong'}): " in page, e.id
+        if not e.affects:
+            assert "- affects: no later" in page, e.id
+        for r in e.readings:
+            assert f"  - {r.label} " in page, e.id
+            assert "(implemented in: " in page, e.id

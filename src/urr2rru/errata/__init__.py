@@ -1,12 +1,16 @@
 """The errata registry: every error of the paper found by computation, and the paper's
 claims with verdicts computed from it.
 
-One module per section of the paper (:mod:`.mobility` §2, :mod:`.position` §3,
+One module per section of the paper (:mod:`.mechanism` §1 and the front matter,
+:mod:`.mobility` §2, :mod:`.position` §3,
 :mod:`.velocity` §4, :mod:`.singularity` §5 and the abstracts' singularity claims,
 :mod:`.workspace` §6, :mod:`.transmission` §7), each with ``errata()`` and ``claims()``.
 Each :class:`Erratum` names where the error is, what was printed, the correction, the
-evidence (computed when the registry is built, never typed in) and the test that fails
-on the printed version. Each :class:`Claim` holds the computed checks its verdict
+evidence (computed when the registry is built, never typed in), the test that fails
+on the printed version, its severity and what it affects (:class:`Affect`: the later
+equations, tables, figures and claims that use the wrong item, and whether they are wrong
+because of it); an ambiguity states its readings (:class:`Reading`) and which chapter
+implements each. Each :class:`Claim` holds the computed checks its verdict
 follows from.
 """
 
@@ -16,6 +20,7 @@ from dataclasses import asdict
 from functools import cache
 
 from ..errors import Urr2rruError
+from . import mechanism
 from . import mobility
 from . import position
 from . import singularity
@@ -25,14 +30,16 @@ from . import workspace
 from .entry import SEVERITIES
 from .entry import VERDICTS
 from .entry import WHERE_PATTERN
+from .entry import Affect
 from .entry import Claim
 from .entry import Erratum
+from .entry import Reading
 from .entry import verdict
 
-__all__ = ["SEVERITIES", "VERDICTS", "WHERE_PATTERN", "Claim", "Erratum", "claim_records",
-           "claims", "records", "registry", "verdicts"]
+__all__ = ["SEVERITIES", "VERDICTS", "WHERE_PATTERN", "Affect", "Claim", "Erratum", "Reading",
+           "claim_records", "claims", "records", "registry", "verdicts"]
 
-SECTIONS = (mobility, position, velocity, singularity, workspace, transmission)
+SECTIONS = (mechanism, mobility, position, velocity, singularity, workspace, transmission)
 """The section modules, in the order of the paper."""
 
 
@@ -71,7 +78,8 @@ def verdicts():
 
 
 def records():
-    """The registry as a list of plain dicts (JSON-ready)."""
+    """The registry as a list of plain dicts (JSON-ready: ``affects`` and ``readings`` are
+    lists of dicts; every value is a string, a bool or a list of them)."""
     return [asdict(e) for e in registry()]
 
 

@@ -8,12 +8,13 @@ import re
 from dataclasses import dataclass
 from dataclasses import field
 
-__all__ = ["SEVERITIES", "VERDICTS", "WHERE_PATTERN", "Claim", "Erratum", "claim_maker",
-           "verdict"]
+__all__ = ["SEVERITIES", "VERDICTS", "WHERE_PATTERN", "Affect", "Claim", "Erratum", "Reading",
+           "claim_maker", "verdict"]
 
-WHERE_PATTERN = re.compile(r"^(eq\. \d+|eqs\. \d+–\d+|Table \d+|Fig\. \d+|§\d+(\.\d+)?|abstract)$")
+WHERE_PATTERN = re.compile(
+    r"^(eq\. \d+|eqs\. \d+–\d+|Table \d+|Fig\. \d+|§\d+(\.\d+)?|abstract|citation)$")
 """The forms of an entry's ``where``: an equation, a range of equations, a table, a
-figure, a section or the abstract."""
+figure, a section, the abstract or the citation line (the front matter's "cite as")."""
 
 VERDICTS = ("holds", "holds with corrections", "wrong")
 """A claim's verdict: it holds as printed; it holds once the errata it names are applied;
@@ -31,12 +32,46 @@ FATAL = ("result", "conclusion")
 
 
 @dataclass(frozen=True)
+class Affect:
+    """A later item of the paper that uses an erratum's wrong item.
+
+    ``item`` is an equation, table, figure or section in the form of
+    :data:`WHERE_PATTERN` ("eq. 24", "Table 1", "Fig. 10", "§8") or the id of a claim of
+    the registry; ``wrong`` says whether that item is wrong because of the error (for a
+    claim: whether its verdict is "wrong"); ``how`` says why in a sentence, with the
+    numbers computed when the registry is built.
+    """
+
+    item: str
+    wrong: bool
+    how: str
+
+
+@dataclass(frozen=True)
+class Reading:
+    """One reading of an ambiguous passage (an erratum of severity ``ambiguity``).
+
+    ``label`` names it ("(a)"), ``statement`` says what the passage means under it, and
+    ``chapters`` lists the chapters of the book that implement it (notebook names, e.g.
+    "workspace"; empty if none does).
+    """
+
+    label: str
+    statement: str
+    chapters: tuple = ()
+
+
+@dataclass(frozen=True)
 class Erratum:
     """One error of the paper.
 
     ``printed`` and ``corrected`` are LaTeX (math mode) or plain text; ``evidence`` is
     computed when the registry is built; ``test`` is a pytest node id relative to the
-    repository root (the test fails on the printed version).
+    repository root (the test fails on the printed version); ``severity`` is one of
+    :data:`SEVERITIES`; ``affects`` (a tuple of :class:`Affect`) lists the later
+    equations, tables, figures and claims that use the wrong item and whether they are
+    wrong because of it; ``readings`` (a tuple of :class:`Reading`, ambiguities only)
+    states the readings of the passage and which chapter implements each.
     """
 
     id: str
@@ -48,6 +83,8 @@ class Erratum:
     evidence: str
     test: str
     severity: str
+    affects: tuple = ()
+    readings: tuple = ()
 
 
 @dataclass(frozen=True)

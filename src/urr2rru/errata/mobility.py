@@ -3,23 +3,33 @@ package, when called."""
 
 from __future__ import annotations
 
+from functools import cache
+
 import numpy as np
 
 from .. import mobility as mo
 from .. import screws as sc
 from ..formatting import format_small
 from ..geometry import PAPER_DESIGN as D
+from ..geometry import base_points
 from ..mobility import branch_joint_twists
 from ..mobility import constraint_wrenches_closed_form
 from ..mobility import reciprocity_residual
 from ..mobility import to_branch_frames
 from ..paper import mobility as pm
+from ..paper import transmission as pt
+from ..position import inverse_kinematics
+from ..singularity import stretched_height
+from .entry import Affect
 from .entry import Erratum
+from .entry import Reading
 from .entry import claim_maker
 
 __all__ = ["EVIDENCE_POSES", "claims", "errata"]
 
 _claim = claim_maker(pm.CLAIMS_PRINTED, "notebooks/mobility")
+
+_T_TEXT = "tests/test_errata_text.py::"
 
 EVIDENCE_POSES = ((0.0, 0.0, 550.0), (np.radians(20.0), np.radians(10.0), 500.0))
 """(beta [rad], gamma [rad], z0 [mm]): the home pose and one tilted pose used in the
@@ -28,6 +38,51 @@ evidence sentences."""
 
 def _branch_twists(pose):
     return to_branch_frames(branch_joint_twists(*pose, D), pose[0], D)
+
+
+@cache
+def _random_pose_counts():
+    """λ, d, v, the instantaneous dof and the G-K M (sorted sets) at the 20 random poses of
+    the §2 claims (seed 2), and the poses."""
+    rng = np.random.default_rng(2)
+    b, g = rng.uniform(-0.4, 0.4, 20), rng.uniform(-0.4, 0.4, 20)
+    z = rng.uniform(450.0, 600.0, 20)
+    counts = mo.mobility_counts(branch_joint_twists(b, g, z, D), D)
+    sets = {k: sorted({int(v) for v in np.atleast_1d(getattr(counts, k))})
+            for k in ("common", "order", "redundant", "dof", "gk")}
+    return sets, (b, g, z)
+
+
+def _values(values):
+    """A sorted set of integers as text: '3' or '1, 2'."""
+    return ", ".join(str(v) for v in values)
+
+
+def _counts_text():
+    c, _ = _random_pose_counts()
+    return (f"λ = {_values(c['common'])}, d = {_values(c['order'])}, v = "
+            f"{_values(c['redundant'])}, M = {_values(c['gk'])} and the instantaneous dof "
+            f"{_values(c['dof'])} at 20 random poses")
+
+
+STRETCHED_ANGLES = (float(np.radians(10.0)), float(np.radians(-15.0)))
+"""(beta, gamma) [rad] at which branch 3 is stretched in the evidence of
+dof-in-this-configuration."""
+
+
+@cache
+def _stretched_branch3(beta=STRETCHED_ANGLES[0], gamma=STRETCHED_ANGLES[1]):
+    """Branch 3 exactly stretched at (beta, gamma): its elbow on the chord B3A3 (the
+    midpoint), the other branches bent. Returns the height [mm], the joint-twist ranks of
+    the four branches, the rank of the union of their constraints, the instantaneous dof."""
+    z = float(stretched_height(beta, gamma, 3, D))
+    twists = branch_joint_twists(beta, gamma, z - 1e-9, D)   # every branch assembles
+    B3, A3 = base_points(D)[2], inverse_kinematics(beta, gamma, z, D).platform[2]
+    twists[2, 1] = sc.line_twist(np.array([0.0, 1.0, 0.0]), 0.5 * (B3 + A3))  # E3 on the chord
+    ranks = [int(sc.system_rank(twists[i], D.l)) for i in range(4)]
+    union = int(sc.system_rank(np.concatenate([sc.reciprocal_system(twists[i], D.l)
+                                               for i in range(4)]), D.l))
+    return z, ranks, union, 6 - union
 
 
 def errata():
@@ -42,6 +97,15 @@ def errata():
     printed4 = np.array(pm.BRANCH4_CONSTRAINTS_PRINTED)
     derived_home = constraint_wrenches_closed_form(*home, D)
     derived_tilt = constraint_wrenches_closed_form(*tilt, D)
+
+    # eq 41's C6, C8 (the forces through A3, A4) against the joints at the tilted pose
+    sol_t = inverse_kinematics(*tilt, D)
+    C = pt.constraint_wrenches_eq39_41_printed(sol_t.base_u[0], sol_t.base_u[1], tilt[0],
+                                               sol_t.proximal[2], sol_t.theta[2],
+                                               sol_t.proximal[3], sol_t.theta[3])
+    tw_fixed = branch_joint_twists(*tilt, D)
+    c68 = max(float(np.max(np.abs(sc.reciprocal_product(tw_fixed[i], C[k]))))
+              for i, k in ((2, 5), (3, 7)))
 
     # eq 5: the force lines
     res_f = [float(reciprocity_residual(tb[i], pr[1:2]))
@@ -61,7 +125,16 @@ def errata():
         f"{res_f[0]:.1f} and {res_f[1]:.1f} mm at the home pose z0 = {home[2]:.0f} mm, "
         f"{res_f[2]:.1f} and {res_f[3]:.1f} mm at {pose_t}; with the corrected force "
         f"{format_small(max(res_fc))} mm.",
-        "tests/test_mobility.py::test_eq5_force_line", severity="formula"))
+        "tests/test_mobility.py::test_eq5_force_line", severity="formula",
+        affects=(Affect("eq. 7", False, f"the counts of eq 7 survive: {_counts_text()} (§2's "
+                                        "text itself says the forces pass through A3, A4)."),
+                 Affect("eq. 41", False, "$C6, $C8 of eq 41 are the forces along Y through A3, "
+                                         "A4 (less a multiple of the common couple): largest "
+                                         "|reciprocal product| with their branch's joints "
+                                         f"{c68:.1e} mm."),
+                 Affect("constraints-2", False, "the claim holds with the corrected force "
+                                                f"(largest product {format_small(max(res_fc))} "
+                                                "mm)."))))
 
     # eq 5: the couple
     res_c = [float(reciprocity_residual(tb_tilt[i], pr[0:1])) for i, pr in ((2, printed3),
@@ -82,7 +155,14 @@ def errata():
         f"{pose_t}: |reciprocal product| = {res_c[0]:.3f} with branch 3's U axis u "
         f"(sin β = {np.sin(tilt[0]):.3f}; a unit couple against a unit rotation, "
         f"dimensionless); the computed couple there is {angle:.1f}° from Z.",
-        "tests/test_mobility.py::test_eq5_couple_tilt", severity="formula"))
+        "tests/test_mobility.py::test_eq5_couple_tilt", severity="formula",
+        affects=(Affect("eq. 7", False, f"the counts of eq 7 survive: {_counts_text()}."),
+                 Affect("eq. 41", False, "eq 41 writes the couples of branches 3, 4 in the "
+                                         "fixed frame as (0,0,0; ∓tβ,0,1): $C7 is right, $C5 has "
+                                         "the sign of θ11 = +β (erratum eq41-C5-sign, a related "
+                                         "slip, not a consequence)."),
+                 Affect("constraints-2", False, "the claim holds with the couple along "
+                                                "(sβ, 0, cβ)."))))
 
     # couple 'perpendicular to the fixed platform'
     z_fixed = np.array([[0, 0, 0, *pm.CONSTRAINT_COUPLE_DIRECTION_PRINTED]], float)
@@ -101,7 +181,10 @@ def errata():
         f"(normal to the base) at {pose_t} has |reciprocal product| with the joints of "
         "branches 1–4 of " + ", ".join(f"{r:.3f}" for r in res_z) + ": it is not a "
         "constraint of any branch. The counts λ = 1, v = 2 hold all the same (the chapter).",
-        "tests/test_mobility.py::test_couple_normal_to_base", severity="formula"))
+        "tests/test_mobility.py::test_couple_normal_to_base", severity="formula",
+        affects=(Affect("eq. 7", False, "the counting argument of §2 (one common couple, two "
+                                        "pairs of parallel forces) holds with the couples along "
+                                        f"(sβ, 0, cβ): {_counts_text()}."),)))
 
     nums = pm.SECTION2_EQUATION_NUMBERS_PRINTED
     missing = sorted(set(range(nums[0], nums[-1] + 1)) - set(nums))
@@ -111,18 +194,80 @@ def errata():
         "(4) for branch 3 and (5) for branch 4, or renumber",
         f"The printed numbers of §2 skip {missing}; eq 3 (branch 2) is followed by eq 5, which "
         "lists the constraint screws of both branches 3 and 4.",
-        "tests/test_mobility.py::test_eq4_missing", severity="typo"))
+        "tests/test_mobility.py::test_eq4_missing", severity="typo",
+        affects=(Affect("eq. 5", False, "eq 5 holds the constraint screws of branches 3 and 4 "
+                                        "together; no equation of the paper cites an eq 4."),)))
+
+    out += _ambiguities()
     return out
+
+
+def _ambiguities():
+    """The ambiguity entries of §2: which axis of the U joints at B1, B2 is base-fixed, and
+    whether the dof of eq 7 is instantaneous or full-cycle."""
+    pose = (float(np.radians(5.0)), float(np.radians(8.0)), 600.0)
+    ranks = {name: mo.finite_motion_check(*pose, D, order=order)["jacobian_ranks"]
+             for name, order in (("a", mo.SERIAL_ORDER), ("b", mo.SERIAL_ORDER_X_BASE_FIXED))}
+    dof = {k: sorted({16 - r for r in v}) for k, v in ranks.items()}
+    pose_t = f"β = 5°, γ = 8°, z0 = {pose[2]:.0f} mm"
+    u_joint = Erratum(
+        "u-joint-base-axis", "eq. 1", "§2",
+        "Which axis of the U joints at B1, B2 is fixed to the base is not said (eq 1 lists x1 "
+        "first)",
+        r"\$_{11} = (1,0,0;0,0,0),\ \$_{12} = (0,1,0;0,0,0);\ \text{§3.1: } x_1, x_2 "
+        r"\text{ 轴线方向与万向铰中的一个转动副轴线重合}",
+        r"y_i \text{ (along } B_1B_2 = Y) \text{ base-fixed, } x_i \text{ on the cross: the "
+        r"branch plane turns about } Y \text{ by } \theta_{i1}",
+        "Both readings give the same twists at a configuration, not the same finite motion. "
+        f"Closing the loops from 20 random joint perturbations at {pose_t} "
+        "(mobility.finite_motion_check), the 18 × 16 loop Jacobian has rank "
+        f"{_values(ranks['a'])} (dof {_values(dof['a'])}) with Y base-fixed and rank "
+        f"{_values(ranks['b'])} (dof {_values(dof['b'])}) with x1 base-fixed: only the first "
+        "is the 3-dof mechanism of §2, and it is what eq 11 (the frame turns about Y by θ11) "
+        "and eq 38 ($11 depends on θ11, $12 does not) require.",
+        _T_TEXT + "test_u_joint_base_axis", severity="ambiguity",
+        readings=(Reading("(a)", "y_i (along B1B2) is base-fixed, x_i turns with the branch "
+                                 "plane (eqs 11, 38)", ("mobility", "position")),
+                  Reading("(b)", "x_i is base-fixed, as eq 1's order suggests", ())),
+        affects=(Affect("eq. 11", False, "eq 11 turns branch frame 1 about Y by θ11, which "
+                                         "needs reading (a)."),
+                 Affect("eq. 7", False, f"M = 3 holds under reading (a) (finite-motion dof "
+                                        f"{_values(dof['a'])}); under (b) the finite dof would "
+                                        f"be {_values(dof['b'])}.")))
+    z, ranks3, union, dof3 = _stretched_branch3()
+    c, _ = _random_pose_counts()
+    finite = mo.finite_motion_check(*EVIDENCE_POSES[1], D)
+    configuration = Erratum(
+        "dof-in-this-configuration", "eq. 7", "§2",
+        "\"3 dof in this configuration\": instantaneous at the configuration of Fig. 3, or "
+        "full-cycle?",
+        r"\text{即:2URR-2RRU并联机构在该位型下具有3个自由度}",
+        r"\text{3 dof at every regular configuration, instantaneous and finite; 2 where a "
+        r"branch is fully stretched}",
+        f"Instantaneous dof from the screw ranks at 20 random poses: {_values(c['dof'])}; the "
+        f"loop Jacobian after finite motion has rank {_values(finite['jacobian_ranks'])} of 16 "
+        f"(dof {_values(16 - r for r in finite['jacobian_ranks'])}). The "
+        "configuration matters at the reach boundary: with branch 3 fully stretched (elbow on "
+        f"the chord, z0 = {z:.2f} mm at β = 10°, γ = −15°) the joint-twist ranks are "
+        f"{_values(ranks3)}, the union of the constraints has rank {union}: instantaneous dof "
+        f"{dof3}.",
+        _T_TEXT + "test_dof_in_this_configuration", severity="ambiguity",
+        readings=(Reading("(a)", "the instantaneous dof at the configuration analysed (Fig. 3)",
+                          ("mobility",)),
+                  Reading("(b)", "the full-cycle dof (finite motion)", ("mobility",))),
+        affects=(Affect("dof", False, "the claim holds under both readings at regular "
+                                      f"configurations ({_counts_text()}; finite motion: "
+                                      f"rank {_values(finite['jacobian_ranks'])}); it fails "
+                                      "only on "
+                                      f"the reach boundary (dof {dof3})."),))
+    return [u_joint, configuration]
 
 
 def claims():
     """The claims of §2 with computed verdicts, a list of :class:`~urr2rru.errata.entry.Claim`."""
-    rng = np.random.default_rng(2)
-    b, g = rng.uniform(-0.4, 0.4, 20), rng.uniform(-0.4, 0.4, 20)
-    z = rng.uniform(450.0, 600.0, 20)
+    sets, (b, g, z) = _random_pose_counts()
     twists = branch_joint_twists(b, g, z, D)
-    counts = mo.mobility_counts(twists, D)
-    dof = sorted({int(v) for v in np.atleast_1d(counts.dof)})
+    dof = sets["dof"]
     allowed = mo.platform_twist_system(mo.branch_constraint_wrenches(twists, D), D)
     claimed = mo.claimed_platform_twists(b, g, z, D)
     inside = all(bool(np.all(sc.span_contains(allowed, claimed[..., k, :], D.l)))

@@ -5,25 +5,81 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import mobility as mo
 from ..formatting import degrees_list
 from ..formatting import format_small
+from ..geometry import BRANCH_INPUT_NAMES
 from ..geometry import PAPER_DESIGN as D
 from ..geometry import paper_symbols
+from ..geometry import rotation_matrix
 from ..geometry import tool_tip
 from ..geometry import wrap_angle
 from ..paper import position as pr
+from ..paper.velocity import T_entries_printed
+from ..position import forward_kinematics
 from ..position import inverse_kinematics
 from ..position import pair_resultant_polynomial
 from ..position.examples import TABLE1_TOLERANCE_DEG
 from ..position.examples import table1_analysis
 from ..position.examples import table2_analysis
 from ..symbolic import evaluate_printed
+from ..velocity import velocity_matrices
+from .entry import Affect
 from .entry import Erratum
+from .entry import Reading
 from .entry import claim_maker
 
-__all__ = ["claims", "errata", "sextic_degrees"]
+__all__ = ["arbitrary_input_check", "claims", "errata", "resultant_gammas",
+           "route_gammas_printed", "sextic_degrees"]
 
 _claim = claim_maker(pr.CLAIMS_PRINTED, "notebooks/position")
+
+_T_TEXT = "tests/test_errata_text.py::"
+
+FOURTH_INPUT_SHIFTS_DEG = (0.5, 1.0, 5.0)
+"""Changes of Table 1 row 1's θ42 [deg] tried in the evidence of arbitrary-inputs."""
+
+
+def resultant_gammas(theta13, theta23, design=D):
+    """Real roots γ [rad] of the pair resultant of eqs 21–22 in w = z0 sec(β)
+    (:func:`urr2rru.position.pair_resultant_polynomial`): what eq 26 must be, for the
+    inputs theta13, theta23 [rad], ascending."""
+    c = pair_resultant_polynomial(theta13, np.pi - theta23, (0, 1), design)
+    roots = np.roots(c[::-1])
+    real = roots[np.abs(roots.imag) < 1e-9 * max(1.0, np.abs(roots).max())].real
+    return np.sort(2 * np.arctan(real))
+
+
+def route_gammas_printed(theta13, theta23, step_deg=0.01):
+    """The paper's route (eq 25 into eq 21) with eq 25 as printed: the real γ [rad] at which
+    eq 21 vanishes with w = f(γ) > 0 (printed f, with its extra −4e1e2cγ), located on a
+    grid of ``step_deg`` over ±89° by sign changes and linear interpolation (the grid
+    step bounds the error). Sign changes across a pole of f are skipped."""
+    g = np.radians(np.arange(-89.0, 89.0 + step_deg / 2, step_deg))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        w = pr.z0_sec_beta_printed(g, theta13, theta23)
+        theta = np.array([theta13, theta23, 0.0, 0.0])
+        F = pr.loop_equations_printed(theta, 0.0, g, w)[..., 0]  # eq 21 with z0 sec(β) = w
+    ok = (np.isfinite(F[:-1]) & np.isfinite(F[1:]) & (np.sign(F[:-1]) != np.sign(F[1:]))
+          & (np.abs(np.diff(w)) < 50.0) & (w[:-1] > 0))
+    i = np.nonzero(ok)[0]
+    return g[i] - F[i] * (g[i + 1] - g[i]) / (F[i + 1] - F[i])
+
+
+def arbitrary_input_check(row=0, shifts_deg=FOURTH_INPUT_SHIFTS_DEG):
+    """Table 1 row ``row`` against 'arbitrary' inputs: the number of poses reproducing its
+    four inputs, the θ42 [deg] that each pose of the first three inputs implies (elbow
+    out, elbow in), and the number of poses reproducing the four inputs with θ42 moved by
+    each of ``shifts_deg``."""
+    theta = np.radians(pr.TABLE1_PRINTED[row])
+    implied = [np.degrees([s.predicted["out"], s.predicted["in"]])
+               for s in forward_kinematics(theta, D, drop=4)]
+    shifted = []
+    for d in shifts_deg:
+        moved = theta.copy()
+        moved[3] += np.radians(d)
+        shifted.append(len(forward_kinematics(moved, D)))
+    return len(forward_kinematics(theta, D)), implied, shifted
 
 
 def sextic_degrees(n=20, seed=0):
@@ -74,7 +130,10 @@ def errata():
         f"(its columns are not orthonormal unless θ22 = θ21). At the Table 1 row 1 pose, eq 17 "
         f"with the printed R2 misses A2 by {err_p:.1f} mm; with the corrected R2 by "
         f"{format_small(err_c)} mm.",
-        "tests/test_errata.py::test_R2_entries", severity="typo"))
+        "tests/test_errata.py::test_R2_entries", severity="typo",
+        affects=(Affect("eq. 18", False, "eq 18 writes branch 2's points with cθ21, sθ21 only, "
+                                         "the corrected R2 (which places A2 within "
+                                         f"{format_small(err_c)} mm)."),)))
 
     # eq 19: a4
     out.append(Erratum(
@@ -89,7 +148,8 @@ def errata():
         f"{degrees_list(eq20[:, 3])} "
         f"against the printed {degrees_list(inputs[:, 3])}; with the corrected a4 it gives "
         f"{degrees_list(eq20_a4[:, 3])}.",
-        "tests/test_errata.py::test_a4_definition", severity="formula"))
+        "tests/test_errata.py::test_a4_definition", severity="formula",
+        affects=_a4_affects(eq20, eq20_a4, inputs)))
 
     # eq 20: theta23 root
     out.append(Erratum(
@@ -105,7 +165,12 @@ def errata():
         f"{degrees_list(eq20[:, 1])} against the printed {degrees_list(inputs[:, 1])}; the '+' "
         "root gives "
         f"{degrees_list(np.degrees(ik.theta[:, 1]))}.",
-        "tests/test_errata.py::test_eq20_theta23_root", severity="formula"))
+        "tests/test_errata.py::test_eq20_theta23_root", severity="formula",
+        affects=(Affect("Table 1", False, "Table 1's θ23 = "
+                                          f"{degrees_list(inputs[:, 1])} is the '+' root "
+                                          "(reproduced by the model, elbows out): the authors "
+                                          "computed with the right root."),
+                 Affect("ik-closed-form", False, "eq 20 holds once θ23 takes the '+' root."))))
 
     # eq 25
     w_true = z / np.cos(b)
@@ -121,7 +186,8 @@ def errata():
         f"{', '.join(f'{v:.2f}' for v in f_pr[[0, 1, 3]])} mm (row 3 is symmetric, θ23 = 180° − "
         "θ13, "
         "and γ = 0: f is 0/0 there).",
-        "tests/test_errata.py::test_eq25_extra_term", severity="formula"))
+        "tests/test_errata.py::test_eq25_extra_term", severity="formula",
+        affects=(_eq25_table2_affect(inputs),)))
 
     out.append(Erratum(
         "eq25-source-equations", "§3.2", "§3.2", "f(γ) comes from eqs 21 and 22, not 21 and 23",
@@ -129,7 +195,10 @@ def errata():
         r"\text{eq 21} - \text{eq 22} \text{ gives (25)}",
         "Eq 25 contains θ13 and θ23 only, which appear in eqs 21 and 22; eq 23 (branch 3) "
         "involves β and θ32, and eq 21 − eq 23 solved for z0 secβ depends on both.",
-        "tests/test_errata.py::test_eq25_source_equations", severity="typo"))
+        "tests/test_errata.py::test_eq25_source_equations", severity="typo",
+        affects=(Affect("eq. 25", False, "eq 25 itself is eq 21 − eq 22 (up to its extra "
+                                         "term, erratum eq25-extra-term): only the sentence "
+                                         "names the wrong equation."),)))
 
     # degree
     degs = sextic_degrees()
@@ -144,7 +213,13 @@ def errata():
         "route (eq 25 into eq 21) without using s² + c² = 1 gives degree 8, with the factor 1 + t² "
         "that has no real root (sympy, tests). With the third branch, the three-input problem "
         "has up to 12 solutions, not 8.",
-        "tests/test_errata.py::test_fk_degree", severity="conclusion"))
+        "tests/test_errata.py::test_fk_degree", severity="result",
+        affects=(Affect("fk-octic", True, f"the resultant has degree {max(degs)} in tan(γ/2), "
+                                          f"not {pr.FK_DEGREE_PRINTED}."),
+                 Affect("abstract", False, "the consequence the abstracts draw (the forward "
+                                           "position has no practical closed form, solved "
+                                           "numerically) survives: a general sextic has no "
+                                           "solution in radicals either."))))
 
     # Table 2 rows
     for r in table2_analysis():
@@ -160,7 +235,10 @@ def errata():
             f"{np.degrees(s.residual):.4f}° by one pose only. "
             "" + _cap(r.verdict.split(". Consistent")[0])
             + ".",
-            f"tests/test_errata.py::test_table2_row[{r.row}]", severity="result"))
+            f"tests/test_errata.py::test_table2_row[{r.row}]", severity="result",
+            affects=(Affect("Fig. 5", True, _fig5_how(r)),
+                     Affect("table2", True, f"row {r.row} is not the forward solution of "
+                                            f"Table 1 row {r.row}."))))
 
     # eq 27
     tip27 = evaluate_printed(pr.TOOL_TIP_EQ27_PRINTED, beta=b[0], gamma=g[0], z0=z[0], H=D.H)
@@ -171,8 +249,216 @@ def errata():
         f"R [0 0 H]ᵀ is H times the third column of R (eq 8), whose Z entry is cβcγ; eq 28 prints "
         f"it right. At the Table 1 row 1 pose eq 27 gives D_z = {tip27[2]:.2f} mm, P + R d gives "
         f"{tip[2]:.2f} mm.",
-        "tests/test_errata.py::test_eq27_third_row", severity="typo"))
+        "tests/test_errata.py::test_eq27_third_row", severity="typo",
+        affects=_eq27_affects()))
+
+    out += _text_errata(t1)
     return out
+
+
+def _a4_affects(eq20, eq20_a4, inputs):
+    """What uses a4 (eq 19): eq 20's θ42 line, eq 24, Table 1, eq 29's T44, eq 34."""
+    b, g, z = np.radians(8.6), np.radians(-11.5), 480.0
+    theta = inverse_kinematics(b, g, z, D).theta
+    k = pr.coefficients_printed(b, g, z)
+    a4, c4, t42 = k["a4"], k["c4"], theta[3]
+    # -1/2 dF/dθ42 of the loop equation that eliminating θ41 from the printed a4 gives,
+    # a4² + c4² + 2 a4 l cθ42 − 2 c4 l sθ42 = 0, and of eq 24 as printed (a4 → −a4)
+    derived = a4 * D.l * np.sin(t42) + c4 * D.l * np.cos(t42)
+    eq24 = -a4 * D.l * np.sin(t42) + c4 * D.l * np.cos(t42)
+    t44 = float(T_entries_printed(theta, b, g, z)[3])
+    residual24 = float(pr.loop_equations_printed(theta, b, g, z)[3])
+    return (
+        Affect("eq. 20", True, "its θ42 line with the printed a4 gives θ42 = "
+                               f"{degrees_list(eq20[:, 3])} at the poses of Table 1."),
+        Affect("eq. 24", True, "eq 24 holds only for a4 of the opposite sign: at the inputs of "
+                               f"β = 8.6°, γ = −11.5°, z0 = 480 mm it leaves {residual24:.1f} mm² "
+                               "with the printed a4."),
+        Affect("Table 1", False, f"eq 20 with the corrected a4 gives θ42 = "
+                                 f"{degrees_list(eq20_a4[:, 3])} = Table 1's "
+                                 f"{degrees_list(inputs[:, 3])}: the authors computed with "
+                                 "the right sign."),
+        Affect("eq. 29", False, "T44 (and G41, G43) under eq 29 are the derivatives of the loop "
+                                f"equation of the printed a4: printed T44 = {t44:.3f}, "
+                                f"−½∂F/∂θ42 = {derived:.3f} mm² (eq 24 as printed would give "
+                                f"{eq24:.1f})."),
+        Affect("ik-closed-form", False, "eq 20 holds once a4 takes its opposite sign."),
+    )
+
+
+def _eq25_table2_affect(inputs):
+    """Does the printed f(γ) of eq 25 change Table 2? The paper's route with it and the
+    roots of eqs 21–22 (the derived f) for Table 1 rows 1, 2."""
+    t2 = np.array(pr.TABLE2_PRINTED)
+    parts = []
+    for k in (0, 1):
+        t13, t23 = np.radians(inputs[k, :2])
+        printed = np.degrees(route_gammas_printed(t13, t23))
+        derived = np.degrees(resultant_gammas(t13, t23))
+        near = derived[np.argmin(np.abs(derived - t2[k, 1]))]
+        parts.append(f"row {k + 1}: Table 2 prints γ = {t2[k, 1]:.2f}°, a root of eqs 21–22 is "
+                     f"{near:.2f}°, the printed f gives {degrees_list(printed)}")
+    return Affect("Table 2", False, "the γ of Table 2 come from the right f, not the printed "
+                                    "one (" + "; ".join(parts) + ").")
+
+
+def _fig5_how(r):
+    """Fig. 5 draws the mechanism at the four Table 2 poses: what the printed row gives."""
+    reach = np.asarray(r.printed_reach)
+    if reach.max() > 1:
+        return (f"drawn at the printed pose, branch {int(np.argmax(reach)) + 1} would need "
+                f"|B_iA_i| = {reach.max():.3f}·2l: the printed pose cannot be drawn (Fig. 5 "
+                "cannot show it).")
+    return ("drawn at the printed pose, the mechanism has the inputs "
+            f"{degrees_list(r.printed_implied_deg)}, not Table 1 row {r.row}'s "
+            f"{degrees_list(r.inputs_deg)}.")
+
+
+def _eq27_affects():
+    """Would eq 27's D_z change Fig. 9 (the tool-tip workspace) or the Y-extent claim?"""
+    from .workspace import paper_workspace_searches  # the one search of eq 37's box
+
+    box, _ = paper_workspace_searches()
+    b, g, z = box.poses("ends")
+    tip = tool_tip(D, b, g, z)
+    tip27 = evaluate_printed(pr.TOOL_TIP_EQ27_PRINTED, beta=b, gamma=g, z0=z, H=D.H)
+    shift = float(np.max(np.abs(tip27[:, 2] - tip[:, 2])))
+    same_xy = bool(np.allclose(tip27[:, :2], tip[:, :2], atol=1e-9))
+    return (
+        Affect("Fig. 9", False, f"Fig. 9 is drawn from eq 28 (the model's tip): over the "
+                                f"{b.size} poses of the `ends` workspace (grid 1°, 2 mm) eq 27 "
+                                f"would move the tip's Z range from [{tip[:, 2].min():.1f}, "
+                                f"{tip[:, 2].max():.1f}] to [{tip27[:, 2].min():.1f}, "
+                                f"{tip27[:, 2].max():.1f}] mm (up to {shift:.1f} mm); eq 28 "
+                                "prints it right."),
+        Affect("y-extent", False, "X and Y of eq 27 are those of eq 28"
+                                  f" ({'identical' if same_xy else 'different'} over the same "
+                                  "poses): the Y extent is unchanged."),
+    )
+
+
+def _text_errata(t1):
+    """The text errata and ambiguities of §3 (issue 17's second reading of the paper)."""
+    out = []
+    pose = (float(np.radians(10.0)), float(np.radians(-15.0)), 560.0)
+    theta = inverse_kinematics(*pose, D).theta
+    T = velocity_matrices(*pose, D).T
+    dof = int(mo.mobility_counts(mo.branch_joint_twists(*pose, D), D).dof)
+    out.append(Erratum(
+        "fk-input-count", "§3.2", "§3.2",
+        "The forward problem is given \"3 input parameters\" and lists four",
+        r"\text{已知机构的 3 个输入运动参数 } \theta_{13}, \theta_{23}, \theta_{32}, "
+        r"\theta_{42}",
+        r"\text{已知机构的 4 个输入运动参数 } \theta_{13}, \theta_{23}, \theta_{32}, "
+        r"\theta_{42} \text{ (four inputs, three dof: redundant actuation)}",
+        f"The mechanism has {theta.shape[-1]} inputs ({', '.join(BRANCH_INPUT_NAMES)}; T of eq "
+        f"29 is {T.shape[-1]}×{T.shape[-1]}) and {dof} degrees of freedom (§2): three inputs "
+        "fix the pose up to a finite set, the fourth must agree with it (redundant "
+        "actuation, §0).",
+        _T_TEXT + "test_fk_input_count", severity="typo",
+        affects=(Affect("Table 1", False, "Table 1 gives four inputs per row, and each row is "
+                                          "reproduced by one pose (the model's redundant "
+                                          "forward problem)."),)))
+
+    n_row, implied, shifted = arbitrary_input_check()
+    implied_text = "; ".join("θ42 = " + ", ".join(f"{v:.2f}°" for v in pair) + " (out, in)"
+                             for pair in implied)
+    tried = ", ".join(f"{d:g}°" for d in FOURTH_INPUT_SHIFTS_DEG)
+    rows12 = [r for r in table2_analysis() if r.row in (1, 2)]
+    out.append(Erratum(
+        "arbitrary-inputs", "§3.3", "§3.3",
+        "The four inputs of a 3-dof mechanism cannot be chosen arbitrarily",
+        r"\text{任意选取几组输入参数 } (\theta_{13}, \theta_{23}, \theta_{32}, \theta_{42}) "
+        r"\text{ 的数值,本文可以通过等式 (21–24) 求解 … 本研究选取4组任意的输入参数}",
+        "three inputs can be chosen (within reach); the fourth is then one of finitely many "
+        "values (redundant actuation)",
+        f"Table 1 row 1 is reproduced by {n_row} pose. Without θ42 the first three inputs have "
+        f"{len(implied)} real poses, which need {implied_text}; with θ42 moved by {tried} no "
+        f"pose reproduces the four inputs ({', '.join(map(str, shifted))} poses). Table 1's θ42 "
+        "are such computed values (the only entries printed with two decimals).",
+        _T_TEXT + "test_arbitrary_inputs", severity="conclusion",
+        affects=(Affect("Table 1", False, "its θ42 were computed, not chosen: every row is "
+                                          "reproduced by one pose."),
+                 Affect("Table 2", True, "rows 1–2 are the other real root of the three-input "
+                                         "problem: they need θ42 = "
+                                         + ", ".join(f"{r.printed_implied_deg[3]:.2f}°"
+                                                     for r in rows12)
+                                         + " where Table 1 prints "
+                                         + ", ".join(f"{r.inputs_deg[3]:.2f}°" for r in rows12)
+                                         + ": only with the fourth input taken as free could "
+                                           "they pass for solutions."),
+                 Affect("fk-arbitrary-inputs", True, f"with θ42 moved by {tried} there is no "
+                                                     "solution at all."))))
+
+    t13, t23 = np.radians(pr.TABLE1_PRINTED[0][:2])
+    gammas = np.degrees(resultant_gammas(t13, t23))
+    out.append(Erratum(
+        "eq26-undefined", "eq. 26", "§3.2", "f1 and f2 of eq 26 are never defined",
+        r"f_1(\gamma) + f_2(\gamma) = 0",
+        r"(N - e_1s\gamma D)^2 + c_1^2D^2 - 2lD[(N - e_1s\gamma D)s\theta_{13} + c_1Dc\theta_{13}]"
+        r" = 0,\ N = u_4 + u_5,\ D = 4e_1s\gamma + 2l(s\theta_{13} - s\theta_{23})",
+        "f_1, f_2 appear in eq 26 only. The equation meant is eq 21 with w = z0 secβ = N/D "
+        "(eq 25 derived) and the denominator cleared, i.e. the resultant of eqs 21–22 in w "
+        f"(position.pair_resultant_polynomial): for Table 1 row 1 its real roots are γ = "
+        f"{degrees_list(gammas)} (Table 2 prints {pr.TABLE2_PRINTED[0][1]:.2f}°).",
+        _T_TEXT + "test_eq26_undefined", severity="formula",
+        affects=(Affect("fk-octic", False, "the printed degree can be checked only on a "
+                                           "reconstruction of eq 26 (the erratum fk-degree "
+                                           "does)."),)))
+
+    R1 = evaluate_printed(pr.R1_PRINTED, theta11=pose[0])
+    sense = float(np.abs(R1 - rotation_matrix(-pose[0], 0.0)).max())
+    base_u = inverse_kinematics(*pose, D).base_u
+    out.append(Erratum(
+        "theta11-sense", "eq. 11", "§3.1",
+        "\"Branch frames 1, 2 turn about Y by θ11, θ21\": eq 11's R1 turns by −θ11 in eq 8's "
+        "sense, and θ11 = θ21 = −β is never said",
+        r"\text{分支坐标系1、2分别绕固定坐标系的Y轴转动 } \theta_{11}\text{ 和 }\theta_{21}"
+        r"\text{ 角度}",
+        r"\theta_{11} = \theta_{21} = -\beta \text{ (eq 11's } R_1 = R_Y(-\theta_{11})\text{ in "
+        r"eq 8's convention)}",
+        f"Eq 11's R1 at θ11 = {np.degrees(pose[0]):.0f}° equals R_Y(−θ11) of eq 8's "
+        f"right-handed convention (largest difference {format_small(sense)}); the loop "
+        "closure makes the branch planes turn with the platform, so that a1 = z0 secβ − e1sγ "
+        f"(eq 19) needs θ11 = −β: at β = {np.degrees(pose[0]):.0f}° the model's θ11, θ21 are "
+        f"{degrees_list(np.degrees(base_u[:2]))}.",
+        _T_TEXT + "test_theta11_sense", severity="ambiguity",
+        readings=(Reading("(a)", "θ11 = θ21 = −β (eqs 11, 18, 19 and eq 39's $C1)",
+                          ("mobility", "position", "transmission")),
+                  Reading("(b)", "θ11 = θ21 = +β (the words 'turn by θ11 about Y')", ())),
+        affects=(Affect("eq. 19", False, "a1 = z0 secβ − e1sγ of eq 19 is right under reading "
+                                         "(a), the one the model implements."),
+                 Affect("eq. 41", True, "$C5 = (0,0,0; −tβ,0,1) is what reading (b) gives: the "
+                                        "sign error eq41-C5-sign is that reading slipping "
+                                        "in."))))
+
+    rows = {r.row: r for r in table2_analysis()}
+    cons = {k: (t1[k - 1][2][0].z0 / np.cos(t1[k - 1][2][0].beta)) for k in (1, 2)}
+    printed_w = {k: pr.TABLE2_PRINTED[k - 1][2] / np.cos(np.radians(pr.TABLE2_PRINTED[k - 1][0]))
+                 for k in (1, 2)}
+    out.append(Erratum(
+        "fk-equations-used", "§3.3", "§3.3",
+        "Forward solutions \"from eqs 21–24\": all four equations, or three of them?",
+        r"\text{本文可以通过等式 (21–24) 求解 … 代入到等式(21~24)中}",
+        r"\text{all four: one pose per Table 1 row (the redundant forward problem)}",
+        "Read with all four equations the problem is over-determined and each Table 1 row has "
+        "one pose (position.forward_kinematics); the route of eqs 25–26 uses eqs 21–22 for γ "
+        "and w = z0 secβ, then eq 23 for β. Table 2 rows 1–2 follow the second reading: each "
+        "printed pose has the γ and w of the consistent pose (w = "
+        + ", ".join(f"{printed_w[k]:.2f} vs {cons[k]:.2f} mm" for k in (1, 2))
+        + ") and the other root β of eq 23, which needs θ42 = "
+        + ", ".join(f"{rows[k].printed_implied_deg[3]:.2f}°" for k in (1, 2))
+        + " where Table 1 prints "
+        + ", ".join(f"{rows[k].inputs_deg[3]:.2f}°" for k in (1, 2)) + ".",
+        _T_TEXT + "test_fk_equations_used", severity="ambiguity",
+        readings=(Reading("(a)", "all four equations 21–24 (over-determined: the inputs must "
+                                 "agree)", ("position",)),
+                  Reading("(b)", "three of them (eqs 21–23, the route of eqs 25–26)",
+                          ("position",))),
+        affects=(Affect("Table 2", True, "rows 1–2 are the roots of reading (b) that eq 24 "
+                                         "rejects (errata table2-row1, table2-row2)."),)))
+    return out
+
 
 
 def claims():
@@ -194,6 +480,7 @@ def claims():
     t2 = table2_analysis()
     bad_rows = [r.row for r in t2 if not r.verdict.startswith("agrees")]
     degrees = sextic_degrees()
+    _, implied, shifted = arbitrary_input_check()
     return [
         _claim("ik-closed-form", err(printed_ik) <= tol,
                "eq 20 reproduces the inverse "
@@ -213,6 +500,14 @@ def claims():
                f"{'exactly one pose' if unique else 'several poses'}, "
                f"to {worst:.4f}° at worst",
                (), {"largest_residual_deg": worst, "one_pose_per_row": unique}),
+        _claim("fk-arbitrary-inputs", min(shifted) > 0,
+               f"with θ42 of Table 1 row 1 moved by "
+               f"{', '.join(f'{d:g}°' for d in FOURTH_INPUT_SHIFTS_DEG)} no pose reproduces the "
+               f"four inputs ({', '.join(map(str, shifted))} poses); without θ42 the first "
+               f"three have {len(implied)} poses",
+               ("arbitrary-inputs",), {"poses_with_theta42_shifted": shifted,
+                                       "theta42_shifts_deg": list(FOURTH_INPUT_SHIFTS_DEG),
+                                       "poses_of_three_inputs": len(implied)}),
         _claim("table2", not bad_rows,
                f"rows {', '.join(map(str, bad_rows))} disagree "
                "with the poses that reproduce "

@@ -15,11 +15,14 @@ __all__ = ["CHAPTERS", "anchor", "chapter_of", "claims_frame", "index_markdown",
            "section_order"]
 
 
-CHAPTERS = {"§2": ("Mobility", "mobility"), "§3": ("Position analysis", "position"),
+CHAPTERS = {"front matter": ("Provenance and citation", "provenance"),
+            "§1": ("Mobility", "mobility"), "§2": ("Mobility", "mobility"),
+            "§3": ("Position analysis", "position"),
             "§4": ("Velocity", "velocity"), "§5": ("Singularity", "singularity"),
             "§6": ("Workspace", "workspace"), "§7": ("Transmission", "transmission"),
             "abstract": ("Singularity", "singularity")}
-"""The chapter of the book that shows the entries of each section."""
+"""The chapter of the book that shows the entries of each section (§1, the description of
+the mechanism, with §2's; the front matter's citation with the book's own)."""
 
 
 def chapter_of(entry):
@@ -56,7 +59,8 @@ def markdown(sections=None, ids=None, links=False, test_source=None):
             continue
         lines += [f'<span id="{anchor(e)}"></span>**`{e.id}`** ({e.where}) — {_text(e.title)}',
                   "", *_field("printed", e.printed), *_field("corrected", e.corrected),
-                  f"- evidence: {_text(e.evidence)}", f"- test: `{e.test}`"]
+                  f"- evidence: {_text(e.evidence)}", f"- severity: {e.severity}",
+                  *_readings(e), *_affects(e), f"- test: `{e.test}`"]
         if links:  # the built book's pages sit side by side in notebooks/
             title, name = chapter_of(e)
             lines.append(f'- shown in: <a href="{name}.html#{anchor(e)}">{title}</a>')
@@ -69,13 +73,35 @@ def markdown(sections=None, ids=None, links=False, test_source=None):
     return "\n".join(lines)
 
 
+def _affects(entry):
+    """Markdown list lines of an entry's affects: item, wrong or not, why."""
+    if not entry.affects:
+        return ["- affects: no later equation, table, figure or claim uses it"]
+    return ["- affects:"] + [f"  - {a.item} ({'wrong' if a.wrong else 'not wrong'}): "
+                             f"{_text(a.how)}" for a in entry.affects]
+
+
+def _readings(entry):
+    """Markdown list lines of an ambiguity's readings and the chapters implementing each."""
+    if not entry.readings:
+        return []
+    out = ["- readings:"]
+    for r in entry.readings:
+        where = ", ".join(r.chapters) if r.chapters else "no chapter"
+        out.append(f"  - {r.label} {_text(r.statement)} (implemented in: {where})")
+    return out
+
+
 def section_order(entries=None):
-    """The sections of the entries, in the paper's order (§2 … §7, then the abstract)."""
+    """The sections of the entries, in the paper's order (the front matter, §1 … §7, then
+    any other)."""
     entries = registry() if entries is None else entries
 
     def key(section):
+        if section == "front matter":
+            return (0, 0, 0)
         m = re.match(r"§(\d+)(?:\.(\d+))?", section)
-        return (0, int(m[1]), int(m[2] or 0)) if m else (1, 0, 0)
+        return (1, int(m[1]), int(m[2] or 0)) if m else (2, 0, 0)
     return sorted({e.section for e in entries}, key=lambda s: (key(s), s))
 
 

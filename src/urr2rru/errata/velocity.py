@@ -5,14 +5,35 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..geometry import PAPER_DESIGN as D
 from ..paper import velocity as pv
+from ..singularity import PAPER_BOX
+from ..singularity import paper_box_search
 from ..velocity import velocity_matrices
+from .entry import Affect
 from .entry import Erratum
 from .entry import claim_maker
 
 __all__ = ["claims", "errata"]
 
 _claim = claim_maker(pv.CLAIMS_PRINTED, "notebooks/velocity")
+
+
+def _layout_search(step_deg=5.0, step_mm=10.0):
+    """§5's search with G assembled in the printed layout of eq 29 and in the corrected one,
+    on a coarse grid of the §5 box: (reachable poses, smallest σ_min of G_n printed,
+    corrected, poses nearly singular (σ_min < 1e-3) only in the printed layout)."""
+    angles = np.radians(np.arange(-50.0, 50.0 + step_deg / 2, step_deg))
+    z = np.arange(PAPER_BOX["z0"][0], PAPER_BOX["z0"][1] + step_mm / 2, step_mm)
+    b, g, z = (a.ravel() for a in np.meshgrid(angles, angles, z, indexing="ij"))
+    vm = velocity_matrices(b, g, z, D, on_unreachable="nan")
+    ok = np.all(np.isfinite(vm.theta), -1) & np.all(vm.reach < 0.999, -1)
+    b, g, z, theta, G = b[ok], g[ok], z[ok], vm.theta[ok], vm.G[ok]
+    printed = pv.G_matrix_printed(theta, b, g, z)
+    scale = np.array([1.0, 1.0, D.l]) / D.l ** 2
+    s_p = np.linalg.svd(printed * scale, compute_uv=False)[:, -1]
+    s_c = np.linalg.svd(G * scale, compute_uv=False)[:, -1]
+    return int(b.size), float(s_p.min()), float(s_c.min()), int(np.sum((s_p < 1e-3) & (s_c > 1e-2)))
 
 
 def errata():
@@ -35,8 +56,11 @@ def errata():
         f"{np.degrees(b):.1f}°, γ = {np.degrees(g):.1f}°, z0 = {z:.0f} mm, G43 = "
         f"{vm.G[3, 2]:.2f} mm, the printed matrix has {Gp[3, 2]:.2f} there. (G32 = 0 and G42 = 0 "
         "are also printed run into the G31 and G41 lines.)",
-        "tests/test_velocity.py::test_eq29_G_layout", severity="typo"))
+        "tests/test_velocity.py::test_eq29_G_layout", severity="typo",
+        affects=(Affect("§5", False, _layout_how()),
+                 Affect("jacobian", False, "the relation holds with G43 in place."))))
 
+    actuated = paper_box_search().minimum("G_actuated")[0]
     b2, g2, z2 = 0.15, -0.2, 480.0
     vm2 = velocity_matrices(b2, g2, z2)
     out.append(Erratum(
@@ -54,9 +78,24 @@ def errata():
         f"|J − J_act| is {np.abs(vm2.J - vm2.J_actuated).max():.2e} (rad/rad or rad/mm) against "
         f"max |J| = {np.abs(vm2.J).max():.2e}. The forward singularity of entry "
         "no-forward-singularity-claim exists only for the absolute angles.",
-        "tests/test_velocity.py::test_inputs_not_actuated_joints", severity="formula"))
+        "tests/test_velocity.py::test_inputs_not_actuated_joints", severity="formula",
+        affects=(Affect("no-forward-singularity", False,
+                        "for the actuated joints the claim would hold: smallest σ_min of their "
+                        f"G_n on the §5 grid {actuated:.3f}; it fails for the paper's absolute "
+                        "angles (erratum no-forward-singularity-claim)."),
+                 Affect("Table 1", False, "Tables 1–2 list the absolute angles, consistent with "
+                                          "eqs 16–24."),
+                 Affect("Fig. 10", False, "λ of §7 uses the actuated middle joint's twist."))))
 
     return out
+
+
+def _layout_how():
+    n, s_p, s_c, only = _layout_search()
+    return (f"a G assembled in the printed layout has no singularity the right one lacks: over "
+            f"{n} reachable poses of the §5 box (5°, 10 mm) the smallest σ_min of G_n is "
+            f"{s_p:.1e} (printed layout) and {s_c:.1e} (corrected); {only} poses are nearly "
+            "singular in the printed layout only.")
 
 
 def claims():
