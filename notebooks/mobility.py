@@ -365,10 +365,20 @@ pd.DataFrame(rows)
 fig = figures_mobility.figure3(HOME, TILTED, design)
 
 # %% [markdown]
-# ## Errata of §2
+# ## Errata of §1 and §2
 #
-# From the errata registry (`urr2rru.errata`); no erratum for eqs 1–3, 6–8 and
-# the counts: the computation agrees with them.
+# From the errata registry (`urr2rru.errata`). In §1, the description of the
+# mechanism read at the start of this chapter: the joint order of the
+# branches, the base joints B3, B4 and the vertex order of the two squares
+# (each entry's test quotes the paper's text and checks the model's fact):
+
+# %%
+display(Markdown(errata_render.markdown(sections=["§1"])))
+
+# %% [markdown]
+# In §2: no error in eqs 1–3, 6–8 and the counts — the computation agrees with
+# them — but two entries state how eq 1 (which axis of the U joints is
+# base-fixed) and eq 7 ("in this configuration") must be read:
 
 # %%
 display(Markdown(errata_render.markdown(sections=["§2"])))

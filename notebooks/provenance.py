@@ -44,6 +44,13 @@ pd.DataFrame(sorted(info["locked"].items()), columns=["package", "locked version
 # of redundantly-actuated parallel mechanism 2URR-2RRU*. Journal of Mechanical &
 # Electrical Engineering (机电工程), 2018, 35(1): 1–9.
 # DOI [10.3969/j.issn.1001-4551.2018.01.001](https://doi.org/10.3969/j.issn.1001-4551.2018.01.001)
-# (its own "cite as" line says 2017).
+# (its own "cite as" line says 2017: the erratum below).
 #
 # This companion: see `CITATION.cff` at the root of the repository.
+
+# %%
+from IPython.display import Markdown  # noqa: E402
+
+from urr2rru.errata import render as errata_render  # noqa: E402
+
+Markdown(errata_render.markdown(sections=["front matter"]))

@@ -29,11 +29,13 @@
 # distal-link angles) and for the physically actuated middle joints.
 #
 # **What holds, in short:** inverse singularities are exactly the four cases
-# T_ii = 0; the actuated joints have no forward singularity in the box; no
-# combined singularity is found. **What does not:** eqs 31–34 (each one),
-# eq 35, the criterion |G|, the claim that the paper's G is never singular in
-# the box (it has rank 2 on a whole surface, a self-motion of the design
-# e2 = l), and the English abstract.
+# T_ii = 0; the actuated joints have no forward singularity in the box.
+# **What does not:** eqs 31–34 (each one), eq 35, the criterion |G|, the claim
+# that the paper's G is never singular in the box (it has rank 2 on a whole
+# surface, a self-motion of the design e2 = l, and on a line β = 0,
+# z0 ≈ 643 mm at every γ, which the grid misses), the claim that there is no
+# combined singularity (that line ends on the reach boundary inside the box),
+# and the English abstract.
 
 # %%
 import numpy as np
@@ -46,6 +48,7 @@ from urr2rru import singularity as sg
 from urr2rru import symbolic
 from urr2rru.errata import render as errata_render
 from urr2rru.figures import singularity as figures_singularity
+from urr2rru.formatting import format_small
 from urr2rru.paper import singularity as paper_singularity
 
 symbolic.seed_sympy()  # this chapter calls sympy itself
@@ -197,7 +200,8 @@ fig = figures_singularity.sigma_slices(search, "G_actuated", heights,
 # %% [markdown]
 # ### The paper's G is singular on a whole surface: a self-motion
 #
-# The near-zeros of the paper's G lie on one curve of (β, z0) for every γ. It is
+# The grid's near-zeros of the paper's G lie on one curve of (β, z0) for every γ
+# (a second, thinner locus follows below). It is
 # exact: with e2 = l (400 = 400 mm in the paper), at w = z0 secβ = √(l² − e1²)
 # the joints A3, A4 are at distance l from O, the distal links of branches 3, 4
 # are horizontal, and O-B3-E3-A3 and O-B4-E4-A4 are rhombi of side l. Turning
@@ -240,18 +244,63 @@ for e2 in (380.0, 400.0, 420.0):
 pd.DataFrame(rows)
 
 # %% [markdown]
+# ### A second locus: the line β = 0, z0 = z*
+#
+# G has a second, thinner locus of rank 2. At β = 0 the first column
+# of G (the β column) is (0, 0, G31, G41): branches 1, 2 see β only through
+# w = z0 secβ, whose derivative vanishes there. G31 = p3 · ∂c3/∂β with
+# ∂c3/∂β = (z0, e1) in branch 3's plane, so G31 = 0 exactly when the proximal
+# link B3E3 is parallel to OA3 — a rotation of the platform about Y through O
+# moves A3 normal to OA3, a rotation of the proximal link moves E3 normal to
+# B3E3, and if the two are parallel the distal link only translates: θ32 does
+# not change. Branch 4 mirrors branch 3 (G41 = −G31), and none of this depends
+# on γ. The closure |c3 − p3| = l with p3 along OA3 is a cubic in z0²
+# (`singularity.tilt_stationary_heights`); one root is the self-motion height
+# w* (its rhombi have B3E3 ∥ OA3), the other an isolated line of rank 2 at every
+# reachable γ. It is a line (codimension 2), so a grid meets it only by chance:
+
+# %%
+z_line = [h for h in sg.tilt_stationary_heights(design) if not np.isclose(h, w_star)][0]
+g_end = float(sg.tilt_line_reach_limit(z_line, design))
+gammas = np.radians([-30.0, -15.0, 0.0, 15.0, 30.0])
+G_line = velocity_matrices(0.0, gammas, z_line, design).G * np.array([1.0, 1.0, design.l])
+s_line = np.linalg.svd(G_line, compute_uv=False)
+m_line = sg.forward_measures(0.0, gammas, z_line, design)
+display(pd.DataFrame({"γ [°]": np.degrees(gammas), "σ3/σ1 of G (paper's inputs)":
+                      [format_small(v) for v in s_line[:, 2] / s_line[:, 0]],
+                      "σ_min of G_n (actuated joints)": m_line["G_actuated"][:, -1],
+                      "largest |B_iA_i|/2l": m_line["reach"]}).round(3))
+iz = np.argsort(np.abs(search.z0 - z_line))[:2]
+ib = int(np.argmin(np.abs(search.beta)))
+display(Markdown(
+    f"z* = {z_line:.3f} mm, inside the box and inside eq 37's z0 range; the grid's nodes "
+    f"next to the line (z0 = {search.z0[iz[0]]:.0f}, {search.z0[iz[1]]:.0f} mm) have σ_min "
+    f"of G_n ≥ {np.nanmin(search.sigma['G_paper'][ib][:, iz]):.4f}. The line lies inside the "
+    "workspace of §6 (the erratum no-forward-singularity-claim below gives its joint "
+    "angles); the actuated joints do not lose rank on it. It ends where branch 2 (γ > 0) "
+    f"or 1 (γ < 0) is fully stretched, at "
+    f"γ = ±{np.degrees(g_end):.2f}°."))
+
+# %% [markdown]
 # ### Combined singularities
 #
 # On the self-motion surface inside the box no branch is stretched, so the
 # paper's G loses rank there without an inverse singularity; and the actuated
-# joints never lose rank. No combined singularity is found — the paper's
-# conclusion holds, though its premise (|G| ≠ 0) does not:
+# joints never lose rank. The line β = 0, z0 = z* is different: where it meets
+# the reach boundary a branch is stretched (T_ii = 0) while rank G = 2 — a
+# combined singularity of the paper's inputs inside the box, against the
+# paper's conclusion (which rested on the premise |G| ≠ 0):
 
 # %%
 surface = sg.forward_measures(*sg.self_motion_surface(design), design)
+end = velocity_matrices(0.0, g_end, z_line, design, on_unreachable="nan")
+s_end = np.linalg.svd(end.G * np.array([1.0, 1.0, design.l]), compute_uv=False)
 display(Markdown(
     f"On {surface['reach'].size} grid poses of the surface inside the box the largest "
-    f"|B_iA_i|/2l is {np.nanmax(surface['reach']):.3f}."))
+    f"|B_iA_i|/2l is {np.nanmax(surface['reach']):.3f}. At the end of the line "
+    f"(β = 0, γ = {np.degrees(g_end):.2f}°, z0 = {z_line:.3f} mm): largest |B_iA_i|/2l = "
+    f"{end.reach.max():.9f}, smallest |T_ii|/l² {format_small(np.abs(end.T).min() / design.l**2)}, "
+    f"σ3/σ1 of G {format_small(s_end[2] / s_end[0])}."))
 
 # %% [markdown]
 # ## The claims of the paper, checked

@@ -371,13 +371,16 @@ display(Markdown(
 # %% [markdown]
 # ## Errata of §6
 #
-# From the errata registry (`urr2rru.errata`), each entry backed by a test in
-# `tests/test_workspace.py` that fails on the printed version (this chapter also
-# checks the z0 values that §5 and §7 use against eq 37):
+# From the errata registry (`urr2rru.errata`), each entry backed by a test that
+# fails on the printed version, in `tests/test_workspace.py` (this chapter also
+# checks the z0 values that §5 and §7 use against eq 37) and, for the two
+# ambiguities of §6 (eq 36's joint angle, the search "combined with eq (26)"),
+# in `tests/test_errata_text.py`:
 
 # %%
 from urr2rru.errata import render as errata_render  # noqa: E402
 
-display(Markdown(errata_render.markdown(ids=["eq35-singular-loci", "eq37-z0-lower-bound",
-                                      "eq37-angle-ranges", "lti-z0-outside-workspace",
+display(Markdown(errata_render.markdown(ids=["eq35-singular-loci", "eq36-joint-angle",
+                                      "eq37-z0-lower-bound", "eq37-angle-ranges",
+                                      "workspace-search-equation", "lti-z0-outside-workspace",
                                       "singularity-search-box"])))
