@@ -15,6 +15,7 @@ from ..geometry import rotation_matrix
 from ..geometry import tool_tip
 from ..geometry import wrap_angle
 from ..paper import position as pr
+from ..paper import singularity as ps
 from ..paper.velocity import T_entries_printed
 from ..position import forward_kinematics
 from ..position import inverse_kinematics
@@ -22,6 +23,7 @@ from ..position import pair_resultant_polynomial
 from ..position.examples import TABLE1_TOLERANCE_DEG
 from ..position.examples import table1_analysis
 from ..position.examples import table2_analysis
+from ..singularity import inverse_singularity_height
 from ..symbolic import evaluate_printed
 from ..velocity import velocity_matrices
 from .entry import Affect
@@ -268,6 +270,12 @@ def _a4_affects(eq20, eq20_a4, inputs):
     eq24 = -a4 * D.l * np.sin(t42) + c4 * D.l * np.cos(t42)
     t44 = float(T_entries_printed(theta, b, g, z)[3])
     residual24 = float(pr.loop_equations_printed(theta, b, g, z)[3])
+    # the printed T44 (printed a4) is linear in z0: its root against eq 34 (T44 = 0 solved)
+    b34, t34 = np.radians(12.0), np.array([0.0, 0.0, 0.0, np.radians(30.0)])
+    f0, f1 = (float(T_entries_printed(t34, b34, 0.0, v)[3]) for v in (0.0, 1.0))
+    root = -f0 / (f1 - f0)
+    eq34_printed = float(ps.inverse_singularity_printed(t34, b34, 0.0)[3])
+    eq34_derived = float(inverse_singularity_height(t34, b34, 0.0, D)[3])
     return (
         Affect("eq. 20", True, "its θ42 line with the printed a4 gives θ42 = "
                                f"{degrees_list(eq20[:, 3])} at the poses of Table 1."),
@@ -282,6 +290,10 @@ def _a4_affects(eq20, eq20_a4, inputs):
                                 f"equation of the printed a4: printed T44 = {t44:.3f}, "
                                 f"−½∂F/∂θ42 = {derived:.3f} mm² (eq 24 as printed would give "
                                 f"{eq24:.1f})."),
+        Affect("eq. 34", False, "eq 34's '1 −' is a separate slip, not a consequence: the "
+                                "printed T44 = 0 solved for z0 at β = 12°, θ42 = 30° gives "
+                                f"{root:.3f} mm, the derived eq 34 {eq34_derived:.3f} mm, eq 34 "
+                                f"as printed {eq34_printed:.3f} mm."),
         Affect("ik-closed-form", False, "eq 20 holds once a4 takes its opposite sign."),
     )
 
