@@ -138,8 +138,10 @@ def _field(label, text):
 
 
 def _text(text):
-    """Plain text for Markdown: a screw's '$' must not open math."""
-    return text.replace("$", r"\$")
+    """Plain text for Markdown: a screw's '$' must not open math (escaped outside code
+    spans; inside `...` it is literal already)."""
+    parts = text.split("`")
+    return "`".join(p if k % 2 else p.replace("$", r"\$") for k, p in enumerate(parts))
 
 
 def claims_frame(chapter=None):

@@ -183,7 +183,7 @@ def _text_errata():
         r"i = 1 \sim 4",
         f"One input per branch: the input transmission index has {lam.shape[-1]} values "
         f"(transmission.input_transmission_index), the mechanism {len(mo.branch_topology())} "
-        "branches ($_n in the text is the extraction's rendering of $_Ii, $_Ti).",
+        "branches (`$_n` in the text is the extraction's rendering of `$_Ii`, `$_Ti`).",
         _T_TEXT + "test_lambda_index_range", severity="typo",
         affects=(Affect("§7.2", False, f"Γ = min{{…}} takes the {lam.shape[-1]} values of λ."),)))
 
