@@ -1,0 +1,154 @@
+"""Self-motions of the paper's input model for a general design (beyond §5).
+
+The paper's inputs theta13, theta23, theta32, theta42 are the absolute angles of the distal
+links in their branch planes (§3, eq 20). With the four held, the platform can still move
+on two families of surfaces, each a parallelogram linkage:
+
+- **e2 = l** (the paper's design, e1 < l): rotation about the Y axis through O, gamma held.
+  With the distal links of branches 3, 4 parallel to B_iO, the quadrilaterals
+  O-B_i-E_i-A_i (i = 3, 4) are rhombi of side l when |OA_i| = l, i.e. on
+  w = z0 sec(beta) = sqrt(l^2 - e1^2); branches 1, 2 turn rigidly with their planes
+  (:func:`urr2rru.singularity.parallelogram_height`).
+- **e1 = l** (e2 < l): rotation about the platform's u axis through P, beta and z0 held.
+  A3, A4 lie on that axis and stay put; A1, A2 turn on a circle of radius e1 about P in
+  the planes of branches 1, 2. With the distal links parallel to B_iP (i = 1, 2), the
+  quadrilaterals B_i-E_i-A_i-P are parallelograms (proximal link = A_i - P, of length
+  e1 = l) when |B_iP| = l, i.e. on w = sqrt(l^2 - e2^2), z0 = w cos(beta).
+
+Both surfaces are z0 = w* cos(beta) in pose space, with the distal links fixed along the
+motion, so the four inputs do not change (tested: the IK along the motion, and rank G = 2).
+Besides these finite motions the paper's G also drops rank, for every design, on the
+curve beta = 0, z0 = z* (gamma free) (:func:`beta_zero_rank_drop_heights`): at beta = 0
+the rows of branches 1, 2 have no beta entry (their chords do not change with beta to
+first order), and the beta entries of branches 3, 4 are ±(p_h z0 + p_v e1), the proximal
+link (p_h, p_v) dotted with the velocity (z0, e1) of A3 under beta; where the proximal
+links are perpendicular to it, beta is not sensed by the four inputs to first order. It
+is an instantaneous singularity (the inputs of branches 1, 2 change along gamma), not a
+self-motion, and it concerns the paper's inputs only: the actuated joints sense the
+chord lengths, whose beta entries are ±r dr/dbeta != 0 there.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..geometry import Design
+from ..grid import axis
+from ..singularity import parallelogram_height
+from ..velocity import velocity_matrices
+from ..workspace import SINGULARITY_MARGIN
+from ..workspace import largest_joint_angle
+from ..workspace import reach_and_regular
+
+__all__ = ["SELF_MOTION_RTOL", "SURFACE_STEP", "SelfMotion", "beta_zero_rank_drop_heights",
+           "rank_drop_in_workspace", "self_motion_families", "self_motion_in_workspace"]
+
+SELF_MOTION_RTOL = 1e-9
+"""Relative tolerance of the conditions e2 = l and e1 = l."""
+
+SURFACE_STEP = float(np.radians(0.5))
+"""Step of the (beta, gamma) sample of a self-motion surface [rad]."""
+
+
+@dataclass(frozen=True)
+class SelfMotion:
+    """One self-motion surface z0 = height cos(beta) of the paper's inputs.
+
+    ``family`` is "e2 = l" or "e1 = l"; ``moving`` the pose coordinate that changes along
+    the motion ("beta" or "gamma"); ``height`` is w* [mm]."""
+
+    family: str
+    moving: str
+    height: float
+
+    def z0(self, beta):
+        """z0 [mm] of the surface at beta [rad]."""
+        return self.height * np.cos(beta)
+
+
+def self_motion_families(design: Design, rtol=SELF_MOTION_RTOL):
+    """The self-motion surfaces of the paper's input model for ``design`` (a list, empty
+    for a design with e2 != l and e1 != l)."""
+    out = []
+    l = design.l
+    if abs(design.e2 - l) <= rtol * l and design.e1 < l:
+        out.append(SelfMotion("e2 = l", "beta", parallelogram_height(design)))
+    if abs(design.e1 - l) <= rtol * l and design.e2 < l:
+        out.append(SelfMotion("e1 = l", "gamma", float(np.sqrt(l * l - design.e2 ** 2))))
+    return out
+
+
+def self_motion_in_workspace(design: Design, variants, margin=SINGULARITY_MARGIN,
+                             step=SURFACE_STEP):
+    """Whether a self-motion surface of ``design`` passes through the workspace of each
+    variant ("reach" or a joint-angle reading of :mod:`urr2rru.workspace`).
+
+    The surfaces are sampled on a (beta, gamma) grid of ``step`` over |beta|, |gamma| <=
+    theta_Timax (z0 from the surface), and each sample tested with the workspace
+    conditions. Returns {variant: bool}.
+    """
+    found = {v: False for v in variants}
+    limit = design.joint_limit
+    for motion in self_motion_families(design):
+        b_axis = axis(-limit, limit, step, "beta")
+        B, G = np.meshgrid(b_axis, b_axis, indexing="ij")
+        Z = motion.z0(B)
+        ok = reach_and_regular(B, G, Z, design, margin)
+        if not ok.any():
+            continue
+        b, g, z = B[ok], G[ok], Z[ok]
+        for v in variants:
+            if v == "reach":
+                found[v] = True
+            else:
+                with np.errstate(invalid="ignore"):
+                    inside = largest_joint_angle(b, g, z, design, v) <= limit
+                found[v] = found[v] or bool(np.any(inside))
+    return found
+
+
+def beta_zero_rank_drop_heights(design: Design, samples=2001):
+    """The heights z* [mm] where the paper's G (eq 29) has no beta entry in the rows of
+    branches 3, 4 at beta = gamma = 0, i.e. rank G = 2 on the curve beta = 0, z0 = z*
+    (any gamma; module doc). Sign changes of G[3, beta] on ``samples`` heights over the
+    reachable part of (0, 2l], refined by bisection to 1e-9 l. A list, lowest first."""
+    def entry(z):
+        G = velocity_matrices(np.zeros_like(z), np.zeros_like(z), z, design,
+                              on_unreachable="nan").G
+        return G[..., 2, 0]
+
+    z = np.linspace(design.l * 1e-3, 2 * design.l, int(samples))
+    with np.errstate(invalid="ignore"):
+        a = entry(z)
+    ok = np.isfinite(a[:-1]) & np.isfinite(a[1:]) & (np.sign(a[:-1]) * np.sign(a[1:]) < 0)
+    lo, hi = z[:-1][ok], z[1:][ok]
+    s_lo = np.sign(a[:-1][ok])
+    while lo.size and np.max(hi - lo) > 1e-9 * design.l:
+        mid = (lo + hi) / 2
+        same = np.sign(entry(mid)) == s_lo
+        lo, hi = np.where(same, mid, lo), np.where(same, hi, mid)
+    return [float(v) for v in (lo + hi) / 2]
+
+
+def rank_drop_in_workspace(design: Design, variants, margin=SINGULARITY_MARGIN,
+                           step=SURFACE_STEP):
+    """Whether the curve beta = 0, z0 = z* (:func:`beta_zero_rank_drop_heights`) passes
+    through the workspace of each variant, sampled every ``step`` in gamma over
+    |gamma| <= theta_Timax. Returns {variant: bool}."""
+    found = {v: False for v in variants}
+    g = axis(-design.joint_limit, design.joint_limit, step, "gamma")
+    for z_star in beta_zero_rank_drop_heights(design):
+        b, z = np.zeros_like(g), np.full_like(g, z_star)
+        ok = reach_and_regular(b, g, z, design, margin)
+        if not ok.any():
+            continue
+        for v in variants:
+            if v == "reach":
+                found[v] = True
+            else:
+                with np.errstate(invalid="ignore"):
+                    largest = largest_joint_angle(b[ok], g[ok], z[ok], design, v)
+                found[v] = found[v] or bool(np.any(largest <= design.joint_limit))
+    return found

@@ -1,0 +1,138 @@
+"""The atlas: the metrics of every design of an n x n grid of ratios (e1/l, e2/l), computed
+in process or on any :class:`concurrent.futures.Executor`.
+
+Each design is independent (embarrassingly parallel): the sweep cuts the list of designs
+into chunks and submits ``evaluate_chunk(chunk, grid, readings)`` for each, so a
+:class:`~concurrent.futures.ProcessPoolExecutor` or the executor of a Dask cluster
+(``distributed.Client(...).get_executor()``) runs them where it likes; the results come
+back in the order of the designs, whatever the executor.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from dataclasses import field
+
+import numpy as np
+
+from ..errors import InvalidOptionError
+from ..geometry import Design
+from .metrics import DEFAULT_GRID
+from .metrics import GAMMA_READINGS
+from .metrics import WORKSPACE_READINGS
+from .metrics import PoseGrid
+from .metrics import evaluate
+from .space import DESIGN_BOX
+from .space import HELD
+from .space import design_from_ratios
+from .space import ratio_axes
+
+__all__ = ["BOOK_ATLAS", "Atlas", "AtlasSpec", "FIELDS", "atlas", "evaluate_chunk", "sweep"]
+
+
+@dataclass(frozen=True)
+class AtlasSpec:
+    """What an atlas computes: ``n`` x ``n`` designs over ``box`` (ratios to l), each on
+    the pose grid ``grid``, under the joint-angle ``readings``, with the joint limit
+    ``joint_limit`` [rad] (default: the paper's) and H/l held."""
+
+    n: int = 30
+    grid: PoseGrid = DEFAULT_GRID
+    box: dict = field(default_factory=lambda: dict(DESIGN_BOX))
+    readings: tuple = WORKSPACE_READINGS
+    joint_limit: float = HELD["joint_limit"]
+
+    def describe(self):
+        """JSON-ready."""
+        return {"n": int(self.n), "grid": self.grid.describe(),
+                "box": {k: list(v) for k, v in self.box.items()},
+                "readings": list(self.readings),
+                "joint_limit_deg": float(np.degrees(self.joint_limit))}
+
+
+BOOK_ATLAS = AtlasSpec(n=30, grid=PoseGrid(angle_step=float(np.radians(3.0)), length_step=0.03))
+"""The atlas the book computes (30 x 30 designs, 3° and 0.03 l per pose-grid step): the one
+constant to raise when the transmission kernel allows a finer grid."""
+
+
+def evaluate_chunk(designs, grid=DEFAULT_GRID, readings=WORKSPACE_READINGS):
+    """:func:`~urr2rru.design.metrics.evaluate` of each design of a list (the unit of work
+    the sweep submits; a module-level function, so that it pickles)."""
+    return [evaluate(d, grid, readings) for d in designs]
+
+
+def sweep(designs, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_READINGS, executor=None,
+          chunk=4):
+    """The metrics of every design (a list of {reading: DesignMetrics}, in the order of
+    ``designs``), in process (``executor`` None) or on ``executor``, ``chunk`` designs a
+    task."""
+    designs = list(designs)
+    for d in designs:
+        if not isinstance(d, Design):
+            raise InvalidOptionError(f"sweep: designs must be Design objects, got {d!r}")
+    chunk = max(1, int(chunk))
+    parts = [designs[i:i + chunk] for i in range(0, len(designs), chunk)]
+    if executor is None:
+        done = [evaluate_chunk(p, grid, readings) for p in parts]
+    else:
+        futures = [executor.submit(evaluate_chunk, p, grid, readings) for p in parts]
+        done = [f.result() for f in futures]
+    return [m for part in done for m in part]
+
+
+FIELDS = ("poses", "pose_volume", "tool_tip_volume", "gtw_share", "gtw_tool_tip_volume", "gti",
+          "self_motion", "forward_sigma_min", "paper_inputs_sigma_min", "link_clearance",
+          "footprint")
+"""The metrics :meth:`Atlas.field` maps (those with a reading of Γ need ``gamma_reading``)."""
+
+_PER_GAMMA = {"gtw_share", "gtw_tool_tip_volume", "gti"}
+
+
+@dataclass
+class Atlas:
+    """The metrics over an n1 x n2 grid of ratios: ``metrics[i][j]`` is the
+    {reading: DesignMetrics} of the design (e1_over_l[i], e2_over_l[j])."""
+
+    e1_over_l: np.ndarray
+    e2_over_l: np.ndarray
+    metrics: list
+    spec: AtlasSpec
+
+    def field(self, name, reading, gamma_reading=None, scale_free=False):
+        """A metric as an (n1, n2) float array (NaN where it has no value). With
+        ``scale_free``, volumes over l (pose) or l³ (tool tip) and the footprint over l²."""
+        if name not in FIELDS:
+            raise InvalidOptionError(f"atlas field must be one of {FIELDS}, got {name!r}")
+        if name in _PER_GAMMA and gamma_reading not in GAMMA_READINGS:
+            raise InvalidOptionError(f"atlas field {name!r} needs gamma_reading, one of "
+                                     f"{GAMMA_READINGS}")
+        out = np.full((self.e1_over_l.size, self.e2_over_l.size), np.nan)
+        for i, row in enumerate(self.metrics):
+            for j, by_reading in enumerate(row):
+                m = by_reading[reading]
+                value = getattr(m, name)
+                if name in _PER_GAMMA:
+                    value = value[gamma_reading]
+                if value is None:
+                    continue
+                if scale_free:
+                    l = m.design.l
+                    value = value / {"pose_volume": l, "tool_tip_volume": l**3,
+                                     "gtw_tool_tip_volume": l**3,
+                                     "footprint": l**2}.get(name, 1.0)
+                out[i, j] = float(value)
+        return out
+
+    def records(self, reading):
+        """The DesignMetrics of every design under ``reading``, row by row."""
+        return [by_reading[reading] for row in self.metrics for by_reading in row]
+
+
+def atlas(spec: AtlasSpec = BOOK_ATLAS, executor=None, chunk=4):
+    """Compute the atlas of ``spec`` (in process, or on ``executor``). Designs at the
+    paper's link length with H/l and the joint limit held (:mod:`.space`)."""
+    e1, e2 = ratio_axes(spec.n, spec.box)
+    designs = [design_from_ratios(a, b, joint_limit=spec.joint_limit) for a in e1 for b in e2]
+    flat = sweep(designs, spec.grid, spec.readings, executor, chunk)
+    metrics = [flat[i * e2.size:(i + 1) * e2.size] for i in range(e1.size)]
+    return Atlas(e1, e2, metrics, spec)
