@@ -1,6 +1,7 @@
 """Command-line interface ``urr2rru``: one module per section of the paper, each adding its
 subcommands (``ik``/``fk`` §3, ``mobility`` §2, ``jacobian`` §4, ``singularity`` §5,
-``workspace`` §6, ``lti`` §7, ``errata``/``claims``).
+``workspace`` §6, ``lti`` §7, ``design``/``atlas`` beyond the paper,
+``errata``/``claims``).
 
 Degrees and millimetres on the command line and in the output; radians and millimetres
 inside. Every command has ``--json``. Errors print one line to stderr and exit with
@@ -15,6 +16,7 @@ import sys
 
 from ..errors import NoSolutionError
 from ..errors import Urr2rruError
+from . import design
 from . import errata
 from . import mobility
 from . import position
@@ -28,7 +30,7 @@ from .arguments import jsonable
 
 __all__ = ["main", "parser"]
 
-SECTIONS = (position, mobility, velocity, singularity, workspace, transmission, errata)
+SECTIONS = (position, mobility, velocity, singularity, workspace, transmission, design, errata)
 """The modules that add subcommands, each with ``register(subparsers)``."""
 
 

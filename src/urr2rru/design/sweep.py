@@ -62,10 +62,11 @@ def evaluate_chunk(designs, grid=DEFAULT_GRID, readings=WORKSPACE_READINGS):
 
 
 def sweep(designs, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_READINGS, executor=None,
-          chunk=4):
+          chunk=4, timeout=None):
     """The metrics of every design (a list of {reading: DesignMetrics}, in the order of
     ``designs``), in process (``executor`` None) or on ``executor``, ``chunk`` designs a
-    task."""
+    task; ``timeout`` [s] bounds the wait for each task's result (the executor's
+    TimeoutError is raised past it)."""
     designs = list(designs)
     for d in designs:
         if not isinstance(d, Design):
@@ -76,7 +77,7 @@ def sweep(designs, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_READINGS, e
         done = [evaluate_chunk(p, grid, readings) for p in parts]
     else:
         futures = [executor.submit(evaluate_chunk, p, grid, readings) for p in parts]
-        done = [f.result() for f in futures]
+        done = [f.result(timeout=timeout) for f in futures]
     return [m for part in done for m in part]
 
 
@@ -128,11 +129,11 @@ class Atlas:
         return [by_reading[reading] for row in self.metrics for by_reading in row]
 
 
-def atlas(spec: AtlasSpec = BOOK_ATLAS, executor=None, chunk=4):
+def atlas(spec: AtlasSpec = BOOK_ATLAS, executor=None, chunk=4, timeout=None):
     """Compute the atlas of ``spec`` (in process, or on ``executor``). Designs at the
     paper's link length with H/l and the joint limit held (:mod:`.space`)."""
     e1, e2 = ratio_axes(spec.n, spec.box)
     designs = [design_from_ratios(a, b, joint_limit=spec.joint_limit) for a in e1 for b in e2]
-    flat = sweep(designs, spec.grid, spec.readings, executor, chunk)
+    flat = sweep(designs, spec.grid, spec.readings, executor, chunk, timeout)
     metrics = [flat[i * e2.size:(i + 1) * e2.size] for i in range(e1.size)]
     return Atlas(e1, e2, metrics, spec)
