@@ -396,3 +396,17 @@ def test_cli_atlas_json():
     assert all(r in out["designs"] for r in out["front"])
     assert out["normalization"]["coordinates"] == ["e1/l", "e2/l"]
     json.dumps(out, allow_nan=False)
+
+
+# --- the paper's closing claims -----------------------------------------------------------
+
+def test_erratum_design_no_good_transmission():
+    """§8 and the abstracts call the region of good transmission large: over the whole
+    workspace of the paper's design, under both readings of the joint-angle limit and of
+    Γ, Γ >= 0.7 holds on less than 5 % of it (a large region would be a majority)."""
+    for reading, m in evaluate(PAPER_DESIGN, COARSE, ("ends", "ujoint")).items():
+        assert m.poses >= 50, reading
+        for r in GAMMA_READINGS:
+            assert m.gtw_share[r] < 0.05, (reading, r)
+            assert m.gti[r] < GOOD_TRANSMISSION, (reading, r)
+

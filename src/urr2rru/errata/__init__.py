@@ -3,7 +3,8 @@ claims with verdicts computed from it.
 
 One module per section of the paper (:mod:`.mobility` §2, :mod:`.position` §3,
 :mod:`.velocity` §4, :mod:`.singularity` §5 and the abstracts' singularity claims,
-:mod:`.workspace` §6, :mod:`.transmission` §7), each with ``errata()`` and ``claims()``.
+:mod:`.workspace` §6, :mod:`.transmission` §7, :mod:`.design` the closing claims about the
+design, §8 and the abstracts), each with ``errata()`` and ``claims()``.
 Each :class:`Erratum` names where the error is, what was printed, the correction, the
 evidence (computed when the registry is built, never typed in) and the test that fails
 on the printed version. Each :class:`Claim` holds the computed checks its verdict
@@ -16,6 +17,7 @@ from dataclasses import asdict
 from functools import cache
 
 from ..errors import Urr2rruError
+from . import design
 from . import mobility
 from . import position
 from . import singularity
@@ -32,7 +34,7 @@ from .entry import verdict
 __all__ = ["SEVERITIES", "VERDICTS", "WHERE_PATTERN", "Claim", "Erratum", "claim_records",
            "claims", "records", "registry", "verdicts"]
 
-SECTIONS = (mobility, position, velocity, singularity, workspace, transmission)
+SECTIONS = (mobility, position, velocity, singularity, workspace, transmission, design)
 """The section modules, in the order of the paper."""
 
 

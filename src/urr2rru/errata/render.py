@@ -18,7 +18,7 @@ __all__ = ["CHAPTERS", "anchor", "chapter_of", "claims_frame", "index_markdown",
 CHAPTERS = {"§2": ("Mobility", "mobility"), "§3": ("Position analysis", "position"),
             "§4": ("Velocity", "velocity"), "§5": ("Singularity", "singularity"),
             "§6": ("Workspace", "workspace"), "§7": ("Transmission", "transmission"),
-            "abstract": ("Singularity", "singularity")}
+            "§8": ("Design space", "design"), "abstract": ("Singularity", "singularity")}
 """The chapter of the book that shows the entries of each section."""
 
 

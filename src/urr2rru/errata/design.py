@@ -1,0 +1,98 @@
+"""Errata and claims of the paper's closing statements about its design and its
+transmission performance (the abstracts and §8), judged with the design section's metrics
+of the paper's design over its whole workspace. Evidence is computed when called (about a
+second: the paper's design on the 2° x 0.02 l pose grid under two joint-angle readings)."""
+
+from __future__ import annotations
+
+from functools import cache
+
+import numpy as np
+
+from ..design import DEFAULT_GRID
+from ..design import GAMMA_READINGS
+from ..design import GOOD_TRANSMISSION
+from ..design import WORKSPACE_READINGS
+from ..design import evaluate
+from ..geometry import PAPER_DESIGN as D
+from ..paper import design as PD
+from . import transmission
+from .entry import Erratum
+from .entry import claim_maker
+
+__all__ = ["claims", "errata", "paper_design_metrics"]
+
+_claim = claim_maker(PD.CLAIMS_PRINTED, "notebooks/design")
+
+_T = "tests/test_design.py::"
+
+
+@cache
+def paper_design_metrics():
+    """The design metrics of the paper's design (:func:`urr2rru.design.evaluate`, default
+    grid, the readings "ends" and "ujoint"), computed once per process."""
+    return evaluate(D, DEFAULT_GRID, WORKSPACE_READINGS)
+
+
+def _shares():
+    m = paper_design_metrics()
+    return {(w, r): m[w].gtw_share[r] for w in WORKSPACE_READINGS for r in GAMMA_READINGS}
+
+
+def errata():
+    """The errata of the closing claims, a list of :class:`~urr2rru.errata.entry.Erratum`."""
+    m = paper_design_metrics()
+    share = _shares()
+    grid = DEFAULT_GRID.describe()
+    parts = "; ".join(
+        f"'{w}': {100 * share[(w, 'paper')]:.1f} % (paper's Γ), "
+        f"{100 * share[(w, 'best-combination')]:.1f} % (best lock combination), GTI "
+        f"{m[w].gti['paper']:.2f}" for w in WORKSPACE_READINGS)
+    return [
+        Erratum(
+            "design-no-good-transmission", "§8", "§8",
+            "The paper's design has no good-transmission workspace",
+            "the region of superior force/motion transmission is large; the mechanism with the "
+            "designed link dimensions has good force/motion transmissibility (§8, abstracts)",
+            f"over the whole workspace Γ ≥ {GOOD_TRANSMISSION:g} holds on {parts}",
+            f"The paper's design (l = {D.l:g}, e1 = {D.e1:g}, e2 = {D.e2:g}, H = {D.H:g} mm, "
+            f"θ_Timax = {np.degrees(D.joint_limit):g}°) on a pose grid of "
+            f"{grid['angle_step_deg']:g}° × {grid['z0_step_over_l']:g} l over its whole "
+            f"workspace ({m['ends'].poses} poses with cones at both ends, "
+            f"{m['ujoint'].poses} with the U-joint reading, links between the plates): the "
+            f"good-transmission workspace is {'empty' if max(share.values()) == 0 else 'small'}"
+            " under both readings of Γ, not large. The design chapter maps every e1/l, e2/l at "
+            "this joint limit.",
+            _T + "test_erratum_design_no_good_transmission", severity="conclusion"),
+    ]
+
+
+def claims():
+    """The closing claims with computed verdicts, a list of
+    :class:`~urr2rru.errata.entry.Claim`."""
+    m = paper_design_metrics()
+    share = _shares()
+    largest = max(share.values())
+    table3 = next(c for c in transmission.claims() if c.id == "table3")
+    evidence = {f"gtw_share_{w}_{r}": v for (w, r), v in share.items()}
+    evidence.update({f"gti_{w}_{r}": m[w].gti[r] for w in WORKSPACE_READINGS
+                     for r in GAMMA_READINGS})
+    return [
+        _claim("design-good-transmission", share[("ends", "paper")] >= 0.5,
+               f"Γ ≥ {GOOD_TRANSMISSION:g} on {100 * share[('ends', 'paper')]:.1f} % of the "
+               f"paper's design's workspace (paper's Γ, cones at both ends); GTI "
+               f"{m['ends'].gti['paper']:.2f}",
+               ("design-no-good-transmission",), evidence),
+        _claim("large-good-region", largest >= 0.5,
+               f"the largest good-transmission share of the paper's design under any reading "
+               f"is {100 * largest:.1f} %",
+               ("design-no-good-transmission", "fig10-good-region"), evidence),
+        _claim("foundation-for-optimization", table3.holds_as_printed,
+               "as printed, Table 3's 5-systems have rank "
+               f"{table3.evidence['ranks_printed']} and Γ is undefined; with the corrected "
+               f"systems (rank {table3.evidence['ranks_corrected']}) the index is defined and "
+               "the design chapter optimizes with it",
+               ("table3-rank", "eq41-C5-sign", "eq42-T4-undefined"),
+               {"ranks_printed": table3.evidence["ranks_printed"],
+                "ranks_corrected": table3.evidence["ranks_corrected"]}),
+    ]

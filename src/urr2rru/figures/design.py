@@ -1,0 +1,211 @@
+"""Figures of the design space (beyond the paper): performance atlases over (e1/l, e2/l),
+the Pareto fronts, and the recommended mechanism beside the paper's.
+
+Every atlas marks the paper's design and draws the self-motion ridges of the paper's
+input model (e2 = l for e1 < l, e1 = l for e2 < l; :mod:`urr2rru.design.self_motion`).
+Figures are made at :data:`DPI` and sized for the book's text column.
+"""
+
+from __future__ import annotations
+
+import matplotlib as mpl
+import matplotlib.pyplot as plt
+import numpy as np
+
+from ..design import GAMMA_READINGS
+from ..design import GOOD_TRANSMISSION
+from ..design import PAPER_RATIOS
+from ..design.front import feasible
+from ..design.front import pareto_mask
+from .mechanism import draw_mechanism
+from .style import COLORS
+from .style import credited
+from .style import setup_3d
+from .style import use_style
+
+__all__ = ["DPI", "figure_atlas", "figure_fronts", "figure_mechanisms", "figure_workspace_atlas"]
+
+DPI = 200
+"""Resolution of the design figures [dots per inch]."""
+
+TEXT = {"font.size": 10, "axes.titlesize": 10, "axes.labelsize": 10, "legend.fontsize": 8.5,
+        "xtick.labelsize": 9, "ytick.labelsize": 9}
+"""Font sizes [pt]: at the book's column width a 6.6 in figure shows 10 pt as body-size text."""
+
+GAMMA_LABEL = {"paper": "Γ as in the paper (min of all)", "best-combination":
+               "Γ, best lock combination"}
+
+
+def _mesh(atlas):
+    """Cell edges of the atlas grid (x = e1/l, y = e2/l)."""
+    def edges(v):
+        if v.size == 1:
+            return np.array([v[0] - 0.025, v[0] + 0.025])
+        mid = (v[1:] + v[:-1]) / 2
+        return np.concatenate([[2 * v[0] - mid[0]], mid, [2 * v[-1] - mid[-1]]])
+    return edges(atlas.e1_over_l), edges(atlas.e2_over_l)
+
+
+def _overlay(ax, atlas, reading, legend=False):
+    """The self-motion ridges, the designs that fail the feasibility test, the paper."""
+    x0, x1 = atlas.e1_over_l[0], atlas.e1_over_l[-1]
+    y0, y1 = atlas.e2_over_l[0], atlas.e2_over_l[-1]
+    ax.plot([x0, min(1.0, x1)], [1.0, 1.0], color="white", lw=1.6, ls="--",
+            label="self-motion ridge e2 = l (e1 < l)")
+    ax.plot([1.0, 1.0], [y0, min(1.0, y1)], color="white", lw=1.6, ls=":",
+            label="self-motion ridge e1 = l (e2 < l)")
+    E1, E2 = np.meshgrid(atlas.e1_over_l, atlas.e2_over_l, indexing="ij")
+    bad = np.array([[not feasible(m[reading], self_motion=True) for m in row]
+                    for row in atlas.metrics])
+    if bad.any():
+        ax.scatter(E1[bad], E2[bad], marker="x", s=9, lw=0.7, color="#d1495b",
+                   label="no resolved workspace or links closer than 0.05 l")
+    inside = np.array([[m[reading].self_motion for m in row] for row in atlas.metrics])
+    if inside.any():
+        ax.scatter(E1[inside], E2[inside], marker="o", s=14, facecolors="none",
+                   edgecolors="white", lw=0.9, label="self-motion inside the workspace")
+    ax.plot(*PAPER_RATIOS, marker="*", ms=13, color="#f4d03f", mec="black", mew=0.8, ls="",
+            label="paper's design")
+    ax.set_xlabel("e1 / l (platform)")
+    ax.set_ylabel("e2 / l (base)")
+    ax.set_aspect("equal")
+    ax.grid(False)
+    if legend:
+        ax.figure.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncol=2,
+                         frameon=False)
+
+
+def figure_atlas(atlas, reading, title=None):
+    """Atlases of the GTW share (Γ >= 0.7) and the GTI over the design space, one row per
+    reading of Γ, for one reading of the joint-angle limit. Returns the Figure."""
+    use_style()
+    with mpl.rc_context(TEXT):
+        fig, axes = plt.subplots(2, 2, figsize=(6.6, 7.4), dpi=DPI, constrained_layout=True)
+        X, Y = _mesh(atlas)
+        share_max = max(np.nanmax(atlas.field("gtw_share", reading, r)) for r in GAMMA_READINGS)
+        for row, r in enumerate(GAMMA_READINGS):
+            for col, (name, label, vmax) in enumerate((
+                    ("gtw_share", f"GTW share (Γ ≥ {GOOD_TRANSMISSION:g})",
+                     max(share_max, 1e-3)),
+                    ("gti", "GTI (mean Γ over the workspace)", 1.0))):
+                ax = axes[row, col]
+                values = atlas.field(name, reading, r)
+                mesh = ax.pcolormesh(X, Y, values.T, cmap="viridis", vmin=0.0,
+                                     vmax=vmax if col == 0 else np.nanmax(
+                                         [np.nanmax(atlas.field("gti", reading, q))
+                                          for q in GAMMA_READINGS]),
+                                     shading="flat")
+                _overlay(ax, atlas, reading, legend=(row == 1 and col == 0))
+                ax.set_title(f"{label}\n{GAMMA_LABEL[r]}")
+                fig.colorbar(mesh, ax=ax, shrink=0.85, label=name.replace("_", " ").upper()
+                             if name == "gti" else "GTW share")
+        text = title or (f"Design atlas, joint-angle reading '{reading}', θ_Timax = "
+                         f"{np.degrees(atlas.spec.joint_limit):g}°")
+        fig.suptitle(credited(text, "design.figure_atlas"), fontsize=9.5)
+    return fig
+
+
+def figure_workspace_atlas(atlas, reading, title=None):
+    """Atlases of the workspace (tool-tip volume over l³), the footprint (over l²), the
+    worst forward conditioning of the actuated joints and that of the paper's inputs
+    (log scale) over the design space, for one reading of the joint-angle limit."""
+    use_style()
+    with mpl.rc_context(TEXT):
+        fig, axes = plt.subplots(2, 2, figsize=(6.6, 7.4), dpi=DPI, constrained_layout=True)
+        X, Y = _mesh(atlas)
+        panels = (
+            ("tool_tip_volume", "tool-tip workspace volume / l³", "viridis", None),
+            ("footprint", "footprint / l²", "cividis", None),
+            ("forward_sigma_min", "worst σ_min of G (actuated joints)", "magma", None),
+            ("paper_inputs_sigma_min", "worst σ_min of G (paper's inputs)", "magma", "log"),
+        )
+        for ax, (name, label, cmap, scale) in zip(axes.flat, panels):
+            values = atlas.field(name, reading, scale_free=True)
+            norm = None
+            if scale == "log":
+                positive = values[np.isfinite(values) & (values > 0)]
+                norm = mpl.colors.LogNorm(vmin=max(positive.min(), 1e-4), vmax=positive.max())
+                values = np.where(values > 0, values, np.nan)
+            mesh = ax.pcolormesh(X, Y, values.T, cmap=cmap, norm=norm, shading="flat")
+            _overlay(ax, atlas, reading, legend=(name == "forward_sigma_min"))
+            ax.set_title(label)
+            fig.colorbar(mesh, ax=ax, shrink=0.85, label=label.split(" (")[0])
+        text = title or (f"Workspace, footprint and forward conditioning, reading '{reading}', "
+                         f"θ_Timax = {np.degrees(atlas.spec.joint_limit):g}°")
+        fig.suptitle(credited(text, "design.figure_workspace_atlas"), fontsize=9.5)
+    return fig
+
+
+def figure_fronts(atlas, reading, gamma_reading, marks=(), title=None):
+    """The Pareto fronts of one atlas: (left) GTW share against the workspace's tool-tip
+    volume at fixed link length, (right) GTW tool-tip volume against the footprint, with
+    the curves V = c F^(3/2) along which a design moves when it is scaled. Feasible designs
+    only; ``marks``: (DesignMetrics, label, colour) drawn on both panels."""
+    use_style()
+    records = [m for m in atlas.records(reading) if feasible(m)]
+    with mpl.rc_context(TEXT):
+        fig, axes = plt.subplots(1, 2, figsize=(6.8, 3.9), dpi=DPI, constrained_layout=True)
+        if not records:
+            for ax in axes:
+                ax.set_xlabel("—")
+                ax.set_ylabel("—")
+        l3 = np.array([m.design.l ** 3 for m in records])
+        volume = np.array([m.tool_tip_volume for m in records]) / l3
+        share = np.array([m.gtw_share[gamma_reading] for m in records], float)
+        gtw = np.array([m.gtw_tool_tip_volume[gamma_reading] for m in records]) / l3
+        foot = np.array([m.footprint / m.design.l ** 2 for m in records])
+        for ax, (x, y, xlabel, ylabel, flip) in zip(axes, (
+                (volume, share, "tool-tip workspace volume / l³", "GTW share", False),
+                (foot, gtw, "footprint / l²", "GTW tool-tip volume / l³", True))):
+            ax.scatter(x, y, s=8, color="#9aa5b1", label="feasible designs")
+            on = pareto_mask(np.stack([-x if flip else x, y], -1)) if x.size else []
+            if np.any(on):
+                order = np.argsort(x[on])
+                ax.plot(x[on][order], y[on][order], "-o", ms=3.5, color=COLORS["consistent"],
+                        label="Pareto front")
+            for m, label, color in marks:
+                mx = (m.tool_tip_volume / m.design.l ** 3 if not flip
+                      else m.footprint / m.design.l ** 2)
+                my = (m.gtw_share[gamma_reading] if not flip
+                      else m.gtw_tool_tip_volume[gamma_reading] / m.design.l ** 3)
+                ax.plot(mx, my, marker="*", ms=12, color=color, mec="black", mew=0.7, ls="",
+                        label=label)
+            ax.set_xlabel(xlabel)
+            ax.set_ylabel(ylabel)
+        if records and np.nanmax(gtw) > 0:
+            ratio = gtw / foot ** 1.5
+            f = np.linspace(np.nanmin(foot), np.nanmax(foot), 50)
+            for c in np.nanquantile(ratio[ratio > 0], [0.5, 1.0]):
+                axes[1].plot(f, c * f ** 1.5, color="#444444", lw=0.7, ls=":")
+            axes[1].plot([], [], color="#444444", lw=0.7, ls=":",
+                         label="V ∝ F^(3/2): a design scaled")
+        axes[0].set_title("fixed link length")
+        axes[1].set_title("size free")
+        axes[1].legend(loc="upper left", fontsize=7.5)
+        text = title or (f"Pareto fronts, reading '{reading}', {GAMMA_LABEL[gamma_reading]}, "
+                         f"θ_Timax = {np.degrees(atlas.spec.joint_limit):g}°")
+        fig.suptitle(credited(text, "design.figure_fronts"), fontsize=9.5)
+    return fig
+
+
+def figure_mechanisms(designs, poses, labels, title=None):
+    """Mechanisms drawn side by side at one pose each (``poses``: (beta, gamma, z0) [rad,
+    rad, mm]), to the same scale: e.g. the paper's design and the recommended one."""
+    use_style()
+    with mpl.rc_context(TEXT):
+        fig = plt.figure(figsize=(3.4 * len(designs), 3.9), dpi=DPI, constrained_layout=True)
+        reach = max(d.e2 + 0.6 * d.l for d in designs)
+        depth = max(2 * d.l + d.H for d in designs)
+        for k, (d, pose, label) in enumerate(zip(designs, poses, labels)):
+            ax = fig.add_subplot(1, len(designs), k + 1, projection="3d")
+            draw_mechanism(ax, *pose, d, label=label)
+            setup_3d(ax, d)
+            ax.set_xlim(-reach, reach)
+            ax.set_ylim(-reach, reach)
+            ax.set_zlim(depth, 0)
+            ax.set_box_aspect((1, 1, depth / (2 * reach)))
+            ax.set_title(f"{label}\ne1/l = {d.e1 / d.l:.2f}, e2/l = {d.e2 / d.l:.2f}")
+        text = title or "The paper's design and the recommended one, same scale"
+        fig.suptitle(credited(text, "design.figure_mechanisms"), fontsize=9.5)
+    return fig
+
