@@ -9,5 +9,6 @@ chapters:
   - file: notebooks/singularity
   - file: notebooks/workspace
   - file: notebooks/transmission
+  - file: notebooks/design
   - file: notebooks/errata
   - file: notebooks/provenance

@@ -280,7 +280,7 @@ def test_front_is_non_dominated(rng):
 
 
 def test_best_respects_the_constraints():
-    a = atlas(AtlasSpec(n=3, grid=TINY, readings=("ends",)))
+    a = atlas(AtlasSpec(n=3, grid=COARSE, readings=("ends",)))
     records = a.records("ends")
     chosen = best(records, lambda m: m.gti["paper"], lambda m: m.design.e2 <= PAPER_DESIGN.e2)
     assert chosen is not None
@@ -386,10 +386,10 @@ def test_cli_design_empty_workspace_is_null_with_a_reason():
 
 
 def test_cli_atlas_json():
-    out = run_handler(["atlas", "--n", "2", "--angle-step-deg", "8", "--length-step", "0.08",
+    out = run_handler(["atlas", "--n", "3", "--angle-step-deg", "5", "--length-step", "0.05",
                        "--json"])
     assert {"normalization", "designs", "front"} <= set(out)
-    assert len(out["designs"]) == 4
+    assert len(out["designs"]) == 9
     for r in out["designs"] + out["front"]:
         _check_record(r)
     assert out["front"]
@@ -410,3 +410,54 @@ def test_erratum_design_no_good_transmission():
             assert m.gtw_share[r] < 0.05, (reading, r)
             assert m.gti[r] < GOOD_TRANSMISSION, (reading, r)
 
+
+
+# --- the figures -------------------------------------------------------------------------
+
+@pytest.mark.parametrize("name", ["figure_atlas", "figure_workspace_atlas", "figure_fronts",
+                                  "figure_mechanisms"])
+def test_design_figures_name_their_function_and_label_their_axes(tiny_in_process, name):
+    import matplotlib
+
+    matplotlib.use("Agg")  # tests only; the notebooks keep the inline backend
+    import matplotlib.pyplot as plt
+
+    from urr2rru.figures import design as figures_design
+
+    build = {
+        "figure_atlas": lambda: figures_design.figure_atlas(tiny_in_process, "ends"),
+        "figure_workspace_atlas": lambda: figures_design.figure_workspace_atlas(
+            tiny_in_process, "ends"),
+        "figure_fronts": lambda: figures_design.figure_fronts(tiny_in_process, "ends", "paper"),
+        "figure_mechanisms": lambda: figures_design.figure_mechanisms(
+            [PAPER_DESIGN, design_from_ratios(0.7, 0.75)], [(0.0, 0.0, 700.0)] * 2,
+            ["paper's", "other"]),
+    }[name]
+    fig = build()
+    try:
+        assert f"urr2rru.figures.design.{name}" in fig._suptitle.get_text()
+        assert fig.dpi == figures_design.DPI
+        checked = 0
+        for ax in fig.axes:
+            if getattr(ax, "_colorbar", None) is not None or not ax.has_data():
+                continue
+            checked += 1
+            assert ax.get_xlabel().strip()
+            assert ax.get_ylabel().strip()
+            if ax.name == "3d":
+                assert ax.get_zlabel().strip()
+        assert checked
+    finally:
+        plt.close(fig)
+
+
+def test_metrics_frame_has_no_float_noise():
+    from urr2rru.figures.design import metrics_frame
+
+    m = evaluate(PAPER_DESIGN, TINY, ("ends",))["ends"]
+    empty = evaluate(design_from_ratios(0.625, 1.0, joint_limit=np.radians(5.0)), TINY,
+                     ("ends",))["ends"]
+    frame = metrics_frame([("paper", m), ("empty", empty)])
+    assert frame.loc["empty", "GTI (paper's Γ / best comb.)"] == "— / —"
+    assert frame.loc["paper", "poses"] == m.poses
+    assert all(len(v) < 40 for v in frame.astype(str).to_numpy().ravel())

@@ -12,7 +12,7 @@ import numpy as np
 from ..errors import InvalidOptionError
 from .metrics import LINK_DIAMETER
 
-__all__ = ["MIN_POSES", "best", "feasible", "pareto_mask"]
+__all__ = ["FORWARD_FLOOR", "MIN_POSES", "best", "feasible", "pareto_mask"]
 
 MIN_POSES = 50
 """A design counts only if its workspace holds at least this many grid poses (a smaller
@@ -38,13 +38,22 @@ def pareto_mask(objectives):
     return keep
 
 
-def feasible(metrics, min_poses=MIN_POSES, clearance=LINK_DIAMETER, self_motion=False):
+FORWARD_FLOOR = 0.2
+"""The smallest acceptable worst forward conditioning of the actuated joints over the
+workspace (sigma_min of G diag(1, 1, l) / l^2): below it the four actuated joints come
+close to losing control of the platform somewhere in the workspace (designs with a tiny
+platform and base, all links bunched around the axis)."""
+
+
+def feasible(metrics, min_poses=MIN_POSES, clearance=LINK_DIAMETER, forward=FORWARD_FLOOR,
+             self_motion=False):
     """Whether a DesignMetrics counts for the front and the optima: a resolved workspace
-    (``min_poses``), no two links closer than ``clearance`` (in l) and, unless
-    ``self_motion`` is allowed, no self-motion of the paper's inputs in the workspace."""
+    (``min_poses``), no two links closer than ``clearance`` (in l), the actuated joints'
+    worst forward conditioning at least ``forward`` and, unless ``self_motion`` is
+    allowed, no self-motion of the paper's inputs in the workspace."""
     if metrics.poses < min_poses or metrics.link_clearance is None:
         return False
-    if metrics.link_clearance < clearance:
+    if metrics.link_clearance < clearance or metrics.forward_sigma_min < forward:
         return False
     return self_motion or not metrics.self_motion
 

@@ -197,7 +197,9 @@ class DesignMetrics:
     Volumes in the design's units: ``pose_volume`` [rad² mm], ``tool_tip_volume``,
     ``gtw_tool_tip_volume`` [mm³], ``footprint`` [mm²]; ``gtw_share``, ``gti``,
     ``gtw_tool_tip_volume`` are dicts over the readings of Γ. A metric that has no value
-    (an empty workspace) is None and ``missing`` says why. ``poses_data`` holds the
+    (an empty workspace) is None and ``missing`` says why. ``searched_poses`` counts the
+    poses of the final searched box, ``evaluated_poses`` those where Γ, the forward measures
+    and the footprint were evaluated (W under any reading). ``poses_data`` holds the
     workspace poses and their Γ when :func:`evaluate` was asked to keep them.
     """
 
@@ -219,6 +221,8 @@ class DesignMetrics:
     link_clearance: float | None
     footprint: float | None
     plate_poses_removed: int
+    searched_poses: int
+    evaluated_poses: int
     touches_box: bool
     missing: dict = field(default_factory=dict)
     poses_data: dict | None = field(default=None, compare=False, repr=False)
@@ -350,5 +354,6 @@ def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_R
             rank_drop=bool(drops[r]),
             forward_sigma_min=fwd, paper_inputs_sigma_min=paper_fwd, link_clearance=clearance,
             footprint=footprint, plate_poses_removed=int(ws.mask(r).sum()) - n,
+            searched_poses=int(ws.regular.size), evaluated_poses=int(b.size),
             touches_box=touches, missing=missing, poses_data=data)
     return out

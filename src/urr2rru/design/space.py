@@ -16,11 +16,10 @@ H/l and theta_Timax at the paper's (50/400 and 50°). Designs are built at the p
 l = 400 mm, so that absolute volumes are those of a mechanism of the paper's size;
 any other size follows by the k³ rule (tested).
 
-Bounds. A branch reaches its platform joint only if |e2 - e1| < 2l (every branch spans
-at least |e2 - e1| horizontally at beta = gamma = 0 ... and at every pose for
-branches 1, 2, :class:`~urr2rru.geometry.Design` refuses the others), and under the
-readings of the joint-angle limit with cones at both ends no pose at beta = gamma = 0
-satisfies the limit unless |e2 - e1| <= 2l sin(theta_Timax)
+Bounds. At beta = gamma = 0 every branch spans |e2 - e1| horizontally, so the mechanism
+can be assembled only if |e2 - e1| < 2l (:class:`~urr2rru.geometry.Design` refuses the
+others), and with cones at both ends no pose at beta = gamma = 0 satisfies the
+joint-angle limit unless |e2 - e1| <= 2l sin(theta_Timax)
 (:func:`urr2rru.workspace.lowest_z0_derived`). The atlas box :data:`DESIGN_BOX` lies
 inside both.
 """

@@ -27,7 +27,8 @@ from .space import HELD
 from .space import design_from_ratios
 from .space import ratio_axes
 
-__all__ = ["BOOK_ATLAS", "Atlas", "AtlasSpec", "FIELDS", "atlas", "evaluate_chunk", "sweep"]
+__all__ = ["BOOK_ATLAS", "BOOK_LIMIT_ATLAS", "FIELDS", "Atlas", "AtlasSpec", "atlas",
+           "evaluate_chunk", "sweep"]
 
 
 @dataclass(frozen=True)
@@ -51,8 +52,15 @@ class AtlasSpec:
 
 
 BOOK_ATLAS = AtlasSpec(n=30, grid=PoseGrid(angle_step=float(np.radians(3.0)), length_step=0.03))
-"""The atlas the book computes (30 x 30 designs, 3° and 0.03 l per pose-grid step): the one
-constant to raise when the transmission kernel allows a finer grid."""
+"""The atlas the book computes at the paper's joint limit (30 x 30 designs, 3° and 0.03 l
+per pose-grid step, readings "ends" and "ujoint"): with :data:`BOOK_LIMIT_ATLAS`, the
+constants to raise when the transmission kernel allows a finer grid."""
+
+BOOK_LIMIT_ATLAS = AtlasSpec(n=30, grid=PoseGrid(angle_step=float(np.radians(4.0)),
+                                                 length_step=0.04),
+                             readings=("ends",), joint_limit=float(np.radians(70.0)))
+"""The atlas the book computes with the joint limit raised to 70° (varied explicitly: 30 x 30
+designs, 4° and 0.04 l, cones at both ends)."""
 
 
 def evaluate_chunk(designs, grid=DEFAULT_GRID, readings=WORKSPACE_READINGS):
@@ -82,8 +90,8 @@ def sweep(designs, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_READINGS, e
 
 
 FIELDS = ("poses", "pose_volume", "tool_tip_volume", "gtw_share", "gtw_tool_tip_volume", "gti",
-          "self_motion", "forward_sigma_min", "paper_inputs_sigma_min", "link_clearance",
-          "footprint")
+          "self_motion", "rank_drop", "forward_sigma_min", "paper_inputs_sigma_min",
+          "link_clearance", "footprint")
 """The metrics :meth:`Atlas.field` maps (those with a reading of Γ need ``gamma_reading``)."""
 
 _PER_GAMMA = {"gtw_share", "gtw_tool_tip_volume", "gti"}

@@ -11,6 +11,7 @@ from __future__ import annotations
 import matplotlib as mpl
 import matplotlib.pyplot as plt
 import numpy as np
+import pandas as pd
 
 from ..design import GAMMA_READINGS
 from ..design import GOOD_TRANSMISSION
@@ -23,7 +24,8 @@ from .style import credited
 from .style import setup_3d
 from .style import use_style
 
-__all__ = ["DPI", "figure_atlas", "figure_fronts", "figure_mechanisms", "figure_workspace_atlas"]
+__all__ = ["DPI", "figure_atlas", "figure_fronts", "figure_mechanisms", "figure_workspace_atlas",
+           "metrics_frame"]
 
 DPI = 200
 """Resolution of the design figures [dots per inch]."""
@@ -34,6 +36,13 @@ TEXT = {"font.size": 10, "axes.titlesize": 10, "axes.labelsize": 10, "legend.fon
 
 GAMMA_LABEL = {"paper": "Γ as in the paper (min of all)", "best-combination":
                "Γ, best lock combination"}
+
+
+def _figure(size):
+    """A new figure at :data:`DPI` with constrained layout. Made outside any rc_context: the
+    first figure of a session selects the backend (e.g. Jupyter's inline one), and an
+    rc_context around that would undo its settings on exit."""
+    return plt.figure(figsize=size, dpi=DPI, layout="constrained")
 
 
 def _mesh(atlas):
@@ -59,7 +68,7 @@ def _overlay(ax, atlas, reading, legend=False):
                     for row in atlas.metrics])
     if bad.any():
         ax.scatter(E1[bad], E2[bad], marker="x", s=9, lw=0.7, color="#d1495b",
-                   label="no resolved workspace or links closer than 0.05 l")
+                   label="infeasible (workspace, clearance or forward conditioning)")
     inside = np.array([[m[reading].self_motion for m in row] for row in atlas.metrics])
     if inside.any():
         ax.scatter(E1[inside], E2[inside], marker="o", s=14, facecolors="none",
@@ -79,15 +88,16 @@ def figure_atlas(atlas, reading, title=None):
     """Atlases of the GTW share (Γ >= 0.7) and the GTI over the design space, one row per
     reading of Γ, for one reading of the joint-angle limit. Returns the Figure."""
     use_style()
+    fig = _figure((6.6, 7.4))  # outside rc_context: the first figure may set up the backend
     with mpl.rc_context(TEXT):
-        fig, axes = plt.subplots(2, 2, figsize=(6.6, 7.4), dpi=DPI, constrained_layout=True)
+        axes = fig.subplots(2, 2)
         X, Y = _mesh(atlas)
         share_max = max(np.nanmax(atlas.field("gtw_share", reading, r)) for r in GAMMA_READINGS)
         for row, r in enumerate(GAMMA_READINGS):
             for col, (name, label, vmax) in enumerate((
                     ("gtw_share", f"GTW share (Γ ≥ {GOOD_TRANSMISSION:g})",
                      max(share_max, 1e-3)),
-                    ("gti", "GTI (mean Γ over the workspace)", 1.0))):
+                    ("gti", "GTI (mean Γ)", 1.0))):
                 ax = axes[row, col]
                 values = atlas.field(name, reading, r)
                 mesh = ax.pcolormesh(X, Y, values.T, cmap="viridis", vmin=0.0,
@@ -110,26 +120,29 @@ def figure_workspace_atlas(atlas, reading, title=None):
     worst forward conditioning of the actuated joints and that of the paper's inputs
     (log scale) over the design space, for one reading of the joint-angle limit."""
     use_style()
+    fig = _figure((6.6, 7.4))
     with mpl.rc_context(TEXT):
-        fig, axes = plt.subplots(2, 2, figsize=(6.6, 7.4), dpi=DPI, constrained_layout=True)
+        axes = fig.subplots(2, 2)
         X, Y = _mesh(atlas)
         panels = (
-            ("tool_tip_volume", "tool-tip workspace volume / l³", "viridis", None),
-            ("footprint", "footprint / l²", "cividis", None),
-            ("forward_sigma_min", "worst σ_min of G (actuated joints)", "magma", None),
-            ("paper_inputs_sigma_min", "worst σ_min of G (paper's inputs)", "magma", "log"),
+            ("tool_tip_volume", "tool-tip workspace / l³", "viridis"),
+            ("footprint", "footprint / l²", "cividis"),
+            ("forward_sigma_min", "worst σ_min of G\n(actuated joints)", "magma"),
+            ("rank_drop", "rank drop of the paper's G\nat β = 0 inside the workspace", None),
         )
-        for ax, (name, label, cmap, scale) in zip(axes.flat, panels):
+        for ax, (name, label, cmap) in zip(axes.flat, panels):
             values = atlas.field(name, reading, scale_free=True)
-            norm = None
-            if scale == "log":
-                positive = values[np.isfinite(values) & (values > 0)]
-                norm = mpl.colors.LogNorm(vmin=max(positive.min(), 1e-4), vmax=positive.max())
-                values = np.where(values > 0, values, np.nan)
-            mesh = ax.pcolormesh(X, Y, values.T, cmap=cmap, norm=norm, shading="flat")
+            if cmap is None:  # a yes/no map
+                cmap = mpl.colors.ListedColormap(["#d9d9d9", "#6a3d9a"])
+                mesh = ax.pcolormesh(X, Y, values.T, cmap=cmap, vmin=-0.5, vmax=1.5,
+                                     shading="flat")
+                bar = fig.colorbar(mesh, ax=ax, shrink=0.85, ticks=[0, 1])
+                bar.ax.set_yticklabels(["no", "yes"])
+            else:
+                mesh = ax.pcolormesh(X, Y, values.T, cmap=cmap, shading="flat")
+                fig.colorbar(mesh, ax=ax, shrink=0.85, label=label.split("\n")[0])
             _overlay(ax, atlas, reading, legend=(name == "forward_sigma_min"))
             ax.set_title(label)
-            fig.colorbar(mesh, ax=ax, shrink=0.85, label=label.split(" (")[0])
         text = title or (f"Workspace, footprint and forward conditioning, reading '{reading}', "
                          f"θ_Timax = {np.degrees(atlas.spec.joint_limit):g}°")
         fig.suptitle(credited(text, "design.figure_workspace_atlas"), fontsize=9.5)
@@ -143,8 +156,9 @@ def figure_fronts(atlas, reading, gamma_reading, marks=(), title=None):
     only; ``marks``: (DesignMetrics, label, colour) drawn on both panels."""
     use_style()
     records = [m for m in atlas.records(reading) if feasible(m)]
+    fig = _figure((6.8, 3.9))
     with mpl.rc_context(TEXT):
-        fig, axes = plt.subplots(1, 2, figsize=(6.8, 3.9), dpi=DPI, constrained_layout=True)
+        axes = fig.subplots(1, 2)
         if not records:
             for ax in axes:
                 ax.set_xlabel("—")
@@ -192,8 +206,8 @@ def figure_mechanisms(designs, poses, labels, title=None):
     """Mechanisms drawn side by side at one pose each (``poses``: (beta, gamma, z0) [rad,
     rad, mm]), to the same scale: e.g. the paper's design and the recommended one."""
     use_style()
+    fig = _figure((3.4 * len(designs), 3.9))
     with mpl.rc_context(TEXT):
-        fig = plt.figure(figsize=(3.4 * len(designs), 3.9), dpi=DPI, constrained_layout=True)
         reach = max(d.e2 + 0.6 * d.l for d in designs)
         depth = max(2 * d.l + d.H for d in designs)
         for k, (d, pose, label) in enumerate(zip(designs, poses, labels)):
@@ -203,9 +217,44 @@ def figure_mechanisms(designs, poses, labels, title=None):
             ax.set_xlim(-reach, reach)
             ax.set_ylim(-reach, reach)
             ax.set_zlim(depth, 0)
-            ax.set_box_aspect((1, 1, depth / (2 * reach)))
+            ax.set_box_aspect((1, 1, depth / (2 * reach)), zoom=0.85)
+            for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+                axis.set_major_locator(mpl.ticker.MaxNLocator(3))
             ax.set_title(f"{label}\ne1/l = {d.e1 / d.l:.2f}, e2/l = {d.e2 / d.l:.2f}")
         text = title or "The paper's design and the recommended one, same scale"
         fig.suptitle(credited(text, "design.figure_mechanisms"), fontsize=9.5)
     return fig
 
+
+
+def _pct(v):
+    return "—" if v is None else f"{100 * v:.1f}"
+
+
+def metrics_frame(rows):
+    """A table of design metrics: ``rows`` is a list of (label, DesignMetrics). Volumes in
+    dm³, the footprint in m², shares in %, "—" where a metric has no value (an empty
+    workspace)."""
+    out = {}
+    for label, m in rows:
+        d = m.design
+
+        def pair(values, fmt):
+            return " / ".join("—" if values[r] is None else format(values[r], fmt)
+                              for r in GAMMA_READINGS)
+        out[label] = {
+            "e1/l": f"{d.e1 / d.l:.3f}", "e2/l": f"{d.e2 / d.l:.3f}",
+            "θ_Timax [°]": f"{np.degrees(d.joint_limit):.0f}", "reading": m.reading,
+            "poses": m.poses, "tool-tip workspace [dm³]": f"{m.tool_tip_volume / 1e6:.3f}",
+            "GTW share [%] (paper's Γ / best comb.)":
+                f"{_pct(m.gtw_share['paper'])} / {_pct(m.gtw_share['best-combination'])}",
+            "GTW tool-tip [dm³] (paper's Γ / best comb.)":
+                pair({r: v / 1e6 for r, v in m.gtw_tool_tip_volume.items()}, ".4f"),
+            "GTI (paper's Γ / best comb.)": pair(m.gti, ".3f"),
+            "self-motion in W": "yes" if m.self_motion else "no",
+            "rank drop at β = 0 in W": "yes" if m.rank_drop else "no",
+            "worst σ_min (actuated)": ("—" if m.forward_sigma_min is None
+                                       else f"{m.forward_sigma_min:.3f}"),
+            "footprint [m²]": "—" if m.footprint is None else f"{m.footprint / 1e6:.3f}",
+        }
+    return pd.DataFrame(out).T

@@ -1,0 +1,457 @@
+# ---
+# jupyter:
+#   jupytext:
+#     formats: ipynb,py:percent
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3 (ipykernel)
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # The design space: atlases, Pareto fronts and where the paper's design stands
+#
+# The paper analyses one design (l = 400, e1 = 250, e2 = 400, H = 50 mm, joint limit 50°)
+# and closes by saying that its mechanism "with designed link dimensions is of good
+# force/motion transmissibility, which lays the foundation for the optimization" (English
+# abstract; §8: "the region of superior transmission is large"). It never optimizes. This
+# chapter does, on the package's corrected models: it normalizes the design space, computes
+# for every design the workspace, the good-transmission workspace (GTW, Γ ≥ 0.7) and the
+# global transmission index (GTI) over the whole workspace under both readings of Γ,
+# checks the self-motions of the paper's input model, maps all of it over 30 × 30 designs,
+# and finds the Pareto fronts and the best designs under stated constraints.
+#
+# Everything is recomputed when the chapter runs (`urr2rru.design`); the numbers in the
+# text are the computation's. The code is behind the toggles.
+
+# %% tags=["hide-input"]
+# ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
+import dataclasses
+import time
+
+import numpy as np
+import pandas as pd
+from IPython.display import Markdown
+from IPython.display import display
+
+from urr2rru import design as D
+from urr2rru import workspace as W
+from urr2rru.design import front as F
+from urr2rru.design import sweep as S
+from urr2rru.errata import render as errata_render
+from urr2rru.figures import design as figures_design
+from urr2rru.geometry import PAPER_DESIGN
+from urr2rru.paper import design as paper_design
+from urr2rru.transmission import local_transmission_index
+
+pd.set_option("display.max_colwidth", 60)
+deg = np.degrees
+GOOD = D.GOOD_TRANSMISSION
+clock = {}
+
+# %% [markdown]
+# ## The design space and its normalization
+#
+# Scaling every length of a design by k maps the mechanism onto a similar one: the pose
+# (β, γ, z0) goes to (β, γ, k·z0) and every joint angle is unchanged, so the reach, the
+# singularity margin, the joint-angle limit of §6 and the transmission index Γ of §7 (a
+# ratio of powers) do not change; pose-space volumes scale by k and tool-tip volumes by
+# k³ (tested). A design's *shape* is therefore set by ratios, and the link length l, the
+# one length every branch shares, is the natural unit (the performance-atlas method of
+# Liu and Wang uses such ratios): the design space is (e1/l, e2/l), with H/l and the
+# joint limit held at the paper's unless varied explicitly. Designs are built at the
+# paper's l so that volumes read in the paper's units.
+
+# %% tags=["hide-input"]
+norm = D.normalization()
+e1_axis, e2_axis = D.ratio_axes(S.BOOK_ATLAS.n)
+display(Markdown(
+    f"The paper's design sits at e1/l = {D.PAPER_RATIOS[0]:.3f}, e2/l = {D.PAPER_RATIOS[1]:.3f}, "
+    f"H/l = {D.HELD['H_over_l']:.3f}. The atlas spans e1/l and e2/l over "
+    f"[{e1_axis[0]:.2f}, {e1_axis[-1]:.2f}] in {e1_axis.size} steps each, so that the lines "
+    f"e1 = l and e2 = l are on the grid. Inside that box |e2 − e1| ≤ "
+    f"{np.max(np.abs(e2_axis[None, :] - e1_axis[:, None])):.2f} l: every design can be "
+    f"assembled (|e2 − e1| < 2l) and meets the bound |e2 − e1| ≤ 2l·sin θ_Timax = "
+    f"{2 * np.sin(D.HELD['joint_limit']):.2f} l under which a pose at β = γ = 0 can satisfy "
+    "the joint-angle limit with cones at both ends (`urr2rru.workspace.lowest_z0_derived`)."))
+
+# %% [markdown]
+# ## The metrics of one design
+#
+# For a design and a reading of the joint-angle limit, on a pose grid that scales with the
+# design (steps fixed in β and γ, steps in z0 a fixed fraction of l, on a lattice anchored
+# at 0, so that a scaled design is sampled at exactly the scaled poses):
+#
+# - **workspace W**: the grid poses that meet the workspace chapter's conditions (reach,
+#   the 5° singularity margin, the joint-angle limit under the reading) and where no link
+#   passes through the base or the platform (each elbow between the two plates; never
+#   binding under the cone readings, whose angles stay below 90°). Its pose count,
+#   pose-space volume and tool-tip volume (the workspace chapter's volume element). The
+#   searched box (|β|, |γ| ≤ θ_Timax + one step, 0 < z0 ≤ 2l, found coarse to fine) never
+#   touches the workspace (tested).
+# - **GTW** under each reading of Γ (the paper's minimum over all indices, or the best
+#   lock combination; `urr2rru.transmission`): the poses of W with Γ ≥ 0.7, as a share of
+#   W's pose-space volume and as a tool-tip volume.
+# - **GTI**: the mean of Γ over W.
+# - **self-motion**: whether a self-motion surface of the paper's input model (absolute
+#   distal-link angles) passes through W; whether its rank drop at β = 0 (below) does; the
+#   **worst forward conditioning of the actuated joints**, the smallest σ_min of the
+#   normalised G of the actuated joints over W.
+# - **interference**: the smallest distance between links of different branches over a
+#   sample of W (links as cylinders of diameter 0.05 l interfere below it), and the
+#   **footprint**: the area of the smallest disk about Z that holds the base joints, the
+#   elbows and the platform joints over W.
+#
+# The readings of the joint-angle limit used are `ends` (cones at both ends of every
+# branch, the workspace chapter's Fig. 9) and `ujoint` (the two angles of each U joint);
+# under both |β|, |γ| ≤ θ_Timax. The paper's design:
+
+# %% tags=["hide-input"]
+t = time.perf_counter()
+paper = D.evaluate(PAPER_DESIGN, D.DEFAULT_GRID)
+clock["paper design, default grid"] = time.perf_counter() - t
+figures_design.metrics_frame([(f"paper's design, {r}", m) for r, m in paper.items()])
+
+# %% [markdown]
+# ### Grid convergence
+#
+# The same design on four grids (the atlases use the coarser two):
+
+# %% tags=["hide-input"]
+grids = [D.PoseGrid(float(np.radians(a)), s) for a, s in ((4, 0.04), (3, 0.03), (2, 0.02),
+                                                         (1, 0.01))]
+t = time.perf_counter()
+ladder = [(g, D.evaluate(PAPER_DESIGN, g)) for g in grids]
+clock["paper design, convergence ladder"] = time.perf_counter() - t
+
+
+def convergence(ladder):
+    rows = []
+    for g, by_reading in ladder:
+        for r, m in by_reading.items():
+            rows.append({"grid": f"{deg(g.angle_step):.0f}°, {g.length_step:g} l", "reading": r,
+                         "poses": m.poses, "tool-tip workspace [dm³]": m.tool_tip_volume / 1e6,
+                         "GTI (paper's Γ)": m.gti["paper"],
+                         "GTI (best comb.)": m.gti["best-combination"],
+                         "GTW share, best comb. [%]": 100 * m.gtw_share["best-combination"]})
+    return pd.DataFrame(rows)
+
+
+conv = convergence(ladder)
+display(conv.style.format(precision=4).hide(axis="index"))
+fine, mid, atlas_grid = ladder[-1][1], ladder[-2][1], ladder[1][1]
+gti_gap = max(abs(atlas_grid[r].gti["paper"] - fine[r].gti["paper"]) for r in fine)
+volume_gap = max(abs(atlas_grid[r].tool_tip_volume / fine[r].tool_tip_volume - 1) for r in fine)
+display(Markdown(
+    "From 2°, 0.02 l to 1°, 0.01 l the tool-tip workspace changes by " + ", ".join(
+        f"{100 * (fine[r].tool_tip_volume / mid[r].tool_tip_volume - 1):+.1f} % ({r})"
+        for r in fine) + " and the GTI by " + ", ".join(
+        f"{fine[r].gti['paper'] - mid[r].gti['paper']:+.4f} ({r})" for r in fine)
+    + f"; the atlas grid ({deg(S.BOOK_ATLAS.grid.angle_step):.0f}°, "
+      f"{S.BOOK_ATLAS.grid.length_step:g} l) gives the GTI to within {gti_gap:.3f} and the "
+      f"workspace to within {100 * volume_gap:.0f} % of the finest grid: enough to rank "
+      "designs; the designs singled out below are recomputed on the finer grids."))
+
+# %% [markdown]
+# ## The atlases at the paper's joint limit
+#
+# The whole design space at θ_Timax = 50°, both readings of the joint-angle limit. The
+# grid sizes are one constant, `urr2rru.design.sweep.BOOK_ATLAS`.
+
+# %% tags=["hide-input"]
+t = time.perf_counter()
+atlas50 = S.atlas(S.BOOK_ATLAS)
+clock["atlas at 50°"] = time.perf_counter() - t
+display(Markdown(f"{S.BOOK_ATLAS.n} × {S.BOOK_ATLAS.n} designs on a "
+                 f"{deg(S.BOOK_ATLAS.grid.angle_step):.0f}°, {S.BOOK_ATLAS.grid.length_step:g} l "
+                 f"pose grid, in {clock['atlas at 50°']:.0f} s."))
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The good-transmission share (left) and the global transmission index (right) over the design space at the paper's joint limit, cones at both ends of every branch; top row Γ as in the paper, bottom row the best lock combination. The dashed and dotted white lines are the two self-motion ridges of the paper's input model, the star is the paper's design, crosses mark designs that fail the feasibility test. Regenerate with `urr2rru.figures.design.figure_atlas(urr2rru.design.sweep.atlas(), 'ends')`.", "name": "fig-design-atlas-ends"}, "image": {"alt": "Four heat maps over e1/l (horizontal) and e2/l (vertical). The GTW share is zero almost everywhere and small even along the diagonal e1 = e2; the GTI is highest along that diagonal and lower off it; the paper's design lies above the diagonal on the line e2 = l."}}
+fig = figures_design.figure_atlas(atlas50, "ends")
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "As the previous figure, with the U-joint reading of the joint-angle limit (the two angles of each U joint within the limit). Regenerate with `urr2rru.figures.design.figure_atlas(urr2rru.design.sweep.atlas(), 'ujoint')`.", "name": "fig-design-atlas-ujoint"}, "image": {"alt": "Four heat maps over e1/l and e2/l for the U-joint reading: GTW shares are again near zero except at the smallest platforms and bases under the best lock combination, and the GTI is highest along the diagonal e1 = e2."}}
+fig = figures_design.figure_atlas(atlas50, "ujoint")
+
+
+# %% tags=["hide-input"]
+def extremes(atlas, reading):
+    recs = [m for m in atlas.records(reading) if F.feasible(m)]
+    out = {}
+    for r in D.GAMMA_READINGS:
+        top_share = max(recs, key=lambda m: m.gtw_share[r])
+        top_gti = max(recs, key=lambda m: m.gti[r])
+        out[r] = (top_share, top_gti)
+    return recs, out
+
+
+def where(m):
+    return f"e1/l = {m.design.e1 / m.design.l:.2f}, e2/l = {m.design.e2 / m.design.l:.2f}"
+
+
+lines = []
+for reading in D.WORKSPACE_READINGS:
+    recs, ext = extremes(atlas50, reading)
+    better = np.mean([m.gti["paper"] > paper[reading].gti["paper"] for m in recs])
+    lines.append(
+        f"- `{reading}` ({len(recs)} feasible designs): the largest GTW share is "
+        + "; ".join(f"{100 * ext[r][0].gtw_share[r]:.1f} % ({r}, at {where(ext[r][0])})"
+                    for r in D.GAMMA_READINGS)
+        + f"; the largest GTI {ext['paper'][1].gti['paper']:.3f} (paper's Γ, at "
+          f"{where(ext['paper'][1])}) against the paper's design's "
+          f"{paper[reading].gti['paper']:.3f}; {100 * better:.0f} % of the feasible designs "
+          "have a higher GTI than the paper's.")
+display(Markdown("\n".join(lines)))
+
+# %% [markdown]
+# **Why there is almost no good transmission at 50°.** λ_i = sin δ_i, δ_i the angle
+# between a link and the chord of branch i (§7); the two links make the angle 2δ_i. Under
+# the cones at both ends the proximal link is within θ_Timax of +Z and the distal link
+# within θ_Timax of the platform normal w, which is tilted by τ (cos τ = cos β cos γ)
+# from Z: 2δ_i ≤ 2θ_Timax + τ, so λ_i ≤ sin(θ_Timax + τ/2). Γ ≥ 0.7 needs every δ_i ≥
+# asin 0.7, i.e. all four branches bent close to the joint limit at once, a thin shell of
+# the workspace, and the η of the locked combinations on top. The computation:
+
+# %% tags=["hide-input"]
+fine_ends = D.evaluate(PAPER_DESIGN, D.DEFAULT_GRID, ("ends",), keep_poses=True)["ends"]
+p = fine_ends.poses_data
+lti = local_transmission_index(p["beta"], p["gamma"], p["z0"], PAPER_DESIGN)
+lam_min = lti["lambda"].min(-1)
+tau = np.arccos(np.cos(p["beta"]) * np.cos(p["gamma"]))
+bound = np.sin(np.minimum(PAPER_DESIGN.joint_limit + tau / 2, np.pi / 2))
+display(Markdown(
+    f"Over the paper's workspace (`ends`, {fine_ends.poses} poses) the smallest λ of a pose "
+    f"is at most {lam_min.max():.3f}, below the bound sin(θ_Timax + τ/2) at every pose "
+    f"(largest excess {np.max(lam_min - bound):+.2e}); Γ ≥ {GOOD} needs λ ≥ {GOOD}, i.e. "
+    f"δ ≥ {deg(np.arcsin(GOOD)):.1f}° in every branch, which "
+    f"{100 * np.mean(lam_min >= GOOD):.1f} % of the poses reach."))
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The workspace (tool-tip volume over l³), the footprint (over l²), the worst forward conditioning of the actuated joints and whether the rank drop of the paper's G at β = 0 lies inside the workspace, at the paper's joint limit with cones at both ends. Regenerate with `urr2rru.figures.design.figure_workspace_atlas(urr2rru.design.sweep.atlas(), 'ends')`.", "name": "fig-design-workspace-ends"}, "image": {"alt": "Four maps over e1/l and e2/l: the workspace is largest for small and equal platform and base; the footprint grows with the base and the platform; the actuated joints' conditioning grows with both ratios; the paper's input model has its beta = 0 rank drop inside the workspace in the lower part of the map."}}
+fig = figures_design.figure_workspace_atlas(atlas50, "ends")
+
+# %% [markdown]
+# ### The self-motions of the paper's input model
+#
+# The singularity chapter found that the paper's design, with its e2 = l, lets the
+# platform turn about Y with the four printed inputs held, on the surface
+# z0 = √(l² − e1²)·cos β. For a general design there are two such families
+# (`urr2rru.design.self_motion`): e2 = l (e1 < l), that one, and e1 = l (e2 < l), a
+# rotation about the platform's u axis on z0 = √(l² − e2²)·cos β, found here (tested: the
+# four inputs do not change along it and G has rank 2). Besides these finite motions, the
+# paper's G loses rank on the curve β = 0, z0 = z* for every design: there the rows of
+# branches 1, 2 have no β entry and branch 3's proximal link is perpendicular to the
+# velocity of A3 under β, so β is not sensed by the paper's four inputs to first order.
+
+# %% tags=["hide-input"]
+found = D.self_motion_in_workspace(PAPER_DESIGN, W.VARIANTS)
+on_ridge = [m for m in atlas50.records("ends") if D.self_motion_families(m.design)]
+counts = {r: sum(m.self_motion for m in atlas50.records(r)) for r in D.WORKSPACE_READINGS}
+drops = {r: np.mean([m.rank_drop for m in atlas50.records(r) if m.poses]) for r in
+         D.WORKSPACE_READINGS}
+actuated = min(m.forward_sigma_min for r in D.WORKSPACE_READINGS for m in atlas50.records(r)
+               if F.feasible(m))
+display(Markdown(
+    f"- The paper's self-motion surface lies in the workspace under the readings "
+    f"{', '.join(f'`{v}`' for v in W.VARIANTS if found[v])} and outside it under "
+    f"{', '.join(f'`{v}`' for v in W.VARIANTS if not found[v])}: the cones at the platform "
+    "joints keep the distal links of branches 3, 4 off the horizontal that the parallelogram "
+    "needs.\n"
+    f"- Of the {len(on_ridge)} atlas designs on a ridge, "
+    + ", ".join(f"{counts[r]} have a self-motion inside the `{r}` workspace" for r in counts)
+    + ". Off the ridges there is none: the self-motion is designed away by any e2 ≠ l and "
+      "e1 ≠ l, and at this joint limit the cone readings exclude it even on the ridges.\n"
+    "- The rank drop at β = 0 lies inside the workspace of "
+    + ", ".join(f"{100 * drops[r]:.0f} % of the designs (`{r}`)" for r in drops)
+    + f", the paper's included (z* = "
+      f"{', '.join(f'{z:.1f}' for z in D.beta_zero_rank_drop_heights(PAPER_DESIGN))} mm): it "
+      "belongs to the paper's choice of inputs, not to the dimensions. The actuated joints "
+      f"keep full rank: their worst σ_min over every feasible design's workspace is "
+      f"{actuated:.3f}."))
+
+# %% [markdown]
+# ## The joint limit, varied explicitly
+#
+# At the paper's joint limit the dimensions cannot buy good transmission. The same atlas
+# with a larger joint limit (cones at both ends; `urr2rru.design.sweep.BOOK_LIMIT_ATLAS`,
+# a coarser pose grid since the workspaces are larger):
+
+# %% tags=["hide-input"]
+t = time.perf_counter()
+atlas70 = S.atlas(S.BOOK_LIMIT_ATLAS)
+clock["atlas at the larger joint limit"] = time.perf_counter() - t
+spec70 = S.BOOK_LIMIT_ATLAS
+display(Markdown(
+    f"θ_Timax = {deg(spec70.joint_limit):.0f}°: {spec70.n} × {spec70.n} designs on a "
+    f"{deg(spec70.grid.angle_step):.0f}°, {spec70.grid.length_step:g} l pose grid, in "
+    f"{clock['atlas at the larger joint limit']:.0f} s."))
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "GTW share and GTI over the design space with the joint limit raised (`BOOK_LIMIT_ATLAS`), cones at both ends; rows as in the first atlas. Regenerate with `urr2rru.figures.design.figure_atlas(urr2rru.design.sweep.atlas(urr2rru.design.sweep.BOOK_LIMIT_ATLAS), 'ends')`.", "name": "fig-design-atlas-70"}, "image": {"alt": "Four heat maps over e1/l and e2/l at the larger joint limit: a band of good-transmission share along the diagonal e1 = e2, wider for the best lock combination, and the GTI highest along the same diagonal; the paper's design lies off the band."}}
+fig = figures_design.figure_atlas(atlas70, "ends")
+
+# %% [markdown]
+# ## Optimization: fronts, best designs, and the paper's design against them
+#
+# The fronts: GTW share against the tool-tip workspace at the paper's link length; and
+# GTW tool-tip volume against the footprint. When the size is free, scaling a design moves
+# it along V ∝ F^(3/2) (volumes × k³, areas × k²), so a single shape, the one with the
+# largest V_GTW / F^(3/2), is best at every footprint.
+
+# %% tags=["hide-input"]
+display(Markdown(
+    f"A design counts (`urr2rru.design.front.feasible`) when its workspace holds at least "
+    f"{F.MIN_POSES} grid poses, no two links come closer than {D.LINK_DIAMETER:g} l, the "
+    f"actuated joints' worst σ_min is at least {F.FORWARD_FLOOR:g} and the paper's inputs "
+    "have no self-motion inside the workspace."))
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Pareto fronts at the paper's joint limit, cones at both ends, Γ with the best lock combination (under the paper's Γ nearly every share is zero): GTW share against the tool-tip workspace at fixed link length (left) and GTW tool-tip volume against the footprint (right), with the paper's design. Regenerate with `urr2rru.figures.design.figure_fronts(atlas, 'ends', 'best-combination')`.", "name": "fig-design-fronts-50"}, "image": {"alt": "Two scatter plots of the feasible designs with their Pareto fronts; the GTW shares stay small and the paper's design lies at zero share and small workspace, far below the front."}}
+fig = figures_design.figure_fronts(atlas50, "ends", "best-combination",
+                                   marks=[(paper["ends"], "paper's design", "#f4d03f")])
+
+# %% tags=["hide-input"]
+paper50 = D.evaluate(PAPER_DESIGN, S.BOOK_ATLAS.grid, ("ends",))["ends"]
+paper70_design = dataclasses.replace(PAPER_DESIGN, joint_limit=S.BOOK_LIMIT_ATLAS.joint_limit)
+paper70 = D.evaluate(paper70_design, S.BOOK_LIMIT_ATLAS.grid, ("ends",))["ends"]
+r50, r70 = atlas50.records("ends"), atlas70.records("ends")
+
+
+def within(ref):
+    return lambda m: m.footprint <= ref.footprint and m.tool_tip_volume >= ref.tool_tip_volume
+
+
+choices = {
+    "50°: max GTI (paper's Γ), footprint ≤ and workspace ≥ the paper's":
+        F.best(r50, lambda m: m.gti["paper"], within(paper50)),
+    "50°: max GTI (best comb.), footprint ≤ and workspace ≥ the paper's":
+        F.best(r50, lambda m: m.gti["best-combination"], within(paper50)),
+    "70°: max GTW tool-tip (paper's Γ), footprint ≤ the paper's":
+        F.best(r70, lambda m: m.gtw_tool_tip_volume["paper"],
+               lambda m: m.footprint <= paper70.footprint),
+    "70°: max GTW tool-tip (best comb.), footprint ≤ the paper's":
+        F.best(r70, lambda m: m.gtw_tool_tip_volume["best-combination"],
+               lambda m: m.footprint <= paper70.footprint),
+    "70°, size free: max GTW tool-tip / footprint^(3/2) (paper's Γ)":
+        F.best(r70, lambda m: m.scale_free()["gtw_per_footprint"]["paper"]),
+}
+rows = [("paper's design, 50°", paper50)] + [(k, v) for k, v in choices.items()
+                                              if k.startswith("50")]
+rows += [("paper's design, 70°", paper70)] + [(k, v) for k, v in choices.items()
+                                               if k.startswith("70")]
+figures_design.metrics_frame(rows)
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Pareto fronts with the joint limit raised (`BOOK_LIMIT_ATLAS`), cones at both ends, Γ as in the paper, with the paper's design at that limit and the best design at the paper's footprint. Regenerate with `urr2rru.figures.design.figure_fronts(atlas70, 'ends', 'paper')`.", "name": "fig-design-fronts-70"}, "image": {"alt": "Two scatter plots with Pareto fronts at the larger joint limit: the front reaches sizeable GTW shares at small workspaces; the paper's design lies near zero share, and the best design at the paper's footprint lies on the front with many times the paper's GTW volume."}}
+best70 = choices["70°: max GTW tool-tip (paper's Γ), footprint ≤ the paper's"]
+fig = figures_design.figure_fronts(atlas70, "ends", "paper",
+                                   marks=[(paper70, "paper's design", "#f4d03f"),
+                                          (best70, "best at the paper's footprint", "#2a9d8f")])
+
+# %% [markdown]
+# ### The recommended design
+#
+# At the paper's own joint limit the recommendation is the design of the first atlas with
+# the highest GTI
+# (Γ as the paper defines it) among the feasible ones that fit in the paper's footprint and
+# keep at least its workspace; recomputed on the finer grids with both readings:
+
+# %% tags=["hide-input"]
+first = "50°: max GTI (paper's Γ), footprint ≤ and workspace ≥ the paper's"
+recommended = choices[first].design
+t = time.perf_counter()
+rec = D.evaluate(recommended, D.DEFAULT_GRID, keep_poses=True)
+rec_fine = D.evaluate(recommended, grids[-1])
+clock["recommended design, two grids"] = time.perf_counter() - t
+display(figures_design.metrics_frame(
+    [(f"paper's, {r}", m) for r, m in paper.items()]
+    + [(f"recommended, {r}", m) for r, m in rec.items()]
+    + [(f"recommended, {r}, 1°/0.01 l", m) for r, m in rec_fine.items()]))
+e, r_ = rec["ends"], paper["ends"]
+display(Markdown(
+    f"The recommended design, e1/l = {recommended.e1 / recommended.l:.2f} and e2/l = "
+    f"{recommended.e2 / recommended.l:.2f} (e1 = {recommended.e1:.0f}, e2 = {recommended.e2:.0f} "
+    f"mm at l = {recommended.l:.0f} mm), has {e.tool_tip_volume / r_.tool_tip_volume:.1f} times "
+    f"the paper's tool-tip workspace in {100 * e.footprint / r_.footprint:.0f} % of its "
+    f"footprint, a GTI of {e.gti['paper']:.3f} against {r_.gti['paper']:.3f} (paper's Γ) and "
+    f"{e.gti['best-combination']:.3f} against {r_.gti['best-combination']:.3f} (best "
+    f"combination), no self-motion of the paper's inputs (e2 ≠ l) and a worst actuated σ_min "
+    f"of {e.forward_sigma_min:.2f} against {r_.forward_sigma_min:.2f}. Its GTW, like every "
+    "design's at 50°, is negligible: good transmission needs a larger joint range (below)."))
+
+# %% tags=["hide-input"]
+limits = np.radians([50.0, 60.0, 70.0, 80.0])
+t = time.perf_counter()
+sweep_rows = []
+for name, d in (("paper's", PAPER_DESIGN), ("recommended", recommended)):
+    for lim in limits:
+        m = D.evaluate(dataclasses.replace(d, joint_limit=float(lim)), S.BOOK_LIMIT_ATLAS.grid,
+                       ("ends",))["ends"]
+        sweep_rows.append({"design": name, "θ_Timax [°]": int(round(deg(lim))),
+                           "tool-tip workspace [dm³]": m.tool_tip_volume / 1e6,
+                           "GTW share, paper's Γ [%]": 100 * m.gtw_share["paper"],
+                           "GTW share, best comb. [%]": 100 * m.gtw_share["best-combination"],
+                           "GTI (paper's Γ)": m.gti["paper"]})
+clock["joint-limit sweep"] = time.perf_counter() - t
+limit_table = pd.DataFrame(sweep_rows)
+display(limit_table.style.format(precision=3).hide(axis="index"))
+gain = best70.gtw_tool_tip_volume["paper"] / max(paper70.gtw_tool_tip_volume["paper"], 1e-300)
+size_free = choices["70°, size free: max GTW tool-tip / footprint^(3/2) (paper's Γ)"]
+display(Markdown(
+    f"At 70° the best design at the paper's footprint ({where(best70)}) has a GTW "
+    f"tool-tip volume of {best70.gtw_tool_tip_volume['paper'] / 1e6:.4f} dm³ under the paper's "
+    f"Γ ({best70.gtw_tool_tip_volume['best-combination'] / 1e6:.4f} dm³ with the best "
+    f"combination), against the paper's design's "
+    f"{paper70.gtw_tool_tip_volume['paper'] / 1e6:.4f} dm³ "
+    f"({paper70.gtw_tool_tip_volume['best-combination'] / 1e6:.4f}): the paper's dimensions "
+    f"leave {100 * (1 - 1 / gain):.0f} % of the attainable good-transmission workspace on the "
+    f"table once the joints allow it. The size-free optimum, {where(size_free)}, is the shape "
+    "to scale to any footprint."))
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's design (left) and the recommended design (right), drawn to the same scale at β = γ = 0 in the middle of each one's z0 range there, elbows out. Regenerate with `urr2rru.figures.design.figure_mechanisms`.", "name": "fig-design-mechanisms"}, "image": {"alt": "Two 3-D drawings of the mechanism side by side at the same scale: the recommended one has a base of nearly the platform's size, so its branches hang nearly vertically, while the paper's base is much wider than its platform."}}
+def home_pose(design):
+    data = D.evaluate(design, D.DEFAULT_GRID, ("ends",), keep_poses=True)["ends"].poses_data
+    at = (np.abs(data["beta"]) < 1e-12) & (np.abs(data["gamma"]) < 1e-12)
+    z = np.sort(data["z0"][at])
+    return 0.0, 0.0, float(z[z.size // 2])
+
+
+fig = figures_design.figure_mechanisms([PAPER_DESIGN, recommended],
+                                       [home_pose(PAPER_DESIGN), home_pose(recommended)],
+                                       ["paper's design", "recommended"])
+
+# %% [markdown]
+# ## Running the sweep elsewhere
+#
+# Each design is independent. `urr2rru.design.sweep.atlas(spec, executor)` submits chunks
+# of designs to any `concurrent.futures.Executor` and returns the results in the order of
+# the designs (tested against the in-process run with a process pool and with Dask
+# clusters). To run a larger design space on a Dask cluster:
+#
+# ```python
+# from distributed import Client
+# from urr2rru.design import PoseGrid
+# from urr2rru.design.sweep import AtlasSpec, atlas
+#
+# client = Client("tcp://scheduler:8786")          # or Client(LocalCluster(...))
+# spec = AtlasSpec(n=100, grid=PoseGrid(angle_step=0.0175, length_step=0.01))
+# result = atlas(spec, client.get_executor(), chunk=8)
+# ```
+#
+# The workers need the package installed; the results travel back as plain dataclasses.
+# `urr2rru atlas --workers 2` does the same with local processes.
+
+# %% tags=["hide-input"]
+display(Markdown("Time spent in this chapter's computations: " + "; ".join(
+    f"{k} {v:.0f} s" for k, v in clock.items()) + "."))
+
+# %% [markdown]
+# ## Errata and claims
+#
+# The paper's closing claims about its design and transmission, judged with these
+# numbers (registry: `urr2rru.errata.design`; test in `tests/test_design.py`):
+
+# %% tags=["hide-input"]
+display(Markdown(errata_render.markdown(ids=["design-no-good-transmission"])))
+claims = errata_render.claims_frame(chapter="notebooks/design")
+quotes = paper_design.CLOSING_CLAIMS_PRINTED
+display(claims.style.hide(axis="index"))
+display(Markdown("As printed: " + " · ".join(f"“{v}”" for v in quotes.values())))
