@@ -14,15 +14,15 @@
 # %% [markdown]
 # # The design space: atlases, Pareto fronts and where the paper's design stands
 #
-# The paper analyses one design (l = 400, e1 = 250, e2 = 400, H = 50 mm, joint limit 50°)
-# and closes by saying that its mechanism "with designed link dimensions is of good
+# The paper analyses one design and closes by saying that its mechanism "with designed
+# link dimensions is of good
 # force/motion transmissibility, which lays the foundation for the optimization" (English
 # abstract; §8: "the region of superior transmission is large"). It never optimizes. This
 # chapter does, on the package's corrected models: it normalizes the design space, computes
 # for every design the workspace, the good-transmission workspace (GTW, Γ ≥ 0.7) and the
 # global transmission index (GTI) over the whole workspace under both readings of Γ,
-# checks the self-motions of the paper's input model, maps all of it over 30 × 30 designs,
-# and finds the Pareto fronts and the best designs under stated constraints.
+# checks the self-motions of the paper's input model, maps all of it over a grid of
+# designs, and finds the Pareto fronts and the best designs under stated constraints.
 #
 # Everything is recomputed when the chapter runs (`urr2rru.design`); the numbers in the
 # text are the computation's. The code is behind the toggles.
@@ -30,7 +30,6 @@
 # %% tags=["hide-input"]
 # ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
 import dataclasses
-import time
 
 import numpy as np
 import pandas as pd
@@ -50,7 +49,13 @@ from urr2rru.transmission import local_transmission_index
 pd.set_option("display.max_colwidth", 60)
 deg = np.degrees
 GOOD = D.GOOD_TRANSMISSION
-clock = {}
+GAMMA_NAMES = {"paper": "paper's Γ", "best-combination": "best lock combination"}
+LIM = f"{deg(S.BOOK_ATLAS.joint_limit):.0f}°"          # the paper's joint limit
+RAISED = f"{deg(S.BOOK_LIMIT_ATLAS.joint_limit):.0f}°"  # the raised one
+printed = paper_design.DESIGN_PRINTED
+display(Markdown(
+    "The paper's design: " + ", ".join(f"{k} = {printed[k]:g} mm" for k in ("l", "e1", "e2", "H"))
+    + f", θ_Timax = {printed['joint_limit_deg']:g}°."))
 
 # %% [markdown]
 # ## The design space and its normalization
@@ -110,9 +115,7 @@ display(Markdown(
 # under both |β|, |γ| ≤ θ_Timax. The paper's design:
 
 # %% tags=["hide-input"]
-t = time.perf_counter()
 paper = D.evaluate(PAPER_DESIGN, D.DEFAULT_GRID)
-clock["paper design, default grid"] = time.perf_counter() - t
 figures_design.metrics_frame([(f"paper's design, {r}", m) for r, m in paper.items()])
 
 # %% [markdown]
@@ -123,9 +126,7 @@ figures_design.metrics_frame([(f"paper's design, {r}", m) for r, m in paper.item
 # %% tags=["hide-input"]
 grids = [D.PoseGrid(float(np.radians(a)), s) for a, s in ((4, 0.04), (3, 0.03), (2, 0.02),
                                                          (1, 0.01))]
-t = time.perf_counter()
 ladder = [(g, D.evaluate(PAPER_DESIGN, g)) for g in grids]
-clock["paper design, convergence ladder"] = time.perf_counter() - t
 
 
 def convergence(ladder):
@@ -158,16 +159,14 @@ display(Markdown(
 # %% [markdown]
 # ## The atlases at the paper's joint limit
 #
-# The whole design space at θ_Timax = 50°, both readings of the joint-angle limit. The
+# The whole design space at the paper's θ_Timax, both readings of the joint-angle limit. The
 # grid sizes are one constant, `urr2rru.design.sweep.BOOK_ATLAS`.
 
 # %% tags=["hide-input"]
-t = time.perf_counter()
 atlas50 = S.atlas(S.BOOK_ATLAS)
-clock["atlas at 50°"] = time.perf_counter() - t
 display(Markdown(f"{S.BOOK_ATLAS.n} × {S.BOOK_ATLAS.n} designs on a "
                  f"{deg(S.BOOK_ATLAS.grid.angle_step):.0f}°, {S.BOOK_ATLAS.grid.length_step:g} l "
-                 f"pose grid, in {clock['atlas at 50°']:.0f} s."))
+                 f"pose grid, θ_Timax = {LIM} (the benchmark `design_atlas_30x30` times it)."))
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "The good-transmission share (left) and the global transmission index (right) over the design space at the paper's joint limit, cones at both ends of every branch; top row Γ as in the paper, bottom row the best lock combination. The dashed and dotted white lines are the two self-motion ridges of the paper's input model, the star is the paper's design, crosses mark designs that fail the feasibility test. Regenerate with `urr2rru.figures.design.figure_atlas(urr2rru.design.sweep.atlas(), 'ends')`.", "name": "fig-design-atlas-ends"}, "image": {"alt": "Four heat maps over e1/l (horizontal) and e2/l (vertical). The GTW share is zero almost everywhere and small even along the diagonal e1 = e2; the GTI is highest along that diagonal and lower off it; the paper's design lies above the diagonal on the line e2 = l."}}
 fig = figures_design.figure_atlas(atlas50, "ends")
@@ -197,8 +196,8 @@ for reading in D.WORKSPACE_READINGS:
     better = np.mean([m.gti["paper"] > paper[reading].gti["paper"] for m in recs])
     lines.append(
         f"- `{reading}` ({len(recs)} feasible designs): the largest GTW share is "
-        + "; ".join(f"{100 * ext[r][0].gtw_share[r]:.1f} % ({r}, at {where(ext[r][0])})"
-                    for r in D.GAMMA_READINGS)
+        + "; ".join(f"{100 * ext[r][0].gtw_share[r]:.1f} % ({GAMMA_NAMES[r]}, at "
+                    f"{where(ext[r][0])})" for r in D.GAMMA_READINGS)
         + f"; the largest GTI {ext['paper'][1].gti['paper']:.3f} (paper's Γ, at "
           f"{where(ext['paper'][1])}) against the paper's design's "
           f"{paper[reading].gti['paper']:.3f}; {100 * better:.0f} % of the feasible designs "
@@ -206,7 +205,8 @@ for reading in D.WORKSPACE_READINGS:
 display(Markdown("\n".join(lines)))
 
 # %% [markdown]
-# **Why there is almost no good transmission at 50°.** λ_i = sin δ_i, δ_i the angle
+# **Why there is almost no good transmission at the paper's joint limit.** λ_i = sin δ_i,
+# δ_i the angle
 # between a link and the chord of branch i (§7); the two links make the angle 2δ_i. Under
 # the cones at both ends the proximal link is within θ_Timax of +Z and the distal link
 # within θ_Timax of the platform normal w, which is tilted by τ (cos τ = cos β cos γ)
@@ -251,7 +251,7 @@ counts = {r: sum(m.self_motion for m in atlas50.records(r)) for r in D.WORKSPACE
 drops = {r: np.mean([m.rank_drop for m in atlas50.records(r) if m.poses]) for r in
          D.WORKSPACE_READINGS}
 actuated = min(m.forward_sigma_min for r in D.WORKSPACE_READINGS for m in atlas50.records(r)
-               if F.feasible(m))
+               if m.poses)
 display(Markdown(
     f"- The paper's self-motion surface lies in the workspace under the readings "
     f"{', '.join(f'`{v}`' for v in W.VARIANTS if found[v])} and outside it under "
@@ -260,15 +260,15 @@ display(Markdown(
     "needs.\n"
     f"- Of the {len(on_ridge)} atlas designs on a ridge, "
     + ", ".join(f"{counts[r]} have a self-motion inside the `{r}` workspace" for r in counts)
-    + ". Off the ridges there is none: the self-motion is designed away by any e2 ≠ l and "
-      "e1 ≠ l, and at this joint limit the cone readings exclude it even on the ridges.\n"
+    + ". Off the ridges there is none: any e2 ≠ l and e1 ≠ l designs the self-motion away.\n"
     "- The rank drop at β = 0 lies inside the workspace of "
     + ", ".join(f"{100 * drops[r]:.0f} % of the designs (`{r}`)" for r in drops)
     + f", the paper's included (z* = "
       f"{', '.join(f'{z:.1f}' for z in D.beta_zero_rank_drop_heights(PAPER_DESIGN))} mm): it "
       "belongs to the paper's choice of inputs, not to the dimensions. The actuated joints "
-      f"keep full rank: their worst σ_min over every feasible design's workspace is "
-      f"{actuated:.3f}."))
+      f"keep full rank: their smallest sampled σ_min over the workspace of any design is "
+      f"{actuated:.3f} (at the tiniest platforms and bases, which the feasibility floor below "
+      "excludes)."))
 
 # %% [markdown]
 # ## The joint limit, varied explicitly
@@ -278,14 +278,11 @@ display(Markdown(
 # a coarser pose grid since the workspaces are larger):
 
 # %% tags=["hide-input"]
-t = time.perf_counter()
 atlas70 = S.atlas(S.BOOK_LIMIT_ATLAS)
-clock["atlas at the larger joint limit"] = time.perf_counter() - t
 spec70 = S.BOOK_LIMIT_ATLAS
 display(Markdown(
     f"θ_Timax = {deg(spec70.joint_limit):.0f}°: {spec70.n} × {spec70.n} designs on a "
-    f"{deg(spec70.grid.angle_step):.0f}°, {spec70.grid.length_step:g} l pose grid, in "
-    f"{clock['atlas at the larger joint limit']:.0f} s."))
+    f"{deg(spec70.grid.angle_step):.0f}°, {spec70.grid.length_step:g} l pose grid."))
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "GTW share and GTI over the design space with the joint limit raised (`BOOK_LIMIT_ATLAS`), cones at both ends; rows as in the first atlas. Regenerate with `urr2rru.figures.design.figure_atlas(urr2rru.design.sweep.atlas(urr2rru.design.sweep.BOOK_LIMIT_ATLAS), 'ends')`.", "name": "fig-design-atlas-70"}, "image": {"alt": "Four heat maps over e1/l and e2/l at the larger joint limit: a band of good-transmission share along the diagonal e1 = e2, wider for the best lock combination, and the GTI highest along the same diagonal; the paper's design lies off the band."}}
 fig = figures_design.figure_atlas(atlas70, "ends")
@@ -320,28 +317,28 @@ def within(ref):
     return lambda m: m.footprint <= ref.footprint and m.tool_tip_volume >= ref.tool_tip_volume
 
 
+KEY = {"gti": f"{LIM}: max GTI (paper's Γ), footprint ≤ and workspace ≥ the paper's",
+       "gti-best": f"{LIM}: max GTI (best comb.), footprint ≤ and workspace ≥ the paper's",
+       "gtw": f"{RAISED}: max GTW tool-tip (paper's Γ), footprint ≤ the paper's",
+       "gtw-best": f"{RAISED}: max GTW tool-tip (best comb.), footprint ≤ the paper's",
+       "free": f"{RAISED}, size free: max GTW tool-tip / footprint^(3/2) (paper's Γ)"}
 choices = {
-    "50°: max GTI (paper's Γ), footprint ≤ and workspace ≥ the paper's":
-        F.best(r50, lambda m: m.gti["paper"], within(paper50)),
-    "50°: max GTI (best comb.), footprint ≤ and workspace ≥ the paper's":
-        F.best(r50, lambda m: m.gti["best-combination"], within(paper50)),
-    "70°: max GTW tool-tip (paper's Γ), footprint ≤ the paper's":
-        F.best(r70, lambda m: m.gtw_tool_tip_volume["paper"],
-               lambda m: m.footprint <= paper70.footprint),
-    "70°: max GTW tool-tip (best comb.), footprint ≤ the paper's":
-        F.best(r70, lambda m: m.gtw_tool_tip_volume["best-combination"],
-               lambda m: m.footprint <= paper70.footprint),
-    "70°, size free: max GTW tool-tip / footprint^(3/2) (paper's Γ)":
-        F.best(r70, lambda m: m.scale_free()["gtw_per_footprint"]["paper"]),
+    KEY["gti"]: F.best(r50, lambda m: m.gti["paper"], within(paper50)),
+    KEY["gti-best"]: F.best(r50, lambda m: m.gti["best-combination"], within(paper50)),
+    KEY["gtw"]: F.best(r70, lambda m: m.gtw_tool_tip_volume["paper"],
+                       lambda m: m.footprint <= paper70.footprint),
+    KEY["gtw-best"]: F.best(r70, lambda m: m.gtw_tool_tip_volume["best-combination"],
+                            lambda m: m.footprint <= paper70.footprint),
+    KEY["free"]: F.best(r70, lambda m: m.scale_free()["gtw_per_footprint"]["paper"]),
 }
-rows = [("paper's design, 50°", paper50)] + [(k, v) for k, v in choices.items()
-                                              if k.startswith("50")]
-rows += [("paper's design, 70°", paper70)] + [(k, v) for k, v in choices.items()
-                                               if k.startswith("70")]
+rows = [(f"paper's design, {LIM}", paper50)] + [(KEY[k], choices[KEY[k]]) for k in ("gti",
+                                                                                   "gti-best")]
+rows += [(f"paper's design, {RAISED}", paper70)] + [(KEY[k], choices[KEY[k]])
+                                                    for k in ("gtw", "gtw-best", "free")]
 figures_design.metrics_frame(rows)
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Pareto fronts with the joint limit raised (`BOOK_LIMIT_ATLAS`), cones at both ends, Γ as in the paper, with the paper's design at that limit and the best design at the paper's footprint. Regenerate with `urr2rru.figures.design.figure_fronts(atlas70, 'ends', 'paper')`.", "name": "fig-design-fronts-70"}, "image": {"alt": "Two scatter plots with Pareto fronts at the larger joint limit: the front reaches sizeable GTW shares at small workspaces; the paper's design lies near zero share, and the best design at the paper's footprint lies on the front with many times the paper's GTW volume."}}
-best70 = choices["70°: max GTW tool-tip (paper's Γ), footprint ≤ the paper's"]
+best70 = choices[KEY["gtw"]]
 fig = figures_design.figure_fronts(atlas70, "ends", "paper",
                                    marks=[(paper70, "paper's design", "#f4d03f"),
                                           (best70, "best at the paper's footprint", "#2a9d8f")])
@@ -355,12 +352,9 @@ fig = figures_design.figure_fronts(atlas70, "ends", "paper",
 # keep at least its workspace; recomputed on the finer grids with both readings:
 
 # %% tags=["hide-input"]
-first = "50°: max GTI (paper's Γ), footprint ≤ and workspace ≥ the paper's"
-recommended = choices[first].design
-t = time.perf_counter()
+recommended = choices[KEY["gti"]].design
 rec = D.evaluate(recommended, D.DEFAULT_GRID, keep_poses=True)
 rec_fine = D.evaluate(recommended, grids[-1])
-clock["recommended design, two grids"] = time.perf_counter() - t
 display(figures_design.metrics_frame(
     [(f"paper's, {r}", m) for r, m in paper.items()]
     + [(f"recommended, {r}", m) for r, m in rec.items()]
@@ -374,12 +368,12 @@ display(Markdown(
     f"footprint, a GTI of {e.gti['paper']:.3f} against {r_.gti['paper']:.3f} (paper's Γ) and "
     f"{e.gti['best-combination']:.3f} against {r_.gti['best-combination']:.3f} (best "
     f"combination), no self-motion of the paper's inputs (e2 ≠ l) and a worst actuated σ_min "
-    f"of {e.forward_sigma_min:.2f} against {r_.forward_sigma_min:.2f}. Its GTW, like every "
-    "design's at 50°, is negligible: good transmission needs a larger joint range (below)."))
+    f"of {e.forward_sigma_min:.2f} against {r_.forward_sigma_min:.2f}. Its GTW, "
+    f"{100 * e.gtw_share['best-combination']:.1f} % with the best combination, is negligible, "
+    f"like every design's at {LIM}: good transmission needs a larger joint range (below)."))
 
 # %% tags=["hide-input"]
 limits = np.radians([50.0, 60.0, 70.0, 80.0])
-t = time.perf_counter()
 sweep_rows = []
 for name, d in (("paper's", PAPER_DESIGN), ("recommended", recommended)):
     for lim in limits:
@@ -390,19 +384,19 @@ for name, d in (("paper's", PAPER_DESIGN), ("recommended", recommended)):
                            "GTW share, paper's Γ [%]": 100 * m.gtw_share["paper"],
                            "GTW share, best comb. [%]": 100 * m.gtw_share["best-combination"],
                            "GTI (paper's Γ)": m.gti["paper"]})
-clock["joint-limit sweep"] = time.perf_counter() - t
 limit_table = pd.DataFrame(sweep_rows)
 display(limit_table.style.format(precision=3).hide(axis="index"))
-gain = best70.gtw_tool_tip_volume["paper"] / max(paper70.gtw_tool_tip_volume["paper"], 1e-300)
-size_free = choices["70°, size free: max GTW tool-tip / footprint^(3/2) (paper's Γ)"]
+best_v, paper_v = best70.gtw_tool_tip_volume["paper"], paper70.gtw_tool_tip_volume["paper"]
+left = f"{100 * (1 - paper_v / best_v):.0f} %" if best_v > 0 else "none (no design has any)"
+size_free = choices[KEY["free"]]
 display(Markdown(
-    f"At 70° the best design at the paper's footprint ({where(best70)}) has a GTW "
+    f"At {RAISED} the best design at the paper's footprint ({where(best70)}) has a GTW "
     f"tool-tip volume of {best70.gtw_tool_tip_volume['paper'] / 1e6:.4f} dm³ under the paper's "
     f"Γ ({best70.gtw_tool_tip_volume['best-combination'] / 1e6:.4f} dm³ with the best "
     f"combination), against the paper's design's "
     f"{paper70.gtw_tool_tip_volume['paper'] / 1e6:.4f} dm³ "
     f"({paper70.gtw_tool_tip_volume['best-combination'] / 1e6:.4f}): the paper's dimensions "
-    f"leave {100 * (1 - 1 / gain):.0f} % of the attainable good-transmission workspace on the "
+    f"leave {left} of the attainable good-transmission workspace (paper's Γ) on the "
     f"table once the joints allow it. The size-free optimum, {where(size_free)}, is the shape "
     "to scale to any footprint."))
 
@@ -438,10 +432,6 @@ fig = figures_design.figure_mechanisms([PAPER_DESIGN, recommended],
 #
 # The workers need the package installed; the results travel back as plain dataclasses.
 # `urr2rru atlas --workers 2` does the same with local processes.
-
-# %% tags=["hide-input"]
-display(Markdown("Time spent in this chapter's computations: " + "; ".join(
-    f"{k} {v:.0f} s" for k, v in clock.items()) + "."))
 
 # %% [markdown]
 # ## Errata and claims

@@ -76,7 +76,7 @@ LINK_DIAMETER = 0.05
 """Links modelled as cylinders of diameter 0.05 l (20 mm at the paper's l = 400 mm): two
 links interfere when their axes come closer than that."""
 
-CLEARANCE_SAMPLE = 400
+CLEARANCE_SAMPLE = 100
 """At most this many workspace poses (evenly strided) are checked for interference."""
 
 

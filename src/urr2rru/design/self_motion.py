@@ -109,11 +109,12 @@ def self_motion_in_workspace(design: Design, variants, margin=SINGULARITY_MARGIN
     return found
 
 
-def beta_zero_rank_drop_heights(design: Design, samples=2001):
+def beta_zero_rank_drop_heights(design: Design, samples=513):
     """The heights z* [mm] where the paper's G (eq 29) has no beta entry in the rows of
     branches 3, 4 at beta = gamma = 0, i.e. rank G = 2 on the curve beta = 0, z0 = z*
     (any gamma; module doc). Sign changes of G[3, beta] on ``samples`` heights over the
-    reachable part of (0, 2l], refined by bisection to 1e-9 l. A list, lowest first."""
+    reachable part of (0, 2l], refined by secant steps kept inside the bracket until a
+    step is below 1e-12 l. A list, lowest first."""
     def entry(z):
         G = velocity_matrices(np.zeros_like(z), np.zeros_like(z), z, design,
                               on_unreachable="nan").G
@@ -123,13 +124,23 @@ def beta_zero_rank_drop_heights(design: Design, samples=2001):
     with np.errstate(invalid="ignore"):
         a = entry(z)
     ok = np.isfinite(a[:-1]) & np.isfinite(a[1:]) & (np.sign(a[:-1]) * np.sign(a[1:]) < 0)
-    lo, hi = z[:-1][ok], z[1:][ok]
-    s_lo = np.sign(a[:-1][ok])
-    while lo.size and np.max(hi - lo) > 1e-9 * design.l:
-        mid = (lo + hi) / 2
-        same = np.sign(entry(mid)) == s_lo
-        lo, hi = np.where(same, mid, lo), np.where(same, hi, mid)
-    return [float(v) for v in (lo + hi) / 2]
+    lo, hi, f_lo, f_hi = z[:-1][ok], z[1:][ok], a[:-1][ok], a[1:][ok]
+    x0, f0, x1, f1 = lo, f_lo, hi, f_hi
+    for _ in range(40):  # secant steps, kept inside the shrinking bracket
+        if not lo.size:
+            break
+        with np.errstate(divide="ignore", invalid="ignore"):
+            x2 = x1 - f1 * (x1 - x0) / (f1 - f0)
+        x2 = np.where((x2 > lo) & (x2 < hi), x2, (lo + hi) / 2)
+        f2 = entry(x2)
+        right = np.sign(f2) == np.sign(f_lo)  # the root lies in [x2, hi]
+        lo, f_lo = np.where(right, x2, lo), np.where(right, f2, f_lo)
+        hi = np.where(right, hi, x2)
+        step = np.max(np.abs(x2 - x1))
+        x0, f0, x1, f1 = x1, f1, x2, f2
+        if step <= 1e-12 * design.l or not np.any(f2):
+            break
+    return [float(v) for v in x1]
 
 
 def rank_drop_in_workspace(design: Design, variants, margin=SINGULARITY_MARGIN,
