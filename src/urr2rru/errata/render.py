@@ -20,7 +20,7 @@ CHAPTERS = {"front matter": ("Provenance and citation", "provenance"),
             "§3": ("Position analysis", "position"),
             "§4": ("Velocity", "velocity"), "§5": ("Singularity", "singularity"),
             "§6": ("Workspace", "workspace"), "§7": ("Transmission", "transmission"),
-            "abstract": ("Singularity", "singularity")}
+            "§8": ("Design space", "design"), "abstract": ("Singularity", "singularity")}
 """The chapter of the book that shows the entries of each section (§1, the description of
 the mechanism, with §2's; the front matter's citation with the book's own)."""
 
