@@ -17,6 +17,7 @@ from ..design import evaluate
 from ..geometry import PAPER_DESIGN as D
 from ..paper import design as PD
 from . import transmission
+from .entry import Affect
 from .entry import Erratum
 from .entry import claim_maker
 
@@ -63,7 +64,14 @@ def errata():
             f"good-transmission workspace is {'empty' if max(share.values()) == 0 else 'small'}"
             " under both readings of Γ, not large. The design chapter maps every e1/l, e2/l at "
             "this joint limit.",
-            _T + "test_erratum_design_no_good_transmission", severity="conclusion"),
+            _T + "test_erratum_design_no_good_transmission", severity="conclusion",
+            affects=(Affect("design-good-transmission", True,
+                            f"Γ ≥ {GOOD_TRANSMISSION:g} on "
+                            f"{100 * share[('ends', 'paper')]:.1f} % of the workspace."),
+                     Affect("large-good-region", True,
+                            f"the largest share under any reading is "
+                            f"{100 * max(share.values()):.1f} %."),
+                     Affect("§8", True, "§8's conclusion on transmission rests on it."))),
     ]
 
 

@@ -77,7 +77,9 @@ def errata():
            "tests/test_transmission.py::test_eq41_C5_sign", severity="formula",
            affects=(Affect("Table 3", False, f"Table 3 names only {', '.join(used)}: $C5 "
                                              "reaches no 5-system, nor Fig. 10."),
-                    Affect("screws-7", False, "the claim holds with the sign corrected."))),
+                    Affect("screws-7", False, "the claim holds with the sign corrected."),
+                    Affect("foundation-for-optimization", False,
+                           "the index is defined with the sign corrected."))),
         Erratum("eq42-theta33", "eq. 42", "§7.1", "v of $T3 uses a θ33 the mechanism does not have",
            r"v = l(s\theta_{31} + s\theta_{33})", r"v = l(s\theta_{31} + s\theta_{32})",
            "Branch 3 has the link angles θ31, θ32 only (eq 16); "
@@ -98,7 +100,9 @@ def errata():
            affects=(Affect("Table 3", False, f"{with_t['T4']} of its six 5-systems contain "
                                              "$T4: undefined as printed, right with w, m the "
                                              "chord of branch 4."),
-                    Affect("screws-7", False, "the claim holds with w, m defined."))),
+                    Affect("screws-7", False, "the claim holds with w, m defined."),
+                    Affect("foundation-for-optimization", False,
+                           "the index is defined with w, m defined."))),
         Erratum("table3-rank", "Table 3", "§7.1", "The printed 5-systems have rank 4",
            r"{}^kH = [\$_{Ti}, \$_{Tj}, \$_{C1}, \$_{C2}, \$_{C3}]",
            r"{}^kH = [\$_{Ti}, \$_{Tj}, \$_{C1}, \$_{C2}, \$_{C6}]",
@@ -118,7 +122,9 @@ def errata():
                                              "twist (§7.1's 'the dof drops to 1' holds for "
                                              "them). Which the authors computed cannot be "
                                              "checked."),
-                    Affect("table3", False, "the claim holds with $C6 for $C3."))),
+                    Affect("table3", False, "the claim holds with $C6 for $C3."),
+                    Affect("foundation-for-optimization", False,
+                           "with $C6 for $C3 the output twists, hence Γ, are defined."))),
         Erratum("fig10-good-region", "§7.2", "§7.2",
            "Under the paper's reading of Γ the Γ > 0.7 region is not large, and empty in the "
            "workspace of eq 37",
@@ -138,7 +144,9 @@ def errata():
                     Affect("§8", True, "§8's '优越区域大' (the region of good transmission is "
                                        "large) is this claim."),
                     Affect("abstract", True, "both abstracts' 'good force/motion "
-                                             "transmissibility' rests on it."))),
+                                             "transmissibility' rests on it."),
+                    Affect("large-good-region", True, f"at the paper's z0 = 300 mm "
+                                                      f"{100 * share300:.1f} % of the atlas."))),
     ]
     out += _text_errata()
     return out
