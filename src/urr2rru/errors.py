@@ -35,6 +35,28 @@ class UnreachablePoseError(Urr2rruError):
         self.index = index
 
 
+class SingularPoseError(Urr2rruError):
+    """A quantity asked for does not exist at the pose: a branch fully stretched or folded
+    (T_ii = 0), a screw system that lost rank, a platform in the base plane. The message
+    names the degeneracy."""
+
+
+class InvalidScrewError(Urr2rruError):
+    """A screw or screw system is malformed: wrong shape, non-finite entries, a zero axis
+    direction, a length scale that is not a positive length."""
+
+
+class GridTooLargeError(Urr2rruError):
+    """A grid would exceed its documented size limit. Raised before anything is allocated;
+    the message names the grid, its estimated size (poses and memory) and the limit, and
+    how to raise it (``max_poses=`` in the API, ``--max-poses`` on the command line)."""
+
+    def __init__(self, message, poses=None, limit=None):
+        super().__init__(message)
+        self.poses = poses
+        self.limit = limit
+
+
 class NoSolutionError(Urr2rruError):
     """A forward problem has no real solution that satisfies the inputs."""
 

@@ -27,7 +27,9 @@ __all__ = ["BRANCH_INPUT_NAMES", "BRANCH_SIGN", "DEFAULT_MODES", "MODES", "PAPER
            "branch_plane_axes", "check_modes", "check_pose", "chord_components",
            "chord_derivative_components", "chord_derivatives", "mode_signs", "paper_symbols",
            "platform_origin", "platform_points", "platform_points_local", "rotation_matrix",
-           "STRETCH_TOLERANCE", "inputs_from_branch_angles", "tool_tip", "wrap_angle"]
+           "STRETCH_TOLERANCE", "inputs_from_branch_angles", "tool_tip", "wrap_angle",
+           "DESIGN_LENGTH_RANGE", "DESIGN_RATIO_RANGE", "check_design", "fully_stretched",
+           "stretch_slack", "within_reach"]
 
 MODES = ("out", "in")
 """Assembly modes of a branch: the elbow (the actuated middle joint) on the outer side of
@@ -48,6 +50,19 @@ STRETCH_TOLERANCE = 1e-12
 """Relative tolerance on r_i / 2l, the one of the whole package: a chord up to
 2l (1 + tol) long counts as fully stretched (round-off at full stretch); a longer one
 cannot be spanned by the two links (the branch cannot reach)."""
+
+DESIGN_LENGTH_RANGE = (1e-3, 1e6)
+"""The design domain's link lengths l [mm], 1 micrometre to 1 km. Inside it (and inside
+:data:`DESIGN_RATIO_RANGE`) every result that has no unit (angles, ranks, indices,
+dimensionless measures) does not depend on the unit of length: the tests compare both
+ends with the paper's design. Outside it a :class:`Design` is refused
+(:class:`InvalidDesignError`): the fixed tolerances of the forward kinematics and the
+squares and products of lengths the model forms are not tested there."""
+
+DESIGN_RATIO_RANGE = (1e-3, 1e3)
+"""The design domain's shape: e1 / l and e2 / l in this range, H / l at most its upper
+end. A platform or base 1000 times smaller than the links makes the screw systems'
+rank decisions (relative tolerance 1e-9) meaningless: moments of size e1 / l vanish."""
 
 _INWARD = np.array([[0.0, 1.0, 0.0], [0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [-1.0, 0.0, 0.0]])
 
@@ -79,6 +94,8 @@ class Design:
     def __post_init__(self):
         for name in ("l", "e1", "e2", "H", "joint_limit"):
             value = getattr(self, name)
+            if isinstance(value, (bool, np.bool_)):
+                raise InvalidDesignError(f"design: {name} must be a number, got {value!r}")
             try:
                 value = float(value)
             except (TypeError, ValueError):
@@ -94,11 +111,24 @@ class Design:
                 )
         if self.H < 0:
             raise InvalidDesignError(f"design: H must be >= 0 mm, got {self.H}")
-        if not 0 < self.joint_limit <= np.pi / 2:
+        if not 0 < self.joint_limit < np.pi / 2:
             raise InvalidDesignError(
-                "design: joint_limit must be in (0, pi/2] radians, got "
+                "design: joint_limit must be in (0, pi/2) radians, got "
                 f"{self.joint_limit} (pass radians, e.g. numpy.radians(50))"
             )
+        low, high = DESIGN_LENGTH_RANGE
+        if not low <= self.l <= high:
+            raise InvalidDesignError(
+                f"design: l = {self.l:.6g} mm is outside the design domain "
+                f"[{low:g}, {high:g}] mm (urr2rru.geometry.DESIGN_LENGTH_RANGE)")
+        low, high = DESIGN_RATIO_RANGE
+        for name in ("e1", "e2", "H"):
+            ratio = getattr(self, name) / self.l
+            if ratio > high or (ratio < low and name != "H"):
+                bound = f"[{low:g}, {high:g}]" if name != "H" else f"[0, {high:g}]"
+                raise InvalidDesignError(
+                    f"design: {name} / l = {ratio:.6g} is outside the design domain {bound} "
+                    "(urr2rru.geometry.DESIGN_RATIO_RANGE)")
         if abs(self.e2 - self.e1) >= 2 * self.l:
             raise InvalidDesignError(
                 f"design: |e2 - e1| = {abs(self.e2 - self.e1):g} mm >= 2l = {2 * self.l:g} mm, "
@@ -111,10 +141,42 @@ PAPER_DESIGN = Design()
 l = 400, e1 = 250, e2 = 400, H = 50 mm, joint limit 50 deg)."""
 
 
+def check_design(design):
+    """Validate a design argument: a :class:`Design` (which validated its own dimensions).
+    Returns it; raises :class:`InvalidDesignError` naming what was given."""
+    if not isinstance(design, Design):
+        raise InvalidDesignError(f"design must be a urr2rru.Design, got {design!r:.80}")
+    return design
+
+
+def stretch_slack(design: Design, h, v):
+    """k^2 = (2l)^2 / r^2 - 1 of chords (h, v) of length r: >= 0 within reach, 0 at full
+    stretch (r = 2l), +inf at r = 0 (A_i on B_i). The one quantity the stretch tolerance
+    (:data:`STRETCH_TOLERANCE`) is applied to, in the package and in the C kernel
+    (``K2_LIMIT``); k^2 >= -2 tol is r / 2l <= 1 + tol to first order."""
+    two_l = 2.0 * design.l
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        return two_l * two_l / (h * h + v * v) - 1.0
+
+
+def within_reach(design: Design, h, v):
+    """True where the two links of length l span the chord (h, v): 0 < r <= 2l within the
+    stretch tolerance (:func:`stretch_slack` >= -2 :data:`STRETCH_TOLERANCE`). Every
+    reachability verdict of the package is this one."""
+    k2 = stretch_slack(design, h, v)
+    return (k2 >= -2.0 * STRETCH_TOLERANCE) & (k2 < np.inf)
+
+
+def fully_stretched(design: Design, h, v):
+    """True where the chord (h, v) is 2l long within the stretch tolerance: the branch is
+    straight, T_ii = 0 (the inverse singularity of eqs 31–34)."""
+    return np.abs(stretch_slack(design, h, v)) <= 2.0 * STRETCH_TOLERANCE
+
+
 def check_modes(modes):
     """Validate assembly modes: one of :data:`MODES` for all four branches, or four of them.
 
-    Returns the 4-tuple. Raises :class:`InvalidPoseError` naming what was given.
+    Returns the 4-tuple. Raises :class:`InvalidOptionError` naming what was given.
     """
     if isinstance(modes, str):
         modes = (modes,) * 4
@@ -159,10 +221,15 @@ def check_pose(beta, gamma, z0):
     must hang below the base, Z points down) or |beta|, |gamma| >= pi/2; the
     message hints at degrees passed as radians.
     """
+    arrays = []
+    for name, value in (("beta", beta), ("gamma", gamma), ("z0", z0)):
+        try:
+            arrays.append(np.asarray(value, dtype=float))
+        except (TypeError, ValueError):
+            raise InvalidPoseError(f"pose: {name} must be a number or an array of numbers, "
+                                   f"got {value!r:.80}") from None
     try:
-        beta, gamma, z0 = np.broadcast_arrays(
-            np.asarray(beta, dtype=float), np.asarray(gamma, dtype=float),
-            np.asarray(z0, dtype=float))
+        beta, gamma, z0 = np.broadcast_arrays(*arrays)
     except ValueError as exc:
         raise InvalidPoseError(f"pose: beta, gamma and z0 do not broadcast: {exc}") from None
     for name, value in (("beta", beta), ("gamma", gamma), ("z0", z0)):
@@ -337,9 +404,8 @@ def branch_links(design: Design, h, v, signs):
     (:data:`STRETCH_TOLERANCE`) the branch cannot reach: NaN; within the tolerance the
     branch is straight (k = 0). At r = 0 (A on B) the links are undefined: inf/NaN.
     """
-    two_l = 2.0 * design.l
-    with np.errstate(divide="ignore", invalid="ignore"):
-        k2 = two_l * two_l / (h * h + v * v) - 1.0
+    k2 = stretch_slack(design, h, v)
+    with np.errstate(invalid="ignore"):
         k2 = np.where((k2 < 0) & (k2 >= -2.0 * STRETCH_TOLERANCE), 0.0, k2)
         k = signs * np.sqrt(k2)
     p_h = 0.5 * (h - k * v)
