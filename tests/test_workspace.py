@@ -312,7 +312,7 @@ def test_bad_input_raises(design):
         W.joint_angles(2.0, 0.0, 500.0, design)
     with pytest.raises(ValueError, match="reading"):
         W.joint_angles(0.0, 0.0, 500.0, design, "elbow")
-    with pytest.raises(InvalidDesignError, match="margin"):
+    with pytest.raises(InvalidOptionError, match="margin"):
         W.search([0.0], [0.0], [500.0], design, margin=-1)
     with pytest.raises(InvalidPoseError):
         W.search([0.0], [0.0], [-5.0], design)

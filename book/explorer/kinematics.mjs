@@ -250,7 +250,7 @@ export function stretchedHeight(beta, gamma, branch, design) {
 function unreachable(i, r, l) {
   const k = i + 1;
   const why = r > 0
-    ? `|B${k}A${k}| = ${r.toFixed(3)} mm > 2l = ${formatG(2 * l)} mm, the two links cannot span it`
+    ? `|B${k}A${k}| = ${r < 1e9 ? r.toFixed(3) : formatG(r)} mm > 2l = ${formatG(2 * l)} mm, the two links cannot span it`
     : `A${k} coincides with B${k}, the branch angle is undefined`;
   return new UnreachablePoseError(`branch ${k} cannot reach the pose: ${why}`, k);
 }

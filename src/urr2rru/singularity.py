@@ -40,17 +40,24 @@ from functools import cache
 import numpy as np
 
 from . import geometry as geo
+from .checks import check_count
+from .checks import check_threads
 from .errors import InvalidDesignError
 from .errors import InvalidOptionError
 from .errors import InvalidPoseError
+from .errors import NoSolutionError
 from .geometry import DEFAULT_MODES
 from .geometry import PAPER_DESIGN
 from .geometry import Design
+from .geometry import check_design
 from .geometry import check_modes
 from .geometry import check_pose
 from .geometry import mode_signs
 from .grid import axis
-from .grid import pose_axes
+from .grid import axis_size
+from .grid import box_axes
+from .grid import check_box
+from .grid import check_grid_size
 from .paper.singularity import SINGULARITY_BOX_PRINTED
 from .parallel import fan_out
 
@@ -98,7 +105,10 @@ def inverse_singularity_height(theta, beta, gamma, design: Design = PAPER_DESIGN
 
 
 def reach_ratio(beta, gamma, z0, design: Design = PAPER_DESIGN):
-    """r_i / (2l) of each branch, (..., 4): > 1 unreachable, = 1 inverse singular."""
+    """r_i / (2l) of each branch, (..., 4): > 1 unreachable, = 1 inverse singular (the
+    verdicts themselves, with the stretch tolerance, are
+    :func:`urr2rru.geometry.within_reach` and :func:`urr2rru.geometry.fully_stretched`)."""
+    check_design(design)
     beta, gamma, z0 = check_pose(beta, gamma, z0)
     c = geo.branch_chords(design, beta, gamma, z0)
     return np.hypot(c[..., 0], c[..., 1]) / (2 * design.l)
@@ -111,10 +121,10 @@ def stretched_height(beta, gamma, branch, design: Design = PAPER_DESIGN):
     v0 + v1 z0), so r = 2l is a quadratic in z0; the larger root is returned
     (the lower boundary of the branch's reach), NaN where it is not positive.
     """
-    if branch not in (1, 2, 3, 4):
+    if check_count(branch, "branch") > 4:
         raise InvalidOptionError(f"branch must be 1..4, got {branch!r}")
-    beta, gamma = np.broadcast_arrays(np.asarray(beta, float), np.asarray(gamma, float))
-    check_pose(beta, gamma, 1.0)
+    check_design(design)
+    beta, gamma, _ = check_pose(beta, gamma, 1.0)
     c0 = geo.branch_chords(design, beta, gamma, np.zeros_like(beta))[..., branch - 1, :]
     c1 = geo.branch_chords(design, beta, gamma, np.ones_like(beta))[..., branch - 1, :] - c0
     a = (c1 ** 2).sum(-1)
@@ -202,10 +212,11 @@ def _slab(beta, gamma, z0, design, signs):
     derivs = geo.chord_derivative_components(design, *trig)
     scale = (1.0 / l ** 2, 1.0 / l ** 2, 1.0 / l)  # G diag(1, 1, l) / l^2
     gram = {k: [0.0] * 6 for k in _KEYS}
-    reach = None
+    reach = ok = None
     for i, ((h, v), (dh, dv)) in enumerate(zip(chords, derivs)):
         r = np.hypot(h, v)
         reach = r if reach is None else np.maximum(reach, r)
+        ok = geo.within_reach(design, h, v) & (True if ok is None else ok)
         ph, pv, _, _ = geo.branch_links(design, h, v, signs[i])
         cross = h * pv - v * ph                # c_i x p_i: T_ii = sigma_i cross
         inv_t = geo.BRANCH_SIGN[i] / cross
@@ -217,7 +228,6 @@ def _slab(beta, gamma, z0, design, signs):
             row, acc = rows[key], gram[key]
             for n, (a, b) in enumerate(_PAIRS):
                 acc[n] = acc[n] + row[a] * row[b]
-    ok = reach <= 2.0 * l
     out = {"reach": reach / (2.0 * l), "reachable": ok}
     for key in _KEYS:
         lam = _eigenvalues_from_entries(*gram[key])
@@ -235,6 +245,7 @@ def forward_measures(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAU
     singularity) where sigma_min = 0.
     """
     modes = check_modes(modes)
+    check_design(design)
     beta, gamma, z0 = check_pose(beta, gamma, z0)
     with np.errstate(invalid="ignore", divide="ignore"):
         return _slab(beta, gamma, z0, design, mode_signs(modes))
@@ -280,35 +291,66 @@ class BoxSearch:
         return float(self.reachable.mean())
 
     def minimum(self, key):
-        """(value, (beta [rad], gamma [rad], z0 [mm])) of the smallest sigma[key]."""
+        """(value, (beta [rad], gamma [rad], z0 [mm])) of the smallest sigma[key]; raises
+        NoSolutionError when sigma[key] is defined at no grid pose (no pose of the box is
+        reachable, or, for the J measures, every reachable one has a stretched branch)."""
         grid = self.sigma[key]
+        if not np.isfinite(grid).any():
+            raise NoSolutionError(f"{key}: {self._undefined_reason(key)}")
         k = np.unravel_index(np.nanargmin(grid), grid.shape)
         return float(grid[k]), (float(self.beta[k[0]]), float(self.gamma[k[1]]),
                                 float(self.z0[k[2]]))
 
+    def _undefined_reason(self, key):
+        if not self.reachable.any():
+            return "no pose of the box is reachable (some branch cannot span its chord)"
+        return ("sigma is undefined at every reachable pose of the box (a branch fully "
+                "stretched, T_ii = 0, so J = T^-1 G does not exist)")
+
+    def _measure_summary(self, key):
+        """One measure of :meth:`summary`: sigma_min, where, and the condition numbers
+        over the poses where they are finite; null values with a reason where not."""
+        if not np.isfinite(self.sigma[key]).any():
+            return {"sigma_min": None, "at": None, "condition_max": None,
+                    "condition_median": None, "reason": self._undefined_reason(key)}
+        value, (b, g, z) = self.minimum(key)
+        out = {"sigma_min": value, "at": {"beta_deg": float(np.degrees(b)),
+                                          "gamma_deg": float(np.degrees(g)), "z0_mm": z}}
+        cond = self.condition(key)
+        finite = cond[np.isfinite(cond)]
+        singular = int(np.sum(self.sigma[key] == 0))
+        if singular:
+            out.update(condition_max=None, reason=f"sigma_min = 0 (rank drop) at {singular} "
+                       "grid poses: the condition number is infinite there")
+        else:
+            out["condition_max"] = float(finite.max()) if finite.size else None
+        out["condition_median"] = float(np.median(finite)) if finite.size else None
+        if out["condition_median"] is None:
+            out["reason"] = "no finite condition number on the grid"
+        return out
+
     def summary(self):
-        """JSON-ready summary in degrees and millimetres."""
+        """JSON-ready summary in degrees and millimetres (None with a reason where a
+        value does not exist)."""
+
+        def step(a):
+            return float(a[1] - a[0]) if a.size > 1 else 0.0
+
         out = {
             "box": {"beta_deg": [float(np.degrees(self.beta[0])),
                                  float(np.degrees(self.beta[-1]))],
                     "gamma_deg": [float(np.degrees(self.gamma[0])),
                                   float(np.degrees(self.gamma[-1]))],
                     "z0_mm": [float(self.z0[0]), float(self.z0[-1])]},
-            "grid": {"beta_step_deg": float(np.degrees(self.beta[1] - self.beta[0])),
-                     "gamma_step_deg": float(np.degrees(self.gamma[1] - self.gamma[0])),
-                     "z0_step_mm": float(self.z0[1] - self.z0[0]),
+            "grid": {"beta_step_deg": float(np.degrees(step(self.beta))),
+                     "gamma_step_deg": float(np.degrees(step(self.gamma))),
+                     "z0_step_mm": step(self.z0),
                      "shape": list(self.reachable.shape), "poses": int(self.size)},
             "modes": list(self.modes),
             "reachable_poses": int(self.reachable.sum()),
             "reachable_share": self.reachable_share,
-            "measures": {},
+            "measures": {key: self._measure_summary(key) for key in _KEYS},
         }
-        for key in ("G_paper", "G_actuated", "J_paper", "J_actuated"):
-            value, (b, g, z) = self.minimum(key)
-            out["measures"][key] = {"sigma_min": value, "at": {
-                "beta_deg": float(np.degrees(b)), "gamma_deg": float(np.degrees(g)),
-                "z0_mm": z}, "condition_max": float(np.nanmax(self.condition(key))),
-                "condition_median": float(np.nanmedian(self.condition(key)))}
         return out
 
 
@@ -316,21 +358,36 @@ DEFAULT_STEP = (float(np.radians(1.0)), float(np.radians(1.0)), 2.0)
 """The default grid of :func:`search_box`: 1° × 1° × 2 mm (the benchmark grid)."""
 
 
+def _check_search_arguments(design, box, step, modes, slab, threads, max_poses):
+    """Entry checks of :func:`search_box`: returns the modes and the three grid axes, after
+    refusing a grid of more than ``max_poses`` poses (counted before allocating)."""
+    modes = check_modes(modes)
+    check_design(design)
+    check_count(slab, "slab")
+    check_threads(threads)
+    axes = box_axes(PAPER_BOX if box is None else box, step, "singularity search_box",
+                    SEARCH_BYTES_PER_POSE, max_poses)
+    return modes, axes
+
+
+SEARCH_BYTES_PER_POSE = 8 * 8 + 8 + 1
+"""The result grids of :func:`search_box` per pose: eight float64 sigma grids, the reach
+(float64) and the reachable mask."""
+
+
 def search_box(design: Design = PAPER_DESIGN, box=None, step=DEFAULT_STEP, modes=DEFAULT_MODES,
-               slab=16, threads=None):
+               slab=16, threads=None, max_poses=None):
     """Search a (beta, gamma, z0) box on a regular grid for forward singularities.
 
     ``box`` maps 'beta', 'gamma' [rad] and 'z0' [mm] to (low, high) (default: the
     paper's, :data:`PAPER_BOX`); ``step`` the grid steps (default 1 deg x 1 deg x
     2 mm, 2 050 401 poses). Vectorized per slab of ``slab`` z0 values, on
-    ``threads`` threads. Returns
+    ``threads`` threads. The grid may hold at most ``max_poses`` poses (default
+    :data:`urr2rru.grid.DEFAULT_MAX_POSES`; :class:`GridTooLargeError` beyond). Returns
     :class:`BoxSearch`.
     """
-    modes = check_modes(modes)
-    box = dict(PAPER_BOX if box is None else box)
-    b_axis, g_axis, z_axis = pose_axes(box, step[0], step[2])
-    if step[1] != step[0]:
-        g_axis = axis(*box["gamma"], step[1], "gamma")
+    modes, (b_axis, g_axis, z_axis) = _check_search_arguments(design, box, step, modes, slab,
+                                                              threads, max_poses)
     signs = mode_signs(modes)
     shape = (b_axis.size, g_axis.size, z_axis.size)
     keys = ("G_paper", "G_actuated", "J_paper", "J_actuated")
@@ -401,12 +458,18 @@ def parallelogram_height(design: Design = PAPER_DESIGN):
     return float(np.sqrt(design.l ** 2 - design.e1 ** 2))
 
 
-def self_motion_surface(design: Design = PAPER_DESIGN, box=None, step=DEFAULT_STEP[0]):
+def self_motion_surface(design: Design = PAPER_DESIGN, box=None, step=DEFAULT_STEP[0],
+                        max_poses=None):
     """Grid poses of the surface z0 = w* cos(beta) (:func:`parallelogram_height`) inside
-    the box: arrays beta, gamma [rad], z0 [mm] of shape (n,) (1-degree grid in beta, gamma)."""
-    box = dict(PAPER_BOX if box is None else box)
+    the box: arrays beta, gamma [rad], z0 [mm] of shape (n,) (1-degree grid in beta, gamma;
+    at most ``max_poses`` grid points)."""
+    check_design(design)
+    box = check_box(PAPER_BOX if box is None else box)
+    check_grid_size([axis_size(*box[k], step, k) for k in ("beta", "gamma")],
+                    "self_motion_surface", 24, max_poses)
     w = parallelogram_height(design)
-    B, Gm = np.meshgrid(axis(*box["beta"], step, "beta"), axis(*box["gamma"], step, "gamma"),
+    B, Gm = np.meshgrid(axis(*box["beta"], step, "beta", max_poses),
+                        axis(*box["gamma"], step, "gamma", max_poses),
                         indexing="ij")
     Z = w * np.cos(B)
     keep = (Z >= box["z0"][0]) & (Z <= box["z0"][1])

@@ -31,12 +31,18 @@ from itertools import combinations
 import numpy as np
 
 from . import screws as sc
-from .errors import InvalidOptionError
+from .checks import check_choice
+from .checks import check_count
+from .checks import check_real
 from .geometry import PAPER_DESIGN
 from .geometry import Design
 from .geometry import base_points
+from .geometry import check_design
+from .geometry import check_pose
 from .geometry import platform_origin
 from .geometry import rotation_matrix
+from .grid import check_box
+from .grid import check_grid_size
 from .mobility import branch_joint_twists
 from .position.inverse import inverse_kinematics
 from .workspace.conditions import eq37_box
@@ -216,16 +222,26 @@ def local_transmission_index(beta, gamma, z0, design: Design = PAPER_DESIGN, mod
       of its two driving branches) — the redundancy used at its best.
 
     Returns a dict with ``lambda`` (..., 4), ``eta`` (..., 6, 2), ``conditioning``
-    (..., 6; None without ``conditioning``) and ``Gamma`` (...).
+    (..., 6; None without ``conditioning``) and ``Gamma`` (...). Where the 5-system of a
+    lock combination is rank-deficient (conditioning 0, e.g. the platform in the base
+    plane), its output twist is not unique and its two η are NaN, as is Γ of the
+    "paper" reading (the "best-combination" reading takes the defined combinations).
     """
-    lam, eta, cond = _indices(beta, gamma, z0, design, modes, conditioning)
-    if reading == "paper":
-        gamma_index = np.minimum(lam.min(-1), eta.min((-1, -2)))
-    elif reading == "best-combination":
-        gamma_index = np.minimum(lam.min(-1), eta.min(-1).max(-1))
-    else:
-        raise InvalidOptionError(f"reading must be one of {READINGS}, got {reading!r}")
+    _check_index_arguments(design, reading)
+    with np.errstate(divide="ignore", invalid="ignore"):  # rank-deficient 5-systems: NaN
+        lam, eta, cond = _indices(beta, gamma, z0, design, modes, conditioning)
+        if reading == "paper":
+            gamma_index = np.minimum(lam.min(-1), eta.min((-1, -2)))
+        else:
+            gamma_index = np.minimum(lam.min(-1), np.fmax.reduce(eta.min(-1), axis=-1))
     return {"lambda": lam, "eta": eta, "conditioning": cond, "Gamma": gamma_index}
+
+
+def _check_index_arguments(design, reading):
+    """Entry checks of :func:`local_transmission_index` (the pose and modes are checked by
+    the inverse kinematics it starts with)."""
+    check_design(design)
+    check_choice(reading, "reading", READINGS)
 
 
 ATLAS_RANGE = (float(np.radians(-50.0)), float(np.radians(50.0)))
@@ -233,23 +249,37 @@ ATLAS_RANGE = (float(np.radians(-50.0)), float(np.radians(50.0)))
 
 
 def lti_atlas(z0, design: Design = PAPER_DESIGN, beta_range=ATLAS_RANGE, gamma_range=ATLAS_RANGE,
-              n=201, reading="paper"):
-    """Γ over a β–γ grid at a height z0 (Fig. 10), batched over the whole grid.
+              n=201, reading="paper", max_poses=None):
+    """Γ over a β–γ grid at a height z0 (Fig. 10), batched block by block of rows.
 
-    Poses that a branch cannot reach are NaN. Returns (beta [rad] (n,), gamma [rad]
-    (n,), Gamma (n, n) indexed [i_beta, i_gamma]).
+    Poses that a branch cannot reach are NaN. The n × n grid may hold at most
+    ``max_poses`` poses (:func:`urr2rru.grid.check_grid_size`). Returns (beta [rad] (n,),
+    gamma [rad] (n,), Gamma (n, n) indexed [i_beta, i_gamma]).
     """
-    beta = np.linspace(*beta_range, n)
-    gamma = np.linspace(*gamma_range, n)
-    B, G = np.meshgrid(beta, gamma, indexing="ij")
-    Z = np.full_like(B, float(z0))
-    sol = inverse_kinematics(B, G, Z, design, on_unreachable="nan")
-    ok = np.all(np.isfinite(sol.theta), -1)
-    out = np.full(B.shape, np.nan)
-    if ok.any():
-        out[ok] = local_transmission_index(B[ok], G[ok], Z[ok], design, reading=reading,
-                                           conditioning=False)["Gamma"]
+    n = check_count(n, "n")
+    _check_index_arguments(design, reading)
+    ranges = check_box({"beta": beta_range, "gamma": gamma_range}, keys=("beta", "gamma"))
+    z0 = check_real(z0, "z0")
+    check_grid_size((n, n), "lti_atlas", 8, max_poses)
+    beta = np.linspace(*ranges["beta"], n)
+    gamma = np.linspace(*ranges["gamma"], n)
+    check_pose(beta[[0, -1]], gamma[[0, -1]], z0)
+    out = np.full((n, n), np.nan)
+    rows = max(1, ATLAS_BLOCK // n)
+    for s in range(0, n, rows):
+        B, G = np.meshgrid(beta[s:s + rows], gamma, indexing="ij")
+        Z = np.full_like(B, z0)
+        sol = inverse_kinematics(B, G, Z, design, on_unreachable="nan")
+        ok = np.all(np.isfinite(sol.theta), -1)
+        if ok.any():
+            block = out[s:s + rows]
+            block[ok] = local_transmission_index(B[ok], G[ok], Z[ok], design, reading=reading,
+                                                 conditioning=False)["Gamma"]
     return beta, gamma, out
+
+
+ATLAS_BLOCK = 4096
+"""Poses per block of :func:`lti_atlas` (the screw computation holds a few kB a pose)."""
 
 
 @cache

@@ -45,13 +45,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import InvalidOptionError
+from .checks import check_choice
 from .geometry import BRANCH_SIGN
 from .geometry import DEFAULT_MODES
 from .geometry import PAPER_DESIGN
 from .geometry import Design
 from .geometry import branch_chords
 from .geometry import branch_links
+from .geometry import check_design
 from .geometry import check_modes
 from .geometry import check_pose
 from .geometry import chord_derivatives
@@ -113,8 +114,8 @@ def velocity_matrices(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFA
     eqs 21–24). J and J_actuated are infinite where T_ii = 0 (inverse singularity).
     """
     modes = check_modes(modes)
-    if on_unreachable not in ("raise", "nan"):
-        raise InvalidOptionError(f"on_unreachable must be 'raise' or 'nan', got {on_unreachable!r}")
+    check_design(design)
+    check_choice(on_unreachable, "on_unreachable", ("raise", "nan"))
     beta, gamma, z0 = check_pose(beta, gamma, z0)
     signs = mode_signs(modes)
     chords = branch_chords(design, beta, gamma, z0)
@@ -166,6 +167,7 @@ def tool_tip_jacobian(beta, gamma, z0, design: Design = PAPER_DESIGN):
     D = (H sb cg + z0 tb, -H sg, H cb cg + z0); shape (..., 3, 3), rows X, Y, Z,
     columns mm/rad, mm/rad, mm/mm.
     """
+    check_design(design)
     beta, gamma, z0 = check_pose(beta, gamma, z0)
     H = design.H
     cb, sb, cg, sg = np.cos(beta), np.sin(beta), np.cos(gamma), np.sin(gamma)

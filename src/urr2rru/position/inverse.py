@@ -28,21 +28,23 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import InvalidOptionError
+from ..checks import check_choice
+from ..errors import InvalidPoseError
 from ..errors import UnreachablePoseError
 from ..geometry import DEFAULT_MODES
 from ..geometry import PAPER_DESIGN
-from ..geometry import STRETCH_TOLERANCE
 from ..geometry import Design
 from ..geometry import base_points
 from ..geometry import branch_angles_from_inputs
 from ..geometry import branch_chords
 from ..geometry import branch_links
 from ..geometry import branch_plane_axes
+from ..geometry import check_design
 from ..geometry import check_modes
 from ..geometry import check_pose
 from ..geometry import inputs_from_branch_angles
 from ..geometry import mode_signs
+from ..geometry import within_reach
 from ..geometry import wrap_angle
 
 __all__ = ["InverseSolution", "inverse_kinematics", "loop_closure_residual", "unreachable_error"]
@@ -83,12 +85,12 @@ def unreachable_error(design: Design, chords):
     (``chords`` (..., 4, 2) of :func:`urr2rru.geometry.branch_chords`), or None.
 
     A chord longer than 2l (1 + :data:`urr2rru.geometry.STRETCH_TOLERANCE`) cannot be
-    spanned by the two links; a chord of length 0 (A_i on B_i) leaves the branch angle
-    undefined. The message names the branch, the length against 2l and, for a batch,
-    how many poses and the first index.
+    spanned by the two links (:func:`urr2rru.geometry.within_reach`); a chord of length 0
+    (A_i on B_i) leaves the branch angle undefined. The message names the branch, the
+    length against 2l and, for a batch, how many poses and the first index.
     """
     r = np.hypot(chords[..., 0], chords[..., 1])
-    bad = ~(r <= 2 * design.l * (1 + STRETCH_TOLERANCE)) | (r == 0)
+    bad = ~within_reach(design, chords[..., 0], chords[..., 1])
     if not bad.any():
         return None
     for i in range(4):
@@ -96,9 +98,10 @@ def unreachable_error(design: Design, chords):
         if bad_i.any():
             first = tuple(int(k) for k in np.argwhere(bad_i)[0]) if bad_i.ndim else ()
             dist = float(r[..., i][bad_i].flat[0])
+            shown = f"{dist:.3f}" if dist < 1e9 else f"{dist:g}"  # no 300-digit numbers
             why = (f"A{i + 1} coincides with B{i + 1}, the branch angle is undefined"
                    if dist == 0 else
-                   f"|B{i + 1}A{i + 1}| = {dist:.3f} mm > 2l = {2 * design.l:g} mm, the two "
+                   f"|B{i + 1}A{i + 1}| = {shown} mm > 2l = {2 * design.l:g} mm, the two "
                    "links cannot span it")
             count = (f" ({int(bad_i.sum())} of {bad_i.size} poses, first at index {first})"
                      if bad_i.ndim else "")
@@ -132,8 +135,8 @@ def inverse_kinematics(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEF
     InverseSolution
     """
     modes = check_modes(modes)
-    if on_unreachable not in ("raise", "nan"):
-        raise InvalidOptionError(f"on_unreachable must be 'raise' or 'nan', got {on_unreachable!r}")
+    check_design(design)
+    check_choice(on_unreachable, "on_unreachable", ("raise", "nan"))
     beta, gamma, z0 = check_pose(beta, gamma, z0)
     chords = branch_chords(design, beta, gamma, z0)
     error = unreachable_error(design, chords)
@@ -166,6 +169,15 @@ def loop_closure_residual(theta, beta, gamma, z0, design: Design = PAPER_DESIGN)
     only the geometry (eqs 10, 16, 17), not the inverse-kinematics formulas.
     Shape (..., 4).
     """
+    check_design(design)
+    beta, gamma, z0 = check_pose(beta, gamma, z0)
+    try:
+        theta = np.asarray(theta, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidPoseError(f"input angles must be numbers, got {theta!r:.80}") from None
+    if theta.ndim == 0 or theta.shape[-1] != 4 or not np.all(np.isfinite(theta)):
+        raise InvalidPoseError("input angles must be finite, shape (..., 4) [theta13, "
+                               f"theta23, theta32, theta42], got {theta!r:.80}")
     chords = branch_chords(design, beta, gamma, z0)
     psi = branch_angles_from_inputs(theta)
     l = design.l

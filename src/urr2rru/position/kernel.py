@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..checks import check_choice
+from ..checks import check_threads
 from ..errors import InvalidOptionError
 from ..errors import UnreachablePoseError
 from ..geometry import BRANCH_SIGN
@@ -19,10 +21,12 @@ from ..geometry import DEFAULT_MODES
 from ..geometry import PAPER_DESIGN
 from ..geometry import STRETCH_TOLERANCE
 from ..geometry import Design
+from ..geometry import check_design
 from ..geometry import check_modes
 from ..geometry import check_pose
 from ..geometry import chord_components
 from ..geometry import mode_signs
+from ..geometry import stretch_slack
 from ..parallel import fan_out
 from .inverse import inverse_kinematics
 
@@ -68,7 +72,7 @@ def _numpy_block(b, g, z, out, design, signs):
     chords = chord_components(design, np.cos(b), np.sin(b), np.cos(g), np.sin(g), z)
     limit = -2.0 * STRETCH_TOLERANCE
     for i, (h, v) in enumerate(chords):
-        k2 = (4.0 * design.l * design.l) / (h * h + v * v) - 1.0
+        k2 = stretch_slack(design, h, v)
         low, high = k2.min(), k2.max()
         if not (high < np.inf) or not (low >= limit):  # r = 0, NaN or unreachable
             return False
@@ -100,9 +104,10 @@ def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_M
     Returns shape (..., 4).
     """
     modes = check_modes(modes)
+    check_design(design)
+    threads = check_threads(threads)
     signs = mode_signs(modes)
-    if backend not in BACKENDS:
-        raise InvalidOptionError(f"backend must be one of {BACKENDS}, got {backend!r}")
+    check_choice(backend, "backend", BACKENDS)
     if backend == "compiled" and _ikkernel is None:
         raise InvalidOptionError("the compiled IK kernel is not built (no C compiler at "
                                "install?); use backend='numpy' or 'auto'")

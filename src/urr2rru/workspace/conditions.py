@@ -49,6 +49,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..checks import check_choice
+from ..checks import check_real
 from ..errors import InvalidDesignError
 from ..errors import InvalidOptionError
 from ..geometry import PAPER_DESIGN
@@ -56,7 +58,9 @@ from ..geometry import Design
 from ..geometry import base_points
 from ..geometry import branch_chords
 from ..geometry import branch_links
+from ..geometry import check_design
 from ..geometry import check_pose
+from ..geometry import within_reach
 from ..position.inverse import inverse_kinematics
 from ..singularity import inverse_singularity_height
 
@@ -87,7 +91,7 @@ def eq37_box(design: Design = PAPER_DESIGN):
     -theta_Timax <= beta, gamma <= theta_Timax and
     2l cos(theta_Timax) <= z0 <= sqrt(4l^2 - (e2 - e1)^2).
     """
-    t, l = design.joint_limit, design.l
+    t, l = check_design(design).joint_limit, design.l
     return {"beta": (-t, t), "gamma": (-t, t),
             "z0": (2 * l * np.cos(t), float(np.sqrt(4 * l * l - (design.e2 - design.e1) ** 2)))}
 
@@ -99,6 +103,8 @@ WIDE_ANGLE = float(np.radians(85.0))
 def wide_box(design: Design = PAPER_DESIGN, angle=WIDE_ANGLE):
     """A box wider than eq 37, to show what eq 37 cuts off: |beta|, |gamma| <= angle,
     l/100 <= z0 <= 2l (the reach bound of every branch's vertical span)."""
+    check_design(design)
+    angle = check_real(angle, "angle", 0.0, np.pi / 2, low_open=True, high_open=True)
     return {"beta": (-angle, angle), "gamma": (-angle, angle),
             "z0": (design.l / 100, 2 * design.l)}
 
@@ -131,6 +137,8 @@ def branch_plane_angles(beta, gamma, z0, design: Design = PAPER_DESIGN):
     (psi_distal is the paper's input angle up to its per-branch convention, see
     :mod:`urr2rru.position`). NaN angles where r > 2l (unreachable).
     """
+    check_design(design)
+    beta, gamma, z0 = check_pose(beta, gamma, z0)
     chords = branch_chords(design, beta, gamma, z0)
     h, v = chords[..., 0], chords[..., 1]
     with np.errstate(invalid="ignore"):
@@ -168,9 +176,8 @@ def singular_loci_residuals(theta, beta, gamma, z0, design: Design = PAPER_DESIG
 
 
 def check_margin(margin):
-    """Validate a singularity margin [rad]: in [0, pi/2)."""
-    if not (np.isfinite(margin) and 0 <= margin < np.pi / 2):
-        raise InvalidDesignError(f"singularity margin must be in [0, pi/2) rad, got {margin}")
+    """Validate a singularity margin [rad]: in [0, pi/2); returns it as a float."""
+    return check_real(margin, "singularity margin [rad]", 0.0, np.pi / 2, high_open=True)
 
 
 def reach_and_regular(beta, gamma, z0, design: Design = PAPER_DESIGN,
@@ -178,13 +185,17 @@ def reach_and_regular(beta, gamma, z0, design: Design = PAPER_DESIGN,
     """Conditions (1) and (3): every branch reaches and is away from its inverse singularity.
 
     True where 2l sin(margin/2) <= |B_iA_i| <= 2l cos(margin/2) for all four branches
-    (bend angle in [margin, pi - margin]); with margin = 0: 0 < r <= 2l. Shape (...).
+    (bend angle in [margin, pi - margin]); with margin = 0: 0 < r <= 2l within the stretch
+    tolerance (:func:`urr2rru.geometry.within_reach`). Shape (...).
     """
-    check_margin(margin)
-    r = np.hypot(*np.moveaxis(branch_chords(design, beta, gamma, z0), -1, 0))
-    two_l = 2 * design.l
+    margin = check_margin(margin)
+    check_design(design)
+    beta, gamma, z0 = check_pose(beta, gamma, z0)
+    h, v = np.moveaxis(branch_chords(design, beta, gamma, z0), -1, 0)
     if margin == 0:
-        return np.all((r <= two_l) & (r > 0), -1)
+        return np.all(within_reach(design, h, v), -1)
+    r = np.hypot(h, v)
+    two_l = 2 * design.l
     return np.all((r <= two_l * np.cos(margin / 2)) & (r >= two_l * np.sin(margin / 2)), -1)
 
 
@@ -226,8 +237,7 @@ def joint_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, reading="ends")
     then platform 1–4; ujoint: two angles of U joints B1, B2, A3, A4). NaN where a
     branch cannot reach. Elbow-out mode.
     """
-    if reading not in READINGS:
-        raise InvalidOptionError(f"reading must be one of {READINGS}, got {reading!r}")
+    check_choice(reading, "reading", READINGS)
     beta, gamma, z0 = check_pose(beta, gamma, z0)
     _, psi_d, psi_p = branch_plane_angles(beta, gamma, z0, design)
     return _joint_angles_from_plane(beta, gamma, psi_d, psi_p, reading)
@@ -313,6 +323,7 @@ def tool_tip_jacobian_determinant(beta, gamma, z0, design: Design = PAPER_DESIGN
     det = -H cg sec(beta) (H cg + z0 sec(beta)). Zero for H = 0: without a tool the
     reachable points P = (z0 tb, 0, z0) fill a plane region (y0 = 0), volume 0.
     """
+    check_design(design)
     beta, gamma, z0 = check_pose(beta, gamma, z0)
     H = design.H
     sec = 1 / np.cos(beta)

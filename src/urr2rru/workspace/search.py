@@ -11,13 +11,18 @@ from dataclasses import field
 
 import numpy as np
 
+from ..checks import check_choice
+from ..checks import check_count
 from ..errors import InvalidOptionError
 from ..geometry import PAPER_DESIGN
 from ..geometry import Design
 from ..geometry import branch_links
+from ..geometry import check_design
 from ..geometry import check_pose
 from ..geometry import chord_components
 from ..geometry import tool_tip
+from ..geometry import within_reach
+from ..grid import check_grid_size
 from .conditions import READING_LABELS
 from .conditions import READINGS
 from .conditions import SINGULARITY_MARGIN
@@ -117,13 +122,15 @@ class WorkspaceResult:
         return faces
 
     def summary(self, variant="ends", limit=None):
-        """JSON-ready summary: points, ranges (degrees, mm), tool-tip extents, volumes."""
+        """JSON-ready summary: points, ranges (degrees, mm), tool-tip extents, volumes; for
+        an empty variant the ranges are None and ``reason`` says why."""
         b, g, z = self.poses(variant, limit)
         out = {"points": int(b.size), "reading": READING_LABELS.get(variant, variant)}
         if b.size == 0:
+            why = "empty: no grid pose satisfies the conditions of this variant"
             out.update(beta_deg=None, gamma_deg=None, z0_mm=None,
-                       tool_tip_mm={"x": None, "y": None, "z": None},
-                       pose_volume_deg2_mm=0.0, tool_tip_volume_mm3=0.0)
+                       tool_tip_mm={"x": None, "y": None, "z": None, "reason": why},
+                       pose_volume_deg2_mm=0.0, tool_tip_volume_mm3=0.0, reason=why)
             return out
         tip = tool_tip(self.design, b, g, z)
 
@@ -153,7 +160,7 @@ def _search_block(cb, sb, cg, sg, z, design, lo, hi, readings):
     sp, sd, cd, cmax = [], [], [], None
     for h, v in chord_components(design, cb, sb, cg, sg, z):
         r = np.sqrt(h * h + v * v)
-        good = (r <= hi) & (r >= lo) & (r > 0)
+        good = within_reach(design, h, v) if hi is None else (r <= hi) & (r >= lo) & (r > 0)
         ok = good if ok is None else ok & good
         p_h, p_v, d_h, d_v = branch_links(design, h, v, 1.0)  # elbow out
         sp.append(p_v * inv_l)       # sin psi_p
@@ -186,33 +193,57 @@ def _search_block(cb, sb, cg, sg, z, design, lo, hi, readings):
     return np.broadcast_to(ok, np.broadcast_shapes(ok.shape, cb.shape)), out
 
 
+def _check_search_arguments(axes, design, margin, readings, chunk, max_poses):
+    """Entry checks of :func:`search`: the axes as 1-D float arrays of poses, the readings
+    as a tuple, the margin, the chunk; refuses a grid of more than ``max_poses`` poses
+    before its result arrays are allocated."""
+    margin = check_margin(margin)
+    check_design(design)
+    chunk = check_count(chunk, "chunk")
+    if isinstance(readings, str) or not isinstance(readings, (tuple, list)):
+        raise InvalidOptionError(f"readings must be a tuple of {READINGS}, got {readings!r:.80}")
+    for r in readings:
+        check_choice(r, "reading", READINGS)
+    out = []
+    for name, a in zip(("beta", "gamma", "z0"), axes):
+        try:
+            a = np.asarray(a, float).ravel()
+        except (TypeError, ValueError):
+            raise InvalidOptionError(f"grid: the {name} axis must be numbers, got "
+                                     f"{a!r:.80}") from None
+        if a.size == 0:
+            raise InvalidOptionError("grid: every axis needs at least one value")
+        out.append(a)
+    b_ax, g_ax, z_ax = out
+    check_pose(b_ax, 0.0, 1.0)
+    check_pose(0.0, g_ax, 1.0)
+    check_pose(0.0, 0.0, z_ax)
+    check_grid_size((b_ax.size, g_ax.size, z_ax.size), "workspace search",
+                    1 + 4 * len(readings), max_poses)
+    return out, tuple(readings), margin, chunk
+
+
 def search(beta_axis, gamma_axis, z0_axis, design: Design = PAPER_DESIGN,
-           margin=SINGULARITY_MARGIN, readings=READINGS, chunk=1 << 16):
+           margin=SINGULARITY_MARGIN, readings=READINGS, chunk=1 << 16, max_poses=None):
     """Search the grid beta_axis x gamma_axis x z0_axis (Fig. 8), vectorized.
 
     Evaluates the reach and singularity conditions and the largest joint angle of
     every reading on whole slabs of about ``chunk`` poses at a time (one numpy
     pass per slab, no loop per pose; peak memory grows with ``chunk``, not with the
-    grid). Returns a :class:`WorkspaceResult`.
+    grid). The grid may hold at most ``max_poses`` poses (default
+    :data:`urr2rru.grid.DEFAULT_MAX_POSES`; :class:`GridTooLargeError` beyond, before
+    anything is allocated). Returns a :class:`WorkspaceResult`.
     """
-    check_margin(margin)
-    for r in readings:
-        if r not in READINGS:
-            raise InvalidOptionError(f"reading must be one of {READINGS}, got {r!r}")
-    axes = [np.asarray(a, float).ravel() for a in (beta_axis, gamma_axis, z0_axis)]
-    if any(a.size == 0 for a in axes):
-        raise InvalidOptionError("grid: every axis needs at least one value")
+    axes, readings, margin, chunk = _check_search_arguments(
+        (beta_axis, gamma_axis, z0_axis), design, margin, readings, chunk, max_poses)
     b_ax, g_ax, z_ax = axes
-    check_pose(b_ax, 0.0, 1.0)
-    check_pose(0.0, g_ax, 1.0)
-    check_pose(0.0, 0.0, z_ax)
     nb, ng, nz = b_ax.size, g_ax.size, z_ax.size
     regular = np.zeros((nb, ng, nz), bool)
     largest = {r: np.full((nb, ng, nz), np.nan, np.float32) for r in readings}
     per = max(1, int(chunk) // (ng * nz))
     two_l = 2 * design.l
     lo = 0.0 if margin == 0 else two_l * np.sin(margin / 2)
-    hi = two_l if margin == 0 else two_l * np.cos(margin / 2)
+    hi = None if margin == 0 else two_l * np.cos(margin / 2)  # None: within_reach
     cg, sg = np.cos(g_ax)[:, None], np.sin(g_ax)[:, None]
     z = z_ax[None, :]
     for s in range(0, nb, per):
