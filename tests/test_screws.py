@@ -194,10 +194,18 @@ def test_stacked_matches_one_by_one(rng):
             assert sc.system_rank(np.concatenate([W[i, j], Wij]), L) == 2
 
 
-def test_non_uniform_rank_batch_raises():
+def test_non_uniform_rank_batch_pads_with_zero_screws():
+    """A batch whose systems differ in rank (a degenerate pose among regular ones): the
+    basis has 6 - (smallest rank) rows, the extra rows of a larger-rank system are zero,
+    and each system's nonzero rows are its reciprocal (checked by reciprocity and rank)."""
     a = np.stack([np.eye(6)[:3], np.concatenate([np.eye(6)[:2], np.eye(6)[:1]])])
-    with pytest.raises(ValueError, match="rank differs"):
-        sc.reciprocal_system(a, L)
+    r = sc.reciprocal_system(a, L)
+    assert r.shape == (2, 4, 6)
+    for k, rank in enumerate((3, 2)):
+        rows = r[k][np.linalg.norm(r[k], axis=-1) > 0]
+        assert len(rows) == 6 - rank
+        assert np.allclose(sc.reciprocal_product(a[k][:, None, :], rows[None, :, :]), 0)
+        assert sc.system_rank(rows, L) == 6 - rank
 
 
 def test_span_intersection_against_linear_algebra(rng):

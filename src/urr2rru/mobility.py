@@ -136,10 +136,18 @@ def to_branch_frames(screws_fixed, beta, design: Design = PAPER_DESIGN):
 
 def branch_constraint_wrenches(twists, design: Design = PAPER_DESIGN, tol=sc.DEFAULT_TOLERANCE):
     """Constraint wrenches of each branch: the reciprocal system of its joint twists
-    (eqs 2–5), (..., 4, 6 - rank, 6) in the frame of ``twists``. Length scale: l."""
+    (eqs 2–5), (..., 4, k, 6) in the frame of ``twists``. Length scale: l.
+
+    k = 6 - rank at a regular pose (2 constraints a branch). Where a branch loses a joint
+    freedom (fully stretched: three parallel coplanar revolute axes) it has one more
+    constraint; the branches' systems are then padded with zero wrenches to one k
+    (zero screws add nothing to a span, :func:`mobility_counts` counts ranks)."""
     twists = np.asarray(twists, float)
-    return np.stack([sc.reciprocal_system(twists[..., i, :, :], design.l, tol)
-                     for i in range(twists.shape[-3])], -3)
+    systems = [sc.reciprocal_system(twists[..., i, :, :], design.l, tol)
+               for i in range(twists.shape[-3])]
+    k = max(w.shape[-2] for w in systems)
+    return np.stack([np.concatenate([w, np.zeros(w.shape[:-2] + (k - w.shape[-2], 6))], -2)
+                     for w in systems], -3)
 
 
 def platform_twist_system(wrenches, design: Design = PAPER_DESIGN, tol=sc.DEFAULT_TOLERANCE):

@@ -28,6 +28,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .errors import InvalidScrewError
+
 __all__ = ["DEFAULT_TOLERANCE", "skew", "line_twist", "line_wrench", "couple", "translation",
            "pitch", "screw_axis", "reciprocal_product", "adjoint", "transform_twist",
            "transform_wrench", "rigid_inverse", "system_rank", "reciprocal_system",
@@ -55,8 +57,14 @@ def skew(vector):
 def _unit(direction):
     d = np.asarray(direction, float)
     norm = np.linalg.norm(d, axis=-1, keepdims=True)
-    if np.any(norm == 0) or not np.all(np.isfinite(norm)):
-        raise ValueError("a screw axis direction must be a finite non-zero 3-vector")
+    if not (np.all(norm > 1e-150) and np.all(np.isfinite(norm))):
+        # the squares underflow or overflow (a direction of 1e-300 mm): scale first
+        scale = np.max(np.abs(d), axis=-1, keepdims=True)
+        if np.any(scale == 0) or not np.all(np.isfinite(scale)):
+            raise InvalidScrewError("a screw axis direction must be a finite non-zero "
+                                    "3-vector")
+        d = d / scale
+        norm = np.linalg.norm(d, axis=-1, keepdims=True)
     return d / norm
 
 
@@ -159,13 +167,18 @@ def rigid_inverse(rotation, position):
 
 
 def _dimensionless(screws, length_scale):
-    if not np.isfinite(length_scale) or length_scale <= 0:
-        raise ValueError(f"length_scale must be a positive length in mm, got {length_scale!r}")
-    s = np.asarray(screws, float)
-    if s.shape[-1] != 6 or s.ndim < 2:
-        raise ValueError(f"a screw system has shape (..., k, 6), got {s.shape}")
+    if not (isinstance(length_scale, (int, float, np.number)) and np.isfinite(length_scale)
+            and length_scale > 0):
+        raise InvalidScrewError(f"length_scale must be a positive length in mm, got "
+                                f"{length_scale!r:.80}")
+    try:
+        s = np.asarray(screws, float)
+    except (TypeError, ValueError):
+        raise InvalidScrewError(f"a screw system must be numbers, got {screws!r:.80}") from None
+    if s.ndim < 2 or s.shape[-1] != 6:
+        raise InvalidScrewError(f"a screw system has shape (..., k, 6), got {s.shape}")
     if not np.all(np.isfinite(s)):
-        raise ValueError("a screw system has non-finite entries")
+        raise InvalidScrewError("a screw system has non-finite entries")
     return np.concatenate([s[..., :3], s[..., 3:] / length_scale], -1)
 
 
@@ -192,14 +205,6 @@ def system_rank(screws, length_scale, tol=DEFAULT_TOLERANCE):
     return _rank_from(sigma, tol)
 
 
-def _uniform(rank, what):
-    r = np.unique(rank)
-    if r.size != 1:
-        raise ValueError(f"{what}: the rank differs across the batch ({r.tolist()}); "
-                         "call it on each pose separately")
-    return int(r[0])
-
-
 def reciprocal_system(screws, length_scale, tol=DEFAULT_TOLERANCE):
     """Basis of all screws reciprocal to every screw of a system (..., k, 6).
 
@@ -208,14 +213,16 @@ def reciprocal_system(screws, length_scale, tol=DEFAULT_TOLERANCE):
     condition reads (v/L)·f + ω·(m/L) = 0: the basis is the null space of the
     matrix of rows (v/L; ω), from one stacked SVD, scaled back to mm; its
     screws are orthonormal in the dimensionless metric. The dimension is
-    6 - rank, which must be the same for every system of the batch.
-    Shape (..., 6 - rank, 6).
+    6 - rank. Shape (..., 6 - r, 6), r the smallest rank in the batch: where a system's
+    own rank is larger (a degenerate pose of the batch), the first rows of its basis are
+    zero (zero screws add nothing to a span).
     """
     s = _dimensionless(screws, length_scale)
     swapped = np.concatenate([s[..., 3:], s[..., :3]], -1)
     sigma, vh = _singular(swapped)
-    rank = _uniform(_rank_from(sigma, tol), "reciprocal_system")
-    basis = vh[..., rank:, :]
+    ranks = _rank_from(sigma, tol)
+    low = int(np.min(ranks, initial=6))
+    basis = vh[..., low:, :] * (np.arange(low, 6) >= ranks[..., None])[..., None]
     return np.concatenate([basis[..., :3], basis[..., 3:] * length_scale], -1)
 
 
@@ -231,12 +238,22 @@ def span_intersection(systems, length_scale, tol=DEFAULT_TOLERANCE):
 
 def span_contains(system, screw, length_scale, tol=DEFAULT_TOLERANCE):
     """True where ``screw`` (..., 6) lies in the span of ``system`` (..., k, 6): adding
-    it does not raise the rank. Boolean array of shape (...)."""
-    s = np.asarray(system, float)
-    x = np.asarray(screw, float)[..., None, :]
-    s, x = np.broadcast_arrays(s, np.broadcast_to(x, s.shape[:-2] + (1, 6)))
-    both = np.concatenate([s, x], -2)
-    return system_rank(both, length_scale, tol) == system_rank(s, length_scale, tol)
+    it does not raise the rank. Every screw is first scaled to a unit row in the
+    dimensionless metric (rank is invariant under row scaling), so that a unit couple or
+    translation (size 1/L there) weighs as much as a unit line. Boolean array (...)."""
+    s = _dimensionless(system, length_scale)
+    x = _dimensionless(np.asarray(screw, float)[..., None, :], length_scale)
+    batch = np.broadcast_shapes(s.shape[:-2], x.shape[:-2])
+    s = np.broadcast_to(s, batch + s.shape[-2:])
+    both = _unit_rows(np.concatenate([s, np.broadcast_to(x, batch + (1, 6))], -2))
+    return _rank_from(_singular(both)[0], tol) == _rank_from(_singular(both[..., :-1, :])[0],
+                                                               tol)
+
+
+def _unit_rows(rows):
+    """Rows (..., k, 6) scaled to unit norm (zero rows kept)."""
+    norm = np.linalg.norm(rows, axis=-1, keepdims=True)
+    return rows / np.where(norm > 0, norm, 1.0)
 
 
 def rotation_exponential(axis_angle):
@@ -285,7 +302,9 @@ def reduced_row_echelon(system, length_scale, tol=1e-9):
     screws in a form comparable with the paper's. Shape (rank, 6)."""
     A = _dimensionless(np.atleast_2d(system), length_scale).copy()
     if A.ndim != 2:
-        raise ValueError("reduced_row_echelon takes one system (k, 6)")
+        raise InvalidScrewError("reduced_row_echelon takes one system (k, 6)")
+    if A.shape[0] == 0:  # the empty system (e.g. no platform motion at a stretched pose)
+        return np.zeros((0, 6))
     scale = max(np.abs(A).max(), 1e-300)
     row = 0
     for col in range(6):
