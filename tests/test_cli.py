@@ -72,9 +72,10 @@ def test_errata_json():
 
 @pytest.mark.parametrize(("args", "code", "needle"), [
     (("ik", "0", "0", "900"), 2, "branch 1 cannot reach"),
-    (("ik", "0", "0", "-5"), 2, "z0 must be > 0"),
+    (("ik", "0", "0", "-5"), 2, "z0 = -5 mm must be > 0 mm"),
     (("ik", "nan", "0", "500"), 2, "not a finite number"),
-    (("ik", "95", "0", "500"), 2, "< pi/2"),
+    (("ik", "95", "0", "500"), 2, "beta = 95 deg is outside (-90, 90) deg"),
+    (("ik", "5", "-1e3", "550"), 2, "gamma = -1000 deg is outside (-90, 90) deg"),
     (("ik", "0", "0", "500", "--l", "-1"), 2, "l must be positive"),
     (("ik", "0", "0", "500", "--modes", "up"), 2, "--modes"),
     (("fk", "1", "2", "3"), 2, "required"),

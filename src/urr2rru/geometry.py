@@ -266,11 +266,17 @@ def rotation_matrix(beta, gamma):
     beta, gamma = np.broadcast_arrays(np.asarray(beta, float), np.asarray(gamma, float))
     cb, sb, cg, sg = np.cos(beta), np.sin(beta), np.cos(gamma), np.sin(gamma)
     zero = np.zeros_like(cb)
+    wx, wy, wz = _w_axis(cb, sb, cg, sg)
     return np.stack([
-        np.stack([cb, sb * sg, sb * cg], -1),
-        np.stack([zero, cg, -sg], -1),
-        np.stack([-sb, cb * sg, cb * cg], -1),
+        np.stack([cb, sb * sg, wx], -1),
+        np.stack([zero, cg, wy], -1),
+        np.stack([-sb, cb * sg, wz], -1),
     ], -2)
+
+
+def _w_axis(cb, sb, cg, sg):
+    """The platform's w axis in the fixed frame, the third column of eq 8's R."""
+    return sb * cg, -sg, cb * cg
 
 
 def platform_origin(beta, z0):
@@ -300,8 +306,10 @@ def platform_points(design: Design, beta, gamma, z0):
 
 def tool_tip(design: Design, beta, gamma, z0):
     """Tool tip D = P + R [0, 0, H]^T in the fixed frame (eqs 27–28), shape (..., 3)."""
-    R = rotation_matrix(beta, gamma)
-    return platform_origin(beta, z0) + design.H * R[..., :, 2]
+    beta, gamma = np.broadcast_arrays(np.asarray(beta, float), np.asarray(gamma, float))
+    w = np.stack(np.broadcast_arrays(*_w_axis(np.cos(beta), np.sin(beta), np.cos(gamma),
+                                              np.sin(gamma))), -1)
+    return platform_origin(beta, z0) + design.H * w
 
 
 def branch_plane_axes(beta):

@@ -12,6 +12,7 @@ block, so that their memory is the result grids plus one block.
 
 from __future__ import annotations
 
+import math
 import numbers
 
 import numpy as np
@@ -25,11 +26,11 @@ from .geometry import check_pose
 __all__ = ["DEFAULT_MAX_POSES", "axis", "axis_size", "box_axes", "check_box", "check_grid_size",
            "check_max_poses", "pose_axes"]
 
-DEFAULT_MAX_POSES = 10_000_000
+DEFAULT_MAX_POSES = 20_000_000
 """Largest grid a search builds unless told otherwise (``max_poses=``, ``--max-poses``):
-1e7 poses, five times the paper's singularity grid (2 050 401 poses, 1 deg x 1 deg x
-2 mm), about 0.7 GB for the singularity search's result grids (73 bytes a pose) and a
-few seconds to a minute of computing on two cores."""
+2e7 poses. The book's finest grid, the workspace at 0.5 deg x 1 mm, has 1.1e7 (the
+paper's singularity grid, 1 deg x 1 deg x 2 mm, 2 050 401); at the limit the singularity
+search's result grids take 1.5 GB (73 bytes a pose) and about a minute on two cores."""
 
 
 def check_max_poses(max_poses):
@@ -51,7 +52,7 @@ def check_grid_size(shape, what, bytes_per_pose, max_poses=None):
     The message names ``what``, the shape, the poses and the memory of the result grids
     (``bytes_per_pose``), the limit and how to raise it."""
     limit = check_max_poses(max_poses)
-    poses = float(np.prod([float(n) for n in shape]))
+    poses = math.prod(float(n) for n in shape)  # inf, not an overflow warning, if huge
     if not poses <= limit:
         dims = " x ".join(f"{float(n):.6g}" for n in shape)
         raise GridTooLargeError(

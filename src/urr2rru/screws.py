@@ -31,7 +31,8 @@ import numpy as np
 from .errors import InvalidScrewError
 
 __all__ = ["DEFAULT_TOLERANCE", "skew", "line_twist", "line_wrench", "couple", "translation",
-           "pitch", "screw_axis", "reciprocal_product", "adjoint", "transform_twist",
+           "pitch", "screw_axis", "reciprocal_product", "adjoint", "system_conditioning",
+           "transform_twist",
            "transform_wrench", "rigid_inverse", "system_rank", "reciprocal_system",
            "span_intersection", "span_contains", "twist_exponential", "rotation_exponential",
            "spatial_twist", "reduced_row_echelon", "normalize"]
@@ -203,6 +204,18 @@ def system_rank(screws, length_scale, tol=DEFAULT_TOLERANCE):
     (relative tolerance ``tol``). Integer array of shape (...)."""
     sigma, _ = _singular(_dimensionless(screws, length_scale))
     return _rank_from(sigma, tol)
+
+
+def system_conditioning(screws, length_scale, tol=DEFAULT_TOLERANCE):
+    """sigma_r / sigma_1 of a system (..., k, 6): its smallest kept singular value relative
+    to the largest, r = :func:`system_rank` (dimensionless (ω; v/L) matrix). Near ``tol``
+    the rank decision is fragile (a pose next to a degenerate one); 1 for a system of
+    rank 0 (nothing to decide). Shape (...)."""
+    sigma, _ = _singular(_dimensionless(screws, length_scale))
+    rank = _rank_from(sigma, tol)
+    top = sigma[..., 0]
+    kept = np.take_along_axis(sigma, np.maximum(rank - 1, 0)[..., None], -1)[..., 0]
+    return np.where(rank > 0, kept / np.where(top > 0, top, 1.0), 1.0)
 
 
 def reciprocal_system(screws, length_scale, tol=DEFAULT_TOLERANCE):

@@ -3,8 +3,11 @@ subcommands (``ik``/``fk`` §3, ``mobility`` §2, ``jacobian`` §4, ``singularit
 ``workspace`` §6, ``lti`` §7, ``errata``/``claims``).
 
 Degrees and millimetres on the command line and in the output; radians and millimetres
-inside. Every command has ``--json``. Errors print one line to stderr and exit with
-status 2 (bad input) or 1 (no solution), never a traceback.
+inside. Every command has ``--json`` (strict JSON: a value that does not exist is null
+with a reason beside it). Errors print one line to stderr and exit with status 2 (bad
+input) or 1 (no solution, or the output could not be written), never a traceback, also
+for ``--help`` or a closed or full stdout. Negative numbers are values
+(``urr2rru ik 5 -1e3 550``).
 """
 
 from __future__ import annotations
@@ -22,7 +25,10 @@ from . import singularity
 from . import transmission
 from . import velocity
 from . import workspace
+from .arguments import Failed
+from .arguments import HelpRequested
 from .arguments import Parser
+from .arguments import ParserExit
 from .arguments import UsageError
 from .arguments import jsonable
 
@@ -42,26 +48,80 @@ def parser():
     return p
 
 
-def main(argv=None):
-    """Entry point of the ``urr2rru`` command; returns the exit status."""
+def _render(result):
+    """The text a handler's result prints: a string as it is, anything else as strict JSON
+    (RFC 8259: no NaN or Infinity; a missing value is null with its reason beside it)."""
+    if isinstance(result, str):
+        return result
+    return json.dumps(jsonable(result), indent=2, ensure_ascii=False, allow_nan=False)
+
+
+def _error(message, status):
+    """One line on stderr; returns ``status``."""
+    try:
+        print(message, file=sys.stderr)
+    except (OSError, ValueError):  # stderr closed too: the status is all that is left
+        pass
+    return status
+
+
+def _silence_stdout():
+    """After a broken pipe: point stdout at /dev/null, so that the interpreter's final
+    flush does not report the pipe again."""
+    fd = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(fd, sys.stdout.fileno())
+    except (OSError, ValueError):  # no descriptor behind sys.stdout
+        pass
+    finally:
+        os.close(fd)
+
+
+def _emit(text):
+    """Print ``text`` on stdout; False (after one line on stderr) if it could not be
+    written. A closed pipe, as into ``head``, is not an error of ours: True."""
+    try:
+        print(text)
+        sys.stdout.flush()
+    except BrokenPipeError:
+        _silence_stdout()
+    except (OSError, ValueError) as exc:  # a full disk, a closed descriptor
+        _error(f"urr2rru: cannot write the output: {exc}", 1)
+        return False
+    return True
+
+
+def _run(argv):
+    """(text for stdout or None, status, error line or None) of one command line."""
     try:
         args = parser().parse_args(argv)
         result = args.handler(args)
+        if isinstance(result, Failed):
+            text = None if result.output is None else _render(result.output)
+            return text, 1, f"urr2rru: no solution: {result.error}"
+        return _render(result), 0, None
+    except HelpRequested as exc:
+        return exc.text.rstrip("\n"), 0, None
+    except ParserExit as exc:
+        return None, exc.status, (exc.message or "").strip() or None
     except UsageError as exc:
-        print(str(exc), file=sys.stderr)
-        return 2
+        return None, 2, str(exc)
     except NoSolutionError as exc:
-        print(f"urr2rru: no solution: {exc}", file=sys.stderr)
-        return 1
+        return None, 1, f"urr2rru: no solution: {exc}"
     except Urr2rruError as exc:
-        print(f"urr2rru: {exc}", file=sys.stderr)
-        return 2
-    try:
-        if isinstance(result, str):
-            print(result)
-        else:
-            print(json.dumps(jsonable(result), indent=2, ensure_ascii=False, allow_nan=False))
-        sys.stdout.flush()
-    except BrokenPipeError:  # e.g. piped into `head`: not an error of ours
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-    return 0
+        return None, 2, f"urr2rru: {exc}"
+    except MemoryError:
+        return None, 1, ("urr2rru: out of memory: the computation needs more memory than is "
+                         "available; use a coarser grid or a smaller --max-poses")
+
+
+def main(argv=None):
+    """Entry point of the ``urr2rru`` command; returns the exit status: 0 done, 1 no
+    solution (or the output could not be written), 2 bad input. Nothing escapes: an error
+    is one line on stderr, ``--help`` returns 0."""
+    text, status, error = _run(argv)
+    if text is not None and not _emit(text):
+        return 1  # the output is lost: its one line said so
+    if error is not None:
+        return _error(error, status)
+    return status

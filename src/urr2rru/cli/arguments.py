@@ -5,29 +5,82 @@ from __future__ import annotations
 
 import argparse
 import math
+import re
+from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import InvalidDesignError
 from ..errors import InvalidOptionError
+from ..errors import InvalidPoseError
 from ..geometry import BRANCH_INPUT_NAMES
 from ..geometry import MODES
 from ..geometry import PAPER_DESIGN
 from ..geometry import Design
+from ..grid import DEFAULT_MAX_POSES
 
-__all__ = ["Parser", "UsageError", "add_design", "add_json", "add_modes", "add_pose",
-           "design_from", "input_angle", "jsonable", "modes_from", "number", "pose_command",
-           "pose_header", "pose_inputs", "pose_radians", "positive"]
+__all__ = ["Failed", "HelpRequested", "Parser", "ParserExit", "UsageError", "add_design",
+           "add_json", "add_max_poses", "add_modes", "add_pose", "angle_range", "design_from",
+           "input_angle", "jsonable", "modes_from", "number", "pose_command", "pose_header",
+           "pose_inputs", "pose_radians", "positive"]
 
 
 class UsageError(Exception):
     """A command line argparse cannot read (exit status 2)."""
 
 
+class HelpRequested(Exception):  # noqa: N818 - not an error: the help text to print
+    """``--help``: the text to print on stdout (exit status 0)."""
+
+    def __init__(self, text):
+        super().__init__("help requested")
+        self.text = text
+
+
+class ParserExit(Exception):  # noqa: N818 - argparse's own exit, returned as a status
+    """argparse asked to exit with ``status`` (and a message for stderr)."""
+
+    def __init__(self, status, message=None):
+        super().__init__(message)
+        self.status = status
+        self.message = message
+
+
+@dataclass(frozen=True)
+class Failed:
+    """What a handler returns when it has an output to print and no solution: ``output``
+    (printed as usual, e.g. fk's empty solution list with --json) and the error of the
+    status-1 line."""
+
+    output: object
+    error: Exception
+
+
+NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*([eE][-+]?\d+)?|\.\d+([eE][-+]?\d+)?|inf(inity)?|nan)$",
+                             re.IGNORECASE)
+"""What a negative number looks like on the command line ('-5', '-1e3', '-.5', '-5.',
+'-2.5e+1', '-inf', '-nan'): argparse's own pattern ('-5', '-.5' only) took '-1e3' for an
+option. No option of urr2rru looks like a number."""
+
+
 class Parser(argparse.ArgumentParser):
-    """An ArgumentParser whose errors are one line (no usage dump)."""
+    """An ArgumentParser whose errors are one line (no usage dump), that reads negative
+    numbers in every notation as values, and that returns instead of exiting."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = NEGATIVE_NUMBER
 
     def error(self, message):
         raise UsageError(f"{self.prog}: {message}")
+
+    def exit(self, status=0, message=None):
+        raise ParserExit(status, message)
+
+    def print_help(self, file=None):
+        if file is not None:
+            return super().print_help(file)
+        raise HelpRequested(self.format_help())
 
 
 def number(text):
@@ -56,8 +109,30 @@ def add_pose(parser):
 
 
 def pose_radians(args):
-    """(beta [rad], gamma [rad], z0 [mm]) of the parsed pose."""
+    """(beta [rad], gamma [rad], z0 [mm]) of the parsed pose, validated in the units it was
+    typed in (degrees): |beta|, |gamma| < 90 deg, z0 > 0 mm."""
+    for name in ("beta", "gamma"):
+        value = getattr(args, name)
+        if not abs(value) < 90:
+            raise InvalidPoseError(f"pose: {name} = {value:g} deg is outside (-90, 90) deg")
+    if not args.z0 > 0:
+        raise InvalidPoseError(f"pose: z0 = {args.z0:g} mm must be > 0 mm (Z points down "
+                               "from the base)")
     return np.radians(args.beta), np.radians(args.gamma), args.z0
+
+
+def angle_range(args, name):
+    """A (LOW, HIGH) option [deg] (dest ``name``) validated in degrees: within (-90, 90),
+    LOW <= HIGH; returned in radians."""
+    low, high = getattr(args, name)
+    option = f"--{name.replace('_', '-')}"
+    if not (abs(low) < 90 and abs(high) < 90):
+        raise InvalidPoseError(f"{args.command}: {option} {low:g} {high:g} must lie within "
+                               "(-90, 90) deg")
+    if low > high:
+        raise InvalidOptionError(f"{args.command}: {option} LOW HIGH needs LOW <= HIGH, got "
+                                 f"{low:g} {high:g}")
+    return float(np.radians(low)), float(np.radians(high))
 
 
 def add_design(parser, joint_limit=False):
@@ -74,10 +149,28 @@ def add_design(parser, joint_limit=False):
 
 
 def design_from(args):
-    """The Design of the parsed design options."""
+    """The Design of the parsed design options (--limit-deg validated in degrees first)."""
     limit = getattr(args, "limit_deg", None)
+    if limit is not None and not 0 < limit < 90:
+        raise InvalidDesignError(f"{args.command}: --limit-deg must be in (0, 90) deg, got "
+                                 f"{limit:g}")
     extra = {} if limit is None else {"joint_limit": float(np.radians(limit))}
     return Design(l=args.l, e1=args.e1, e2=args.e2, H=args.H, **extra)
+
+
+def count(text):
+    """A whole number >= 1 (argparse type; '1e8' is read as 100000000)."""
+    value = number(text)
+    if value < 1 or value != int(value):
+        raise argparse.ArgumentTypeError(f"not a whole number >= 1: {text!r}")
+    return int(value)
+
+
+def add_max_poses(parser):
+    """--max-poses: the grid size limit (default :data:`urr2rru.grid.DEFAULT_MAX_POSES`)."""
+    parser.add_argument("--max-poses", type=count, default=None,
+                        help=f"refuse grids of more poses (default {DEFAULT_MAX_POSES:.0e}; "
+                             "the grid's size and memory are computed before it is built)")
 
 
 def add_modes(parser):

@@ -12,10 +12,10 @@ import numpy as np
 
 from .. import mobility as mo
 from .. import screws as sc
-from ..geometry import check_pose
-from .arguments import design_from
-from .arguments import modes_from
+from ..geometry import branch_chords
+from ..geometry import fully_stretched
 from .arguments import pose_command
+from .arguments import pose_inputs
 
 __all__ = ["mobility", "register"]
 
@@ -30,19 +30,24 @@ def _rounded(a, digits=9):
     return a.tolist()
 
 
+def _stretched(design, beta, gamma, z0):
+    """The branches (1..4) that are fully stretched at the pose (within the stretch
+    tolerance, :func:`urr2rru.geometry.fully_stretched`)."""
+    c = branch_chords(design, beta, gamma, z0)
+    return [i + 1 for i in range(4) if fully_stretched(design, c[i, 0], c[i, 1])]
+
+
 def mobility(args):
     """``urr2rru mobility``: dof, constraints and twist basis at a pose (§2)."""
-    design = design_from(args)
-    modes = modes_from(args)
-    beta, gamma = np.radians(args.beta), np.radians(args.gamma)
-    check_pose(beta, gamma, args.z0)
-    T = mo.branch_joint_twists(beta, gamma, args.z0, design, modes=modes)
+    beta, gamma, z0, design, modes = pose_inputs(args)
+    T = mo.branch_joint_twists(beta, gamma, z0, design, modes=modes)
     W = mo.branch_constraint_wrenches(T, design)
     counts = mo.mobility_counts(T, design)
     P = mo.platform_twist_system(W, design)
-    claimed = mo.claimed_platform_twists(beta, gamma, args.z0, design)
+    claimed = mo.claimed_platform_twists(beta, gamma, z0, design)
     names = ["rotation about B1B2", "rotation about oA3", "translation along Oo"]
     c = mo.mechanism_counts()
+    systems = [T[i] for i in range(4)] + [T.reshape(-1, 6), W.reshape(-1, 6)]
     out = {
         "pose": {"beta_deg": args.beta, "gamma_deg": args.gamma, "z0_mm": args.z0},
         "dof": int(counts.dof),
@@ -56,8 +61,15 @@ def mobility(args):
                                 for i in range(4)],
         "claimed_motions_allowed": {n: bool(sc.span_contains(P, claimed[k], design.l))
                                     for k, n in enumerate(names)},
+        "conditioning": min(float(sc.system_conditioning(s, design.l)) for s in systems),
         "frame": "fixed O-XYZ; twists (w; v), wrenches (f; m), mm",
     }
+    stretched = _stretched(design, beta, gamma, z0)
+    if stretched:
+        out["singular"] = (f"branch{'es' if len(stretched) > 1 else ''} "
+                           f"{', '.join(map(str, stretched))} fully stretched: each loses a "
+                           "joint freedom there (three coplanar parallel axes); the counts are "
+                           "instantaneous")
     if args.json:
         return out
     lines = [f"pose: beta = {args.beta:g} deg, gamma = {args.gamma:g} deg, z0 = {args.z0:g} mm",
@@ -68,4 +80,8 @@ def mobility(args):
     lines += ["    (" + ", ".join(f"{v:9.4f}" for v in row) + ")" for row in out["twist_basis"]]
     lines += [f"  {n}: {'allowed' if ok else 'NOT allowed'}"
               for n, ok in out["claimed_motions_allowed"].items()]
+    lines.append(f"  conditioning {out['conditioning']:.2e} (smallest kept sigma_r / sigma_1 "
+                 "of the rank decisions; the rank tolerance is 1e-9)")
+    if stretched:
+        lines.append(f"  singular: {out['singular']}")
     return "\n".join(lines)

@@ -4,16 +4,18 @@ Degrees and millimetres on the command line and in the output."""
 
 from __future__ import annotations
 
-import json
 import math
 
 import numpy as np
 
+from ..errors import InvalidOptionError
+from ..errors import InvalidPoseError
 from ..errors import NoSolutionError
 from ..geometry import BRANCH_INPUT_NAMES
 from ..geometry import tool_tip
 from ..position import forward_kinematics
 from ..position import inverse_kinematics
+from .arguments import Failed
 from .arguments import UsageError
 from .arguments import add_design
 from .arguments import add_json
@@ -37,7 +39,8 @@ def register(subparsers):
     p.add_argument("--drop", type=int, choices=(1, 2, 3, 4),
                    help="ignore this branch's input and predict it")
     p.add_argument("--tol", type=number, default=0.01,
-                   help="accepted input residual [deg] for four inputs (default 0.01)")
+                   help="accepted input residual [deg] for four inputs, in (0, 1] "
+                        "(default 0.01)")
     add_json(p)
     add_design(p)
     p.set_defaults(handler=fk)
@@ -74,6 +77,11 @@ def fk(args):
     missing = [i + 1 for i, v in enumerate(theta_deg) if math.isnan(v)]
     if missing and (args.drop is None or missing != [args.drop]):
         raise UsageError("urr2rru fk: an input given as '-' must be the one named by --drop")
+    for name, v in zip(BRANCH_INPUT_NAMES, theta_deg):
+        if not math.isnan(v) and not abs(v) <= 360:
+            raise InvalidPoseError(f"fk: {name} = {v:g} deg is outside [-360, 360] deg")
+    if not 0 < args.tol <= 1:
+        raise InvalidOptionError(f"fk: --tol must be in (0, 1] deg, got {args.tol:g}")
     sols = forward_kinematics(np.radians(theta_deg), design, drop=args.drop,
                               tol=np.radians(args.tol))
     out = {
@@ -89,13 +97,14 @@ def fk(args):
             "modes": list(s.modes),
             "predicted_deg": None if s.predicted is None
             else {m: float(np.degrees(v)) for m, v in s.predicted.items()},
+            **({"predicted_deg_reason": f"branch {args.drop} cannot reach this pose in some "
+                                    "assembly mode, its input has no value"}
+               if args.drop and s.predicted is None else {}),
         } for s in sols],
     }
     if not sols:  # with --json the empty list is printed too, before the error line
-        if args.json:
-            print(json.dumps(out, indent=2))
-        raise NoSolutionError("no pose reproduces these inputs"
-                              + ("" if args.drop else f" within {args.tol:g} deg"))
+        return Failed(out if args.json else None, NoSolutionError(
+            "no pose reproduces these inputs" + ("" if args.drop else f" within {args.tol:g} deg")))
     if args.json:
         return out
     lines = [f"{len(sols)} solution(s):"]

@@ -9,6 +9,7 @@ from ..transmission import READINGS
 from ..transmission import local_transmission_index
 from .arguments import design_from
 from .arguments import pose_command
+from .arguments import pose_radians
 
 __all__ = ["lti", "register"]
 
@@ -21,21 +22,35 @@ def register(subparsers):
                    help="how the redundancy counts in Γ (default: the paper's minimum)")
 
 
+def _eta_entry(eta, cond, c, drive, locked):
+    """One lock combination of the JSON: η of its two driving branches, the conditioning of
+    its 5-system, and null with a reason where the output twist is not unique."""
+    entry = {f"branch {k}": float(eta[c, n]) for n, k in enumerate(drive)}
+    entry["conditioning"] = float(cond[c])
+    if not np.all(np.isfinite(eta[c])):
+        for k in drive:
+            entry[f"branch {k}"] = None
+        entry["reason"] = (f"locks {locked[0]},{locked[1]}: the 5-system (Table 3) has rank "
+                           f"< 5 (conditioning {cond[c]:.1e}), the output twist is not unique")
+    return entry
+
+
 def lti(args):
     """``urr2rru lti``: the local transmission index at a pose (§7)."""
+    b, g, z0 = pose_radians(args)
     design = design_from(args)
-    r = local_transmission_index(np.radians(args.beta), np.radians(args.gamma), args.z0, design,
-                                 reading=args.reading)
+    r = local_transmission_index(b, g, z0, design, reading=args.reading)
     eta = {}
     for c, (i, j) in enumerate(COMBINATIONS):
         drive = [k for k in (1, 2, 3, 4) if k not in (i, j)]
-        eta[f"locked {i},{j}"] = {f"branch {k}": float(r["eta"][c, n])
-                                  for n, k in enumerate(drive)}
+        eta[f"locked {i},{j}"] = _eta_entry(r["eta"], r["conditioning"], c, drive, (i, j))
+    undefined = [name for name, e in eta.items() if "reason" in e]
+    gamma = float(r["Gamma"])
     out = {
         "pose": {"beta_deg": args.beta, "gamma_deg": args.gamma, "z0_mm": args.z0},
         "lambda": [float(v) for v in r["lambda"]],
         "eta": eta,
-        "Gamma": float(r["Gamma"]),
+        "Gamma": gamma if np.isfinite(gamma) else None,
         "reading": args.reading,
         "assumptions": [
             "transmission wrench of branch i: unit force along the chord B_iA_i (reciprocal "
@@ -48,10 +63,18 @@ def lti(args):
             "combinations of the smaller eta) (best-combination)",
         ],
     }
+    if out["Gamma"] is None:
+        out["Gamma_reason"] = (f"eta undefined for {', '.join(undefined)} (5-system of rank "
+                               f"< 5): Gamma under the {args.reading} reading does not exist")
     if args.json:
         return out
     lines = ["lambda = " + ", ".join(f"{v:.4f}" for v in out["lambda"])]
     for name, vals in eta.items():
-        lines.append(f"  {name}: " + ", ".join(f"eta({k}) = {v:.4f}" for k, v in vals.items()))
-    lines.append(f"Gamma ({args.reading}) = {out['Gamma']:.4f}")
+        if "reason" in vals:
+            lines.append(f"  {name}: eta undefined ({vals['reason']})")
+            continue
+        lines.append(f"  {name}: " + ", ".join(f"eta({k}) = {v:.4f}" for k, v in vals.items()
+                                               if k.startswith("branch")))
+    shown = "undefined" if out["Gamma"] is None else f"{out['Gamma']:.4f}"
+    lines.append(f"Gamma ({args.reading}) = {shown}")
     return "\n".join(lines)

@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..geometry import branch_chords
+from ..geometry import fully_stretched
 from ..velocity import tool_tip_jacobian
 from ..velocity import velocity_matrices
 from .arguments import pose_command
@@ -25,17 +27,31 @@ def _rows(a):
     return [[float(v) for v in row] for row in np.asarray(a)]
 
 
+def _stretched_reason(design, b, g, z0):
+    """The reason J does not exist at the pose ("branch 3 fully stretched (T33 = 0) ..."),
+    or None: T_ii = 0 where branch i is fully stretched (within the stretch tolerance,
+    :func:`urr2rru.geometry.fully_stretched`), and J = T^-1 G divides by it."""
+    c = branch_chords(design, b, g, z0)
+    stretched = [i + 1 for i in range(4) if fully_stretched(design, c[i, 0], c[i, 1])]
+    if not stretched:
+        return None
+    names = ", ".join(f"{i} (T{i}{i} = 0)" for i in stretched)
+    return (f"branch{'es' if len(stretched) > 1 else ''} {names} fully stretched: the inverse "
+            "singularity, J = T^-1 G and J_actuated do not exist")
+
+
 def jacobian(args):
     """``urr2rru jacobian``: T, G, J, the actuated-joint and tool-tip Jacobians at a pose."""
     b, g, z0, design, modes = pose_inputs(args)
     m = velocity_matrices(b, g, z0, design, modes=modes)
+    singular = _stretched_reason(design, b, g, z0)
     out = {
         **pose_header(args, modes, m.theta),
         "joint_deg": [float(v) for v in np.degrees(m.joint)],
         "T": [float(v) for v in m.T],
         "G": _rows(m.G),
-        "J": _rows(m.J),
-        "J_actuated": _rows(m.J_actuated),
+        "J": None if singular else _rows(m.J),
+        "J_actuated": None if singular else _rows(m.J_actuated),
         "tool_tip_jacobian": _rows(tool_tip_jacobian(b, g, args.z0, design)),
         "reach": [float(v) for v in m.reach],
         "units": {"T": "mm^2 (T11, T22, T33, T44)", "G": "mm^2/rad, mm^2/rad, mm",
@@ -46,10 +62,15 @@ def jacobian(args):
         "convention": "T theta' = G x' (eq 29) with T = -1/2 dF/dtheta, G = 1/2 dF/dx of eqs "
                       "21-24; theta are absolute distal-link angles, joint the actuated angles",
     }
+    if singular:
+        out["singular"] = singular
     if args.json:
         return out
     lines = [f"pose: beta = {args.beta:g} deg, gamma = {args.gamma:g} deg, z0 = {args.z0:g} mm"]
-    for name, t, row in zip(out["theta_names"], out["T"], out["J"]):
-        lines.append(f"  {name}: T = {t:12.2f} mm^2   J = [" + ", ".join(
-            f"{v:10.5f}" for v in row) + "]")
+    rows = out["J"] or [None] * 4
+    for name, t, row in zip(out["theta_names"], out["T"], rows):
+        shown = "undefined" if row is None else "[" + ", ".join(f"{v:10.5f}" for v in row) + "]"
+        lines.append(f"  {name}: T = {t:12.2f} mm^2   J = {shown}")
+    if singular:
+        lines.append(f"  singular: {singular}")
     return "\n".join(lines)

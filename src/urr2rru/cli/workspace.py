@@ -13,11 +13,12 @@ import time
 import numpy as np
 
 from .. import workspace as W
-from ..errors import InvalidDesignError
+from ..errors import InvalidOptionError
 from ..errors import InvalidPoseError
 from ..grid import pose_axes
 from .arguments import add_design
 from .arguments import add_json
+from .arguments import add_max_poses
 from .arguments import design_from
 from .arguments import jsonable
 from .arguments import number
@@ -44,6 +45,7 @@ def register(subparsers):
     p.add_argument("--margin-deg", type=number, default=None,
                    help="singularity exclusion: every branch's bend angle in "
                         "[margin, 180 - margin] [deg] (default 5)")
+    add_max_poses(p)
     add_json(p)
     add_design(p, joint_limit=True)
     p.set_defaults(handler=workspace)
@@ -51,10 +53,11 @@ def register(subparsers):
 
 def workspace(args):
     """``urr2rru workspace``: run the search and summarise every variant."""
-    if not 0 < args.limit_deg <= 90:
-        raise InvalidDesignError(f"--limit-deg must be in (0, 90], got {args.limit_deg:g}")
     design = design_from(args)
     positive(args, "step_deg", "step_mm")
+    if args.margin_deg is not None and not 0 <= args.margin_deg < 90:
+        raise InvalidOptionError(f"workspace: --margin-deg must be in [0, 90) deg, got "
+                                 f"{args.margin_deg:g}")
     margin = W.SINGULARITY_MARGIN if args.margin_deg is None else np.radians(args.margin_deg)
     box = dict(W.eq37_box(design) if args.box == "eq37" else W.wide_box(design))
     z_lo, z_hi = box["z0"]
@@ -64,10 +67,14 @@ def workspace(args):
         z_hi = args.z0_max
     if not z_lo > 0:
         raise InvalidPoseError(f"workspace: z0 must be > 0 mm, got lowest z0 = {z_lo:g}")
+    if not z_hi >= z_lo:
+        raise InvalidOptionError(f"workspace: the z0 range is empty: lowest {z_lo:g} mm > "
+                                 f"highest {z_hi:g} mm")
     box["z0"] = (z_lo, z_hi)
-    axes = pose_axes(box, np.radians(args.step_deg), args.step_mm)
+    axes = pose_axes(box, np.radians(args.step_deg), args.step_mm, args.max_poses,
+                     "workspace search", 1 + 4 * len(W.READINGS))
     t0 = time.perf_counter()
-    res = W.search(*axes, design, margin=margin)
+    res = W.search(*axes, design, margin=margin, max_poses=args.max_poses)
     seconds = time.perf_counter() - t0
     grid = {
         "box": args.box,

@@ -53,6 +53,26 @@ class WorkspaceResult:
     design: Design = PAPER_DESIGN
     margin: float = SINGULARITY_MARGIN
     readings: tuple = field(default=READINGS)
+    _regular_poses: tuple = field(default=None, init=False, repr=False, compare=False)
+
+    def _on_regular(self):
+        """(ib, ig, iz, tip (n, 3), |det| x cell weight (n,)) of the regular poses, C order,
+        computed once: every variant is a subset of them (a grid of 1e7 poses would
+        otherwise recompute the tool tips for each of the six variants)."""
+        if self._regular_poses is None:
+            ib, ig, iz = np.nonzero(self.regular)
+            b, g, z = self.beta[ib], self.gamma[ig], self.z0[iz]
+            wb, wg, wz = self._weights()
+            det = (tool_tip_jacobian_determinant(b, g, z, self.design) if ib.size
+                   else np.zeros(0))
+            self._regular_poses = (ib, ig, iz, tool_tip(self.design, b, g, z),
+                                   np.abs(det) * wb[ib] * wg[ig] * wz[iz])
+        return self._regular_poses
+
+    def _selected(self, variant, limit):
+        """Which of the regular poses (:meth:`_on_regular`) a variant keeps, (n,) bool."""
+        ib, ig, iz = self._on_regular()[:3]
+        return self.mask(variant, limit)[ib, ig, iz]
 
     @property
     def cell(self):
@@ -87,7 +107,7 @@ class WorkspaceResult:
 
     def poses(self, variant="ends", limit=None):
         """The workspace poses as three 1-D arrays (beta, gamma, z0)."""
-        ib, ig, iz = np.nonzero(self.mask(variant, limit))
+        ib, ig, iz = (i[self._selected(variant, limit)] for i in self._on_regular()[:3])
         return self.beta[ib], self.gamma[ig], self.z0[iz]
 
     def pose_volume(self, variant="ends", limit=None):
@@ -102,13 +122,8 @@ class WorkspaceResult:
         Exact in the limit of a fine grid when the map pose -> tool tip is one to
         one on the workspace (its determinant never vanishes for H > 0, |gamma| < 90°).
         """
-        wb, wg, wz = self._weights()
-        ib, ig, iz = np.nonzero(self.mask(variant, limit))
-        if ib.size == 0:
-            return 0.0
-        det = tool_tip_jacobian_determinant(self.beta[ib], self.gamma[ig], self.z0[iz],
-                                            self.design)
-        return float(np.sum(np.abs(det) * wb[ib] * wg[ig] * wz[iz]))
+        volume = self._on_regular()[4][self._selected(variant, limit)]
+        return float(np.sum(volume)) if volume.size else 0.0
 
     def touches_box(self, variant="ends", limit=None):
         """Which faces of the searched box the workspace touches (cut off by the box)."""
@@ -125,6 +140,7 @@ class WorkspaceResult:
         """JSON-ready summary: points, ranges (degrees, mm), tool-tip extents, volumes; for
         an empty variant the ranges are None and ``reason`` says why."""
         b, g, z = self.poses(variant, limit)
+        tip = self._on_regular()[3][self._selected(variant, limit)]
         out = {"points": int(b.size), "reading": READING_LABELS.get(variant, variant)}
         if b.size == 0:
             why = "empty: no grid pose satisfies the conditions of this variant"
@@ -132,7 +148,6 @@ class WorkspaceResult:
                        tool_tip_mm={"x": None, "y": None, "z": None, "reason": why},
                        pose_volume_deg2_mm=0.0, tool_tip_volume_mm3=0.0, reason=why)
             return out
-        tip = tool_tip(self.design, b, g, z)
 
         def rng(v):
             return [float(np.min(v)), float(np.max(v))]
