@@ -465,6 +465,7 @@ def self_motion_surface(design: Design = PAPER_DESIGN, box=None, step=DEFAULT_ST
     at most ``max_poses`` grid points)."""
     check_design(design)
     box = check_box(PAPER_BOX if box is None else box)
+    check_pose(*(np.array(box[k]) for k in ("beta", "gamma", "z0")))  # corners are poses
     check_grid_size([axis_size(*box[k], step, k) for k in ("beta", "gamma")],
                     "self_motion_surface", 24, max_poses)
     w = parallelogram_height(design)

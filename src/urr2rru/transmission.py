@@ -223,9 +223,10 @@ def local_transmission_index(beta, gamma, z0, design: Design = PAPER_DESIGN, mod
 
     Returns a dict with ``lambda`` (..., 4), ``eta`` (..., 6, 2), ``conditioning``
     (..., 6; None without ``conditioning``) and ``Gamma`` (...). Where the 5-system of a
-    lock combination is rank-deficient (conditioning 0, e.g. the platform in the base
-    plane), its output twist is not unique and its two η are NaN, as is Γ of the
-    "paper" reading (the "best-combination" reading takes the defined combinations).
+    lock combination is rank-deficient (conditioning 0 up to round-off, below 1e-12: the
+    platform in the base plane, say), its output twist is not unique and its two η may be
+    NaN, as is then Γ of the "paper" reading (the "best-combination" reading takes the
+    defined combinations).
     """
     _check_index_arguments(design, reading)
     with np.errstate(divide="ignore", invalid="ignore"):  # rank-deficient 5-systems: NaN

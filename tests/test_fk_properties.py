@@ -1,0 +1,226 @@
+"""Properties of the forward kinematics (issue 12, item 3 and 6), left to the rewrite of the
+forward kinematics (issue 14): this module is skipped until that rewrite enables it.
+
+- bad arguments (tol, drop, theta) raise package errors only; ``tol`` is the inputs'
+  stated precision (finite, > 0);
+- inverse/forward round trip over all 16 assembly-mode combinations, beta, gamma in
+  +-60 deg and the whole reachable z0 range: the generating pose is among the solutions,
+  every solution closes all its loops to 1e-9 mm for exact inputs
+  (``loop_closure_residual``), never more solutions than the bound (``FK_BOUND``), and
+  each carries a ``conditioning`` figure;
+- at degenerate inputs (stretched, self-motion): a defined result or a package error;
+- scale does not matter inside the design domain (both ends of DESIGN_LENGTH_RANGE).
+
+Independent references: the reach interval and the chords are written out in
+``_cli_harness``; the forward conditioning is the smallest singular value of a
+central-difference Jacobian of ``loop_closure_residual`` (geometry only, eqs 10, 16, 17).
+``URR2RRU_FK_EXAMPLES`` raises the number of round-trip poses (the issue asks for 1e4).
+"""
+
+from __future__ import annotations
+
+import itertools
+import os
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck
+from hypothesis import assume
+from hypothesis import example
+from hypothesis import given
+from hypothesis import settings
+from hypothesis import strategies as st
+
+import _cli_harness as H
+from urr2rru import position
+from urr2rru.errors import NoSolutionError
+from urr2rru.errors import Urr2rruError
+from urr2rru.geometry import DESIGN_LENGTH_RANGE
+from urr2rru.geometry import PAPER_DESIGN
+from urr2rru.geometry import Design
+
+pytestmark = pytest.mark.skip(reason="issue 14: the forward kinematics is being rewritten "
+                              "(kernels branch); that rewrite enables these issue-12 tests")
+
+D = PAPER_DESIGN
+ALL_MODES = [tuple(m) for m in itertools.product(("out", "in"), repeat=4)]
+FK_BOUND = 12
+"""Most poses a forward problem can have, for three inputs and for four.
+
+Three inputs: the two branches sharing an angle (1-2 share gamma, 3-4 beta) give a
+resultant in w = z0 sec(beta) of degree 6 in tan(phi/2), so at most 6 values of the shared
+angle, one common w each (two only at a double root, counted twice); the third branch is
+then A cos x + B sin x + C = 0 in the other angle: at most 2. Hence 6 x 2 = 12.
+Four inputs: every solution also solves any three of the four, so the bound is the same 12
+(a subset of the 12 of branches 1, 2, 3); generically there is exactly one."""
+
+CLOSURE_MM = 1e-9
+API = settings(deadline=None, database=None,
+               suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+FK_EXAMPLES = int(os.environ.get("URR2RRU_FK_EXAMPLES", "300"))
+THETA = position.inverse_kinematics(0.1, -0.1, 500.0).theta
+NAN, INF = float("nan"), float("inf")
+
+BAD_FK_ARGUMENTS = [("theta", v) for v in ([NAN] * 4, [0.1] * 3, "abcd", None, [1e3] * 4,
+                                           [[0.1] * 4] * 2, ["a", 0.0, 0.0, 0.0])] + \
+    [("drop", v) for v in (5, 0, -1, 1.0, True, "1")] + \
+    [("tol", v) for v in (-1.0, 0.0, NAN, INF, "x", None)] + \
+    [("design", v) for v in (None, "paper", 400.0)]
+
+
+@pytest.mark.parametrize(("param", "value"), BAD_FK_ARGUMENTS,
+                         ids=[f"{p}={v!r}"[:40] for p, v in BAD_FK_ARGUMENTS])
+def test_bad_arguments_raise_a_package_error(param, value):
+    kwargs = {"theta": THETA, "design": D, "drop": None, "tol": np.radians(0.01), param: value}
+    with pytest.raises(Urr2rruError):
+        H.guarded(position.forward_kinematics, **kwargs)
+
+
+def forward_conditioning(theta, beta, gamma, z0, used, design=D, h=1e-4):
+    """sigma_min of d(loop closure residual [mm]) / d(beta l, gamma l, z0 [mm]) over the used
+    branches: central differences of ``loop_closure_residual`` (geometry only). Small means
+    the inputs fix the pose badly (a forward singularity)."""
+    x0 = np.array([beta * design.l, gamma * design.l, z0])
+    J = np.empty((len(used), 3))
+    for k in range(3):
+        dx = np.zeros(3)
+        dx[k] = h
+        fp = position.loop_closure_residual(theta, (x0[0] + dx[0]) / design.l,
+                                            (x0[1] + dx[1]) / design.l, x0[2] + dx[2], design)
+        fm = position.loop_closure_residual(theta, (x0[0] - dx[0]) / design.l,
+                                            (x0[1] - dx[1]) / design.l, x0[2] - dx[2], design)
+        J[:, k] = (fp - fm)[list(used)] / (2 * h)
+    return float(np.linalg.svd(J, compute_uv=False)[-1])
+
+
+SIXTY_DEG = float(np.radians(60.0))
+
+
+@st.composite
+def pose_in_reach(draw, angle=SIXTY_DEG):
+    """beta, gamma in +-60 deg and z0 anywhere in the reach interval of that orientation
+    (the ends are the stretched poses; u = 0, 1 draw them)."""
+    beta = draw(st.floats(-angle, angle))
+    gamma = draw(st.floats(-angle, angle))
+    iv = H.reach_interval(beta, gamma, H.PAPER)
+    assume(iv is not None)
+    u = draw(st.one_of(st.floats(0.0, 1.0), st.sampled_from((0.0, 1.0, 1e-9, 1 - 1e-9))))
+    z0 = iv[0] + u * (iv[1] - iv[0])
+    assume(z0 > 1e-3)
+    return beta, gamma, z0
+
+
+def _round_trip(pose, modes, drop):
+    beta, gamma, z0 = pose
+    theta = position.inverse_kinematics(beta, gamma, z0, D, modes=modes).theta
+    used = [i for i in range(4) if drop is None or i != drop - 1]
+    cond = forward_conditioning(theta, beta, gamma, z0, used)
+    try:
+        sols = position.forward_kinematics(theta, D, drop=drop)
+    except NoSolutionError as exc:
+        # a continuum is an honest answer only on a forward singularity
+        if cond >= 1e-6:
+            pytest.fail(f"FK: {exc} at a pose with sigma_min = {cond:.3g}")
+        return
+    assert len(sols) <= FK_BOUND, (
+        f"{len(sols)} solutions > {FK_BOUND}: "
+        f"{[(round(s.beta, 6), round(s.gamma, 6), round(s.z0, 4)) for s in sols]}")
+    for s in sols:
+        assert np.isfinite(s.conditioning)
+        r = np.abs(position.loop_closure_residual(theta, s.beta, s.gamma, s.z0, D))[used]
+        assert np.max(r) <= CLOSURE_MM, (
+            f"solution (beta={s.beta:.6g}, gamma={s.gamma:.6g}, z0={s.z0:.6g}, "
+            f"modes={s.modes}) does not close its loops: {np.max(r):.3g} mm > {CLOSURE_MM} mm "
+            f"({len(sols)} solutions)")
+    tol_mm = 1e-7 + 1e-9 / max(cond, 1e-300)
+    err = [max(abs(s.beta - beta) * D.l, abs(s.gamma - gamma) * D.l, abs(s.z0 - z0))
+           for s in sols]
+    assert err, "no solution although the inputs come from a pose"
+    assert min(err) <= tol_mm, (
+        f"generating pose not found: nearest at {min(err, default=np.inf):.3g} mm "
+        f"(tolerance {tol_mm:.3g} mm, sigma_min {cond:.3g}); {len(sols)} solutions")
+    best = sols[int(np.argmin(err))]
+    want = tuple(None if drop is not None and i == drop - 1 else m for i, m in enumerate(modes))
+    assert best.modes == want, (best.modes, want)
+
+
+@settings(API, max_examples=FK_EXAMPLES)
+@given(pose=pose_in_reach(), modes=st.sampled_from(ALL_MODES),
+       drop=st.sampled_from((None, None, 1, 2, 3, 4)))
+@example(pose=(np.radians(0.0511), np.radians(2.061), 603.192), modes=("in",) * 4, drop=None)
+@example(pose=(0.0, 0.0, H.stretched_z0()), modes=("out",) * 4, drop=None)
+@example(pose=(0.3, -0.2, 500.0), modes=("out", "in", "out", "in"), drop=3)
+@example(pose=(np.radians(54.43), np.radians(9.53), 178.60), modes=("in", "in", "out", "out"),
+         drop=None)
+def test_inverse_forward_round_trip(pose, modes, drop):
+    _round_trip(pose, modes, drop)
+
+
+def test_fk_issue_example_at_most_twelve():
+    """The issue's example: the IK of (0.0511 deg, 2.061 deg, 603.192 mm) with every elbow
+    in; FK returned 13 'solutions', 12 of them copies of one least-squares minimum."""
+    theta = position.inverse_kinematics(np.radians(0.0511), np.radians(2.061), 603.192, D,
+                                        modes="in").theta
+    sols = position.forward_kinematics(theta, D)
+    assert len(sols) <= FK_BOUND
+    worst = max(float(np.max(np.abs(position.loop_closure_residual(theta, s.beta, s.gamma,
+                                                                    s.z0, D)))) for s in sols)
+    assert worst <= CLOSURE_MM, f"{len(sols)} solutions, worst closure {worst:.3g} mm"
+
+
+def test_fk_solutions_carry_a_conditioning_figure():
+    """FK flags ill-conditioned solutions with a `conditioning` field: present, finite,
+    >= 0, and smaller next to the self-motion surface z0 = sqrt(l^2 - e1^2) cos(beta) than
+    at the home pose."""
+    home = position.forward_kinematics(position.inverse_kinematics(0.0, 0.0, 550.0).theta)
+    b = 0.2
+    z = H.self_motion_z0(b) * (1 + 1e-6)
+    near = position.forward_kinematics(position.inverse_kinematics(b, 0.1, z).theta, drop=None)
+    for s in home + near:
+        assert np.isfinite(s.conditioning)
+        assert s.conditioning >= 0
+    assert min(s.conditioning for s in near) < min(s.conditioning for s in home)
+
+
+@settings(API, max_examples=60)
+@given(beta=st.floats(-np.radians(50), np.radians(50)),
+       gamma=st.floats(-np.radians(50), np.radians(50)),
+       kind=st.sampled_from(("stretched", "self-motion")))
+def test_degenerate_inputs_give_a_defined_result_or_a_package_error(beta, gamma, kind):
+    iv = H.reach_interval(beta, gamma, H.PAPER)
+    assume(iv is not None)
+    z0 = iv[1] if kind == "stretched" else H.self_motion_z0(beta)
+    assume(iv[0] <= z0 <= iv[1])
+    theta = position.inverse_kinematics(beta, gamma, z0, D).theta
+    try:
+        sols = H.guarded(position.forward_kinematics, theta, D, timeout=10.0)
+    except Urr2rruError:
+        return
+    for s in sols:
+        assert np.all(np.isfinite([s.beta, s.gamma, s.z0, s.residual, s.conditioning]))
+
+
+LOW_SCALE, HIGH_SCALE = DESIGN_LENGTH_RANGE[0] / 400.0, DESIGN_LENGTH_RANGE[1] / 400.0
+
+
+@settings(API, max_examples=40)
+@given(k=st.floats(np.log10(LOW_SCALE), np.log10(HIGH_SCALE)),
+       pose=pose_in_reach(angle=np.radians(40)))
+@example(k=np.log10(LOW_SCALE), pose=(0.1, -0.1, 500.0))
+@example(k=np.log10(HIGH_SCALE), pose=(0.1, -0.1, 500.0))
+def test_scale_does_not_matter_inside_the_design_domain(k, pose):
+    """The same mechanism in units 10^k times smaller, k anywhere in the design domain:
+    the same forward solutions (angles to 1e-7 rad, z0 / scale to 1e-6 mm), no copies."""
+    beta, gamma, z0 = pose
+    iv = H.reach_interval(beta, gamma, H.PAPER)
+    assume(iv[0] + 0.05 * (iv[1] - iv[0]) < z0 < iv[1] - 0.05 * (iv[1] - iv[0]))
+    s = min(max(10.0 ** k, LOW_SCALE), HIGH_SCALE)
+    d = Design(l=400 * s, e1=250 * s, e2=400 * s, H=50 * s)
+    theta = position.inverse_kinematics(beta, gamma, z0, D).theta
+    ref = position.forward_kinematics(theta, D)
+    got = position.forward_kinematics(theta, d)
+    assert len(got) == len(ref), f"scale {s:g}: {len(got)} solutions, {len(ref)} unscaled"
+    for a, b in zip(sorted(got, key=lambda x: x.z0), sorted(ref, key=lambda x: x.z0)):
+        assert abs(a.beta - b.beta) < 1e-7
+        assert abs(a.gamma - b.gamma) < 1e-7
+        assert abs(a.z0 / s - b.z0) < 1e-6
