@@ -606,7 +606,10 @@ def checks_for(c, run_reference):
 def in_design_domain(scale):
     """Is the paper's design scaled by ``scale`` inside the documented design domain
     (urr2rru.geometry.DESIGN_LENGTH_RANGE; the ratios do not change with the scale)?"""
-    from urr2rru.geometry import DESIGN_LENGTH_RANGE
+    try:
+        from urr2rru.geometry import DESIGN_LENGTH_RANGE
+    except ImportError:  # a version without a stated domain: every scale must work
+        return True
     low, high = DESIGN_LENGTH_RANGE
     return low <= PAPER["l"] * scale <= high
 

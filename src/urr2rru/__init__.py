@@ -12,9 +12,11 @@ mirror the paper's sections: ``urr2rru.paper`` (printed values), ``urr2rru.errat
 """
 
 from .errors import DerivationError
+from .errors import GridTooLargeError
 from .errors import InvalidDesignError
 from .errors import InvalidOptionError
 from .errors import InvalidPoseError
+from .errors import InvalidScrewError
 from .errors import NoSolutionError
 from .errors import UnreachablePoseError
 from .errors import Urr2rruError
@@ -36,8 +38,9 @@ from .workspace import search as workspace_search
 __version__ = "0.1.0"
 
 __all__ = ["DEFAULT_MODES", "MODES", "PAPER_DESIGN", "DerivationError", "Design",
-           "ForwardSolution", "InvalidDesignError", "InvalidOptionError", "InvalidPoseError",
-           "InverseSolution", "NoSolutionError", "UnreachablePoseError", "Urr2rruError",
+           "ForwardSolution", "GridTooLargeError", "InvalidDesignError", "InvalidOptionError",
+           "InvalidPoseError", "InvalidScrewError", "InverseSolution", "NoSolutionError",
+           "UnreachablePoseError", "Urr2rruError",
            "WorkspaceResult", "__version__", "forward_kinematics", "input_angles",
            "inverse_kinematics", "local_transmission_index", "search_box", "velocity_matrices",
            "workspace_search"]

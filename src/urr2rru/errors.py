@@ -35,12 +35,6 @@ class UnreachablePoseError(Urr2rruError):
         self.index = index
 
 
-class SingularPoseError(Urr2rruError):
-    """A quantity asked for does not exist at the pose: a branch fully stretched or folded
-    (T_ii = 0), a screw system that lost rank, a platform in the base plane. The message
-    names the degeneracy."""
-
-
 class InvalidScrewError(Urr2rruError):
     """A screw or screw system is malformed: wrong shape, non-finite entries, a zero axis
     direction, a length scale that is not a positive length."""
