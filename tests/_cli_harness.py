@@ -66,6 +66,10 @@ CLASSES = {
 """Failure classes, in report order. The first seven are the issue's; the last three are
 what the fuzz found besides."""
 
+DERANDOMIZE = not os.environ.get("URR2RRU_EXPLORE")
+"""The hypothesis tests draw the same examples in every run (make test is reproducible);
+URR2RRU_EXPLORE=1 draws new ones each run, to look for new failures."""
+
 DEFAULT_TIMEOUT = 10.0
 PAPER = {"l": 400.0, "e1": 250.0, "e2": 400.0, "H": 50.0}
 """The paper's design [mm] (l, e1, e2, H)."""

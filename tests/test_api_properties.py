@@ -50,7 +50,7 @@ from urr2rru.geometry import Design
 from urr2rru.grid import pose_axes
 
 D = PAPER_DESIGN
-API = settings(deadline=None, database=None,
+API = settings(deadline=None, database=None, derandomize=H.DERANDOMIZE,
                suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 guarded = H.guarded
 
@@ -104,7 +104,8 @@ ENTRY_POINTS = {
                                               {**POSE, "design": D, "modes": "out",
                                                "reading": "paper"}),
     "transmission.lti_atlas": (transmission.lti_atlas,
-                               {"z0": 500.0, "design": D, "n": 5, "reading": "paper"}),
+                               {"z0": 500.0, "design": D, "n": 5, "reading": "paper",
+                                "max_poses": 1000}),
     "singularity.forward_measures": (singularity.forward_measures,
                                      {**POSE, "design": D, "modes": "out"}),
     "singularity.reach_ratio": (singularity.reach_ratio, {**POSE, "design": D}),

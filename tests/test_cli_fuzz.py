@@ -35,7 +35,7 @@ POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility")
 EXAMPLES = int(os.environ.get("URR2RRU_FUZZ_EXAMPLES", "150"))
 TIMEOUT = 6.0
 
-FUZZ = settings(max_examples=EXAMPLES, deadline=None, database=None,
+FUZZ = settings(max_examples=EXAMPLES, deadline=None, database=None, derandomize=H.DERANDOMIZE,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much,
                                        HealthCheck.data_too_large])
 

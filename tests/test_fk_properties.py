@@ -55,7 +55,7 @@ Four inputs: every solution also solves any three of the four, so the bound is t
 (a subset of the 12 of branches 1, 2, 3); generically there is exactly one."""
 
 CLOSURE_MM = 1e-9
-API = settings(deadline=None, database=None,
+API = settings(deadline=None, database=None, derandomize=H.DERANDOMIZE,
                suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 FK_EXAMPLES = int(os.environ.get("URR2RRU_FK_EXAMPLES", "300"))
 THETA = position.inverse_kinematics(0.1, -0.1, 500.0).theta

@@ -148,7 +148,21 @@ def _symmetric_eigenvalues_3(A):
 
 
 def _eigenvalues_from_entries(a00, a01, a02, a11, a12, a22):
-    """:func:`_symmetric_eigenvalues_3` from the six distinct entries, (..., 3)."""
+    """:func:`_symmetric_eigenvalues_3` from the six distinct entries, (..., 3).
+
+    Gram matrices (positive semidefinite: no entry exceeds the trace) whose trace is below
+    1e-100 or above 1e100 (a platform in the base plane, z0 ~ 1e-300: G of the actuated
+    joints vanishes) are scaled by it first, so that p^3 neither underflows nor
+    overflows; the others are computed unscaled (bit for bit as before)."""
+    big = np.abs(a00) + np.abs(a11) + np.abs(a22)
+    scale = np.where(((big < 1e-100) | (big > 1e100)) & (big > 0) & np.isfinite(big), big, 1.0)
+    if np.any(scale != 1.0):
+        a00, a01, a02, a11, a12, a22 = (a / scale for a in (a00, a01, a02, a11, a12, a22))
+        return _eigenvalues_unscaled(a00, a01, a02, a11, a12, a22) * scale[..., None]
+    return _eigenvalues_unscaled(a00, a01, a02, a11, a12, a22)
+
+
+def _eigenvalues_unscaled(a00, a01, a02, a11, a12, a22):
     q = (a00 + a11 + a22) / 3.0
     p1 = a01 * a01 + a02 * a02 + a12 * a12
     b00, b11, b22 = a00 - q, a11 - q, a22 - q
@@ -247,7 +261,7 @@ def forward_measures(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAU
     modes = check_modes(modes)
     check_design(design)
     beta, gamma, z0 = check_pose(beta, gamma, z0)
-    with np.errstate(invalid="ignore", divide="ignore"):
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         return _slab(beta, gamma, z0, design, mode_signs(modes))
 
 
@@ -400,7 +414,7 @@ def search_box(design: Design = PAPER_DESIGN, box=None, step=DEFAULT_STEP, modes
     def work(starts):
         for s in starts:
             z = z_axis[s:s + slab]
-            with np.errstate(invalid="ignore", divide="ignore"):
+            with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
                 res = _slab(B[..., None], Gm[..., None], z[None, None, :], design, signs)
             for k in keys:
                 sigma[k][:, :, s:s + slab] = res[k][..., -1]

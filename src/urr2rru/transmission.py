@@ -226,7 +226,8 @@ def local_transmission_index(beta, gamma, z0, design: Design = PAPER_DESIGN, mod
     lock combination is rank-deficient (conditioning 0 up to round-off, below 1e-12: the
     platform in the base plane, say), its output twist is not unique and its two η may be
     NaN, as is then Γ of the "paper" reading (the "best-combination" reading takes the
-    defined combinations).
+    defined combinations). η is NaN (0/0) too where the output twist leaves the driving
+    branch's platform joint at rest.
     """
     _check_index_arguments(design, reading)
     with np.errstate(divide="ignore", invalid="ignore"):  # rank-deficient 5-systems: NaN

@@ -172,8 +172,10 @@ def tool_tip_jacobian(beta, gamma, z0, design: Design = PAPER_DESIGN):
     H = design.H
     cb, sb, cg, sg = np.cos(beta), np.sin(beta), np.cos(gamma), np.sin(gamma)
     zero = np.zeros_like(cb)
+    with np.errstate(over="ignore"):  # inf for z0 near the largest float, not a warning
+        dx_db = H * cb * cg + z0 / cb ** 2
     return np.stack([
-        np.stack([H * cb * cg + z0 / cb ** 2, -H * sb * sg, sb / cb], -1),
+        np.stack([dx_db, -H * sb * sg, sb / cb], -1),
         np.stack([zero, -H * cg, zero], -1),
         np.stack([-H * sb * cg, -H * cb * sg, np.ones_like(cb)], -1),
     ], -2)

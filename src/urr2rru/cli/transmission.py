@@ -30,9 +30,18 @@ def _eta_entry(eta, cond, c, drive, locked):
     if not np.all(np.isfinite(eta[c])):
         for k in drive:
             entry[f"branch {k}"] = None
-        entry["reason"] = (f"locks {locked[0]},{locked[1]}: the 5-system (Table 3) has rank "
-                           f"< 5 (conditioning {cond[c]:.1e}), the output twist is not unique")
+        entry["reason"] = (
+            f"locks {locked[0]},{locked[1]}: the 5-system (Table 3) has rank < 5 "
+            f"(conditioning {cond[c]:.1e}), the output twist is not unique"
+            if cond[c] < RANK_LOST else
+            f"locks {locked[0]},{locked[1]}: the output twist leaves the platform joint of a "
+            "driving branch at rest, its eta is 0/0")
     return entry
+
+
+RANK_LOST = 1e-12
+"""Conditioning (sigma_5 / sigma_1) of a 5-system below which it counts as rank-deficient
+(:func:`urr2rru.transmission.local_transmission_index`)."""
 
 
 def lti(args):

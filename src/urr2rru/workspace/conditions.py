@@ -327,6 +327,7 @@ def tool_tip_jacobian_determinant(beta, gamma, z0, design: Design = PAPER_DESIGN
     beta, gamma, z0 = check_pose(beta, gamma, z0)
     H = design.H
     sec = 1 / np.cos(beta)
-    return -H * np.cos(gamma) * sec * (H * np.cos(gamma) + z0 * sec)
+    with np.errstate(over="ignore"):  # inf for z0 near the largest float, not a warning
+        return -H * np.cos(gamma) * sec * (H * np.cos(gamma) + z0 * sec)
 
 

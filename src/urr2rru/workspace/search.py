@@ -263,7 +263,7 @@ def search(beta_axis, gamma_axis, z0_axis, design: Design = PAPER_DESIGN,
     z = z_ax[None, :]
     for s in range(0, nb, per):
         b = b_ax[s:s + per, None, None]
-        with np.errstate(divide="ignore", invalid="ignore"):  # unreachable: NaN, masked
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # unreachable: masked
             ok, mins = _search_block(np.cos(b), np.sin(b), cg, sg, z, design, lo, hi,
                                      readings)
         regular[s:s + per] = ok
