@@ -468,13 +468,6 @@ def failures_text(outcome, found):
     return "\n".join(parts)
 
 
-def subcommand_missing(outcome, name="claims"):
-    """True when ``name`` is refused as an unknown subcommand (``claims`` is being added:
-    until it exists this is tolerated, and only this)."""
-    return (outcome.returned and outcome.status == 2
-            and f"invalid choice: '{name}'" in outcome.stderr)
-
-
 # ---------------------------------------------------------------------------
 # For the API property tests (tests/test_api_properties.py, tests/test_fk_properties.py)
 # ---------------------------------------------------------------------------

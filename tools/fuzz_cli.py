@@ -615,9 +615,7 @@ def in_design_domain(scale):
 
 
 def judge_case(c, outcome, run_reference):
-    """Failure classes of one case (with the tolerated missing ``claims`` subcommand)."""
-    if c["argv"][:1] == ["claims"] and H.subcommand_missing(outcome):
-        return {}, True
+    """Failure classes of one case."""
     checks = checks_for(c, run_reference)
     if "scaled_from" in c["meta"] and not in_design_domain(c["meta"]["scale"]):
         # outside the documented domain the design must be refused, naming the domain
@@ -625,7 +623,7 @@ def judge_case(c, outcome, run_reference):
         if outcome.returned and outcome.status == 2 and "design domain" not in outcome.stderr:
             found["misleading message"] = ("scale outside the design domain refused without "
                                            f"naming it: {outcome.stderr.strip()[:160]}")
-        return found, False
+        return found
     if "scaled_from" in c["meta"]:
         ref = run_reference(c["meta"]["scaled_from"])
         # a scaled design is the same mechanism: it must succeed where the paper's does
@@ -636,8 +634,8 @@ def judge_case(c, outcome, run_reference):
                                          f"{outcome.status}) where the unscaled design answers: "
                                          f"{outcome.stderr.strip()[:160]}")
                 del found["wrong exit code"]
-            return found, False
-    return H.judge(outcome, c["expect"], checks), False
+            return found
+    return H.judge(outcome, c["expect"], checks)
 
 
 # ---------------------------------------------------------------------------
@@ -658,7 +656,7 @@ def _worker(cases, start, timeout, wfd):
             pipe.write(json.dumps({"start": c["id"]}) + "\n")
             o = H.run_main(c["argv"], stdout=c["stdout"], timeout=timeout)
             try:
-                found, tolerated = judge_case(c, o, run_reference)
+                found = judge_case(c, o, run_reference)
             except Exception:  # a bug of this tool, not of urr2rru: stop loudly
                 import traceback
                 pipe.write(json.dumps({"harness_error": traceback.format_exc(),
@@ -666,7 +664,7 @@ def _worker(cases, start, timeout, wfd):
                 break
             pipe.write(json.dumps({
                 "id": c["id"], "status": o.status, "seconds": round(o.seconds, 4),
-                "failures": found, "tolerated": tolerated, "exception": o.exception,
+                "failures": found, "exception": o.exception,
                 "where": o.where, "stderr": o.stderr[:300], "stdout_head": o.stdout[:160],
             }) + "\n")
     os._exit(0)
@@ -717,7 +715,7 @@ def run_all(cases, timeout, log=sys.stderr):
         _, wstatus = os.waitpid(pid, 0)
         if current is None:
             break  # the worker finished every case
-        results[current] = {"id": current, "status": None, "seconds": None, "tolerated": False,
+        results[current] = {"id": current, "status": None, "seconds": None,
                             "failures": {"hang": f"worker stalled or died (wait status "
                                                  f"{wstatus})"},
                             "exception": None, "where": None, "stderr": "", "stdout_head": ""}
@@ -743,14 +741,12 @@ def summarise(cases, results, seconds):
     per_family = defaultdict(lambda: {"cases": 0, "failing": 0})
     reproducer = {}
     signatures = defaultdict(lambda: {"count": 0, "argv": None, "stdout": None, "detail": None})
-    tolerated = 0
     for i, r in results.items():
         c = by_id[i]
         cmd = c["argv"][0] if c["argv"] and c["argv"][0] in COMMANDS else "(top level)"
         pc, pf = per_command[cmd], per_family[c["family"]]
         pc["cases"] += 1
         pf["cases"] += 1
-        tolerated += bool(r.get("tolerated"))
         if not r["failures"]:
             continue
         pc["failing"] += 1
@@ -768,7 +764,6 @@ def summarise(cases, results, seconds):
     failing = sum(1 for r in results.values() if r["failures"])
     return {
         "cases": len(results), "failing_cases": failing, "seconds": round(seconds, 1),
-        "tolerated_missing_claims": tolerated,
         "classes": {k: {"count": classes.get(k, 0), "meaning": H.CLASSES[k]} for k in H.CLASSES},
         "per_command": {k: {"cases": v["cases"], "failing": v["failing"],
                             "classes": dict(v["classes"])} for k, v in sorted(per_command.items())},
@@ -789,8 +784,7 @@ def summarise(cases, results, seconds):
 def print_summary(summary, file=sys.stdout):
     p = lambda *a: print(*a, file=file)  # noqa: E731
     p(f"{summary['cases']} command lines, {summary['failing_cases']} failing, "
-      f"{summary['seconds']} s ('claims' missing, tolerated: "
-      f"{summary['tolerated_missing_claims']})")
+      f"{summary['seconds']} s")
     p("\nfailures per class (a run may be in several):")
     for k, v in summary["classes"].items():
         p(f"  {v['count']:5d}  {k}")
