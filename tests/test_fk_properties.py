@@ -8,21 +8,22 @@
   (``loop_closure_residual``), never more solutions than the bound (``FK_BOUND``), and
   each carries a finite ``conditioning`` figure;
 - at degenerate inputs (stretched, self-motion): a defined result or a package error;
-- scale does not matter: the same mechanism in other units has the same solutions.
+- scale does not matter inside the design domain (both ends of DESIGN_LENGTH_RANGE).
 
-Independent references: the reach interval is written out here from the chords (a
-quadratic in z0 per branch, not the package's code); the forward conditioning is the
-smallest singular value of a central-difference Jacobian of ``loop_closure_residual``
-(geometry only, eqs 10, 16, 17). ``URR2RRU_FK_EXAMPLES`` sets the number of round-trip
-poses (default 300, a few seconds; the issue asks for 1e4 in one dedicated run:
-``URR2RRU_FK_EXAMPLES=10000 pytest tests/test_fk_properties.py -k round_trip``, about
-70 s), ``URR2RRU_FK_BACKEND`` the forward kinematics' backend ("auto", "numpy").
+Independent references: the reach interval and the chords are written out in
+``_cli_harness`` (a quadratic in z0 per branch, not the package's code); the forward
+conditioning is the smallest singular value of a central-difference Jacobian of
+``loop_closure_residual`` (geometry only, eqs 10, 16, 17). ``URR2RRU_FK_EXAMPLES`` sets the
+number of round-trip poses (default 300, a few seconds; the issue asks for 1e4 in one
+dedicated run: ``URR2RRU_FK_EXAMPLES=10000 pytest tests/test_fk_properties.py -k
+round_trip``, about 70 s; ``URR2RRU_EXPLORE=1`` draws new examples instead of the
+derandomized ones), ``URR2RRU_FK_BACKEND`` the forward kinematics' backend ("auto",
+"numpy").
 """
 
 from __future__ import annotations
 
 import itertools
-import math
 import os
 
 import numpy as np
@@ -34,9 +35,11 @@ from hypothesis import given
 from hypothesis import settings
 from hypothesis import strategies as st
 
+import _cli_harness as H
 from urr2rru import position
 from urr2rru.errors import NoSolutionError
 from urr2rru.errors import Urr2rruError
+from urr2rru.geometry import DESIGN_LENGTH_RANGE
 from urr2rru.geometry import PAPER_DESIGN
 from urr2rru.geometry import Design
 
@@ -53,7 +56,7 @@ Four inputs: every solution also solves any three of the four, so the bound is t
 (a subset of the 12 of branches 1, 2, 3); generically there is exactly one."""
 
 CLOSURE_MM = 1e-9
-API = settings(deadline=None, database=None,
+API = settings(deadline=None, database=None, derandomize=H.DERANDOMIZE,
                suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 FK_EXAMPLES = int(os.environ.get("URR2RRU_FK_EXAMPLES", "300"))
 FK_BACKEND = os.environ.get("URR2RRU_FK_BACKEND", "auto")
@@ -62,62 +65,19 @@ NAN, INF = float("nan"), float("inf")
 
 
 # ---------------------------------------------------------------------------
-# Independent geometry: the chords and the reach interval, written out
+# The independent reach interval (_cli_harness), against the package's reach
 # ---------------------------------------------------------------------------
-
-def _chord(beta, gamma, z0, d, branch):
-    """(h, v) of branch 0..3 from the points (eqs 9-10, 15) projected on its plane."""
-    cb, sb, cg, sg = math.cos(beta), math.sin(beta), math.cos(gamma), math.sin(gamma)
-    e1, e2 = d.e1, d.e2
-    P = (z0 * math.tan(beta), 0.0, z0)
-    u, v = (cb, 0.0, -sb), (sb * sg, cg, cb * sg)
-    local = [(v, -e1), (v, e1), (u, -e1), (u, e1)][branch]
-    A = [P[k] + local[1] * local[0][k] for k in range(3)]
-    B = [(0.0, -e2, 0.0), (0.0, e2, 0.0), (-e2, 0.0, 0.0), (e2, 0.0, 0.0)][branch]
-    c = [A[k] - B[k] for k in range(3)]
-    if branch < 2:  # plane through B turned about Y by beta: inward +-Y, down (sb, 0, cb)
-        return (c[1] if branch == 0 else -c[1]), c[0] * sb + c[2] * cb
-    return (c[0] if branch == 2 else -c[0]), c[2]
-
-
-def reach_interval(beta, gamma, d=D):
-    """(z_low, z_high) [mm] where every branch reaches (|chord| <= 2l), or None: the chord
-    is affine in z0, so |chord|^2 = 4 l^2 is a quadratic per branch."""
-    lo, hi = 0.0, math.inf
-    for i in range(4):
-        c0 = _chord(beta, gamma, 0.0, d, i)
-        c1 = [a - b for a, b in zip(_chord(beta, gamma, 1.0, d, i), c0, strict=True)]
-        a = c1[0] ** 2 + c1[1] ** 2
-        b = 2 * (c0[0] * c1[0] + c0[1] * c1[1])
-        c = c0[0] ** 2 + c0[1] ** 2 - 4 * d.l ** 2
-        disc = b * b - 4 * a * c
-        if disc < 0:
-            return None
-        root = math.sqrt(disc)
-        lo, hi = max(lo, (-b - root) / (2 * a)), min(hi, (-b + root) / (2 * a))
-    return (lo, hi) if hi > lo else None
-
-
-def stretched_z0(d=D):
-    """The fully stretched home pose: z0 = sqrt(4 l^2 - (e2 - e1)^2) (every branch r = 2l)."""
-    return math.sqrt(4 * d.l ** 2 - (d.e2 - d.e1) ** 2)
-
-
-def self_motion_z0(beta, d=D):
-    """The paper's design (e2 = l) has the self-motion surface z0 = sqrt(l^2 - e1^2) cos(beta)."""
-    return math.sqrt(d.l ** 2 - d.e1 ** 2) * math.cos(beta)
-
 
 def test_reach_interval_is_the_reach():
     """The written-out interval against the package's reach (its ends are stretched)."""
     for beta, gamma in ((0.0, 0.0), (0.3, -0.5), (-0.9, 0.2)):
-        lo, hi = reach_interval(beta, gamma)
+        lo, hi = H.reach_interval(beta, gamma, H.PAPER)
         for z in (0.5 * (lo + hi), hi * (1 - 1e-13)):
             theta = position.inverse_kinematics(beta, gamma, z, D).theta
             assert np.all(np.isfinite(theta))
         with pytest.raises(Urr2rruError):
             position.inverse_kinematics(beta, gamma, hi * (1 + 1e-9), D)
-    assert reach_interval(0.0, 0.0)[1] == pytest.approx(stretched_z0(), rel=1e-12)
+    assert H.reach_interval(0.0, 0.0, H.PAPER)[1] == pytest.approx(H.stretched_z0(), rel=1e-12)
 
 
 # ---------------------------------------------------------------------------
@@ -136,11 +96,11 @@ BAD_FK_ARGUMENTS = [("theta", v) for v in ([NAN] * 4, [0.1] * 3, "abcd", None, [
 def test_bad_arguments_raise_a_package_error(param, value):
     kwargs = {"theta": THETA, "design": D, "drop": None, "tol": np.radians(0.01), param: value}
     with pytest.raises(Urr2rruError):
-        position.forward_kinematics(**kwargs)
+        H.guarded(position.forward_kinematics, **kwargs)
     if param != "theta":
         kwargs["theta"] = THETA[None]
         with pytest.raises(Urr2rruError):
-            position.forward_kinematics_batch(**kwargs)
+            H.guarded(position.forward_kinematics_batch, **kwargs)
 
 
 # ---------------------------------------------------------------------------
@@ -173,7 +133,7 @@ def pose_in_reach(draw, angle=SIXTY_DEG):
     (the ends are the stretched poses; u = 0, 1 draw them)."""
     beta = draw(st.floats(-angle, angle))
     gamma = draw(st.floats(-angle, angle))
-    iv = reach_interval(beta, gamma)
+    iv = H.reach_interval(beta, gamma, H.PAPER)
     assume(iv is not None)
     u = draw(st.one_of(st.floats(0.0, 1.0), st.sampled_from((0.0, 1.0, 1e-9, 1 - 1e-9))))
     z0 = iv[0] + u * (iv[1] - iv[0])
@@ -228,7 +188,7 @@ def round_trip(pose, modes, drop):
 @given(pose=pose_in_reach(), modes=st.sampled_from(ALL_MODES),
        drop=st.sampled_from((None, None, 1, 2, 3, 4)))
 @example(pose=(np.radians(0.0511), np.radians(2.061), 603.192), modes=("in",) * 4, drop=None)
-@example(pose=(0.0, 0.0, stretched_z0()), modes=("out",) * 4, drop=None)
+@example(pose=(0.0, 0.0, H.stretched_z0()), modes=("out",) * 4, drop=None)
 @example(pose=(0.3, -0.2, 500.0), modes=("out", "in", "out", "in"), drop=3)
 @example(pose=(np.radians(54.43), np.radians(9.53), 178.60), modes=("in", "in", "out", "out"),
          drop=None)
@@ -265,7 +225,7 @@ def test_fk_solutions_carry_a_conditioning_figure():
     theta_home = position.inverse_kinematics(0.0, 0.0, 550.0).theta
     home = position.forward_kinematics(theta_home)
     b = 0.2
-    z = self_motion_z0(b) * (1 + 1e-6)
+    z = H.self_motion_z0(b) * (1 + 1e-6)
     theta_near = position.inverse_kinematics(b, 0.1, z).theta
     near = position.forward_kinematics(theta_near, drop=None)
     for s in home + near:
@@ -282,13 +242,13 @@ def test_fk_solutions_carry_a_conditioning_figure():
        gamma=st.floats(-np.radians(50), np.radians(50)),
        kind=st.sampled_from(("stretched", "self-motion")))
 def test_degenerate_inputs_give_a_defined_result_or_a_package_error(beta, gamma, kind):
-    iv = reach_interval(beta, gamma)
+    iv = H.reach_interval(beta, gamma, H.PAPER)
     assume(iv is not None)
-    z0 = iv[1] if kind == "stretched" else self_motion_z0(beta)
+    z0 = iv[1] if kind == "stretched" else H.self_motion_z0(beta)
     assume(iv[0] <= z0 <= iv[1])
     theta = position.inverse_kinematics(beta, gamma, z0, D).theta
     try:
-        sols = position.forward_kinematics(theta, D)
+        sols = H.guarded(position.forward_kinematics, theta, D, timeout=10.0)
     except Urr2rruError:
         return
     assert len(sols) <= FK_BOUND
@@ -296,18 +256,22 @@ def test_degenerate_inputs_give_a_defined_result_or_a_package_error(beta, gamma,
         assert np.all(np.isfinite([s.beta, s.gamma, s.z0, s.residual, s.conditioning]))
 
 
+LOW_SCALE, HIGH_SCALE = DESIGN_LENGTH_RANGE[0] / 400.0, DESIGN_LENGTH_RANGE[1] / 400.0
+
+
 @settings(API, max_examples=40)
-@given(k=st.floats(-3.0, 3.0), pose=pose_in_reach(angle=np.radians(40)))
-@example(k=-3.0, pose=(0.1, -0.1, 500.0))
-@example(k=3.0, pose=(0.1, -0.1, 500.0))
-def test_scale_does_not_matter(k, pose):
-    """The same mechanism in units 10^k times smaller (|k| <= 3): the same forward
-    solutions (angles to 1e-7 rad, z0 / scale to 1e-6 mm), the same conditioning, no
-    copies."""
+@given(k=st.floats(np.log10(LOW_SCALE), np.log10(HIGH_SCALE)),
+       pose=pose_in_reach(angle=np.radians(40)))
+@example(k=np.log10(LOW_SCALE), pose=(0.1, -0.1, 500.0))
+@example(k=np.log10(HIGH_SCALE), pose=(0.1, -0.1, 500.0))
+def test_scale_does_not_matter_inside_the_design_domain(k, pose):
+    """The same mechanism in units 10^k times smaller, k anywhere in the design domain:
+    the same forward solutions (angles to 1e-7 rad, z0 / scale to 1e-6 mm), the same
+    conditioning, no copies."""
     beta, gamma, z0 = pose
-    iv = reach_interval(beta, gamma)
+    iv = H.reach_interval(beta, gamma, H.PAPER)
     assume(iv[0] + 0.05 * (iv[1] - iv[0]) < z0 < iv[1] - 0.05 * (iv[1] - iv[0]))
-    s = 10.0 ** k
+    s = min(max(10.0 ** k, LOW_SCALE), HIGH_SCALE)
     d = Design(l=400 * s, e1=250 * s, e2=400 * s, H=50 * s)
     theta = position.inverse_kinematics(beta, gamma, z0, D).theta
     ref = position.forward_kinematics(theta, D)

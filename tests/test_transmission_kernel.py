@@ -220,7 +220,7 @@ def test_atlas_equals_the_screw_computation(reading, backend):
 
 def test_atlas_blocks_do_not_matter(monkeypatch):
     ref = tr.lti_atlas(300.0, n=41)[2]
-    monkeypatch.setattr(tr, "_BLOCK", 100)  # several blocks, the last one short
+    monkeypatch.setattr(tr, "BLOCK", 100)  # several blocks, the last one short
     np.testing.assert_allclose(tr.lti_atlas(300.0, n=41)[2], ref, rtol=0, atol=1e-15)
 
 

@@ -231,8 +231,10 @@ static inline ALWAYS void chords(double cb, double sb, double cg, double sg, dou
    registers and vectorizes the pose loop. */
 typedef struct { double lam2[4], eta2[12], sin2[6]; int bad; } Transmission;
 
-/* N_k = c_k . dc_k/dx, component j (d r_k / dx times r_k) */
-#define NK(k, j) (c.h[k] * c.dh[k][j] + c.v[k] * c.dv[k][j])
+/* N_k = c_k . dc_k/dx, component j (d r_k / dx times r_k), scaled by its largest
+   component (precomputed in n[k][j]: x_O and the sines do not depend on the scale, and
+   products of the normals of a platform in the base plane, z0 ~ 1e-300, do not underflow) */
+#define NK(k, j) (n[k][j])
 
 /* eta_k^2 = (N_k . x)^2 / (r_k^2 |v_A_k|^2); the plane of branches 1, 2 (k < 2) turns
    with beta, adding (v_k x_beta)^2 to |v_A_k|^2 */
@@ -294,6 +296,16 @@ static inline ALWAYS Transmission transmission_pose(double b, double g, double z
     t.lam2[1] = pos(1.0 - r2[1] / four_l2);
     t.lam2[2] = pos(1.0 - r2[2] / four_l2);
     t.lam2[3] = pos(1.0 - r2[3] / four_l2);
+    double n[4][3];
+    for (int k = 0; k < 4; k++) {
+        double n0 = c.h[k] * c.dh[k][0] + c.v[k] * c.dv[k][0];
+        double n1 = c.h[k] * c.dh[k][1] + c.v[k] * c.dv[k][1];
+        double n2 = c.h[k] * c.dh[k][2] + c.v[k] * c.dv[k][2];
+        double big = fabs(n0) > fabs(n1) ? fabs(n0) : fabs(n1);
+        big = fabs(n2) > big ? fabs(n2) : big;
+        double inv = 1.0 / big;
+        n[k][0] = n0 * inv; n[k][1] = n1 * inv; n[k][2] = n2 * inv;
+    }
     /* lock 1, 2: rotation about Y through O, x_O = (1, 0, -z0 tan beta) */
     ETA2(0, 2, 1.0, 0.0, -c.z_tan_beta)
     ETA2(1, 3, 1.0, 0.0, -c.z_tan_beta)
@@ -357,7 +369,8 @@ static Py_ssize_t transmission_full(const double *restrict b, const double *rest
 }
 
 /* Gamma of the paper's reading (min over everything) and of the best-combination
-   reading (min(min lambda, max over combinations of min eta)), from the squares. */
+   reading (min(min lambda, max over the defined combinations of min eta: fmax, as
+   numpy.fmax, ignores the NaN of a lock that leaves two freedoms)), from the squares. */
 CLONES
 static Py_ssize_t transmission_gamma(const double *restrict b, const double *restrict g,
                                      const double *restrict z, double *restrict paper,
@@ -373,7 +386,7 @@ static Py_ssize_t transmission_gamma(const double *restrict b, const double *res
         double c0 = pmin(e[0], e[1]), c1 = pmin(e[2], e[3]), c2 = pmin(e[4], e[5]);
         double c3 = pmin(e[6], e[7]), c4 = pmin(e[8], e[9]), c5 = pmin(e[10], e[11]);
         double emin = pmin(pmin(pmin(c0, c1), pmin(c2, c3)), pmin(c4, c5));
-        double emax = pmax(pmax(pmax(c0, c1), pmax(c2, c3)), pmax(c4, c5));
+        double emax = fmax(fmax(fmax(c0, c1), fmax(c2, c3)), fmax(c4, c5));
         double nan_if = t.bad ? NAN : 1.0;
         paper[i] = sqrt(pmin(lmin, emin)) * nan_if;
         best[i] = sqrt(pmin(lmin, emax)) * nan_if;
@@ -550,6 +563,12 @@ static PyObject *py_velocity(PyObject *self, PyObject *args)
 static inline ALWAYS void eig3(double a00, double a01, double a02, double a11, double a12,
                                double a22, double *l1, double *l2, double *l3)
 {
+    /* a Gram matrix whose trace is below 1e-100 or above 1e100 is scaled by it first (p^3
+       would underflow or overflow); the others are computed unscaled (x * 1.0 = x) */
+    double big = fabs(a00) + fabs(a11) + fabs(a22);
+    double sc = ((big < 1e-100) | (big > 1e100)) & (big > 0.0) & (big < HUGE_VAL) ? big : 1.0;
+    double inv = 1.0 / sc;
+    a00 *= inv; a01 *= inv; a02 *= inv; a11 *= inv; a12 *= inv; a22 *= inv;
     double q = (a00 + a11 + a22) / 3.0;
     double p1 = a01 * a01 + a02 * a02 + a12 * a12;
     double b00 = a00 - q, b11 = a11 - q, b22 = a22 - q;
@@ -559,9 +578,9 @@ static inline ALWAYS void eig3(double a00, double a01, double a02, double a11, d
                   + a02 * (a01 * a12 - b11 * a02));
     double r = pclip(det / (2.0 * (safe * safe * safe)), -1.0, 1.0);
     double phi = acos(r) / 3.0;
-    *l1 = q + 2.0 * p * cos(phi);
-    *l3 = q + 2.0 * p * cos(phi + 2.0 * PI / 3.0);
-    *l2 = 3.0 * q - *l1 - *l3;
+    *l1 = (q + 2.0 * p * cos(phi)) * sc;
+    *l3 = (q + 2.0 * p * cos(phi + 2.0 * PI / 3.0)) * sc;
+    *l2 = 3.0 * q * sc - *l1 - *l3;
 }
 
 /* One branch's rows of G_paper, G_actuated, J_paper, J_actuated (scaled as

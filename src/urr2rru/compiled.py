@@ -10,6 +10,7 @@ kernel is held by a parity test). Every function with a ``backend`` option accep
 
 from __future__ import annotations
 
+from .checks import check_choice
 from .errors import InvalidOptionError
 
 try:  # the optional compiled kernels (see setup.py); without them numpy runs
@@ -32,8 +33,7 @@ def select(backend, module, what="the compiled kernels (_kernels.c) are"):
     """The compiled ``module`` to call for ``backend`` (one of :data:`BACKENDS`), or None
     for numpy. Raises :class:`InvalidOptionError` for another value, or for "compiled"
     when ``module`` was not built."""
-    if not isinstance(backend, str) or backend not in BACKENDS:
-        raise InvalidOptionError(f"backend must be one of {BACKENDS}, got {backend!r}")
+    check_choice(backend, "backend", BACKENDS)
     if backend == "compiled" and module is None:
         raise InvalidOptionError(f"{what} not built (no C compiler at install?); use "
                                  "backend='numpy' or 'auto'")

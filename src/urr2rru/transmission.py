@@ -61,18 +61,24 @@ import numpy as np
 
 from . import compiled
 from . import screws as sc
+from .checks import check_choice
+from .checks import check_count
+from .checks import check_real
 from .errors import InvalidOptionError
 from .errors import UnreachablePoseError
 from .geometry import PAPER_DESIGN
 from .geometry import Design
 from .geometry import base_points
-from .geometry import branch_links
+from .geometry import check_design
 from .geometry import check_modes
 from .geometry import check_pose
 from .geometry import chord_components
 from .geometry import chord_derivative_components
 from .geometry import platform_origin
 from .geometry import rotation_matrix
+from .geometry import within_reach
+from .grid import check_box
+from .grid import check_grid_size
 from .mobility import branch_joint_twists
 from .position.inverse import inverse_kinematics
 from .workspace.conditions import eq37_box
@@ -242,7 +248,9 @@ def screw_transmission_indices(beta, gamma, z0, design: Design = PAPER_DESIGN, m
 # The closed form (the implementation): numpy and the compiled kernel
 # ---------------------------------------------------------------------------
 
-_BLOCK = 4096
+BLOCK = 4096
+"""Poses per block of the closed form (:func:`transmission_indices`, :func:`lti_atlas`):
+a block's inputs and results stay in the cache."""
 
 
 def _sine(a, b, length):
@@ -268,11 +276,14 @@ def _closed_form_numpy(b, g, z, design):
     dv = [tuple(np.broadcast_to(x, shape) for x in d[1]) for d in derivs]
     r2 = [h[k] * h[k] + v[k] * v[k] for k in range(4)]
     bad = np.zeros(shape, bool)
-    for k in range(4):  # geometry.branch_links is NaN beyond the reach (and at r = 0)
-        bad |= ~np.isfinite(branch_links(design, h[k], v[k], 1.0)[0])
+    for k in range(4):  # the one reach verdict (and r = 0)
+        bad |= ~within_reach(design, h[k], v[k])
     four_l2 = 4.0 * design.l ** 2
     lam = np.stack([np.sqrt(np.maximum(1.0 - r2[k] / four_l2, 0.0)) for k in range(4)], -1)
     N = [tuple(h[k] * dh[k][j] + v[k] * dv[k][j] for j in range(3)) for k in range(4)]
+    # each N_k scaled by its largest component: x_O and the sines do not depend on the
+    # scale, and the normals of a platform in the base plane (z0 ~ 1e-300) do not underflow
+    N = [tuple(c / np.maximum.reduce([np.abs(x) for x in n]) for c in n) for n in N]
     zero, one = np.zeros(shape), np.ones(shape)
     directions, sines = [], []
     for i, j in ((0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)):
@@ -303,20 +314,16 @@ def _closed_form_numpy(b, g, z, design):
 
 
 def _gamma(lam, eta, reading):
+    """Γ of a reading; "best-combination" takes the best of the defined combinations."""
     if reading == "paper":
         return np.minimum(lam.min(-1), eta.min((-1, -2)))
-    return np.minimum(lam.min(-1), eta.min(-1).max(-1))
-
-
-def _check_reading(reading):
-    if not isinstance(reading, str) or reading not in READINGS:
-        raise InvalidOptionError(f"reading must be one of {READINGS}, got {reading!r}")
+    return np.minimum(lam.min(-1), np.fmax.reduce(eta.min(-1), axis=-1))
 
 
 def _flat_indices(b, g, z, design, kernel, full, readings):
-    """The closed form on flat poses, block by block (blocks of :data:`_BLOCK` poses stay
-    in the cache): (lam (n, 4), eta (n, 6, 2), sine (n, 6)) or Nones without ``full``,
-    {reading: Gamma (n,)} and the number of poses out of reach."""
+    """The closed form on flat poses, block by block (:data:`BLOCK` poses): (lam (n, 4),
+    eta (n, 6, 2), sine (n, 6)) or Nones without ``full``, {reading: Gamma (n,)} and the
+    number of poses out of reach."""
     n = b.size
     lam, eta, sine = ((np.empty((n, 4)), np.empty((n, 6, 2)), np.empty((n, 6))) if full
                       else (None, None, None))
@@ -324,8 +331,8 @@ def _flat_indices(b, g, z, design, kernel, full, readings):
     l, e1, e2 = float(design.l), float(design.e1), float(design.e2)
     bad = 0
     with np.errstate(invalid="ignore", divide="ignore"):
-        for s in range(0, n, _BLOCK):
-            sl = slice(s, s + _BLOCK)
+        for s in range(0, n, BLOCK):
+            sl = slice(s, s + BLOCK)
             if kernel is not None:
                 if full:
                     kernel.transmission(b[sl], g[sl], z[sl], lam[sl], eta[sl], sine[sl], None,
@@ -354,9 +361,10 @@ def transmission_indices(beta, gamma, z0, design: Design = PAPER_DESIGN, reading
     ``conditioning`` (..., 6) and ``Gamma`` {reading: (...)}.
     """
     kernel = compiled.kernels(backend)
+    check_design(design)
     readings = tuple(readings)
     for r in readings:
-        _check_reading(r)
+        check_choice(r, "reading", READINGS)
     if on_unreachable not in ("raise", "nan"):
         raise InvalidOptionError(f"on_unreachable must be 'raise' or 'nan', got "
                                  f"{on_unreachable!r}")
@@ -403,15 +411,26 @@ def local_transmission_index(beta, gamma, z0, design: Design = PAPER_DESIGN, mod
     (..., 6: the sine of the angle between the locked branches' dimensionless normals,
     see the module docstring; None without ``conditioning``) and ``Gamma`` (...). The
     same λ, η, Γ as the screw computation (:func:`screw_transmission_indices`, tested to
-    1e-10). ``modes`` is validated; the indices do not depend on it. Poses out of reach
-    raise :class:`UnreachablePoseError`.
+    1e-10). Where a lock other than 1-2 and 3-4 leaves the platform two freedoms
+    (conditioning at most :data:`PARALLEL`: its output twist is not unique) its two η are
+    NaN, as is then Γ of the "paper" reading (the "best-combination" reading takes the
+    defined combinations). η is NaN (0/0) too where the output twist leaves the driving
+    branch's platform joint at rest. ``modes`` is validated; the indices do not depend on
+    it. Poses out of reach raise :class:`UnreachablePoseError`.
     """
     check_modes(modes)
-    _check_reading(reading)
+    _check_index_arguments(design, reading)
     res = transmission_indices(beta, gamma, z0, design, readings=(reading,))
     return {"lambda": res["lambda"], "eta": res["eta"],
             "conditioning": res["conditioning"] if conditioning else None,
             "Gamma": res["Gamma"][reading]}
+
+
+def _check_index_arguments(design, reading):
+    """Entry checks of :func:`local_transmission_index` (the pose and modes are checked by
+    the inverse kinematics it starts with)."""
+    check_design(design)
+    check_choice(reading, "reading", READINGS)
 
 
 ATLAS_RANGE = (float(np.radians(-50.0)), float(np.radians(50.0)))
@@ -419,23 +438,29 @@ ATLAS_RANGE = (float(np.radians(-50.0)), float(np.radians(50.0)))
 
 
 def lti_atlas(z0, design: Design = PAPER_DESIGN, beta_range=ATLAS_RANGE, gamma_range=ATLAS_RANGE,
-              n=201, reading="paper", backend="auto"):
+              n=201, reading="paper", max_poses=None, backend="auto"):
     """Γ over a β–γ grid at a height z0 (Fig. 10), streamed in blocks of poses.
 
-    Poses that a branch cannot reach are NaN. Returns (beta [rad] (n,), gamma [rad]
-    (n,), Gamma (n, n) indexed [i_beta, i_gamma]). Memory: the result plus one block.
+    Poses that a branch cannot reach are NaN. The n × n grid may hold at most
+    ``max_poses`` poses (:func:`urr2rru.grid.check_grid_size`). Returns (beta [rad] (n,),
+    gamma [rad] (n,), Gamma (n, n) indexed [i_beta, i_gamma]). Memory: the result plus one
+    block of :data:`BLOCK` poses.
     """
     kernel = compiled.kernels(backend)
-    _check_reading(reading)
-    beta = np.linspace(*beta_range, n)
-    gamma = np.linspace(*gamma_range, n)
-    check_pose(beta[[0, -1]], gamma[[0, -1]], float(z0))
+    n = check_count(n, "n")
+    _check_index_arguments(design, reading)
+    ranges = check_box({"beta": beta_range, "gamma": gamma_range}, keys=("beta", "gamma"))
+    z0 = check_real(z0, "z0")
+    check_grid_size((n, n), "lti_atlas", 8, max_poses)
+    beta = np.linspace(*ranges["beta"], n)
+    gamma = np.linspace(*ranges["gamma"], n)
+    check_pose(beta[[0, -1]], gamma[[0, -1]], z0)
     out = np.empty((n, n))
-    rows = max(1, _BLOCK // n)
+    rows = max(1, BLOCK // n)
     for s in range(0, n, rows):
         b = np.repeat(beta[s:s + rows], n)
         g = np.tile(gamma, b.size // n)
-        z = np.full(b.size, float(z0))
+        z = np.full(b.size, z0)
         _, gam, _ = _flat_indices(b, g, z, design, kernel, False, (reading,))
         out[s:s + rows] = gam[reading].reshape(-1, n)
     return beta, gamma, out

@@ -54,7 +54,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import compiled
-from .errors import InvalidOptionError
+from .checks import check_choice
+from .checks import check_threads
 from .errors import UnreachablePoseError
 from .geometry import BRANCH_SIGN
 from .geometry import DEFAULT_MODES
@@ -62,11 +63,13 @@ from .geometry import PAPER_DESIGN
 from .geometry import Design
 from .geometry import branch_chords
 from .geometry import branch_links
+from .geometry import check_design
 from .geometry import check_modes
 from .geometry import check_pose
 from .geometry import chord_derivatives
 from .geometry import inputs_from_branch_angles
 from .geometry import mode_signs
+from .geometry import within_reach
 from .geometry import wrap_angle
 from .parallel import fan_out
 from .position.inverse import unreachable_error
@@ -136,8 +139,9 @@ def velocity_matrices(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFA
     """
     kernel = compiled.kernels(backend)
     modes = check_modes(modes)
-    if on_unreachable not in ("raise", "nan"):
-        raise InvalidOptionError(f"on_unreachable must be 'raise' or 'nan', got {on_unreachable!r}")
+    check_design(design)
+    check_choice(on_unreachable, "on_unreachable", ("raise", "nan"))
+    threads = check_threads(threads)
     beta, gamma, z0 = check_pose(beta, gamma, z0)
     if kernel is None:
         return _velocity_numpy(beta, gamma, z0, design, modes, on_unreachable)
@@ -191,7 +195,7 @@ def _velocity_numpy(beta, gamma, z0, design, modes, on_unreachable):
         raise error
     with np.errstate(invalid="ignore", divide="ignore"):  # NaN where unreachable ("nan")
         p_h, p_v, d_h, d_v = branch_links(design, h, v, signs)
-    reachable = np.isfinite(p_h)
+    reachable = within_reach(design, h, v)
     h, v = np.where(reachable, h, np.nan), np.where(reachable, v, np.nan)
     dc = chord_derivatives(design, beta, gamma, z0)
     p = np.stack([p_h, p_v], -1)
@@ -234,12 +238,15 @@ def tool_tip_jacobian(beta, gamma, z0, design: Design = PAPER_DESIGN):
     D = (H sb cg + z0 tb, -H sg, H cb cg + z0); shape (..., 3, 3), rows X, Y, Z,
     columns mm/rad, mm/rad, mm/mm.
     """
+    check_design(design)
     beta, gamma, z0 = check_pose(beta, gamma, z0)
     H = design.H
     cb, sb, cg, sg = np.cos(beta), np.sin(beta), np.cos(gamma), np.sin(gamma)
     zero = np.zeros_like(cb)
+    with np.errstate(over="ignore"):  # inf for z0 near the largest float, not a warning
+        dx_db = H * cb * cg + z0 / cb ** 2
     return np.stack([
-        np.stack([H * cb * cg + z0 / cb ** 2, -H * sb * sg, sb / cb], -1),
+        np.stack([dx_db, -H * sb * sg, sb / cb], -1),
         np.stack([zero, -H * cg, zero], -1),
         np.stack([-H * sb * cg, -H * cb * sg, np.ones_like(cb)], -1),
     ], -2)
