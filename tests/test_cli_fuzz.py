@@ -30,7 +30,7 @@ from hypothesis import strategies as st
 import _cli_harness as H
 
 SUBCOMMANDS = ("ik", "fk", "lti", "errata", "mobility", "jacobian", "singularity", "workspace",
-               "claims")
+               "claims", "design", "atlas")
 POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility")
 EXAMPLES = int(os.environ.get("URR2RRU_FUZZ_EXAMPLES", "150"))
 TIMEOUT = 6.0
@@ -172,6 +172,24 @@ def _grid_argv(data, cmd):
     return [cmd, *base]
 
 
+def _design_argv(data, cmd):
+    """Coarse, fast grids (the design commands search a whole workspace), and bad options."""
+    step = data.draw(st.sampled_from((["--angle-step-deg", "10", "--length-step", "0.2"],
+                                      ["--angle-step-deg", "8", "--length-step", "0.15"],
+                                      ["--angle-step-deg", "0"], ["--angle-step-deg", "-5"],
+                                      ["--angle-step-deg", "1e-9", "--length-step", "1e-9"],
+                                      ["--length-step", "5"], ["--reading", "middle",
+                                       "--angle-step-deg", "10", "--length-step", "0.2"])))
+    if cmd == "design":
+        extra = data.draw(st.sampled_from(([], ["--limit-deg", "70"], ["--limit-deg", "90"],
+                                           ["--limit-deg", "0"], ["--limit-deg", "-30"])))
+    else:
+        extra = data.draw(st.sampled_from((["--n", "2"], ["--n", "0"], ["--n", "-3"],
+                                           ["--n", "1000000000"], ["--n", "2", "--workers", "0"],
+                                           ["--n", "x"], ["--n", "2", "--front-reading", "x"])))
+    return [cmd, *step, *extra]
+
+
 def command_line(data, cmd):
     """(argv, stdout mode) for one subcommand."""
     if cmd in POSE_COMMANDS:
@@ -180,9 +198,11 @@ def command_line(data, cmd):
         argv = _fk_argv(data)
     elif cmd in ("singularity", "workspace"):
         argv = _grid_argv(data, cmd)
+    elif cmd in ("design", "atlas"):
+        argv = _design_argv(data, cmd)
     else:
         argv = [cmd, *data.draw(st.sampled_from(([], [], ["extra"], ["--foo"], ["-5"])))]
-    if cmd not in ("errata", "claims"):
+    if cmd not in ("errata", "claims", "atlas"):  # atlas has no design options
         argv += data.draw(ABSURD_DESIGN) + data.draw(BAD_OPTION)
     argv += data.draw(JSON)
     return argv, data.draw(STDOUT)

@@ -351,13 +351,18 @@ def test_grid_and_design_validation():
 DESIGN_KEYS = {"design", "workspace", "gtw", "gti", "self_motion", "forward_sigma_min"}
 
 
+def _keys(d):
+    """The keys of a record's object, without the reasons beside its nulls."""
+    return {k for k in d if not k.endswith("_reason")}
+
+
 def _check_record(r):
     assert DESIGN_KEYS <= set(r)
     assert set(r["design"]) == {"l", "e1", "e2", "H", "limit_deg"}
     assert set(r["workspace"]) == {"poses", "pose_volume", "tool_tip_volume_mm3"}
-    assert set(r["gtw"]) == set(GAMMA_READINGS) == set(r["gti"])
+    assert set(r["gtw"]) == set(GAMMA_READINGS) == _keys(r["gti"])
     for g in r["gtw"].values():
-        assert set(g) == {"share", "tool_tip_volume_mm3"}
+        assert _keys(g) == {"share", "tool_tip_volume_mm3"}
     assert isinstance(r["self_motion"], bool)
     json.dumps(r, allow_nan=False)  # strict JSON
 

@@ -23,6 +23,7 @@ from ..design.sweep import BOOK_ATLAS
 from ..design.sweep import AtlasSpec
 from ..design.sweep import atlas as compute_atlas
 from ..errors import InvalidDesignError
+from ..errors import InvalidOptionError
 from ..workspace import READINGS
 from .arguments import add_design
 from .arguments import add_json
@@ -31,6 +32,12 @@ from .arguments import number
 from .arguments import positive
 
 __all__ = ["atlas", "design", "register"]
+
+MAX_ATLAS_N = 100
+"""Largest atlas the command computes: 100 x 100 designs (about an hour on two cores)."""
+
+MAX_WORKERS = 64
+"""Most worker processes the command starts."""
 
 UNITS = {"pose_volume": "rad^2 mm", "tool_tip_volume_mm3": "mm^3", "footprint_mm2": "mm^2",
          "share": "fraction of the workspace's pose-space volume",
@@ -115,8 +122,12 @@ def design(args):
 
 def atlas(args):
     """``urr2rru atlas``: an n x n atlas of designs and its Pareto front."""
-    if args.n < 1:
-        raise InvalidDesignError(f"--n must be at least 1, got {args.n}")
+    if not 1 <= args.n <= MAX_ATLAS_N:
+        raise InvalidOptionError(f"atlas: --n must be in [1, {MAX_ATLAS_N}] designs per axis, "
+                                 f"got {args.n}")
+    if not 1 <= args.workers <= MAX_WORKERS:
+        raise InvalidOptionError(f"atlas: --workers must be in [1, {MAX_WORKERS}], got "
+                                 f"{args.workers}")
     spec = AtlasSpec(n=args.n, grid=_grid(args), readings=(args.reading,),
                      joint_limit=_limit(args))
     if args.workers > 1:

@@ -44,6 +44,7 @@ import numpy as np
 from ..errors import InvalidOptionError
 from ..geometry import Design
 from ..geometry import rotation_matrix
+from ..grid import check_grid_size
 from ..paper.transmission import LTI_GOOD_PRINTED
 from ..position import inverse_kinematics
 from ..singularity import forward_measures
@@ -144,6 +145,7 @@ def workspace_grid(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKS
     holds every reading's workspace without touching it (except on the faces of the whole
     box). Returns the :class:`urr2rru.workspace.WorkspaceResult`."""
     outer = _lattice_limits(design, grid)
+    check_grid_size([hi - lo + 1 for lo, hi in outer], "design grid", 8 * (1 + len(readings)))
     c = int(grid.coarse)
     coarse = search(*_axes(design, grid, outer, c), design, margin, readings)
     union = np.zeros(coarse.regular.shape, bool)
@@ -246,9 +248,9 @@ class DesignMetrics:
 
     def record(self):
         """The JSON record of the ``design`` command (numbers as Python floats; None where a
-        value is missing, with the reason in ``missing``)."""
+        value is missing, with the reason in ``missing`` and beside it, ``<key>_reason``)."""
         d = self.design
-        return {
+        return _with_reasons({
             "design": {"l": d.l, "e1": d.e1, "e2": d.e2, "H": d.H,
                        "limit_deg": float(np.degrees(d.joint_limit))},
             "workspace": {"poses": int(self.poses), "pose_volume": float(self.pose_volume),
@@ -268,7 +270,29 @@ class DesignMetrics:
             "footprint_mm2": _num(self.footprint),
             "grid": self.grid.describe(),
             "missing": dict(self.missing),
-        }
+        }, {**self.missing,
+            "self_motion_family": "no self-motion of the paper's inputs in this workspace"})
+
+
+_RECORD_KEYS = {"share": "gtw_share", "paper": "gti", "best-combination": "gti",
+                "forward_sigma_min": "forward_sigma_min",
+                "paper_inputs_sigma_min": "paper_inputs_sigma_min",
+                "link_clearance_over_l": "link_clearance", "footprint_mm2": "footprint"}
+
+
+def _with_reasons(record, missing):
+    """``record`` with a ``<key>_reason`` beside every None, from ``missing`` (keyed by the
+    metric's name, see :data:`_RECORD_KEYS`): strict JSON keeps the reason with the null."""
+    def walk(node):
+        if isinstance(node, dict):
+            for key, value in list(node.items()):
+                if value is None:
+                    node[f"{key}_reason"] = missing.get(_RECORD_KEYS.get(key, key),
+                                                        missing.get(key, "not computed"))
+                else:
+                    walk(value)
+        return node
+    return walk(record)
 
 
 def _num(value):

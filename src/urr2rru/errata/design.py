@@ -56,14 +56,14 @@ def errata():
             "the region of superior force/motion transmission is large; the mechanism with the "
             "designed link dimensions has good force/motion transmissibility (§8, abstracts)",
             f"over the whole workspace Γ ≥ {GOOD_TRANSMISSION:g} holds on {parts}",
-            f"The paper's design (l = {D.l:g}, e1 = {D.e1:g}, e2 = {D.e2:g}, H = {D.H:g} mm, "
-            f"θ_Timax = {np.degrees(D.joint_limit):g}°) on a pose grid of "
-            f"{grid['angle_step_deg']:g}° × {grid['z0_step_over_l']:g} l over its whole "
-            f"workspace ({m['ends'].poses} poses with cones at both ends, "
-            f"{m['ujoint'].poses} with the U-joint reading, links between the plates): the "
-            f"good-transmission workspace is {'empty' if max(share.values()) == 0 else 'small'}"
-            " under both readings of Γ, not large. The design chapter maps every e1/l, e2/l at "
-            "this joint limit.",
+            f"""The paper's design (l = {D.l:g}, e1 = {D.e1:g}, e2 = {D.e2:g}, H = {D.H:g} mm,
+            θ_Timax = {np.degrees(D.joint_limit):g}°) on a pose grid of
+            {grid['angle_step_deg']:g}° × {grid['z0_step_over_l']:g} l over its whole
+            workspace ({m['ends'].poses} poses with cones at both ends,
+            {m['ujoint'].poses} with the U-joint reading, links between the plates): the
+            good-transmission workspace is {'empty' if max(share.values()) == 0 else 'small'}
+            under both readings of Γ, not large. The design chapter maps every e1/l, e2/l at
+            this joint limit.""",
             _T + "test_erratum_design_no_good_transmission", severity="conclusion",
             affects=(Affect("design-good-transmission", True,
                             f"Γ ≥ {GOOD_TRANSMISSION:g} on "

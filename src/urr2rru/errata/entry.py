@@ -31,6 +31,13 @@ FATAL = ("result", "conclusion")
 """Severities that a correction cannot repair: a claim resting on one is wrong."""
 
 
+def _one_line(record, *names):
+    """Collapse the white space of the prose fields ``names`` of a frozen record (the
+    modules may write long sentences as triple-quoted strings)."""
+    for name in names:
+        object.__setattr__(record, name, " ".join(getattr(record, name).split()))
+
+
 @dataclass(frozen=True)
 class Affect:
     """A later item of the paper that uses an erratum's wrong item.
@@ -46,6 +53,9 @@ class Affect:
     wrong: bool
     how: str
 
+    def __post_init__(self):
+        _one_line(self, "how")
+
 
 @dataclass(frozen=True)
 class Reading:
@@ -59,6 +69,9 @@ class Reading:
     label: str
     statement: str
     chapters: tuple = ()
+
+    def __post_init__(self):
+        _one_line(self, "statement")
 
 
 @dataclass(frozen=True)
@@ -86,6 +99,9 @@ class Erratum:
     affects: tuple = ()
     readings: tuple = ()
 
+    def __post_init__(self):
+        _one_line(self, "title", "evidence")
+
 
 @dataclass(frozen=True)
 class Claim:
@@ -105,6 +121,9 @@ class Claim:
     summary: str
     errata: tuple = ()
     evidence: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        _one_line(self, "summary")
 
 
 def verdict(claim, severities):

@@ -75,14 +75,14 @@ def errata():
         "branches 1, 2 join base and platform through a U (at B_i, on the base) and two R "
         "(the elbow, A_i), in that order: U-R-R; branches 3, 4 through two R (B_i, the elbow) "
         "and a U (at A_i, on the platform): R-R-U",
-        "Read in its own order (顺次, base to platform) the sentence gives "
-        f"{', '.join(pm.BRANCH_JOINT_ORDER_PRINTED)}. In the model's joint axes (the reading "
-        "of the mobility chapter) the U is where two axes meet: for branch 1, "
-        f"{at_b1} axes pass through B1 and {at_a1} through A1; for branch 3, {at_b3} through "
-        f"B3 and {at_a3} through A3; the order read off the axes is {', '.join(order)}, which "
-        f"is the name 2URR-2RRU ({', '.join(named)}). §1's next paragraph agrees with the "
-        "name, not with this sentence: B_i (i = 1, 2) are U centres on the base, A_i "
-        "(i = 3, 4) U centres on the platform.",
+        f"""Read in its own order (顺次, base to platform) the sentence gives
+        {', '.join(pm.BRANCH_JOINT_ORDER_PRINTED)}. In the model's joint axes (the reading
+        of the mobility chapter) the U is where two axes meet: for branch 1,
+        {at_b1} axes pass through B1 and {at_a1} through A1; for branch 3, {at_b3} through
+        B3 and {at_a3} through A3; the order read off the axes is {', '.join(order)}, which
+        is the name 2URR-2RRU ({', '.join(named)}). §1's next paragraph agrees with the
+        name, not with this sentence: B_i (i = 1, 2) are U centres on the base, A_i
+        (i = 3, 4) U centres on the platform.""",
         _T + "test_s1_branch_joint_order", severity="typo",
         affects=(Affect("eq. 1", False,
                         f"eq 1 lists two axes through B1 ($11, $12: the U on the base), as "
@@ -126,12 +126,12 @@ def errata():
         r"\text{四边形 } A_1A_2A_3A_4\text{、}B_1B_2B_3B_4\text{ 为正方形}",
         r"A_1A_3A_2A_4,\ B_1B_3B_2B_4\text{ are squares (} A_1A_2 \perp A_3A_4,\ B_1B_2 \perp "
         r"B_3B_4 \text{ their diagonals)}",
-        f"With the points of eqs 9 and 15, the sides in the printed vertex order are "
-        f"{mm(sides['A'])} mm (A) and {mm(sides['B'])} mm (B): a crossed quadrilateral, not "
-        f"a square; in the order 1-3-2-4 all four sides are {squares['A'][0]:.2f} mm "
-        f"({squares['B'][0]:.2f} mm) and the diagonals are equal. §1 itself puts o at the "
-        "midpoint of A1A2 and O at that of B1B2, so A1A2 and B1B2 are diagonals. The "
-        "following 'oA1 = oA2 = oA3 = oA4' alone gives a rectangle; eq 9 adds the right angle.",
+        f"""With the points of eqs 9 and 15, the sides in the printed vertex order are
+        {mm(sides['A'])} mm (A) and {mm(sides['B'])} mm (B): a crossed quadrilateral, not
+        a square; in the order 1-3-2-4 all four sides are {squares['A'][0]:.2f} mm
+        ({squares['B'][0]:.2f} mm) and the diagonals are equal. §1 itself puts o at the
+        midpoint of A1A2 and O at that of B1B2, so A1A2 and B1B2 are diagonals. The
+        following 'oA1 = oA2 = oA3 = oA4' alone gives a rectangle; eq 9 adds the right angle.""",
         _T + "test_s1_square_vertex_order", severity="typo",
         affects=(Affect("eq. 9", False,
                         f"eqs 9 and 15 place A_i at e1 = {D.e1:.0f} mm and B_i at e2 = "

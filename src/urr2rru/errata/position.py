@@ -198,9 +198,9 @@ def errata():
         "Eq 25 contains θ13 and θ23 only, which appear in eqs 21 and 22; eq 23 (branch 3) "
         "involves β and θ32, and eq 21 − eq 23 solved for z0 secβ depends on both.",
         "tests/test_errata.py::test_eq25_source_equations", severity="typo",
-        affects=(Affect("eq. 25", False, "eq 25 itself is eq 21 − eq 22 (up to its extra "
-                                         "term, erratum eq25-extra-term): only the sentence "
-                                         "names the wrong equation."),)))
+        affects=(Affect("eq. 25", False, """eq 25 itself is eq 21 − eq 22 (up to its extra
+                                         term, erratum eq25-extra-term): only the sentence
+                                         names the wrong equation."""),)))
 
     # degree
     degs = sextic_degrees()
@@ -414,9 +414,9 @@ def _text_errata(t1):
         f"(position.pair_resultant_polynomial): for Table 1 row 1 its real roots are γ = "
         f"{degrees_list(gammas)} (Table 2 prints {pr.TABLE2_PRINTED[0][1]:.2f}°).",
         _T_TEXT + "test_eq26_undefined", severity="formula",
-        affects=(Affect("fk-octic", False, "the printed degree can be checked only on a "
-                                           "reconstruction of eq 26 (the erratum fk-degree "
-                                           "does)."),)))
+        affects=(Affect("fk-octic", False, """the printed degree can be checked only on a
+                                           reconstruction of eq 26 (the erratum fk-degree
+                                           does)."""),)))
 
     R1 = evaluate_printed(pr.R1_PRINTED, theta11=pose[0])
     sense = float(np.abs(R1 - rotation_matrix(-pose[0], 0.0)).max())

@@ -33,8 +33,7 @@ CLAIMS_PRINTED = {
     "design-good-transmission": ("abstract",
                                  "the mechanism with the designed link dimensions has good "
                                  "force/motion transmissibility"),
-    "large-good-region": ("§8",
-                          "the region of superior force/motion transmission is large"),
+    "large-good-region": ("§8", "the region of superior force/motion transmission is large"),
     "foundation-for-optimization": ("abstract",
                                     "the analysis lays the foundation for optimizing the "
                                     "2URR-2RRU"),

@@ -78,12 +78,9 @@ ROTATION_MATRIX_PRINTED = (("c(beta)", "s(beta)*s(gamma)", "s(beta)*c(gamma)"),
 
 
 CLAIMS_PRINTED = {
-    "dof": ("eq. 7",
-            "three degrees of freedom, two rotations and one translation"),
-    "motions": ("§2",
-                "the rotations about B1B2 and oA3 and the translation along Oo"),
-    "constraints-2": ("eqs. 2–5",
-                      "the constraint screws of the four branches"),
+    "dof": ("eq. 7", "three degrees of freedom, two rotations and one translation"),
+    "motions": ("§2", "the rotations about B1B2 and oA3 and the translation along Oo"),
+    "constraints-2": ("eqs. 2–5", "the constraint screws of the four branches"),
 }
 """The claims of mobility the book checks: id -> (where, what the paper claims, in a sentence
 close to its words). The verdicts are computed in :mod:`urr2rru.errata.mobility`."""

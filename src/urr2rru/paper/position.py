@@ -143,15 +143,12 @@ TOOL_TIP_EQ28_PRINTED = ("H*s(beta)*c(gamma) + z0*t(beta)", "-H*s(gamma)",
 
 
 CLAIMS_PRINTED = {
-    "ik-closed-form": ("eq. 20",
-                       "the inverse kinematics in closed form (eq 20)"),
+    "ik-closed-form": ("eq. 20", "the inverse kinematics in closed form (eq 20)"),
     "fk-octic": ("§3.2",
                  "the forward kinematics reduces to an equation of degree "
                                          f"{FK_DEGREE_PRINTED} in γ"),
-    "table1": ("Table 1",
-               "four sets of input angles of the mechanism"),
-    "table2": ("Table 2",
-               "the forward solutions of the four input sets"),
+    "table1": ("Table 1", "four sets of input angles of the mechanism"),
+    "table2": ("Table 2", "the forward solutions of the four input sets"),
     "fk-arbitrary-inputs": ("§3.3",
                             "for arbitrarily chosen values of the four inputs θ13, θ23, θ32, "
                             "θ42, eqs 21–24 give the platform's pose"),

@@ -64,15 +64,12 @@ CLAIMS_PRINTED = {
                                       "the mechanism is inverse-singular exactly "
                                                               "when some T_ii = "
                                                               "0"),
-    "inverse-singularity": ("eqs. 31–34",
-                            "the four inverse-singularity conditions"),
-    "forward-singularity-criterion": ("§5",
-                                      "|G| = 0 decides the forward singularity"),
+    "inverse-singularity": ("eqs. 31–34", "the four inverse-singularity conditions"),
+    "forward-singularity-criterion": ("§5", "|G| = 0 decides the forward singularity"),
     "no-forward-singularity": ("§5",
                                "no forward singularity in −50° ≤ β, γ ≤ 50°, "
                                                        "250 ≤ z0 ≤ 650 mm"),
-    "no-combined-singularity": ("§5",
-                                "no combined singularity (|T| = 0 and rank G < 3)"),
+    "no-combined-singularity": ("§5", "no combined singularity (|T| = 0 and rank G < 3)"),
     "only-inverse-singularity": ("§8",
                                  "only inverse singularities exist (§5, §8, the "
                                                          "Chinese abstract)"),

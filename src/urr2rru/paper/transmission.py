@@ -112,12 +112,9 @@ exact substrings of the paper's text (see :mod:`urr2rru.paper.mechanism`)."""
 
 
 CLAIMS_PRINTED = {
-    "screws-7": ("eqs. 38–42",
-                 "branch, constraint and transmission screws"),
-    "table3": ("Table 3",
-               "six lock combinations, each with a 5-system of wrenches"),
-    "lti-good": ("§7.2",
-                 "the region with Γ > 0.7 is large (Fig. 10)"),
+    "screws-7": ("eqs. 38–42", "branch, constraint and transmission screws"),
+    "table3": ("Table 3", "six lock combinations, each with a 5-system of wrenches"),
+    "lti-good": ("§7.2", "the region with Γ > 0.7 is large (Fig. 10)"),
 }
 """The claims of transmission the book checks: id -> (where, what the paper claims, in a sentence
 close to its words). The verdicts are computed in :mod:`urr2rru.errata.transmission`."""

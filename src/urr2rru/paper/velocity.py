@@ -85,8 +85,7 @@ def G_matrix_printed(theta, beta, gamma, z0, l=_D["l"], e1=_D["e1"], e2=_D["e2"]
 
 
 CLAIMS_PRINTED = {
-    "jacobian": ("eq. 29",
-                 "the velocity relation T θ̇ = G (β̇, γ̇, ż0)"),
+    "jacobian": ("eq. 29", "the velocity relation T θ̇ = G (β̇, γ̇, ż0)"),
 }
 """The claims of velocity the book checks: id -> (where, what the paper claims, in a sentence
 close to its words). The verdicts are computed in :mod:`urr2rru.errata.velocity`."""

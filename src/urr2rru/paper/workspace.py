@@ -77,10 +77,8 @@ exact substrings of the paper's text (see :mod:`urr2rru.paper.mechanism`)."""
 
 
 CLAIMS_PRINTED = {
-    "y-extent": ("§6",
-                 "the workspace's extent along Y is set by the tool length"),
-    "pose-ranges": ("eq. 37",
-                    "the pose ranges of the workspace"),
+    "y-extent": ("§6", "the workspace's extent along Y is set by the tool length"),
+    "pose-ranges": ("eq. 37", "the pose ranges of the workspace"),
 }
 """The claims of workspace the book checks: id -> (where, what the paper claims, in a sentence
 close to its words). The verdicts are computed in :mod:`urr2rru.errata.workspace`."""
