@@ -37,8 +37,8 @@ import numpy as np  # noqa: E402
 import _cli_harness as H  # noqa: E402
 
 PAPER = H.PAPER
-COMMANDS = ("ik", "fk", "lti", "jacobian", "mobility", "singularity", "workspace", "errata",
-            "claims", "(top level)")
+COMMANDS = ("ik", "fk", "lti", "jacobian", "mobility", "singularity", "workspace", "design",
+            "atlas", "errata", "claims", "(top level)")
 POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility")
 MODE_COMMANDS = ("ik", "jacobian", "singularity", "mobility")
 FAMILIES = ("valid", "special-number", "negative-positional", "degenerate-pose",
@@ -447,6 +447,45 @@ def workspace_cases(rng, n):
     return out
 
 
+def design_cases(rng, cmd, n):
+    """The design commands: coarse grids (a whole workspace per design), grid sizes, bad
+    options, absurd designs (``design`` only: ``atlas`` takes ratios of its own box)."""
+    coarse = ["--angle-step-deg", "10", "--length-step", "0.2"]
+    out = []
+    while len(out) < n:
+        k = rng.random()
+        js = ["--json"] if rng.random() < 0.5 else []
+        size = ["--n", str(rng.choice([1, 2]))] if cmd == "atlas" else []
+        if k < 0.3:
+            argv = [cmd, "--angle-step-deg", str(rng.choice([8, 10])), "--length-step",
+                    str(rng.choice([0.15, 0.2])), *size]
+            if rng.random() < 0.3:
+                argv += ["--limit-deg", str(rng.choice([40, 50, 70]))]
+            if rng.random() < 0.3:
+                argv += ["--reading", rng.choice(["ends", "base", "ujoint", "middle"])]
+            out.append(case([*argv, *js], "valid", "ok"))
+        elif k < 0.45:
+            step = rng.choice([["--angle-step-deg", "1e-9"], ["--length-step", "1e-9"],
+                               ["--angle-step-deg", "0.01", "--length-step", "0.001"],
+                               ["--max-poses", "10", *coarse]])
+            out.append(case([cmd, *step, *size, *js], "grid-size", None))
+        elif k < 0.7:
+            opt = rng.choice([["--angle-step-deg", "0"], ["--angle-step-deg", "-5"],
+                              ["--length-step", "nan"], ["--length-step", "5"],
+                              ["--limit-deg", "0"], ["--limit-deg", "91"], ["--reading", "x"],
+                              ["--foo"], ["extra"], ["--max-poses", "0"]]
+                             + ([["--n", "0"], ["--n", "-2"], ["--n", "1000000000"],
+                                 ["--n", "x"], ["--workers", "0"], ["--front-reading", "x"]]
+                                if cmd == "atlas" else []))
+            out.append(case([cmd, *coarse, *size, *opt, *js], "bad-option", "error"))
+        elif k < 0.88 and cmd == "design":
+            out.append(absurd_design_case(rng, cmd, [*coarse, *js]))
+        else:
+            mode = rng.choice(("epipe", "enospc", "ebadf"))
+            out.append(case([cmd, *coarse, *size, *js], "closed-stdout", None, stdout=mode))
+    return out
+
+
 def simple_cases(rng, cmd, n):
     out = []
     variants = [([cmd], "valid", "ok"), ([cmd, "--json"], "valid", "ok"),
@@ -478,7 +517,8 @@ def generate(seed=12, total=2350):
     """Every subcommand, every family; about ``total`` cases, deterministic for a seed."""
     rng = random.Random(seed)
     share = {"ik": 0.15, "fk": 0.16, "lti": 0.13, "jacobian": 0.13, "mobility": 0.13,
-             "singularity": 0.1, "workspace": 0.1, "errata": 0.02, "claims": 0.02}
+             "singularity": 0.1, "workspace": 0.1, "design": 0.02, "atlas": 0.01,
+             "errata": 0.02, "claims": 0.02}
     cases = []
     for cmd, frac in share.items():
         n = max(20, int(total * frac))
@@ -490,6 +530,8 @@ def generate(seed=12, total=2350):
             cases += singularity_cases(rng, n)
         elif cmd == "workspace":
             cases += workspace_cases(rng, n)
+        elif cmd in ("design", "atlas"):
+            cases += design_cases(rng, cmd, n)
         else:
             cases += simple_cases(rng, cmd, n)
     cases += top_level_cases()

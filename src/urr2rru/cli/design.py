@@ -27,6 +27,7 @@ from ..errors import InvalidOptionError
 from ..workspace import READINGS
 from .arguments import add_design
 from .arguments import add_json
+from .arguments import add_max_poses
 from .arguments import design_from
 from .arguments import number
 from .arguments import positive
@@ -53,6 +54,7 @@ def _grid_options(p, angle_deg, length):
     p.add_argument("--reading", choices=READINGS, default="ends",
                    help="reading of the joint-angle limit of eq 36 (default: ends, cones at "
                         "both ends of every branch)")
+    add_max_poses(p)
 
 
 def register(subparsers):
@@ -85,7 +87,8 @@ def register(subparsers):
 
 def _grid(args):
     positive(args, "angle_step_deg", "length_step")
-    return PoseGrid(float(np.radians(args.angle_step_deg)), float(args.length_step))
+    return PoseGrid(float(np.radians(args.angle_step_deg)), float(args.length_step),
+                    max_poses=args.max_poses)
 
 
 def _limit(args):

@@ -96,6 +96,7 @@ class PoseGrid:
     angle_step: float = float(np.radians(2.0))
     length_step: float = 0.02
     coarse: int = 3
+    max_poses: int | None = None
 
     def __post_init__(self):
         if not (np.isfinite(self.angle_step) and 0 < self.angle_step <= np.radians(10.0)):
@@ -145,7 +146,8 @@ def workspace_grid(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKS
     holds every reading's workspace without touching it (except on the faces of the whole
     box). Returns the :class:`urr2rru.workspace.WorkspaceResult`."""
     outer = _lattice_limits(design, grid)
-    check_grid_size([hi - lo + 1 for lo, hi in outer], "design grid", 8 * (1 + len(readings)))
+    check_grid_size([hi - lo + 1 for lo, hi in outer], "design grid", 8 * (1 + len(readings)),
+                    grid.max_poses)
     c = int(grid.coarse)
     coarse = search(*_axes(design, grid, outer, c), design, margin, readings)
     union = np.zeros(coarse.regular.shape, bool)
