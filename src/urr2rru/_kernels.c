@@ -60,6 +60,9 @@ static inline int out_of_reach(double four_l2, double r2)
 /* numpy's minimum/maximum: NaN if either argument is NaN */
 static inline double pmin(double a, double b) { return (a < b || a != a) ? a : b; }
 static inline double pmax(double a, double b) { return (a > b || a != a) ? a : b; }
+/* numpy's fmax: the larger of the two, NaN only if both are (a select, not a libm call,
+   so that the pose loops stay vectorized) */
+static inline double nmax(double a, double b) { return (a > b || b != b) ? a : b; }
 /* numpy's clip(x, lo, hi) and maximum(x, 0): NaN stays NaN */
 static inline double pclip(double x, double lo, double hi) { return x > hi ? hi : (x < lo ? lo : x); }
 static inline double pos(double x) { return x < 0.0 ? 0.0 : x; }
@@ -370,7 +373,7 @@ static Py_ssize_t transmission_full(const double *restrict b, const double *rest
 
 /* Gamma of the paper's reading (min over everything) and of the best-combination
    reading (min(min lambda, max over the defined combinations of min eta: fmax, as
-   numpy.fmax, ignores the NaN of a lock that leaves two freedoms)), from the squares. */
+   numpy.fmax (nmax), ignores the NaN of a lock that leaves two freedoms)), from the squares. */
 CLONES
 static Py_ssize_t transmission_gamma(const double *restrict b, const double *restrict g,
                                      const double *restrict z, double *restrict paper,
@@ -386,7 +389,7 @@ static Py_ssize_t transmission_gamma(const double *restrict b, const double *res
         double c0 = pmin(e[0], e[1]), c1 = pmin(e[2], e[3]), c2 = pmin(e[4], e[5]);
         double c3 = pmin(e[6], e[7]), c4 = pmin(e[8], e[9]), c5 = pmin(e[10], e[11]);
         double emin = pmin(pmin(pmin(c0, c1), pmin(c2, c3)), pmin(c4, c5));
-        double emax = fmax(fmax(fmax(c0, c1), fmax(c2, c3)), fmax(c4, c5));
+        double emax = nmax(nmax(nmax(c0, c1), nmax(c2, c3)), nmax(c4, c5));
         double nan_if = t.bad ? NAN : 1.0;
         paper[i] = sqrt(pmin(lmin, emin)) * nan_if;
         best[i] = sqrt(pmin(lmin, emax)) * nan_if;
