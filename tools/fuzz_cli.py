@@ -275,14 +275,16 @@ def fk_cases(rng, n):
             b, g, z = valid_pose(rng, angle=50, inner=0.02)
             modes = rng.choice(all_modes)
             th = ik_degrees(b, g, z, modes)
+            # exact inputs state their precision: --tol far below the CLI's default 0.01 deg
+            # (the rounding of Table 1), so every solution must close its loops exactly
             argv = ["fk", *map(repr, th)]
             drop = None
             if rng.random() < 0.4:
                 drop = rng.randrange(1, 5)
                 argv[drop] = "-"
                 argv += ["--drop", str(drop)]
-            out.append(case([*argv, *js], "valid", "ok", pose=[b, g, z], modes=modes, drop=drop,
-                            exact=True))
+            out.append(case([*argv, "--tol", "1e-9", *js], "valid", "ok", pose=[b, g, z],
+                            modes=modes, drop=drop, exact=True))
         elif k < 0.4:  # ill-conditioned: the all-in pose and its neighbours
             if rng.random() < 0.3:
                 b, g, z = 0.0511, 2.061, 603.192
@@ -292,8 +294,11 @@ def fk_cases(rng, n):
                 z = rng.uniform(iv[0] + 1, iv[1] - 1) if iv else 603.192
             modes = ("in",) * 4 if rng.random() < 0.7 else rng.choice(all_modes)
             th = ik_degrees(b, g, z, modes)
-            out.append(case(["fk", *map(repr, th), *js], "fk-ill-conditioned", "ok",
-                            pose=[b, g, z], modes=modes, drop=None, exact=True))
+            # half at the stated precision of exact inputs, half at the CLI's default 0.01 deg
+            # (where a distinct pose within 0.01 deg of the inputs is a right answer)
+            tol = ["--tol", "1e-9"] if rng.random() < 0.5 else []
+            out.append(case(["fk", *map(repr, th), *tol, *js], "fk-ill-conditioned", "ok",
+                            pose=[b, g, z], modes=modes, drop=None, exact=bool(tol)))
         elif k < 0.5:  # near stretched / self-motion inputs
             b, g = rng.uniform(-30, 30), rng.uniform(-30, 30)
             if rng.random() < 0.5:
@@ -558,6 +563,12 @@ def _fk_checks(meta):
         sols = doc.get("solutions", [])
         if len(sols) > FK_BOUND:
             return f"{len(sols)} solutions > the bound {FK_BOUND}"
+        tol = doc.get("tol_deg")
+        loose = [s for s in sols if tol is not None and s.get("residual_deg") is not None
+                 and s["residual_deg"] > tol * (1 + 1e-9)]
+        if loose:
+            return f"a solution reproduces the inputs to {loose[0]['residual_deg']:.3g} deg " \
+                   f"> the stated precision {tol:g} deg"
         if meta.get("exact") and meta.get("kind") is None:
             b, g, z = meta["pose"]
             near = [s for s in sols if abs(s["beta_deg"] - b) < 1e-5

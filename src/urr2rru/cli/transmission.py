@@ -29,6 +29,10 @@ def _eta_entry(eta, cond, c, drive, locked):
     where the output twist is not unique."""
     entry = {f"branch {k}": float(eta[c, n]) for n, k in enumerate(drive)}
     entry["conditioning"] = float(cond[c])
+    if not np.isfinite(cond[c]):
+        entry["conditioning"] = None
+        entry["conditioning_reason"] = (f"locks {locked[0]},{locked[1]}: the locked branches' "
+                                        "normals are not defined at this pose (underflow)")
     if not np.all(np.isfinite(eta[c])):
         for k in drive:
             entry[f"branch {k}"] = None
