@@ -123,7 +123,8 @@ book-pdf: $(KERNEL)
 unit: $(KERNEL)
 	$(call pytest_allow_empty,tests --ignore=tests/test_book_offline.py \
 		--ignore=tests/test_book_browser.py --ignore=tests/test_book_determinism.py \
-		--ignore=tests/test_explorer_browser.py --ignore=tests/test_book_pdf.py)
+		--ignore=tests/test_explorer_browser.py --ignore=tests/test_book_pdf.py \
+		--ignore=tests/test_figures_browser.py)
 
 # nbval compares fresh outputs with those stored in the .ipynb files (images
 # are not compared; object addresses such as matplotlib's reprs are masked).
@@ -154,7 +155,7 @@ determinism: $(KERNEL) $(MATHJAX_STAMP) $(PLOTLY_STAMP)
 # The built book in headless Chromium served on 127.0.0.1 (skipped without
 # chromium unless URR2RRU_REQUIRE_BROWSER=1); screenshots in book/_build/screenshots.
 book-browser: $(KERNEL)
-	$(BIN)/pytest tests/test_book_browser.py tests/test_explorer_browser.py
+	$(BIN)/pytest tests/test_book_browser.py tests/test_explorer_browser.py tests/test_figures_browser.py
 
 # The PDF is built when xelatex is there (or required: URR2RRU_REQUIRE_PDF=1).
 # nbval is not part of it: book-offline's determinism test compares the book build's

@@ -288,6 +288,14 @@ figures_position.roots_frame()
 fig = figures_position.figure5(examples.table2_analysis())
 
 # %% [markdown]
+# The same four solutions in 3-D, to turn (drag) and zoom (scroll):
+
+# %% tags=["remove-input"]
+from urr2rru.figures import interactive
+
+interactive.position.figure5(examples.table2_analysis())
+
+# %% [markdown]
 # ### Tool tip (§3.4)
 #
 # The tool tip is D = P + R·[0 0 H]ᵀ. Eq 28 prints it right; eq 27 prints

@@ -198,6 +198,14 @@ fig = figures_singularity.sigma_slices(search, "G_actuated", heights,
                                "urr2rru.figures.singularity.sigma_slices")
 
 # %% [markdown]
+# Both maps at 13 heights spanning the box (the slider), with σ_min on hover:
+
+# %% tags=["remove-input"]
+from urr2rru.figures import interactive
+
+interactive.singularity.sigma_maps(search, self_motion_height=w_star)
+
+# %% [markdown]
 # ### The paper's G is singular on a whole surface: a self-motion
 #
 # The grid's near-zeros of the paper's G lie on one curve of (β, z0) for every γ

@@ -158,6 +158,15 @@ for z in heights:
         atlases.append({"z0": z, "reading": reading, "beta": b_, "gamma": g_, "Gamma": G})
 fig = figures_transmission.figure10(atlases)
 
+# %% [markdown]
+# Both readings at 13 heights from the paper's 300 mm to eq 37's upper bound of z0 (the
+# slider), with Γ on hover:
+
+# %% tags=["remove-input"]
+from urr2rru.figures import interactive
+
+interactive.transmission.figure10(design)
+
 # %%
 pd.DataFrame([{
     "z0 [mm]": a["z0"], "reading": a["reading"],

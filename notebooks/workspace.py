@@ -311,6 +311,14 @@ display(Markdown(f"√2·e1 = {np.sqrt(2) * design.e1:.1f} mm. Within eq 37's bo
 fig = figures_workspace.figure9(res, "ends", rng=np.random.default_rng(9), max_points=3000)
 
 # %% [markdown]
+# The same workspace in 3-D, to turn (drag) and zoom (scroll), with the margin on hover:
+
+# %% tags=["remove-input"]
+from urr2rru.figures import interactive
+
+interactive.workspace.figure9(res, "ends", rng=np.random.default_rng(9), max_points=6000)
+
+# %% [markdown]
 # How much each reading of eq 36 changes the workspace: the z0 span at each
 # (β, γ), one panel per variant:
 

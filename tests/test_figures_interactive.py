@@ -1,0 +1,204 @@
+"""The interactive figures' specs (urr2rru.figures.interactive): strict JSON, deterministic
+HTML, and data equal to the package's arrays recomputed here by other routes (the pose-wise
+functions rather than the grids the builders slice, the joints of the inverse kinematics).
+The browser side is tests/test_figures_browser.py."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from urr2rru import singularity as sg
+from urr2rru import workspace as W
+from urr2rru.figures.interactive import position
+from urr2rru.figures.interactive import singularity
+from urr2rru.figures.interactive import transmission
+from urr2rru.figures.interactive import workspace
+from urr2rru.figures.interactive.display import LOADER
+from urr2rru.figures.interactive.display import InteractiveFigure
+from urr2rru.figures.interactive.display import rounded
+from urr2rru.geometry import PAPER_DESIGN as design
+from urr2rru.geometry import base_points
+from urr2rru.geometry import tool_tip
+from urr2rru.grid import pose_axes
+from urr2rru.position import examples
+from urr2rru.position import inverse_kinematics
+from urr2rru.transmission import local_transmission_index
+from urr2rru.transmission import lti_atlas
+
+
+def _as_array(nested):
+    return np.array([[np.nan if v is None else v for v in row] for row in nested], dtype=float)
+
+
+def _check_display(fig, name):
+    text = json.dumps(fig.spec, allow_nan=False)  # strict JSON: NaN would raise
+    assert "NaN" not in text
+    assert "Infinity" not in text
+    bundle = fig._repr_mimebundle_()
+    assert set(bundle) == {"text/html", "text/plain"}
+    assert bundle["text/plain"] == "Interactive version: in the HTML book."
+    html = bundle["text/html"]
+    assert f'id="urr-fig-{name}"' in html
+    assert f'id="urr-fig-{name}-spec"' in html
+    assert f'from "{LOADER}"' in html
+    assert LOADER == "../_static/plotly-loader.mjs"
+    start = html.index('type="application/json"')
+    body = html[html.index(">", start) + 1:html.index("</script>", start)]
+    assert "<" not in body  # nothing in the spec can close the script element
+    assert json.loads(body) == json.loads(text)
+    assert fig._repr_mimebundle_() == bundle  # deterministic
+    return html
+
+
+def test_rounded_is_strict_json():
+    out = rounded([[1.23456, np.nan], [-0.0001, np.inf]], 3)
+    assert out == [[1.235, None], [0.0, None]]
+    assert math.copysign(1.0, out[1][0]) == 1.0  # no -0.0
+    with pytest.raises(ValueError, match="Out of range float"):
+        InteractiveFigure("bad", [{"type": "scatter", "x": [float("nan")]}], {})
+    with pytest.raises(TypeError):
+        InteractiveFigure("bad", [{"type": "scatter", "x": np.zeros(2)}], {})
+    with pytest.raises(ValueError, match="name"):
+        InteractiveFigure("Bad id", [], {})
+
+
+def test_figure10_frames_are_the_atlas():
+    heights = [300.0, 620.0]
+    fig = transmission.figure10(design, heights=heights, n=11)
+    _check_display(fig, "fig10")
+    frames = fig.spec["frames"]
+    assert [f["name"] for f in frames] == ["z0=300", "z0=620"]
+    steps = fig.spec["layout"]["sliders"][0]["steps"]
+    assert [s["args"][0] for s in steps] == [["z0=300"], ["z0=620"]]
+    beta = np.radians(fig.spec["data"][0]["x"])
+    gamma = np.radians(fig.spec["data"][0]["y"])
+    assert np.allclose(beta, np.radians(np.linspace(-50, 50, 11)), atol=1e-6)
+    for frame, z in zip(frames, heights, strict=True):
+        for trace, reading in zip(frame["data"], ("paper", "best-combination"), strict=True):
+            G = _as_array(trace["z"])  # rows: gamma, columns: beta
+            assert G.shape == (11, 11)
+            for ig, ib in np.ndindex(G.shape):
+                try:
+                    want = float(local_transmission_index(beta[ib], gamma[ig], z, design,
+                                                          reading=reading)["Gamma"])
+                except Exception:  # noqa: BLE001 (out of reach: blank in the map)
+                    want = np.nan
+                if np.isnan(want):
+                    assert np.isnan(G[ig, ib]), (z, reading, ib, ig)
+                else:
+                    assert abs(G[ig, ib] - want) <= 0.0005 + 1e-12, (z, reading, ib, ig)
+    assert frames[0]["data"][0]["z"] == fig.spec["data"][0]["z"]
+    # the titles' shares of Γ > 0.7 are those of the book's 201 × 201 atlas
+    for frame, z in zip(frames, heights, strict=True):
+        for title, reading in zip(frame["layout"]["annotations"], ("paper", "best-combination"),
+                                  strict=True):
+            G = lti_atlas(z, design, n=201, reading=reading)[2]
+            share = np.mean(G[np.isfinite(G)] > 0.7)
+            assert title["text"].endswith(f"Γ > 0.7 on {100 * share:.1f} %"), title["text"]
+
+
+def test_atlas_heights_span_eq37():
+    heights = transmission.atlas_heights(design)
+    assert heights[0] == 300.0
+    assert len(heights) == 13
+    assert heights[-1] == round(np.sqrt(4 * design.l ** 2 - (design.e2 - design.e1) ** 2))
+
+
+@pytest.fixture(scope="module")
+def search():
+    box = {"beta": (-np.radians(40), np.radians(40)), "gamma": (-np.radians(30), np.radians(30)),
+           "z0": (300.0, 620.0)}
+    return sg.search_box(design, box=box, step=(np.radians(5.0), np.radians(5.0), 40.0))
+
+
+def test_sigma_maps_are_the_search_slices(search):
+    w_star = sg.parallelogram_height(design)
+    fig = singularity.sigma_maps(search, self_motion_height=w_star, count=4, stride=2)
+    _check_display(fig, "sigma-maps")
+    ks = singularity.slice_indices(search, 4)
+    assert ks == [0, 3, 5, 8]
+    assert search.z0.size == 9
+    gamma = np.radians(fig.spec["data"][0]["x"])
+    beta = np.radians(fig.spec["data"][0]["y"])
+    assert np.allclose(beta, search.beta[::2], atol=1e-6)
+    assert np.allclose(gamma, search.gamma[::2], atol=1e-6)
+    bb, gg = np.meshgrid(beta, gamma, indexing="ij")
+    for frame, k in zip(fig.spec["frames"], ks, strict=True):
+        z = search.z0[k]
+        measures = sg.forward_measures(bb, gg, np.full(bb.shape, z), design)
+        for trace, key in zip(frame["data"][:2], singularity.KEYS, strict=True):
+            got, want = _as_array(trace["z"]), measures[key][..., -1]
+            assert got.shape == want.shape
+            assert np.array_equal(np.isnan(got), np.isnan(want))
+            ok = ~np.isnan(want)
+            assert np.all(np.abs(got[ok] - want[ok]) <= 0.00005 + 1e-12)
+        lines = frame["data"][2]
+        if z <= w_star:
+            b = np.degrees(np.arccos(z / w_star))
+            assert lines["y"][0] == pytest.approx(b, abs=1e-3)
+            assert lines["y"][3] == pytest.approx(-b, abs=1e-3)
+        else:
+            assert lines["y"] == []
+
+
+@pytest.fixture(scope="module")
+def workspace_result():
+    box = W.eq37_box(design)
+    return W.search(*pose_axes(box, np.radians(5.0), 20.0), design)
+
+
+def test_figure9_points_are_the_workspace(workspace_result):
+    res = workspace_result
+    fig = workspace.figure9(res, "ends", rng=np.random.default_rng(9), max_points=10 ** 6)
+    _check_display(fig, "fig9")
+    grey, coloured = fig.spec["data"]
+    mask = res.mask("ends")
+    ib, ig, iz = np.nonzero(mask)  # every pose: the subset is the whole set here
+    tips = tool_tip(design, res.beta[ib], res.gamma[ig], res.z0[iz])
+    got = np.column_stack([coloured[c] for c in "xyz"])
+    assert got.shape == tips.shape
+    assert tips.shape[0] > 10
+    order = lambda a: a[np.lexsort(np.round(a, 1).T[::-1])]  # noqa: E731
+    assert np.allclose(order(got), order(tips), atol=0.05 + 1e-9)
+    margin = np.degrees(design.joint_limit - res.largest["ends"][mask].astype(float))
+    assert np.allclose(np.sort(coloured["marker"]["color"]), np.sort(margin), atol=0.005 + 1e-9)
+    assert min(coloured["marker"]["color"]) >= 0.0  # inside the limit
+    assert len(grey["x"]) == int(res.mask("reach").sum()) > len(coloured["x"])
+    assert fig.spec["layout"]["scene"]["zaxis"]["autorange"] == "reversed"  # Z down
+
+
+def test_figure9_subset_size(workspace_result):
+    fig = workspace.figure9(workspace_result, "ends", rng=np.random.default_rng(1), max_points=7)
+    assert [len(t["x"]) for t in fig.spec["data"]] == [7, 7]
+    again = workspace.figure9(workspace_result, "ends", rng=np.random.default_rng(1), max_points=7)
+    assert again.to_html() == fig.to_html()
+
+
+def test_figure5_draws_the_inverse_kinematics_joints():
+    rows = examples.table2_analysis()
+    fig = position.figure5(rows)
+    _check_display(fig, "fig5")
+    scenes = [key for key in fig.spec["layout"] if key.startswith("scene")]
+    assert len(scenes) == len(rows) == 4
+    consistent = [t for t in fig.spec["data"] if t["name"] == "consistent with Table 1"]
+    base = [t for t in fig.spec["data"] if t["name"] == "base"]
+    assert len(consistent) == len(base) == 4
+    for trace, b, row in zip(consistent, base, rows, strict=True):
+        s = row.solutions[0]
+        sol = inverse_kinematics(s.beta, s.gamma, s.z0, design)
+        pts = np.array([[np.nan if v is None else v for v in trace[c]] for c in "xyz"]).T
+        assert np.isnan(pts[:, 0]).sum() == 4  # platform square + 4 branches
+        pieces = np.split(pts, np.flatnonzero(np.isnan(pts[:, 0])))
+        pieces = [p[~np.isnan(p[:, 0])] for p in pieces]
+        assert [len(p) for p in pieces] == [5, 3, 3, 3, 3]
+        for i in range(4):
+            assert np.allclose(pieces[1 + i][1], sol.elbows[i], atol=0.005 + 1e-9)
+            assert np.allclose(pieces[1 + i][2], sol.platform[i], atol=0.005 + 1e-9)
+        assert np.allclose(np.column_stack([b[c] for c in "xyz"])[:4],
+                           base_points(design)[[0, 2, 1, 3]], atol=0.005 + 1e-9)
+    printed = [t for t in fig.spec["data"] if t["name"] == "Table 2 as printed"]
+    assert len(printed) == sum(max(r.printed_reach) <= 1 for r in rows)
