@@ -122,6 +122,31 @@ def test_figures_render_offline_without_errors(browser, page):
     assert browser.js("document.querySelectorAll('script[src*=\"plotly.min.js\"]').length") == 1
 
 
+def test_plotly_is_loaded_once(browser, page):
+    """A second figure on the page (the loader imported again, as another figure's module
+    script does) shares the first's plotly.js: one <script>, one request."""
+    name, ids = page
+    before = sum(1 for e in browser.events if e["method"] == "Network.requestWillBeSent"
+                 and e["params"]["request"]["url"].endswith("/plotly.min.js"))
+    same = browser.js(f"""(async () => {{
+      const m = await import(new URL('../_static/plotly-loader.mjs', location.href).href);
+      const [a, b] = await Promise.all([m.loadPlotly(), m.loadPlotly()]);
+      const el = document.createElement('div');
+      el.id = 'urr-fig-second';
+      document.getElementById('urr-fig-{ids[0]}').after(el);
+      const spec = JSON.parse(document.getElementById('urr-fig-{ids[0]}-spec').textContent);
+      await a.newPlot(el, spec);
+      const ok = a === b && a === window.Plotly && el.classList.contains('js-plotly-plot');
+      a.purge(el); el.remove();
+      return ok; }})()""")
+    assert same
+    assert browser.js("document.querySelectorAll('script[src*=\"plotly.min.js\"]').length") == 1
+    after = sum(1 for e in browser.events if e["method"] == "Network.requestWillBeSent"
+                and e["params"]["request"]["url"].endswith("/plotly.min.js"))
+    assert after == before == 1, (name, before, after)
+    assert not _errors(browser.events), _errors(browser.events)
+
+
 def _z(browser, i, trace=0):
     return browser.js(f"document.getElementById('urr-fig-{i}').data[{trace}].z")
 
