@@ -15,6 +15,7 @@
 #   make notebooks  notebooks/NAME.py (jupytext percent) -> NAME.ipynb, executed in place
 #   make bench      benchmarks/run.py
 #   make lock       regenerate environment.lock from requirements.in
+#   make lab        JupyterLab on notebooks/ (each .ipynb paired with its jupytext .py)
 #   make clean      remove book/_build, book/_vendor and build/ (determinism copies)
 
 SHELL := /bin/bash
@@ -49,7 +50,7 @@ define pytest_allow_empty
 endef
 
 .PHONY: .venv venv assets book test lint unit nbval book-offline book-browser bench lock clean \
-	notebooks determinism pdf book-pdf
+	notebooks determinism pdf book-pdf lab
 
 .venv venv: $(KERNEL)
 
@@ -123,7 +124,8 @@ book-pdf: $(KERNEL)
 unit: $(KERNEL)
 	$(call pytest_allow_empty,tests --ignore=tests/test_book_offline.py \
 		--ignore=tests/test_book_browser.py --ignore=tests/test_book_determinism.py \
-		--ignore=tests/test_explorer_browser.py --ignore=tests/test_book_pdf.py)
+		--ignore=tests/test_explorer_browser.py --ignore=tests/test_book_pdf.py \
+		--ignore=tests/test_book_text.py)
 
 # nbval compares fresh outputs with those stored in the .ipynb files (images
 # are not compared; object addresses such as matplotlib's reprs are masked).
@@ -133,10 +135,12 @@ nbval: $(KERNEL)
 	$(BIN)/pytest --nbval --nbval-current-env --nbval-sanitize-with tools/nbval_sanitize.cfg \
 		-p no:cacheprovider "$${nbs[@]}"
 
-# After `make book`: the HTML loads nothing from outside, and the book's fresh
-# execution of the chapters equals the stored notebooks (text and pixels).
+# After `make book`: the HTML loads nothing from outside, the book's fresh execution of
+# the chapters equals the stored notebooks (text and pixels), and no text is lost to
+# math (no inline formula holds words: a stray `$` in prose).
 book-offline: $(KERNEL)
-	$(BIN)/pytest tests/test_book_offline.py tests/test_book_determinism.py
+	$(BIN)/pytest tests/test_book_offline.py tests/test_book_determinism.py \
+		tests/test_book_text.py
 
 # Two clean builds of the book, compared output by output (numbers and figure
 # pixels; tools/nbval_sanitize.cfg lists what may differ). Not part of `make test`
@@ -193,6 +197,14 @@ lock: requirements.in
 	elif command -v uv >/dev/null 2>&1; then uv=uv; \
 	else $(PYTHON) -m pip install uv && uv="$(PYTHON) -m uv"; fi; \
 	$$uv pip compile --generate-hashes --python-version 3.11 requirements.in -o environment.lock
+
+# JupyterLab on the chapters, in the venv's kernel. Jupytext's contents manager (in the
+# lock, enabled in the venv) pairs notebooks/NAME.ipynb with NAME.py
+# (notebooks/jupytext.toml): an edit saved in either is written to both. LAB_ARGS adds
+# options, e.g. `make lab LAB_ARGS=--no-browser`.
+LAB_ARGS ?=
+lab: $(KERNEL)
+	$(BIN)/jupyter lab --ServerApp.root_dir=notebooks $(LAB_ARGS)
 
 clean:
 	rm -rf book/_build $(VENDOR) build

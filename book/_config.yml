@@ -111,7 +111,13 @@ sphinx:
     # extensions relative to the URL of this script.
     # book/explorer (the explorer page's modules and CSS) is copied to _static/ too,
     # and book/_vendor/plotly to _static/plotly (loaded by _static/plotly-loader.mjs).
-    html_static_path: [book/_vendor, book/explorer]
+    # book/theme/urr2rru.css (the book's own CSS: badges, tables and math that scroll
+    # inside their box at any width, the claims table as cards at phone widths) too.
+    html_static_path: [book/_vendor, book/explorer, book/theme]
+    html_css_files: [urr2rru.css]
+    # The repository's README and CITATION.cff, linked from the landing page, copied to
+    # the root of the HTML (the repository has no public address to link to).
+    html_extra_path: [README.md, CITATION.cff]
     mathjax_path: mathjax/tex-chtml.js
     # Whatever kernel a notebook names, run it with `python3`, which is the
     # kernelspec `make .venv` installs into the venv (the venv's python).

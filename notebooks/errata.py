@@ -17,8 +17,8 @@
 # Every error of the paper that a computation of this companion shows, from the
 # machine-readable registry `urr2rru.errata` (also `urr2rru errata --json`).
 # Each entry gives where it is, what was printed, the correction, the evidence
-# (computed when this page was built), its severity (`typo`, `formula`,
-# `result`, `conclusion` or `ambiguity`), what it affects (the later equations,
+# (computed when this page was built), its severity as a coloured badge (`typo`,
+# `formula`, `result`, `conclusion` or `ambiguity`), what it affects (the later equations,
 # tables, figures and claims that use the wrong item, and whether they are wrong
 # because of it), for an ambiguity its readings and the chapters implementing
 # each, the test that fails on the printed version and passes on the corrected
@@ -36,9 +36,12 @@ from urr2rru.errata import render
 sys.path.insert(0, "../tools")  # the book's own code (reads tests/)
 from bookdata import erratum_test_source  # noqa: E402
 
+display(Markdown("Entries by section and severity (a section links to its entries):"),
+        Markdown(render.severity_summary_markdown()))
+
+# %% tags=["remove-input"]
 display(Markdown(render.index_markdown()))
 
 # %% tags=["remove-input"]
 for section in render.section_order():
-    display(Markdown(f"## {section}\n\n" + render.markdown(sections=[section], links=True,
-                                                            test_source=erratum_test_source)))
+    display(Markdown(render.section_markdown(section, test_source=erratum_test_source)))

@@ -110,7 +110,7 @@ display(Markdown(f"At a tilted pose (β = {np.degrees(TILTED[0]):.0f}°, "
         eq1_table(TILTED))
 
 # %% [markdown]
-# Eq 1 holds at every pose, $12 = (0,1,0;0,0,0) included: in the branch frame
+# Eq 1 holds at every pose, $\$_{12} = (0,1,0;0,0,0)$ included: in the branch frame
 # the base-fixed U axis y1 passes through the origin B1. In the fixed frame the
 # twists are those of the lines through the joint points (eq 38 of §7 prints
 # branch 1's); all sixteen at the tilted pose:
@@ -171,7 +171,7 @@ display(Markdown("The computed systems at the tilted pose, in the branch frames 
 #   z_i and a force along x_i through B_i. The force is parallel to x_i — the
 #   U's moving axis, parallel to the two R axes — not to y_i (the other "one of
 #   the revolute axes" of the text): a force along y1 through B1 has a non-zero
-#   product with $13 and $14 (tests).
+#   product with $\$_{13}$ and $\$_{14}$ (tests).
 # - **Eq 5 fails.** The force of branches 3, 4 must meet the U axis u at A_i,
 #   so it passes through A_i — as the text below eq 5 says (过A3、A4) — not
 #   through the branch-frame origin B_i; at the home pose its products with the
@@ -195,9 +195,9 @@ same = sc.system_rank(np.concatenate([mo.to_branch_frames(W, b), C], -2), design
 display(Markdown(
     f"Over {b.size} random poses (seed 2018, |β|, |γ| ≤ {np.degrees(0.5):.1f}°, z0 in "
     f"[{z.min():.0f}, {z.max():.0f}] mm): closed form = SVD span at "
-    f"{int(same.all(axis=-1).sum())} poses; largest |closed form ∘ $ij|: "
+    f"{int(same.all(axis=-1).sum())} poses; largest |closed form ∘ $\\$_{{ij}}$|: "
     f"{format_small(mo.reciprocity_residual(Tb, C).max())} mm; smallest "
-    f"|printed eq 5 force ∘ $3j|: "
+    f"|printed eq 5 force ∘ $\\$_{{3j}}$|: "
     f"{mo.reciprocity_residual(Tb[:, 2], np.array(PRINTED[2])[1:]).min():.1f} mm."))
 
 # %% [markdown]

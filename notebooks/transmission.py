@@ -86,11 +86,11 @@ pd.DataFrame({
 }).round(6)
 
 # %% [markdown]
-# All hold but $C5: branch 3's couple must be normal to Y and to u, i.e. along
+# All hold but $\$_{C5}$: branch 3's couple must be normal to Y and to u, i.e. along
 # (sβ, 0, cβ) — the same couple as the other branches' (the common constraint
 # of §2); the printed sign of its tβ is wrong. The transmission wrenches of
 # eqs 40, 42 are the chord forces, once θ33 is read θ32 and the undefined w, m
-# of $T4 are given their meaning:
+# of $\$_{T4}$ are given their meaning:
 
 # %%
 w = design.l * (np.cos(prox[3]) - np.cos(th[3]))
@@ -107,9 +107,9 @@ pd.DataFrame({"printed (normalised) = computed": [bool(np.allclose(unit[i], T[i]
 # %% [markdown]
 # ### Table 3, regenerated
 #
-# The printed 5-systems all use $C1, $C2, $C3, but $C3 (branch 2's couple) is
-# $C1 again. Their ranks, and those of the corrected systems
-# [$T_i, $T_j, $C1, $C2, $C6] (the common couple, the force along x1 through O,
+# The printed 5-systems all use $\$_{C1}, \$_{C2}, \$_{C3}$, but $\$_{C3}$ (branch 2's couple) is
+# $\$_{C1}$ again. Their ranks, and those of the corrected systems
+# $[\$_{Ti}, \$_{Tj}, \$_{C1}, \$_{C2}, \$_{C6}]$ (the common couple, the force along x1 through O,
 # the force along Y through A3):
 
 # %%

@@ -177,3 +177,85 @@ def test_pages_found():
     assert "book/intro.html" in pages
     assert "notebooks/position.html" in pages
     json.dumps(pages)
+
+
+# ---------------------------------------------------------------------------
+# Layout at a desktop and a phone width, and no text lost to math, on the rendered DOM
+# (Chromium driven through the DevTools protocol, as in test_explorer_browser.py)
+# ---------------------------------------------------------------------------
+
+WIDTHS = (1400, 420)
+"""Viewport widths (CSS px) of a desktop window and a phone."""
+
+_OVERFLOW_JS = """(() => {
+  const W = document.documentElement.clientWidth;
+  // an element may reach past the window only inside a box that scrolls or clips it
+  // (a table wrapper or a display formula with overflow-x set by the book's CSS), or in
+  // fixed-position chrome (the theme's off-canvas sidebars at a phone width)
+  const contained = el => {
+    for (let p = el; p && p !== document.body; p = p.parentElement) {
+      const s = getComputedStyle(p);
+      if (s.position === 'fixed') return true;
+      if (p !== el && /(auto|scroll|hidden|clip)/.test(s.overflowX)) return true;
+    }
+    return false;
+  };
+  const bad = [];
+  for (const el of document.body.querySelectorAll('*')) {
+    const r = el.getBoundingClientRect();
+    if (r.width === 0 || r.height === 0 || r.right <= W + 1) continue;
+    if (getComputedStyle(el).visibility === 'hidden' || contained(el)) continue;
+    bad.push(el.tagName.toLowerCase() + (el.id ? '#' + el.id : '') +
+             (el.className && el.className.baseVal === undefined ? '.' +
+              String(el.className).trim().split(/\\s+/).join('.') : '') +
+             ' right=' + Math.round(r.right) + ' ' + (el.textContent || '').trim().slice(0, 60));
+  }
+  return {width: W, scrollWidth: document.documentElement.scrollWidth, bad: bad.slice(0, 8)};
+})()"""
+
+_MATH_JS = """(async () => {
+  if (!window.MathJax || !MathJax.startup) return [];
+  await MathJax.startup.promise;
+  return MathJax.startup.document.math.toArray().filter(m => !m.display).map(m => m.math);
+})()"""
+
+
+@pytest.fixture(scope="module")
+def devtools():
+    from test_explorer_browser import DevTools  # the DevTools client (websocket-client)
+    b = DevTools()
+    for domain in ("Runtime", "Page"):
+        b.page(f"{domain}.enable")
+    yield b
+    b.close()
+
+
+def _open(b, url, width):
+    b.page("Emulation.setDeviceMetricsOverride", width=width, height=900, deviceScaleFactor=1,
+           mobile=width < 600)
+    b.page("Page.navigate", url=url)
+    b.wait(f"location.href === {json.dumps(url)} && document.readyState === 'complete'", 60)
+    b.js("(async () => { if (window.MathJax && MathJax.startup) "
+         "await MathJax.startup.promise; return true; })()")
+
+
+@pytest.mark.parametrize("width", WIDTHS)
+@pytest.mark.parametrize("page", _pages())
+def test_page_layout_has_no_horizontal_overflow(server, devtools, page, width):
+    """The page body is no wider than the window, and nothing reaches past its right edge
+    outside a box meant to scroll it."""
+    _open(devtools, f"{server}/{page}", width)
+    r = devtools.js(_OVERFLOW_JS)
+    assert r["scrollWidth"] <= r["width"], f"{page} at {width} px: {r}"
+    assert not r["bad"], f"{page} at {width} px: past the right edge: {r['bad']}"
+
+
+@pytest.mark.parametrize("page", _pages())
+def test_rendered_inline_math_holds_no_words(server, devtools, page):
+    """Every formula MathJax typeset inline on the page is a formula: no run of three or
+    more letters outside commands and text groups (tests/test_book_text.py's rule, here
+    on what the browser typeset, Markdown of cell outputs included)."""
+    from test_book_text import plain_words
+    _open(devtools, f"{server}/{page}", WIDTHS[0])
+    bad = [tex for tex in devtools.js(_MATH_JS) if plain_words(tex)]
+    assert not bad, f"{page}: inline math with words: {bad[:3]}"

@@ -7,6 +7,7 @@ the symbolic derivation, not through the formulas under test.
 import ast
 import json
 import pathlib
+import re
 
 import numpy as np
 import pytest
@@ -236,7 +237,7 @@ def test_index_lists_every_entry_once_in_section_order():
     assert order[0] == "front matter"
     numbers = [tuple(int(x) for x in s.lstrip("§").split(".")) for s in order[1:]]
     assert numbers == sorted(numbers)
-    seen = [r.split("|")[4].strip() for r in rows]
+    seen = [re.sub(r"<[^>]+>", "", r.split("|")[5]).strip() for r in rows]
     assert seen == sorted(seen, key=order.index)
 
 
@@ -258,10 +259,11 @@ def test_every_entry_shows_its_test_source():
 def test_markdown_shows_severity_affects_and_readings():
     """Each entry's Markdown states its severity, what it affects (each item wrong or not)
     and, for an ambiguity, its readings with the chapters implementing them."""
+    from urr2rru.errata.render import SEVERITY_COLOURS
     from urr2rru.errata.render import markdown
     for e in registry():
         page = markdown(ids=[e.id])
-        assert f"- severity: {e.severity}" in page, e.id
+        assert f"{{bdg-{SEVERITY_COLOURS[e.severity]}}}`{e.severity}`" in page, e.id
         for a in e.affects:
             assert f"  - {a.item} ({'wrong' if a.wrong else 'not wrong'}): " in page, e.id
         if not e.affects:

@@ -77,3 +77,43 @@ def provenance():
         "locked": locked_versions(),
         "executed_utc": _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%d %H:%M:%S UTC"),
     }
+
+
+def citation(cff=ROOT / "CITATION.cff"):
+    """How to cite, from ``CITATION.cff``: a dict with ``text`` (this companion, one
+    line), ``bibtex`` (the companion as @software and its ``preferred-citation``, the
+    paper, as @article) and ``repository`` (its ``repository-code``, or None: the file
+    declares no public address)."""
+    import yaml
+
+    meta = yaml.safe_load(Path(cff).read_text(encoding="utf-8"))
+
+    def names(people):
+        return " and ".join("{" + p["name"] + "}" if "name" in p
+                            else f"{p['family-names']}, {p['given-names']}" for p in people)
+
+    def short(people):
+        return ", ".join(p.get("name") or f"{p['family-names']} {p['given-names']}"
+                         for p in people)
+
+    def bib(kind, key, fields):
+        body = ",\n".join(f"  {k} = {{{v}}}" for k, v in fields if v is not None)
+        return f"@{kind}{{{key},\n{body}\n}}"
+
+    repo = meta.get("repository-code")
+    soft = bib("software", "urr2rru", [("author", names(meta["authors"])),
+                                      ("title", meta["title"]), ("version", meta["version"]),
+                                      ("url", repo)])
+    out = [soft]
+    text = f"{short(meta['authors'])}. {meta['title']}. Version {meta['version']}."
+    paper = meta.get("preferred-citation")
+    if paper:
+        first = paper["authors"][0]["family-names"].lower()
+        out.append(bib("article", f"{first}{paper['year']}", [
+            ("author", names(paper["authors"])), ("title", paper["title"]),
+            ("journal", paper["journal"]), ("year", paper["year"]),
+            ("volume", paper.get("volume")), ("number", paper.get("issue")),
+            ("pages", f"{paper['start']}--{paper['end']}" if "start" in paper else None),
+            ("doi", paper.get("doi"))]))
+    return {"text": text, "bibtex": "\n\n".join(out), "repository": repo,
+            "message": meta.get("message")}

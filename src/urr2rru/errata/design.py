@@ -97,8 +97,10 @@ def claims():
                ("design-no-good-transmission", "fig10-good-region"), evidence),
         _claim("foundation-for-optimization", table3.holds_as_printed,
                "as printed, Table 3's 5-systems have rank "
-               f"{table3.evidence['ranks_printed']} and Γ is undefined; with the corrected "
-               f"systems (rank {table3.evidence['ranks_corrected']}) the index is defined and "
+               f"{', '.join(map(str, table3.evidence['ranks_printed']))} and Γ is undefined; "
+               "with the corrected systems (rank "
+               f"{', '.join(map(str, table3.evidence['ranks_corrected']))}) the index is "
+               "defined and "
                "the design chapter optimizes with it",
                ("table3-rank", "eq41-C5-sign", "eq42-T4-undefined"),
                {"ranks_printed": table3.evidence["ranks_printed"],

@@ -171,7 +171,7 @@ def errata():
     out.append(Erratum(
         "couple-normal-to-base", "§2", "§2",
         "The constraint couples are normal to the base only at β = 0",
-        r"\text{\$}^r_{11}\text{: 垂直于定平台的一个力偶; 两个力线矢 … 等效于 … 一个垂直于定平台"
+        r"\$^r_{11}\text{: 垂直于定平台的一个力偶; 两个力线矢 … 等效于 … 一个垂直于定平台"
         r"的力偶}",
         r"\text{the couples are along } z_1 = (s\beta, 0, c\beta)\text{ (fixed frame), normal to "
         r"the base only at } \beta = 0",
@@ -287,7 +287,7 @@ def claims():
     return [
         _claim("dof", dof == [3],
                "instantaneous dof from the screw ranks at 20 "
-               f"random poses: {dof}",
+               f"random poses: {', '.join(map(str, dof))}",
                (), {"dof_at_random_poses": dof}),
         _claim("motions", inside,
                "each of the three lies in the platform's allowed "

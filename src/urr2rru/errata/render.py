@@ -3,6 +3,7 @@ math for the errata page and the chapters."""
 
 from __future__ import annotations
 
+import html
 import re
 
 import pandas as pd
@@ -10,9 +11,13 @@ import pandas as pd
 from . import claims
 from . import registry
 from . import verdicts
+from .entry import SEVERITIES
 
-__all__ = ["CHAPTERS", "anchor", "chapter_of", "claims_frame", "index_markdown", "markdown",
-           "section_order"]
+__all__ = ["CHAPTERS", "HEADLINE_CLAIMS", "SEVERITY_COLOURS", "VERDICT_COLOURS", "anchor",
+           "badge_html", "badge_markdown", "chapter_of", "chapter_of_claim", "claims_frame",
+           "claims_html",
+           "findings_markdown", "index_markdown", "markdown", "section_anchor",
+           "section_markdown", "section_order", "severity_summary_markdown"]
 
 
 CHAPTERS = {"front matter": ("Provenance and citation", "provenance"),
@@ -57,9 +62,10 @@ def markdown(sections=None, ids=None, links=False, test_source=None):
             continue
         if ids and e.id not in ids:
             continue
-        lines += [f'<span id="{anchor(e)}"></span>**`{e.id}`** ({e.where}) — {_text(e.title)}',
+        lines += [f'<span id="{anchor(e)}"></span>**`{e.id}`** {badge_markdown(e.severity)} '
+                  f'({e.where}) — {_text(e.title)}',
                   "", *_field("printed", e.printed), *_field("corrected", e.corrected),
-                  f"- evidence: {_text(e.evidence)}", f"- severity: {e.severity}",
+                  f"- evidence: {_text(e.evidence)}",
                   *_readings(e), *_affects(e), f"- test: `{e.test}`"]
         if links:  # the built book's pages sit side by side in notebooks/
             title, name = chapter_of(e)
@@ -111,30 +117,172 @@ def index_markdown():
     are raw HTML, like those of :func:`markdown`."""
     entries = registry()
     rank = {s: i for i, s in enumerate(section_order(entries))}
-    lines = ["| | erratum | where | section | what |", "|---|---|---|---|---|"]
+    lines = ["| | erratum | severity | where | section | what |", "|---|---|---|---|---|---|"]
     for n, e in enumerate(sorted(entries, key=lambda e: rank[e.section]), 1):
         title = _text(e.title).replace("|", "\\|")
-        lines.append(f'| {n} | <a href="#{anchor(e)}"><code>{e.id}</code></a> | {e.where} '
-                     f'| {e.section} | {title} |')
+        lines.append(f'| {n} | <a href="#{anchor(e)}"><code>{e.id}</code></a> '
+                     f'| {badge_markdown(e.severity)} | {e.where} '
+                     f'| <a href="#{section_anchor(e.section)}">{e.section}</a> | {title} |')
     return "\n".join(lines)
 
 
 DISPLAY_MATH_FROM = 60
 """Formulas longer than this (characters of TeX), matrices and fractions are set
-as display math on their own line (it scrolls instead of running past the column)."""
+as display math on their own line (it scrolls instead of running past the column); a
+long one is broken at its top-level separators (``,\\;``, ``,\\ ``, ``\\quad``) into the
+lines of an ``aligned`` environment, aligned at each line's first relation."""
+
+_SEPARATOR = re.compile(r"[,;]\\[;,: ]\s*|\\q?quad\s*")
+_RELATION = re.compile(r"\\ne\b|\\neq\b|\\le\b|\\ge\b|\\iff\b|=|<|>")
+_TEXT_GROUP = re.compile(r"\\text\s*\{")
 
 
 def _is_math(text):
     return "\\" in text or "_" in text or "^" in text
 
 
+def _top_level(text):
+    """Depth of braces before each character of a TeX string (0 = top level)."""
+    depth, out = 0, []
+    for ch in text:
+        if ch == "}":
+            depth -= 1
+        out.append(depth)
+        if ch == "{":
+            depth += 1
+    return out
+
+
+def _split_top(text):
+    """The pieces of a formula between its top-level separators (see
+    :data:`DISPLAY_MATH_FROM`), each with the punctuation of the separator after it
+    ("," ";" or ""), stripped."""
+    depth, pieces, last = _top_level(text), [], 0
+    for m in _SEPARATOR.finditer(text):
+        if depth[m.start()] == 0:
+            pieces.append((text[last:m.start()].strip(), m.group(0)[0].strip(",;\\") or
+                           m.group(0)[0] if m.group(0)[0] in ",;" else ""))
+            last = m.end()
+    pieces.append((text[last:].strip(), ""))
+    return [(p, sep) for p, sep in pieces if p]
+
+
+def _text_groups(text):
+    """Split a formula into ('math', tex) and ('text', words) runs at its top-level
+    ``\\text{...}`` groups (the words unescaped: ``\\$`` is a dollar sign)."""
+    depth, runs, last, k = _top_level(text), [], 0, 0
+    while (m := _TEXT_GROUP.search(text, k)) is not None:
+        if depth[m.start()] != 0:
+            k = m.end()
+            continue
+        close, level = m.end(), 1
+        while level:
+            level += {"{": 1, "}": -1}.get(text[close], 0)
+            close += 1
+        runs += [("math", text[last:m.start()]), ("text", text[m.end():close - 1])]
+        last = k = close
+    runs.append(("math", text[last:]))
+    words = {r"\$": "$", r"\%": "%", r"\&": "&", r"\_": "_", r"\{": "{", r"\}": "}"}
+    out = []
+    for kind, run in runs:
+        if kind == "text":
+            for a, b in words.items():
+                run = run.replace(a, b)
+        if run.strip() or kind == "text":
+            out.append((kind, run))
+    return out
+
+
+_SPACING = r"(?:\\[ ;,:]|\\q?quad|\s)"
+_LEADING = re.compile(rf"^(?:{_SPACING}|[,;:)])+")
+_TRAILING = re.compile(rf"(?:{_SPACING}|[,;:(])+$")
+PROSE_DISPLAY_FROM = 80
+"""Math runs of a formula with words longer than this (characters of TeX) are set as
+display math between its sentences."""
+
+
+def _peel(run):
+    """(before, core, after) of a math run between two text runs: the spacing and the
+    punctuation at its ends (TeX spacing as a space, an opening parenthesis that the next
+    text closes, a closing one that the previous text opened) moved out of the math."""
+    lead = _LEADING.match(run)
+    before = lead.group(0) if lead else ""
+    core = run[len(before):]
+    trail = _TRAILING.search(core)
+    after = trail.group(0) if trail else ""
+    core = core[:len(core) - len(after)]
+    if core.startswith("(") and core.count("(") > core.count(")"):
+        before, core = before + " (", core[1:]
+    if core.endswith(")") and core.count(")") > core.count("("):
+        core, after = core[:-1], ")" + after
+
+    def words(t):
+        t = re.sub(_SPACING, " ", t)
+        return re.sub(r" *([,;:)]) *", r"\1 ", re.sub(r"\( +", "(", t))
+    return words(before), core.strip(), words(after)
+
+
+def _prose(text):
+    """A formula with words as Markdown prose: its ``\\text{}`` runs as text, which wraps,
+    the math between them as inline math (:func:`_peel`), a long one
+    (:data:`PROSE_DISPLAY_FROM`) as display math between the sentences."""
+    out = ""
+    for kind, run in _text_groups(text):
+        if kind == "text":
+            out += _text(run)
+            continue
+        before, core, after = _peel(run)
+        if not core:
+            out += before + after
+        elif len(core) > PROSE_DISPLAY_FROM:
+            pieces = _split_top(core) if len(core) > SPLIT_FROM else []
+            body = _aligned(pieces) if len(pieces) > 1 else [core]
+            out = (out + before).rstrip() + "\n\n" + "\n".join(["$$", *body, "$$"]) + "\n\n"
+            out += after.lstrip()
+        else:
+            out += f"{before}${core}${after}"
+    out = re.sub(r"(?<=\S) {2,}", " ", out)
+    out = re.sub(r"\( +", "(", out)
+    return "\n".join(line.strip() for line in out.strip().splitlines())
+
+
+def _aligned(pieces):
+    """Display lines of an ``aligned`` environment from (piece, punctuation) pairs, each
+    line aligned at its first top-level relation and ended by its punctuation."""
+    lines = []
+    for n, (piece, sep) in enumerate(pieces):
+        depth = _top_level(piece)
+        m = next((m for m in _RELATION.finditer(piece) if depth[m.start()] == 0), None)
+        line = piece[:m.start()] + "&" + piece[m.start():] if m else "&" + piece
+        lines.append(line + (sep + r"\\" if n < len(pieces) - 1 else ""))
+    return [r"\begin{aligned}", *lines, r"\end{aligned}"]
+
+
+SPLIT_FROM = 90
+"""Formulas longer than this (characters of TeX) are broken at their top-level separators."""
+
+
+def _is_prose(text):
+    """Plain text that happens to hold an underscore (``B_i``): words and no TeX command."""
+    return "\\" not in text and len(re.findall(r"[A-Za-z]{3,}", text)) >= 3
+
+
 def _field(label, text):
-    """Markdown list item of a printed or corrected form: inline or display math, or text."""
-    if not _is_math(text):
+    """Markdown list item of a printed or corrected form: text, inline math, display math
+    (a long formula broken over the lines of an ``aligned`` environment), or for a formula
+    with words prose with inline math, so that it wraps."""
+    if not _is_math(text) or _is_prose(text):
         return [f"- {label}: {_text(text)}"]
+    if _TEXT_GROUP.search(text):
+        lines = _prose(text).splitlines()
+        if len(lines) == 1:
+            return [f"- {label}: {lines[0]}"]
+        return [f"- {label}:", "", *[f"  {line}" if line else "" for line in lines], ""]
     if len(text) <= DISPLAY_MATH_FROM and "bmatrix" not in text and "\\frac" not in text:
         return [f"- {label}: ${text}$"]
-    return [f"- {label}:", "", "  $$", f"  {text}", "  $$", ""]
+    pieces = _split_top(text) if len(text) > SPLIT_FROM else []
+    body = _aligned(pieces) if len(pieces) > 1 else [text]
+    return [f"- {label}:", "", "  $$", *[f"  {line}" for line in body], "  $$", ""]
 
 
 def _text(text):
@@ -153,3 +301,128 @@ def claims_frame(chapter=None):
                           "verdict": judged[c.id], "evidence": c.summary,
                           "errata": ", ".join(c.errata)} for c in claims()
                          if chapter is None or c.chapter == chapter])
+
+
+SEVERITY_COLOURS = {"typo": "secondary", "formula": "info", "result": "warning",
+                    "conclusion": "danger", "ambiguity": "primary"}
+"""The sphinx-design colour of each severity's badge (from least to most grave, and the
+ambiguities apart)."""
+
+VERDICT_COLOURS = {"holds": "success", "holds with corrections": "warning", "wrong": "danger"}
+"""The sphinx-design colour of each verdict's badge."""
+
+
+def _colour(word):
+    return SEVERITY_COLOURS.get(word) or VERDICT_COLOURS[word]
+
+
+def badge_markdown(word):
+    """A severity or verdict as a coloured badge in MyST (sphinx-design's ``bdg-*`` role:
+    a coloured label in HTML, the word in the PDF)."""
+    return f"{{bdg-{_colour(word)}}}`{word}`"
+
+
+def badge_html(word):
+    """A severity or verdict as a coloured badge in raw HTML (sphinx-design's classes)."""
+    c = _colour(word)
+    return f'<span class="sd-badge sd-bg-{c} sd-bg-text-{c}">{html.escape(word)}</span>'
+
+
+def section_anchor(section):
+    """HTML id of a section's heading on the errata page (``errata-section-3-2``)."""
+    return "errata-section-" + (re.sub(r"[^0-9a-z]+", "-", section.lower()).strip("-")
+                                or "other")
+
+
+def section_markdown(section, test_source=None):
+    """A section of the errata page: its heading (with an HTML anchor,
+    :func:`section_anchor`) and its entries with links (:func:`markdown`)."""
+    return (f'<span id="{section_anchor(section)}"></span>\n\n## {section}\n\n'
+            + markdown(sections=[section], links=True, test_source=test_source))
+
+
+def _section_entries(section, entries):
+    """The entries shown under a section heading: those whose section is ``section`` (as
+    :func:`markdown` with ``sections=[section]`` selects them: by prefix)."""
+    return [e for e in entries if e.section.startswith(section)]
+
+
+def severity_summary_markdown():
+    """A Markdown table: for each section heading of the errata page (linked), the
+    number of its entries of each severity, and the totals."""
+    entries = registry()
+    head = "| section | " + " | ".join(badge_markdown(s) for s in SEVERITIES) + " | all |"
+    lines = [head, "|---|" + "---:|" * (len(SEVERITIES) + 1)]
+    shown = set()
+    for section in section_order(entries):
+        mine = [e for e in _section_entries(section, entries) if e.id not in shown]
+        shown |= {e.id for e in mine}
+        counts = [sum(e.severity == s for e in mine) for s in SEVERITIES]
+        lines.append(f'| <a href="#{section_anchor(section)}">{section}</a> | '
+                     + " | ".join(str(c) if c else "—" for c in counts) + f" | {len(mine)} |")
+    totals = [sum(e.severity == s for e in entries) for s in SEVERITIES]
+    lines.append("| **all** | " + " | ".join(f"**{c}**" for c in totals)
+                 + f" | **{len(entries)}** |")
+    return "\n".join(lines)
+
+
+def _erratum_links(ids, errata_page):
+    return ", ".join(f'<a href="{errata_page}#erratum-{html.escape(i)}"><code>{html.escape(i)}'
+                     f'</code></a>' for i in ids)
+
+
+def claims_html(chapter=None, errata_page="../notebooks/errata.html"):
+    """The claims (those of one ``chapter``, or all) as an HTML table: where, the claim,
+    the verdict as a coloured badge (:func:`badge_html`), the computed evidence and the
+    errata it rests on, each linked to its entry on ``errata_page`` (a URL relative to the
+    page that shows the table). No index column; the same HTML at every build. Each cell
+    carries its column's name (``data-label``) for the narrow layout of the book's CSS."""
+    judged = verdicts()
+    cols = ("where", "the paper claims", "verdict", "evidence", "errata")
+    rows = []
+    for c in claims():
+        if chapter is not None and c.chapter != chapter:
+            continue
+        cells = (html.escape(c.where), html.escape(c.statement), badge_html(judged[c.id]),
+                 html.escape(c.summary), _erratum_links(c.errata, errata_page) or "—")
+        rows.append("<tr>" + "".join(f'<td data-label="{k}">{v}</td>'
+                                     for k, v in zip(cols, cells)) + "</tr>")
+    head = "<tr>" + "".join(f"<th>{k}</th>" for k in cols) + "</tr>"
+    return ('<div class="urr-scroll"><table class="urr-claims">'
+            f"<thead>{head}</thead><tbody>{''.join(rows)}</tbody></table></div>")
+
+
+HEADLINE_CLAIMS = ("table2", "fk-octic", "fk-arbitrary-inputs", "no-forward-singularity",
+                   "lti-good", "design-good-transmission")
+"""The claims whose verdict changes what a reader believes of the paper (its results and
+conclusions, not its slips), for the landing page. Only the choice is typed here; what
+is said of each is the registry's, computed when it is built."""
+
+
+def findings_markdown(errata_page="../notebooks/errata.html", chapter_base="../"):
+    """The headline findings (:data:`HEADLINE_CLAIMS`) as a MyST admonition: for each,
+    where, what the paper claims, the computed verdict as a badge and its evidence, with
+    links to the chapter that computes it (``chapter_base`` + the claim's chapter) and to
+    its errata on ``errata_page``. Claims that hold are left out (none of these does
+    today; the list says what is found, not what was expected)."""
+    judged = verdicts()
+    by_id = {c.id: c for c in claims()}
+    items = []
+    for i in HEADLINE_CLAIMS:
+        c = by_id[i]
+        if judged[i] == "holds":
+            continue
+        items.append(f"- **{c.where}** — the paper: *{_text(c.statement)}*. "
+                     f"{badge_markdown(judged[i])} {_text(c.summary)}. "
+                     f"Evidence: [{chapter_of_claim(c)}]({chapter_base}{c.chapter}.ipynb); "
+                     f"errata {_erratum_links(c.errata, errata_page)}.")
+    wrong = sum(v == "wrong" for v in judged.values())
+    return "\n".join([":::{important} What the recomputation changes",
+                      f"{wrong} of the paper's {len(judged)} claims are wrong; these are the "
+                      "ones that change what the paper says:", "", *items, ":::"])
+
+
+def chapter_of_claim(claim):
+    """The title of the chapter that computes a claim (from :data:`CHAPTERS`)."""
+    name = claim.chapter.rsplit("/", 1)[-1]
+    return next((t for t, n in CHAPTERS.values() if n == name), name)

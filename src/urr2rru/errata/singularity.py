@@ -165,7 +165,7 @@ def errata():
         r"-50^\circ \le \beta, \gamma \le 50^\circ,\ 250 \le z_0 \le 650\text{ mm: }|G| \neq 0"
         r"\text{, no forward and no combined singularity}",
         r"\operatorname{rank} G = 2 \text{ on } z_0 = \sqrt{l^2 - e_1^2}\,c\beta \text{ for every }"
-        r" \gamma\text{ (e}_2 = l\text{) and on the line } \beta = 0,\ z_0 = "
+        r" \gamma\text{ (}e_2 = l\text{) and on the line } \beta = 0,\ z_0 = "
         + f"{line['z0']:.3f}" + r"\text{ mm for every reachable } \gamma\text{; combined at "
         r"its ends } \gamma = \pm" + f"{g_end:.2f}" + r"^\circ\text{; none for the actuated "
         r"middle joints}",
@@ -262,7 +262,7 @@ def claims():
         _claim("inverse-singularity-condition", condition,
                "T_ii = σ s r q/2: zero exactly where "
                "branch i is fully stretched (|T_ii|/l² at "
-               f"the four stretched poses ≤ {T_stretched / D.l ** 2:.0e}, at the home pose "
+               f"the four stretched poses {format_small(T_stretched / D.l ** 2)}, at the home pose "
                f"≥ {T_home / D.l ** 2:.2f})",
                (), {"largest_T_at_stretched_poses_mm2": T_stretched,
                "smallest_T_at_home_mm2": T_home}),
@@ -281,7 +281,7 @@ def claims():
                "(σ_min = 0) is the criterion",
                ("G-determinant-undefined",), {"G_shape": list(G.shape)}),
         _claim("no-forward-singularity", not forward_exists,
-               f"at z0 = √(l² − e1²)·cos β inside the box the paper's G has σ_min/σ_max = "
+               f"at z0 = √(l² − e1²)·cos β inside the box the paper's G has σ_min/σ_max "
                f"{format_small(ratio)}: a self-motion about Y; on the line β = 0, z0 = "
                f"{line['z0']:.3f} mm it is {format_small(max(line['ratio']))} (the actuated "
                "middle "

@@ -107,10 +107,11 @@ def errata():
            r"{}^kH = [\$_{Ti}, \$_{Tj}, \$_{C1}, \$_{C2}, \$_{C3}]",
            r"{}^kH = [\$_{Ti}, \$_{Tj}, \$_{C1}, \$_{C2}, \$_{C6}]",
            "$C3 (branch 2's couple, −tθ21 with θ21 = θ11) is $C1 again, so every printed 5-system "
-           f"has rank {ranks} (at {pose}): its reciprocal output twist is not unique. The "
+           f"has rank {', '.join(map(str, ranks))} (at {pose}): its reciprocal output twist "
+           "is not unique. The "
            "mechanism's constraints span three wrenches: the common couple, the force along x1 "
            "through O ($C2) and the force along Y through A3 ($C6); with them the rank is "
-           f"{fixed}.",
+           f"{', '.join(map(str, fixed))}.",
            "tests/test_transmission.py::test_table3_rank", severity="formula",
            affects=(Affect("Fig. 10", False, "with the printed 5-systems the reciprocal (output) "
                                              "system has dimension "
@@ -333,9 +334,9 @@ def claims():
                {"largest_product_per_constraint_printed_mm": as_printed,
                 "largest_product_corrected_mm": max(corrected)}),
         _claim("table3", ranks == [5],
-               f"the printed 5-systems have rank {ranks} "
+               f"the printed 5-systems have rank {', '.join(map(str, ranks))} "
                "(C3 = C1); with C6 for C3 every one has "
-               f"rank {fixed}",
+               f"rank {', '.join(map(str, fixed))}",
                ("table3-rank",), {"ranks_printed": ranks, "ranks_corrected": fixed}),
         _claim("lti-good", large,
                f"{100 * share:.1f} % of the atlas at z0 = "

@@ -98,9 +98,9 @@ def errata():
     out.append(Erratum(
         "eq37-z0-lower-bound", "eq. 37", "§6",
         "2l cos θ_Timax is not the lower bound of z0 under any reading of the joint-angle limit",
-        r"2l\cos\theta_{T_i\max} \le z_0 \quad(= " + f"{z_lo_printed:.1f}" + r"\text{ mm})",
+        r"2l\cos\theta_{T_i\max} \le z_0 \text{ (}= " + f"{z_lo_printed:.1f}" + r"\text{ mm)}",
         r"l\cos\theta_{T_i\max} + l\sqrt{1-\left(\frac{e_2-e_1}{l}-\sin\theta_{T_i\max}\right)^2}"
-        r"\le z_0 \quad(= " + f"{z_true:.1f}" + r"\text{ mm, both links within } "
+        r"\le z_0 \text{ (}= " + f"{z_true:.1f}" + r"\text{ mm, both links within } "
         r"\theta_{T_i\max}\text{ of the vertical})",
         f"2l cos θ_Timax = {z_lo_printed:.1f} mm is the height of a branch whose two links are "
         "both tilted by θ_Timax, which needs a chord with no horizontal part; at β = γ = 0 the "
@@ -326,7 +326,7 @@ def claims():
     return [
         _claim("y-extent", dy < 1e-9,
                "the tool tip's Y is −H sin γ exactly (largest "
-               f"deviation {dy:.0e} mm): with "
+               f"deviation {format_small(dy)} mm): with "
                "y0 = 0 the Y extent is H (sin γmax − sin γmin)",
                (), {"largest_deviation_mm": dy}),
         _claim("pose-ranges", ranges_ok,
