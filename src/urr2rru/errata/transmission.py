@@ -72,8 +72,8 @@ def errata():
            r"\$_{C5} = (0,0,0;\,t\beta,0,1) \;(= \$_{C1} = \$_{C3} = \$_{C7})",
            "Branch 3's couple must be normal to its joint axes Y and u = (cβ, 0, −sβ), so along "
            f"(sβ, 0, cβ). At {pose} the printed $C5 has a reciprocal product up to {c5:.3f} with "
-           f"branch 3's joint twists; the corrected one {c5_fixed:.1e}. The four branches share "
-           "this couple (the common constraint of §2).",
+           f"branch 3's joint twists; the corrected one {format_small(c5_fixed)}. The four "
+           "branches share this couple (the common constraint of §2).",
            "tests/test_transmission.py::test_eq41_C5_sign", severity="formula",
            affects=(Affect("Table 3", False, f"Table 3 names only {', '.join(used)}: $C5 "
                                              "reaches no 5-system, nor Fig. 10."),
