@@ -216,7 +216,7 @@ _OVERFLOW_JS = """(() => {
 _MATH_JS = """(async () => {
   if (!window.MathJax || !MathJax.startup) return [];
   await MathJax.startup.promise;
-  return MathJax.startup.document.math.toArray().filter(m => !m.display).map(m => m.math);
+  return Array.from(MathJax.startup.document.math).filter(m => !m.display).map(m => m.math);
 })()"""
 
 
@@ -257,5 +257,8 @@ def test_rendered_inline_math_holds_no_words(server, devtools, page):
     on what the browser typeset, Markdown of cell outputs included)."""
     from test_book_text import plain_words
     _open(devtools, f"{server}/{page}", WIDTHS[0])
-    bad = [tex for tex in devtools.js(_MATH_JS) if plain_words(tex)]
+    maths = devtools.js(_MATH_JS)
+    if '<span class="math notranslate' in (HTML / page).read_text():
+        assert maths, f"{page}: MathJax typeset no inline math"
+    bad = [tex for tex in maths if plain_words(tex)]
     assert not bad, f"{page}: inline math with words: {bad[:3]}"
