@@ -142,7 +142,7 @@ def convergence(ladder):
 
 
 conv = convergence(ladder)
-display(conv.style.format(precision=4).hide(axis="index"))
+display(conv.style.format(precision=4).hide(axis="index").set_uuid("convergence"))
 fine, mid, atlas_grid = ladder[-1][1], ladder[-2][1], ladder[1][1]
 gti_gap = max(abs(atlas_grid[r].gti["paper"] - fine[r].gti["paper"]) for r in fine)
 volume_gap = max(abs(atlas_grid[r].tool_tip_volume / fine[r].tool_tip_volume - 1) for r in fine)
@@ -385,7 +385,7 @@ for name, d in (("paper's", PAPER_DESIGN), ("recommended", recommended)):
                            "GTW share, best comb. [%]": 100 * m.gtw_share["best-combination"],
                            "GTI (paper's Γ)": m.gti["paper"]})
 limit_table = pd.DataFrame(sweep_rows)
-display(limit_table.style.format(precision=3).hide(axis="index"))
+display(limit_table.style.format(precision=3).hide(axis="index").set_uuid("limits"))
 best_v, paper_v = best70.gtw_tool_tip_volume["paper"], paper70.gtw_tool_tip_volume["paper"]
 left = f"{100 * (1 - paper_v / best_v):.0f} %" if best_v > 0 else "none (no design has any)"
 size_free = choices[KEY["free"]]
@@ -443,5 +443,5 @@ fig = figures_design.figure_mechanisms([PAPER_DESIGN, recommended],
 display(Markdown(errata_render.markdown(ids=["design-no-good-transmission"])))
 claims = errata_render.claims_frame(chapter="notebooks/design")
 quotes = paper_design.CLOSING_CLAIMS_PRINTED
-display(claims.style.hide(axis="index"))
+display(claims.style.hide(axis="index").set_uuid("design-claims"))
 display(Markdown("As printed: " + " · ".join(f"“{v}”" for v in quotes.values())))
