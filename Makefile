@@ -201,10 +201,12 @@ lock: requirements.in
 # JupyterLab on the chapters, in the venv's kernel. Jupytext's contents manager (in the
 # lock, enabled in the venv) pairs notebooks/NAME.ipynb with NAME.py
 # (notebooks/jupytext.toml): an edit saved in either is written to both. LAB_ARGS adds
-# options, e.g. `make lab LAB_ARGS=--no-browser`.
+# options, e.g. `make lab LAB_ARGS=--no-browser`; as root (a container), --allow-root.
+LAB_DIR ?= notebooks
 LAB_ARGS ?=
 lab: $(KERNEL)
-	$(BIN)/jupyter lab --ServerApp.root_dir=notebooks $(LAB_ARGS)
+	$(BIN)/jupyter lab --ServerApp.root_dir=$(LAB_DIR) $$([ "$$(id -u)" = 0 ] && echo --allow-root) \
+		$(LAB_ARGS)
 
 clean:
 	rm -rf book/_build $(VENDOR) build
