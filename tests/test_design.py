@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from _helpers import run_handler
+from urr2rru import singularity
 from urr2rru import transmission
 from urr2rru import workspace as W
 from urr2rru.design import GAMMA_READINGS
@@ -92,6 +93,91 @@ def test_metrics_match_brute_force(ratios):
             G = np.array(gammas[r])
             assert m.gti[r] == pytest.approx(G.mean(), rel=1e-9)
             assert m.gtw_share[r] == pytest.approx(np.mean(G >= GOOD_TRANSMISSION), abs=1e-12)
+
+
+def _tip_volume_elements(b, g, z, design, h=1e-6):
+    """|det dD/d(beta, gamma, z0)| by central differences of the tool tip (eq 28), over
+    arrays of poses (the vectorized :func:`_tip_volume_element`)."""
+    cols = []
+    for k, scale in enumerate((1.0, 1.0, design.l)):
+        step = np.zeros(3)
+        step[k] = h * scale
+        plus = tool_tip(design, b + step[0], g + step[1], z + step[2])
+        minus = tool_tip(design, b - step[0], g - step[1], z - step[2])
+        cols.append((plus - minus) / (2 * step[k]))
+    return np.abs(np.linalg.det(np.stack(cols, -1)))
+
+
+def _reference_metrics(design, grid, reading):
+    """The metrics of one design under one reading from the public per-pose functions over
+    every pose of the searched box (no fused internals): the conditions, the plates test,
+    Γ, the numpy forward measures, the clearance pair by pair, the footprint. None if the
+    workspace is empty."""
+    ws = workspace_grid(design, grid, ("ends", "ujoint"))
+    assert not any(ws.touches_box(reading).values())  # interior: every cell weight is full
+    cell = (ws.beta[1] - ws.beta[0]) * (ws.gamma[1] - ws.gamma[0]) * (ws.z0[1] - ws.z0[0])
+    B, G, Z = np.meshgrid(ws.beta, ws.gamma, ws.z0, indexing="ij")
+    ok = W.reach_and_regular(B, G, Z, design)
+    b, g, z = B[ok], G[ok], Z[ok]
+    with np.errstate(invalid="ignore"):
+        ok = W.largest_joint_angle(b, g, z, design, reading) <= design.joint_limit
+    b, g, z = b[ok], g[ok], z[ok]
+    pts = W.branch_points(b, g, z, design)  # (n, 4, 3: B, E, A, 3)
+    w = rotation_matrix(b, g)[..., :, 2]
+    ok = (np.all(pts[..., 1, 2] > 0, -1)
+          & np.all(np.einsum("nik,nk->ni", pts[:, :, 1] - pts[:, :, 2], w) < 0, -1))
+    b, g, z, pts = b[ok], g[ok], z[ok], pts[ok]
+    if not b.size:
+        return None
+    tip = _tip_volume_elements(b, g, z, design) * cell
+    out = {"poses": b.size, "pose_volume": b.size * cell, "tool_tip_volume": tip.sum()}
+    for r in GAMMA_READINGS:
+        Gam = transmission.local_transmission_index(b, g, z, design, reading=r)["Gamma"]
+        out[r] = (Gam.mean(), np.mean(Gam >= GOOD_TRANSMISSION),
+                  tip[Gam >= GOOD_TRANSMISSION].sum())
+    fm = singularity.forward_measures(b, g, z, design, backend="numpy")
+    out["forward"] = (fm["G_actuated"][:, -1].min(), fm["G_paper"][:, -1].min())
+    sample = pts[::-(-b.size // 100)]  # CLEARANCE_SAMPLE evenly strided poses
+    out["clearance"] = min(
+        float(np.min(W.segment_distance(sample[:, i, li], sample[:, i, li + 1],
+                                        sample[:, j, lj], sample[:, j, lj + 1])))
+        for i in range(4) for j in range(i + 1, 4) for li in range(2) for lj in range(2))
+    radius = np.hypot(pts[:, :, 1:, 0], pts[:, :, 1:, 1]).max()
+    out["footprint"] = np.pi * max(design.e2, radius) ** 2
+    return out
+
+
+def test_atlas_matches_the_per_pose_reference():
+    """A 4 x 4 atlas, every design and both readings, against :func:`_reference_metrics`."""
+    spec = AtlasSpec(n=4, grid=TINY)
+    result = atlas(spec)
+    nonempty = 0
+    for row in result.metrics:
+        for by_reading in row:
+            for reading, m in by_reading.items():
+                ref = _reference_metrics(m.design, spec.grid, reading)
+                if ref is None:
+                    assert m.poses == 0
+                    assert m.gti == dict.fromkeys(GAMMA_READINGS)
+                    assert m.link_clearance is None
+                    continue
+                nonempty += 1
+                assert m.poses == ref["poses"]
+                assert m.pose_volume == pytest.approx(ref["pose_volume"], rel=1e-12)
+                assert m.tool_tip_volume == pytest.approx(ref["tool_tip_volume"], rel=1e-6)
+                for r in GAMMA_READINGS:
+                    assert m.gti[r] == pytest.approx(ref[r][0], rel=1e-12)
+                    assert m.gtw_share[r] == pytest.approx(ref[r][1], abs=1e-12)
+                    assert m.gtw_tool_tip_volume[r] == pytest.approx(ref[r][2], rel=1e-6,
+                                                                     abs=1e-9)
+                # compiled closed-form eigenvalues against numpy's SVD: their parity, 1e-7
+                assert m.forward_sigma_min == pytest.approx(ref["forward"][0], rel=1e-7)
+                assert m.paper_inputs_sigma_min == pytest.approx(ref["forward"][1], rel=1e-7,
+                                                                 abs=1e-9)
+                assert m.link_clearance * m.design.l == pytest.approx(ref["clearance"],
+                                                                      rel=1e-12)
+                assert m.footprint == pytest.approx(ref["footprint"], rel=1e-12)
+    assert nonempty >= 8
 
 
 def test_box_holds_the_workspace_without_touching_it():

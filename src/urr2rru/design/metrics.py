@@ -37,24 +37,27 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from dataclasses import field
-from dataclasses import replace
 
 import numpy as np
 
 from ..errors import InvalidOptionError
 from ..geometry import Design
+from ..geometry import base_points
 from ..geometry import rotation_matrix
 from ..grid import check_grid_size
 from ..paper.transmission import LTI_GOOD_PRINTED
 from ..position import inverse_kinematics
+from ..position import joint_points
 from ..singularity import forward_measures
 from ..transmission import READINGS as GAMMA_READINGS
 from ..transmission import local_transmission_index
 from ..workspace import READINGS
 from ..workspace import SINGULARITY_MARGIN
 from ..workspace import VARIANTS
-from ..workspace import branch_link_distance
-from ..workspace import search
+from ..workspace import link_distance_of_points
+from ..workspace import tool_tip_jacobian_determinant
+from ..workspace.search import _check_search_arguments
+from ..workspace.search import _search
 from .self_motion import rank_drop_in_workspace
 from .self_motion import self_motion_families
 from .self_motion import self_motion_in_workspace
@@ -149,7 +152,10 @@ def workspace_grid(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKS
     check_grid_size([hi - lo + 1 for lo, hi in outer], "design grid", 8 * (1 + len(readings)),
                     grid.max_poses)
     c = int(grid.coarse)
-    coarse = search(*_axes(design, grid, outer, c), design, margin, readings)
+    # validated once here (the lattice's axes are valid poses); the searches trust them
+    _, readings, margin, _ = _check_search_arguments(_axes(design, grid, outer, c), design,
+                                                     margin, readings, 1, None)
+    coarse = _search(*_axes(design, grid, outer, c), design, margin, readings)
     union = np.zeros(coarse.regular.shape, bool)
     for r in readings:
         union |= coarse.mask(r)
@@ -163,7 +169,7 @@ def workspace_grid(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKS
             k = np.rint(axes[n] / step).astype(int)
             ranges.append((max(lo, int(k[idx[n].min()]) - c), min(hi, int(k[idx[n].max()]) + c)))
     for _ in range(64):  # widen wherever the workspace touches an inner face
-        result = search(*_axes(design, grid, ranges), design, margin, readings)
+        result = _search(*_axes(design, grid, ranges), design, margin, readings)
         touched = {}
         for r in readings:
             for face, hit in result.touches_box(r).items():
@@ -188,9 +194,15 @@ def links_between_plates(beta, gamma, z0, design: Design, solution=None):
     :func:`urr2rru.position.inverse_kinematics` of these poses, if already computed.
     Shape (...)."""
     sol = inverse_kinematics(beta, gamma, z0, design) if solution is None else solution
+    return _between_plates(beta, gamma, sol.elbows, sol.platform)
+
+
+def _between_plates(beta, gamma, elbows, platform):
+    """Trusted core of :func:`links_between_plates`, from the elbows and platform joints
+    (..., 4, 3) of the poses."""
     w = rotation_matrix(beta, gamma)[..., :, 2]
-    below_base = sol.elbows[..., 2] > 0
-    base_side = np.einsum("...ik,...k->...i", sol.elbows - sol.platform, w) < 0
+    below_base = elbows[..., 2] > 0
+    base_side = np.einsum("...ik,...k->...i", elbows - platform, w) < 0
     return np.all(below_base & base_side, -1)
 
 
@@ -313,21 +325,26 @@ def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_R
         if r not in READINGS:
             raise InvalidOptionError(f"reading must be one of {READINGS}, got {r!r}")
     ws = workspace_grid(design, grid, readings, margin)
+    masks = {r: ws.mask(r) for r in readings}
     union = np.zeros(ws.regular.shape, bool)
     for r in readings:
-        union |= ws.mask(r)
-    ib, ig, iz = np.nonzero(union)
+        union |= masks[r]
+    ib, ig, iz = np.nonzero(union)             # C order, as every WorkspaceResult method
     b, g, z = ws.beta[ib], ws.gamma[ig], ws.z0[iz]
-    plates = np.zeros(b.shape, bool)
-    if b.size:
-        sol = inverse_kinematics(b, g, z, design)
-        plates = links_between_plates(b, g, z, design, sol)
-        b, g, z = b[plates], g[plates], z[plates]
-        pts = np.concatenate([sol.elbows[plates], sol.platform[plates]], -2)
-        radius = np.max(np.hypot(pts[..., 0], pts[..., 1]), -1)
-    kept = np.zeros(union.shape, bool)
-    kept[union] = plates                       # the poses of W under some reading
     gamma_index, sigma_act, sigma_paper = {}, None, None
+    if b.size:
+        elbows, platform = joint_points(b, g, z, design)    # those of inverse_kinematics
+        plates = _between_plates(b, g, elbows, platform)
+        b, g, z = b[plates], g[plates], z[plates]
+        ib, ig, iz = ib[plates], ig[plates], iz[plates]   # the poses of W under some reading
+        elbows, platform = elbows[plates], platform[plates]
+        pts = np.concatenate([elbows, platform], -2)
+        radius = np.max(np.hypot(pts[..., 0], pts[..., 1]), -1)
+        # the cell weights of WorkspaceResult.pose_volume and .tool_tip_volume, per pose
+        wb, wg, wz = ws._weights()
+        cell = wb[ib] * wg[ig] * wz[iz]
+        tip = (np.abs(tool_tip_jacobian_determinant(b, g, z, design)) * wb[ib] * wg[ig]
+               * wz[iz])
     if b.size:
         for gr in GAMMA_READINGS:
             gamma_index[gr] = local_transmission_index(b, g, z, design, "out", gr,
@@ -340,25 +357,21 @@ def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_R
     touches = any(any(ws.touches_box(r).values()) for r in readings)
     out = {}
     for r in readings:
-        mask = ws.mask(r) & kept
-        sel = mask[kept]                       # this reading's poses among those of W
+        sel = masks[r][ib, ig, iz]             # this reading's poses among those of W
         n = int(sel.sum())
-        within = replace(ws, regular=mask)     # the same grid and cell weights, W as mask
-        volume = within.pose_volume("reach")
+        volume = float(np.sum(cell[sel])) if n else 0.0
         share, gtw_volume, gti, missing = {}, {}, {}, {}
         for gr in GAMMA_READINGS:
-            good = np.zeros(union.shape, bool)
-            if n:
-                good[kept] = sel & (gamma_index[gr] >= GOOD_TRANSMISSION)
-            gtw = replace(ws, regular=good)
-            share[gr] = gtw.pose_volume("reach") / volume if n else None
-            gtw_volume[gr] = gtw.tool_tip_volume("reach")
+            good = sel & (gamma_index[gr] >= GOOD_TRANSMISSION) if n else None
+            share[gr] = float(np.sum(cell[good])) / volume if n else None
+            gtw_volume[gr] = float(np.sum(tip[good])) if n else 0.0
             gti[gr] = float(np.mean(gamma_index[gr][sel])) if n else None
         if n:
             idx = np.flatnonzero(sel)
             sample = idx[::max(1, -(-idx.size // CLEARANCE_SAMPLE))]
-            clearance = float(np.nanmin(branch_link_distance(b[sample], g[sample], z[sample],
-                                                             design))) / design.l
+            joints = np.stack([np.broadcast_to(base_points(design), elbows[sample].shape),
+                               elbows[sample], platform[sample]], -2)
+            clearance = float(np.nanmin(link_distance_of_points(joints))) / design.l
             footprint = float(np.pi * max(design.e2, float(radius[sel].max())) ** 2)
             fwd, paper_fwd = float(np.nanmin(sigma_act[sel])), float(np.nanmin(sigma_paper[sel]))
         else:
@@ -373,13 +386,13 @@ def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_R
                               for gr in GAMMA_READINGS}}
         out[r] = DesignMetrics(
             design=design, reading=r, grid=grid, poses=n, pose_volume=volume,
-            tool_tip_volume=within.tool_tip_volume("reach"), gtw_share=share,
+            tool_tip_volume=float(np.sum(tip[sel])) if n else 0.0, gtw_share=share,
             gtw_tool_tip_volume=gtw_volume, gti=gti, self_motion=bool(inside[r]),
             self_motion_family=", ".join(families) if inside[r] else None,
             self_motion_readings=tuple(v for v in VARIANTS if inside[v]),
             rank_drop=bool(drops[r]),
             forward_sigma_min=fwd, paper_inputs_sigma_min=paper_fwd, link_clearance=clearance,
-            footprint=footprint, plate_poses_removed=int(ws.mask(r).sum()) - n,
+            footprint=footprint, plate_poses_removed=int(masks[r].sum()) - n,
             searched_poses=int(ws.regular.size), evaluated_poses=int(b.size),
             touches_box=touches, missing=missing, poses_data=data)
     return out

@@ -16,6 +16,7 @@ from .forward import forward_kinematics_batch
 from .forward import pair_resultant_polynomial
 from .inverse import InverseSolution
 from .inverse import inverse_kinematics
+from .inverse import joint_points
 from .inverse import loop_closure_residual
 from .kernel import BACKENDS
 from .kernel import input_angles
@@ -25,5 +26,6 @@ __all__ = ["BACKENDS", "BRANCH_INPUT_NAMES", "DEFAULT_MODES", "EXACT_PRECISION",
            "INPUT_TOLERANCE", "MODES",
            "SOLUTION_BOUND", "ForwardBatch", "ForwardSolution", "InverseSolution",
            "branch_equation_coefficients", "forward_kinematics", "forward_kinematics_batch",
-           "input_angles", "inverse_kinematics", "kernel_backend", "loop_closure_residual",
+           "input_angles", "inverse_kinematics", "joint_points", "kernel_backend",
+           "loop_closure_residual",
            "pair_resultant_polynomial"]

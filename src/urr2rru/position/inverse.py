@@ -47,7 +47,8 @@ from ..geometry import mode_signs
 from ..geometry import within_reach
 from ..geometry import wrap_angle
 
-__all__ = ["InverseSolution", "inverse_kinematics", "loop_closure_residual", "unreachable_error"]
+__all__ = ["InverseSolution", "inverse_kinematics", "joint_points", "loop_closure_residual",
+           "unreachable_error"]
 
 
 @dataclass(frozen=True)
@@ -110,6 +111,34 @@ def unreachable_error(design: Design, chords):
     return None  # pragma: no cover
 
 
+def _joint_points(design, beta, chords, signs):
+    """Trusted core of :func:`inverse_kinematics` (arguments already checked): the links
+    (p_h, p_v, d_h, d_v) of every branch in its plane (:func:`urr2rru.geometry.branch_links`)
+    and the elbows E_i and platform joints A_i in the base frame, (..., 4, 3) [mm], from
+    beta [rad] and the chords (..., 4, 2) of :func:`urr2rru.geometry.branch_chords`. NaN
+    where a branch cannot reach."""
+    h, v = chords[..., 0], chords[..., 1]
+    with np.errstate(invalid="ignore"):  # NaN where unreachable (on_unreachable="nan")
+        links = branch_links(design, h, v, signs)
+    inward, down = branch_plane_axes(beta)
+    B = base_points(design)
+    elbows = B + links[0][..., None] * inward + links[1][..., None] * down
+    platform = B + h[..., None] * inward + v[..., None] * down
+    return links, elbows, platform
+
+
+def joint_points(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES):
+    """The elbows E_i and platform joints A_i, each (..., 4, 3) [mm], of the poses: those of
+    :func:`inverse_kinematics` (the same computation, without the joint angles), NaN
+    where a branch cannot reach."""
+    modes = check_modes(modes)
+    check_design(design)
+    beta, gamma, z0 = check_pose(beta, gamma, z0)
+    _, elbows, platform = _joint_points(design, beta, branch_chords(design, beta, gamma, z0),
+                                        mode_signs(modes))
+    return elbows, platform
+
+
 def inverse_kinematics(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES,
                        on_unreachable="raise"):
     """Inverse position kinematics (eqs 19–20), vectorized over poses.
@@ -142,18 +171,13 @@ def inverse_kinematics(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEF
     error = unreachable_error(design, chords)
     if error is not None and on_unreachable == "raise":
         raise error
-    h, v = chords[..., 0], chords[..., 1]
-    with np.errstate(invalid="ignore"):  # NaN where unreachable (on_unreachable="nan")
-        p_h, p_v, d_h, d_v = branch_links(design, h, v, mode_signs(modes))
+    (p_h, p_v, d_h, d_v), elbows, platform = _joint_points(design, beta, chords,
+                                                           mode_signs(modes))
     psi_d = np.arctan2(d_v, d_h)
     psi_p = np.arctan2(p_v, p_h)
     theta = inputs_from_branch_angles(psi_d)
     flip_p = np.array([False, True, False, True])  # theta22 from +Y, theta41 from +X (eq 16)
     proximal = wrap_angle(np.where(flip_p, np.pi - psi_p, psi_p))
-    inward, down = branch_plane_axes(beta)
-    B = base_points(design)
-    elbows = B + p_h[..., None] * inward + p_v[..., None] * down
-    platform = B + h[..., None] * inward + v[..., None] * down
     base_u = np.stack([-beta, -beta], -1)
     return InverseSolution(theta=theta, proximal=proximal, base_u=base_u,
                            joint=wrap_angle(psi_d - psi_p), elbows=elbows, platform=platform,

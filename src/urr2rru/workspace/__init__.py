@@ -12,6 +12,7 @@ from .conditions import eq37_box
 from .conditions import inverse_singularity_measure
 from .conditions import joint_angles
 from .conditions import largest_joint_angle
+from .conditions import link_distance_of_points
 from .conditions import lowest_z0_derived
 from .conditions import reach_and_regular
 from .conditions import segment_distance
@@ -24,5 +25,6 @@ from .search import search
 __all__ = ["READINGS", "READING_LABELS", "SINGULARITY_MARGIN", "VARIANTS", "WorkspaceResult",
            "branch_link_distance", "branch_plane_angles", "branch_points", "eq37_box",
            "inverse_singularity_measure", "joint_angles", "largest_joint_angle",
+           "link_distance_of_points",
            "lowest_z0_derived", "reach_and_regular", "search", "segment_distance",
            "singular_loci_residuals", "tool_tip_jacobian_determinant", "wide_box"]

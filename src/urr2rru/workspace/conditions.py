@@ -68,7 +68,7 @@ __all__ = ["READINGS", "VARIANTS", "SINGULARITY_MARGIN", "READING_LABELS", "eq37
            "lowest_z0_derived", "wide_box", "branch_plane_angles", "inverse_singularity_measure",
            "singular_loci_residuals", "reach_and_regular", "joint_angles", "largest_joint_angle",
            "branch_points", "segment_distance", "branch_link_distance",
-           "tool_tip_jacobian_determinant"]
+           "link_distance_of_points", "tool_tip_jacobian_determinant"]
 
 READINGS = ("base", "platform", "ends", "middle", "ujoint")
 VARIANTS = ("reach",) + READINGS
@@ -291,6 +291,19 @@ def segment_distance(p0, p1, q0, q1):
 
 
 _PAIRS = [(i, j) for i in range(4) for j in range(i + 1, 4)]
+_LINK_PAIRS = np.array([(i, li, j, lj) for i, j in _PAIRS for li in range(2) for lj in range(2)])
+"""The 24 pairs of links of different branches: (branch i, link of i, branch j, link of j),
+link 0 = B E (proximal), 1 = E A (distal)."""
+
+
+def link_distance_of_points(points):
+    """Smallest distance between links of different branches [mm], (...), from the joint
+    points (..., 4, 3: B, E, A, 3) of :func:`branch_points`: :func:`segment_distance` of
+    all 24 pairs of links in one call, the smallest not-NaN (NaN if all are)."""
+    i, li, j, lj = _LINK_PAIRS.T
+    d = segment_distance(points[..., i, li, :], points[..., i, li + 1, :],
+                         points[..., j, lj, :], points[..., j, lj + 1, :])
+    return np.fmin.reduce(d, axis=-1)
 
 
 def branch_link_distance(beta, gamma, z0, design: Design = PAPER_DESIGN):
@@ -300,15 +313,7 @@ def branch_link_distance(beta, gamma, z0, design: Design = PAPER_DESIGN):
     joints of adjacent branches are sqrt(2) e1 apart, which bounds the result
     from above. NaN where a branch cannot reach.
     """
-    pts = branch_points(beta, gamma, z0, design)
-    out = None
-    for i, j in _PAIRS:
-        for li in range(2):
-            for lj in range(2):
-                d = segment_distance(pts[..., i, li, :], pts[..., i, li + 1, :],
-                                     pts[..., j, lj, :], pts[..., j, lj + 1, :])
-                out = d if out is None else np.fmin(out, d)
-    return out
+    return link_distance_of_points(branch_points(beta, gamma, z0, design))
 
 
 # ---------------------------------------------------------------------------

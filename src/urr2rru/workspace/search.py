@@ -251,7 +251,12 @@ def search(beta_axis, gamma_axis, z0_axis, design: Design = PAPER_DESIGN,
     """
     axes, readings, margin, chunk = _check_search_arguments(
         (beta_axis, gamma_axis, z0_axis), design, margin, readings, chunk, max_poses)
-    b_ax, g_ax, z_ax = axes
+    return _search(*axes, design, margin, readings, chunk)
+
+
+def _search(b_ax, g_ax, z_ax, design, margin, readings, chunk=1 << 16):
+    """Trusted core of :func:`search` (arguments as :func:`_check_search_arguments` returns
+    them: 1-D float axes of valid poses, a tuple of readings, a checked margin)."""
     nb, ng, nz = b_ax.size, g_ax.size, z_ax.size
     regular = np.zeros((nb, ng, nz), bool)
     largest = {r: np.full((nb, ng, nz), np.nan, np.float32) for r in readings}
