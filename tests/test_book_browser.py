@@ -15,6 +15,7 @@ URR2RRU_REQUIRE_BROWSER=1 (set by .ci/run), which turns a skip into a failure.
 
 from __future__ import annotations
 
+import base64
 import http.server
 import json
 import os
@@ -163,13 +164,7 @@ def test_page_in_browser(server, page, tmp_path):
                      re.sub(r"<(script|pre|code|style)[\s\S]*?</\1>", "", html))
     raw = re.findall(r".{0,30}\$[\\^_{].{0,30}", visible)
     assert not raw, f"{page}: untypeset TeX {raw[:3]}"
-    SHOTS.mkdir(parents=True, exist_ok=True)
-    shot = SHOTS / (page.replace("/", "_").removesuffix(".html") + ".png")
-    r = _chromium(["--virtual-time-budget=15000", "--window-size=1280,2000",
-                   f"--screenshot={shot}", url])
-    assert r.returncode == 0
-    assert shot.is_file()
-    assert shot.stat().st_size > 10_000
+    # (the screenshot of each page is taken by the layout test below, at 1400 px)
 
 
 def test_pages_found():
@@ -239,25 +234,54 @@ def _open(b, url, width):
          "await MathJax.startup.promise; return true; })()")
 
 
+def _content_pages():
+    """The pages with content: every page but the root's redirect (index.html, a
+    meta refresh to book/intro.html, which the browser leaves at once)."""
+    return [p for p in _pages() if 'http-equiv="Refresh"' not in (HTML / p).read_text()[:500]]
+
+
+_RENDERED = {}
+"""(page, width) -> what the DOM showed there: one navigation serves both tests below."""
+
+
+def _rendered(devtools, server, page, width):
+    if (page, width) not in _RENDERED:
+        _open(devtools, f"{server}/{page}", width)
+        _RENDERED[page, width] = {"overflow": devtools.js(_OVERFLOW_JS),
+                                  "maths": devtools.js(_MATH_JS)}
+        if width == WIDTHS[0]:   # the top of the page, for a reader of the CI's artefacts
+            SHOTS.mkdir(parents=True, exist_ok=True)
+            shot = SHOTS / (page.replace("/", "_").removesuffix(".html") + ".png")
+            data = devtools.page("Page.captureScreenshot", format="png",
+                                 captureBeyondViewport=True,
+                                 clip={"x": 0, "y": 0, "width": width, "height": 2000,
+                                       "scale": 1})["data"]
+            shot.write_bytes(base64.b64decode(data))
+            assert shot.stat().st_size > 10_000, f"{page}: blank screenshot"
+    return _RENDERED[page, width]
+
+
+def test_the_redirect_is_the_only_page_left_out():
+    assert set(_pages()) - set(_content_pages()) == {"index.html"}
+
+
 @pytest.mark.parametrize("width", WIDTHS)
-@pytest.mark.parametrize("page", _pages())
+@pytest.mark.parametrize("page", _content_pages())
 def test_page_layout_has_no_horizontal_overflow(server, devtools, page, width):
     """The page body is no wider than the window, and nothing reaches past its right edge
     outside a box meant to scroll it."""
-    _open(devtools, f"{server}/{page}", width)
-    r = devtools.js(_OVERFLOW_JS)
+    r = _rendered(devtools, server, page, width)["overflow"]
     assert r["scrollWidth"] <= r["width"], f"{page} at {width} px: {r}"
     assert not r["bad"], f"{page} at {width} px: past the right edge: {r['bad']}"
 
 
-@pytest.mark.parametrize("page", _pages())
+@pytest.mark.parametrize("page", _content_pages())
 def test_rendered_inline_math_holds_no_words(server, devtools, page):
     """Every formula MathJax typeset inline on the page is a formula: no run of three or
     more letters outside commands and text groups (tests/test_book_text.py's rule, here
     on what the browser typeset, Markdown of cell outputs included)."""
     from test_book_text import plain_words
-    _open(devtools, f"{server}/{page}", WIDTHS[0])
-    maths = devtools.js(_MATH_JS)
+    maths = _rendered(devtools, server, page, WIDTHS[0])["maths"]
     if '<span class="math notranslate' in (HTML / page).read_text():
         assert maths, f"{page}: MathJax typeset no inline math"
     bad = [tex for tex in maths if plain_words(tex)]
