@@ -11,6 +11,7 @@ from dataclasses import field
 
 import numpy as np
 
+from .. import compiled
 from ..checks import check_choice
 from ..checks import check_count
 from ..errors import InvalidOptionError
@@ -23,6 +24,7 @@ from ..geometry import chord_components
 from ..geometry import tool_tip
 from ..geometry import within_reach
 from ..grid import check_grid_size
+from ..parallel import fan_out
 from .conditions import READING_LABELS
 from .conditions import READINGS
 from .conditions import SINGULARITY_MARGIN
@@ -239,7 +241,8 @@ def _check_search_arguments(axes, design, margin, readings, chunk, max_poses):
 
 
 def search(beta_axis, gamma_axis, z0_axis, design: Design = PAPER_DESIGN,
-           margin=SINGULARITY_MARGIN, readings=READINGS, chunk=1 << 16, max_poses=None):
+           margin=SINGULARITY_MARGIN, readings=READINGS, chunk=1 << 16, max_poses=None,
+           backend="auto", threads=None):
     """Search the grid beta_axis x gamma_axis x z0_axis (Fig. 8), vectorized.
 
     Evaluates the reach and singularity conditions and the largest joint angle of
@@ -247,23 +250,48 @@ def search(beta_axis, gamma_axis, z0_axis, design: Design = PAPER_DESIGN,
     pass per slab, no loop per pose; peak memory grows with ``chunk``, not with the
     grid). The grid may hold at most ``max_poses`` poses (default
     :data:`urr2rru.grid.DEFAULT_MAX_POSES`; :class:`GridTooLargeError` beyond, before
-    anything is allocated). Returns a :class:`WorkspaceResult`.
+    anything is allocated). ``backend``: "auto" (the compiled kernel
+    ``urr2rru._kernels.workspace_grid`` if it was built: :func:`_search_block` fused per
+    pose, held to it by a parity test), "compiled" or "numpy" (:mod:`urr2rru.compiled`);
+    the compiled slabs are handed out to ``threads`` threads (default
+    :func:`urr2rru.parallel.default_threads`; a grid of one slab runs in the calling
+    thread). Returns a :class:`WorkspaceResult`.
     """
+    compiled.kernels(backend)  # checks the backend's name (and that it was built)
     axes, readings, margin, chunk = _check_search_arguments(
         (beta_axis, gamma_axis, z0_axis), design, margin, readings, chunk, max_poses)
-    return _search(*axes, design, margin, readings, chunk)
+    return _search(*axes, design, margin, readings, chunk, backend, threads)
 
 
-def _search(b_ax, g_ax, z_ax, design, margin, readings, chunk=1 << 16):
+def _search(b_ax, g_ax, z_ax, design, margin, readings, chunk=1 << 16, backend="auto",
+            threads=None):
     """Trusted core of :func:`search` (arguments as :func:`_check_search_arguments` returns
     them: 1-D float axes of valid poses, a tuple of readings, a checked margin)."""
+    kernel = compiled.kernels(backend)
     nb, ng, nz = b_ax.size, g_ax.size, z_ax.size
-    regular = np.zeros((nb, ng, nz), bool)
-    largest = {r: np.full((nb, ng, nz), np.nan, np.float32) for r in readings}
     per = max(1, int(chunk) // (ng * nz))
     two_l = 2 * design.l
     lo = 0.0 if margin == 0 else two_l * np.sin(margin / 2)
     hi = None if margin == 0 else two_l * np.cos(margin / 2)  # None: within_reach
+    if kernel is not None:
+        regular = np.empty((nb, ng, nz), bool)
+        largest = {r: np.empty((nb, ng, nz), np.float32) for r in readings}
+        outs = [largest.get(r) for r in READINGS]  # the kernel's order; None: not computed
+        trig = (np.cos(b_ax), np.sin(b_ax), np.cos(g_ax), np.sin(g_ax))
+        z_c = np.ascontiguousarray(z_ax, float)
+        args = (float(design.l), float(design.e1), float(design.e2), float(lo),
+                0.0 if hi is None else float(hi), hi is None)
+
+        def work(rows):
+            for r0 in rows:
+                kernel.workspace_grid(*trig, z_c, regular.view(np.uint8), *outs, r0,
+                                      min(r0 + per, nb), *args)
+
+        fan_out(work, range(0, nb, per), threads, dynamic=True)  # the kernel releases the GIL
+        return WorkspaceResult(b_ax, g_ax, z_ax, regular, largest, design, float(margin),
+                               tuple(readings))
+    regular = np.zeros((nb, ng, nz), bool)
+    largest = {r: np.full((nb, ng, nz), np.nan, np.float32) for r in readings}
     cg, sg = np.cos(g_ax)[:, None], np.sin(g_ax)[:, None]
     z = z_ax[None, :]
     for s in range(0, nb, per):
