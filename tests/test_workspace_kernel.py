@@ -78,6 +78,14 @@ def test_kernel_poses_equal_the_numpy_block(design, margin):
     b = rng.uniform(-1.2, 1.2, n)
     g = rng.uniform(-1.2, 1.2, n)
     z = rng.uniform(0.01, 2.1, n) * design.l
+    # and poses on the bounds: beta = gamma = 0, the chords of branches 3, 4 (e2 - e1, z0)
+    # as long as a bound (lo, hi, 2l), give or take a few ulp of z0
+    h = design.e2 - design.e1
+    on = np.concatenate([np.sqrt(x * x - h * h) + np.arange(-4, 5) * np.spacing(x)
+                         for x in (*_bounds(design, margin), 2 * design.l)
+                         if x is not None and x > abs(h)])
+    b, g = (np.concatenate([x, np.zeros(on.size)]) for x in (b, g))
+    z = np.concatenate([z, on])
     ok_ref, ang_ref = _numpy_poses(b, g, z, design, margin)
     ok, ang = _kernel_poses(b, g, z, design, margin)
     differ = ok != ok_ref
