@@ -33,7 +33,8 @@
 # eq 25, the claimed degree of the forward polynomial, eq 27, and every row of
 # Table 2.
 
-# %%
+# %% tags=["hide-input"]
+# ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
 import numpy as np
 import pandas as pd
 import sympy as sp
@@ -51,10 +52,11 @@ from urr2rru.position import examples
 from urr2rru.position import inverse_kinematics
 from urr2rru.position import pair_resultant_polynomial
 from urr2rru.symbolic import evaluate_printed
+from urr2rru.tables import frame_table
+from urr2rru.tables import math
+from urr2rru.tables import number
 
 symbolic.seed_sympy()  # this chapter calls sympy itself
-pd.set_option("display.width", 160)
-pd.set_option("display.max_colwidth", 120)
 design
 
 # %% [markdown]
@@ -68,7 +70,7 @@ design
 # branches' planes to turn with the platform, θ11 = θ21 = −β. The derived
 # expressions, and whether the printed ones are equal to them:
 
-# %%
+# %% tags=["hide-input"]
 k = symbolic.chords_symbolic()
 s = symbolic.symbols()
 rng = np.random.default_rng(3)
@@ -78,9 +80,10 @@ args = [s["beta"], s["gamma"], s["z0"], s["e1"], s["e2"]]
 rows = []
 for name, expr in k.items():
     val = sp.lambdify(args, expr, "numpy")(b, g, z, design.e1, design.e2) * np.ones_like(b)
-    rows.append({"symbol": name, "derived from the vector loop": str(expr),
+    rows.append({"symbol": math(sp.latex(sp.Symbol(name))),
+                 "derived from the vector loop": math(sp.latex(expr)),
                  "printed = derived": bool(np.allclose(val, printed_k[name]))})
-pd.DataFrame(rows)
+frame_table(pd.DataFrame(rows))
 
 # %% [markdown]
 # All eight agree, a4 included: the printed a4 = e1cβ − e2 + x0 is the X
@@ -91,14 +94,14 @@ pd.DataFrame(rows)
 derived24 = symbolic.branch_loop_equations()[3]
 a4, c4, l, t42 = k["a4"], k["c4"], s["l"], s["theta42"]
 printed24 = a4**2 + c4**2 - 2 * a4 * l * sp.cos(t42) - 2 * c4 * l * sp.sin(t42)
-pd.DataFrame({
+frame_table(pd.DataFrame({
     "eq 24 with": ["a4 as printed", "a4 → −a4"],
     "derived − printed (simplified)": [
-        str(sp.factor(sp.simplify(sp.expand(derived24 - printed24)))),
-        str(sp.simplify(sp.expand(
+        math(sp.latex(sp.factor(sp.simplify(sp.expand(derived24 - printed24))))),
+        math(sp.latex(sp.simplify(sp.expand(
             derived24 - (a4**2 + c4**2 + 2 * a4 * l * sp.cos(t42)
-                         - 2 * c4 * l * sp.sin(t42)))))],
-})
+                         - 2 * c4 * l * sp.sin(t42))))))],
+}))
 
 # %% [markdown]
 # Eqs 20 and 24 were written for a4 of the opposite sign (the velocity chapter
@@ -115,7 +118,7 @@ pd.DataFrame({
 # four poses that reproduce Table 1 (found in §3.3 below), the printed formulas
 # give:
 
-# %%
+# %% tags=["hide-input"]
 t1 = examples.table1_analysis()
 pose = np.array([(x[2][0].beta, x[2][0].gamma, x[2][0].z0) for x in t1])
 bb, gg, zz = pose.T
@@ -124,14 +127,13 @@ eq20_a4 = np.degrees(paper_position.inverse_kinematics_printed(
     bb, gg, zz, a4=paper_symbols(design, bb, gg, zz)["a4"]))
 out_ = np.degrees(inverse_kinematics(bb, gg, zz, design, modes="out").theta)
 in_ = np.degrees(inverse_kinematics(bb, gg, zz, design, modes="in").theta)
-frame = {}
-for i, name in enumerate(figures_position.BRANCH_LABELS):
-    frame[(name, "Table 1")] = np.array(paper_position.TABLE1_PRINTED)[:, i]
-    frame[(name, "eq 20 printed")] = eq20[:, i]
-    frame[(name, "out")] = out_[:, i]
-    frame[(name, "in")] = in_[:, i]
-frame[("θ42", "eq 20, a4 corrected")] = eq20_a4[:, 3]
-pd.DataFrame(frame, index=pd.Index([1, 2, 3, 4], name="row")).round(2)
+rows = [{"Table 1 row": k + 1, "input": math(rf"\theta_{{{name[1:]}}}"),
+         "Table 1 [°]": paper_position.TABLE1_PRINTED[k][i], "eq 20 printed [°]": eq20[k, i],
+         "eq 20, a4 corrected [°]": eq20_a4[k, 3] if i == 3 else None,
+         "elbow out [°]": out_[k, i], "elbow in [°]": in_[k, i]}
+        for k in range(4) for i, name in enumerate(figures_position.BRANCH_LABELS)]
+frame_table(pd.DataFrame(rows), digits=2,
+            missing_note="a4 enters eq 20 only through θ42: the other inputs do not change.")
 
 # %% [markdown]
 # Table 1 is the mode with every elbow outwards. Eq 20 as printed gives it for
@@ -161,7 +163,7 @@ except ValueError as exc:
 N, D = symbolic.eq25_derived()
 display(Markdown(f"derived eq 25: $z_0\\sec\\beta = {sp.latex(N / D)}$"))
 
-# %%
+# %% tags=["hide-input"]
 sol_in = inverse_kinematics(bb, gg, zz, design).theta
 f25 = sp.lambdify([s["gamma"], s["theta13"], s["theta23"], s["e1"], s["e2"], s["l"]],
                            [N, D])
@@ -171,11 +173,12 @@ zero = np.abs(den) < 1e-9 * design.l  # 0/0 at symmetric inputs (row 3)
 with np.errstate(divide="ignore", invalid="ignore"):
     printed25 = paper_position.z0_sec_beta_printed(gg, sol_in[:, 0], sol_in[:, 1])
     derived25 = num / den
-pd.DataFrame({
-    "z0 secβ (true)": (zz / np.cos(bb)).round(2),
-    "eq 25 derived": np.where(zero, "0/0", derived25.round(2).astype(str)),
-    "eq 25 printed": np.where(zero, "÷0", printed25.round(2).astype(str)),
-}, index=pd.Index([1, 2, 3, 4], name="Table 1 row"))
+frame_table(pd.DataFrame({
+    "Table 1 row": [1, 2, 3, 4],
+    "z0 secβ, true [mm]": [number(v) for v in zz / np.cos(bb)],
+    "eq 25 derived [mm]": [("0/0" if zr else number(v)) for zr, v in zip(zero, derived25)],
+    "eq 25 printed [mm]": [("÷0" if zr else number(v)) for zr, v in zip(zero, printed25)],
+}))
 
 # %% [markdown]
 # (Row 3 has θ23 = 180° − θ13 and γ = 0: numerator and denominator of eq 25
@@ -197,14 +200,14 @@ vals = {s["e1"]: 250, s["e2"]: 400, s["l"]: 400,
         sp.sin(s["theta23"]): R(12, 13), sp.cos(s["theta23"]): R(-5, 13)}
 exact, _ = symbolic.pair_resultant((0, 1), vals)
 route = symbolic.paper_route_polynomial(vals)
-pd.DataFrame({
+frame_table(pd.DataFrame({
     "polynomial in t = tan(γ/2)": ["resultant of eqs 21, 22 in w", "paper's route (eqs 25→21)",
                                    "paper's route ÷ (1 + t²)"],
-    "degree": [exact.degree(), route["raw"].degree(), route["reduced"].degree()],
-    "same roots as the resultant": ["—", "plus t = ±i",
+    "degree": [int(exact.degree()), int(route["raw"].degree()), int(route["reduced"].degree())],
+    "same roots as the resultant": [None, "plus t = ±i",
                                     bool(sp.cancel(route["reduced"].as_expr()
                                                             / exact.as_expr()).is_number)],
-})
+}), missing_note="the resultant is the reference.")
 
 # %% [markdown]
 # and numerically, over random input pairs, the numeric polynomial the package
@@ -217,9 +220,10 @@ for _ in range(200):
     th13, th23 = rng.uniform(0.1, 3.0, 2)
     c = pair_resultant_polynomial(th13, np.pi - th23, (0, 1), design)
     degrees.append(int(np.nonzero(np.abs(c) > 1e-9 * np.abs(c).max())[0].max()))
-pd.Series(degrees).value_counts().rename("random input pairs").rename_axis("degree")
+frame_table(pd.Series(degrees).value_counts().rename("random input pairs")
+            .rename_axis("degree").reset_index())
 
-# %%
+# %% tags=["remove-input"]
 deg = max(degrees)
 display(Markdown(
     f"The true degree is **{deg}**, against the printed {paper_position.FK_DEGREE_PRINTED}. With "
@@ -239,28 +243,28 @@ display(Markdown(
 # reproduces all four inputs. Solving the redundant system, every row has
 # exactly one such pose, with all elbows out:
 
-# %%
-pd.DataFrame([{
-    "row": k_, "β [°]": round(float(np.degrees(x[0].beta)), 3),
-    "γ [°]": round(float(np.degrees(x[0].gamma)), 3), "z0 [mm]": round(x[0].z0, 3),
+# %% tags=["hide-input"]
+frame_table(pd.DataFrame([{
+    "row": k_, "β [°]": number(np.degrees(x[0].beta), 3),
+    "γ [°]": number(np.degrees(x[0].gamma), 3), "z0 [mm]": number(x[0].z0, 3),
     "solutions": len(x), "modes": "/".join(x[0].modes),
     "largest input residual [°]": f"{np.degrees(x[0].residual):.4f}",
-} for k_, _, x in t1])
+} for k_, _, x in t1]))
 
 # %% [markdown]
 # The residuals are below the 0.005° of the printed rounding of θ42, so
 # **Table 1 holds**. Cell by cell, the inputs recomputed at those poses
 # against the printed ones:
 
-# %%
-figures_position.table1_frame()
+# %% tags=["hide-input"]
+figures_position.table1()
 
 # %% [markdown]
 # **Table 2 does not.** Side by side with the consistent poses, with the reason
 # of every disagreement:
 
-# %%
-figures_position.table2_frame()
+# %% tags=["hide-input"]
+figures_position.table2()
 
 # %% [markdown]
 # Where rows 1 and 2 come from: dropping one input at a time, every real root
@@ -269,8 +273,8 @@ figures_position.table2_frame()
 # problem without θ42 — a solver that stops at a root of eqs 21–23 and never
 # checks eq 24 (or checks it with the printed a4) finds them:
 
-# %%
-figures_position.roots_frame()
+# %% tags=["hide-input"]
+frame_table(figures_position.roots_frame(), digits={"β [°]": 2, "γ [°]": 2, "z0 [mm]": 2})
 
 # %% [markdown]
 # Row 3 as printed (z0 = 880.74 mm) lies beyond the reach of every branch; with
@@ -284,7 +288,7 @@ figures_position.roots_frame()
 # assembled at all, at the pose printed in Table 2 (dashed): the dashed
 # mechanisms are real configurations, but not those of the Table 1 inputs.
 
-# %%
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig. 5 of the paper, recomputed: the mechanism at the one pose that reproduces each row of Table 1 (solid) and, where it can be assembled, at the pose Table 2 prints for that row (dashed); the printed pose of row 3 cannot be assembled. Corrects Fig. 5, which draws the printed Table 2 poses. Regenerate with `urr2rru.figures.position.figure5(urr2rru.position.examples.table2_analysis())`.", "name": "fig-position-figure5"}, "image": {"alt": "Four 3-D drawings of the mechanism, one per Table 1 row: the consistent pose in solid blue and, in rows 1, 2 and 4, the printed Table 2 pose in dashed red, visibly different; row 3 shows only the consistent pose."}}
 fig = figures_position.figure5(examples.table2_analysis())
 
 # %% [markdown]
@@ -293,15 +297,15 @@ fig = figures_position.figure5(examples.table2_analysis())
 # The tool tip is D = P + R·[0 0 H]ᵀ. Eq 28 prints it right; eq 27 prints
 # cβsγ for cβcγ in its Z component:
 
-# %%
-pd.DataFrame({
-    "P + R d (package)": tool_tip(design, bb, gg, zz)[:, 2],
-    "eq 27 printed": evaluate_printed(paper_position.TOOL_TIP_EQ27_PRINTED, beta=bb, gamma=gg,
-                                      z0=zz, H=design.H)[:, 2],
-    "eq 28 printed": evaluate_printed(paper_position.TOOL_TIP_EQ28_PRINTED, beta=bb, gamma=gg,
-                                      z0=zz, H=design.H)[:, 2],
-}, index=pd.Index([1, 2, 3, 4], name="Table 1 row")).round(3).rename_axis(
-    columns="tool tip Z [mm]")
+# %% tags=["hide-input"]
+frame_table(pd.DataFrame({
+    "Table 1 row": [1, 2, 3, 4],
+    "tool tip Z, P + R d (package) [mm]": tool_tip(design, bb, gg, zz)[:, 2],
+    "eq 27 printed [mm]": evaluate_printed(paper_position.TOOL_TIP_EQ27_PRINTED, beta=bb,
+                                           gamma=gg, z0=zz, H=design.H)[:, 2],
+    "eq 28 printed [mm]": evaluate_printed(paper_position.TOOL_TIP_EQ28_PRINTED, beta=bb,
+                                           gamma=gg, z0=zz, H=design.H)[:, 2],
+}), digits=3)
 
 # %% [markdown]
 # ## Errata of §3
@@ -309,5 +313,5 @@ pd.DataFrame({
 # From the errata registry (`urr2rru.errata`), each entry backed by a test that
 # fails on the printed version:
 
-# %%
+# %% tags=["remove-input"]
 display(Markdown(errata_render.markdown(sections=["§3"])))

@@ -34,7 +34,8 @@
 # the minimum of everything; the alternative shown below takes the best lock
 # combination instead.
 
-# %%
+# %% tags=["hide-input"]
+# ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
 import numpy as np
 import pandas as pd
 from IPython.display import Markdown
@@ -48,9 +49,10 @@ from urr2rru.geometry import PAPER_DESIGN as design
 from urr2rru.mobility import branch_joint_twists
 from urr2rru.paper import transmission as paper_transmission
 from urr2rru.position import inverse_kinematics
+from urr2rru.tables import frame_table
+from urr2rru.tables import math
 from urr2rru.workspace import eq37_box
 
-pd.set_option("display.width", 160)
 beta, gamma, z0 = np.radians(10.0), np.radians(-15.0), 560.0
 sol = inverse_kinematics(beta, gamma, z0, design)
 th11, prox, th = sol.base_u[0], sol.proximal, sol.theta
@@ -63,36 +65,39 @@ J = branch_joint_twists(beta, gamma, z0, design)
 # frame, as printed (evaluated with the pose's joint angles) and from the joint
 # geometry:
 
-# %%
+# %% tags=["hide-input"]
 cols = ["ω1", "ω2", "ω3", "v1 [mm]", "v2 [mm]", "v3 [mm]"]
 eq38 = paper_transmission.branch1_twists_eq38_printed(th11, prox[0], th[0])
-pd.concat({"eq 38 printed": pd.DataFrame(eq38, columns=cols, index=["$11", "$12", "$13", "$14"]),
-           "computed": pd.DataFrame(J[0], columns=cols, index=["$11", "$12", "$13", "$14"])},
-          axis=1).round(3)
+twists = [math(rf"\$_{{1{k}}}") for k in range(1, 5)]
+frame_table(pd.DataFrame(
+    [{"twist": t, "form": form, **dict(zip(cols, (v + 0.0).round(3)))}
+     for n, t in enumerate(twists) for form, v in (("eq 38 printed", eq38[n]),
+                                                    ("computed", J[0][n]))]),
+    digits={c: 3 for c in cols})
 
 # %% [markdown]
 # Eqs 39 and 41: each printed constraint wrench against the joint twists of its
 # branch (largest |reciprocal product|; zero for a true constraint):
 
-# %%
+# %% tags=["hide-input"]
 C = paper_transmission.constraint_wrenches_eq39_41_printed(th11, th11, beta, prox[2], th[2],
                                                          prox[3], th[3])
 owner = [1, 1, 2, 2, 3, 3, 4, 4]
-pd.DataFrame({
-    "wrench": [f"$C{k + 1}" for k in range(8)], "branch": owner,
+frame_table(pd.DataFrame({
+    "wrench": [math(rf"\$C_{{{k + 1}}}") for k in range(8)], "branch": owner,
     "largest |product| with its branch's joints": [
         float(np.max(np.abs(screws.reciprocal_product(J[b - 1], C[k]))))
         for k, b in enumerate(owner)],
-}).round(6)
+}), digits=6)
 
 # %% [markdown]
-# All hold but $C5: branch 3's couple must be normal to Y and to u, i.e. along
+# All hold but `$C5`: branch 3's couple must be normal to Y and to u, i.e. along
 # (sβ, 0, cβ) — the same couple as the other branches' (the common constraint
 # of §2); the printed sign of its tβ is wrong. The transmission wrenches of
 # eqs 40, 42 are the chord forces, once θ33 is read θ32 and the undefined w, m
-# of $T4 are given their meaning:
+# of `$T4` are given their meaning:
 
-# %%
+# %% tags=["hide-input"]
 w = design.l * (np.cos(prox[3]) - np.cos(th[3]))
 m = design.l * (np.sin(prox[3]) + np.sin(th[3]))
 T_pr = paper_transmission.transmission_wrenches_eq40_42_printed(th11, prox[0], th[0], th11,
@@ -100,46 +105,48 @@ T_pr = paper_transmission.transmission_wrenches_eq40_42_printed(th11, prox[0], t
                                                      prox[2], th[2], theta33=th[2], w=w, m=m)
 T = transmission.transmission_wrenches(beta, gamma, z0, design)
 unit = T_pr / np.linalg.norm(T_pr[:, :3], axis=1, keepdims=True)
-pd.DataFrame({"printed (normalised) = computed": [bool(np.allclose(unit[i], T[i], atol=1e-9))
-                                                 for i in range(4)]},
-             index=["$T1", "$T2", "$T3", "$T4"])
+frame_table(pd.DataFrame({
+    "wrench": [math(rf"\$T_{{{i + 1}}}") for i in range(4)],
+    "printed (normalised) = computed": [bool(np.allclose(unit[i], T[i], atol=1e-9))
+                                        for i in range(4)]}))
 
 # %% [markdown]
 # ### Table 3, regenerated
 #
-# The printed 5-systems all use $C1, $C2, $C3, but $C3 (branch 2's couple) is
-# $C1 again. Their ranks, and those of the corrected systems
-# [$T_i, $T_j, $C1, $C2, $C6] (the common couple, the force along x1 through O,
+# The printed 5-systems all use `$C1`, `$C2`, `$C3`, but `$C3` (branch 2's couple) is
+# `$C1` again. Their ranks, and those of the corrected systems
+# [`$T_i`, `$T_j`, `$C1`, `$C2`, `$C6`] (the common couple, the force along x1 through O,
 # the force along Y through A3):
 
-# %%
-named = {"C1": C[0], "C2": C[1], "C3": C[2], "T1": T[0], "T2": T[1], "T3": T[2], "T4": T[3]}
+# %% tags=["hide-input"]
+figures_transmission.table3(beta, gamma, z0, design)
+
+# %% [markdown]
+# The output twist of each lock combination, reciprocal to the corrected 5-system
+# (unit, in (ω; v/l)):
+
+# %% tags=["hide-input"]
 O, cond = transmission.output_twists(beta, gamma, z0, design)
-rows = []
-for c, (locked, driving, names) in enumerate(paper_transmission.TABLE3_PRINTED):
-    rows.append({
-        "locked": locked, "driving": driving, "printed 5-system": ", ".join(names),
-        "printed rank": int(screws.system_rank(np.stack([named[n] for n in names]), design.l)),
-        "corrected rank": int(screws.system_rank(
-            transmission.five_system(locked, beta, gamma, z0, design), design.l)),
-        "σ5/σ1": round(float(cond[c]), 3),
-        "output twist $O (ω; v/l), unit": (np.round(
-            (O[c] * np.r_[1, 1, 1, [1 / design.l] * 3]) /
-            np.linalg.norm(O[c] * np.r_[1, 1, 1, [1 / design.l] * 3]), 3) + 0.0).tolist(),
-    })
-pd.DataFrame(rows)
+scaled = O * np.r_[1, 1, 1, [1 / design.l] * 3]
+unit_O = scaled / np.linalg.norm(scaled, axis=-1, keepdims=True) + 0.0
+frame_table(pd.DataFrame(
+    [{"locked branches": f"{i}, {j}", **dict(zip(["ω1", "ω2", "ω3", "v1/l", "v2/l", "v3/l"],
+                                                  unit_O[c]))}
+     for c, (i, j) in enumerate(transmission.COMBINATIONS)]), digits=3)
 
 # %% [markdown]
 # ## 7.2 The indices at a pose
 
-# %%
+# %% tags=["hide-input"]
 readings = {r: transmission.local_transmission_index(beta, gamma, z0, design, reading=r)
             for r in ("paper", "best-combination")}
 res = readings["paper"]
-eta = pd.DataFrame(res["eta"].round(4), columns=["first driving", "second driving"],
-                   index=[f"locked {i},{j}" for i, j in transmission.COMBINATIONS])
-display(pd.DataFrame({"λ": res["lambda"].round(4)}, index=[f"branch {k}" for k in range(1, 5)]))
-display(eta)
+display(frame_table(pd.DataFrame({"branch": [1, 2, 3, 4], "λ (input index)": res["lambda"]}),
+                    digits=4))
+display(frame_table(pd.DataFrame({
+    "locked branches": [f"{i}, {j}" for i, j in transmission.COMBINATIONS],
+    "η, first driving branch": res["eta"][:, 0], "η, second driving branch": res["eta"][:, 1]}),
+    digits=4))
 display(Markdown(" · ".join(f"Γ ({r}) = **{v['Gamma']:.4f}**" for r, v in readings.items())))
 
 # %% [markdown]
@@ -148,7 +155,7 @@ display(Markdown(" · ".join(f"Γ ({r}) = **{v['Gamma']:.4f}**" for r, v in read
 # Γ over −50° ≤ β, γ ≤ 50° (201 × 201, batched), at the paper's z0 = 300 mm
 # and at heights inside the range that eq 37 gives for z0, under both readings:
 
-# %%
+# %% tags=["hide-input"]
 z_low = eq37_box(design)["z0"][0]  # eq 37's lower bound of z0
 heights = [paper_transmission.LTI_Z0_PRINTED, round(z_low + 36), 650.0]
 atlases = []
@@ -156,18 +163,21 @@ for z in heights:
     for reading in ("paper", "best-combination"):
         b_, g_, G = transmission.lti_atlas(z, design, reading=reading)
         atlases.append({"z0": z, "reading": reading, "beta": b_, "gamma": g_, "Gamma": G})
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig. 10 of the paper, recomputed and extended: the local transmission index Γ over β and γ, one row per reading of Γ (the paper's minimum of all indices; the best lock combination), one column per height: the paper's z0 = 300 mm, which lies below the workspace of §6, and two heights inside eq 37's z0 range. Grey: poses that a branch cannot reach; white: the contour Γ = 0.7. Corrects Fig. 10's claim of a large good-transmission region. Regenerate with `urr2rru.figures.transmission.figure10(atlases)`, the atlases from `urr2rru.transmission.lti_atlas(z0, reading=...)`.", "name": "fig-transmission-figure10"}, "image": {"alt": "Six colour maps of the transmission index over beta and gamma from -50 to 50 degrees, in two rows (paper's reading, best lock combination) and three columns (z0 = 300 mm and two greater heights). At 300 mm the maps fill the square and show a region above 0.7 in the middle, larger for the best combination; at the greater heights the reachable region shrinks to a grey-bordered patch where the index stays low under the paper's reading."}}
 fig = figures_transmission.figure10(atlases)
 
-# %%
-pd.DataFrame([{
+# %% tags=["hide-input"]
+frame_table(pd.DataFrame([{
     "z0 [mm]": a["z0"], "reading": a["reading"],
-    "reachable share": round(float(np.isfinite(a["Gamma"]).mean()), 3),
-    "share Γ > 0.7 (of reachable)": round(float(np.mean(
-        a["Gamma"][np.isfinite(a["Gamma"])] > paper_transmission.LTI_GOOD_PRINTED)), 3),
-    "largest Γ": round(float(np.nanmax(a["Gamma"])), 3),
-} for a in atlases])
+    "reachable share": float(np.isfinite(a["Gamma"]).mean()),
+    "share Γ > 0.7 (of reachable)": float(np.mean(
+        a["Gamma"][np.isfinite(a["Gamma"])] > paper_transmission.LTI_GOOD_PRINTED)),
+    "largest Γ": float(np.nanmax(a["Gamma"])),
+} for a in atlases]), digits={"reachable share": 3, "share Γ > 0.7 (of reachable)": 3,
+                              "largest Γ": 3})
 
-# %%
+# %% tags=["remove-input"]
 z_printed, good = paper_transmission.LTI_Z0_PRINTED, paper_transmission.LTI_GOOD_PRINTED
 share = {r: transmission.good_transmission_share(z_printed, design, good, reading=r)
          for r in transmission.READINGS}
@@ -185,5 +195,5 @@ display(Markdown(
 # %% [markdown]
 # ## Errata of §7
 
-# %%
+# %% tags=["remove-input"]
 display(Markdown(errata_render.markdown(sections=["§7"])))

@@ -29,7 +29,7 @@ FIGURE_MODULES = (figures_mechanism, figures_mobility, figures_position, figures
 # Public names of the figure modules that are not figures: helpers that draw onto a given
 # axis, and the compared tables.
 HELPERS = {"draw_mechanism", "draw_branch1_screws"}
-TABLES = {"BRANCH_LABELS", "table1_frame", "table2_frame", "roots_frame"}
+TABLES = {"BRANCH_LABELS", "table1", "table2", "table3", "roots_frame"}
 
 
 # --- cheap but real inputs (coarse grids), built with the package's own functions ---
@@ -58,11 +58,11 @@ def _atlases():
 
 
 def _figure10():
-    return figures_transmission.figure10(_atlases()[:3])  # one full row of panels
+    return figures_transmission.figure10(_atlases()[:3])  # one reading misses a height
 
 
 def _figure10_with_blank_panel():
-    # 4 atlases on 3 columns: two panels turned off
+    # 2 readings x 2 heights: every panel drawn
     return figures_transmission.figure10(_atlases())
 
 
@@ -197,3 +197,64 @@ def test_custom_titles_keep_the_credit():
         "σ_min — urr2rru.figures.singularity.sigma_slices"
     once = credited("x — urr2rru.figures.singularity.sigma_slices", "singularity.sigma_slices")
     assert once.count("urr2rru") == 1
+
+
+# --- legibility at the book's column width -------------------------------------------------
+# Assumption (the book's theme, sphinx-book-theme, read at 1400 px): the text column of a
+# chapter is about 750 px wide and the body text 16 px. A figure is shown at its natural
+# pixel width (saved with bbox_inches="tight", as the inline backend does) scaled down to
+# the column, never up beyond its natural size; a text of s pt in a figure saved at d dpi
+# is s·d/72 px at natural size. Every text must show at >= 80 % of the body text.
+COLUMN_PX = 750
+BODY_PX = 16
+SMALLEST_SHARE = 0.8
+CREDIT = re.compile(r"urr2rru\.figures\.\w+\.\w+")
+
+
+def _png_width(fig):
+    import io
+
+    from PIL import Image
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", bbox_inches="tight")
+    buffer.seek(0)
+    with Image.open(buffer) as image:
+        return image.size[0]
+
+
+def _texts(fig):
+    from matplotlib.text import Text
+    return [t for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()
+            and t.get_figure() is not None]
+
+
+@pytest.mark.parametrize(("name", "build", "fig_number"), CASES,
+                         ids=[f"{c[0]}-{c[1].__name__.lstrip('_')}" for c in CASES])
+def test_figure_text_is_legible_at_the_column_width(name, build, fig_number):
+    fig = build()
+    try:
+        dpi = fig.get_dpi()
+        assert dpi >= 200, (name, dpi)
+        width = _png_width(fig)  # draws the figure: tick labels exist from here on
+        scale = min(1.0, COLUMN_PX / width)
+        small = sorted({(round(t.get_fontsize() * dpi / 72 * scale, 1), t.get_text()[:40])
+                        for t in _texts(fig)
+                        if t.get_fontsize() * dpi / 72 * scale < SMALLEST_SHARE * BODY_PX})
+        assert not small, f"{name} ({width} px wide): text below 80 % of the body: {small[:8]}"
+    finally:
+        plt.close(fig)
+
+
+@pytest.mark.parametrize(("name", "build", "fig_number"), CASES,
+                         ids=[f"{c[0]}-{c[1].__name__.lstrip('_')}" for c in CASES])
+def test_figure_text_has_no_raw_underscores(name, build, fig_number):
+    """Subscripts are math text ($\\sigma_{\\min}$), not a raw "σ_min" (the credit, a
+    Python name, excepted)."""
+    fig = build()
+    try:
+        fig.canvas.draw()
+        raw = [t.get_text() for t in _texts(fig)
+               if "_" in re.sub(r"\$[^$]*\$", "", CREDIT.sub("", t.get_text()).replace(r"\$", ""))]
+        assert not raw, f"{name}: {raw[:5]}"
+    finally:
+        plt.close(fig)

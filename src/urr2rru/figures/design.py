@@ -109,8 +109,8 @@ def figure_atlas(atlas, reading, title=None):
                 ax.set_title(f"{label}\n{GAMMA_LABEL[r]}")
                 fig.colorbar(mesh, ax=ax, shrink=0.85, label=name.replace("_", " ").upper()
                              if name == "gti" else "GTW share")
-        text = title or (f"Design atlas, joint-angle reading '{reading}', θ_Timax = "
-                         f"{np.degrees(atlas.spec.joint_limit):g}°")
+        text = title or (f"Design atlas, joint-angle reading '{reading}', "
+                         f"$\\theta_{{Ti\\,\\max}}$ = {np.degrees(atlas.spec.joint_limit):g}°")
         fig.suptitle(credited(text, "design.figure_atlas"), fontsize=9.5)
     return fig
 
@@ -127,7 +127,7 @@ def figure_workspace_atlas(atlas, reading, title=None):
         panels = (
             ("tool_tip_volume", "tool-tip workspace / l³", "viridis"),
             ("footprint", "footprint / l²", "cividis"),
-            ("forward_sigma_min", "worst σ_min of G\n(actuated joints)", "magma"),
+            ("forward_sigma_min", "worst $\\sigma_{\\min}$ of G\n(actuated joints)", "magma"),
             ("rank_drop", "rank drop of the paper's G\nat β = 0 inside the workspace", None),
         )
         for ax, (name, label, cmap) in zip(axes.flat, panels):
@@ -144,7 +144,7 @@ def figure_workspace_atlas(atlas, reading, title=None):
             _overlay(ax, atlas, reading, legend=(name == "forward_sigma_min"))
             ax.set_title(label)
         text = title or (f"Workspace, footprint and forward conditioning, reading '{reading}', "
-                         f"θ_Timax = {np.degrees(atlas.spec.joint_limit):g}°")
+                         f"$\\theta_{{Ti\\,\\max}}$ = {np.degrees(atlas.spec.joint_limit):g}°")
         fig.suptitle(credited(text, "design.figure_workspace_atlas"), fontsize=9.5)
     return fig
 
@@ -192,12 +192,12 @@ def figure_fronts(atlas, reading, gamma_reading, marks=(), title=None):
             for c in np.nanquantile(ratio[ratio > 0], [0.5, 1.0]):
                 axes[1].plot(f, c * f ** 1.5, color="#444444", lw=0.7, ls=":")
             axes[1].plot([], [], color="#444444", lw=0.7, ls=":",
-                         label="V ∝ F^(3/2): a design scaled")
+                         label=r"$V \propto F^{3/2}$: a design scaled")
         axes[0].set_title("fixed link length")
         axes[1].set_title("size free")
-        axes[1].legend(loc="upper left", fontsize=7.5)
+        axes[1].legend(loc="upper left", fontsize=8.5)
         text = title or (f"Pareto fronts, reading '{reading}', {GAMMA_LABEL[gamma_reading]}, "
-                         f"θ_Timax = {np.degrees(atlas.spec.joint_limit):g}°")
+                         f"$\\theta_{{Ti\\,\\max}}$ = {np.degrees(atlas.spec.joint_limit):g}°")
         fig.suptitle(credited(text, "design.figure_fronts"), fontsize=9.5)
     return fig
 

@@ -13,6 +13,8 @@ from ..geometry import rotation_matrix
 from ..geometry import tool_tip
 from ..position import inverse_kinematics
 from .style import COLORS
+from .style import MIN_FONT
+from .style import WIDTH
 from .style import arrow3d
 from .style import setup_3d
 from .style import use_style
@@ -59,17 +61,18 @@ def figure_mechanism(beta=EXAMPLE_POSE[0], gamma=EXAMPLE_POSE[1], z0=EXAMPLE_POS
     frame O-XYZ (Z down), the moving frame o-uvw, the joints B_i, A_i and the elbows,
     with each branch's input angle. Returns the Figure."""
     use_style()
-    fig = plt.figure(figsize=(8.5, 7.0))
+    fig = plt.figure(figsize=(WIDTH, 6.6))
     ax = fig.add_subplot(projection="3d")
     sol = draw_mechanism(ax, beta, gamma, z0, design, label="links (elbows: actuated joints)")
     B = base_points(design)
     for i in range(4):
-        ax.text(*(B[i] * 1.12 + [0, 0, -25]), f"B{i + 1}", color=COLORS["base"], fontsize=9)
+        ax.text(*(B[i] * 1.12 + [0, 0, -25]), f"B{i + 1}", color=COLORS["base"], fontsize=MIN_FONT)
         ax.text(*(sol.platform[i] + [0, 0, 35]), f"A{i + 1}", color=COLORS["consistent"],
-                fontsize=9)
+                fontsize=MIN_FONT)
         theta = np.degrees(sol.theta[i])
-        name = ("θ13", "θ23", "θ32", "θ42")[i]
-        ax.text(*(sol.elbows[i] + [0, 0, -30]), f"{name} = {theta:.1f}°", fontsize=7.5,
+        name = ("13", "23", "32", "42")[i]
+        ax.text(*(sol.elbows[i] + [0, 0, -30]), rf"$\theta_{{{name}}}$ = {theta:.1f}°",
+                fontsize=MIN_FONT,
                 color="#333333")
     a = 0.45 * design.e2
     for k, name in enumerate("XYZ"):
@@ -78,12 +81,13 @@ def figure_mechanism(beta=EXAMPLE_POSE[0], gamma=EXAMPLE_POSE[1], z0=EXAMPLE_POS
     o = platform_origin(beta, z0)
     for k, name in enumerate("uvw"):
         arrow3d(ax, o, 0.8 * design.e1 * R[:, k], COLORS["platform"], name)
-    ax.text(0, 0, -40, "O", fontsize=9)
-    ax.text(*(o + [0, 0, -40]), "o", fontsize=9, color=COLORS["platform"])
+    ax.text(0, 0, -40, "O", fontsize=MIN_FONT)
+    ax.text(*(o + [0, 0, -40]), "o", fontsize=MIN_FONT, color=COLORS["platform"])
     setup_3d(ax, design)
     ax.legend(loc="upper left")
     ax.set_title("Figs. 1, 2, 4 (redrawn from the model): 2URR-2RRU at β = "
-                 f"{np.degrees(beta):.0f}°, γ = {np.degrees(gamma):.0f}°, z0 = {z0:.0f} mm — "
-                 "urr2rru.figures.mechanism.figure_mechanism", fontsize=9)
+                 f"{np.degrees(beta):.0f}°, γ = {np.degrees(gamma):.0f}°, "
+                 f"$z_0$ = {z0:.0f} mm\nurr2rru.figures.mechanism.figure_mechanism",
+                 fontsize=10)
     fig.tight_layout()
     return fig

@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.ticker import MaxNLocator
 
 from .. import screws as sc
 from ..errors import InvalidOptionError
+from ..formatting import signed
 from ..geometry import PAPER_DESIGN
 from ..geometry import Design
 from ..mobility import branch_constraint_wrenches
@@ -15,6 +17,8 @@ from ..mobility import branch_joint_twists
 from ..mobility import to_branch_frames
 from ..position import inverse_kinematics
 from .style import COLORS
+from .style import MIN_FONT
+from .style import WIDTH
 from .style import use_style
 
 __all__ = ["draw_branch1_screws", "figure3"]
@@ -60,24 +64,26 @@ def draw_branch1_screws(ax, beta, gamma, z0, design: Design = PAPER_DESIGN, fram
         c = _centre_on_axis(q, d, anchors[k])
         seg = np.stack([c - half * d, c + half * d])
         ax.plot(*seg.T, color=_TWIST_COLOR, lw=1.2, ls="--",
-                label=r"joint twist axes \$$_{11}$…\$$_{14}$" if k == 0 else None)
-        ax.text(*(c + 1.05 * half * d), rf"\$$_{{1{k + 1}}}$", color=_TWIST_COLOR, fontsize=8)
+                label=r"joint twist axes $\$_{11}$…$\$_{14}$" if k == 0 else None)
+        ax.text(*(c + 1.05 * half * d), rf"$\$_{{1{k + 1}}}$", color=_TWIST_COLOR,
+                fontsize=MIN_FONT)
     for k, w in enumerate(canonical):
         d, q, _, is_line = sc.screw_axis(w)
-        label = rf"\$$^r_{{1{k + 1}}}$"
+        label = rf"$\$^r_{{1{k + 1}}}$"
         if is_line:
             c = _centre_on_axis(q, d, pts[0])
             seg = np.stack([c - 1.3 * half * d, c + 1.3 * half * d])
             ax.plot(*seg.T, color=_WRENCH_COLOR, lw=2.0, label="constraint force " + label)
             ax.quiver(*c, *(0.8 * half * d), color=_WRENCH_COLOR, lw=2.0, arrow_length_ratio=0.25)
-            ax.text(*(c - 1.4 * half * d), label, color=_WRENCH_COLOR, fontsize=8)
+            ax.text(*(c - 1.4 * half * d), label, color=_WRENCH_COLOR, fontsize=MIN_FONT)
         else:
             for scale in (0.75, 0.95):
                 ax.quiver(*pts[0], *(scale * half * d), color=_WRENCH_COLOR, lw=1.6,
                           arrow_length_ratio=0.2, linestyle=":")
             ax.plot([], [], color=_WRENCH_COLOR, ls=":", label="constraint couple " + label
                     + " (double arrow)")
-            ax.text(*(pts[0] + 1.05 * half * d), label, color=_WRENCH_COLOR, fontsize=8)
+            ax.text(*(pts[0] + 1.05 * half * d), label, color=_WRENCH_COLOR,
+                    fontsize=MIN_FONT)
     return canonical
 
 
@@ -91,7 +97,7 @@ def figure3(pose_home=(0.0, 0.0, 550.0), pose_tilted=TILTED_POSE,
     ``pose_home``; (b) the same in the fixed frame at ``pose_tilted`` (β, γ in rad,
     z0 in mm), where the couple leans by β from Z."""
     use_style()
-    fig = plt.figure(figsize=(11, 5.6))
+    fig = plt.figure(figsize=(WIDTH, 5.2))
     for k, (pose, frame, names) in enumerate(((pose_home, "branch", ("x1", "y1", "z1")),
                                                (pose_tilted, "fixed", ("X", "Y", "Z")))):
         ax = fig.add_subplot(1, 2, k + 1, projection="3d")
@@ -99,15 +105,18 @@ def figure3(pose_home=(0.0, 0.0, 550.0), pose_tilted=TILTED_POSE,
         ax.set_xlabel(f"{names[0]} [mm]")
         ax.set_ylabel(f"{names[1]} [mm]")
         ax.set_zlabel(f"{names[2]} [mm] (down)")
+        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+            axis.set_major_locator(MaxNLocator(3))
         ax.set_aspect("equal")
         ax.invert_zaxis()
         ax.view_init(elev=20, azim=-50)
-        where = "branch frame B1-x1y1z1" if frame == "branch" else "fixed frame O-XYZ"
-        ax.set_title(f"({'ab'[k]}) {where}: β = {np.degrees(pose[0]):.0f}°, "
-                     f"γ = {np.degrees(pose[1]):.0f}°, z0 = {pose[2]:.0f} mm", fontsize=9)
-        if k == 0:
-            ax.legend(loc="upper left", bbox_to_anchor=(-0.05, 1.0), fontsize=7)
-    fig.suptitle("Fig. 3 (recomputed): branch 1 twists and constraint screws — "
-                 "urr2rru.figures.mobility.figure3", fontsize=10)
-    fig.tight_layout(rect=(0, 0, 1, 0.95))
+        where = "branch frame $B_1$-$x_1y_1z_1$" if frame == "branch" else "fixed frame O-XYZ"
+        ax.set_title(f"({'ab'[k]}) {where}:\nβ = {signed(np.degrees(pose[0]))}°, "
+                     f"γ = {signed(np.degrees(pose[1]))}°, $z_0$ = {pose[2]:.0f} mm",
+                     fontsize=MIN_FONT)
+    handles, labels = fig.axes[0].get_legend_handles_labels()  # below the drawings
+    fig.legend(handles, labels, loc="lower center", ncol=2, frameon=False)
+    fig.suptitle("Fig. 3 (recomputed): branch 1 twists and constraint screws\n"
+                 "urr2rru.figures.mobility.figure3")
+    fig.subplots_adjust(left=0.0, right=0.92, bottom=0.16, top=0.84, wspace=0.2)
     return fig

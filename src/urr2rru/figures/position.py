@@ -3,22 +3,34 @@ compared cell by cell."""
 
 from __future__ import annotations
 
+import html
+
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
+from matplotlib.ticker import MaxNLocator
 
+from ..formatting import signed
 from ..geometry import PAPER_DESIGN
 from ..geometry import Design
 from ..position import inverse_kinematics
 from ..position.examples import TABLE1_TOLERANCE_DEG
 from ..position.examples import table1_analysis
 from ..position.examples import table2_analysis
+from ..tables import Cell
+from ..tables import Raw
+from ..tables import erratum_link
+from ..tables import html_table
+from ..tables import math
+from ..tables import number
 from .mechanism import draw_mechanism
 from .style import COLORS
+from .style import MIN_FONT
+from .style import WIDTH
 from .style import setup_3d
 from .style import use_style
 
-__all__ = ["BRANCH_LABELS", "figure5", "roots_frame", "table1_frame", "table2_frame"]
+__all__ = ["BRANCH_LABELS", "figure5", "roots_frame", "table1", "table2"]
 
 
 def figure5(rows, design: Design = PAPER_DESIGN):
@@ -29,7 +41,7 @@ def figure5(rows, design: Design = PAPER_DESIGN):
     Table 2 (dashed); an unreachable printed pose is stated in the panel.
     """
     use_style()
-    fig = plt.figure(figsize=(10, 8.6))
+    fig = plt.figure(figsize=(WIDTH, 7.6))
     for k, r in enumerate(rows):
         ax = fig.add_subplot(2, 2, k + 1, projection="3d")
         s = r.solutions[0]
@@ -43,65 +55,96 @@ def figure5(rows, design: Design = PAPER_DESIGN):
         else:
             note = "\nTable 2 pose unreachable: not drawn"
         setup_3d(ax, design)
-        ax.set_title(f"Table 1 row {r.row}: β = {np.degrees(s.beta):.2f}°, "
-                     f"γ = {np.degrees(s.gamma):.2f}°, z0 = {s.z0:.1f} mm{note}", fontsize=8.5)
-        if k == 0:
-            ax.legend(loc="upper left", bbox_to_anchor=(0.0, 1.02))
-    fig.suptitle("Fig. 5 (recomputed): the four forward-kinematics solutions — "
-                 "urr2rru.figures.position.figure5", fontsize=10)
-    fig.tight_layout()
+        ax.set_title(f"Table 1 row {r.row}: β = {signed(np.degrees(s.beta), 2)}°,\n"
+                     f"γ = {signed(np.degrees(s.gamma), 2)}°, $z_0$ = {s.z0:.1f} mm{note}",
+                     fontsize=MIN_FONT)
+        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+            axis.set_major_locator(MaxNLocator(3))
+    handles, labels = fig.axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=2, frameon=False)
+    fig.suptitle("Fig. 5 (recomputed): the four forward-kinematics solutions\n"
+                 "urr2rru.figures.position.figure5")
+    fig.subplots_adjust(left=0.0, right=0.93, bottom=0.08, top=0.86, wspace=0.15, hspace=0.3)
     return fig
-
-
-_T1_NAMES = ("θ13 [°]", "θ23 [°]", "θ32 [°]", "θ42 [°]")
-
-
-_T2_NAMES = ("β [°]", "γ [°]", "z0 [mm]")
 
 
 BRANCH_LABELS = ("θ13", "θ23", "θ32", "θ42")
 
 
-def table1_frame(design: Design = PAPER_DESIGN):
-    """Table 1 cell by cell: printed input, the input recomputed at the pose that
-    reproduces the row (its exact inverse kinematics), the difference and a verdict."""
+def _value_rows(label, printed, recomputed, delta, verdict, digits, notes=None):
+    """The three sub-rows (printed, recomputed, Δ) of one row of a compared table;
+    ``digits``: decimals of (printed, recomputed, Δ)."""
+    notes = notes or [""] * len(printed)
+    first = [Cell(label, rowspan=3, header=True), "printed"]
+    first += [number(p, digits[0]) for p in printed] + [Cell(verdict, rowspan=3)]
+    second = ["recomputed"] + [number(r, digits[1]) for r in recomputed]
+    third = ["Δ"] + [Raw(html.escape(number(d, digits[2], sign=True))
+                         + (f"<br><small>{html.escape(n)}</small>" if n else ""))
+                     for d, n in zip(delta, notes)]
+    return [first, second, third]
+
+
+def table1(design: Design = PAPER_DESIGN):
+    """Table 1 in the paper's layout (rows 1–4, the inputs θ13, θ23, θ32, θ42 [°]), each
+    cell printed, recomputed (the exact inverse kinematics at the one pose that reproduces
+    the row, :func:`urr2rru.position.examples.table1_analysis`) and the difference, with
+    the verdict of the row. Returns an :class:`urr2rru.tables.HtmlTable`."""
     rows = []
     for k, inputs, sols in table1_analysis(design):
         s = sols[0]
         recomputed = np.degrees(inverse_kinematics(s.beta, s.gamma, s.z0, design).theta)
-        for name, p, r in zip(_T1_NAMES, inputs, recomputed):
-            d = r - p
-            ok = abs(d) <= TABLE1_TOLERANCE_DEG
-            rows.append({"row": k, "cell": name, "printed": f"{p:.2f}", "recomputed": f"{r:.4f}",
-                         "Δ": f"{d:+.4f}", "agrees": "yes" if ok else "no",
-                         "why": "within the 0.01° of the printed digits" if ok else
-                         "outside the printed precision"})
-    return pd.DataFrame(rows)
+        delta = recomputed - np.asarray(inputs)
+        ok = bool(np.all(np.abs(delta) <= TABLE1_TOLERANCE_DEG))
+        verdict = (f"holds: one pose, {_pose_text(s)}, reproduces all four inputs within the "
+                   f"{TABLE1_TOLERANCE_DEG:g}° of the printed digits" if ok else
+                   "does not hold: outside the printed precision")
+        rows += _value_rows(str(k), inputs, recomputed, delta, verdict, (2, 4, 4))
+    header = ["row", "value"] + [Raw(math(rf"\theta_{{{n[1:]}}}") + " [°]") for n in
+                                 BRANCH_LABELS] + ["verdict"]
+    return html_table(header, rows, caption=(
+        "Table 1. The four input sets [°]: as printed, recomputed at the pose that reproduces "
+        "each row, and the difference. Regenerate with "
+        "urr2rru.figures.position.table1()."))
 
 
-def table2_frame(design: Design = PAPER_DESIGN):
-    """Table 2 cell by cell: printed value, the consistent value, agreement and why."""
-    out = []
+def _pose_text(s):
+    return (f"β = {number(np.degrees(s.beta), 2)}°, γ = {number(np.degrees(s.gamma), 2)}°, "
+            f"z0 = {number(s.z0, 2)} mm")
+
+
+def _why(p, g):
+    """Why a printed Table 2 cell differs from the consistent value (or that it agrees)."""
+    if abs(p - g) <= 0.005 + 1e-9:
+        return ""
+    if np.sign(p) == -np.sign(g) and abs(abs(p) - abs(g)) <= 0.005:
+        return "sign flipped"
+    if np.sign(p) == -np.sign(g) and abs(abs(p) - abs(g)) < 0.05:
+        return "sign flipped, last digit off"
+    if abs(round(p - g) % 100) == 0 and abs(p - g) > 50:
+        return "one digit wrong"
+    return "another root"
+
+
+def table2(design: Design = PAPER_DESIGN):
+    """Table 2 in the paper's layout (rows 1–4: β [°], γ [°], z0 [mm]), each cell printed,
+    recomputed (the consistent pose of the Table 1 row) and the difference with the
+    reason of a disagreement, and per row the explanation and its erratum (linked).
+    Returns an :class:`urr2rru.tables.HtmlTable`."""
+    rows = []
     for r in table2_analysis(design):
         s = r.solutions[0]
         good = (np.degrees(s.beta), np.degrees(s.gamma), s.z0)
+        delta = [p - g for p, g in zip(r.printed_pose, good)]
         why_row = r.verdict.split(". Consistent")[0]
-        for name, p, g in zip(_T2_NAMES, r.printed_pose, good):
-            ok = abs(p - g) <= 0.005 + 1e-9
-            if ok:
-                why = "agrees to the printed digits"
-            elif np.sign(p) == -np.sign(g) and abs(abs(p) - abs(g)) <= 0.005:
-                why = "sign flipped"
-            elif np.sign(p) == -np.sign(g) and abs(abs(p) - abs(g)) < 0.05:
-                why = "sign flipped and last digit off"
-            elif abs(round(p - g) % 100) == 0 and abs(p - g) > 50:
-                why = "one digit wrong"
-            else:
-                why = "another root"
-            out.append({"row": r.row, "cell": name, "printed": f"{p:.2f}",
-                        "recomputed": f"{g:.2f}", "agrees": "yes" if ok else "no",
-                        "why": why, "row explanation": why_row})
-    return pd.DataFrame(out)
+        verdict = Raw(f"{erratum_link(f'table2-row{r.row}')}: {html.escape(why_row)}")
+        rows += _value_rows(str(r.row), r.printed_pose, good, delta, verdict, (2, 2, 2),
+                            notes=[_why(p, g) for p, g in zip(r.printed_pose, good)])
+    header = ["row", "value", Raw(math(r"\beta") + " [°]"), Raw(math(r"\gamma") + " [°]"),
+              Raw(math("z_0") + " [mm]"), "verdict and erratum"]
+    return html_table(header, rows, caption=(
+        "Table 2. The forward solutions of the Table 1 inputs: as printed, recomputed (the "
+        "one pose consistent with all four inputs) and printed minus recomputed. Regenerate "
+        "with urr2rru.figures.position.table2()."))
 
 
 def roots_frame(design: Design = PAPER_DESIGN):

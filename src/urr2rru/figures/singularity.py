@@ -5,7 +5,10 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.patches import Patch
+from matplotlib.ticker import MaxNLocator
 
+from ..formatting import signed
 from ..geometry import PAPER_DESIGN
 from ..geometry import Design
 from ..geometry import base_points
@@ -13,10 +16,18 @@ from ..position import inverse_kinematics
 from ..singularity import reach_ratio
 from .mechanism import draw_mechanism
 from .style import COLORS
+from .style import MIN_FONT
+from .style import WIDTH
 from .style import credited
 from .style import use_style
 
 __all__ = ["figure6", "sigma_slices"]
+
+MEASURE_LABELS = {"G_paper": "$G_n$ (the paper's inputs)",
+                  "G_actuated": "$G_n$ (the actuated middle joints)",
+                  "J_paper": "$J_n$ (the paper's inputs)",
+                  "J_actuated": "$J_n$ (the actuated middle joints)"}
+"""How the figures name the measures of :func:`urr2rru.singularity.search_box`."""
 
 
 def figure6(poses, design: Design = PAPER_DESIGN):
@@ -27,7 +38,7 @@ def figure6(poses, design: Design = PAPER_DESIGN):
     branch is drawn thick, in red.
     """
     use_style()
-    fig = plt.figure(figsize=(10, 8.6))
+    fig = plt.figure(figsize=(WIDTH, 7.6))
     B = base_points(design)
     r = design.e2 + 0.6 * design.l
     for i, (b, g, z) in enumerate(poses):
@@ -36,21 +47,25 @@ def figure6(poses, design: Design = PAPER_DESIGN):
         sol = inverse_kinematics(b, g, z, design)
         pts = np.stack([B[i], sol.elbows[i], sol.platform[i]])
         ax.plot(pts[:, 0], pts[:, 1], pts[:, 2], color=COLORS["printed"], lw=3.0,
-                label=f"branch {i + 1}: B{i + 1}–elbow–A{i + 1} collinear")
+                label="the stretched branch: B–elbow–A collinear")
         ax.set_xlim(-r, r)
         ax.set_ylim(-r, r)
         ax.set_zlim(2 * design.l + design.H, 0)
         ax.set_xlabel("X [mm]")
         ax.set_ylabel("Y [mm]")
         ax.set_zlabel("Z [mm] (down)")
+        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+            axis.set_major_locator(MaxNLocator(3))
         ax.view_init(elev=12, azim=-60 if i < 2 else -10)
         rr = float(reach_ratio(b, g, z, design)[i])
-        ax.set_title(f"T{i + 1}{i + 1} = 0: β = {np.degrees(b):.1f}°, γ = {np.degrees(g):.1f}°, "
-                     f"z0 = {z:.1f} mm\n|B{i + 1}A{i + 1}|/2l = {rr:.6f}", fontsize=8.5)
-        ax.legend(loc="upper left", fontsize=7)
-    fig.suptitle("Fig. 6 (recomputed): each branch at an inverse singularity — "
-                 "urr2rru.figures.singularity.figure6", fontsize=10)
-    fig.tight_layout()
+        ax.set_title(f"$T_{{{i + 1}{i + 1}}} = 0$: β = {signed(np.degrees(b), 1)}°, "
+                     f"γ = {signed(np.degrees(g), 1)}°,\n$z_0$ = {z:.1f} mm, "
+                     f"$|B_{i + 1}A_{i + 1}|/2l$ = {rr:.6f}", fontsize=MIN_FONT)
+    handles, labels = fig.axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=2, frameon=False)
+    fig.suptitle("Fig. 6 (recomputed): each branch at an inverse singularity\n"
+                 "urr2rru.figures.singularity.figure6")
+    fig.subplots_adjust(left=0.0, right=0.93, bottom=0.08, top=0.86, wspace=0.15, hspace=0.3)
     return fig
 
 
@@ -64,15 +79,18 @@ def sigma_slices(search, key, z_values, vmax=None, title=None, self_motion_heigh
     """
     use_style()
     z_values = list(z_values)
-    fig, axes = plt.subplots(1, len(z_values), figsize=(3.3 * len(z_values) + 0.8, 3.4),
-                             squeeze=False, constrained_layout=True)
+    cols = 1 if len(z_values) == 1 else 2
+    rows = -(-len(z_values) // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(WIDTH * (0.55 if cols == 1 else 1.0),
+                                                  2.75 * rows + 1.3),
+                             squeeze=False, sharex=True, sharey=True, layout="constrained")
     grid = search.sigma[key]
-    vmax = float(np.nanmax(grid)) if vmax is None else vmax
+    vmax = float(np.nanmax(grid)) if vmax is None else vmax  # one scale for every panel
     extent = [np.degrees(search.gamma[0]), np.degrees(search.gamma[-1]),
               np.degrees(search.beta[0]), np.degrees(search.beta[-1])]
     cmap = plt.get_cmap("viridis").with_extremes(bad="#dddddd")
     image = None
-    for ax, z in zip(axes[0], z_values):
+    for ax, z in zip(axes.flat, z_values):
         k = int(np.argmin(np.abs(search.z0 - z)))
         image = ax.imshow(grid[:, :, k], origin="lower", extent=extent, aspect="auto",
                           cmap=cmap, vmin=0.0, vmax=vmax)
@@ -80,13 +98,23 @@ def sigma_slices(search, key, z_values, vmax=None, title=None, self_motion_heigh
             bs = np.degrees(np.arccos(search.z0[k] / self_motion_height))
             for sign in (1, -1):
                 ax.axhline(sign * bs, color="white", ls="--", lw=1.0,
-                           label="z0 = w*·cβ (self-motion)" if sign > 0 else None)
-            ax.legend(loc="lower right", fontsize=7)
-        ax.set_title(f"z0 = {search.z0[k]:.0f} mm (grey: unreachable)", fontsize=8.5)
+                           label=r"$z_0 = w^*\cos\beta$ (self-motion)" if sign > 0 else None)
+        ax.set_title(f"$z_0$ = {search.z0[k]:.0f} mm")
         ax.set_xlabel("γ [°]")
         ax.set_ylabel("β [°]")
         ax.grid(False)
-    fig.colorbar(image, ax=axes[0].tolist(), label=f"σ_min ({key}), dimensionless")
-    fig.suptitle(credited(title or f"§5 forward-singularity measure σ_min({key})",
-                          "singularity.sigma_slices"), fontsize=10)
+    for ax in list(axes.flat)[len(z_values):]:
+        ax.axis("off")
+    fig.colorbar(image, ax=axes, label=rf"$\sigma_{{\min}}$ of {MEASURE_LABELS[key]}",
+                 shrink=0.9)
+    handles = [Patch(color="#dddddd", label="unreachable (a branch cannot reach)")]
+    for ax in axes.flat:
+        h, _ = ax.get_legend_handles_labels()
+        if h:
+            handles.append(h[0])
+            break
+    fig.legend(handles=handles, loc="outside lower center", ncol=2, frameon=False)
+    fig.suptitle(credited(title or rf"§5 forward-singularity measure $\sigma_{{\min}}$, "
+                          f"{MEASURE_LABELS[key]}", "singularity.sigma_slices").replace(
+                              " — ", "\n"))
     return fig

@@ -7,16 +7,31 @@ from __future__ import annotations
 import matplotlib as mpl
 import numpy as np
 
-__all__ = ["COLORS", "STYLE", "arrow3d", "credited", "setup_3d", "use_style"]
+__all__ = ["COLORS", "DPI", "MIN_FONT", "STYLE", "WIDTH", "arrow3d", "credited", "setup_3d",
+           "use_style"]
 
+
+DPI = 200
+"""Resolution of every figure of the book [dots per inch]: sharp on high-density screens."""
+
+WIDTH = 7.2
+"""The widest figure [in]: the book's text column shows it scaled to about 750 px, so that
+text of :data:`MIN_FONT` pt shows at least 80 % of the 16 px body text
+(``MIN_FONT / 72 × 750 / WIDTH`` ≥ 12.8 px; ``tests/test_figure_fonts.py``)."""
+
+MIN_FONT = 9.0
+"""The smallest text in a figure [pt] (tick labels, legends, annotations)."""
 
 STYLE = {
-    "figure.dpi": 110,
-    "savefig.dpi": 110,
-    "font.size": 9,
+    "figure.dpi": DPI,
+    "savefig.dpi": DPI,
+    "font.size": 9.5,
     "axes.titlesize": 10,
-    "axes.labelsize": 9,
-    "legend.fontsize": 8,
+    "axes.labelsize": 9.5,
+    "xtick.labelsize": MIN_FONT,
+    "ytick.labelsize": MIN_FONT,
+    "legend.fontsize": MIN_FONT,
+    "figure.titlesize": 10,
     "axes.grid": True,
     "grid.alpha": 0.3,
 }
@@ -56,4 +71,4 @@ def arrow3d(ax, origin, vector, color, label=None, lw=1.6):
     ax.quiver(*origin, *vector, color=color, lw=lw, arrow_length_ratio=0.15)
     if label:
         tip = np.asarray(origin) + 1.12 * np.asarray(vector)
-        ax.text(*tip, label, color=color, fontsize=9, ha="center", va="center")
+        ax.text(*tip, label, color=color, fontsize=MIN_FONT, ha="center", va="center")

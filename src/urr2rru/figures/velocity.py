@@ -5,6 +5,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
+from .style import WIDTH
 from .style import credited
 from .style import use_style
 
@@ -17,17 +18,18 @@ def jacobian_comparison(beta, J, J_actuated, gamma, z0, title=None):
     ``beta`` (n,) [rad]; ``J``, ``J_actuated`` (n, 4, 3) at (beta, gamma, z0).
     """
     use_style()
-    fig, ax = plt.subplots(figsize=(7, 3.6), constrained_layout=True)
-    names = ["θ13", "θ23", "θ32", "θ42"]
+    fig, ax = plt.subplots(figsize=(WIDTH * 0.95, 4.6), layout="constrained")
+    names = [r"\theta_{13}", r"\theta_{23}", r"\theta_{32}", r"\theta_{42}"]
     colors = ["#1f5fa8", "#2a9d8f", "#e9a03b", "#d1495b"]
     for i in range(4):
-        ax.plot(np.degrees(beta), J[:, i, 0], color=colors[i], label=f"∂{names[i]}/∂β (paper)")
+        ax.plot(np.degrees(beta), J[:, i, 0], color=colors[i],
+                label=f"$\\partial {names[i]}/\\partial\\beta$ (paper)")
         ax.plot(np.degrees(beta), J_actuated[:, i, 0], color=colors[i], ls="--",
-                label=f"∂φ{i + 1}/∂β (actuated joint)")
+                label=f"$\\partial\\varphi_{i + 1}/\\partial\\beta$ (actuated joint)")
     ax.set_xlabel("β [°]")
     ax.set_ylabel("column β of J [rad/rad]")
-    ax.legend(ncol=2, fontsize=7)
+    fig.legend(loc="outside lower center", ncol=2, frameon=False)
     ax.set_title(credited(title or f"§4 paper's inputs vs actuated joints at "
-                           f"γ = {np.degrees(gamma):.0f}°, z0 = {z0:.0f} mm",
-                          "velocity.jacobian_comparison"), fontsize=9)
+                           f"γ = {np.degrees(gamma):.0f}°, $z_0$ = {z0:.0f} mm",
+                          "velocity.jacobian_comparison").replace(" — ", "\n"))
     return fig

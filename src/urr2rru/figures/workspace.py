@@ -3,18 +3,24 @@
 
 from __future__ import annotations
 
+import textwrap
+
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import FancyBboxPatch
 from matplotlib.patches import Polygon
 from matplotlib.patches import Wedge
+from matplotlib.ticker import MaxNLocator
 
 from .. import workspace as W
+from ..formatting import signed
 from ..geometry import PAPER_DESIGN
 from ..geometry import Design
 from ..geometry import rotation_matrix
 from ..geometry import tool_tip
 from .style import COLORS
+from .style import MIN_FONT
+from .style import WIDTH
 from .style import use_style
 
 __all__ = ["figure7", "figure8", "figure9", "figure_variants", "figure_y_extent"]
@@ -48,7 +54,7 @@ def figure7(beta=FIGURE7_POSE[0], z0=FIGURE7_POSE[1], design: Design = PAPER_DES
     w = rotation_matrix(beta, 0.0)[:, 2]
     B, E, A = (p[[0, 2]] for p in pts)                       # (X, Z)
     tmax = np.degrees(design.joint_limit)
-    fig, ax = plt.subplots(figsize=(7.2, 6.4))
+    fig, ax = plt.subplots(figsize=(WIDTH * 0.97, 6.4))
     s = 0.45 * design.l
     for origin, n, q, label, theta in (
             (B, np.array([0.0, 1.0]), E - B, "base joint B3 (R)", ang[2]),
@@ -69,8 +75,8 @@ def figure7(beta=FIGURE7_POSE[0], z0=FIGURE7_POSE[1], design: Design = PAPER_DES
              0.3 * s, color="k", lw=1)
         mid = np.radians((n_ang + q_ang) / 2)
         ax.text(origin[0] + 0.36 * s * np.cos(mid), origin[1] + 0.36 * s * np.sin(mid),
-                rf"$\theta_T$ = {theta:.1f}°", fontsize=8)
-        ax.text(origin[0] + 0.08 * s, origin[1] - 0.08 * s, label, fontsize=8, ha="left")
+                rf"$\theta_T$ = {theta:.1f}°", fontsize=MIN_FONT)
+        ax.text(origin[0] + 0.08 * s, origin[1] - 0.08 * s, label, fontsize=MIN_FONT, ha="left")
     ax.plot(*np.stack([B, E, A]).T, "-o", color=COLORS["consistent"], lw=2.5, ms=5,
             label="branch 3 (links B3E3, E3A3)")
     # platform edge through A3 along u (in the XZ plane), base line through B3
@@ -87,33 +93,37 @@ def figure7(beta=FIGURE7_POSE[0], z0=FIGURE7_POSE[1], design: Design = PAPER_DES
     ax.set_ylabel("Z [mm] (down)")
     ax.legend(loc="lower right")
     ax.set_title(f"Fig. 7 (from the model): joint-angle constraint, eq 36, branch 3 at "
-                 f"β = {np.degrees(beta):.0f}°, γ = 0, z0 = {z0:.0f} mm\n"
-                 "urr2rru.figures.workspace.figure7", fontsize=9)
+                 f"β = {signed(np.degrees(beta))}°, γ = 0, $z_0$ = {z0:.0f} mm\n"
+                 "urr2rru.figures.workspace.figure7")
     fig.tight_layout()
     return fig
 
 
-FIGURE8_STEPS = """
-term: start: design l, e1, e2, H, θ_Timax; reading of eq 36; margin m
+FIGURE8_STEPS = r"""
+term: start: design l, e1, e2, H, $\theta_{Ti\,\max}$;
+  reading of eq 36; margin m
 box: pose grid over the box of eq 37 (or a wider box):
-  β, γ ∈ [−θ_Timax, θ_Timax], z0 ∈ [2l cos θ_Timax, √(4l² − (e2 − e1)²)]
-box: take the next slab of poses (whole arrays, no loop per pose)
-box: chords B_iA_i of the four branches (eqs 10, 17, 19)
-decision: 2l sin(m/2) ≤ |B_iA_i| ≤ 2l cos(m/2), all i ?
-  (reach §6 (1); away from T_ii = 0, eq 35)
-box: link angles ψ_p, ψ_d, elbows out (eq 20);
-  joint angles θ_Ti = acos(q_i·n_Ti/|q_i|) (eq 36)
-decision: max θ_Ti ≤ θ_Timax ?
-box: keep the pose; tool tip D = P + R·(0, 0, H) (eq 28)
-box: all slabs done?  then: interference check (link distances,
-  §6 (2)); ranges, tool-tip extents, volume
+  β, γ ∈ [$-\theta_{Ti\,\max}$, $\theta_{Ti\,\max}$],
+  $z_0$ ∈ [2l cos $\theta_{Ti\,\max}$, √(4l² − (e2 − e1)²)]
+box: take the next slab of poses
+  (whole arrays, no loop per pose)
+box: chords $B_iA_i$ of the four branches (eqs 10, 17, 19)
+decision: 2l sin(m/2) ≤ |$B_iA_i$| ≤ 2l cos(m/2), all i ?
+  (reach §6 (1); away from $T_{ii}$ = 0, eq 35)
+box: link angles $\psi_p$, $\psi_d$, elbows out (eq 20);
+  $\theta_{Ti}$ = acos($q_i \cdot n_{Ti}/|q_i|$) (eq 36)
+decision: max $\theta_{Ti}$ ≤ $\theta_{Ti\,\max}$ ?
+box: keep the pose;
+  tool tip D = P + R·(0, 0, H) (eq 28)
+box: all slabs done? then: interference check
+  (§6 (2)); ranges, tool-tip extents, volume
 term: end: the workspace (Fig. 9)
 """
 """The boxes of the flow chart of Fig. 8, top to bottom: ``kind: text``, continuation lines
 indented (kind: term, box or decision)."""
 
-FIGURE8_HEIGHTS = (14.6, 13.0, 11.4, 9.8, 8.1, 6.3, 4.6, 3.0, 1.5, 0.2)
-"""The height of each box of Fig. 8 on the drawing (no unit)."""
+FIGURE8_LINE = 0.19
+"""The height of a line of text in Fig. 8 [in] (9 pt type, with its leading)."""
 
 
 def _flow_steps(text):
@@ -129,49 +139,69 @@ def _flow_steps(text):
 
 
 def figure8():
-    """Fig. 8: flow chart of the numerical workspace search (as implemented in search)."""
+    """Fig. 8: flow chart of the numerical workspace search (as implemented in search).
+
+    Drawn in inches (the axes fill the figure, one data unit per inch), each box as tall as
+    its lines of text, so that no box is clipped and no label overlaps a box."""
     use_style()
-    fig, ax = plt.subplots(figsize=(7.8, 10.0))
-    ax.set_xlim(-0.4, 10.2)
-    ax.set_ylim(-0.2, 15.4)
+    steps = _flow_steps(FIGURE8_STEPS)
+    half_h = [0.5 * FIGURE8_LINE * (text.count("\n") + 1) + (0.16 if kind == "decision"
+                                                              else 0.1)
+              for text, kind in steps]
+    gap = 0.34
+    height = sum(2 * h for h in half_h) + gap * (len(steps) - 1) + 0.85
+    width = WIDTH * 0.97
+    fig = plt.figure(figsize=(width, height))
+    ax = fig.add_axes((0, 0, 1, 1))
+    ax.set_xlim(0, width)
+    ax.set_ylim(0, height)
     ax.axis("off")
-    x = 4.6
-    steps = [(y, text, kind) for y, (text, kind) in
-             zip(FIGURE8_HEIGHTS, _flow_steps(FIGURE8_STEPS), strict=True)]
-    half_w, half_h, dia_w, dia_h = 3.7, 0.42, 3.5, 0.72
-    for y, text, kind in steps:
-        if kind == "decision":
-            ax.add_patch(Polygon([[x - dia_w, y], [x, y + dia_h], [x + dia_w, y],
-                                  [x, y - dia_h]], closed=True, fc="#fdf1dc",
-                                 ec=COLORS["tool"], lw=1.2))
+    x, half_w, notch = 3.35, 2.65, 0.3
+    ys, y = [], height - 0.6
+    for h in half_h:
+        ys.append(y - h)
+        y -= 2 * h + gap
+    for (text, kind), y, h in zip(steps, ys, half_h):
+        if kind == "decision":  # a hexagon: the text needs the width of a box
+            ax.add_patch(Polygon([[x - half_w, y], [x - half_w + notch, y + h],
+                                  [x + half_w - notch, y + h], [x + half_w, y],
+                                  [x + half_w - notch, y - h], [x - half_w + notch, y - h]],
+                                 closed=True, fc="#fdf1dc", ec=COLORS["tool"], lw=1.2))
         else:
-            style = "round,pad=0.12,rounding_size=0.35" if kind == "term" else "square,pad=0.12"
-            ax.add_patch(FancyBboxPatch((x - half_w, y - half_h), 2 * half_w, 2 * half_h,
-                                        boxstyle=style,
+            style = "round,pad=0,rounding_size=0.15" if kind == "term" else "square,pad=0"
+            ax.add_patch(FancyBboxPatch((x - half_w, y - h), 2 * half_w, 2 * h, boxstyle=style,
                                         fc="#e8f0fa" if kind == "box" else "#dff3ef",
                                         ec=COLORS["consistent"], lw=1.2))
-        ax.text(x, y, text, ha="center", va="center", fontsize=8)
-    arrow = dict(arrowstyle="-|>", color="#333333", lw=1.2, mutation_scale=12)
-    ext = {y: (dia_h if k == "decision" else half_h + 0.12) for y, _, k in steps}
-    ys = [st[0] for st in steps]
-    for y0, y1 in zip(ys[:-1], ys[1:]):
-        ax.annotate("", (x, y1 + ext[y1]), (x, y0 - ext[y0]), arrowprops=arrow)
-    for y in (8.1, 4.6):
-        ax.text(x + 0.12, y - dia_h - 0.3, "yes", fontsize=8)
-        ax.annotate("", (8.9, y), (x + dia_w, y), arrowprops=arrow)
-        ax.text(x + dia_w + 0.25, y + 0.12, "no", fontsize=8)
-    ax.plot([9.3, 9.3], [4.6, 8.1], color="#333333", lw=1.2)
-    ax.text(9.3, 6.35, "discard\npose", ha="center", va="center", fontsize=8,
+        ax.text(x, y, text, ha="center", va="center", fontsize=MIN_FONT, linespacing=1.25)
+    arrow = dict(arrowstyle="-|>", color="#333333", lw=1.2, mutation_scale=12,
+                 shrinkA=0, shrinkB=0)
+    for k in range(len(steps) - 1):
+        ax.annotate("", (x, ys[k + 1] + half_h[k + 1]), (x, ys[k] - half_h[k]),
+                    arrowprops=arrow)
+        if steps[k][1] == "decision" or steps[k][0].startswith("all slabs"):
+            ax.text(x + 0.08, ys[k] - half_h[k] - 0.5 * gap, "yes", fontsize=MIN_FONT,
+                    va="center")
+    decisions = [k for k, (_, kind) in enumerate(steps) if kind == "decision"]
+    right = x + half_w + 0.45
+    for k in decisions:  # "no": the pose is discarded
+        ax.annotate("", (right, ys[k]), (x + half_w, ys[k]), arrowprops=arrow)
+        ax.text(x + half_w + 0.05, ys[k] + 0.06, "no", fontsize=MIN_FONT, va="bottom")
+    ax.plot([right, right], [ys[decisions[-1]], ys[decisions[0]]], color="#333333", lw=1.2)
+    ax.text(right + 0.05, (ys[decisions[0]] + ys[decisions[-1]]) / 2, "discard\npose",
+            ha="left", va="center", fontsize=MIN_FONT,
             bbox=dict(fc="#fbe3e6", ec=COLORS["printed"]))
     # loop back: from "all slabs done?" (no) to "take the next slab", on the left
-    left = x - half_w - 0.12
-    ax.plot([left, 0.1, 0.1], [1.5, 1.5, 11.4], color="#333333", lw=1.2)
-    ax.annotate("", (left, 11.4), (0.1, 11.4), arrowprops=arrow)
-    ax.text(0.2, 1.75, "no: next slab", fontsize=8)
-    ax.text(x + 0.12, 1.5 - half_h - 0.45, "yes", fontsize=8)
+    last = next(k for k, (text, _) in enumerate(steps) if text.startswith("all slabs"))
+    slab = next(k for k, (text, _) in enumerate(steps) if text.startswith("take the next"))
+    left = x - half_w - 0.3
+    ax.plot([x - half_w, left, left], [ys[last], ys[last], ys[slab]], color="#333333", lw=1.2)
+    ax.annotate("", (x - half_w, ys[slab]), (left, ys[slab]), arrowprops=arrow)
+    ax.text(left - 0.08, (ys[last] + ys[slab]) / 2, "no: next slab", rotation=90,
+            ha="right", va="center", fontsize=MIN_FONT)
+    ax.text(width / 2, height - 0.02, "Fig. 8 (redrawn): flow chart of the workspace search\n"
+            "urr2rru.figures.workspace.figure8", ha="center", va="top", fontsize=10)
     ax.set_title("Fig. 8 (redrawn): flow chart of the workspace search — "
-                 "urr2rru.figures.workspace.figure8", fontsize=9)
-    fig.tight_layout()
+                 "urr2rru.figures.workspace.figure8", visible=False)
     return fig
 
 
@@ -203,8 +233,8 @@ def figure9(result, variant="ends", rng=None, max_points=6000):
         if variant != "reach" else z
     rb, rg, rz = points("reach")
     grey = tool_tip(design, rb, rg, rz)
-    fig = plt.figure(figsize=(11.0, 8.8))
-    fig.subplots_adjust(left=0.07, right=0.86, bottom=0.07, top=0.9, wspace=0.32, hspace=0.3)
+    fig = plt.figure(figsize=(WIDTH * 0.97, 7.4))
+    fig.subplots_adjust(left=0.11, right=0.86, bottom=0.13, top=0.87, wspace=0.38, hspace=0.38)
     ax = fig.add_subplot(2, 2, 1, projection="3d")
     sc = ax.scatter(tip[:, 0], tip[:, 1], tip[:, 2], c=margin, s=2, cmap="viridis",
                     rasterized=True)
@@ -213,7 +243,11 @@ def figure9(result, variant="ends", rng=None, max_points=6000):
     ax.set_zlabel("Z [mm] (down)", labelpad=6)
     ax.invert_zaxis()
     ax.view_init(elev=22, azim=-55)
-    ax.set_title(f"3-D, {W.READING_LABELS[variant]}", fontsize=8.5)
+    # true aspect: the box's sides in the ratio of the data's ranges (Y is thin)
+    ax.set_box_aspect(np.maximum(np.ptp(tip, axis=0), 1e-9 + 0.05 * np.ptp(tip, axis=0).max()))
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_major_locator(MaxNLocator(3))
+    ax.set_title("3-D, true aspect")
     for k, (i, j, name) in enumerate(((0, 1, "XY"), (0, 2, "XZ"), (1, 2, "YZ"))):
         a = fig.add_subplot(2, 2, k + 2)
         a.scatter(grey[:, i], grey[:, j], s=1, color=_VARIANT_COLORS["reach"], alpha=0.25,
@@ -224,13 +258,16 @@ def figure9(result, variant="ends", rng=None, max_points=6000):
         a.set_ylabel("XYZ"[j] + " [mm]" + (" (down)" if j == 2 else ""))
         if j == 2:
             a.invert_yaxis()
-        a.set_title(f"{name} projection", fontsize=8.5)
+        a.set_title(f"{name} projection")
+        a.xaxis.set_major_locator(MaxNLocator(4))
         if k == 0:
-            a.legend(loc="upper right", markerscale=6)
-    cb = fig.colorbar(sc, cax=fig.add_axes([0.89, 0.25, 0.015, 0.5]))
-    cb.set_label("θ_Timax − max θ_Ti [°]" if variant != "reach" else "z0 [mm]")
-    fig.suptitle(f"Fig. 9 (recomputed): tool-tip workspace, H = {design.H:g} mm — "
-                 "urr2rru.figures.workspace.figure9", fontsize=10)
+            handles, labels = a.get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=2, markerscale=6, frameon=False)
+    cb = fig.colorbar(sc, cax=fig.add_axes([0.89, 0.25, 0.02, 0.5]))
+    cb.set_label(r"$\theta_{Ti\,\max} - \max\,\theta_{Ti}$ [°]" if variant != "reach"
+                 else "$z_0$ [mm]")
+    fig.suptitle(f"Fig. 9 (recomputed): tool-tip workspace, H = {design.H:g} mm\n"
+                 "urr2rru.figures.workspace.figure9")
     return fig
 
 
@@ -238,8 +275,8 @@ def figure_variants(result):
     """The (beta, gamma) footprint of every variant: the z0 span [mm] of the workspace at
     each (beta, gamma), one panel per variant (accompanies Fig. 9)."""
     use_style()
-    fig, axes = plt.subplots(2, 3, figsize=(10.5, 7.0), sharex=True, sharey=True)
-    fig.subplots_adjust(hspace=0.35, right=0.8)
+    fig, axes = plt.subplots(2, 3, figsize=(WIDTH * 0.97, 6.4), sharex=True, sharey=True,
+                             layout="constrained")
     dz = result.cell[2]
     ext = np.degrees([result.gamma[0], result.gamma[-1], result.beta[0], result.beta[-1]])
     span_max = dz * result.z0.size
@@ -247,13 +284,13 @@ def figure_variants(result):
         span = result.mask(v).sum(-1) * dz
         im = a.imshow(np.where(span > 0, span, np.nan), origin="lower", extent=ext,
                       aspect="auto", vmin=0, vmax=span_max, cmap="viridis")
-        a.set_title(f"{v}:\n{W.READING_LABELS[v]}", fontsize=8)
+        a.set_title(f"{v}:\n" + "\n".join(textwrap.wrap(W.READING_LABELS[v], 20)))
         a.set_xlabel("γ [°]")
         a.set_ylabel("β [°]")
-    cb = fig.colorbar(im, cax=fig.add_axes([0.83, 0.2, 0.015, 0.6]))
-    cb.set_label("z0 span of the workspace [mm]")
-    fig.suptitle("Workspace footprint in (β, γ) per reading of eq 36 — "
-                 "urr2rru.figures.workspace.figure_variants", fontsize=10)
+    cb = fig.colorbar(im, ax=axes, shrink=0.8)
+    cb.set_label("$z_0$ span of the workspace [mm]")
+    fig.suptitle("Workspace footprint in (β, γ) per reading of eq 36\n"
+                 "urr2rru.figures.workspace.figure_variants")
     return fig
 
 
@@ -262,13 +299,13 @@ def figure_y_extent(H_values, y_extent, predicted):
     use_style()
     fig, ax = plt.subplots(figsize=(6.2, 3.8))
     ax.plot(H_values, predicted, "-", color=COLORS["consistent"],
-            label="H (sin γ_max − sin γ_min), eq 28")
+            label=r"$H\,(\sin\gamma_{\max} - \sin\gamma_{\min})$, eq 28")
     ax.plot(H_values, y_extent, "o", color=COLORS["printed"], ms=4,
             label="searched workspace (cones at both ends)")
     ax.set_xlabel("tool length H [mm]")
     ax.set_ylabel("Y extent of the tool tip [mm]")
     ax.legend()
-    ax.set_title("Y extent against tool length (§6, Fig. 9 claim) — "
-                 "urr2rru.figures.workspace.figure_y_extent", fontsize=9)
+    ax.set_title("Y extent against tool length (§6, Fig. 9 claim)\n"
+                 "urr2rru.figures.workspace.figure_y_extent")
     fig.tight_layout()
     return fig
