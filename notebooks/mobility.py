@@ -37,7 +37,8 @@
 # dimensionless screws (ω; v/l), (f; m/l) with l the link length and a relative
 # tolerance of `screws.DEFAULT_TOLERANCE`.
 
-# %%
+# %% tags=["hide-input"]
+# ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
 import numpy as np
 import pandas as pd
 from IPython.display import Markdown
@@ -49,19 +50,33 @@ from urr2rru.errata import render as errata_render
 from urr2rru.figures import mobility as figures_mobility
 from urr2rru.formatting import format_small
 from urr2rru.formatting import rounded
+from urr2rru.formatting import signed
 from urr2rru.geometry import PAPER_DESIGN as design
 from urr2rru.paper import mobility as paper_mobility
 from urr2rru.position import inverse_kinematics
 from urr2rru.symbolic import evaluate_printed
+from urr2rru.tables import frame_table
+from urr2rru.tables import math
 
-pd.set_option("display.width", 160)
 HOME = (0.0, 0.0, 550.0)
 TILTED = (np.radians(20.0), np.radians(10.0), 500.0)
 COLS = ["ω1 | f1", "ω2 | f2", "ω3 | f3", "v1 | m1", "v2 | m2", "v3 | m3"]
 
 
-def screw_frame(screws, names):
-    return pd.DataFrame(rounded(screws), index=names, columns=COLS)
+def screw_name(name):
+    """'$11' -> the screw symbol as math ($ with subscript 11; 'r11': reciprocal)."""
+    if name.startswith("$r"):
+        return math(rf"\$^r_{{{name[2:]}}}")
+    return math(rf"\${{}}_{{{name[1:]}}}") if name.startswith("$") else name
+
+
+def screw_frame(screws, names, **extra):
+    """Screws as a table: one row each, (ω | f; v | m) in columns, 3 decimals."""
+    frame = pd.DataFrame(rounded(screws), columns=COLS)
+    frame.insert(0, "screw", [screw_name(n) for n in names])
+    for key, values in extra.items():
+        frame[key] = list(values)
+    return frame_table(frame, digits={c: 3 for c in COLS})
 
 
 design
@@ -91,7 +106,7 @@ design
 # what they must be, a13 = l sθ12, b13 = −l cθ12, a14 = l(sθ12 + sθ13),
 # b14 = −l(cθ12 + cθ13) (the elbow and A1 of eq 16):
 
-# %%
+# %% tags=["hide-input"]
 def eq1_table(pose):
     tb = mo.to_branch_frames(mo.branch_joint_twists(*pose), pose[0])[0]
     sol = inverse_kinematics(*pose)
@@ -99,9 +114,8 @@ def eq1_table(pose):
     printed = paper_mobility.branch1_twists_printed(l * np.sin(t12), -l * np.cos(t12),
                                         l * (np.sin(t12) + np.sin(t13)),
                                         -l * (np.cos(t12) + np.cos(t13)))
-    frame = screw_frame(tb, ["$11", "$12", "$13", "$14"])
-    frame["= eq 1"] = np.all(np.abs(tb - printed) < 1e-9, axis=1)
-    return frame
+    return screw_frame(tb, ["$11", "$12", "$13", "$14"],
+                       **{"= eq 1": np.all(np.abs(tb - printed) < 1e-9, axis=1)})
 
 
 display(Markdown(f"At the home pose (β = γ = 0, z0 = {HOME[2]:.0f} mm):"), eq1_table(HOME))
@@ -110,12 +124,12 @@ display(Markdown(f"At a tilted pose (β = {np.degrees(TILTED[0]):.0f}°, "
         eq1_table(TILTED))
 
 # %% [markdown]
-# Eq 1 holds at every pose, $12 = (0,1,0;0,0,0) included: in the branch frame
+# Eq 1 holds at every pose, `$12` = (0,1,0;0,0,0) included: in the branch frame
 # the base-fixed U axis y1 passes through the origin B1. In the fixed frame the
 # twists are those of the lines through the joint points (eq 38 of §7 prints
 # branch 1's); all sixteen at the tilted pose:
 
-# %%
+# %% tags=["hide-input"]
 T_tilt = mo.branch_joint_twists(*TILTED)
 screw_frame(T_tilt.reshape(16, 6), [f"${i}{k}" for i in range(1, 5) for k in range(1, 5)])
 
@@ -129,7 +143,7 @@ screw_frame(T_tilt.reshape(16, 6), [f"${i}{k}" for i in range(1, 5) for k in ran
 # and each printed wrench is tested directly: it is a constraint of a branch
 # exactly when its reciprocal product with all four joint twists is zero.
 
-# %%
+# %% tags=["hide-input"]
 PRINTED = [paper_mobility.BRANCH1_CONSTRAINTS_PRINTED, paper_mobility.BRANCH2_CONSTRAINTS_PRINTED,
            paper_mobility.BRANCH3_CONSTRAINTS_PRINTED, paper_mobility.BRANCH4_CONSTRAINTS_PRINTED]
 EQ = ["2", "2", "3", "3", "5", "5", "5", "5"]
@@ -139,16 +153,17 @@ branch_twists = {pose: mo.to_branch_frames(mo.branch_joint_twists(*pose), pose[0
 rows = []
 for n, (_name, eq) in enumerate(zip(NAMES, EQ)):
     w = np.array(PRINTED[n // 2][n % 2])
-    row = {"eq": eq, "printed (branch frame)": tuple(w.astype(int).tolist())}
+    row = {"wrench": screw_name(_name), "eq": eq,
+           "printed (branch frame)": "(" + ", ".join(map(str, w.astype(int).tolist())) + ")"}
     for label, pose in (("home", HOME), ("tilted", TILTED)):
         r = mo.reciprocity_residual(branch_twists[pose][n // 2], w[None])
-        row[f"max |∘ $ij| at {label}"] = format_small(r)
+        row[f"max |∘ joint twists| at {label}"] = format_small(r)
     rows.append(row)
 display(Markdown("Each printed wrench against its branch's joint twists (the product is in "
                  "mm for a force, dimensionless for a couple):"),
-        pd.DataFrame(rows, index=NAMES))
+        frame_table(pd.DataFrame(rows)))
 
-# %%
+# %% tags=["hide-input"]
 Wb_tilt = mo.to_branch_frames(mo.branch_constraint_wrenches(mo.branch_joint_twists(*TILTED)),
                               TILTED[0])
 canon = np.concatenate([sc.normalize(sc.reduced_row_echelon(Wb_tilt[i], design.l))
@@ -171,7 +186,7 @@ display(Markdown("The computed systems at the tilted pose, in the branch frames 
 #   z_i and a force along x_i through B_i. The force is parallel to x_i — the
 #   U's moving axis, parallel to the two R axes — not to y_i (the other "one of
 #   the revolute axes" of the text): a force along y1 through B1 has a non-zero
-#   product with $13 and $14 (tests).
+#   product with `$13` and `$14` (tests).
 # - **Eq 5 fails.** The force of branches 3, 4 must meet the U axis u at A_i,
 #   so it passes through A_i — as the text below eq 5 says (过A3、A4) — not
 #   through the branch-frame origin B_i; at the home pose its products with the
@@ -183,7 +198,7 @@ display(Markdown("The computed systems at the tilted pose, in the branch frames 
 # same systems as the SVD at random poses (tests). With the chords (a_i, c_i)
 # of eq 19:
 
-# %%
+# %% tags=["hide-input"]
 rng = np.random.default_rng(2018)
 b, g, z = rng.uniform(-0.5, 0.5, 300), rng.uniform(-0.5, 0.5, 300), rng.uniform(420, 650, 300)
 reach = np.isfinite(inverse_kinematics(b, g, z, on_unreachable="nan").theta).all(-1)
@@ -195,9 +210,9 @@ same = sc.system_rank(np.concatenate([mo.to_branch_frames(W, b), C], -2), design
 display(Markdown(
     f"Over {b.size} random poses (seed 2018, |β|, |γ| ≤ {np.degrees(0.5):.1f}°, z0 in "
     f"[{z.min():.0f}, {z.max():.0f}] mm): closed form = SVD span at "
-    f"{int(same.all(axis=-1).sum())} poses; largest |closed form ∘ $ij|: "
+    f"{int(same.all(axis=-1).sum())} poses; largest |closed form ∘ joint twists|: "
     f"{format_small(mo.reciprocity_residual(Tb, C).max())} mm; smallest "
-    f"|printed eq 5 force ∘ $3j|: "
+    f"|printed eq 5 force ∘ joint twists of branch 3|: "
     f"{mo.reciprocity_residual(Tb[:, 2], np.array(PRINTED[2])[1:]).min():.1f} mm."))
 
 # %% [markdown]
@@ -211,7 +226,7 @@ display(Markdown(
 # (rank ∪W − λ), and the instantaneous mobility 6 − rank ∪W; n, g and f_i from
 # the name 2URR-2RRU (`mobility.mechanism_counts`):
 
-# %%
+# %% tags=["hide-input"]
 counts = mo.mobility_counts(T)
 mech = mo.mechanism_counts()
 p = paper_mobility.GK_COUNTS_PRINTED
@@ -219,18 +234,19 @@ p = paper_mobility.GK_COUNTS_PRINTED
 
 def span(a):
     a = np.unique(a)
-    return str(a[0]) if a.size == 1 else f"{a.min()}…{a.max()}"
+    return str(a[0]) if a.size == 1 else f"{a.min()} to {a.max()}"
 
 
-pd.DataFrame({
+frame_table(pd.DataFrame({
+    "count": ["λ common constraints", "d = 6 − λ", "v redundant", "n links (with base)",
+              "g joints", "Σ f_i (U = 2)", "M of eq 6", "6 − rank ∪W (instantaneous)"],
     "printed": [paper_mobility.COMMON_CONSTRAINTS_PRINTED, p["d"], p["v"], p["n"], p["g"],
                 p["sum_f"],
                 paper_mobility.MOBILITY_PRINTED, paper_mobility.MOBILITY_PRINTED],
     f"computed, {b.size} random poses": [span(counts.common), span(counts.order),
                                          span(counts.redundant), mech["n"], mech["g"],
                                          mech["sum_f"], span(counts.gk), span(counts.dof)],
-}, index=["λ common constraints", "d = 6 − λ", "v redundant", "n links (with base)",
-          "g joints", "Σ f_i (U = 2)", "M of eq 6", "6 − rank ∪W (instantaneous)"])
+}))
 
 # %% [markdown]
 # Every count of eq 7 is right and none depends on "this configuration": they
@@ -245,7 +261,7 @@ pd.DataFrame({
 # kept, d = 6, is 5; it reappears below as the five dependent rows of the loop
 # equations.
 
-# %%
+# %% tags=["remove-input"]
 W_tilt = mo.branch_constraint_wrenches(T_tilt)
 common = sc.normalize(sc.span_intersection([W_tilt[i] for i in range(4)], design.l))[0]
 common = common * np.sign(common[5])
@@ -265,7 +281,7 @@ display(Markdown(
 # points alone (`mobility.claimed_platform_twists`: the line B1B2, the line
 # oA3, the direction Oo) and tested one by one at the random poses:
 
-# %%
+# %% tags=["hide-input"]
 P = mo.platform_twist_system(W)
 claimed = mo.claimed_platform_twists(b, g, z)
 rates = mo.pose_rate_twists(b, g, z)
@@ -282,7 +298,8 @@ rows["d/dt (β, γ, z0) with eq 8 and P = (z0 tanβ, 0, z0)"] = {
     "allowed at (of poses)": int((sc.system_rank(np.concatenate([P, rates], -2), design.l)
                                   == 3).sum()),
     "max |∘ constraints| [mm]": format_small(mo.reciprocity_residual(rates, W8).max())}
-display(Markdown(f"{b.size} random poses:"), pd.DataFrame(rows).T)
+display(Markdown(f"{b.size} random poses:"),
+        frame_table(pd.DataFrame(rows).T.rename_axis("motion"), index=True))
 
 # %% [markdown]
 # All three claims hold at general poses, not only at the home pose: the
@@ -293,7 +310,7 @@ display(Markdown(f"{b.size} random poses:"), pd.DataFrame(rows).T)
 # space. A basis at the tilted pose, in the fixed frame (reduced row echelon
 # form; the same is printed by `urr2rru mobility 20 10 500`):
 
-# %%
+# %% tags=["hide-input"]
 screw_frame(sc.normalize(sc.reduced_row_echelon(mo.platform_twist_system(W_tilt), design.l)),
             ["basis 1", "basis 2", "basis 3"])
 
@@ -305,7 +322,7 @@ screw_frame(sc.normalize(sc.reduced_row_echelon(mo.platform_twist_system(W_tilt)
 # in that plane at every (β, γ); the other order R_u(γ)R_Y(β) does not. Eq 8's
 # printed matrix is that product:
 
-# %%
+# %% tags=["hide-input"]
 Rp = evaluate_printed(paper_mobility.ROTATION_MATRIX_PRINTED, beta=b, gamma=g)
 Ry = mo.rotation_matrix(b, 0 * b) @ mo.rotation_matrix(0 * b, g)  # elementary rotations
 normal = np.cross([0.0, 1.0, 0.0], Rp[..., :, 0])
@@ -329,7 +346,7 @@ display(Markdown(
 # 18 equations; `mobility.close_loops`). The closed configurations reached, at
 # three starting poses:
 
-# %%
+# %% tags=["hide-input"]
 rows = []
 for pose in (HOME, TILTED, (-0.25, 0.35, 600.0)):
     f = mo.finite_motion_check(*pose, design)
@@ -337,13 +354,13 @@ for pose in (HOME, TILTED, (-0.25, 0.35, 600.0)):
     start = f"({np.degrees(pose[0]):.1f}°, {np.degrees(pose[1]):.1f}°, {pose[2]:.0f} mm)"
     rows.append({"start (β, γ, z0)": start,
                  "max loop residual": format_small(f["residual"], 1e-12),
-                 "Δβ range [°]": f"{db[0]:+.1f} … {db[1]:+.1f}",
-                 "Δz0 range [mm]": f"{dz[0]:+.1f} … {dz[1]:+.1f}",
+                 "Δβ range [°]": f"{signed(db[0], 1)} to {signed(db[1], 1)}",
+                 "Δz0 range [mm]": f"{signed(dz[0], 1)} to {signed(dz[1], 1)}",
                  "max |y0| [mm]": format_small(f["y0"]),
                  "max |x0 − z0 tanβ| [mm]": format_small(f["x0_minus_z0_tan_beta"]),
                  "max |u·Y|": format_small(f["uY"], 1e-12),
-                 "rank ∂(loops)/∂q": f["jacobian_rank"]})
-pd.DataFrame(rows)
+                 "rank ∂(loops)/∂q": int(f["jacobian_rank"])})
+frame_table(pd.DataFrame(rows))
 
 # %% [markdown]
 # Every closed configuration satisfies the parasitic relations y0 = 0 and
@@ -361,7 +378,7 @@ pd.DataFrame(rows)
 # z1 and the force along x1 through B1, as in eq 2; (b) in the fixed frame at
 # the tilted pose, where the couple leans from Z by β.
 
-# %%
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig. 3 of the paper, recomputed: branch 1's joint-twist axes (dashed) and its two constraint screws (red) drawn from the computed screws, (a) in the branch frame B1-x1y1z1 at the home pose, where the couple is along z1 and the force along x1 through B1 as in eq 2, and (b) in the fixed frame at a tilted pose, where the couple leans from Z by β. Reproduces Fig. 3 and extends it to a general pose. Regenerate with `urr2rru.figures.mobility.figure3()`.", "name": "fig-mobility-figure3"}, "image": {"alt": "Two 3-D drawings of branch 1 with its three links, the dashed axes of its four joint twists and, in red, a constraint force line through B1 and a constraint couple drawn as a double arrow; on the right the couple is tilted away from the vertical."}}
 fig = figures_mobility.figure3(HOME, TILTED, design)
 
 # %% [markdown]
@@ -372,7 +389,7 @@ fig = figures_mobility.figure3(HOME, TILTED, design)
 # branches, the base joints B3, B4 and the vertex order of the two squares
 # (each entry's test quotes the paper's text and checks the model's fact):
 
-# %%
+# %% tags=["remove-input"]
 display(Markdown(errata_render.markdown(sections=["§1"])))
 
 # %% [markdown]
@@ -380,5 +397,5 @@ display(Markdown(errata_render.markdown(sections=["§1"])))
 # them — but two entries state how eq 1 (which axis of the U joints is
 # base-fixed) and eq 7 ("in this configuration") must be read:
 
-# %%
+# %% tags=["remove-input"]
 display(Markdown(errata_render.markdown(sections=["§2"])))
