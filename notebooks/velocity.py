@@ -31,7 +31,8 @@
 # belongs), and the reading of θ13 … as the drive parameters: J is not the
 # Jacobian of the actuated joints.
 
-# %%
+# %% tags=["hide-input"]
+# ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
 import numpy as np
 import pandas as pd
 import sympy as sp
@@ -40,6 +41,7 @@ from IPython.display import display
 
 from urr2rru.errata import render as errata_render
 from urr2rru.figures import velocity as figures_velocity
+from urr2rru.formatting import format_small
 from urr2rru.geometry import PAPER_DESIGN as design
 from urr2rru.geometry import paper_symbols
 from urr2rru.geometry import tool_tip
@@ -49,12 +51,12 @@ from urr2rru.position import inverse_kinematics
 from urr2rru.symbolic import seed_sympy
 from urr2rru.symbolic import velocity_matrices_lambdified
 from urr2rru.symbolic import velocity_matrices_symbolic
+from urr2rru.tables import frame_table
+from urr2rru.tables import math
 from urr2rru.velocity import tool_tip_jacobian
 from urr2rru.velocity import velocity_matrices
 
 seed_sympy()  # this chapter calls sympy itself
-pd.set_option("display.width", 160)
-pd.set_option("display.max_colwidth", 100)
 
 
 def show_errata(ids):
@@ -91,14 +93,15 @@ display(Markdown("$G_{1\\cdot} = " + sp.latex(G_sym.row(0).applyfunc(sp.factor))
 # with r_i the chord length, q_i = √(4l² − r_i²), p_i the proximal link); the
 # sympy expressions are lambdified once and agree with them:
 
-# %%
+# %% tags=["hide-input"]
 m = velocity_matrices(beta, gamma, z0, design)
 T_lam, G_lam = velocity_matrices_lambdified()(beta, gamma, z0, m.theta, design)
-pd.DataFrame({
+frame_table(pd.DataFrame({
     "quantity": ["T (4 entries)", "G (12 entries)"],
-    "max |hand − sympy| / max |sympy|": [np.abs(m.T - T_lam).max() / np.abs(T_lam).max(),
-                                        np.abs(m.G - G_lam).max() / np.abs(G_lam).max()],
-})
+    "max |hand − sympy| / max |sympy|": [
+        format_small(np.abs(m.T - T_lam).max() / np.abs(T_lam).max(), 1e-12),
+        format_small(np.abs(m.G - G_lam).max() / np.abs(G_lam).max(), 1e-12)],
+}))
 
 # %% [markdown]
 # ## 4.2 Every printed entry against the derivation
@@ -110,7 +113,7 @@ pd.DataFrame({
 # and, for branch 4, evaluated with the opposite a4 (the reading of eqs 20, 24,
 # erratum `a4-definition`):
 
-# %%
+# %% tags=["hide-input"]
 T_pr = paper_velocity.T_entries_printed(m.theta, beta, gamma, z0)
 G_pr = paper_velocity.G_entries_printed(m.theta, beta, gamma, z0)
 a4_corrected = paper_symbols(design, beta, gamma, z0)["a4"]
@@ -119,22 +122,29 @@ T44_other = T_pr[:, 3] + (a4_corrected - a4_printed) * design.l * np.sin(m.theta
 
 
 def ratio_range(printed, derived):
+    """The range of printed/derived over the poses, to 9 digits ('1 (all)' when every
+    ratio rounds to the same value)."""
     keep = np.abs(derived) > 1e-9 * np.abs(derived).max()
     if not keep.any():
         return "both 0" if np.abs(printed).max() == 0 else "derived 0, printed ≠ 0"
-    r = printed[keep] / derived[keep]
-    return f"{r.min():.12f} … {r.max():.12f}"
+    r = np.round(printed[keep] / derived[keep], 9) + 0.0
+    lo, hi = (f"{v:.9g}".replace("-", "−") for v in (r.min(), r.max()))
+    return f"{lo} at every pose" if lo == hi else f"{lo} to {hi}"
 
 
-rows = [{"entry": f"T{i + 1}{i + 1}", "printed / derived": ratio_range(T_pr[:, i], m.T[:, i]),
+rows = [{"entry": math(f"T_{{{i + 1}{i + 1}}}"),
+         "printed / derived": ratio_range(T_pr[:, i], m.T[:, i]),
          "printed / (∂F/∂θ)": ratio_range(T_pr[:, i], -2 * m.T[:, i])} for i in range(4)]
-rows += [{"entry": f"G{i + 1}{j + 1}",
+rows += [{"entry": math(f"G_{{{i + 1}{j + 1}}}"),
           "printed / derived": ratio_range(G_pr[f"G{i + 1}{j + 1}"], m.G[:, i, j]),
           "printed / (∂F/∂θ)": ratio_range(G_pr[f"G{i + 1}{j + 1}"], -2 * m.G[:, i, j])}
          for i in range(4) for j in range(3)]
-rows.append({"entry": "T44 with the opposite a4",
-             "printed / derived": ratio_range(T44_other, m.T[:, 3]), "printed / (∂F/∂θ)": "—"})
-pd.DataFrame(rows).rename(columns={"printed / (∂F/∂θ)": "printed / (∂F/∂θ resp. −∂F/∂x)"})
+rows.append({"entry": math("T_{44}") + " with the opposite a4",
+             "printed / derived": ratio_range(T44_other, m.T[:, 3]), "printed / (∂F/∂θ)": None})
+frame_table(pd.DataFrame(rows).rename(
+    columns={"printed / derived": "printed / derived (to 9 digits)",
+             "printed / (∂F/∂θ)": "printed / (∂F/∂θ resp. −∂F/∂x)"}),
+    missing_note="not compared: the plain differential does not depend on the reading of a4.")
 
 # %% [markdown]
 # All twelve G entries and all four T entries are right, with a common factor
@@ -147,9 +157,11 @@ pd.DataFrame(rows).rename(columns={"printed / (∂F/∂θ)": "printed / (∂F/�
 # below — G42 twice and no G43 — and G32 = 0, G42 = 0 are printed run into the
 # G31 and G41 lines. Assembled as printed, J = T⁻¹G loses ∂θ42/∂z0:
 
-# %%
-display(pd.DataFrame(paper_velocity.G_MATRIX_LAYOUT_PRINTED, columns=["β", "γ", "z0"],
-                     index=["row 1", "row 2", "row 3", "row 4"]))
+# %% tags=["hide-input"]
+display(frame_table(pd.DataFrame(
+    [[f"row {k + 1}"] + [math(f"{e[0]}_{{{e[1:]}}}") for e in row]
+     for k, row in enumerate(paper_velocity.G_MATRIX_LAYOUT_PRINTED)],
+    columns=["G as printed", "β", "γ", "z0"])))
 J_printed = paper_velocity.G_matrix_printed(m.theta, beta, gamma, z0) / T_pr[..., None]
 layout = list(paper_velocity.G_MATRIX_LAYOUT_PRINTED)
 layout[3] = ("G41", "G42", "G43")
@@ -161,7 +173,7 @@ J_fixed = paper_velocity.G_matrix_printed(m.theta, beta, gamma, z0, layout=layou
 # Central differences of `inverse_kinematics(...).theta` (step 1e-6 rad, 1e-4 mm),
 # in both assembly modes, and of the two printed assemblies of J:
 
-# %%
+# %% tags=["hide-input"]
 steps = np.array([1e-6, 1e-6, 1e-4])
 
 
@@ -186,7 +198,7 @@ rows.append({"J": "printed entries, printed layout",
              "max |FD|": np.abs(fd_out).max()})
 rows.append({"J": "printed entries, G43 at (4,3)", "max |J − FD|": np.abs(J_fixed - fd_out).max(),
              "max |FD|": np.abs(fd_out).max()})
-display(pd.DataFrame(rows))
+display(frame_table(pd.DataFrame(rows)))
 err = np.abs(J_printed - fd_out)
 display(Markdown(
     f"The printed layout's error sits entirely in entry (4, 3): largest elsewhere "
@@ -198,7 +210,7 @@ display(Markdown(
 # The tool tip D = P + R[0 0 H]ᵀ (eq 28) moves with ∂D/∂(β, γ, z0)
 # (`velocity.tool_tip_jacobian`), checked the same way:
 
-# %%
+# %% tags=["hide-input"]
 fd_tip = finite_difference(lambda *x: tool_tip(design, *x))
 tip_error = np.abs(tool_tip_jacobian(beta, gamma, z0) - fd_tip).max()
 display(Markdown(f"max |∂D/∂x − FD| = {tip_error:.1e} "
@@ -218,7 +230,7 @@ display(Markdown(f"max |∂D/∂x − FD| = {tip_error:.1e} "
 # the chord c_i in place of the proximal link p_i of G. The difference is the
 # rate of the proximal link, σ_iθ̇_i − φ̇_i = ψ̇_proximal,i (tested). At one pose:
 
-# %%
+# %% tags=["hide-input"]
 pose = (np.radians(8.0), np.radians(-12.0), 480.0)
 one = velocity_matrices(*pose, design)
 fd_joint = finite_difference(lambda *x: inverse_kinematics(*x, design).joint)
@@ -226,19 +238,19 @@ display(Markdown(
     f"Over the random poses, the actuated-joint Jacobian matches finite differences of "
     f"`joint` to {np.abs(m.J_actuated - fd_joint).max():.1e}, and differs from J by up to "
     f"{np.abs(m.J - m.J_actuated).max():.2f} (rad/rad or rad/mm)."))
-branches = pd.Index(["1 (θ13 / φ1)", "2 (θ23 / φ2)", "3 (θ32 / φ3)", "4 (θ42 / φ4)"],
-                    name="branch")
-pd.concat({"J (paper's inputs)": pd.DataFrame(one.J, columns=["β", "γ", "z0 [1/mm]"],
-                                             index=branches),
-           "J_actuated": pd.DataFrame(one.J_actuated, columns=["β", "γ", "z0 [1/mm]"],
-                                      index=branches)}, axis=1).round(5)
+branches = ["1 (θ13 / φ1)", "2 (θ23 / φ2)", "3 (θ32 / φ3)", "4 (θ42 / φ4)"]
+columns = ["β", "γ", "z0 [1/mm]"]
+frame_table(pd.DataFrame(
+    {("", "branch"): branches,
+     **{("J (paper's inputs)", c): one.J[:, k] for k, c in enumerate(columns)},
+     **{("J actuated", c): one.J_actuated[:, k] for k, c in enumerate(columns)}}), digits=5)
 
 # %% [markdown]
 # Along a sweep of β the β columns of the two Jacobians, side by side: they
 # agree nowhere in general. The difference matters for §5: the forward
 # singularity found there is one of the absolute angles only.
 
-# %%
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The β column of the Jacobian along a sweep of β at γ = 10°, z0 = 400 mm: the rates of the paper's inputs θ13 … θ42 (solid) against those of the actuated middle joints φ1 … φ4 (dashed). Not a figure of the paper: it shows that J of eq 30 is not the Jacobian of the actuated joints. Regenerate with `urr2rru.figures.velocity.jacobian_comparison(beta, J, J_actuated, gamma, z0)` (J from `urr2rru.velocity.velocity_matrices`).", "name": "fig-velocity-jacobian"}, "image": {"alt": "Line plot over beta from -40 to 40 degrees of eight curves in four colours, one solid and one dashed per branch; the solid and dashed curve of a branch differ almost everywhere."}}
 sweep = np.radians(np.linspace(-40, 40, 81))
 mm = velocity_matrices(sweep, np.radians(10.0), 400.0, design)
 fig = figures_velocity.jacobian_comparison(sweep, mm.J, mm.J_actuated, np.radians(10.0), 400.0)
@@ -251,5 +263,5 @@ fig = figures_velocity.jacobian_comparison(sweep, mm.J, mm.J_actuated, np.radian
 #
 # ## Errata of §4
 
-# %%
+# %% tags=["remove-input"]
 show_errata(["eq29-G-layout", "inputs-not-actuated-joints"])
