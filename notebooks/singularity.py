@@ -37,7 +37,8 @@
 # combined singularity (that line ends on the reach boundary inside the box),
 # and the English abstract.
 
-# %%
+# %% tags=["hide-input"]
+# ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
 import numpy as np
 import pandas as pd
 import sympy as sp
@@ -49,15 +50,14 @@ from urr2rru import symbolic
 from urr2rru.errata import render as errata_render
 from urr2rru.figures import singularity as figures_singularity
 from urr2rru.formatting import format_small
-from urr2rru.paper import singularity as paper_singularity
-
-symbolic.seed_sympy()  # this chapter calls sympy itself
 from urr2rru.geometry import PAPER_DESIGN as design
+from urr2rru.paper import singularity as paper_singularity
 from urr2rru.position import inverse_kinematics
+from urr2rru.tables import frame_table
+from urr2rru.tables import math
 from urr2rru.velocity import velocity_matrices
 
-pd.set_option("display.width", 160)
-pd.set_option("display.max_colwidth", 110)
+symbolic.seed_sympy()  # this chapter calls sympy itself
 
 
 def show_errata(ids):
@@ -77,7 +77,7 @@ def show_errata(ids):
 # reach: the paper's "boundary singularity". Check on random poses, and the
 # smallest chord over the reachable box:
 
-# %%
+# %% tags=["hide-input"]
 rng = np.random.default_rng(31)
 b, g, z = rng.uniform(-0.6, 0.6, 500), rng.uniform(-0.6, 0.6, 500), rng.uniform(250, 650, 500)
 m = velocity_matrices(b, g, z, on_unreachable="nan")
@@ -94,7 +94,7 @@ display(Markdown(
 # **Eqs 31–34.** Each T_ii is linear in z0; sympy solves T_ii = 0 for z0.
 # Derived (with tθ = tan θ) and printed:
 
-# %%
+# %% tags=["hide-input"]
 conditions = symbolic.inverse_singularity_conditions_symbolic()
 printed_tex = [r"c\beta\, t\theta_{13}(e_2 - e_1c\gamma)",
                r"c\beta\, t\theta_{23}(e_1c\gamma - e_2)",
@@ -114,19 +114,24 @@ display(Markdown("\n".join(lines)))
 # `singularity.singular_poses`; every other branch still reaches), the
 # conditions evaluated at the inputs of that pose:
 
-# %%
+# %% tags=["hide-input"]
 poses = sg.singular_poses(design)
 theta = np.array([inverse_kinematics(*p, design).theta for p in poses])
 derived = np.array([sg.inverse_singularity_height(theta[i], *poses[i, :2])[i] for i in range(4)])
 printed = np.array([paper_singularity.inverse_singularity_printed(theta[i], *poses[i, :2])[i]
                     for i in range(4)])
-pd.DataFrame({
+frame_table(pd.DataFrame({
+    "singular pose": [f"branch {i}" for i in range(1, 5)],
     "β [°]": np.degrees(poses[:, 0]), "γ [°]": np.degrees(poses[:, 1]),
     "z0 [mm]": poses[:, 2],
     "|B_iA_i| / 2l": [sg.reach_ratio(*p)[i] for i, p in enumerate(poses)],
-    "T_ii / l²": [velocity_matrices(*p).T[i] / design.l ** 2 for i, p in enumerate(poses)],
+    "T_ii / l²": [format_small(velocity_matrices(*p).T[i] / design.l ** 2)
+                  for i, p in enumerate(poses)],
     "derived condition [mm]": derived, "printed eqs 31–34 (= eq 35) [mm]": printed,
-}, index=pd.Index([f"branch {i}" for i in range(1, 5)], name="singular pose")).round(6)
+}), digits={"β [°]": 2, "γ [°]": 2, "z0 [mm]": 3, "|B_iA_i| / 2l": 6,
+            "derived condition [mm]": 3, "printed eqs 31–34 (= eq 35) [mm]": 3},
+    labels={"z0 [mm]": math("z_0") + " [mm]", "|B_iA_i| / 2l": math("|B_iA_i|/2l"),
+            "T_ii / l²": math("T_{ii}/l^2")})
 
 # %% [markdown]
 # The derived conditions return the singular z0; none of the printed ones does,
@@ -140,7 +145,7 @@ pd.DataFrame({
 # Each branch drawn at its computed singular pose (the stretched branch thick
 # and red; its elbow is the midpoint of B_iA_i):
 
-# %%
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig. 6 of the paper, recomputed: each branch at a computed inverse singularity (T_ii = 0), the stretched branch drawn thick and red, its elbow on the segment from B_i to A_i. Corrects Fig. 6's loci, which come from eqs 31–34 (none of which returns a singular pose). Regenerate with `urr2rru.figures.singularity.figure6(urr2rru.singularity.singular_poses())`.", "name": "fig-singularity-figure6"}, "image": {"alt": "Four 3-D drawings of the mechanism, each at a pose where one branch is fully stretched; that branch is a thick red straight line from the base to the platform."}}
 fig = figures_singularity.figure6(poses, design)
 
 # %% [markdown]
@@ -162,18 +167,21 @@ fig = figures_singularity.figure6(poses, design)
 # 3×3 eigenproblem of GᵀG in closed form); poses that some branch cannot reach
 # are excluded:
 
-# %%
+# %% tags=["hide-input"]
 search = sg.search_box(design)  # about a second (benchmarks/bench_velocity.py)
 summary = search.summary()
 display(Markdown(
     f"{summary['grid']['poses']} grid poses ({' × '.join(map(str, summary['grid']['shape']))}), "
     f"searched; **{100 * search.reachable_share:.1f}%** of the box is reachable "
     f"by all four branches (elbows out), the rest lies beyond some branch's reach."))
-pd.DataFrame([{"measure": key, "smallest σ_min": v["sigma_min"], "at β [°]": v["at"]["beta_deg"],
-               "γ [°]": v["at"]["gamma_deg"], "z0 [mm]": v["at"]["z0_mm"],
-               "median condition number": v["condition_median"],
-               "largest condition number": v["condition_max"]}
-              for key, v in summary["measures"].items()]).round({"at β [°]": 1, "γ [°]": 1})
+frame_table(pd.DataFrame([{
+    "measure": key.replace("_", ", "), "smallest σ_min": v["sigma_min"],
+    "at β [°]": v["at"]["beta_deg"], "γ [°]": v["at"]["gamma_deg"], "z0 [mm]": v["at"]["z0_mm"],
+    "median condition number": v["condition_median"],
+    "largest condition number": v["condition_max"]} for key, v in summary["measures"].items()]),
+    labels={"smallest σ_min": "smallest " + math(r"\sigma_{\min}")},
+    digits={"smallest σ_min": 4, "at β [°]": 1, "γ [°]": 1, "z0 [mm]": 0,
+            "median condition number": 1, "largest condition number": 1})
 
 # %% [markdown]
 # (The condition numbers of J also grow towards the reach boundary, where
@@ -185,17 +193,17 @@ pd.DataFrame([{"measure": key, "smallest σ_min": v["sigma_min"], "at β [°]": 
 # over β–γ at a few heights (grey: unreachable; dashed: the surface explained
 # in the next section):
 
-# %%
+# %% tags=["hide-input"]
 heights = [260.0, 312.0, 450.0, 600.0]
 w_star = sg.parallelogram_height(design)
-fig = figures_singularity.sigma_slices(search, "G_paper", heights, self_motion_height=w_star,
-                         title="§5 σ_min of G_n, the paper's inputs — "
-                               "urr2rru.figures.singularity.sigma_slices")
+vmax = max(float(np.nanmax(search.sigma[k])) for k in ("G_paper", "G_actuated"))  # one scale
 
-# %%
-fig = figures_singularity.sigma_slices(search, "G_actuated", heights,
-                         title="§5 σ_min of G_n, the actuated middle joints — "
-                               "urr2rru.figures.singularity.sigma_slices")
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The forward-singularity measure of the paper's inputs: σ_min of the normalised G over β and γ at four heights of the paper's box, on the colour scale of the next figure; grey: poses a branch cannot reach; dashed: the self-motion surface z0 = w*·cos β. Not a figure of the paper: it replaces §5's |G| ≠ 0 search, whose claim it refutes. Regenerate with `urr2rru.figures.singularity.sigma_slices(urr2rru.singularity.search_box(), 'G_paper', heights)`.", "name": "fig-singularity-sigma-paper"}, "image": {"alt": "Four colour maps on a two by two grid over gamma (horizontal) and beta (vertical), with one colour bar: at the two lower heights a dark band of near-zero values runs across all gamma at the dashed lines; grey borders where a branch cannot reach grow with the height."}}
+fig = figures_singularity.sigma_slices(search, "G_paper", heights, vmax=vmax,
+                                       self_motion_height=w_star)
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The same measure for the actuated middle joints, on the same colour scale: σ_min stays well away from zero wherever the mechanism can be assembled. Regenerate with `urr2rru.figures.singularity.sigma_slices(urr2rru.singularity.search_box(), 'G_actuated', heights)`.", "name": "fig-singularity-sigma-actuated"}, "image": {"alt": "Four colour maps on a two by two grid over gamma and beta at the same heights and colour scale as the previous figure, without any dark band: the values stay well above zero and grow with the height, with grey unreachable borders."}}
+fig = figures_singularity.sigma_slices(search, "G_actuated", heights, vmax=vmax)
 
 # %% [markdown]
 # ### The paper's G is singular on a whole surface: a self-motion
@@ -211,7 +219,7 @@ fig = figures_singularity.sigma_slices(search, "G_actuated", heights,
 # a finite self-motion, not only an infinitesimal one. The actuated joints of
 # branches 3 and 4 turn along it, so the real machine does not move:
 
-# %%
+# %% tags=["hide-input"]
 sweep = np.radians(np.linspace(-30, 30, 7))
 sol = inverse_kinematics(sweep, np.radians(15.0), w_star * np.cos(sweep), design)
 sv = np.linalg.svd(velocity_matrices(sweep, np.radians(15.0), w_star * np.cos(sweep)).G,
@@ -221,8 +229,10 @@ frame.insert(0, "β [°]", np.degrees(sweep))
 frame.insert(1, "z0 [mm]", w_star * np.cos(sweep))
 frame["φ3 [°] (actuated)"] = np.degrees(sol.joint[:, 2])
 frame["φ4 [°] (actuated)"] = np.degrees(sol.joint[:, 3])
-frame["σ3/σ1 of G"] = sv[:, 2] / sv[:, 0]
-display(frame.round(6))
+frame["σ3/σ1 of G"] = [format_small(v) for v in sv[:, 2] / sv[:, 0]]
+display(frame_table(frame, digits={"β [°]": 0, "z0 [mm]": 3, "θ13 [°]": 6, "θ23 [°]": 6,
+                                   "θ32 [°]": 6, "θ42 [°]": 6, "φ3 [°] (actuated)": 3,
+                                   "φ4 [°] (actuated)": 3}))
 lim = np.degrees(np.arccos(search.z0[0] / w_star))
 display(Markdown(
     f"w* = √(l² − e1²) = {w_star:.2f} mm; the surface z0 = w*·cβ lies inside the box for "
@@ -232,7 +242,7 @@ display(Markdown(
 # It is a property of the design: with e2 ≠ l the rhombi do not close, and the
 # same surface is regular:
 
-# %%
+# %% tags=["hide-input"]
 from urr2rru.geometry import Design  # noqa: E402
 
 rows = []
@@ -240,8 +250,9 @@ for e2 in (380.0, 400.0, 420.0):
     other = Design(e2=e2)
     G = velocity_matrices(sweep, np.radians(15.0), w_star * np.cos(sweep), other).G
     s_ = np.linalg.svd(G, compute_uv=False)
-    rows.append({"e2 [mm]": e2, "largest σ3/σ1 of G on z0 = w*·cβ": (s_[:, 2] / s_[:, 0]).max()})
-pd.DataFrame(rows)
+    rows.append({"e2 [mm]": e2, "largest σ3/σ1 of G on z0 = w*·cβ":
+                 format_small((s_[:, 2] / s_[:, 0]).max())})
+frame_table(pd.DataFrame(rows))
 
 # %% [markdown]
 # ### A second locus: the line β = 0, z0 = z*
@@ -259,17 +270,21 @@ pd.DataFrame(rows)
 # w* (its rhombi have B3E3 ∥ OA3), the other an isolated line of rank 2 at every
 # reachable γ. It is a line (codimension 2), so a grid meets it only by chance:
 
-# %%
+# %% tags=["hide-input"]
 z_line = [h for h in sg.tilt_stationary_heights(design) if not np.isclose(h, w_star)][0]
 g_end = float(sg.tilt_line_reach_limit(z_line, design))
 gammas = np.radians([-30.0, -15.0, 0.0, 15.0, 30.0])
 G_line = velocity_matrices(0.0, gammas, z_line, design).G * np.array([1.0, 1.0, design.l])
 s_line = np.linalg.svd(G_line, compute_uv=False)
 m_line = sg.forward_measures(0.0, gammas, z_line, design)
-display(pd.DataFrame({"γ [°]": np.degrees(gammas), "σ3/σ1 of G (paper's inputs)":
-                      [format_small(v) for v in s_line[:, 2] / s_line[:, 0]],
-                      "σ_min of G_n (actuated joints)": m_line["G_actuated"][:, -1],
-                      "largest |B_iA_i|/2l": m_line["reach"]}).round(3))
+display(frame_table(pd.DataFrame({
+    "γ [°]": np.degrees(gammas), "σ3/σ1 of G (paper's inputs)":
+    [format_small(v) for v in s_line[:, 2] / s_line[:, 0]],
+    "σ_min of G_n (actuated joints)": m_line["G_actuated"][:, -1],
+    "largest |B_iA_i|/2l": m_line["reach"]}), digits={"γ [°]": 0, "σ_min of G_n (actuated joints)": 3,
+                                                     "largest |B_iA_i|/2l": 3},
+    labels={"σ_min of G_n (actuated joints)": math(r"\sigma_{\min}") + " of " + math("G_n")
+            + " (actuated joints)", "largest |B_iA_i|/2l": "largest " + math("|B_iA_i|/2l")}))
 iz = np.argsort(np.abs(search.z0 - z_line))[:2]
 ib = int(np.argmin(np.abs(search.beta)))
 display(Markdown(
@@ -291,7 +306,7 @@ display(Markdown(
 # combined singularity of the paper's inputs inside the box, against the
 # paper's conclusion (which rested on the premise |G| ≠ 0):
 
-# %%
+# %% tags=["remove-input"]
 surface = sg.forward_measures(*sg.self_motion_surface(design), design)
 end = velocity_matrices(0.0, g_end, z_line, design, on_unreachable="nan")
 s_end = np.linalg.svd(end.G * np.array([1.0, 1.0, design.l]), compute_uv=False)
@@ -305,9 +320,9 @@ display(Markdown(
 # %% [markdown]
 # ## The claims of the paper, checked
 
-# %%
+# %% tags=["hide-input"]
 # (each verdict computed: urr2rru.errata.singularity, also `urr2rru claims --json`)
-errata_render.claims_frame(chapter="notebooks/singularity")
+frame_table(errata_render.claims_frame(chapter="notebooks/singularity"))
 
 # %% [markdown]
 # ## Command line
@@ -317,7 +332,7 @@ errata_render.claims_frame(chapter="notebooks/singularity")
 #
 # ## Errata of §5
 
-# %%
+# %% tags=["remove-input"]
 show_errata(["eq31-missing-term", "eq32-missing-term", "eq33-cos-gamma", "eq34-x0-and-sign",
              "G-determinant-undefined", "no-forward-singularity-claim",
              "abstract-singularity-type", "singularity-search-box"])

@@ -33,7 +33,10 @@ MISSING = "—"
 
 
 class Raw(str):
-    """Cell content that is already HTML (not escaped)."""
+    """Cell content that is already HTML (not escaped); ``Raw + text`` stays Raw."""
+
+    def __add__(self, other):
+        return Raw(str.__add__(self, str(other)))
 
 
 class Cell:
@@ -172,13 +175,14 @@ def _formatter(digits):
 
 
 def frame_table(frame, caption=None, digits=None, missing_note=None, footnotes=(),
-                index=False):
+                index=False, labels=None):
     """A pandas DataFrame as an :class:`HtmlTable`: no index (unless ``index``, then its
     values form the first column), column groups (a MultiIndex) as spanning headers,
     integers (and integral floats) as integers, other floats with ``digits`` decimals (a
     dict per column, or one number; default 4 significant digits), booleans as yes/no,
-    :class:`Raw` kept as HTML. Missing values (None, NaN) show "—", explained by
-    ``missing_note`` (a footnote; required when a value is missing)."""
+    :class:`Raw` kept as HTML; ``labels`` maps a column to the header shown (e.g. math).
+    Missing values (None, NaN) show "—", explained by ``missing_note`` (a footnote;
+    required when a value is missing)."""
     if index:
         names = [n if n is not None else "" for n in frame.index.names]
         frame = frame.rename_axis(names).reset_index()
@@ -208,6 +212,6 @@ def frame_table(frame, caption=None, digits=None, missing_note=None, footnotes=(
             bottom.append(c[1])
         header = [top, bottom]
     else:
-        header = [str(c) for c in columns]
+        header = [(labels or {}).get(c, str(c)) for c in columns]
     notes = list(footnotes) + ([f"{MISSING}: {missing_note}"] if missing else [])
     return html_table(header, rows, caption=caption, footnotes=notes)

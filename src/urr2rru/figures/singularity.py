@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib import patheffects
 from matplotlib.patches import Patch
 from matplotlib.ticker import MaxNLocator
 
@@ -22,6 +23,9 @@ from .style import credited
 from .style import use_style
 
 __all__ = ["figure6", "sigma_slices"]
+
+OUTLINED = [patheffects.Stroke(linewidth=2.6, foreground="#333333"), patheffects.Normal()]
+"""A white line outlined in dark grey: visible on the map and on the white legend."""
 
 MEASURE_LABELS = {"G_paper": "$G_n$ (the paper's inputs)",
                   "G_actuated": "$G_n$ (the actuated middle joints)",
@@ -97,7 +101,7 @@ def sigma_slices(search, key, z_values, vmax=None, title=None, self_motion_heigh
         if self_motion_height is not None and search.z0[k] <= self_motion_height:
             bs = np.degrees(np.arccos(search.z0[k] / self_motion_height))
             for sign in (1, -1):
-                ax.axhline(sign * bs, color="white", ls="--", lw=1.0,
+                ax.axhline(sign * bs, color="white", ls="--", lw=1.2, path_effects=OUTLINED,
                            label=r"$z_0 = w^*\cos\beta$ (self-motion)" if sign > 0 else None)
         ax.set_title(f"$z_0$ = {search.z0[k]:.0f} mm")
         ax.set_xlabel("γ [°]")
