@@ -30,7 +30,8 @@
 # numbers are the paper's, in `urr2rru.printed`. The assembly mode
 # is the one of Table 1: every elbow out.
 
-# %%
+# %% tags=["hide-input"]
+# ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
 import numpy as np
 import pandas as pd
 from IPython.display import Markdown
@@ -46,9 +47,8 @@ from urr2rru.paper import singularity as paper_singularity
 from urr2rru.paper import transmission as paper_transmission
 from urr2rru.paper import workspace as paper_workspace
 from urr2rru.position import inverse_kinematics
+from urr2rru.tables import frame_table
 
-pd.set_option("display.width", 160)
-pd.set_option("display.max_colwidth", 90)
 deg = np.degrees
 design
 
@@ -66,7 +66,7 @@ design
 # between the two links. Checked against central differences of the loop
 # equation at random poses:
 
-# %%
+# %% tags=["hide-input"]
 rng = np.random.default_rng(6)
 b, g = rng.uniform(-0.3, 0.3, 2000), rng.uniform(-0.3, 0.3, 2000)
 z = rng.uniform(560, 760, 2000)
@@ -87,18 +87,19 @@ display(Markdown(f"Largest difference between |sin(bend)| and |dF/dψ|/2l² over
 # At poses built by hand where one branch is exactly stretched, the residual
 # of each line — zero if the line describes the singularity:
 
-# %%
+# %% tags=["hide-input"]
 b, g = np.radians([6.0, -4.0, 2.0]), np.radians([-15.0, -20.0, -10.0])  # branch 1 the longest
 hh = design.e2 - design.e1 * np.cos(g)
 z1 = np.cos(b) * (np.sqrt(4 * design.l**2 - hh**2) + design.e1 * np.sin(g)) * (1 - 1e-14)
 theta = inverse_kinematics(b, g, z1, design).theta  # all four branches reach
-pd.DataFrame({
+frame_table(pd.DataFrame({
     "β [°]": deg(b), "γ [°]": deg(g), "z0 [mm] (branch 1 stretched)": z1,
     "|B1A1| / 2l": np.hypot(*np.moveaxis(branch_chords(design, b, g, z1), -1, 0))[:, 0] / 800,
     "eq 35 line 1 printed, residual [mm]": paper_workspace.singularity_exclusion_printed(
         theta, b, g, z1)[:, 0],
     "derived, residual [mm]": W.singular_loci_residuals(theta, b, g, z1, design)[:, 0],
-}).round(4)
+}), digits={"β [°]": 0, "γ [°]": 0, "z0 [mm] (branch 1 stretched)": 3, "|B1A1| / 2l": 6,
+            "eq 35 line 1 printed, residual [mm]": 3, "derived, residual [mm]": 4})
 
 # %% [markdown]
 # The printed lines drop the e1·sγ term of a1, a2 (lines 1–2), use cγ for cβ
@@ -108,7 +109,7 @@ pd.DataFrame({
 # set of measure zero and no grid pose; the search keeps a margin instead: every
 # bend angle in [m, 180° − m], i.e. |T_ii|/l² ≥ sin m:
 
-# %%
+# %% tags=["remove-input"]
 m = W.SINGULARITY_MARGIN
 display(Markdown(
     f"Margin m = {deg(m):.0f}°: 2l·sin(m/2) = {2 * design.l * np.sin(m / 2):.1f} mm ≤ |B_iA_i| ≤ "
@@ -120,7 +121,7 @@ display(Markdown(
 # Every link is perpendicular to its revolute axes, so n_Ti cannot be a
 # revolute joint's axis — that angle is 90° at every pose:
 
-# %%
+# %% tags=["hide-input"]
 b, g, z = rng.uniform(-0.2, 0.2, 800), rng.uniform(-0.2, 0.2, 800), rng.uniform(650, 750, 800)
 keep = W.reach_and_regular(b, g, z, design)
 b, g, z = b[keep], g[keep], z[keep]
@@ -150,7 +151,7 @@ display(Markdown(f"Angle between branch 3's proximal link and its base R axis (Y
 # A4 one is γ: the reading under which eq 37's ±θ_Timax for β and γ are
 # joint limits. Fig. 7 draws the two cone readings on branch 3, from the model:
 
-# %%
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig. 7 of the paper, drawn from the model: the joint-angle constraint of eq 36 on branch 3 at β = −5°, γ = 0, z0 = 660 mm, under the cone reading (q the link leaving the joint, n the mount's normal: +Z at the base joint B3, −w at the platform joint A3); shaded: the cones θ_T ≤ θ_Timax = 50°. The paper's Fig. 7 is only described; this is one reading of it. Regenerate with `urr2rru.figures.workspace.figure7()`.", "name": "fig-workspace-figure7"}, "image": {"alt": "A drawing in the XZ plane of branch 3: the base line at the top, the two links down to the platform edge, shaded cones of 50 degrees half-angle about the base normal at B3 and about the platform normal at A3, with arrows for n and q and arcs marking the joint angles."}}
 fig = figures_workspace.figure7()
 
 # %% [markdown]
@@ -165,10 +166,11 @@ fig = figures_workspace.figure7()
 # within θ_Timax of the vertical is l·cos θ_Timax + l·√(1 − ((e2 − e1)/l − sin θ_Timax)²)
 # (one link at the limit; `W.lowest_z0_derived`, tested against brute force).
 
-# %%
+# %% tags=["hide-input"]
 box = W.eq37_box(design)
 pb = paper_workspace.pose_ranges_printed()
-pd.DataFrame({
+frame_table(pd.DataFrame({
+    "bound": ["β", "γ", "z0 low", "z0 high"],
     "eq 37 printed": [f"±{deg(pb['beta'][1]):.0f}°", f"±{deg(pb['gamma'][1]):.0f}°",
                       f"{pb['z0'][0]:.1f} mm", f"{pb['z0'][1]:.1f} mm"],
     "from the geometry": ["search range", "search range",
@@ -176,7 +178,7 @@ pd.DataFrame({
                           f"{deg(design.joint_limit):.0f}° of vertical, β = γ = 0)",
                           f"{np.sqrt(4 * design.l**2 - (design.e2 - design.e1)**2):.1f} mm "
                           "(reach, β = γ = 0, singular)"],
-}, index=["β", "γ", "z0 low", "z0 high"])
+}))
 
 # %% [markdown]
 # ## The search (Fig. 8)
@@ -184,7 +186,7 @@ pd.DataFrame({
 # The flow chart of the search as implemented (`W.search`): the whole grid is
 # evaluated slab by slab as arrays; there is no loop per pose.
 
-# %%
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig. 8 of the paper, redrawn: the flow chart of the workspace search as the package implements it (`urr2rru.workspace.search`): whole slabs of the pose grid at once, reach and the singularity margin, then the joint-angle limit of eq 36, the tool tip of eq 28. Replaces the paper's per-pose Matlab loop, which it says is \"combined with eq (26)\". Regenerate with `urr2rru.figures.workspace.figure8()`.", "name": "fig-workspace-figure8"}, "image": {"alt": "A flow chart from start to end: a pose grid, the next slab of poses, the chords, a decision on the reach with a no branch to discard pose, the link and joint angles, a decision on the joint-angle limit with a no branch to discard pose, keeping the pose and its tool tip, and a loop back to the next slab until all slabs are done."}}
 fig = figures_workspace.figure8()
 
 # %% [markdown]
@@ -193,9 +195,13 @@ fig = figures_workspace.figure8()
 # variant: `reach` applies reach and the singularity margin only; every other
 # variant adds one reading of eq 36.
 
-# %%
+# %% tags=["hide-input"]
 res = W.search(*pose_axes(box, np.radians(1.0), 2.0), design)
 wide = W.search(*pose_axes(W.wide_box(design), np.radians(2.0), 4.0), design)
+
+
+BOUND_NAMES = {"beta_low": "β low", "beta_high": "β high", "gamma_low": "γ low",
+               "gamma_high": "γ high", "z0_low": "z0 low", "z0_high": "z0 high"}
 
 
 def table(result):
@@ -204,25 +210,30 @@ def table(result):
         s = result.summary(v)
         t = s["tool_tip_mm"]
         cut = [k for k, hit in s.get("touches_box", {}).items() if hit]
-        fmt = lambda r, f=".1f": "—" if r is None else f"[{r[0]:{f}}, {r[1]:{f}}]"  # noqa: E731
+        fmt = lambda r, f=".1f": (None if r is None else  # noqa: E731
+                                  f"[{r[0]:{f}}, {r[1]:{f}}]".replace("-", "−"))
         rows[v] = {"poses": s["points"], "β [°]": fmt(s["beta_deg"], ".0f"),
                    "γ [°]": fmt(s["gamma_deg"], ".0f"), "z0 [mm]": fmt(s["z0_mm"]),
                    "tip X [mm]": fmt(t["x"]), "tip Y [mm]": fmt(t["y"]),
                    "tip Z [mm]": fmt(t["z"]),
-                   "tip volume [dm³]": round(s["tool_tip_volume_mm3"] / 1e6, 4),
-                   "cut by the box at": ", ".join(cut) or "—"}
-    return pd.DataFrame(rows).T
+                   "tip volume [dm³]": s["tool_tip_volume_mm3"] / 1e6,
+                   "cut by the box at": ", ".join(BOUND_NAMES.get(c, c) for c in cut)
+                   or "nowhere"}
+    frame = pd.DataFrame(rows).T.rename_axis("variant")
+    frame["poses"] = frame["poses"].astype(int)
+    return frame_table(frame, index=True, digits={"tip volume [dm³]": 4},
+                       missing_note="the variant's workspace is empty on this grid.")
 
 
 display(Markdown(f"{res.regular.size} + {wide.regular.size} poses searched (timings: "
                  "`benchmarks/bench_workspace.py`). **Eq 37's box:**"))
 table(res)
 
-# %%
+# %% tags=["hide-input"]
 display(Markdown("**The wider box:**"))
 table(wide)
 
-# %%
+# %% tags=["remove-input"]
 s_reach, s_ends, s_base = (res.summary(v) for v in ("reach", "ends", "base"))
 w_reach = wide.summary("reach")
 display(Markdown(
@@ -255,7 +266,7 @@ display(Markdown(
 # weights, tool-tip volume as the sum of |det ∂D/∂(β, γ, z0)| over the cells,
 # det = −H cγ secβ (H cγ + z0 secβ)):
 
-# %%
+# %% tags=["hide-input"]
 rows = []
 for step_deg, step_mm in ((2.0, 4.0), (1.0, 2.0), (0.5, 1.0)):
     r = W.search(*pose_axes(box, np.radians(step_deg), step_mm), design, readings=("ends",))
@@ -269,7 +280,9 @@ conv["change vs previous step "
      "[%]"] = conv.groupby("variant")["tool-tip volume [mm³]"].pct_change() * 100
 del r
 last = conv[conv["step"] == conv["step"].iloc[-1]].set_index("variant")
-display(conv.round(3))
+display(frame_table(conv, digits={"pose volume [deg²·mm]": 0, "tool-tip volume [mm³]": 0,
+                                  "change vs previous step [%]": 2},
+                    missing_note="the coarsest grid has no previous step."))
 display(Markdown(
     "From 1°, 2 mm to 0.5°, 1 mm the tool-tip volume changes by "
     + ", ".join(f"{last.loc[v, 'change vs previous step [%]']:.2f} % ({v})" for v in last.index)
@@ -285,7 +298,7 @@ display(Markdown(
 # different branches (segments of zero thickness; the platform joints of
 # adjacent branches are √2·e1 apart, an upper bound):
 
-# %%
+# %% tags=["hide-input"]
 coarse = W.search(*pose_axes(box, np.radians(2.0), 4.0), design)
 rows = {}
 for name, result, v in (("eq 37 box, reach", coarse, "reach"), ("eq 37 box, ends", coarse, "ends"),
@@ -295,7 +308,9 @@ for name, result, v in (("eq 37 box, reach", coarse, "reach"), ("eq 37 box, ends
     k = int(np.nanargmin(d))
     rows[name] = {"poses": bb.size, "smallest link distance [mm]": d[k],
                   "at β [°]": deg(bb[k]), "γ [°]": deg(gg[k]), "z0 [mm]": zz[k]}
-display(pd.DataFrame(rows).T.round(1))
+display(frame_table(pd.DataFrame(rows).T.rename_axis("search"), index=True,
+                    digits={"smallest link distance [mm]": 1, "at β [°]": 0, "γ [°]": 0,
+                            "z0 [mm]": 0}))
 display(Markdown(f"√2·e1 = {np.sqrt(2) * design.e1:.1f} mm. Within eq 37's box the links "
                  "of different branches stay far apart, so the conclusion holds there; "
                  "in the wide box they come close at extreme poses."))
@@ -307,14 +322,14 @@ display(Markdown(f"√2·e1 = {np.sqrt(2) * design.e1:.1f} mm. Within eq 37's bo
 # joint-angle margin θ_Timax − max θ_Ti; in grey the reach-only set (reach and
 # singularity margin), both from eq 37's box at 1°, 2 mm:
 
-# %%
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig. 9 of the paper, recomputed: the tool-tip workspace with cones at both ends of every branch (eq 37's box at 1°, 2 mm), coloured by the margin to the joint-angle limit, in 3-D at true aspect (the box's sides in the ratio of the data's ranges: the workspace is thin along Y) and in three projections, over the reach-only set in grey. Corrects Fig. 9's ranges. Regenerate with `urr2rru.figures.workspace.figure9(result, 'ends')`, result from `urr2rru.workspace.search`.", "name": "fig-workspace-figure9"}, "image": {"alt": "A 3-D scatter of tool-tip points forming a thin curved slab, much wider in X than in Y, and its XY, XZ and YZ projections; coloured points from yellow at the centre to dark at the border lie inside a larger grey cloud of the reach-only workspace."}}
 fig = figures_workspace.figure9(res, "ends", rng=np.random.default_rng(9), max_points=3000)
 
 # %% [markdown]
 # How much each reading of eq 36 changes the workspace: the z0 span at each
 # (β, γ), one panel per variant:
 
-# %%
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "How each reading of eq 36 shapes the workspace: the z0 span of the workspace at each (β, γ), one panel per reading, on one colour scale. Not a figure of the paper, which does not define q_i and n_Ti. Regenerate with `urr2rru.figures.workspace.figure_variants(result)`.", "name": "fig-workspace-variants"}, "image": {"alt": "Six colour maps over gamma and beta, one per reading: reach only covers the most, the base cone a little less, the platform and both-ends cones a much smaller central patch, the middle-joint reading and the U-joint reading patches of their own shapes."}}
 fig = figures_workspace.figure_variants(res)
 
 # %% [markdown]
@@ -324,7 +339,7 @@ fig = figures_workspace.figure_variants(res)
 # is H·(sin γ_max − sin γ_min), and the pose workspace does not depend on H.
 # Searched for several tool lengths:
 
-# %%
+# %% tags=["hide-input"]
 H_values = np.arange(0.0, 201.0, 25.0)
 axes_coarse = pose_axes(box, np.radians(1.0), 4.0)
 y_extent, predicted = [], []
@@ -333,7 +348,11 @@ for H in H_values:
     y_extent.append(s["tool_tip_mm"]["y"][1] - s["tool_tip_mm"]["y"][0])
     predicted.append(H * (np.sin(np.radians(s["gamma_deg"][1]))
                           - np.sin(np.radians(s["gamma_deg"][0]))))
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "§6's claim that the tool length sets the workspace's extent along Y, checked: the Y extent of the searched tool-tip workspace (cones at both ends) against the tool length H, with the prediction H (sin γ_max − sin γ_min) of eq 28. Regenerate with `urr2rru.figures.workspace.figure_y_extent(H_values, y_extent, predicted)`.", "name": "fig-workspace-y-extent"}, "image": {"alt": "Line plot of the Y extent in millimetres against the tool length from 0 to 200 mm: the searched points lie on the straight predicted line through the origin."}}
 fig = figures_workspace.figure_y_extent(H_values, y_extent, predicted)
+
+# %% tags=["remove-input"]
 display(Markdown(
     f"Largest difference between the searched Y extent and H·(sin γ_max − sin γ_min): "
     f"{np.max(np.abs(np.array(y_extent) - predicted)):.1e} mm; at H = 0 the extent is "
@@ -347,7 +366,7 @@ display(Markdown(
 # §7 draws its LTI atlas (Fig. 10) at z0 = 300 mm, "β, γ as in the workspace";
 # §5 searches |G| ≠ 0 over −50° ≤ β, γ ≤ 50°, 250 ≤ z0 ≤ 650 mm:
 
-# %%
+# %% tags=["hide-input"]
 bb, gg = np.meshgrid(np.radians(np.arange(-50, 51, 1.0)), np.radians(np.arange(-50, 51, 1.0)))
 ok300 = W.reach_and_regular(bb, gg, paper_transmission.LTI_Z0_PRINTED, design)
 z300 = paper_transmission.LTI_Z0_PRINTED
@@ -377,7 +396,7 @@ display(Markdown(
 # ambiguities of §6 (eq 36's joint angle, the search "combined with eq (26)"),
 # in `tests/test_errata_text.py`:
 
-# %%
+# %% tags=["remove-input"]
 from urr2rru.errata import render as errata_render  # noqa: E402
 
 display(Markdown(errata_render.markdown(ids=["eq35-singular-loci", "eq36-joint-angle",

@@ -233,9 +233,10 @@ def figure9(result, variant="ends", rng=None, max_points=6000):
         if variant != "reach" else z
     rb, rg, rz = points("reach")
     grey = tool_tip(design, rb, rg, rz)
-    fig = plt.figure(figsize=(WIDTH * 0.97, 7.4))
-    fig.subplots_adjust(left=0.11, right=0.86, bottom=0.13, top=0.87, wspace=0.38, hspace=0.38)
-    ax = fig.add_subplot(2, 2, 1, projection="3d")
+    fig = plt.figure(figsize=(WIDTH * 0.97, 6.6))
+    grid = fig.add_gridspec(2, 3, left=0.1, right=0.86, bottom=0.14, top=0.9, wspace=0.5,
+                            hspace=0.25, height_ratios=(1.25, 1))
+    ax = fig.add_subplot(grid[0, :], projection="3d")
     sc = ax.scatter(tip[:, 0], tip[:, 1], tip[:, 2], c=margin, s=2, cmap="viridis",
                     rasterized=True)
     ax.set_xlabel("X [mm]")
@@ -244,12 +245,14 @@ def figure9(result, variant="ends", rng=None, max_points=6000):
     ax.invert_zaxis()
     ax.view_init(elev=22, azim=-55)
     # true aspect: the box's sides in the ratio of the data's ranges (Y is thin)
-    ax.set_box_aspect(np.maximum(np.ptp(tip, axis=0), 1e-9 + 0.05 * np.ptp(tip, axis=0).max()))
-    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
-        axis.set_major_locator(MaxNLocator(3))
-    ax.set_title("3-D, true aspect")
+    ax.set_box_aspect(np.maximum(np.ptp(tip, axis=0), 1e-9 + 0.05 * np.ptp(tip, axis=0).max()),
+                      zoom=1.25)
+    for axis, ticks in ((ax.xaxis, 5), (ax.zaxis, 3)):
+        axis.set_major_locator(MaxNLocator(ticks))
+    ax.set_yticks([float(np.round(np.mean(tip[:, 1])))])  # one tick: the axis is short
+    ax.set_title("3-D, true aspect", y=0.98)
     for k, (i, j, name) in enumerate(((0, 1, "XY"), (0, 2, "XZ"), (1, 2, "YZ"))):
-        a = fig.add_subplot(2, 2, k + 2)
+        a = fig.add_subplot(grid[1, k])
         a.scatter(grey[:, i], grey[:, j], s=1, color=_VARIANT_COLORS["reach"], alpha=0.25,
                   rasterized=True, label="reach + singularity only")
         a.scatter(tip[:, i], tip[:, j], s=1.5, c=margin, cmap="viridis", rasterized=True,
@@ -259,7 +262,7 @@ def figure9(result, variant="ends", rng=None, max_points=6000):
         if j == 2:
             a.invert_yaxis()
         a.set_title(f"{name} projection")
-        a.xaxis.set_major_locator(MaxNLocator(4))
+        a.xaxis.set_major_locator(MaxNLocator(3))
         if k == 0:
             handles, labels = a.get_legend_handles_labels()
     fig.legend(handles, labels, loc="lower center", ncol=2, markerscale=6, frameon=False)
