@@ -44,9 +44,9 @@ from urr2rru.errata import render as errata_render
 from urr2rru.figures import design as figures_design
 from urr2rru.geometry import PAPER_DESIGN
 from urr2rru.paper import design as paper_design
+from urr2rru.tables import frame_table
 from urr2rru.transmission import local_transmission_index
 
-pd.set_option("display.max_colwidth", 60)
 deg = np.degrees
 GOOD = D.GOOD_TRANSMISSION
 GAMMA_NAMES = {"paper": "paper's Γ", "best-combination": "best lock combination"}
@@ -116,7 +116,8 @@ display(Markdown(
 
 # %% tags=["hide-input"]
 paper = D.evaluate(PAPER_DESIGN, D.DEFAULT_GRID)
-figures_design.metrics_frame([(f"paper's design, {r}", m) for r, m in paper.items()])
+frame_table(figures_design.metrics_frame([(f"paper's design, {r}", m) for r, m in paper.items()])
+            .rename_axis("design"), index=True)
 
 # %% [markdown]
 # ### Grid convergence
@@ -142,7 +143,7 @@ def convergence(ladder):
 
 
 conv = convergence(ladder)
-display(conv.style.format(precision=4).hide(axis="index"))
+display(frame_table(conv, digits=4))
 fine, mid, atlas_grid = ladder[-1][1], ladder[-2][1], ladder[1][1]
 gti_gap = max(abs(atlas_grid[r].gti["paper"] - fine[r].gti["paper"]) for r in fine)
 volume_gap = max(abs(atlas_grid[r].tool_tip_volume / fine[r].tool_tip_volume - 1) for r in fine)
@@ -335,7 +336,7 @@ rows = [(f"paper's design, {LIM}", paper50)] + [(KEY[k], choices[KEY[k]]) for k 
                                                                                    "gti-best")]
 rows += [(f"paper's design, {RAISED}", paper70)] + [(KEY[k], choices[KEY[k]])
                                                     for k in ("gtw", "gtw-best", "free")]
-figures_design.metrics_frame(rows)
+frame_table(figures_design.metrics_frame(rows).rename_axis("design"), index=True)
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "Pareto fronts with the joint limit raised (`BOOK_LIMIT_ATLAS`), cones at both ends, Γ as in the paper, with the paper's design at that limit and the best design at the paper's footprint. Regenerate with `urr2rru.figures.design.figure_fronts(atlas70, 'ends', 'paper')`.", "name": "fig-design-fronts-70"}, "image": {"alt": "Two scatter plots with Pareto fronts at the larger joint limit: the front reaches sizeable GTW shares at small workspaces; the paper's design lies near zero share, and the best design at the paper's footprint lies on the front with many times the paper's GTW volume."}}
 best70 = choices[KEY["gtw"]]
@@ -355,10 +356,11 @@ fig = figures_design.figure_fronts(atlas70, "ends", "paper",
 recommended = choices[KEY["gti"]].design
 rec = D.evaluate(recommended, D.DEFAULT_GRID, keep_poses=True)
 rec_fine = D.evaluate(recommended, grids[-1])
-display(figures_design.metrics_frame(
+display(frame_table(figures_design.metrics_frame(
     [(f"paper's, {r}", m) for r, m in paper.items()]
     + [(f"recommended, {r}", m) for r, m in rec.items()]
-    + [(f"recommended, {r}, 1°/0.01 l", m) for r, m in rec_fine.items()]))
+    + [(f"recommended, {r}, 1°/0.01 l", m) for r, m in rec_fine.items()]).rename_axis("design"),
+    index=True))
 e, r_ = rec["ends"], paper["ends"]
 display(Markdown(
     f"The recommended design, e1/l = {recommended.e1 / recommended.l:.2f} and e2/l = "
@@ -385,7 +387,7 @@ for name, d in (("paper's", PAPER_DESIGN), ("recommended", recommended)):
                            "GTW share, best comb. [%]": 100 * m.gtw_share["best-combination"],
                            "GTI (paper's Γ)": m.gti["paper"]})
 limit_table = pd.DataFrame(sweep_rows)
-display(limit_table.style.format(precision=3).hide(axis="index"))
+display(frame_table(limit_table, digits=3))
 best_v, paper_v = best70.gtw_tool_tip_volume["paper"], paper70.gtw_tool_tip_volume["paper"]
 left = f"{100 * (1 - paper_v / best_v):.0f} %" if best_v > 0 else "none (no design has any)"
 size_free = choices[KEY["free"]]
@@ -439,9 +441,9 @@ fig = figures_design.figure_mechanisms([PAPER_DESIGN, recommended],
 # The paper's closing claims about its design and transmission, judged with these
 # numbers (registry: `urr2rru.errata.design`; test in `tests/test_design.py`):
 
-# %% tags=["hide-input"]
+# %% tags=["remove-input"]
 display(Markdown(errata_render.markdown(ids=["design-no-good-transmission"])))
 claims = errata_render.claims_frame(chapter="notebooks/design")
 quotes = paper_design.CLOSING_CLAIMS_PRINTED
-display(claims.style.hide(axis="index"))
+display(frame_table(claims))
 display(Markdown("As printed: " + " · ".join(f"“{v}”" for v in quotes.values())))
