@@ -48,6 +48,7 @@ from urr2rru import mobility as mo
 from urr2rru import screws as sc
 from urr2rru.errata import render as errata_render
 from urr2rru.figures import mobility as figures_mobility
+from urr2rru.formatting import design_text
 from urr2rru.formatting import format_small
 from urr2rru.formatting import rounded
 from urr2rru.formatting import signed
@@ -79,7 +80,7 @@ def screw_frame(screws, names, **extra):
     return frame_table(frame, digits={c: 3 for c in COLS})
 
 
-design
+display(Markdown(f"The paper's design: {design_text(design)}."))
 
 # %% [markdown]
 # ## The branches, read from §1

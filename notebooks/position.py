@@ -44,6 +44,7 @@ from IPython.display import display
 from urr2rru import symbolic
 from urr2rru.errata import render as errata_render
 from urr2rru.figures import position as figures_position
+from urr2rru.formatting import design_text
 from urr2rru.geometry import PAPER_DESIGN as design
 from urr2rru.geometry import paper_symbols
 from urr2rru.geometry import tool_tip
@@ -57,7 +58,7 @@ from urr2rru.tables import math
 from urr2rru.tables import number
 
 symbolic.seed_sympy()  # this chapter calls sympy itself
-design
+display(Markdown(f"The paper's design: {design_text(design)}."))
 
 # %% [markdown]
 # ## 3.1 The loop equations, derived

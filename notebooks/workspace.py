@@ -39,6 +39,7 @@ from IPython.display import display
 
 from urr2rru import workspace as W
 from urr2rru.figures import workspace as figures_workspace
+from urr2rru.formatting import design_text
 from urr2rru.geometry import PAPER_DESIGN as design
 from urr2rru.geometry import Design
 from urr2rru.geometry import branch_chords
@@ -50,7 +51,7 @@ from urr2rru.position import inverse_kinematics
 from urr2rru.tables import frame_table
 
 deg = np.degrees
-design
+display(Markdown(f"The paper's design: {design_text(design)}."))
 
 # %% [markdown]
 # ## 6 (3) Inverse singularities and eq 35

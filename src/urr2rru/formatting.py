@@ -5,7 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["degrees_list", "format_small", "millimetres_list", "pose_text", "rounded", "signed"]
+__all__ = ["degrees_list", "design_text", "format_small", "millimetres_list", "pose_text",
+           "rounded", "signed"]
 
 
 def rounded(values, digits=3):
@@ -42,3 +43,13 @@ def degrees_list(radians_or_degrees, digits=2):
 def millimetres_list(values, digits=2, unit=" mm"):
     """Lengths as '603.02 mm, 684.28 mm' (one or many)."""
     return ", ".join(f"{v:.{digits}f}{unit}" for v in np.atleast_1d(values))
+
+
+def design_text(design):
+    """A design's dimensions as a sentence: 'l = 400 mm, e1 = 250 mm, e2 = 400 mm,
+    H = 50 mm, θ_Timax = 50°' (lengths to 0.01 mm, the limit to 0.01°, no float noise)."""
+    def length(v):
+        return f"{v:.2f}".rstrip("0").rstrip(".")
+    limit = f"{np.degrees(design.joint_limit):.2f}".rstrip("0").rstrip(".")
+    return (f"l = {length(design.l)} mm, e1 = {length(design.e1)} mm, "
+            f"e2 = {length(design.e2)} mm, H = {length(design.H)} mm, θ_Timax = {limit}°")
