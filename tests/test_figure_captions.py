@@ -258,3 +258,43 @@ def test_figure_text_has_no_raw_underscores(name, build, fig_number):
         assert not raw, f"{name}: {raw[:5]}"
     finally:
         plt.close(fig)
+
+
+@pytest.fixture(scope="module")
+def tiny_atlas():
+    from urr2rru.design import PoseGrid
+    from urr2rru.design.sweep import AtlasSpec
+    from urr2rru.design.sweep import atlas
+    return atlas(AtlasSpec(n=2, grid=PoseGrid(angle_step=float(np.radians(8.0)),
+                                             length_step=0.08), readings=("ends",)))
+
+
+@pytest.mark.parametrize("name", ["figure_atlas", "figure_workspace_atlas", "figure_fronts",
+                                  "figure_mechanisms"])
+def test_design_figure_text_is_legible_and_has_no_raw_underscores(tiny_atlas, name):
+    from urr2rru.design import design_from_ratios
+    from urr2rru.figures import design as figures_design
+    build = {
+        "figure_atlas": lambda: figures_design.figure_atlas(tiny_atlas, "ends"),
+        "figure_workspace_atlas": lambda: figures_design.figure_workspace_atlas(tiny_atlas,
+                                                                                "ends"),
+        "figure_fronts": lambda: figures_design.figure_fronts(tiny_atlas, "ends", "paper"),
+        "figure_mechanisms": lambda: figures_design.figure_mechanisms(
+            [PAPER_DESIGN, design_from_ratios(0.7, 0.75)], [(0.0, 0.0, 700.0)] * 2,
+            ["paper's", "other"]),
+    }[name]
+    fig = build()
+    try:
+        dpi = fig.get_dpi()
+        assert dpi >= 200
+        scale = min(1.0, COLUMN_PX / _png_width(fig))
+        texts = _texts(fig)
+        small = sorted({(round(t.get_fontsize() * dpi / 72 * scale, 1), t.get_text()[:40])
+                        for t in texts
+                        if t.get_fontsize() * dpi / 72 * scale < SMALLEST_SHARE * BODY_PX})
+        assert not small, f"{name}: text below 80 % of the body: {small[:8]}"
+        raw = [t.get_text() for t in texts
+               if "_" in re.sub(r"\$[^$]*\$", "", CREDIT.sub("", t.get_text()))]
+        assert not raw, f"{name}: {raw[:5]}"
+    finally:
+        plt.close(fig)

@@ -45,6 +45,12 @@ def _figure(size):
     return plt.figure(figsize=size, dpi=DPI, layout="constrained")
 
 
+def _credit_lines(text, name):
+    """The title, and on a second line the function that drew the figure (a one-line
+    title would widen the figure beyond the column)."""
+    return credited(text, name).replace(" — ", "\n")
+
+
 def _mesh(atlas):
     """Cell edges of the atlas grid (x = e1/l, y = e2/l)."""
     def edges(v):
@@ -111,7 +117,7 @@ def figure_atlas(atlas, reading, title=None):
                              if name == "gti" else "GTW share")
         text = title or (f"Design atlas, joint-angle reading '{reading}', "
                          f"$\\theta_{{Ti\\,\\max}}$ = {np.degrees(atlas.spec.joint_limit):g}°")
-        fig.suptitle(credited(text, "design.figure_atlas"), fontsize=9.5)
+        fig.suptitle(_credit_lines(text, "design.figure_atlas"), fontsize=10)
     return fig
 
 
@@ -145,7 +151,7 @@ def figure_workspace_atlas(atlas, reading, title=None):
             ax.set_title(label)
         text = title or (f"Workspace, footprint and forward conditioning, reading '{reading}', "
                          f"$\\theta_{{Ti\\,\\max}}$ = {np.degrees(atlas.spec.joint_limit):g}°")
-        fig.suptitle(credited(text, "design.figure_workspace_atlas"), fontsize=9.5)
+        fig.suptitle(_credit_lines(text, "design.figure_workspace_atlas"), fontsize=10)
     return fig
 
 
@@ -156,7 +162,7 @@ def figure_fronts(atlas, reading, gamma_reading, marks=(), title=None):
     only; ``marks``: (DesignMetrics, label, colour) drawn on both panels."""
     use_style()
     records = [m for m in atlas.records(reading) if feasible(m)]
-    fig = _figure((6.8, 3.9))
+    fig = _figure((6.6, 4.1))
     with mpl.rc_context(TEXT):
         axes = fig.subplots(1, 2)
         if not records:
@@ -198,7 +204,7 @@ def figure_fronts(atlas, reading, gamma_reading, marks=(), title=None):
         axes[1].legend(loc="upper left", fontsize=8.5)
         text = title or (f"Pareto fronts, reading '{reading}', {GAMMA_LABEL[gamma_reading]}, "
                          f"$\\theta_{{Ti\\,\\max}}$ = {np.degrees(atlas.spec.joint_limit):g}°")
-        fig.suptitle(credited(text, "design.figure_fronts"), fontsize=9.5)
+        fig.suptitle(_credit_lines(text, "design.figure_fronts"), fontsize=10)
     return fig
 
 
@@ -222,7 +228,7 @@ def figure_mechanisms(designs, poses, labels, title=None):
                 axis.set_major_locator(mpl.ticker.MaxNLocator(3))
             ax.set_title(f"{label}\ne1/l = {d.e1 / d.l:.2f}, e2/l = {d.e2 / d.l:.2f}")
         text = title or "The paper's design and the recommended one, same scale"
-        fig.suptitle(credited(text, "design.figure_mechanisms"), fontsize=9.5)
+        fig.suptitle(_credit_lines(text, "design.figure_mechanisms"), fontsize=10)
     return fig
 
 
