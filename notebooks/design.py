@@ -443,7 +443,10 @@ fig = figures_design.figure_mechanisms([PAPER_DESIGN, recommended],
 
 # %% tags=["remove-input"]
 display(Markdown(errata_render.markdown(ids=["design-no-good-transmission"])))
-claims = errata_render.claims_frame(chapter="notebooks/design")
+
+# %% tags=["hide-input"]
+frame_table(errata_render.claims_frame(chapter="notebooks/design"))
+
+# %% tags=["remove-input"]
 quotes = paper_design.CLOSING_CLAIMS_PRINTED
-display(frame_table(claims))
 display(Markdown("As printed: " + " · ".join(f"“{v}”" for v in quotes.values())))

@@ -31,7 +31,7 @@ def _cells(html_text):
     body = html_text.split("<tbody>")[1].split("</tbody>")[0]
     return [[re.sub(r"<[^>]+>", " ", c).strip() for c in
              re.findall(r"<t[dh][^>]*>(.*?)</t[dh]>", row)]
-            for row in re.findall(r"<tr>(.*?)</tr>", body)]
+            for row in re.findall(r"<tr[^>]*>(.*?)</tr>", body)]
 
 
 def _value(text):
@@ -66,7 +66,7 @@ def test_html_is_deterministic_and_escaped():
     assert a.html == b.html
     assert "&lt;b&gt;" in a.html
     assert "<b>y</b>" in a.html
-    assert "<caption>Table 9. a &amp; b</caption>" in a.html
+    assert re.search(r"<caption[^>]*>Table 9. a &amp; b</caption>", a.html)
 
 
 def test_erratum_link_points_at_the_errata_page_anchor():
@@ -79,7 +79,7 @@ def test_erratum_link_points_at_the_errata_page_anchor():
 
 def test_table1_cells_are_printed_recomputed_and_their_difference():
     table = figures_position.table1()
-    assert "<caption>Table 1." in table.html
+    assert re.search(r"<caption[^>]*>Table 1\.", table.html)
     rows = _cells(table.html)
     assert len(rows) == 12  # 4 rows of the paper x (printed, recomputed, difference)
     for k, (_, _, sols) in enumerate(table1_analysis()):

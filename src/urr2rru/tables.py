@@ -113,15 +113,29 @@ def _plain(value):
     return " ".join(html.unescape(_TAG.sub(" ", text)).split())
 
 
+_NUMERIC = re.compile(r"^[−+±<>≈ ]*[\d.,]+(e[−+]?\d+)?( ?[%°])?$|^—$")
+
+CELL_STYLE = "padding: 0.2em 0.55em; vertical-align: top;"
+"""Inline style of every cell (the HTML carries its own look: no stylesheet needed)."""
+
+
 def _row(cells, header=False):
     out = []
+    group = any(isinstance(c, Cell) and c.rowspan > 1 for c in cells)
     for c in cells:
         c = c if isinstance(c, Cell) else Cell(c, header=header)
         tag = "th" if c.header or header else "td"
         spans = (f' rowspan="{c.rowspan}"' if c.rowspan > 1 else "") + \
             (f' colspan="{c.colspan}"' if c.colspan > 1 else "")
-        out.append(f"<{tag}{spans}>{_content(c.value)}</{tag}>")
-    return "<tr>" + "".join(out) + "</tr>"
+        text = _content(c.value)
+        align = "right" if _NUMERIC.match(_TAG.sub("", text).split("<br>")[0].strip()) \
+            else ("center" if header and c.colspan > 1 else "left")
+        style = f"{CELL_STYLE} text-align: {align};"
+        if header:
+            style += " border-bottom: 1px solid #888;"
+        out.append(f'<{tag}{spans} style="{style}">{text}</{tag}>')
+    top = ' style="border-top: 1px solid #bbb;"' if group else ""
+    return f"<tr{top}>" + "".join(out) + "</tr>"
 
 
 def html_table(header, rows, caption=None, footnotes=(), css_class="urr2rru-table"):
@@ -135,9 +149,11 @@ def html_table(header, rows, caption=None, footnotes=(), css_class="urr2rru-tabl
     """
     headers = header if header and isinstance(header[0], (list, tuple)) else [header]
     parts = [f'<div class="{css_class}-scroll" style="overflow-x: auto; max-width: 100%;">',
-             f'<table class="{css_class} mathjax_process">']
+             f'<table class="{css_class} mathjax_process" '
+             'style="border-collapse: collapse; margin: 0.5em 0 1em 0;">']
     if caption is not None:
-        parts.append(f"<caption>{_content(caption)}</caption>")
+        parts.append(f'<caption style="caption-side: top; text-align: left; padding: 0.3em 0;">'
+                     f"{_content(caption)}</caption>")
     parts.append("<thead>" + "".join(_row(h, header=True) for h in headers) + "</thead>")
     parts.append("<tbody>" + "".join(_row(r) for r in rows) + "</tbody>")
     parts.append("</table>")

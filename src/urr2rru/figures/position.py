@@ -161,7 +161,7 @@ def roots_frame(design: Design = PAPER_DESIGN):
                     "z0 [mm]": round(s.z0, 2),
                     "modes": "/".join(m or "–" for m in s.modes),
                     "predicted (out) [°]": "unreachable" if pred is None
-                    else f"{np.degrees(pred['out']):.2f}",
-                    "printed [°]": f"{r.inputs_deg[drop - 1]:.2f}",
+                    else signed(np.degrees(pred['out']), 2),
+                    "printed [°]": signed(r.inputs_deg[drop - 1], 2),
                 })
     return pd.DataFrame(out)
