@@ -169,10 +169,10 @@ display(Markdown(f"{S.BOOK_ATLAS.n} × {S.BOOK_ATLAS.n} designs on a "
                  f"{deg(S.BOOK_ATLAS.grid.angle_step):.0f}°, {S.BOOK_ATLAS.grid.length_step:g} l "
                  f"pose grid, θ_Timax = {LIM} (the benchmark `design_atlas_30x30` times it)."))
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The good-transmission share (left) and the global transmission index (right) over the design space at the paper's joint limit, cones at both ends of every branch; top row Γ as in the paper, bottom row the best lock combination. The dashed and dotted white lines are the two self-motion ridges of the paper's input model, the star is the paper's design, crosses mark designs that fail the feasibility test. Regenerate with `urr2rru.figures.design.figure_atlas(urr2rru.design.sweep.atlas(), 'ends')`.", "name": "fig-design-atlas-ends"}, "image": {"alt": "Four heat maps over e1/l (horizontal) and e2/l (vertical). The GTW share is zero almost everywhere and small even along the diagonal e1 = e2; the GTI is highest along that diagonal and lower off it; the paper's design lies above the diagonal on the line e2 = l."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The good-transmission share (left) and the global transmission index (right) over the design space at the paper's joint limit, cones at both ends of every branch; top row Γ as in the paper, bottom row the best lock combination. The dashed and dotted white lines are the two self-motion ridges of the paper's input model, the star is the paper's design, crosses mark designs that fail the feasibility test. Regenerate with `figure_atlas(…)` of `urr2rru.figures.design` (the call is this cell's source).", "name": "fig-design-atlas-ends"}, "image": {"alt": "Four heat maps over e1/l (horizontal) and e2/l (vertical). The GTW share is zero almost everywhere and small even along the diagonal e1 = e2; the GTI is highest along that diagonal and lower off it; the paper's design lies above the diagonal on the line e2 = l."}}
 fig = figures_design.figure_atlas(atlas50, "ends")
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "As the previous figure, with the U-joint reading of the joint-angle limit (the two angles of each U joint within the limit). Regenerate with `urr2rru.figures.design.figure_atlas(urr2rru.design.sweep.atlas(), 'ujoint')`.", "name": "fig-design-atlas-ujoint"}, "image": {"alt": "Four heat maps over e1/l and e2/l for the U-joint reading: GTW shares are again near zero except at the smallest platforms and bases under the best lock combination, and the GTI is highest along the diagonal e1 = e2."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "As the previous figure, with the U-joint reading of the joint-angle limit (the two angles of each U joint within the limit). Regenerate with `figure_atlas(…)` of `urr2rru.figures.design` (the call is this cell's source).", "name": "fig-design-atlas-ujoint"}, "image": {"alt": "Four heat maps over e1/l and e2/l for the U-joint reading: GTW shares are again near zero except at the smallest platforms and bases under the best lock combination, and the GTI is highest along the diagonal e1 = e2."}}
 fig = figures_design.figure_atlas(atlas50, "ujoint")
 
 
@@ -229,7 +229,7 @@ display(Markdown(
     f"δ ≥ {deg(np.arcsin(GOOD)):.1f}° in every branch, which "
     f"{100 * np.mean(lam_min >= GOOD):.1f} % of the poses reach."))
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The workspace (tool-tip volume over l³), the footprint (over l²), the worst forward conditioning of the actuated joints and whether the rank drop of the paper's G at β = 0 lies inside the workspace, at the paper's joint limit with cones at both ends. Regenerate with `urr2rru.figures.design.figure_workspace_atlas(urr2rru.design.sweep.atlas(), 'ends')`.", "name": "fig-design-workspace-ends"}, "image": {"alt": "Four maps over e1/l and e2/l: the workspace is largest for small and equal platform and base; the footprint grows with the base and the platform; the actuated joints' conditioning grows with both ratios; the paper's input model has its beta = 0 rank drop inside the workspace in the lower part of the map."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The workspace (tool-tip volume over l³), the footprint (over l²), the worst forward conditioning of the actuated joints and whether the rank drop of the paper's G at β = 0 lies inside the workspace, at the paper's joint limit with cones at both ends. Regenerate with `figure_workspace_atlas(…)` of `urr2rru.figures.design` (the call is this cell's source).", "name": "fig-design-workspace-ends"}, "image": {"alt": "Four maps over e1/l and e2/l: the workspace is largest for small and equal platform and base; the footprint grows with the base and the platform; the actuated joints' conditioning grows with both ratios; the paper's input model has its beta = 0 rank drop inside the workspace in the lower part of the map."}}
 fig = figures_design.figure_workspace_atlas(atlas50, "ends")
 
 # %% [markdown]
@@ -285,7 +285,7 @@ display(Markdown(
     f"θ_Timax = {deg(spec70.joint_limit):.0f}°: {spec70.n} × {spec70.n} designs on a "
     f"{deg(spec70.grid.angle_step):.0f}°, {spec70.grid.length_step:g} l pose grid."))
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "GTW share and GTI over the design space with the joint limit raised (`BOOK_LIMIT_ATLAS`), cones at both ends; rows as in the first atlas. Regenerate with `urr2rru.figures.design.figure_atlas(urr2rru.design.sweep.atlas(urr2rru.design.sweep.BOOK_LIMIT_ATLAS), 'ends')`.", "name": "fig-design-atlas-70"}, "image": {"alt": "Four heat maps over e1/l and e2/l at the larger joint limit: a band of good-transmission share along the diagonal e1 = e2, wider for the best lock combination, and the GTI highest along the same diagonal; the paper's design lies off the band."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "GTW share and GTI over the design space with the joint limit raised (`BOOK_LIMIT_ATLAS`), cones at both ends; rows as in the first atlas. Regenerate with `figure_atlas(…)` of `urr2rru.figures.design` (the call is this cell's source).", "name": "fig-design-atlas-70"}, "image": {"alt": "Four heat maps over e1/l and e2/l at the larger joint limit: a band of good-transmission share along the diagonal e1 = e2, wider for the best lock combination, and the GTI highest along the same diagonal; the paper's design lies off the band."}}
 fig = figures_design.figure_atlas(atlas70, "ends")
 
 # %% [markdown]
@@ -303,7 +303,7 @@ display(Markdown(
     f"actuated joints' worst σ_min is at least {F.FORWARD_FLOOR:g} and the paper's inputs "
     "have no self-motion inside the workspace."))
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Pareto fronts at the paper's joint limit, cones at both ends, Γ with the best lock combination (under the paper's Γ nearly every share is zero): GTW share against the tool-tip workspace at fixed link length (left) and GTW tool-tip volume against the footprint (right), with the paper's design. Regenerate with `urr2rru.figures.design.figure_fronts(atlas, 'ends', 'best-combination')`.", "name": "fig-design-fronts-50"}, "image": {"alt": "Two scatter plots of the feasible designs with their Pareto fronts; the GTW shares stay small and the paper's design lies at zero share and small workspace, far below the front."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Pareto fronts at the paper's joint limit, cones at both ends, Γ with the best lock combination (under the paper's Γ nearly every share is zero): GTW share against the tool-tip workspace at fixed link length (left) and GTW tool-tip volume against the footprint (right), with the paper's design. Regenerate with `figure_fronts(…)` of `urr2rru.figures.design` (the call is this cell's source).", "name": "fig-design-fronts-50"}, "image": {"alt": "Two scatter plots of the feasible designs with their Pareto fronts; the GTW shares stay small and the paper's design lies at zero share and small workspace, far below the front."}}
 fig = figures_design.figure_fronts(atlas50, "ends", "best-combination",
                                    marks=[(paper["ends"], "paper's design", "#f4d03f")])
 
@@ -338,7 +338,7 @@ rows += [(f"paper's design, {RAISED}", paper70)] + [(KEY[k], choices[KEY[k]])
                                                     for k in ("gtw", "gtw-best", "free")]
 frame_table(figures_design.metrics_frame(rows).rename_axis("design"), index=True)
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Pareto fronts with the joint limit raised (`BOOK_LIMIT_ATLAS`), cones at both ends, Γ as in the paper, with the paper's design at that limit and the best design at the paper's footprint. Regenerate with `urr2rru.figures.design.figure_fronts(atlas70, 'ends', 'paper')`.", "name": "fig-design-fronts-70"}, "image": {"alt": "Two scatter plots with Pareto fronts at the larger joint limit: the front reaches sizeable GTW shares at small workspaces; the paper's design lies near zero share, and the best design at the paper's footprint lies on the front with many times the paper's GTW volume."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Pareto fronts with the joint limit raised (`BOOK_LIMIT_ATLAS`), cones at both ends, Γ as in the paper, with the paper's design at that limit and the best design at the paper's footprint. Regenerate with `figure_fronts(…)` of `urr2rru.figures.design` (the call is this cell's source).", "name": "fig-design-fronts-70"}, "image": {"alt": "Two scatter plots with Pareto fronts at the larger joint limit: the front reaches sizeable GTW shares at small workspaces; the paper's design lies near zero share, and the best design at the paper's footprint lies on the front with many times the paper's GTW volume."}}
 best70 = choices[KEY["gtw"]]
 fig = figures_design.figure_fronts(atlas70, "ends", "paper",
                                    marks=[(paper70, "paper's design", "#f4d03f"),
@@ -402,7 +402,7 @@ display(Markdown(
     f"table once the joints allow it. The size-free optimum, {where(size_free)}, is the shape "
     "to scale to any footprint."))
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's design (left) and the recommended design (right), drawn to the same scale at β = γ = 0 in the middle of each one's z0 range there, elbows out. Regenerate with `urr2rru.figures.design.figure_mechanisms`.", "name": "fig-design-mechanisms"}, "image": {"alt": "Two 3-D drawings of the mechanism side by side at the same scale: the recommended one has a base of nearly the platform's size, so its branches hang nearly vertically, while the paper's base is much wider than its platform."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's design (left) and the recommended design (right), drawn to the same scale at β = γ = 0 in the middle of each one's z0 range there, elbows out. Regenerate with `figure_mechanisms` of `urr2rru.figures.design`.", "name": "fig-design-mechanisms"}, "image": {"alt": "Two 3-D drawings of the mechanism side by side at the same scale: the recommended one has a base of nearly the platform's size, so its branches hang nearly vertically, while the paper's base is much wider than its platform."}}
 def home_pose(design):
     data = D.evaluate(design, D.DEFAULT_GRID, ("ends",), keep_poses=True)["ends"].poses_data
     at = (np.abs(data["beta"]) < 1e-12) & (np.abs(data["gamma"]) < 1e-12)
@@ -445,8 +445,6 @@ fig = figures_design.figure_mechanisms([PAPER_DESIGN, recommended],
 display(Markdown(errata_render.markdown(ids=["design-no-good-transmission"])))
 
 # %% tags=["hide-input"]
-frame_table(errata_render.claims_frame(chapter="notebooks/design"))
-
-# %% tags=["remove-input"]
+display(frame_table(errata_render.claims_frame(chapter="notebooks/design")))
 quotes = paper_design.CLOSING_CLAIMS_PRINTED
 display(Markdown("As printed: " + " · ".join(f"“{v}”" for v in quotes.values())))

@@ -289,7 +289,7 @@ frame_table(figures_position.roots_frame(), digits={"β [°]": 2, "γ [°]": 2, 
 # assembled at all, at the pose printed in Table 2 (dashed): the dashed
 # mechanisms are real configurations, but not those of the Table 1 inputs.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig. 5 of the paper, recomputed: the mechanism at the one pose that reproduces each row of Table 1 (solid) and, where it can be assembled, at the pose Table 2 prints for that row (dashed); the printed pose of row 3 cannot be assembled. Corrects Fig. 5, which draws the printed Table 2 poses. Regenerate with `urr2rru.figures.position.figure5(urr2rru.position.examples.table2_analysis())`.", "name": "fig-position-figure5"}, "image": {"alt": "Four 3-D drawings of the mechanism, one per Table 1 row: the consistent pose in solid blue and, in rows 1, 2 and 4, the printed Table 2 pose in dashed red, visibly different; row 3 shows only the consistent pose."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 5, recomputed: the mechanism at the one pose that reproduces each row of Table 1 (solid) and, where it can be assembled, at the pose Table 2 prints for that row (dashed); the printed pose of row 3 cannot be assembled. Corrects Fig. 5, which draws the printed Table 2 poses. Regenerate with `figure5(…)` of `urr2rru.figures.position` (the call is this cell's source).", "name": "fig-position-figure5"}, "image": {"alt": "Four 3-D drawings of the mechanism, one per Table 1 row: the consistent pose in solid blue and, in rows 1, 2 and 4, the printed Table 2 pose in dashed red, visibly different; row 3 shows only the consistent pose."}}
 fig = figures_position.figure5(examples.table2_analysis())
 
 # %% [markdown]

@@ -152,7 +152,7 @@ display(Markdown(f"Angle between branch 3's proximal link and its base R axis (Y
 # A4 one is γ: the reading under which eq 37's ±θ_Timax for β and γ are
 # joint limits. Fig. 7 draws the two cone readings on branch 3, from the model:
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig. 7 of the paper, drawn from the model: the joint-angle constraint of eq 36 on branch 3 at β = −5°, γ = 0, z0 = 660 mm, under the cone reading (q the link leaving the joint, n the mount's normal: +Z at the base joint B3, −w at the platform joint A3); shaded: the cones θ_T ≤ θ_Timax = 50°. The paper's Fig. 7 is only described; this is one reading of it. Regenerate with `urr2rru.figures.workspace.figure7()`.", "name": "fig-workspace-figure7"}, "image": {"alt": "A drawing in the XZ plane of branch 3: the base line at the top, the two links down to the platform edge, shaded cones of 50 degrees half-angle about the base normal at B3 and about the platform normal at A3, with arrows for n and q and arcs marking the joint angles."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 7, drawn from the model: the joint-angle constraint of eq 36 on branch 3 at β = −5°, γ = 0, z0 = 660 mm, under the cone reading (q the link leaving the joint, n the mount's normal: +Z at the base joint B3, −w at the platform joint A3); shaded: the cones θ_T ≤ θ_Timax = 50°. The paper's Fig. 7 is only described; this is one reading of it. Regenerate with `figure7()` of `urr2rru.figures.workspace`.", "name": "fig-workspace-figure7"}, "image": {"alt": "A drawing in the XZ plane of branch 3: the base line at the top, the two links down to the platform edge, shaded cones of 50 degrees half-angle about the base normal at B3 and about the platform normal at A3, with arrows for n and q and arcs marking the joint angles."}}
 fig = figures_workspace.figure7()
 
 # %% [markdown]
@@ -187,7 +187,7 @@ frame_table(pd.DataFrame({
 # The flow chart of the search as implemented (`W.search`): the whole grid is
 # evaluated slab by slab as arrays; there is no loop per pose.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig. 8 of the paper, redrawn: the flow chart of the workspace search as the package implements it (`urr2rru.workspace.search`): whole slabs of the pose grid at once, reach and the singularity margin, then the joint-angle limit of eq 36, the tool tip of eq 28. Replaces the paper's per-pose Matlab loop, which it says is \"combined with eq (26)\". Regenerate with `urr2rru.figures.workspace.figure8()`.", "name": "fig-workspace-figure8"}, "image": {"alt": "A flow chart from start to end: a pose grid, the next slab of poses, the chords, a decision on the reach with a no branch to discard pose, the link and joint angles, a decision on the joint-angle limit with a no branch to discard pose, keeping the pose and its tool tip, and a loop back to the next slab until all slabs are done."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 8, redrawn: the flow chart of the workspace search as the package implements it (`urr2rru.workspace.search`): whole slabs of the pose grid at once, reach and the singularity margin, then the joint-angle limit of eq 36, the tool tip of eq 28. Replaces the paper's per-pose Matlab loop, which it says is \"combined with eq (26)\". Regenerate with `figure8()` of `urr2rru.figures.workspace`.", "name": "fig-workspace-figure8"}, "image": {"alt": "A flow chart from start to end: a pose grid, the next slab of poses, the chords, a decision on the reach with a no branch to discard pose, the link and joint angles, a decision on the joint-angle limit with a no branch to discard pose, keeping the pose and its tool tip, and a loop back to the next slab until all slabs are done."}}
 fig = figures_workspace.figure8()
 
 # %% [markdown]
@@ -323,14 +323,14 @@ display(Markdown(f"√2·e1 = {np.sqrt(2) * design.e1:.1f} mm. Within eq 37's bo
 # joint-angle margin θ_Timax − max θ_Ti; in grey the reach-only set (reach and
 # singularity margin), both from eq 37's box at 1°, 2 mm:
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Fig. 9 of the paper, recomputed: the tool-tip workspace with cones at both ends of every branch (eq 37's box at 1°, 2 mm), coloured by the margin to the joint-angle limit, in 3-D at true aspect (the box's sides in the ratio of the data's ranges: the workspace is thin along Y) and in three projections, over the reach-only set in grey. Corrects Fig. 9's ranges. Regenerate with `urr2rru.figures.workspace.figure9(result, 'ends')`, result from `urr2rru.workspace.search`.", "name": "fig-workspace-figure9"}, "image": {"alt": "A 3-D scatter of tool-tip points forming a thin curved slab, much wider in X than in Y, and its XY, XZ and YZ projections; coloured points from yellow at the centre to dark at the border lie inside a larger grey cloud of the reach-only workspace."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 9, recomputed: the tool-tip workspace with cones at both ends of every branch (eq 37's box at 1°, 2 mm), coloured by the margin to the joint-angle limit, in 3-D at true aspect (the box's sides in the ratio of the data's ranges: the workspace is thin along Y) and in three projections, over the reach-only set in grey. Corrects Fig. 9's ranges. Regenerate with `figure9(result, 'ends')` of `urr2rru.figures.workspace`, result from `urr2rru.workspace.search`.", "name": "fig-workspace-figure9"}, "image": {"alt": "A 3-D scatter of tool-tip points forming a thin curved slab, much wider in X than in Y, and its XY, XZ and YZ projections; coloured points from yellow at the centre to dark at the border lie inside a larger grey cloud of the reach-only workspace."}}
 fig = figures_workspace.figure9(res, "ends", rng=np.random.default_rng(9), max_points=3000)
 
 # %% [markdown]
 # How much each reading of eq 36 changes the workspace: the z0 span at each
 # (β, γ), one panel per variant:
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "How each reading of eq 36 shapes the workspace: the z0 span of the workspace at each (β, γ), one panel per reading, on one colour scale. Not a figure of the paper, which does not define q_i and n_Ti. Regenerate with `urr2rru.figures.workspace.figure_variants(result)`.", "name": "fig-workspace-variants"}, "image": {"alt": "Six colour maps over gamma and beta, one per reading: reach only covers the most, the base cone a little less, the platform and both-ends cones a much smaller central patch, the middle-joint reading and the U-joint reading patches of their own shapes."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "How each reading of eq 36 shapes the workspace: the z0 span of the workspace at each (β, γ), one panel per reading, on one colour scale. Not a figure of the paper, which does not define q_i and n_Ti. Regenerate with `figure_variants(result)` of `urr2rru.figures.workspace`.", "name": "fig-workspace-variants"}, "image": {"alt": "Six colour maps over gamma and beta, one per reading: reach only covers the most, the base cone a little less, the platform and both-ends cones a much smaller central patch, the middle-joint reading and the U-joint reading patches of their own shapes."}}
 fig = figures_workspace.figure_variants(res)
 
 # %% [markdown]
@@ -350,7 +350,7 @@ for H in H_values:
     predicted.append(H * (np.sin(np.radians(s["gamma_deg"][1]))
                           - np.sin(np.radians(s["gamma_deg"][0]))))
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "§6's claim that the tool length sets the workspace's extent along Y, checked: the Y extent of the searched tool-tip workspace (cones at both ends) against the tool length H, with the prediction H (sin γ_max − sin γ_min) of eq 28. Regenerate with `urr2rru.figures.workspace.figure_y_extent(H_values, y_extent, predicted)`.", "name": "fig-workspace-y-extent"}, "image": {"alt": "Line plot of the Y extent in millimetres against the tool length from 0 to 200 mm: the searched points lie on the straight predicted line through the origin."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "§6's claim that the tool length sets the workspace's extent along Y, checked: the Y extent of the searched tool-tip workspace (cones at both ends) against the tool length H, with the prediction H (sin γ_max − sin γ_min) of eq 28. Regenerate with `figure_y_extent(…)` of `urr2rru.figures.workspace` (the call is this cell's source).", "name": "fig-workspace-y-extent"}, "image": {"alt": "Line plot of the Y extent in millimetres against the tool length from 0 to 200 mm: the searched points lie on the straight predicted line through the origin."}}
 fig = figures_workspace.figure_y_extent(H_values, y_extent, predicted)
 
 # %% tags=["remove-input"]
