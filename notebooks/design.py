@@ -447,4 +447,4 @@ display(Markdown(errata_render.markdown(ids=["design-no-good-transmission"])))
 # %% tags=["hide-input"]
 display(frame_table(errata_render.claims_frame(chapter="notebooks/design")))
 quotes = paper_design.CLOSING_CLAIMS_PRINTED
-display(Markdown("As printed: " + " · ".join(f"“{v}”" for v in quotes.values())))
+display(frame_table(pd.DataFrame({"where": list(quotes), "as printed": list(quotes.values())})))
