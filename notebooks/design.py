@@ -447,4 +447,5 @@ display(Markdown(errata_render.markdown(ids=["design-no-good-transmission"])))
 # %% tags=["hide-input"]
 display(frame_table(errata_render.claims_frame(chapter="notebooks/design")))
 quotes = paper_design.CLOSING_CLAIMS_PRINTED
-display(frame_table(pd.DataFrame({"where": list(quotes), "as printed": list(quotes.values())})))
+# each quote closed by Latin text: the PDF's CJK font switch must end inside its cell
+display(frame_table(pd.DataFrame({"as printed": [f"“{v}” ({k})" for k, v in quotes.items()]})))
