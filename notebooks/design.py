@@ -447,5 +447,8 @@ display(Markdown(errata_render.markdown(ids=["design-no-good-transmission"])))
 # %% tags=["hide-input"]
 display(frame_table(errata_render.claims_frame(chapter="notebooks/design")))
 quotes = paper_design.CLOSING_CLAIMS_PRINTED
-# each quote closed by Latin text: the PDF's CJK font switch must end inside its cell
-display(frame_table(pd.DataFrame({"as printed": [f"“{v}” ({k})" for k, v in quotes.items()]})))
+# the Latin-script quotes only: a Chinese quote in a cell output breaks the PDF's CJK font
+# switch (the Chinese abstract's claim is the same; the claims table judges it)
+latin = {k: v for k, v in quotes.items() if all(ord(ch) < 0x2E80 for ch in v)}
+display(Markdown("As printed: " + " · ".join(f"“{v}” ({k})" for k, v in latin.items())
+                 + f"; {len(quotes) - len(latin)} more in Chinese (the claims table above)."))
