@@ -33,6 +33,7 @@ import dataclasses
 
 import numpy as np
 import pandas as pd
+from IPython.display import HTML
 from IPython.display import Markdown
 from IPython.display import display
 
@@ -445,6 +446,6 @@ fig = figures_design.figure_mechanisms([PAPER_DESIGN, recommended],
 display(Markdown(errata_render.markdown(ids=["design-no-good-transmission"])))
 
 # %% tags=["hide-input"]
-display(frame_table(errata_render.claims_frame(chapter="notebooks/design")))
+display(HTML(errata_render.claims_html(chapter="notebooks/design")))
 quotes = paper_design.CLOSING_CLAIMS_PRINTED
 display(Markdown("As printed: " + " · ".join(f"“{v}” ({k})" for k, v in quotes.items())))

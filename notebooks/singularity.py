@@ -42,6 +42,7 @@
 import numpy as np
 import pandas as pd
 import sympy as sp
+from IPython.display import HTML
 from IPython.display import Markdown
 from IPython.display import display
 
@@ -330,7 +331,7 @@ display(Markdown(
 
 # %% tags=["hide-input"]
 # (each verdict computed: urr2rru.errata.singularity, also `urr2rru claims --json`)
-frame_table(errata_render.claims_frame(chapter="notebooks/singularity"))
+display(HTML(errata_render.claims_html(chapter="notebooks/singularity")))
 
 # %% [markdown]
 # ## Command line

@@ -367,7 +367,9 @@ def severity_summary_markdown():
 
 
 def _erratum_links(ids, errata_page):
-    return ", ".join(f'<a href="{errata_page}#erratum-{html.escape(i)}"><code>{html.escape(i)}'
+    """The ids as links to their entries (:func:`anchor`) on ``errata_page``."""
+    by_id = {e.id: e for e in registry()}
+    return ", ".join(f'<a href="{errata_page}#{anchor(by_id[i])}"><code>{html.escape(i)}'
                      f'</code></a>' for i in ids)
 
 

@@ -250,7 +250,7 @@ def metrics_frame(rows):
                               for r in GAMMA_READINGS)
         out[label] = {
             "e1/l": f"{d.e1 / d.l:.3f}", "e2/l": f"{d.e2 / d.l:.3f}",
-            "θ_Timax [°]": f"{np.degrees(d.joint_limit):.0f}", "reading": m.reading,
+            "joint limit θTi,max [°]": f"{np.degrees(d.joint_limit):.0f}", "reading": m.reading,
             "poses": m.poses, "tool-tip workspace [dm³]": f"{m.tool_tip_volume / 1e6:.3f}",
             "GTW share [%] (paper's Γ / best comb.)":
                 f"{_pct(m.gtw_share['paper'])} / {_pct(m.gtw_share['best-combination'])}",
