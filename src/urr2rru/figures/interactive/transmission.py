@@ -23,8 +23,9 @@ from .display import rounded
 
 __all__ = ["atlas_heights", "figure10"]
 
-READING_TITLES = {"paper": "Γ, the paper's reading (the minimum of every index)",
-                  "best-combination": "Γ, the best lock combination"}
+READING_TITLES = {"paper": "the paper's Γ (the minimum of every index)",
+                  "best-combination": "Γ of the best lock combination"}
+"""Each panel's title (two lines with its share: a panel is under half the figure wide)."""
 
 
 def atlas_heights(design: Design = PAPER_DESIGN, count=13):
@@ -39,7 +40,7 @@ def _titles(z0, design, threshold):
     """Each panel's title with its share of Γ > threshold, from
     :func:`urr2rru.transmission.good_transmission_share` (the book's one home of that number:
     the 201 × 201 atlas, whatever the resolution drawn)."""
-    return [{"text": f"{READING_TITLES[r]}: Γ > {threshold} on "
+    return [{"text": f"{READING_TITLES[r]}<br>Γ > {threshold} on "
                      f"{100 * good_transmission_share(z0, design, threshold, reading=r):.1f} %",
              "x": 0.225 + 0.55 * k, "y": 1.0, "xref": "paper", "yref": "paper",
              "xanchor": "center", "yanchor": "bottom", "showarrow": False, "font": {"size": 12}}
@@ -84,7 +85,7 @@ def figure10(design: Design = PAPER_DESIGN, heights=None, n=51,
         "xaxis2": {**axis, "domain": [0.55, 1.0]},
         "yaxis": {"title": {"text": "γ [°]"}, "scaleanchor": "x"},
         "yaxis2": {"title": {"text": "γ [°]"}, "scaleanchor": "x2", "anchor": "x2"},
-        "annotations": titles0, "margin": {"l": 60, "r": 20, "t": 70, "b": 40},
+        "annotations": titles0, "margin": {"l": 60, "r": 20, "t": 100, "b": 40},
         "plot_bgcolor": "#dddddd",
         "sliders": [height_slider([f["name"] for f in frames], [f"{z:g}" for z in heights])],
     }
