@@ -29,7 +29,7 @@
 # and at general poses, instantaneously and for finite motion (loops closed by
 # Newton's method from perturbed joints). Everything below is computed when the
 # notebook runs; the only typed-in numbers are the paper's, in
-# `urr2rru.printed`.
+# `urr2rru.paper`.
 #
 # **Conventions** (`urr2rru.screws`): twists (ω; v), v the velocity of the body
 # point at the frame's origin; wrenches (f; m), m the moment about the origin;

@@ -25,7 +25,7 @@
 # back-substitution), and compares every printed equation and table cell with
 # the computation. Everything below is computed by the `urr2rru` package when
 # this notebook runs; the only typed-in numbers are the paper's, in
-# `urr2rru.printed`.
+# `urr2rru.paper`.
 #
 # **What holds, in short:** the loop equations 18, 21–23 and the printed
 # a1…c4 except the sign of a4; Table 1 (each row is reproduced by exactly one

@@ -106,7 +106,7 @@ frame_table(pd.DataFrame({
 # %% [markdown]
 # ## 4.2 Every printed entry against the derivation
 #
-# The printed entries are transcribed in `urr2rru.printed` and evaluated with
+# The printed entries are transcribed in `urr2rru.paper` and evaluated with
 # the a_i, c_i printed under eq 19. For each entry: the ratio printed/derived
 # over the random poses (1 means equal), against the plain total differential
 # (T = ∂F/∂θ, G = −∂F/∂x, the usual way of moving the terms to the two sides),

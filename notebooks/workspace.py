@@ -27,7 +27,7 @@
 # (Fig. 7 is only described), so the chapter implements every plausible
 # reading and shows how much each changes the workspace. All numbers are
 # computed when the notebook runs (`urr2rru.workspace`); the only typed-in
-# numbers are the paper's, in `urr2rru.printed`. The assembly mode
+# numbers are the paper's, in `urr2rru.paper`. The assembly mode
 # is the one of Table 1: every elbow out.
 
 # %% tags=["hide-input"]
