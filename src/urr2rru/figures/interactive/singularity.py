@@ -19,8 +19,8 @@ from .display import rounded
 __all__ = ["KEYS", "sigma_maps", "slice_indices"]
 
 KEYS = ("G_paper", "G_actuated")
-TITLES = {"G_paper": "σ_min of G_n, the paper's inputs",
-          "G_actuated": "σ_min of G_n, the actuated middle joints"}
+TITLES = {"G_paper": "σ<sub>min</sub> of G<sub>n</sub>, the paper's inputs",
+          "G_actuated": "σ<sub>min</sub> of G<sub>n</sub>, the actuated middle joints"}
 
 
 def slice_indices(search, count=13):
@@ -56,30 +56,30 @@ def sigma_maps(search, self_motion_height=None, count=13, stride=2, keys=KEYS):
     width = 1.0 / len(keys)
     dashed = "; dashed: z0 = w*·cβ" if self_motion_height is not None else ""
     data, layout = [], {
-        "title": {"text": "§5 σ_min maps (interactive) — "
+        "title": {"text": "§5 σ<sub>min</sub> maps (interactive) — "
                           "urr2rru.figures.interactive.singularity.sigma_maps",
                   "font": {"size": 13}},
-        "plot_bgcolor": "#dddddd", "margin": {"l": 60, "r": 20, "t": 70, "b": 40},
+        "plot_bgcolor": "#dddddd", "margin": {"l": 60, "r": 20, "t": 100, "b": 40},
         "annotations": [], "showlegend": False,
         "sliders": [height_slider([f["name"] for f in frames],
                                   [f"{search.z0[k]:g}" for k in indices])]}
     for j, key in enumerate(keys):
         suffix = str(j + 1) if j else ""
         top = float(np.nanmax(search.sigma[key]))
-        left, right = j * width, (j + 1) * width - 0.12
+        left, right = j * width + (0.08 if j else 0.0), (j + 1) * width - 0.12
         data.append({**frames[0]["data"][j], "x": x, "y": y, "xaxis": f"x{suffix}",
                      "yaxis": f"y{suffix}", "colorscale": VIRIDIS, "zmin": 0.0,
                      "zmax": round(top, 4), "name": TITLES[key],
                      "colorbar": {"x": right + 0.01, "len": 0.9, "thickness": 14,
-                                  "title": {"text": f"σ_min ({key})", "side": "right"}},
-                     "hovertemplate": "γ = %{x:.0f}°<br>β = %{y:.0f}°<br>σ_min = %{z:.4f}"
+                                  "title": {"text": "σ<sub>min</sub>", "side": "right"}},
+                     "hovertemplate": "γ = %{x:.0f}°<br>β = %{y:.0f}°<br>σ<sub>min</sub> = %{z:.4f}"
                                       f"<extra>{key}</extra>"})
         layout[f"xaxis{suffix}"] = {"title": {"text": "γ [°]"}, "domain": [left, right],
                                     "constrain": "domain"}
         layout[f"yaxis{suffix}"] = {"title": {"text": "β [°]"}, "anchor": f"x{suffix}",
                                     "scaleanchor": f"x{suffix}"}
         layout["annotations"].append({
-            "text": f"{TITLES[key]} (grey: unreachable{dashed if j == 0 else ''})",
+            "text": f"{TITLES[key]}<br>(grey: unreachable{dashed if j == 0 else ''})",
             "x": (left + right) / 2, "y": 1.0,
             "xref": "paper", "yref": "paper", "xanchor": "center", "yanchor": "bottom",
             "showarrow": False, "font": {"size": 12}})
