@@ -252,10 +252,13 @@ def _rendered(devtools, server, page, width):
         if width == WIDTHS[0]:   # the top of the page, for a reader of the CI's artefacts
             SHOTS.mkdir(parents=True, exist_ok=True)
             shot = SHOTS / (page.replace("/", "_").removesuffix(".html") + ".png")
-            data = devtools.page("Page.captureScreenshot", format="png",
-                                 captureBeyondViewport=True,
-                                 clip={"x": 0, "y": 0, "width": width, "height": 2000,
-                                       "scale": 1})["data"]
+            # a 2000 px tall window scrolled to the top (capturing beyond a 900 px viewport
+            # re-lays the page out mid-capture: shifted, tables left blank)
+            devtools.page("Emulation.setDeviceMetricsOverride", width=width, height=2000,
+                          deviceScaleFactor=1, mobile=False)
+            devtools.js("new Promise(r => { window.scrollTo(0, 0); "
+                        "requestAnimationFrame(() => requestAnimationFrame(() => r(true))); })")
+            data = devtools.page("Page.captureScreenshot", format="png")["data"]
             shot.write_bytes(base64.b64decode(data))
             assert shot.stat().st_size > 10_000, f"{page}: blank screenshot"
     return _RENDERED[page, width]
