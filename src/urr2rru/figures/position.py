@@ -27,6 +27,7 @@ from .mechanism import draw_mechanism
 from .style import COLORS
 from .style import MIN_FONT
 from .style import WIDTH
+from .style import finish_3d_grid
 from .style import setup_3d
 from .style import use_style
 
@@ -60,12 +61,8 @@ def figure5(rows, design: Design = PAPER_DESIGN):
                      fontsize=MIN_FONT)
         for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
             axis.set_major_locator(MaxNLocator(3))
-    handles, labels = fig.axes[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=2, frameon=False)
-    fig.suptitle("Fig. 5 (recomputed): the four forward-kinematics solutions\n"
-                 "urr2rru.figures.position.figure5")
-    fig.subplots_adjust(left=0.0, right=0.93, bottom=0.08, top=0.86, wspace=0.15, hspace=0.3)
-    return fig
+    return finish_3d_grid(fig, "Fig. 5 (recomputed): the four forward-kinematics solutions\n"
+                                 "urr2rru.figures.position.figure5")
 
 
 BRANCH_LABELS = ("θ13", "θ23", "θ32", "θ42")

@@ -20,6 +20,7 @@ from .style import COLORS
 from .style import MIN_FONT
 from .style import WIDTH
 from .style import credited
+from .style import finish_3d_grid
 from .style import use_style
 
 __all__ = ["figure6", "sigma_slices"]
@@ -65,12 +66,8 @@ def figure6(poses, design: Design = PAPER_DESIGN):
         ax.set_title(f"$T_{{{i + 1}{i + 1}}} = 0$: β = {signed(np.degrees(b), 1)}°, "
                      f"γ = {signed(np.degrees(g), 1)}°,\n$z_0$ = {z:.1f} mm, "
                      f"$|B_{i + 1}A_{i + 1}|/2l$ = {rr:.6f}", fontsize=MIN_FONT)
-    handles, labels = fig.axes[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=2, frameon=False)
-    fig.suptitle("Fig. 6 (recomputed): each branch at an inverse singularity\n"
-                 "urr2rru.figures.singularity.figure6")
-    fig.subplots_adjust(left=0.0, right=0.93, bottom=0.08, top=0.86, wspace=0.15, hspace=0.3)
-    return fig
+    return finish_3d_grid(fig, "Fig. 6 (recomputed): each branch at an inverse singularity\n"
+                                 "urr2rru.figures.singularity.figure6")
 
 
 def sigma_slices(search, key, z_values, vmax=None, title=None, self_motion_height=None):

@@ -72,3 +72,13 @@ def arrow3d(ax, origin, vector, color, label=None, lw=1.6):
     if label:
         tip = np.asarray(origin) + 1.12 * np.asarray(vector)
         ax.text(*tip, label, color=color, fontsize=MIN_FONT, ha="center", va="center")
+
+
+def finish_3d_grid(fig, title):
+    """The shared legend (of the first panel), the title and the spacing of a 2 x 2 grid
+    of 3-D panels (Figs. 5 and 6)."""
+    handles, labels = fig.axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=2, frameon=False)
+    fig.suptitle(title)
+    fig.subplots_adjust(left=0.0, right=0.93, bottom=0.08, top=0.86, wspace=0.15, hspace=0.3)
+    return fig
