@@ -64,3 +64,18 @@ def paper_text():
             pytest.fail(reason + "; URR2RRU_REQUIRE_PAPER=1 requires it")
         pytest.skip(reason)
     return path.read_text(encoding="utf-8")
+
+
+def design_figure_builders(atlas):
+    """Each figure function of ``urr2rru.figures.design`` by name, as a call on ``atlas`` (a
+    small atlas), for the tests that draw every design figure."""
+    from urr2rru.design import design_from_ratios
+    from urr2rru.figures import design as figures_design
+    return {
+        "figure_atlas": lambda: figures_design.figure_atlas(atlas, "ends"),
+        "figure_workspace_atlas": lambda: figures_design.figure_workspace_atlas(atlas, "ends"),
+        "figure_fronts": lambda: figures_design.figure_fronts(atlas, "ends", "paper"),
+        "figure_mechanisms": lambda: figures_design.figure_mechanisms(
+            [PAPER_DESIGN, design_from_ratios(0.7, 0.75)], [(0.0, 0.0, 700.0)] * 2,
+            ["paper's", "other"]),
+    }

@@ -9,6 +9,7 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 import pytest
 
+from _helpers import design_figure_builders
 from _helpers import run_handler
 from urr2rru import singularity
 from urr2rru import transmission
@@ -49,15 +50,9 @@ TINY = PoseGrid(angle_step=float(np.radians(8.0)), length_step=0.08)
 # --- one design against a brute-force per-pose computation -------------------------------
 
 def _tip_volume_element(b, g, z, design, h=1e-6):
-    """|det dD/d(beta, gamma, z0)| by central differences of the tool tip (eq 28)."""
-    cols = []
-    for k, scale in enumerate((1.0, 1.0, design.l)):
-        step = np.zeros(3)
-        step[k] = h * scale
-        plus = tool_tip(design, b + step[0], g + step[1], z + step[2])
-        minus = tool_tip(design, b - step[0], g - step[1], z - step[2])
-        cols.append((plus - minus) / (2 * step[k]))
-    return abs(float(np.linalg.det(np.stack(cols, -1))))
+    """|det dD/d(beta, gamma, z0)| by central differences of the tool tip (eq 28), one
+    pose (:func:`_tip_volume_elements`)."""
+    return float(_tip_volume_elements(b, g, z, design, h))
 
 
 @pytest.mark.parametrize("ratios", [(0.625, 1.0), (0.9, 0.8)])
@@ -515,16 +510,7 @@ def test_design_figures_name_their_function_and_label_their_axes(tiny_in_process
 
     from urr2rru.figures import design as figures_design
 
-    build = {
-        "figure_atlas": lambda: figures_design.figure_atlas(tiny_in_process, "ends"),
-        "figure_workspace_atlas": lambda: figures_design.figure_workspace_atlas(
-            tiny_in_process, "ends"),
-        "figure_fronts": lambda: figures_design.figure_fronts(tiny_in_process, "ends", "paper"),
-        "figure_mechanisms": lambda: figures_design.figure_mechanisms(
-            [PAPER_DESIGN, design_from_ratios(0.7, 0.75)], [(0.0, 0.0, 700.0)] * 2,
-            ["paper's", "other"]),
-    }[name]
-    fig = build()
+    fig = design_figure_builders(tiny_in_process)[name]()
     try:
         assert f"urr2rru.figures.design.{name}" in fig._suptitle.get_text()
         assert fig.dpi == figures_design.DPI

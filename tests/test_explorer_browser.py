@@ -304,6 +304,27 @@ def changed_pixels(png_a, png_b):
 # Tests
 # ---------------------------------------------------------------------------
 
+def assert_local_requests_and_one_plotly(browser, page):
+    """What ``browser`` recorded loading ``page``: every request on 127.0.0.1 (data: and
+    blob: aside), none failed (the browser's own favicon aside), and plotly.js fetched once,
+    from the book's static path, by one script tag (also used by test_figures_browser)."""
+    urls = [e["params"]["request"]["url"] for e in browser.events
+            if e["method"] == "Network.requestWillBeSent"]
+    assert any(u.endswith(page) for u in urls), "the requests were not recorded"
+    outside = [u for u in urls if urlsplit(u).hostname not in ("127.0.0.1", None)
+               and not u.startswith(("data:", "blob:"))]
+    assert not outside, outside
+    failed = [(e["params"]["response"]["url"], e["params"]["response"]["status"])
+              for e in browser.events if e["method"] == "Network.responseReceived"
+              and e["params"]["response"]["status"] >= 400
+              and not e["params"]["response"]["url"].endswith("/favicon.ico")]
+    assert not failed, failed
+    plotly = [u for u in urls if u.endswith("/plotly.min.js")]
+    assert len(plotly) == 1, plotly
+    assert "/_static/plotly/plotly.min.js" in plotly[0], plotly
+    assert browser.js("document.querySelectorAll('script[src*=\"plotly.min.js\"]').length") == 1
+
+
 def test_loads_offline_without_errors(browser):
     errors = []
     for e in browser.events:
@@ -317,21 +338,7 @@ def test_loads_offline_without_errors(browser):
             errors.append(f"{p['entry']['text']} {p['entry'].get('url', '')}")
     errors = [e for e in errors if not any(r.search(e) for r in FOREIGN_CONSOLE)]
     assert not errors, errors
-    urls = [e["params"]["request"]["url"] for e in browser.events
-            if e["method"] == "Network.requestWillBeSent"]
-    assert any(u.endswith(PAGE) for u in urls), "the requests were not recorded"
-    outside = [u for u in urls if urlsplit(u).hostname not in ("127.0.0.1", None)
-               and not u.startswith(("data:", "blob:"))]
-    assert not outside, outside
-    failed = [(e["params"]["response"]["url"], e["params"]["response"]["status"])
-              for e in browser.events if e["method"] == "Network.responseReceived"
-              and e["params"]["response"]["status"] >= 400
-              and not e["params"]["response"]["url"].endswith("/favicon.ico")]
-    assert not failed, failed
-    plotly = [u for u in urls if u.endswith("/plotly.min.js")]
-    assert len(plotly) == 1, plotly
-    assert "/_static/plotly/plotly.min.js" in plotly[0], plotly
-    assert browser.js("document.querySelectorAll('script[src*=\"plotly.min.js\"]').length") == 1
+    assert_local_requests_and_one_plotly(browser, PAGE)
     assert browser.js("document.querySelectorAll('#urr-view canvas').length") > 0
 
 

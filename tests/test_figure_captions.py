@@ -8,6 +8,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
+from _helpers import design_figure_builders  # noqa: E402
 from urr2rru import singularity as sg  # noqa: E402
 from urr2rru import transmission  # noqa: E402
 from urr2rru import workspace as W  # noqa: E402
@@ -272,18 +273,7 @@ def tiny_atlas():
 @pytest.mark.parametrize("name", ["figure_atlas", "figure_workspace_atlas", "figure_fronts",
                                   "figure_mechanisms"])
 def test_design_figure_text_is_legible_and_has_no_raw_underscores(tiny_atlas, name):
-    from urr2rru.design import design_from_ratios
-    from urr2rru.figures import design as figures_design
-    build = {
-        "figure_atlas": lambda: figures_design.figure_atlas(tiny_atlas, "ends"),
-        "figure_workspace_atlas": lambda: figures_design.figure_workspace_atlas(tiny_atlas,
-                                                                                "ends"),
-        "figure_fronts": lambda: figures_design.figure_fronts(tiny_atlas, "ends", "paper"),
-        "figure_mechanisms": lambda: figures_design.figure_mechanisms(
-            [PAPER_DESIGN, design_from_ratios(0.7, 0.75)], [(0.0, 0.0, 700.0)] * 2,
-            ["paper's", "other"]),
-    }[name]
-    fig = build()
+    fig = design_figure_builders(tiny_atlas)[name]()
     try:
         dpi = fig.get_dpi()
         assert dpi >= 200

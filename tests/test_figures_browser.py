@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import json
 import re
-from urllib.parse import urlsplit
 
 import pytest
 
@@ -28,6 +27,7 @@ from test_explorer_browser import FOREIGN_CONSOLE
 from test_explorer_browser import HTML
 from test_explorer_browser import SHOTS
 from test_explorer_browser import DevTools
+from test_explorer_browser import assert_local_requests_and_one_plotly
 from test_explorer_browser import server  # noqa: F401 (the fixture)
 
 PAGES = {"notebooks/position.html": ("fig5",),
@@ -105,21 +105,7 @@ def test_figures_render_offline_without_errors(browser, page):
         if i in THREE_D:
             assert drawn["canvas"] > 0, (i, drawn)
     assert not _errors(browser.events), _errors(browser.events)
-    urls = [e["params"]["request"]["url"] for e in browser.events
-            if e["method"] == "Network.requestWillBeSent"]
-    assert any(u.endswith(name) for u in urls), "the requests were not recorded"
-    outside = [u for u in urls if urlsplit(u).hostname not in ("127.0.0.1", None)
-               and not u.startswith(("data:", "blob:"))]
-    assert not outside, outside
-    failed = [(e["params"]["response"]["url"], e["params"]["response"]["status"])
-              for e in browser.events if e["method"] == "Network.responseReceived"
-              and e["params"]["response"]["status"] >= 400
-              and not e["params"]["response"]["url"].endswith("/favicon.ico")]
-    assert not failed, failed
-    plotly = [u for u in urls if u.endswith("/plotly.min.js")]
-    assert len(plotly) == 1, plotly
-    assert "/_static/plotly/plotly.min.js" in plotly[0], plotly
-    assert browser.js("document.querySelectorAll('script[src*=\"plotly.min.js\"]').length") == 1
+    assert_local_requests_and_one_plotly(browser, name)
 
 
 def test_plotly_is_loaded_once(browser, page):
