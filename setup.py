@@ -19,7 +19,7 @@ from setuptools import setup
 
 # -fno-math-errno lets GCC vectorize sqrt; the arithmetic stays IEEE (no -ffast-math).
 # -fopenmp-simd honours the loops' `#pragma omp simd` without OpenMP threads.
-FLAGS = ["-O3", "-fno-math-errno", "-fopenmp-simd"]
+FLAGS = ["-O3", "-fno-math-errno", "-fno-trapping-math", "-fopenmp-simd"]
 
 setup(
     ext_modules=[

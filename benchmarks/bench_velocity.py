@@ -16,6 +16,7 @@ import numpy as np
 import timing as _timing  # benchmarks/timing.py (run.py puts benchmarks/ on sys.path)
 from urr2rru.geometry import PAPER_DESIGN
 from urr2rru.singularity import search_box
+from urr2rru.velocity import input_jacobian
 from urr2rru.velocity import velocity_matrices
 
 L, E1, E2 = PAPER_DESIGN.l, PAPER_DESIGN.e1, PAPER_DESIGN.e2
@@ -140,28 +141,36 @@ def run(rng):
     z = rng.uniform(450.0, 600.0, n)
     ok = velocity_matrices(b, g, z, on_unreachable="nan").reach.max(-1) < 1
     b, g, z = b[ok], g[ok], z[ok]
-    J = velocity_matrices(b, g, z).J
+    J = input_jacobian(b, g, z)
     for k in range(N_CHECK):
         ref = jacobian_scalar(b[k], g[k], z[k])
         if not np.allclose(ref, J[k], rtol=1e-9, atol=1e-12):
             raise AssertionError(f"baseline J != package J at pose {k}")
     m = min(N_BASELINE, b.size)
-    t_pkg, t_base = _timing.best_times(
-        [lambda: velocity_matrices(b, g, z),
+    t_pkg, t_full, t_base = _timing.best_times(
+        [lambda: input_jacobian(b, g, z), lambda: velocity_matrices(b, g, z),
          lambda: [jacobian_scalar(b[k], g[k], z[k]) for k in range(m)]], REPEATS)
-    per_pkg, per_base = t_pkg / b.size * 1e6, t_base / m * 1e6
-    out.append({
-        "name": "jacobian_batch_1e5", "seconds": t_pkg, "per_item_us": per_pkg,
-        "ratio_vs_baseline": per_base / per_pkg, "items": int(b.size),
-        "baseline_per_item_us": per_base,
-        "target_ratio": 100, "meets_target": bool(per_base / per_pkg >= 100),
-        "peak_memory_mb": _timing.peak_memory_mb(lambda: velocity_matrices(b, g, z)),
-        "result_mb": 64 * 8 * b.size / 1e6,
-        "notes": f"urr2rru.velocity.velocity_matrices (T, G, J, G_actuated, J_actuated, "
-                 f"theta, joint, reach: 64 float64 per pose, result_mb) on {b.size} random "
-                 f"reachable poses; baseline J only on {m} poses; best of {REPEATS}, package "
-                 "and baseline timed in turn",
-    })
+    per_base = t_base / m * 1e6
+    for name, t, call, floats, target, what in (
+            ("jacobian_batch_1e5", t_pkg, lambda: input_jacobian(b, g, z), 12, 100,
+             "urr2rru.velocity.input_jacobian (J = T^-1 G of eq 30, as the baseline: 12 "
+             "float64 per pose, result_mb)"),
+            ("velocity_matrices_batch_1e5", t_full, lambda: velocity_matrices(b, g, z), 64,
+             None, "urr2rru.velocity.velocity_matrices (T, G, J, G_actuated, J_actuated, "
+             "theta, joint, reach: 64 float64 per pose, result_mb; more than the baseline "
+             "computes, no target)")):
+        per_pkg = t / b.size * 1e6
+        out.append({
+            "name": name, "seconds": t, "per_item_us": per_pkg,
+            "ratio_vs_baseline": per_base / per_pkg, "items": int(b.size),
+            "baseline_per_item_us": per_base, "target_ratio": target,
+            "meets_target": None if target is None else bool(per_base / per_pkg >= target),
+            "peak_memory_mb": _timing.peak_memory_mb(call),
+            "result_mb": floats * 8 * b.size / 1e6,
+            "notes": f"{what} on {b.size} random reachable poses; baseline J only on {m} "
+                     f"poses; best of {REPEATS}, the package calls and the baseline timed "
+                     "in turn",
+        })
     return out
 
 

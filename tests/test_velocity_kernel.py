@@ -77,6 +77,55 @@ def test_compiled_equals_numpy(rng, design):
 
 
 @pytest.mark.parametrize("backend", _backends())
+@pytest.mark.parametrize("design", DESIGNS, ids=["paper", "small"])
+def test_one_jacobian_alone_is_the_full_records(rng, design, backend):
+    """input_jacobian and actuated_joint_jacobian ask the kernel for one output (the others
+    None, the angles skipped): the same numbers as velocity_matrices, bit for bit, with the
+    same NaN where a branch cannot reach and the same error where it must raise."""
+    beta, gamma, z0 = _poses(rng, design, 3000)
+    z0 = z0 * rng.uniform(0.9, 1.5, z0.size)
+    for modes in MODES:
+        full = V.velocity_matrices(beta, gamma, z0, design, modes, on_unreachable="nan",
+                                   backend=backend)
+        J = V.input_jacobian(beta, gamma, z0, design, modes, on_unreachable="nan",
+                             backend=backend)
+        Ja = V.actuated_joint_jacobian(beta, gamma, z0, design, modes, on_unreachable="nan",
+                                       backend=backend)
+        assert np.isnan(J).any()
+        np.testing.assert_array_equal(J, full.J)
+        np.testing.assert_array_equal(Ja, full.J_actuated)
+    with pytest.raises(UnreachablePoseError, match="branch"):
+        V.input_jacobian(beta, gamma, z0, design, backend=backend)
+    J = V.input_jacobian(np.zeros((2, 3)), 0.1, 500.0 if design is D else 300.0, design,
+                         backend=backend)
+    assert J.shape == (2, 3, 4, 3)
+
+
+@pytest.mark.skipif(not COMPILED, reason="compiled kernels not built")
+def test_kernel_writes_only_the_outputs_asked_for(rng):
+    """Every subset of the eight outputs (the others None): each one given holds exactly
+    the full call's values (no entry left at the sentinel it was filled with, none written
+    by another output), and the kernel counts the same unreachable poses."""
+    from urr2rru import _kernels
+    beta, gamma, z0 = _poses(rng, D, 1000)
+    z0 = z0 * rng.uniform(0.9, 1.5, z0.size)
+    n = beta.size
+    width = dict(zip(FIELDS, (4, 12, 12, 12, 12, 4, 4, 4)))
+    full = {f: np.empty(width[f] * n) for f in FIELDS}
+    signs = (1.0, -1.0, 1.0, -1.0)
+    bad = _kernels.velocity(beta, gamma, z0, *full.values(), D.l, D.e1, D.e2, signs)
+    assert bad > 0
+    for mask in range(256):
+        asked = [f for k, f in enumerate(FIELDS) if mask >> k & 1]
+        out = {f: np.full(width[f] * n, 7.25) for f in asked}
+        got = _kernels.velocity(beta, gamma, z0, *(out.get(f) for f in FIELDS), D.l, D.e1,
+                                D.e2, signs)
+        assert got == bad
+        for f in asked:
+            np.testing.assert_array_equal(out[f], full[f], err_msg=f"{f} of {asked}")
+
+
+@pytest.mark.parametrize("backend", _backends())
 def test_shapes_and_scalars(backend):
     m = V.velocity_matrices(0.1, -0.2, 520.0, D, backend=backend)
     ref = V.velocity_matrices(0.1, -0.2, 520.0, D, backend="numpy")

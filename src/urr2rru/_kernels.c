@@ -451,11 +451,13 @@ enum { V_T = 0, V_G = 4, V_J = 16, V_GA = 28, V_JA = 40, V_TH = 52, V_JT = 56, V
         /* the distal link turns from the chord by the half fold delta = acos(r / 2l): \
            psi_d = atan2(v, h) - s delta (theta23 = pi - psi_2), wrapped to (-pi, pi]; \
            joint = psi_d - psi_p = -2 s delta */                                       \
-        double delta = acos(ratio > 1.0 ? 1.0 : ratio);                                \
-        double psi_d = atan2(v, h) - (sk) * delta;                                     \
-        double th = (sigma) > 0 ? psi_d : PI - psi_d;                                  \
-        rows[V_TH + k][i] = th > PI ? th - TWO_PI : (th <= -PI ? th + TWO_PI : th);    \
-        rows[V_JT + k][i] = -2.0 * (sk) * delta * nan_if;                              \
+        if (angles) {                                                                  \
+            double delta = acos(ratio > 1.0 ? 1.0 : ratio);                            \
+            double psi_d = atan2(v, h) - (sk) * delta;                                 \
+            double th = (sigma) > 0 ? psi_d : PI - psi_d;                              \
+            rows[V_TH + k][i] = th > PI ? th - TWO_PI : (th <= -PI ? th + TWO_PI : th);\
+            rows[V_JT + k][i] = -2.0 * (sk) * delta * nan_if;                          \
+        }                                                                              \
     }
 
 #define VELOCITY_COLUMN(k, j)                                                          \
@@ -505,6 +507,7 @@ static void interleave_velocity(double rows[V_ROWS][CHUNK], Py_ssize_t m, Py_ssi
     const int first[8] = {V_T, V_G, V_J, V_GA, V_JA, V_TH, V_JT, V_R};
     const int width[8] = {4, 12, 12, 12, 12, 4, 4, 4};
     for (int f = 0; f < 8; f++) {
+        if (!outs[f]) continue; /* not asked for (None) */
         double *dst = outs[f] + width[f] * st;
         int aligned = ((uintptr_t)dst % 16) == 0;
         const double *a = rows[first[f]], *b = rows[first[f] + 1];
@@ -513,13 +516,14 @@ static void interleave_velocity(double rows[V_ROWS][CHUNK], Py_ssize_t m, Py_ssi
     }
 }
 
-CLONES
-static Py_ssize_t velocity_loop(const double *restrict b, const double *restrict g,
-                                const double *restrict z, double *restrict T,
-                                double *restrict G, double *restrict J, double *restrict Ga,
-                                double *restrict Ja, double *restrict theta,
-                                double *restrict joint, double *restrict reach, Py_ssize_t n,
-                                double l, double e1, double e2, const double s[4])
+/* The pose loop of the velocity matrices; angles = 0 skips theta and joint (their acos and
+   atan2, half the loop's time: input_jacobian asks for J alone). Inlined with a constant
+   flag into the two loops below, each vectorized on its own. */
+static inline ALWAYS Py_ssize_t velocity_body(
+    const double *restrict b, const double *restrict g, const double *restrict z,
+    double *restrict T, double *restrict G, double *restrict J, double *restrict Ga,
+    double *restrict Ja, double *restrict theta, double *restrict joint, double *restrict reach,
+    Py_ssize_t n, double l, double e1, double e2, const double s[4], const int angles)
 {
     const double two_l = 2.0 * l, four_l2 = 4.0 * l * l;
     const double s0 = s[0], s1 = s[1], s2 = s[2], s3 = s[3];
@@ -545,9 +549,31 @@ static Py_ssize_t velocity_loop(const double *restrict b, const double *restrict
     return bad;
 }
 
+#define VELOCITY_ARGS                                                                  \
+    const double *restrict b, const double *restrict g, const double *restrict z,      \
+        double *restrict T, double *restrict G, double *restrict J, double *restrict Ga, \
+        double *restrict Ja, double *restrict theta, double *restrict joint,           \
+        double *restrict reach, Py_ssize_t n, double l, double e1, double e2,          \
+        const double s[4]
+
+CLONES
+static Py_ssize_t velocity_loop(VELOCITY_ARGS)
+{
+    return velocity_body(b, g, z, T, G, J, Ga, Ja, theta, joint, reach, n, l, e1, e2, s, 1);
+}
+
+CLONES
+static Py_ssize_t velocity_loop_no_angles(VELOCITY_ARGS)
+{
+    return velocity_body(b, g, z, T, G, J, Ga, Ja, theta, joint, reach, n, l, e1, e2, s, 0);
+}
+
 static Py_ssize_t velocity_poses(void *const *p, Py_ssize_t n, const double d[3],
                                  const double *s)
 {
+    if (!p[8] && !p[9])  /* neither theta nor joint asked for */
+        return velocity_loop_no_angles(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8],
+                                       p[9], p[10], n, d[0], d[1], d[2], s);
     return velocity_loop(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], p[9], p[10], n,
                          d[0], d[1], d[2], s);
 }
@@ -556,7 +582,7 @@ static PyObject *py_velocity(PyObject *self, PyObject *args)
 {
     static const Py_ssize_t per_pose[11] = {1, 1, 1, 4, 12, 12, 12, 12, 4, 4, 4};
     (void)self;
-    return call_pose_loop(args, 11, per_pose, NULL, 3, 0u, 1, "velocity", velocity_poses);
+    return call_pose_loop(args, 11, per_pose, NULL, 3, 0x7F8u, 1, "velocity", velocity_poses);
 }
 
 /* ------------------------------------------------------------------------- */
@@ -1668,8 +1694,9 @@ PyDoc_STRVAR(transmission_doc,
 PyDoc_STRVAR(velocity_doc,
 "velocity(beta, gamma, z0, T, G, J, Ga, Ja, theta, joint, reach, l, e1, e2, signs) -> int\n\n"
 "T, theta, joint, reach: n*4; G, J, Ga, Ja: n*12 (float64, written). signs: 4 floats\n"
-"(+1 out, -1 in). Branches that cannot reach give NaN (reach is kept); returns their\n"
-"number.");
+"(+1 out, -1 in). Any output may be None (not written; theta and joint both None: their\n"
+"angles are not computed). Branches that cannot reach give NaN (reach is kept); returns\n"
+"their number.");
 
 PyDoc_STRVAR(singularity_grid_doc,
 "singularity_grid(cos_b, sin_b, cos_g, sin_g, z, sig0..sig7, reach, reachable, b0, b1,\n"

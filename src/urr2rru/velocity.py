@@ -137,6 +137,14 @@ def velocity_matrices(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFA
     T and G follow the paper's sign and scale (T = -1/2 dF/dtheta, G = 1/2 dF/dx of
     eqs 21–24). J and J_actuated are infinite where T_ii = 0 (inverse singularity).
     """
+    return VelocityMatrices(**_velocity(beta, gamma, z0, design, modes, on_unreachable, backend,
+                                        threads, _FIELDS))
+
+
+def _velocity(beta, gamma, z0, design, modes, on_unreachable, backend, threads, fields):
+    """The fields (names of VelocityMatrices) asked for, validated and computed: the compiled
+    kernel writes only those (and skips the angles' acos and atan2 without theta and joint);
+    the numpy reference computes all of them."""
     kernel = compiled.kernels(backend)
     modes = check_modes(modes)
     check_design(design)
@@ -144,11 +152,12 @@ def velocity_matrices(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFA
     threads = check_threads(threads)
     beta, gamma, z0 = check_pose(beta, gamma, z0)
     if kernel is None:
-        return _velocity_numpy(beta, gamma, z0, design, modes, on_unreachable)
+        full = _velocity_numpy(beta, gamma, z0, design, modes, on_unreachable)
+        return {f: getattr(full, f) for f in fields}
     shape = beta.shape
     b, g, z = (np.ascontiguousarray(a).reshape(-1) for a in (beta, gamma, z0))
     n = b.size
-    out = _allocate(n)
+    out = _allocate(n, fields)
     l, e1, e2 = float(design.l), float(design.e1), float(design.e2)
     signs = tuple(float(x) for x in mode_signs(modes))
 
@@ -156,31 +165,33 @@ def velocity_matrices(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFA
         bad = 0
         for s in starts:
             sl = slice(s, s + _BLOCK)
-            bad += kernel.velocity(b[sl], g[sl], z[sl], *(out[f][sl] for f in _FIELDS), l, e1,
-                                   e2, signs)
+            bad += kernel.velocity(b[sl], g[sl], z[sl],
+                                   *(out[f][sl] if f in out else None for f in _FIELDS),
+                                   l, e1, e2, signs)
         return bad
 
     bad = sum(fan_out(work, range(0, n, _BLOCK), threads, dynamic=True))
     if bad and on_unreachable == "raise":
         raise (unreachable_error(design, branch_chords(design, beta, gamma, z0))
                or UnreachablePoseError("a branch cannot reach a pose"))
-    return VelocityMatrices(**{f: out[f].reshape(shape + ((4, 3) if f in _MATRICES else (4,)))
-                               for f in _FIELDS})
+    return {f: out[f].reshape(shape + ((4, 3) if f in _MATRICES else (4,))) for f in fields}
 
 
-def _allocate(n):
-    """The eight outputs of the compiled kernel, (n, 12) or (n, 4) each, C-contiguous: T,
+def _allocate(n, fields=_FIELDS):
+    """The outputs of the compiled kernel asked for, (n, 12) or (n, 4) each, C-contiguous: T,
     theta, joint, reach as parts of one buffer and G, J, G_actuated, J_actuated one each,
     so that from 10^5 poses on every allocation is at least 4 MB (numpy asks for huge
     pages from 4 MB on: fresh memory, 512 bytes a pose, is the cost of this kernel) and
     below glibc's 32 MB mmap threshold up to 2.6 10^5 poses (freed memory is then reused
     by the next call)."""
     out = {}
-    small = np.empty(16 * n)
-    for k, f in enumerate(("T", "theta", "joint", "reach")):
+    vectors = [f for f in ("T", "theta", "joint", "reach") if f in fields]
+    small = np.empty(4 * len(vectors) * n)
+    for k, f in enumerate(vectors):
         out[f] = small[4 * k * n:4 * (k + 1) * n].reshape(n, 4)
     for f in _MATRICES:
-        out[f] = np.empty((n, 12))
+        if f in fields:
+            out[f] = np.empty((n, 12))
     return out
 
 
@@ -214,22 +225,29 @@ def _velocity_numpy(beta, gamma, z0, design, modes, on_unreachable):
                             joint=wrap_angle(psi_d - psi_p), reach=r / (2 * design.l))
 
 
-def input_jacobian(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES):
+def input_jacobian(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES,
+                   on_unreachable="raise", backend="auto", threads=None):
     """J = T^-1 G = d[theta13, theta23, theta32, theta42]/d[beta, gamma, z0] (eq 30).
 
-    Shape (..., 4, 3); columns rad/rad, rad/rad, rad/mm.
+    Shape (..., 4, 3); columns rad/rad, rad/rad, rad/mm. The options are those of
+    :func:`velocity_matrices`; the compiled kernel writes J alone (96 bytes a pose instead
+    of 512) and skips the input angles' acos and atan2.
     """
-    return velocity_matrices(beta, gamma, z0, design, modes).J
+    return _velocity(beta, gamma, z0, design, modes, on_unreachable, backend, threads,
+                     ("J",))["J"]
 
 
 def actuated_joint_jacobian(beta, gamma, z0, design: Design = PAPER_DESIGN,
-                            modes=DEFAULT_MODES):
+                            modes=DEFAULT_MODES, on_unreachable="raise", backend="auto",
+                            threads=None):
     """d phi / d[beta, gamma, z0] of the actuated relative middle-joint angles.
 
     phi_i = ``inverse_kinematics(...).joint`` (distal minus proximal link angle);
-    dphi_i/dx = -(c_i . dc_i/dx) / (l^2 sin phi_i). Shape (..., 4, 3).
+    dphi_i/dx = -(c_i . dc_i/dx) / (l^2 sin phi_i). Shape (..., 4, 3). The options are
+    those of :func:`velocity_matrices` (J_actuated alone is written).
     """
-    return velocity_matrices(beta, gamma, z0, design, modes).J_actuated
+    return _velocity(beta, gamma, z0, design, modes, on_unreachable, backend, threads,
+                     ("J_actuated",))["J_actuated"]
 
 
 def tool_tip_jacobian(beta, gamma, z0, design: Design = PAPER_DESIGN):
