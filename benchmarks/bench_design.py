@@ -2,12 +2,13 @@
 
 ``design_atlas_30x30`` times :func:`urr2rru.design.sweep.atlas` on the book's atlas
 (:data:`urr2rru.design.sweep.BOOK_ATLAS`: 30 x 30 designs, the readings "ends" and
-"ujoint"), in process. The baseline is what a plain per-pose loop would do for the same
-atlas: the workspace test of every pose of every design's searched box (the scalar
-baseline of ``bench_workspace``: points, dot products, the largest angle of every reading)
-and Γ under both readings at every pose where the package evaluates it (a scalar version
-of the §7 index below: IK, chord forces, constraint wrenches, six 5 x 6 null vectors by
-Gaussian elimination, math module only). Both are timed per pose on the paper's design and
+"ujoint"), in process (on the default worker threads, :func:`urr2rru.design.sweep.sweep`).
+The baseline is what a plain per-pose loop would do for the same atlas: the workspace test
+of every pose of every design's searched box (the scalar baseline of ``bench_workspace``:
+points, dot products, the largest angle of every reading) and Γ under both readings at
+every pose where the package evaluates it (a scalar version of the §7 index below: IK,
+chord forces, constraint wrenches, six 5 x 6 null vectors by Gaussian elimination, math
+module only). Both are timed per pose on the paper's design and
 extrapolated with each design's own pose counts (``searched_poses``, ``evaluated_poses``);
 the baseline does not compute the plates, the forward measures, the clearance or the
 footprint, which the package does, so the ratio is conservative. The scalar Γ is checked
@@ -159,8 +160,9 @@ def run(rng):
         "baseline_check_max_abs_diff": err, "target_ratio": 100,
         "meets_target": bool(baseline / seconds >= 100), "repeats": 1,
         "notes": ("urr2rru.design.sweep.atlas(BOOK_ATLAS): 30 x 30 designs, 3 deg x 0.03 l "
-                  "pose grids, readings ends and ujoint, in process, one run. Items are "
-                  "designs. Baseline: scalar workspace test per searched pose "
+                  "pose grids, readings ends and ujoint, in process on the default worker "
+                  "threads (2 here), one run. Items are designs. Baseline: scalar workspace "
+                  "test per searched pose "
                   f"({len(box)} random poses) and scalar Γ, both readings, per evaluated pose "
                   f"({len(poses)} workspace poses of the paper's design, checked against the "
                   "package), best of 3 each, extrapolated with every design's pose counts; it "

@@ -418,9 +418,12 @@ fig = figures_design.figure_mechanisms([PAPER_DESIGN, recommended],
 # %% [markdown]
 # ## Running the sweep elsewhere
 #
-# Each design is independent. `urr2rru.design.sweep.atlas(spec, executor)` submits chunks
-# of designs to any `concurrent.futures.Executor` and returns the results in the order of
-# the designs (tested against the in-process run with a process pool and with Dask
+# Each design is independent. In process, `urr2rru.design.sweep.atlas(spec)` hands chunks of
+# designs to worker threads (two on a 2-core machine, `threads=` to change it; one inside a
+# Jupyter kernel, as in this book's build), each design's kernels in its worker's thread;
+# the result does not depend on the thread count (tested). `atlas(spec, executor)` submits
+# the chunks to any `concurrent.futures.Executor` instead and returns the results in the
+# order of the designs (tested against the in-process run with a process pool and with Dask
 # clusters). To run a larger design space on a Dask cluster:
 #
 # ```python

@@ -319,6 +319,46 @@ def test_beta_zero_rank_drop():
     assert _paper_g_rank_ratio(0.0, 0.0, heights[-1] + 10.0, PAPER_DESIGN) > 1e-3
 
 
+def _sampled_rank_drop_heights(design, samples=20001):
+    """Reference of beta_zero_rank_drop_heights: sign changes of G[3, beta] of
+    velocity_matrices at beta = gamma = 0 on ``samples`` heights up to branch 3's reach
+    (z0 <= sqrt(4 l^2 - (e2 - e1)^2)), each bisected to 1e-12 l."""
+    top = np.sqrt(4 * design.l ** 2 - (design.e2 - design.e1) ** 2) * (1 - 1e-12)
+    z = np.linspace(top * 1e-6, top, samples)
+
+    def entry(z):
+        return velocity_matrices(0 * z, 0 * z, z, design).G[..., 2, 0]
+
+    a = entry(z)
+    ok = np.sign(a[:-1]) * np.sign(a[1:]) < 0
+    lo, hi, f_lo = z[:-1][ok], z[1:][ok], a[:-1][ok]
+    while lo.size and np.max(hi - lo) > 1e-12 * design.l:
+        mid = (lo + hi) / 2
+        right = np.sign(entry(mid)) == np.sign(f_lo)
+        lo, f_lo = np.where(right, mid, lo), np.where(right, entry(mid), f_lo)
+        hi = np.where(right, hi, mid)
+    return list((lo + hi) / 2)
+
+
+def test_beta_zero_rank_drop_heights_closed_form_against_sampled_search(rng):
+    """The cubic's roots are the sign changes of G[3, beta] found by sampling (the paper's
+    design, random designs of the atlas box, scaled ones), none lost, none extra, to
+    1e-9 l: also the roots just short of full stretch, which 513 samples had missed."""
+    designs = [PAPER_DESIGN, design_from_ratios(0.847, 0.090), scaled(PAPER_DESIGN, 1e-3)]
+    while len(designs) < 40:
+        try:
+            designs.append(design_from_ratios(*rng.uniform(0.05, 1.5, 2)))
+        except InvalidDesignError:
+            continue
+    counts = set()
+    for design in designs:
+        got, ref = beta_zero_rank_drop_heights(design), _sampled_rank_drop_heights(design)
+        counts.add(len(ref))
+        assert len(got) == len(ref), (design, got, ref)
+        np.testing.assert_allclose(got, ref, rtol=0, atol=1e-9 * design.l)
+    assert counts >= {0, 1, 2}
+
+
 def test_links_between_plates_is_the_cone_angles_below_90_degrees(rng):
     """An elbow below the base plane is a proximal link less than 90° from +Z, an elbow on
     the base's side of the platform a distal link less than 90° from -w: the plate test
@@ -396,6 +436,17 @@ def test_sweep_on_a_dask_cluster_equals_in_process(tiny_in_process, processes):
             distributed.Client(cluster) as client:
         other = atlas(tiny_in_process.spec, client.get_executor(), chunk=1, timeout=300)
     assert other.metrics == tiny_in_process.metrics
+
+
+def test_in_process_sweep_does_not_depend_on_its_threads():
+    """The in-process sweep on 1 and on 2 worker threads (each design's kernels in its
+    worker's thread), chunk 1 and 2: the same metrics, in the same order."""
+    spec = AtlasSpec(n=3, grid=TINY, readings=("ends", "ujoint"))
+    one = atlas(spec, chunk=1, threads=1)
+    for chunk in (1, 2):
+        assert atlas(spec, chunk=chunk, threads=2).metrics == one.metrics
+    with pytest.raises(InvalidOptionError, match="threads"):
+        atlas(spec, threads=0)
 
 
 def test_sweep_keeps_the_order_and_checks_its_input():

@@ -222,3 +222,19 @@ def test_fan_out_dynamic_hands_out_every_item():
     for threads in (1, 2, 3):
         assert parallel.fan_out(lambda part: sum(part), range(10), threads, dynamic=True) == \
             list(range(10))
+
+
+def test_serial_makes_this_thread_single_threaded(monkeypatch):
+    """parallel.serial(): default_threads() is 1 inside (nested too) and what it was after,
+    and only in the thread that entered it."""
+    from concurrent.futures import ThreadPoolExecutor
+    monkeypatch.delenv("URR2RRU_THREADS", raising=False)
+    outside = parallel.default_threads()
+    with parallel.serial():
+        assert parallel.default_threads() == 1
+        with parallel.serial():
+            assert parallel.default_threads() == 1
+        assert parallel.default_threads() == 1
+        with ThreadPoolExecutor(1) as pool:
+            assert pool.submit(parallel.default_threads).result() == outside
+    assert parallel.default_threads() == outside

@@ -7,16 +7,23 @@ from __future__ import annotations
 
 import os
 import sys
+import threading
 from concurrent.futures import ThreadPoolExecutor
+from contextlib import contextmanager
 
-__all__ = ["default_threads", "fan_out"]
+__all__ = ["default_threads", "fan_out", "serial"]
+
+_LOCAL = threading.local()
 
 
 def default_threads():
     """2 worker threads (this project's machines have 2 cores), or 1 inside a Jupyter
     kernel: there, a worker thread that writes to stdout/stderr (a numpy warning, say)
     can corrupt the kernel's ZMQ sockets (seen as "Socket operation on non-socket" and a
-    hung cell during the book build). URR2RRU_THREADS overrides both."""
+    hung cell during the book build). URR2RRU_THREADS overrides both, and within
+    :func:`serial` it is 1."""
+    if getattr(_LOCAL, "serial", False):
+        return 1
     if "URR2RRU_THREADS" in os.environ:
         return max(1, int(os.environ["URR2RRU_THREADS"]))
     return 1 if "ipykernel" in sys.modules else min(2, os.cpu_count() or 1)
@@ -41,3 +48,16 @@ def fan_out(work, items, threads=None, dynamic=False):
         if dynamic:
             return list(pool.map(lambda item: work([item]), items))
         return list(pool.map(work, [items[i::threads] for i in range(threads)]))
+
+
+@contextmanager
+def serial():
+    """Within this block :func:`default_threads` is 1 in the calling thread: the worker
+    threads of a fan-out over whole tasks (the designs of a sweep) already fill the cores,
+    and the kernels each task calls then run in its thread instead of starting their own."""
+    before = getattr(_LOCAL, "serial", False)
+    _LOCAL.serial = True
+    try:
+        yield
+    finally:
+        _LOCAL.serial = before

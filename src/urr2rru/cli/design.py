@@ -80,7 +80,7 @@ def register(subparsers):
     a.add_argument("--front-reading", choices=GAMMA_READINGS, default=GAMMA_READINGS[0],
                    help="reading of Γ of the front's GTW share (default: the paper's)")
     a.add_argument("--workers", type=int, default=1,
-                   help="processes (default 1: in this process)")
+                   help="processes (default 1: in this process, on its worker threads)")
     add_json(a)
     a.set_defaults(handler=atlas)
 

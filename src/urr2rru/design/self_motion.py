@@ -37,7 +37,6 @@ import numpy as np
 from ..geometry import Design
 from ..grid import axis
 from ..singularity import parallelogram_height
-from ..velocity import velocity_matrices
 from ..workspace import SINGULARITY_MARGIN
 from ..workspace import largest_joint_angle
 from ..workspace import reach_and_regular
@@ -109,38 +108,38 @@ def self_motion_in_workspace(design: Design, variants, margin=SINGULARITY_MARGIN
     return found
 
 
-def beta_zero_rank_drop_heights(design: Design, samples=513):
+def beta_zero_rank_drop_heights(design: Design):
     """The heights z* [mm] where the paper's G (eq 29) has no beta entry in the rows of
     branches 3, 4 at beta = gamma = 0, i.e. rank G = 2 on the curve beta = 0, z0 = z*
-    (any gamma; module doc). Sign changes of G[3, beta] on ``samples`` heights over the
-    reachable part of (0, 2l], refined by secant steps kept inside the bracket until a
-    step is below 1e-12 l. A list, lowest first."""
-    def entry(z):
-        G = velocity_matrices(np.zeros_like(z), np.zeros_like(z), z, design,
-                              on_unreachable="nan").G
-        return G[..., 2, 0]
+    (any gamma; module doc), elbows out. A list, lowest first.
 
-    z = np.linspace(design.l * 1e-3, 2 * design.l, int(samples))
-    with np.errstate(invalid="ignore"):
-        a = entry(z)
-    ok = np.isfinite(a[:-1]) & np.isfinite(a[1:]) & (np.sign(a[:-1]) * np.sign(a[1:]) < 0)
-    lo, hi, f_lo, f_hi = z[:-1][ok], z[1:][ok], a[:-1][ok], a[1:][ok]
-    x0, f0, x1, f1 = lo, f_lo, hi, f_hi
-    for _ in range(40):  # secant steps, kept inside the shrinking bracket
-        if not lo.size:
-            break
-        with np.errstate(divide="ignore", invalid="ignore"):
-            x2 = x1 - f1 * (x1 - x0) / (f1 - f0)
-        x2 = np.where((x2 > lo) & (x2 < hi), x2, (lo + hi) / 2)
-        f2 = entry(x2)
-        right = np.sign(f2) == np.sign(f_lo)  # the root lies in [x2, hi]
-        lo, f_lo = np.where(right, x2, lo), np.where(right, f2, f_lo)
-        hi = np.where(right, hi, x2)
-        step = np.max(np.abs(x2 - x1))
-        x0, f0, x1, f1 = x1, f1, x2, f2
-        if step <= 1e-12 * design.l or not np.any(f2):
-            break
-    return [float(v) for v in x1]
+    Closed form. At beta = gamma = 0 branch 3's chord is (h, v) = (e2 - e1, z0) with
+    d(h, v)/dbeta = (z0, e1), and its proximal link is p = ((h - k v), (v + k h)) / 2 with
+    k = q / r, q = sqrt(4 l^2 - r^2), r^2 = h^2 + z0^2 (:func:`urr2rru.geometry.branch_links`),
+    so that G[3, beta] = p . (z0, e1) = (z0 e2 + k (h e1 - z0^2)) / 2. It vanishes where
+    k (z0^2 - c) = z0 e2 with c = h e1, which squared is a cubic in t = z0^2:
+
+        t^3 - (A + 2c - e2^2) t^2 + (2 A c + c^2 + e2^2 h^2) t - A c^2 = 0,  A = 4 l^2 - h^2;
+
+    its real roots with 0 < t <= A (reachable) and t > c (k > 0, the elbow-out sign) are
+    the heights (polished by Newton steps on the cubic; branch 4 is the mirror image).
+    Tested against a sampled sign-change search of G[3, beta] from
+    :func:`urr2rru.velocity.velocity_matrices`.
+    """
+    x, y = design.e1 / design.l, design.e2 / design.l   # in units of l
+    h = y - x
+    A, c = 4.0 - h * h, h * x
+    coefficients = np.array([1.0, -(A + 2 * c - y * y), 2 * A * c + c * c + y * y * h * h,
+                             -A * c * c])
+    roots = np.roots(coefficients)
+    t = roots.real[np.abs(roots.imag) <= 1e-7]
+    derivative = np.polyder(coefficients)
+    for _ in range(3):  # Newton steps on the cubic
+        slope = np.polyval(derivative, t)
+        t = np.where(slope != 0, t - np.polyval(coefficients, t) / np.where(slope != 0, slope,
+                                                                           1.0), t)
+    t = np.unique(t[(t > 0) & (t <= A * (1 + 1e-12)) & (t > c)])
+    return [float(v) for v in np.sqrt(t) * design.l]
 
 
 def rank_drop_in_workspace(design: Design, variants, margin=SINGULARITY_MARGIN,

@@ -15,8 +15,11 @@ from dataclasses import field
 
 import numpy as np
 
+from ..checks import check_threads
 from ..errors import InvalidOptionError
 from ..geometry import Design
+from ..parallel import fan_out
+from ..parallel import serial
 from .metrics import DEFAULT_GRID
 from .metrics import GAMMA_READINGS
 from .metrics import WORKSPACE_READINGS
@@ -69,20 +72,35 @@ def evaluate_chunk(designs, grid=DEFAULT_GRID, readings=WORKSPACE_READINGS):
     return [evaluate(d, grid, readings) for d in designs]
 
 
+def _evaluate_chunk_serial(designs, grid, readings):
+    """:func:`evaluate_chunk` with the kernels in the calling thread (a worker of the
+    in-process fan-out over designs)."""
+    with serial():
+        return evaluate_chunk(designs, grid, readings)
+
+
 def sweep(designs, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_READINGS, executor=None,
-          chunk=4, timeout=None):
+          chunk=4, timeout=None, threads=None):
     """The metrics of every design (a list of {reading: DesignMetrics}, in the order of
     ``designs``), in process (``executor`` None) or on ``executor``, ``chunk`` designs a
     task; ``timeout`` [s] bounds the wait for each task's result (the executor's
-    TimeoutError is raised past it)."""
+    TimeoutError is raised past it).
+
+    In process, the tasks go to ``threads`` worker threads (default
+    :func:`urr2rru.parallel.default_threads`: 2 on this project's machines, 1 inside a
+    Jupyter kernel), each design's kernels in its worker's thread: the compiled kernels
+    and numpy release the GIL, and a design's arrays (~10^4 poses) are too small to be
+    worth splitting. The results do not depend on the thread count (tested)."""
     designs = list(designs)
     for d in designs:
         if not isinstance(d, Design):
             raise InvalidOptionError(f"sweep: designs must be Design objects, got {d!r}")
     chunk = max(1, int(chunk))
+    threads = check_threads(threads)
     parts = [designs[i:i + chunk] for i in range(0, len(designs), chunk)]
     if executor is None:
-        done = [evaluate_chunk(p, grid, readings) for p in parts]
+        done = fan_out(lambda part: _evaluate_chunk_serial(part[0], grid, readings), parts,
+                       threads, dynamic=True)
     else:
         futures = [executor.submit(evaluate_chunk, p, grid, readings) for p in parts]
         done = [f.result(timeout=timeout) for f in futures]
@@ -137,11 +155,12 @@ class Atlas:
         return [by_reading[reading] for row in self.metrics for by_reading in row]
 
 
-def atlas(spec: AtlasSpec = BOOK_ATLAS, executor=None, chunk=4, timeout=None):
-    """Compute the atlas of ``spec`` (in process, or on ``executor``). Designs at the
-    paper's link length with H/l and the joint limit held (:mod:`.space`)."""
+def atlas(spec: AtlasSpec = BOOK_ATLAS, executor=None, chunk=4, timeout=None, threads=None):
+    """Compute the atlas of ``spec`` (in process on ``threads`` threads, or on ``executor``:
+    :func:`sweep`). Designs at the paper's link length with H/l and the joint limit held
+    (:mod:`.space`)."""
     e1, e2 = ratio_axes(spec.n, spec.box)
     designs = [design_from_ratios(a, b, joint_limit=spec.joint_limit) for a in e1 for b in e2]
-    flat = sweep(designs, spec.grid, spec.readings, executor, chunk, timeout)
+    flat = sweep(designs, spec.grid, spec.readings, executor, chunk, timeout, threads)
     metrics = [flat[i * e2.size:(i + 1) * e2.size] for i in range(e1.size)]
     return Atlas(e1, e2, metrics, spec)
