@@ -127,7 +127,7 @@ def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_M
                              out[:, s:s + chunk]) for s in starts)
 
     starts = range(0, b.size, chunk)
-    if not all(fan_out(run, starts, threads if b.size >= 2 * chunk else 1)):
+    if not all(fan_out(run, starts, threads if b.size >= 2 * chunk else 1, dynamic=True)):
         # let the full routine name the pose, the branch and the reason
         inverse_kinematics(b, g, z, design, modes=modes)
         raise UnreachablePoseError("a branch cannot reach a pose")  # pragma: no cover
