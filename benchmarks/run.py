@@ -24,6 +24,7 @@ sys.path.insert(0, str(HERE))
 import baseline  # noqa: E402  (benchmarks/baseline.py)
 import timing as _timing  # noqa: E402  (benchmarks/timing.py)
 import urr2rru  # noqa: E402
+from machine import cpu  # noqa: E402  (benchmarks/machine.py: the CPU, its vector units)
 from urr2rru.compiled import kernel_backend as kernels_backend  # noqa: E402
 from urr2rru.paper.position import TABLE1_PRINTED  # noqa: E402
 from urr2rru.position import INPUT_TOLERANCE  # noqa: E402
@@ -55,6 +56,7 @@ ENVIRONMENT = {
     "urr2rru": urr2rru.__version__,
     "cpu_count": os.cpu_count(),
     "machine": platform.machine(),
+    **{f"cpu_{k}": v for k, v in cpu().items()},  # model, avx2, avx512f: which clone runs
     "OPENBLAS_CORETYPE": os.environ.get("OPENBLAS_CORETYPE"),
     "ik_kernel": kernel_backend(),
     "kernels": kernels_backend(),
