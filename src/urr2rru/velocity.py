@@ -178,12 +178,12 @@ def _velocity(beta, gamma, z0, design, modes, on_unreachable, backend, threads, 
 
 
 def _allocate(n, fields=_FIELDS):
-    """The outputs of the compiled kernel asked for, (n, 12) or (n, 4) each, C-contiguous: T,
-    theta, joint, reach as parts of one buffer and G, J, G_actuated, J_actuated one each,
-    so that from 10^5 poses on every allocation is at least 4 MB (numpy asks for huge
-    pages from 4 MB on: fresh memory, 512 bytes a pose, is the cost of this kernel) and
-    below glibc's 32 MB mmap threshold up to 2.6 10^5 poses (freed memory is then reused
-    by the next call)."""
+    """The outputs of the compiled kernel asked for (``fields``), (n, 12) or (n, 4) each,
+    C-contiguous: T, theta, joint, reach as parts of one buffer and G, J, G_actuated,
+    J_actuated one each, so that from 10^5 poses on every allocation is at least 4 MB
+    (numpy asks for huge pages from 4 MB on: fresh memory, up to 512 bytes a pose, costs
+    more than the kernel) and below glibc's 32 MB mmap threshold up to 2.6 10^5 poses
+    (freed memory is then reused by the next call)."""
     out = {}
     vectors = [f for f in ("T", "theta", "joint", "reach") if f in fields]
     small = np.empty(4 * len(vectors) * n)
