@@ -325,18 +325,25 @@ def assert_local_requests_and_one_plotly(browser, page):
     assert browser.js("document.querySelectorAll('script[src*=\"plotly.min.js\"]').length") == 1
 
 
-def test_loads_offline_without_errors(browser):
-    errors = []
-    for e in browser.events:
+def console_errors(events):
+    """The page's errors among DevTools events: uncaught exceptions, console errors and
+    assertions, and logged errors (failed loads), less the browser's own
+    (:data:`FOREIGN_CONSOLE`)."""
+    out = []
+    for e in events:
         m, p = e["method"], e.get("params", {})
         if m == "Runtime.exceptionThrown":
-            errors.append(p["exceptionDetails"].get("exception", {}).get("description")
-                          or p["exceptionDetails"]["text"])
+            out.append(p["exceptionDetails"].get("exception", {}).get("description")
+                       or p["exceptionDetails"]["text"])
         elif m == "Runtime.consoleAPICalled" and p["type"] in ("error", "assert"):
-            errors.append(" ".join(str(a.get("value", a.get("description"))) for a in p["args"]))
+            out.append(" ".join(str(a.get("value", a.get("description"))) for a in p["args"]))
         elif m == "Log.entryAdded" and p["entry"]["level"] == "error":
-            errors.append(f"{p['entry']['text']} {p['entry'].get('url', '')}")
-    errors = [e for e in errors if not any(r.search(e) for r in FOREIGN_CONSOLE)]
+            out.append(f"{p['entry']['text']} {p['entry'].get('url', '')}")
+    return [e for e in out if not any(r.search(e) for r in FOREIGN_CONSOLE)]
+
+
+def test_loads_offline_without_errors(browser):
+    errors = console_errors(browser.events)
     assert not errors, errors
     assert_local_requests_and_one_plotly(browser, PAGE)
     assert browser.js("document.querySelectorAll('#urr-view canvas').length") > 0

@@ -23,11 +23,11 @@ import re
 
 import pytest
 
-from test_explorer_browser import FOREIGN_CONSOLE
 from test_explorer_browser import HTML
 from test_explorer_browser import SHOTS
 from test_explorer_browser import DevTools
 from test_explorer_browser import assert_local_requests_and_one_plotly
+from test_explorer_browser import console_errors
 from test_explorer_browser import server  # noqa: F401 (the fixture)
 
 PAGES = {"notebooks/position.html": ("fig5",),
@@ -76,20 +76,6 @@ def page(request, browser, server):  # noqa: F811 (the imported fixture)
     return name, ids
 
 
-def _errors(events):
-    out = []
-    for e in events:
-        m, p = e["method"], e.get("params", {})
-        if m == "Runtime.exceptionThrown":
-            out.append(p["exceptionDetails"].get("exception", {}).get("description")
-                       or p["exceptionDetails"]["text"])
-        elif m == "Runtime.consoleAPICalled" and p["type"] in ("error", "assert"):
-            out.append(" ".join(str(a.get("value", a.get("description"))) for a in p["args"]))
-        elif m == "Log.entryAdded" and p["entry"]["level"] == "error":
-            out.append(f"{p['entry']['text']} {p['entry'].get('url', '')}")
-    return [e for e in out if not any(r.search(e) for r in FOREIGN_CONSOLE)]
-
-
 def test_figures_render_offline_without_errors(browser, page):
     name, ids = page
     for i in ids:
@@ -104,7 +90,7 @@ def test_figures_render_offline_without_errors(browser, page):
         assert drawn["traces"] > 0, (i, drawn)
         if i in THREE_D:
             assert drawn["canvas"] > 0, (i, drawn)
-    assert not _errors(browser.events), _errors(browser.events)
+    assert not console_errors(browser.events), console_errors(browser.events)
     assert_local_requests_and_one_plotly(browser, name)
 
 
@@ -130,7 +116,7 @@ def test_plotly_is_loaded_once(browser, page):
     after = sum(1 for e in browser.events if e["method"] == "Network.requestWillBeSent"
                 and e["params"]["request"]["url"].endswith("/plotly.min.js"))
     assert after == before == 1, (name, before, after)
-    assert not _errors(browser.events), _errors(browser.events)
+    assert not console_errors(browser.events), console_errors(browser.events)
 
 
 def _z(browser, i, trace=0):
@@ -167,7 +153,7 @@ def test_slider_changes_the_data(browser, page):
                      f".textContent).frames[{active}].data[0].z)")
         assert 0 < active < len(frames) - 1
         assert _z(browser, i) != frames[-1]
-    assert not _errors(browser.events), _errors(browser.events)
+    assert not console_errors(browser.events), console_errors(browser.events)
 
 
 def test_camera_turns(browser, page):
@@ -178,7 +164,7 @@ def test_camera_turns(browser, page):
               await Plotly.relayout(gd, {{'{scene}.camera.eye': {{x: 2.0, y: 0.5, z: 1.0}}}});
               return gd._fullLayout['{scene}'].camera.eye; }})()""")
             assert eye == {"x": 2.0, "y": 0.5, "z": 1.0}, (i, scene, eye)
-    assert not _errors(browser.events), _errors(browser.events)
+    assert not console_errors(browser.events), console_errors(browser.events)
 
 
 def test_pages_stay_small(page):
