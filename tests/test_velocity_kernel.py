@@ -142,9 +142,12 @@ def test_shapes_and_scalars(backend):
 @pytest.mark.parametrize("modes", MODES)
 def test_jacobians_against_finite_differences(rng, modes, backend):
     """J = dθ/dx from central differences of the inverse kinematics (the paper's inputs)
-    and J_actuated from those of the relative middle-joint angles: no chord derivative."""
+    and J_actuated from those of the relative middle-joint angles: no chord derivative.
+    Both from the full records and from the one-output calls."""
     beta, gamma, z0 = random_poses(rng, 50)
     m = V.velocity_matrices(beta, gamma, z0, D, modes, backend=backend)
+    J = V.input_jacobian(beta, gamma, z0, D, modes, backend=backend)  # J alone
+    J_act = V.actuated_joint_jacobian(beta, gamma, z0, D, modes, backend=backend)
     x = np.stack([beta, gamma, z0], -1)
     steps = np.array([1e-6, 1e-6, 1e-4])
     for k in range(3):
@@ -157,6 +160,8 @@ def test_jacobians_against_finite_differences(rng, modes, backend):
         scale = 1.0 if k < 2 else 1e-3
         np.testing.assert_allclose(m.J[..., k], dtheta, atol=1e-6 * scale)
         np.testing.assert_allclose(m.J_actuated[..., k], djoint, atol=1e-6 * scale)
+        np.testing.assert_allclose(J[..., k], dtheta, atol=1e-6 * scale)
+        np.testing.assert_allclose(J_act[..., k], djoint, atol=1e-6 * scale)
 
 
 @pytest.mark.skipif(not COMPILED, reason="compiled kernels not built")

@@ -232,7 +232,8 @@ def check_pose(beta, gamma, z0):
         beta, gamma, z0 = np.broadcast_arrays(*arrays)
     except ValueError as exc:
         raise InvalidPoseError(f"pose: beta, gamma and z0 do not broadcast: {exc}") from None
-    # the common case in three tests (NaN fails every comparison); the messages below
+    # a valid pose passes three tests (NaN fails every comparison); the checks below then
+    # only run to say what is wrong
     if ((np.abs(arrays[0]) < np.pi / 2).all() and (np.abs(arrays[1]) < np.pi / 2).all()
             and ((arrays[2] > 0) & (arrays[2] < np.inf)).all()):
         return beta, gamma, z0

@@ -132,13 +132,14 @@ def beta_zero_rank_drop_heights(design: Design):
     coefficients = np.array([1.0, -(A + 2 * c - y * y), 2 * A * c + c * c + y * y * h * h,
                              -A * c * c])
     roots = np.roots(coefficients)
-    t = roots.real[np.abs(roots.imag) <= 1e-7]
+    t = roots.real[np.abs(roots.imag) <= 1e-7]  # a double root may come out complex
     derivative = np.polyder(coefficients)
-    for _ in range(3):  # Newton steps on the cubic
-        slope = np.polyval(derivative, t)
-        t = np.where(slope != 0, t - np.polyval(coefficients, t) / np.where(slope != 0, slope,
-                                                                           1.0), t)
-    t = np.unique(t[(t > 0) & (t <= A * (1 + 1e-12)) & (t > c)])
+    for _ in range(3):  # Newton steps on the cubic (none where its slope vanishes)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = np.polyval(coefficients, t) / np.polyval(derivative, t)
+        t = t - np.where(np.isfinite(step), step, 0.0)
+    t = np.sort(t[(t > 0) & (t <= A * (1 + 1e-12)) & (t > c)])
+    t = t[np.diff(t, prepend=-1.0) > 1e-9]  # a double root once (t > 0)
     return [float(v) for v in np.sqrt(t) * design.l]
 
 
