@@ -59,3 +59,13 @@ class DerivationError(Urr2rruError):
     """An invariant of a symbolic derivation does not hold (a bug, or a sympy that
     simplifies differently): raised instead of a bare ``assert``, which ``python -O``
     would drop."""
+
+
+class OutputError(Urr2rruError):
+    """An output file cannot be written (a missing directory, no permission, a full disk):
+    the message names the file and the reason (the command line exits with status 1)."""
+
+
+class MissingDependencyError(Urr2rruError):
+    """An optional dependency is not installed (``mujoco`` for the simulation helpers):
+    the message says which extra installs it (``pip install urr2rru[sim]``)."""

@@ -1,6 +1,6 @@
 """Command-line interface ``urr2rru``: one module per section of the paper, each adding its
 subcommands (``ik``/``fk`` §3, ``mobility`` §2, ``jacobian`` §4, ``singularity`` §5,
-``workspace`` §6, ``lti`` §7, ``design``/``atlas`` beyond the paper,
+``workspace`` §6, ``lti`` §7, ``design``/``atlas`` beyond the paper, ``export`` (MuJoCo),
 ``errata``/``claims``).
 
 Degrees and millimetres on the command line and in the output; radians and millimetres
@@ -18,9 +18,11 @@ import os
 import sys
 
 from ..errors import NoSolutionError
+from ..errors import OutputError
 from ..errors import Urr2rruError
 from . import design
 from . import errata
+from . import export
 from . import mobility
 from . import position
 from . import singularity
@@ -36,7 +38,8 @@ from .arguments import jsonable
 
 __all__ = ["main", "parser"]
 
-SECTIONS = (position, mobility, velocity, singularity, workspace, transmission, design, errata)
+SECTIONS = (position, mobility, velocity, singularity, workspace, transmission, design, export,
+            errata)
 """The modules that add subcommands, each with ``register(subparsers)``."""
 
 
@@ -110,6 +113,8 @@ def _run(argv):
         return None, 2, str(exc)
     except NoSolutionError as exc:
         return None, 1, f"urr2rru: no solution: {exc}"
+    except OutputError as exc:
+        return None, 1, f"urr2rru: {exc}"
     except Urr2rruError as exc:
         return None, 2, f"urr2rru: {exc}"
     except MemoryError:

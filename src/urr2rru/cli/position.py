@@ -4,6 +4,7 @@ Degrees and millimetres on the command line and in the output."""
 
 from __future__ import annotations
 
+import argparse
 import math
 
 import numpy as np
@@ -11,6 +12,7 @@ import numpy as np
 from ..errors import InvalidOptionError
 from ..errors import InvalidPoseError
 from ..errors import NoSolutionError
+from ..export.mjcf import conventions_text
 from ..geometry import BRANCH_INPUT_NAMES
 from ..geometry import tool_tip
 from ..position import forward_kinematics
@@ -31,8 +33,11 @@ __all__ = ["fk", "ik", "register"]
 
 def register(subparsers):
     """Add ``ik`` and ``fk``."""
-    pose_command(subparsers, "ik", "inverse kinematics of a pose (§3.1)", ik)
-    p = subparsers.add_parser("fk", help="forward kinematics: every assembly mode for the inputs")
+    p = pose_command(subparsers, "ik", "inverse kinematics of a pose (§3.1)", ik)
+    p.epilog, p.formatter_class = conventions_text(), argparse.RawDescriptionHelpFormatter
+    p = subparsers.add_parser("fk", help="forward kinematics: every assembly mode for the inputs",
+                              epilog=conventions_text(),
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
     for name in BRANCH_INPUT_NAMES:
         p.add_argument(name, type=input_angle,
                        help=f"{name} [deg] ('-' for the input that --drop ignores)")
