@@ -30,7 +30,7 @@ from hypothesis import strategies as st
 import _cli_harness as H
 
 SUBCOMMANDS = ("ik", "fk", "lti", "errata", "mobility", "jacobian", "singularity", "workspace",
-               "claims", "design", "atlas")
+               "claims", "design", "atlas", "export")
 POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility")
 EXAMPLES = int(os.environ.get("URR2RRU_FUZZ_EXAMPLES", "150"))
 TIMEOUT = 6.0
@@ -190,6 +190,18 @@ def _design_argv(data, cmd):
     return [cmd, *step, *extra]
 
 
+def _export_argv(data):
+    """export: the format flag (or not), a pose (or the default), an output file that can
+    or cannot be written (never into the repository), what holds the elbows."""
+    argv = ["export", *data.draw(st.sampled_from((["--mjcf"], ["--mjcf"], [])))]
+    if data.draw(st.booleans()):
+        argv += ["--pose", *_pose_argv(data, "export")[1:]]
+    argv += data.draw(st.sampled_from(([], [], ["-o", os.devnull], ["-o", "/"],
+                                       ["-o", "/nonexistent-directory/m.xml"])))
+    argv += data.draw(st.sampled_from(([], ["--elbows", "servo"], ["--elbows", "x"])))
+    return argv
+
+
 def command_line(data, cmd):
     """(argv, stdout mode) for one subcommand."""
     if cmd in POSE_COMMANDS:
@@ -200,6 +212,8 @@ def command_line(data, cmd):
         argv = _grid_argv(data, cmd)
     elif cmd in ("design", "atlas"):
         argv = _design_argv(data, cmd)
+    elif cmd == "export":
+        argv = _export_argv(data)
     else:
         argv = [cmd, *data.draw(st.sampled_from(([], [], ["extra"], ["--foo"], ["-5"])))]
     if cmd not in ("errata", "claims", "atlas"):  # atlas has no design options

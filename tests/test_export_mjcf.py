@@ -336,3 +336,47 @@ def test_elbow_modes_switch():
         assert list(data.eq_active[k]) == [locks] * 4
         assert model.opt.disableactuator == servo_disabled
         assert list(model.actuator_group) == [1] * 4
+
+
+def test_docstrings_state_the_table():
+    """The conventions table of the API docstrings (InverseSolution, forward_kinematics) and
+    of ik/fk --help is CONVENTIONS, row by row."""
+    from urr2rru.export.mjcf import conventions_text
+    from urr2rru.position import InverseSolution
+    doc = InverseSolution.__doc__
+    rows = {line.split()[0]: line for line in doc.splitlines()
+            if line.strip()[:1] in "1234" and "from" in line}
+    help_rows = {line.split()[0]: line for line in conventions_text().splitlines()
+                 if line.strip()[:1] in "1234"}
+    by = {(c.branch, c.output): c for c in CONVENTIONS}
+    for b in range(1, 5):
+        t, p, j = by[b, "theta"], by[b, "proximal"], by[b, "joint"]
+        relation = f"{t.symbol} = " + t.relation.replace("elbow", "phi").replace(" deg", "")
+        for text in (rows[str(b)], help_rows[str(b)]):
+            for part in (f"{t.symbol} {t.axis} from {t.zero}", f"{p.symbol} {p.axis} from "
+                         f"{p.zero}", f"{j.symbol} {j.axis}", relation):
+                assert part in text, (part, text)
+    forward = " ".join(forward_kinematics.__doc__.split())
+    t1, t2 = by[1, "theta"], by[2, "theta"]
+    assert (t1.axis, t1.zero) == (t2.axis, t2.zero)
+    assert f"theta13 and theta23 about {t2.axis} from {t2.zero}" in forward
+    for b in (3, 4):
+        t = by[b, "theta"]
+        assert f"{t.symbol} about {t.axis} from {t.zero}" in forward
+    base = by[1, "base_u"]
+    assert (f"-beta, the branch planes of branches 1, 2 about {base.axis} from {base.zero}"
+            in " ".join(doc.split()))
+
+
+@needs_mujoco
+def test_quaternion_is_mujocos():
+    """The export's rotation -> quaternion is MuJoCo's (every branch of Shepperd's method)."""
+    from urr2rru.export.mjcf import quaternion
+    rng = np.random.default_rng(3)
+    for _ in range(200):
+        q = rng.normal(size=4)
+        q /= np.linalg.norm(q)
+        R = np.zeros(9)
+        mujoco.mju_quat2Mat(R, q)
+        mine = quaternion(R.reshape(3, 3))
+        assert np.abs(mine - q * np.sign(q[0])).max() <= 1e-14

@@ -697,6 +697,11 @@ def forward_kinematics(theta, design: Design = PAPER_DESIGN, drop=None, tol=EXAC
     when every route is degenerate or a continuum (self-motion), InvalidPoseError for
     inputs that are not 4 finite angles in radians, InvalidOptionError for a bad ``drop``,
     ``tol`` or ``backend``, InvalidDesignError for a ``design`` that is not a Design.
+
+    The inputs' conventions (those of :class:`urr2rru.position.InverseSolution`): theta13
+    and theta23 about +u from +Y, theta32 about -Y from +X, theta42 about +Y from -X,
+    each the angle of the distal link E_i -> A_i (u = (cos beta, 0, -sin beta); positive
+    turns the link down, towards +Z).
     """
     try:
         shape = np.shape(theta)

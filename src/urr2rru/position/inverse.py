@@ -70,6 +70,26 @@ class InverseSolution:
     elbows : (..., 4, 3) middle-joint (elbow) points in the fixed frame [mm].
     platform : (..., 4, 3) platform joint points A_i in the fixed frame [mm].
     modes : the assembly mode of each branch.
+
+    Angle conventions (:data:`urr2rru.export.mjcf.CONVENTIONS`; the hinges of the MuJoCo
+    export ``urr2rru export --mjcf``). Every angle is wrapped to (-pi, pi]; an angle t
+    about the axis a from the zero direction z points along cos(t) z + sin(t) (a x z), so a
+    link angle grows as the link turns down (+Z); u = (cos beta, 0, -sin beta) is the
+    platform's u axis, the normal of the planes of branches 1, 2. ``theta``: the distal
+    link E_i -> A_i (E_i the elbow); ``proximal``: the link B_i -> E_i; ``joint``: the
+    elbow, the distal link relative to the proximal one (0 with the branch straight):
+
+    ======  ==================  ==================  =======  ============================
+    branch  theta               proximal            joint    relation
+    ======  ==================  ==================  =======  ============================
+    1       theta13 +u from +Y  theta12 +u from +Y  phi1 +u  theta13 = theta12 + phi1
+    2       theta23 +u from +Y  theta22 +u from +Y  phi2 -u  theta23 = theta22 - phi2
+    3       theta32 -Y from +X  theta31 -Y from +X  phi3 -Y  theta32 = theta31 + phi3
+    4       theta42 +Y from -X  theta41 -Y from +X  phi4 +Y  theta42 = 180 - theta41 + phi4
+    ======  ==================  ==================  =======  ============================
+
+    ``base_u``: theta11 = theta21 = -beta, the branch planes of branches 1, 2 about -Y
+    from +Z.
     """
 
     theta: np.ndarray
@@ -161,7 +181,7 @@ def inverse_kinematics(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEF
 
     Returns
     -------
-    InverseSolution
+    InverseSolution (its docstring states the angle conventions, per branch)
     """
     modes = check_modes(modes)
     check_design(design)
