@@ -380,3 +380,20 @@ def test_quaternion_is_mujocos():
         mujoco.mju_quat2Mat(R, q)
         mine = quaternion(R.reshape(3, 3))
         assert np.abs(mine - q * np.sign(q[0])).max() <= 1e-14
+
+
+@needs_mujoco
+@pytest.mark.parametrize("case", CASES[:16:5], ids=ids)
+def test_soft_constraints_within_stated_error(case):
+    """Under gravity, elbows locked, MuJoCo's soft constraints with the written settings
+    let the platform settle within SOFT_ERROR of the assembled pose (paper's design), at
+    rest."""
+    from urr2rru.export.mjcf import SOFT_ERROR
+    design, modes, pose = case
+    model, data = S.load_model(mjcf_model(design, pose, modes))
+    S.settle(model, data, 0.3)
+    beta, gamma, z0, _ = S.platform_pose(model, data)
+    assert abs(np.degrees(beta - pose[0])) <= SOFT_ERROR["deg"]
+    assert abs(np.degrees(gamma - pose[1])) <= SOFT_ERROR["deg"]
+    assert abs(z0 - pose[2]) <= SOFT_ERROR["mm"]
+    assert np.abs(data.qvel).max() <= 1e-6

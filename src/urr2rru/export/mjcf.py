@@ -60,7 +60,7 @@ from ..geometry import wrap_angle
 from ..position.inverse import inverse_kinematics
 
 __all__ = ["CONVENTIONS", "DENSITY", "ELBOW_ACTUATORS", "ELBOW_JOINTS", "ELBOW_LOCKS",
-           "ELBOW_MODES", "BOUNDS", "GRAVITY", "HINGES", "LENGTH_SCALE", "SOLVER", "WELDS",
+           "ELBOW_MODES", "BOUNDS", "GRAVITY", "HINGES", "LENGTH_SCALE", "SOFT_ERROR", "SOLVER", "WELDS",
            "AngleConvention", "axis_vector", "conventions_table", "conventions_text",
            "hinge_angles", "home_pose", "mjcf_model", "quaternion", "write_mjcf"]
 
@@ -73,14 +73,22 @@ GRAVITY = 9.81
 DENSITY = 7850.0
 """Density of every geom [kg/m^3] (steel), for the masses MuJoCo derives from them."""
 
-SOLVER = {"timestep": 2e-4, "solref": (0.002, 1.0), "solimp": (0.99, 0.999, 0.001, 0.5, 2.0),
+SOLVER = {"timestep": 2e-4, "solref": (5e-4, 1.0), "solimp": (0.9999, 0.9999, 0.001, 0.5, 2.0),
           "damping": 0.5, "servo_kp": 2e4}
 """The simulation settings written into the model: timestep [s], the equality
-constraints' solref (time constant [s], damping ratio) and solimp, the hinges' damping
-[N m s/rad] and the elbow servos' gain kp [N m/rad] at l = 400 mm (scaled with the design:
-damping by (l/400 mm)^5 as the inertias, kp by (l/400 mm)^4 as the gravity moments). The
-simulation chapter measures what they leave of the soft constraints' error against
-MuJoCo's defaults (solref 0.02, solimp 0.9/0.95)."""
+constraints' solref (time constant [s], damping ratio) and solimp (impedance 0.9999 at
+every violation), the hinges' damping [N m s/rad] and the elbow servos' gain kp [N m/rad]
+at l = 400 mm (scaled with the design: damping by (l/400 mm)^5 as the inertias, kp by
+(l/400 mm)^4 as the gravity moments). MuJoCo's constraints are soft: under a static load
+a weld gives by about (1 - d) timeconst^2 times the accelerations, so these settings are
+1600 times stiffer than solref 0.002 with d = 0.99. At the paper's design, elbows locked,
+the platform settles under gravity within :data:`SOFT_ERROR` of the assembled pose
+(``tests/test_export_mjcf.py``; the simulation chapter measures it against other
+settings and MuJoCo's defaults, solref 0.02 and solimp 0.9/0.95 with a 2 ms step)."""
+
+SOFT_ERROR = {"deg": 1e-3, "mm": 1e-3}
+"""What :data:`SOLVER`'s soft constraints leave of the pose under gravity (beta, gamma
+[deg], z0 [mm]) at the paper's design with the elbows locked: a bound, held by a test."""
 
 BOUNDS = (1e-9, 1e-14)
 """MuJoCo's compiler floors (boundmass [kg], boundinertia [kg m^2]) on every body: MuJoCo
