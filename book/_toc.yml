@@ -10,6 +10,7 @@ chapters:
   - file: notebooks/workspace
   - file: notebooks/transmission
   - file: notebooks/design
+  - file: notebooks/simulate
   - file: book/explorer
   - file: notebooks/errata
   - file: notebooks/provenance

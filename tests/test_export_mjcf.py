@@ -397,3 +397,27 @@ def test_soft_constraints_within_stated_error(case):
     assert abs(np.degrees(gamma - pose[1])) <= SOFT_ERROR["deg"]
     assert abs(z0 - pose[2]) <= SOFT_ERROR["mm"]
     assert np.abs(data.qvel).max() <= 1e-6
+
+
+@needs_mujoco
+def test_render_or_draw():
+    """The chapter's picture: MuJoCo's renderer where an OpenGL context exists (in a fresh
+    process with MUJOCO_GL=egl), else the package's drawing; either way a figure."""
+    import ctypes.util
+    if ctypes.util.find_library("EGL"):
+        code = ("import os; os.environ['MUJOCO_GL'] = 'egl'\n"
+                "from urr2rru.export import mjcf_model, simulation as S\n"
+                "m, d = S.load_model(mjcf_model()); img = S.render(m, d, 64, 48)\n"
+                "assert img.shape == (48, 64, 3) and img.std() > 5, img.std()\n")
+        done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                              check=False)
+        assert done.returncode == 0, done.stderr[-2000:]
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from urr2rru.figures.export import figure_model
+    model, data = S.load_model(mjcf_model())
+    fig, how = figure_model(model, data, PAPER_DESIGN, renderer=False)
+    assert how == "package"
+    plt.close(fig)

@@ -60,7 +60,8 @@ from ..geometry import wrap_angle
 from ..position.inverse import inverse_kinematics
 
 __all__ = ["CONVENTIONS", "DENSITY", "ELBOW_ACTUATORS", "ELBOW_JOINTS", "ELBOW_LOCKS",
-           "ELBOW_MODES", "BOUNDS", "GRAVITY", "HINGES", "LENGTH_SCALE", "SOFT_ERROR", "SOLVER", "WELDS",
+           "ELBOW_MODES", "BOUNDS", "GRAVITY", "HINGES", "LENGTH_SCALE", "SOFT_ERROR", "SOLVER",
+           "WELDS",
            "AngleConvention", "axis_vector", "conventions_table", "conventions_text",
            "hinge_angles", "home_pose", "mjcf_model", "quaternion", "write_mjcf"]
 
@@ -302,6 +303,21 @@ def _sub(parent, tag, **attributes):
                                        for k, v in attributes.items()})
 
 
+def _camera(centre, distance, azimuth_deg=-55.0, elevation_deg=22.0):
+    """A camera looking at ``centre`` [m] from ``distance`` above the base (-Z is up: the
+    picture shows the platform hanging below the base): pos and xyaxes."""
+    azimuth, elevation = np.radians(azimuth_deg), np.radians(elevation_deg)
+    view = np.array([np.cos(azimuth) * np.cos(elevation), np.sin(azimuth) * np.cos(elevation),
+                     -np.sin(elevation)])
+    pos = centre + distance * view
+    z_cam = view                      # the camera looks along -z_cam
+    up = np.array([0.0, 0.0, -1.0])
+    y_cam = up - (up @ z_cam) * z_cam
+    y_cam /= np.linalg.norm(y_cam)
+    x_cam = np.cross(y_cam, z_cam)
+    return {"pos": pos, "xyaxes": np.r_[x_cam, y_cam]}
+
+
 def _capsule(parent, name, a, b, radius, **attributes):
     """A capsule geom from a to b [m] (its centre, axis and half-length: MuJoCo's fromto
     refuses segments shorter than about 1e-6 m, which the smallest designs have)."""
@@ -368,7 +384,15 @@ def mjcf_model(design: Design = PAPER_DESIGN, pose=None, modes=DEFAULT_MODES, el
     _sub(default, "site", size=[1.5 * radius], rgba="0.9 0.3 0.2 1")
     _sub(default, "equality", solref=SOLVER["solref"], solimp=SOLVER["solimp"])
 
+    visual = _sub(root, "visual")
+    _sub(visual, "headlight", ambient="0.45 0.45 0.45", diffuse="0.5 0.5 0.5")
+    _sub(visual, "global", offwidth="1280", offheight="960")
+    asset = _sub(root, "asset")
+    _sub(asset, "texture", type="skybox", builtin="gradient", rgb1="1 1 1",
+         rgb2="0.85 0.88 0.92", width="32", height="192")
     world = _sub(root, "worldbody")
+    centre = np.array([0.0, 0.0, 0.5 * z0]) * s
+    _sub(world, "camera", name="overview", **_camera(centre, 4.2 * max(design.l, design.e2) * s))
     _sub(world, "light", pos=[0.0, 0.0, -3 * design.l * s], dir="0 0 1", directional="true")
     corners = [0, 2, 1, 3, 0]
     for k in range(4):

@@ -25,8 +25,8 @@ from .mjcf import quaternion
 
 __all__ = ["actuated_joint_jacobian_mujoco", "closure_residual", "dimensionless_rows",
            "equality_rows", "hinge_qpos", "import_mujoco", "link_length", "load_model",
-           "lock_elbows", "newton_assemble", "perturb", "platform_pose", "set_platform_pose",
-           "settle", "site_mm"]
+           "lock_elbows", "newton_assemble", "perturb", "platform_pose", "render",
+           "set_platform_pose", "settle", "site_mm"]
 
 
 def import_mujoco():
@@ -191,6 +191,16 @@ def link_length(model):
     """The design's link length l [mm], from the model's custom numeric
     ``design_l_e1_e2_H_mm``."""
     return float(model.numeric("design_l_e1_e2_H_mm").data[0])
+
+
+def render(model, data, width=640, height=480, camera="overview"):
+    """An RGB image (height, width, 3) of the model from its camera ``overview`` (-Z up), by
+    MuJoCo's offscreen renderer: it needs an OpenGL context (set MUJOCO_GL=egl or osmesa
+    before mujoco is imported, on a machine without a display)."""
+    mujoco = import_mujoco()
+    with mujoco.Renderer(model, height, width) as renderer:
+        renderer.update_scene(data, camera=camera)
+        return renderer.render()
 
 
 def settle(model, data, seconds):
