@@ -192,7 +192,7 @@ def settled(settings, elbows="locked"):
 
 rows = [{"settings": name, **settled(s)} for name, s in SETTINGS.items()]
 rows.append({"settings": "the export's, elbows on the servos (kp "
-             f"{M.SOLVER['servo_kp'] * (design.l / 400) ** 4:g} N m/rad)",
+             f"{M.SOLVER['servo_kp'] * (design.l / 400) ** 4:.3g} N m/rad)",
              **settled(SETTINGS["the export's settings"], elbows="servo")})
 soft = pd.DataFrame(rows)
 frame_table(soft.assign(**{k: [f"{v:.2g}".replace("-", "−") for v in soft[k]]

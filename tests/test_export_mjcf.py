@@ -90,7 +90,7 @@ def cases(n_modes=16, seed=30):
     return out
 
 
-CASES = cases(n_modes=4)
+CASES = cases()
 
 
 def ids(case):

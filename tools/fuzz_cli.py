@@ -24,6 +24,7 @@ import os
 import random
 import select
 import sys
+import tempfile
 import time
 from collections import Counter
 from collections import defaultdict
@@ -38,7 +39,7 @@ import _cli_harness as H  # noqa: E402
 
 PAPER = H.PAPER
 COMMANDS = ("ik", "fk", "lti", "jacobian", "mobility", "singularity", "workspace", "design",
-            "atlas", "errata", "claims", "(top level)")
+            "atlas", "errata", "claims", "export", "(top level)")
 POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility")
 MODE_COMMANDS = ("ik", "jacobian", "singularity", "mobility")
 FAMILIES = ("valid", "special-number", "negative-positional", "degenerate-pose",
@@ -506,6 +507,40 @@ def simple_cases(rng, cmd, n):
     return out
 
 
+def export_cases(rng, n):
+    """export --mjcf: valid poses, special numbers, an unreachable pose, an absurd design,
+    a missing format flag, -o into a temporary directory or somewhere unwritable, closed
+    stdouts."""
+    out = []
+    where = tempfile.mkdtemp(prefix="urr2rru-fuzz-export-")
+    while len(out) < n:
+        b, g, z = valid_pose(rng)
+        pose = ["--pose", fmt(rng, b), fmt(rng, g), fmt(rng, z)]
+        k = rng.random()
+        if k < 0.3:
+            argv, family, expect = ["export", "--mjcf", *pose], "valid", "ok"
+        elif k < 0.45:
+            pose[rng.randrange(1, 4)] = rng.choice(SPECIAL + MALFORMED)
+            argv, family, expect = ["export", "--mjcf", *pose], "special-number", None
+        elif k < 0.55:
+            argv, family, expect = ["export", "--mjcf", "--pose", "0", "0", "2000"], \
+                "degenerate-pose", "error"
+        elif k < 0.75:
+            target, expect = rng.choice(((os.path.join(where, f"m{len(out)}.xml"), "ok"),
+                                         ("/nonexistent-directory/m.xml", "error"),
+                                         ("/", "error")))
+            argv, family = ["export", "--mjcf", *pose, "-o", target], "valid"
+        elif k < 0.85:
+            argv, family, expect = ["export", *pose], "usage", "error"
+        else:
+            argv, family, expect = ["export", "--mjcf", "--e1", "1300"], "absurd-design", "error"
+        mode = "ok"
+        if "-o" not in argv and rng.random() < 0.2:
+            mode, family = rng.choice(("epipe", "enospc", "ebadf")), "closed-stdout"
+        out.append(case(argv, family, expect, stdout=mode))
+    return out
+
+
 def top_level_cases():
     return [case(a, "usage", e) for a, e in [
         ([], "error"), (["--help"], None), (["-h"], None), (["bogus"], "error"),
@@ -523,7 +558,7 @@ def generate(seed=12, total=2350):
     rng = random.Random(seed)
     share = {"ik": 0.15, "fk": 0.16, "lti": 0.13, "jacobian": 0.13, "mobility": 0.13,
              "singularity": 0.1, "workspace": 0.1, "design": 0.02, "atlas": 0.01,
-             "errata": 0.02, "claims": 0.02}
+             "errata": 0.02, "claims": 0.02, "export": 0.02}
     cases = []
     for cmd, frac in share.items():
         n = max(20, int(total * frac))
@@ -537,6 +572,8 @@ def generate(seed=12, total=2350):
             cases += workspace_cases(rng, n)
         elif cmd in ("design", "atlas"):
             cases += design_cases(rng, cmd, n)
+        elif cmd == "export":
+            cases += export_cases(rng, n)
         else:
             cases += simple_cases(rng, cmd, n)
     cases += top_level_cases()

@@ -5,7 +5,9 @@ The public API: the design (:class:`Design`, :data:`PAPER_DESIGN`), the position
 analysis (:func:`inverse_kinematics`, :func:`input_angles`, :func:`forward_kinematics`),
 the velocity matrices (:func:`velocity_matrices`), the singularity and workspace searches
 (:func:`search_box`, :func:`workspace_search`), the transmission index
-(:func:`local_transmission_index`) and the error types. Everything else is in the
+(:func:`local_transmission_index`), the MuJoCo export (:func:`mjcf_model`,
+:func:`write_mjcf`; the simulation helpers in ``urr2rru.export.simulation``) and the error
+types. Everything else is in the
 section modules (``urr2rru.position``, ``urr2rru.workspace`` ...) and in the layers that
 mirror the paper's sections: ``urr2rru.paper`` (printed values), ``urr2rru.errata``,
 ``urr2rru.figures``, ``urr2rru.cli``.
@@ -17,9 +19,13 @@ from .errors import InvalidDesignError
 from .errors import InvalidOptionError
 from .errors import InvalidPoseError
 from .errors import InvalidScrewError
+from .errors import MissingDependencyError
 from .errors import NoSolutionError
+from .errors import OutputError
 from .errors import UnreachablePoseError
 from .errors import Urr2rruError
+from .export import mjcf_model
+from .export import write_mjcf
 from .geometry import DEFAULT_MODES
 from .geometry import MODES
 from .geometry import PAPER_DESIGN
@@ -39,8 +45,8 @@ __version__ = "0.1.0"
 
 __all__ = ["DEFAULT_MODES", "MODES", "PAPER_DESIGN", "DerivationError", "Design",
            "ForwardSolution", "GridTooLargeError", "InvalidDesignError", "InvalidOptionError",
-           "InvalidPoseError", "InvalidScrewError", "InverseSolution", "NoSolutionError",
-           "UnreachablePoseError", "Urr2rruError",
+           "InvalidPoseError", "InvalidScrewError", "InverseSolution", "MissingDependencyError",
+           "NoSolutionError", "OutputError", "UnreachablePoseError", "Urr2rruError",
            "WorkspaceResult", "__version__", "forward_kinematics", "input_angles",
-           "inverse_kinematics", "local_transmission_index", "search_box", "velocity_matrices",
-           "workspace_search"]
+           "inverse_kinematics", "local_transmission_index", "mjcf_model", "search_box",
+           "velocity_matrices", "workspace_search", "write_mjcf"]
