@@ -507,8 +507,9 @@ def test_cli_design_json_defaults_to_the_paper():
     assert out["workspace"]["poses"] == ref.poses
     assert out["gti"]["paper"] == ref.gti["paper"]
     assert out["missing"] == {}
-    assert "GTW share" in run_handler(["design", "--angle-step-deg", "5", "--length-step",
-                                       "0.05"])
+    text = run_handler(["design", "--angle-step-deg", "5", "--length-step", "0.05"])
+    share = ref.gtw_share["paper"]
+    assert f"gtw_share [1]: paper {share:.6g}, best-combination" in text
 
 
 def test_cli_design_empty_workspace_is_null_with_a_reason():

@@ -1,6 +1,7 @@
 """``urr2rru design`` and ``urr2rru atlas``: the design space (beyond the paper).
 
-``design`` evaluates one design over its whole workspace (defaults: the paper's);
+``design`` evaluates one design over its whole workspace (defaults: the paper's) on every
+index of the list (``indices`` prints it: :mod:`urr2rru.design.indices`);
 ``atlas`` evaluates an n x n grid of designs (ratios e1/l, e2/l at the paper's l) and
 their Pareto front. With ``--json`` both print the records of
 :meth:`urr2rru.design.DesignMetrics.record` (strict JSON: a missing value is null and the
@@ -19,6 +20,8 @@ from ..design import evaluate
 from ..design import normalization
 from ..design.front import feasible
 from ..design.front import pareto_mask
+from ..design.indices import INDICES
+from ..design.indices import describe_indices
 from ..design.sweep import BOOK_ATLAS
 from ..design.sweep import AtlasSpec
 from ..design.sweep import atlas as compute_atlas
@@ -32,7 +35,7 @@ from .arguments import design_from
 from .arguments import number
 from .arguments import positive
 
-__all__ = ["atlas", "design", "register"]
+__all__ = ["atlas", "design", "indices", "register"]
 
 MAX_ATLAS_N = 100
 """Largest atlas the command computes: 100 x 100 designs (about an hour on two cores)."""
@@ -44,6 +47,11 @@ UNITS = {"pose_volume": "rad^2 mm", "tool_tip_volume_mm3": "mm^3", "footprint_mm
          "share": "fraction of the workspace's pose-space volume",
          "forward_sigma_min": "smallest singular value of G_actuated diag(1, 1, l) / l^2 over "
                               "the workspace (dimensionless)"}
+
+
+def _units():
+    """The units of the record's keys: those of the grouped keys, then every index's."""
+    return {**UNITS, **{ix.name: ix.units for ix in INDICES}}
 
 
 def _grid_options(p, angle_deg, length):
@@ -83,6 +91,14 @@ def register(subparsers):
                    help="processes (default 1: in this process, on its worker threads)")
     add_json(a)
     a.set_defaults(handler=atlas)
+    i = subparsers.add_parser(
+        "indices", help="the indices of the design space (names, units, scaling, direction)",
+        description="The list of the indices every design is evaluated on (the keys of "
+                    "`design --json`, the atlas's records and the optimizer's objectives): "
+                    "name, units, scaling under a change of length unit (value x k^p when "
+                    "every length is x k), which direction is better, readings of Γ.")
+    add_json(i)
+    i.set_defaults(handler=indices)
 
 
 def _grid(args):
@@ -103,23 +119,36 @@ def design(args):
     d = design_from(args)
     m = evaluate(d, _grid(args), (args.reading,))[args.reading]
     out = m.record()
-    out["units"] = UNITS
+    out["units"] = _units()
     if args.json:
         return out
-    w = out["workspace"]
     lines = [f"design l = {d.l:g}, e1 = {d.e1:g}, e2 = {d.e2:g}, H = {d.H:g} mm, limit "
-             f"{out['design']['limit_deg']:g} deg; reading {args.reading}",
-             f"workspace: {w['poses']} poses, tool-tip volume {w['tool_tip_volume_mm3']:.4g} mm^3"]
-    for r in GAMMA_READINGS:
-        g = out["gtw"][r]
-        share = "—" if g["share"] is None else f"{100 * g['share']:.2f} %"
-        gti = "—" if out["gti"][r] is None else f"{out['gti'][r]:.3f}"
-        lines.append(f"{r}: GTW share {share}, GTW tool-tip volume "
-                     f"{g['tool_tip_volume_mm3']:.4g} mm^3, GTI {gti}")
+             f"{out['design']['limit_deg']:g} deg; reading {args.reading}"]
+    for ix in INDICES:
+        value = out[ix.name]
+        if ix.readings is None:
+            shown = _value_text(value)
+        else:
+            shown = ", ".join(f"{r} {_value_text(value[r])}" for r in ix.readings)
+        lines.append(f"{ix.name} [{ix.units}]: {shown}")
     lines.append(f"self-motion of the paper's inputs in the workspace: {out['self_motion']}")
-    if out["forward_sigma_min"] is not None:
-        lines.append(f"worst forward conditioning (actuated joints): "
-                     f"{out['forward_sigma_min']:.4f}")
+    return "\n".join(lines)
+
+
+def _value_text(value):
+    return "—" if value is None else f"{value:.6g}"
+
+
+def indices(args):
+    """``urr2rru indices``: the list of the design space's indices."""
+    listed = describe_indices()
+    if args.json:
+        return {"indices": listed}
+    lines = [f"{'name':<24} {'units':<10} {'scaling':>7} {'better':>6}  readings / description"]
+    for ix in listed:
+        readings = "" if ix["readings"] is None else "[" + ", ".join(ix["readings"]) + "] "
+        lines.append(f"{ix['name']:<24} {ix['units']:<10} {'k^' + format(ix['scaling'], 'g'):>7}"
+                     f" {ix['direction']:>6}  {readings}{ix['description']}")
     return "\n".join(lines)
 
 
@@ -150,7 +179,7 @@ def atlas(args):
                                 "feasible": "at least 50 workspace poses, links at least "
                                             "0.05 l apart, no self-motion of the paper's "
                                             "inputs in the workspace"},
-           "units": UNITS}
+           "units": _units()}
     if args.json:
         return out
     lines = [f"{len(records)} designs ({args.n} x {args.n}), reading {args.reading}; "

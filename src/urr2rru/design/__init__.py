@@ -1,8 +1,13 @@
-"""The design space (beyond the paper): normalization (:mod:`.space`), the metrics of one
-design over its workspace (:mod:`.metrics`), the self-motions of the paper's input model
+"""The design space (beyond the paper): normalization (:mod:`.space`), the list of the
+indices computed over a workspace (:mod:`.indices`), the metrics of one design over its
+workspace (:mod:`.metrics`), the self-motions of the paper's input model
 for a general design (:mod:`.self_motion`), the atlas sweep over designs with any
 executor (:mod:`.sweep`) and the Pareto fronts and constrained optima (:mod:`.front`)."""
 
+from .indices import INDICES
+from .indices import Index
+from .indices import WorkspaceSample
+from .indices import describe_indices
 from .metrics import DEFAULT_GRID
 from .metrics import GAMMA_READINGS
 from .metrics import GOOD_TRANSMISSION
@@ -29,8 +34,9 @@ from .space import ratios
 from .space import scaled
 
 __all__ = ["DEFAULT_GRID", "DESIGN_BOX", "GAMMA_READINGS", "GOOD_TRANSMISSION", "HELD",
-           "LINK_DIAMETER", "PAPER_RATIOS", "WORKSPACE_READINGS", "DesignMetrics", "PoseGrid",
-           "SelfMotion", "assemblable", "beta_zero_rank_drop_heights", "design_from_ratios",
-           "evaluate", "links_between_plates", "normalization", "rank_drop_in_workspace",
-           "ratio_axes", "ratios", "scaled", "self_motion_families", "self_motion_in_workspace",
-           "workspace_grid"]
+           "INDICES", "LINK_DIAMETER", "PAPER_RATIOS", "WORKSPACE_READINGS",
+           "DesignMetrics", "Index", "PoseGrid", "SelfMotion", "WorkspaceSample",
+           "assemblable", "beta_zero_rank_drop_heights", "describe_indices",
+           "design_from_ratios", "evaluate", "links_between_plates", "normalization",
+           "rank_drop_in_workspace", "ratio_axes", "ratios", "scaled",
+           "self_motion_families", "self_motion_in_workspace", "workspace_grid"]

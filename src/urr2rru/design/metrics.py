@@ -42,10 +42,7 @@ import numpy as np
 
 from ..errors import InvalidOptionError
 from ..geometry import Design
-from ..geometry import base_points
 from ..geometry import rotation_matrix
-from ..grid import check_grid_size
-from ..paper.transmission import LTI_GOOD_PRINTED
 from ..position import inverse_kinematics
 from ..position import joint_points
 from ..singularity import forward_measures
@@ -54,10 +51,12 @@ from ..transmission import local_transmission_index
 from ..workspace import READINGS
 from ..workspace import SINGULARITY_MARGIN
 from ..workspace import VARIANTS
-from ..workspace import link_distance_of_points
 from ..workspace import tool_tip_jacobian_determinant
-from ..workspace.search import _check_search_arguments
-from ..workspace.search import _search
+from ..workspace.search import search_lattice
+from .indices import CLEARANCE_SAMPLE
+from .indices import GOOD_TRANSMISSION
+from .indices import INDICES
+from .indices import WorkspaceSample
 from .self_motion import rank_drop_in_workspace
 from .self_motion import self_motion_families
 from .self_motion import self_motion_in_workspace
@@ -65,9 +64,6 @@ from .self_motion import self_motion_in_workspace
 __all__ = ["CLEARANCE_SAMPLE", "DEFAULT_GRID", "GAMMA_READINGS", "GOOD_TRANSMISSION",
            "LINK_DIAMETER", "WORKSPACE_READINGS", "DesignMetrics", "PoseGrid", "evaluate",
            "links_between_plates", "workspace_grid"]
-
-GOOD_TRANSMISSION = LTI_GOOD_PRINTED
-"""The threshold of good transmission, the paper's 0.7 (§7.2): GTW is where Γ >= 0.7."""
 
 WORKSPACE_READINGS = ("ends", "ujoint")
 """The readings of the joint-angle limit the design chapter evaluates: cones at both ends
@@ -79,10 +75,6 @@ which bounds the searched box."""
 LINK_DIAMETER = 0.05
 """Links modelled as cylinders of diameter 0.05 l (20 mm at the paper's l = 400 mm): two
 links interfere when their axes come closer than that."""
-
-CLEARANCE_SAMPLE = 100
-"""At most this many workspace poses (evenly strided) are checked for interference."""
-
 
 @dataclass(frozen=True)
 class PoseGrid:
@@ -130,61 +122,15 @@ def _lattice_limits(design, grid):
     return (-K, K), (-K, K), (1, Kz)
 
 
-def _axes(design, grid, ranges, stride=1):
-    """Grid axes of index ranges [(lo, hi)] * 3: every ``stride``-th lattice node (plus
-    both ends)."""
-    out = []
-    for n, (lo, hi) in enumerate(ranges):
-        k = np.arange(lo, hi + 1)
-        if stride > 1:
-            k = np.unique(np.concatenate([k[(k % stride) == 0], [lo, hi]]))
-        step = grid.angle_step if n < 2 else grid.length_step * design.l
-        out.append(k * step)
-    return out
-
-
 def workspace_grid(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_READINGS,
                    margin=SINGULARITY_MARGIN):
     """The workspace search of ``design`` on its lattice (:class:`PoseGrid`), over a box that
     holds every reading's workspace without touching it (except on the faces of the whole
-    box). Returns the :class:`urr2rru.workspace.WorkspaceResult`."""
-    outer = _lattice_limits(design, grid)
-    check_grid_size([hi - lo + 1 for lo, hi in outer], "design grid", 8 * (1 + len(readings)),
-                    grid.max_poses)
-    c = int(grid.coarse)
-    # validated once here (the lattice's axes are valid poses); the searches trust them
-    _, readings, margin, _ = _check_search_arguments(_axes(design, grid, outer, c), design,
-                                                     margin, readings, 1, None)
-    coarse = _search(*_axes(design, grid, outer, c), design, margin, readings)
-    union = np.zeros(coarse.regular.shape, bool)
-    for r in readings:
-        union |= coarse.mask(r)
-    ranges = list(outer)
-    if union.any():
-        idx = np.nonzero(union)
-        axes = _axes(design, grid, outer, c)
-        ranges = []
-        for n, (lo, hi) in enumerate(outer):
-            step = grid.angle_step if n < 2 else grid.length_step * design.l
-            k = np.rint(axes[n] / step).astype(int)
-            ranges.append((max(lo, int(k[idx[n].min()]) - c), min(hi, int(k[idx[n].max()]) + c)))
-    for _ in range(64):  # widen wherever the workspace touches an inner face
-        result = _search(*_axes(design, grid, ranges), design, margin, readings)
-        touched = {}
-        for r in readings:
-            for face, hit in result.touches_box(r).items():
-                touched[face] = touched.get(face, False) or hit
-        grown = False
-        for n, name in enumerate(("beta", "gamma", "z0")):
-            lo, hi = ranges[n]
-            if touched[f"{name}_low"] and lo > outer[n][0]:
-                lo, grown = max(outer[n][0], lo - c), True
-            if touched[f"{name}_high"] and hi < outer[n][1]:
-                hi, grown = min(outer[n][1], hi + c), True
-            ranges[n] = (lo, hi)
-        if not grown:
-            return result
-    return result
+    box): :func:`urr2rru.workspace.search_lattice`. Returns the
+    :class:`urr2rru.workspace.WorkspaceResult`."""
+    steps = (grid.angle_step, grid.angle_step, grid.length_step * design.l)
+    return search_lattice(design, steps, _lattice_limits(design, grid), grid.coarse, readings,
+                          margin, grid.max_poses)
 
 
 def links_between_plates(beta, gamma, z0, design: Design, solution=None):
@@ -210,32 +156,23 @@ def _between_plates(beta, gamma, elbows, platform):
 class DesignMetrics:
     """The metrics of one design under one reading of the joint-angle limit (module doc).
 
-    Volumes in the design's units: ``pose_volume`` [rad² mm], ``tool_tip_volume``,
-    ``gtw_tool_tip_volume`` [mm³], ``footprint`` [mm²]; ``gtw_share``, ``gti``,
-    ``gtw_tool_tip_volume`` are dicts over the readings of Γ. A metric that has no value
-    (an empty workspace) is None and ``missing`` says why. ``searched_poses`` counts the
-    poses of the final searched box, ``evaluated_poses`` those where Γ, the forward measures
-    and the footprint were evaluated (W under any reading). ``poses_data`` holds the
-    workspace poses and their Γ when :func:`evaluate` was asked to keep them.
+    ``indices`` holds the value of every index of :data:`urr2rru.design.indices.INDICES`,
+    keyed by its name (a float, None where it has no value, or {reading of Γ: value}); the
+    attributes ``poses``, ``pose_volume``, ``gti``, ... read it. A value that is None has its
+    reason in ``missing`` (keyed by the index's name). ``searched_poses`` counts the poses of
+    the final searched box, ``evaluated_poses`` those where Γ, the forward measures and the
+    footprint were evaluated (W under any reading). ``poses_data`` holds the workspace poses
+    and their Γ when :func:`evaluate` was asked to keep them.
     """
 
     design: Design
     reading: str
     grid: PoseGrid
-    poses: int
-    pose_volume: float
-    tool_tip_volume: float
-    gtw_share: dict
-    gtw_tool_tip_volume: dict
-    gti: dict
+    indices: dict
     self_motion: bool
     self_motion_family: str | None
     self_motion_readings: tuple
     rank_drop: bool
-    forward_sigma_min: float | None
-    paper_inputs_sigma_min: float | None
-    link_clearance: float | None
-    footprint: float | None
     plate_poses_removed: int
     searched_poses: int
     evaluated_poses: int
@@ -243,80 +180,118 @@ class DesignMetrics:
     missing: dict = field(default_factory=dict)
     poses_data: dict | None = field(default=None, compare=False, repr=False)
 
+    poses = property(lambda self: int(self.indices["poses"]), doc="grid poses in W")
+    pose_volume = property(lambda self: self.indices["pose_volume"],
+                           doc="pose-space volume of W [rad² mm]")
+    tool_tip_volume = property(lambda self: self.indices["tool_tip_volume"],
+                               doc="tool-tip volume of W [mm³]")
+    gtw_share = property(lambda self: self.indices["gtw_share"],
+                         doc="{reading of Γ: GTW share of W's pose-space volume}")
+    gtw_tool_tip_volume = property(lambda self: self.indices["gtw_tool_tip_volume"],
+                                   doc="{reading of Γ: GTW tool-tip volume [mm³]}")
+    gti = property(lambda self: self.indices["gti"], doc="{reading of Γ: GTI}")
+    forward_sigma_min = property(lambda self: self.indices["forward_sigma_min"],
+                                 doc="worst forward conditioning of the actuated joints")
+    paper_inputs_sigma_min = property(lambda self: self.indices["paper_inputs_sigma_min"],
+                                      doc="worst forward conditioning of the paper's inputs")
+    link_clearance = property(lambda self: self.indices["link_clearance"],
+                              doc="smallest link distance over l")
+    footprint = property(lambda self: self.indices["footprint"], doc="footprint [mm²]")
+
     @property
     def interferes(self):
         """True if two links come closer than :data:`LINK_DIAMETER` (None: no workspace)."""
         return None if self.link_clearance is None else self.link_clearance < LINK_DIAMETER
 
     def scale_free(self):
-        """The dimensionless metrics: volumes over l (pose), l³ (tool tip), footprint over
-        l², and the size-free GTW index V_GTW / footprint^(3/2) per reading of Γ."""
+        """Every index made dimensionless by its scaling law: value / l**scaling, keyed by the
+        index's name (the same nesting as ``indices``)."""
         l = self.design.l
-        out = {"pose_volume": self.pose_volume / l, "tool_tip_volume": self.tool_tip_volume / l**3,
-               "footprint": None if self.footprint is None else self.footprint / l**2,
-               "gtw_tool_tip_volume": {r: v / l**3 for r, v in self.gtw_tool_tip_volume.items()}}
-        out["gtw_per_footprint"] = {
-            r: (None if self.footprint is None else v / self.footprint ** 1.5)
-            for r, v in self.gtw_tool_tip_volume.items()}
-        return out
+        by_name = {ix.name: ix for ix in INDICES}
+
+        def free(name, value):
+            if value is None:
+                return None
+            return value / l ** by_name[name].scaling if name in by_name else value
+
+        return {name: ({r: free(name, v) for r, v in value.items()}
+                       if isinstance(value, dict) else free(name, value))
+                for name, value in self.indices.items()}
 
     def record(self):
         """The JSON record of the ``design`` command (numbers as Python floats; None where a
-        value is missing, with the reason in ``missing`` and beside it, ``<key>_reason``)."""
+        value is missing, with the reason in ``missing`` and beside it, ``<key>_reason``).
+        Every index of the list is a top-level key (its value, or {reading of Γ: value});
+        ``workspace`` and ``gtw`` group some of them as before."""
         d = self.design
-        return _with_reasons({
+        ix = self.indices
+        out = {
             "design": {"l": d.l, "e1": d.e1, "e2": d.e2, "H": d.H,
                        "limit_deg": float(np.degrees(d.joint_limit))},
-            "workspace": {"poses": int(self.poses), "pose_volume": float(self.pose_volume),
-                          "tool_tip_volume_mm3": float(self.tool_tip_volume)},
-            "gtw": {r: {"share": _num(self.gtw_share[r]),
-                        "tool_tip_volume_mm3": float(self.gtw_tool_tip_volume[r])}
+            "workspace": {"poses": int(ix["poses"]), "pose_volume": float(ix["pose_volume"]),
+                          "tool_tip_volume_mm3": float(ix["tool_tip_volume"])},
+            "gtw": {r: {"share": _num(ix["gtw_share"][r]),
+                        "tool_tip_volume_mm3": float(ix["gtw_tool_tip_volume"][r])}
                     for r in GAMMA_READINGS},
-            "gti": {r: _num(self.gti[r]) for r in GAMMA_READINGS},
+        }
+        for name, value in ix.items():
+            out[name] = ({r: _num(v) for r, v in value.items()} if isinstance(value, dict)
+                         else _num(value))
+        out.update({
             "self_motion": bool(self.self_motion),
-            "forward_sigma_min": _num(self.forward_sigma_min),
             "reading": self.reading,
             "self_motion_family": self.self_motion_family,
             "self_motion_readings": list(self.self_motion_readings),
             "paper_inputs_rank_drop": bool(self.rank_drop),
-            "paper_inputs_sigma_min": _num(self.paper_inputs_sigma_min),
-            "link_clearance_over_l": _num(self.link_clearance),
-            "footprint_mm2": _num(self.footprint),
+            "link_clearance_over_l": _num(ix["link_clearance"]),
+            "footprint_mm2": _num(ix["footprint"]),
             "grid": self.grid.describe(),
             "missing": dict(self.missing),
-        }, {**self.missing,
+        })
+        return _with_reasons(out, {
+            **self.missing,
             "self_motion_family": "no self-motion of the paper's inputs in this workspace"})
 
 
-_RECORD_KEYS = {"share": "gtw_share", "paper": "gti", "best-combination": "gti",
-                "forward_sigma_min": "forward_sigma_min",
-                "paper_inputs_sigma_min": "paper_inputs_sigma_min",
-                "link_clearance_over_l": "link_clearance", "footprint_mm2": "footprint"}
+_RECORD_KEYS = {"share": "gtw_share", "link_clearance_over_l": "link_clearance",
+                "footprint_mm2": "footprint"}
+"""Record keys that are not the name of their index (for the reason beside a null)."""
 
 
 def _with_reasons(record, missing):
     """``record`` with a ``<key>_reason`` beside every None, from ``missing`` (keyed by the
-    metric's name, see :data:`_RECORD_KEYS`): strict JSON keeps the reason with the null."""
-    def walk(node):
+    index's name, see :data:`_RECORD_KEYS`; inside an index's {reading: value}, the index's
+    reason): strict JSON keeps the reason with the null."""
+    def walk(node, owner=None):
         if isinstance(node, dict):
             for key, value in list(node.items()):
+                name = _RECORD_KEYS.get(key, key)
                 if value is None:
-                    node[f"{key}_reason"] = missing.get(_RECORD_KEYS.get(key, key),
-                                                        missing.get(key, "not computed"))
+                    node[f"{key}_reason"] = missing.get(name, missing.get(owner,
+                                                                          "not computed"))
                 else:
-                    walk(value)
+                    walk(value, name if owner is None else owner)
         return node
     return walk(record)
 
 
 def _num(value):
+    if isinstance(value, (int, np.integer)) and not isinstance(value, bool):
+        return int(value)
     return None if value is None or not np.isfinite(value) else float(value)
+
+
+def _empty_sample(design, grid, reading):
+    z = np.zeros(0)
+    return WorkspaceSample(design, grid, reading, z, z, z, z, z, np.zeros((0, 4, 3)),
+                           np.zeros((0, 4, 3)), {gr: z for gr in GAMMA_READINGS}, z, z)
 
 
 def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_READINGS,
              margin=SINGULARITY_MARGIN, keep_poses=False):
     """The metrics of ``design`` under each reading of the joint-angle limit in ``readings``
-    (module doc), one search and one evaluation of Γ shared by all readings.
+    (module doc), one search and one evaluation of Γ shared by all readings, and every index
+    of :data:`urr2rru.design.indices.INDICES` on each reading's :class:`WorkspaceSample`.
 
     Returns {reading: :class:`DesignMetrics`}. With ``keep_poses`` each record holds its
     workspace poses and their Γ in ``poses_data`` (beta, gamma [rad], z0 [mm], Gamma).
@@ -331,24 +306,20 @@ def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_R
         union |= masks[r]
     ib, ig, iz = np.nonzero(union)             # C order, as every WorkspaceResult method
     b, g, z = ws.beta[ib], ws.gamma[ig], ws.z0[iz]
-    gamma_index, sigma_act, sigma_paper = {}, None, None
     if b.size:
         elbows, platform = joint_points(b, g, z, design)    # those of inverse_kinematics
         plates = _between_plates(b, g, elbows, platform)
         b, g, z = b[plates], g[plates], z[plates]
         ib, ig, iz = ib[plates], ig[plates], iz[plates]   # the poses of W under some reading
         elbows, platform = elbows[plates], platform[plates]
-        pts = np.concatenate([elbows, platform], -2)
-        radius = np.max(np.hypot(pts[..., 0], pts[..., 1]), -1)
-        # the cell weights of WorkspaceResult.pose_volume and .tool_tip_volume, per pose
-        wb, wg, wz = ws._weights()
-        cell = wb[ib] * wg[ig] * wz[iz]
-        tip = (np.abs(tool_tip_jacobian_determinant(b, g, z, design)) * wb[ib] * wg[ig]
-               * wz[iz])
     if b.size:
-        for gr in GAMMA_READINGS:
-            gamma_index[gr] = local_transmission_index(b, g, z, design, "out", gr,
-                                                       conditioning=False)["Gamma"]
+        # the cell weights of WorkspaceResult.pose_volume and .tool_tip_volume, per pose
+        wb, wg, wz = ws.cell_weights()
+        cell = wb[ib] * wg[ig] * wz[iz]
+        tip = np.abs(tool_tip_jacobian_determinant(b, g, z, design)) * cell
+        gamma_index = {gr: local_transmission_index(b, g, z, design, "out", gr,
+                                                    conditioning=False)["Gamma"]
+                       for gr in GAMMA_READINGS}
         fm = forward_measures(b, g, z, design)
         sigma_act, sigma_paper = fm["G_actuated"][:, -1], fm["G_paper"][:, -1]
     inside = self_motion_in_workspace(design, VARIANTS, margin)
@@ -357,42 +328,30 @@ def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_R
     touches = any(any(ws.touches_box(r).values()) for r in readings)
     out = {}
     for r in readings:
-        sel = masks[r][ib, ig, iz]             # this reading's poses among those of W
-        n = int(sel.sum())
-        volume = float(np.sum(cell[sel])) if n else 0.0
-        share, gtw_volume, gti, missing = {}, {}, {}, {}
-        for gr in GAMMA_READINGS:
-            good = sel & (gamma_index[gr] >= GOOD_TRANSMISSION) if n else None
-            share[gr] = float(np.sum(cell[good])) / volume if n else None
-            gtw_volume[gr] = float(np.sum(tip[good])) if n else 0.0
-            gti[gr] = float(np.mean(gamma_index[gr][sel])) if n else None
-        if n:
-            idx = np.flatnonzero(sel)
-            sample = idx[::max(1, -(-idx.size // CLEARANCE_SAMPLE))]
-            joints = np.stack([np.broadcast_to(base_points(design), elbows[sample].shape),
-                               elbows[sample], platform[sample]], -2)
-            clearance = float(np.nanmin(link_distance_of_points(joints))) / design.l
-            footprint = float(np.pi * max(design.e2, float(radius[sel].max())) ** 2)
-            fwd, paper_fwd = float(np.nanmin(sigma_act[sel])), float(np.nanmin(sigma_paper[sel]))
+        sel = masks[r][ib, ig, iz] if b.size else np.zeros(0, bool)  # this reading's poses
+        if sel.any():
+            sample = WorkspaceSample(
+                design, grid, r, b[sel], g[sel], z[sel], cell[sel], tip[sel], elbows[sel],
+                platform[sel], {gr: v[sel] for gr, v in gamma_index.items()}, sigma_act[sel],
+                sigma_paper[sel])
         else:
-            clearance = footprint = fwd = paper_fwd = None
-            for key in ("gtw_share", "gti", "forward_sigma_min", "paper_inputs_sigma_min",
-                        "link_clearance", "footprint"):
-                missing[key] = "empty workspace: no pose of the grid meets the conditions"
+            sample = _empty_sample(design, grid, r)
+        values = {ix.name: ix.value(sample) for ix in INDICES}
+        missing = {}
+        for name, value in values.items():
+            nulls = ([value] if not isinstance(value, dict) else list(value.values()))
+            if any(v is None for v in nulls):
+                missing[name] = ("empty workspace: no pose of the grid meets the conditions"
+                                 if sample.size == 0 else "no finite value over the workspace")
         data = None
         if keep_poses:
-            data = {"beta": b[sel], "gamma": g[sel], "z0": z[sel],
-                    "Gamma": {gr: (gamma_index[gr][sel] if n else np.empty(0))
-                              for gr in GAMMA_READINGS}}
+            data = {"beta": sample.beta, "gamma": sample.gamma, "z0": sample.z0,
+                    "Gamma": dict(sample.gamma_index)}
         out[r] = DesignMetrics(
-            design=design, reading=r, grid=grid, poses=n, pose_volume=volume,
-            tool_tip_volume=float(np.sum(tip[sel])) if n else 0.0, gtw_share=share,
-            gtw_tool_tip_volume=gtw_volume, gti=gti, self_motion=bool(inside[r]),
+            design=design, reading=r, grid=grid, indices=values, self_motion=bool(inside[r]),
             self_motion_family=", ".join(families) if inside[r] else None,
             self_motion_readings=tuple(v for v in VARIANTS if inside[v]),
-            rank_drop=bool(drops[r]),
-            forward_sigma_min=fwd, paper_inputs_sigma_min=paper_fwd, link_clearance=clearance,
-            footprint=footprint, plate_poses_removed=int(masks[r].sum()) - n,
+            rank_drop=bool(drops[r]), plate_poses_removed=int(masks[r].sum()) - sample.size,
             searched_poses=int(ws.regular.size), evaluated_poses=int(b.size),
             touches_box=touches, missing=missing, poses_data=data)
     return out

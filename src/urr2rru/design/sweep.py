@@ -20,8 +20,9 @@ from ..errors import InvalidOptionError
 from ..geometry import Design
 from ..parallel import fan_out
 from ..parallel import serial
+from .indices import INDICES
+from .indices import index_by_name
 from .metrics import DEFAULT_GRID
-from .metrics import GAMMA_READINGS
 from .metrics import WORKSPACE_READINGS
 from .metrics import PoseGrid
 from .metrics import evaluate
@@ -30,8 +31,8 @@ from .space import HELD
 from .space import design_from_ratios
 from .space import ratio_axes
 
-__all__ = ["BOOK_ATLAS", "BOOK_LIMIT_ATLAS", "FIELDS", "Atlas", "AtlasSpec", "atlas",
-           "evaluate_chunk", "sweep"]
+__all__ = ["BOOK_ATLAS", "BOOK_LIMIT_ATLAS", "FLAGS", "Atlas", "AtlasSpec", "atlas",
+           "evaluate_chunk", "fields", "sweep"]
 
 
 @dataclass(frozen=True)
@@ -107,12 +108,14 @@ def sweep(designs, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_READINGS, e
     return [m for part in done for m in part]
 
 
-FIELDS = ("poses", "pose_volume", "tool_tip_volume", "gtw_share", "gtw_tool_tip_volume", "gti",
-          "self_motion", "rank_drop", "forward_sigma_min", "paper_inputs_sigma_min",
-          "link_clearance", "footprint")
-"""The metrics :meth:`Atlas.field` maps (those with a reading of Γ need ``gamma_reading``)."""
+FLAGS = ("self_motion", "rank_drop")
+"""The yes/no metrics :meth:`Atlas.field` maps besides the indices (as 0 or 1)."""
 
-_PER_GAMMA = {"gtw_share", "gtw_tool_tip_volume", "gti"}
+
+def fields():
+    """What :meth:`Atlas.field` maps: every index of
+    :data:`urr2rru.design.indices.INDICES`, then :data:`FLAGS`."""
+    return tuple(ix.name for ix in INDICES) + FLAGS
 
 
 @dataclass
@@ -126,27 +129,30 @@ class Atlas:
     spec: AtlasSpec
 
     def field(self, name, reading, gamma_reading=None, scale_free=False):
-        """A metric as an (n1, n2) float array (NaN where it has no value). With
-        ``scale_free``, volumes over l (pose) or l³ (tool tip) and the footprint over l²."""
-        if name not in FIELDS:
-            raise InvalidOptionError(f"atlas field must be one of {FIELDS}, got {name!r}")
-        if name in _PER_GAMMA and gamma_reading not in GAMMA_READINGS:
+        """An index (or a flag of :data:`FLAGS`) as an (n1, n2) float array (NaN where it has
+        no value); an index with readings of Γ needs ``gamma_reading``. With ``scale_free``,
+        each value over l**scaling (the index's scaling law)."""
+        index = index_by_name(name)
+        if index is None and name not in FLAGS:
+            raise InvalidOptionError(f"atlas field must be one of {fields()}, got {name!r}")
+        if index is not None and index.readings is not None \
+                and gamma_reading not in index.readings:
             raise InvalidOptionError(f"atlas field {name!r} needs gamma_reading, one of "
-                                     f"{GAMMA_READINGS}")
+                                     f"{index.readings}")
         out = np.full((self.e1_over_l.size, self.e2_over_l.size), np.nan)
         for i, row in enumerate(self.metrics):
             for j, by_reading in enumerate(row):
                 m = by_reading[reading]
-                value = getattr(m, name)
-                if name in _PER_GAMMA:
+                if index is None:
+                    out[i, j] = float(getattr(m, name))
+                    continue
+                value = m.indices[name]
+                if index.readings is not None:
                     value = value[gamma_reading]
                 if value is None:
                     continue
                 if scale_free:
-                    l = m.design.l
-                    value = value / {"pose_volume": l, "tool_tip_volume": l**3,
-                                     "gtw_tool_tip_volume": l**3,
-                                     "footprint": l**2}.get(name, 1.0)
+                    value = value / m.design.l ** index.scaling
                 out[i, j] = float(value)
         return out
 

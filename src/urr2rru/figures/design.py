@@ -18,6 +18,7 @@ from ..design import GOOD_TRANSMISSION
 from ..design import PAPER_RATIOS
 from ..design.front import feasible
 from ..design.front import pareto_mask
+from ..design.indices import INDICES
 from .mechanism import draw_mechanism
 from .style import COLORS
 from .style import credited
@@ -33,6 +34,9 @@ DPI = 200
 TEXT = {"font.size": 10, "axes.titlesize": 10, "axes.labelsize": 10, "legend.fontsize": 8.5,
         "xtick.labelsize": 9, "ytick.labelsize": 9}
 """Font sizes [pt]: at the book's column width a 6.6 in figure shows 10 pt as body-size text."""
+
+READING_SHORT = {"paper": "paper's Γ", "best-combination": "best comb."}
+"""Short names of the readings of Γ in table headers."""
 
 GAMMA_LABEL = {"paper": "Γ as in the paper (min of all)", "best-combination":
                "Γ, best lock combination"}
@@ -233,34 +237,34 @@ def figure_mechanisms(designs, poses, labels, title=None):
 
 
 
-def _pct(v):
-    return "—" if v is None else f"{100 * v:.1f}"
+def _shown(index, value):
+    """One index value as the design tables show it ("—" where it has no value)."""
+    return "—" if value is None else format(value * index.factor, index.fmt)
 
 
 def metrics_frame(rows):
-    """A table of design metrics: ``rows`` is a list of (label, DesignMetrics). Volumes in
-    dm³, the footprint in m², shares in %, "—" where a metric has no value (an empty
-    workspace)."""
+    """A table of design metrics: ``rows`` is a list of (label, DesignMetrics). The design's
+    ratios, its joint limit and reading, then every index of
+    :data:`urr2rru.design.indices.INDICES` that has a table ``label`` (in its units and
+    format; an index with readings of Γ as "paper's / best comb."), then the self-motion and
+    rank-drop flags. "—" where a metric has no value (an empty workspace)."""
     out = {}
     for label, m in rows:
         d = m.design
-
-        def pair(values, fmt):
-            return " / ".join("—" if values[r] is None else format(values[r], fmt)
-                              for r in GAMMA_READINGS)
-        out[label] = {
-            "e1/l": f"{d.e1 / d.l:.3f}", "e2/l": f"{d.e2 / d.l:.3f}",
-            "joint limit θTi,max [°]": f"{np.degrees(d.joint_limit):.0f}", "reading": m.reading,
-            "poses": m.poses, "tool-tip workspace [dm³]": f"{m.tool_tip_volume / 1e6:.3f}",
-            "GTW share [%] (paper's Γ / best comb.)":
-                f"{_pct(m.gtw_share['paper'])} / {_pct(m.gtw_share['best-combination'])}",
-            "GTW tool-tip [dm³] (paper's Γ / best comb.)":
-                pair({r: v / 1e6 for r, v in m.gtw_tool_tip_volume.items()}, ".4f"),
-            "GTI (paper's Γ / best comb.)": pair(m.gti, ".3f"),
-            "self-motion in W": "yes" if m.self_motion else "no",
-            "rank drop at β = 0 in W": "yes" if m.rank_drop else "no",
-            "worst σ_min (actuated)": ("—" if m.forward_sigma_min is None
-                                       else f"{m.forward_sigma_min:.3f}"),
-            "footprint [m²]": "—" if m.footprint is None else f"{m.footprint / 1e6:.3f}",
-        }
+        row = {"e1/l": f"{d.e1 / d.l:.3f}", "e2/l": f"{d.e2 / d.l:.3f}",
+               "joint limit θTi,max [°]": f"{np.degrees(d.joint_limit):.0f}",
+               "reading": m.reading}
+        for ix in INDICES:
+            if ix.label is None:
+                continue
+            value = m.indices[ix.name]
+            if ix.readings is None:
+                row[ix.label] = value if ix.name == "poses" else _shown(ix, value)
+            else:
+                names = " / ".join(READING_SHORT.get(r, r) for r in ix.readings)
+                row[f"{ix.label} ({names})"] = " / ".join(_shown(ix, value[r])
+                                                          for r in ix.readings)
+        row["self-motion in W"] = "yes" if m.self_motion else "no"
+        row["rank drop at β = 0 in W"] = "yes" if m.rank_drop else "no"
+        out[label] = row
     return pd.DataFrame(out).T

@@ -21,10 +21,11 @@ from .conditions import tool_tip_jacobian_determinant
 from .conditions import wide_box
 from .search import WorkspaceResult
 from .search import search
+from .search import search_lattice
 
 __all__ = ["READINGS", "READING_LABELS", "SINGULARITY_MARGIN", "VARIANTS", "WorkspaceResult",
            "branch_link_distance", "branch_plane_angles", "branch_points", "eq37_box",
            "inverse_singularity_measure", "joint_angles", "largest_joint_angle",
            "link_distance_of_points",
-           "lowest_z0_derived", "reach_and_regular", "search", "segment_distance",
+           "lowest_z0_derived", "reach_and_regular", "search", "search_lattice", "segment_distance",
            "singular_loci_residuals", "tool_tip_jacobian_determinant", "wide_box"]

@@ -31,7 +31,7 @@ from .conditions import SINGULARITY_MARGIN
 from .conditions import check_margin
 from .conditions import tool_tip_jacobian_determinant
 
-__all__ = ["WorkspaceResult", "search"]
+__all__ = ["WorkspaceResult", "search", "search_lattice"]
 
 
 @dataclass
@@ -64,7 +64,7 @@ class WorkspaceResult:
         if self._regular_poses is None:
             ib, ig, iz = np.nonzero(self.regular)
             b, g, z = self.beta[ib], self.gamma[ig], self.z0[iz]
-            wb, wg, wz = self._weights()
+            wb, wg, wz = self.cell_weights()
             det = (tool_tip_jacobian_determinant(b, g, z, self.design) if ib.size
                    else np.zeros(0))
             self._regular_poses = (ib, ig, iz, tool_tip(self.design, b, g, z),
@@ -82,8 +82,9 @@ class WorkspaceResult:
         return tuple(float(a[1] - a[0]) if a.size > 1 else 0.0
                      for a in (self.beta, self.gamma, self.z0))
 
-    def _weights(self):
-        """Trapezoid weights of the three axes (half a cell at each end of an axis)."""
+    def cell_weights(self):
+        """Trapezoid weights of the three axes (half a cell at each end of an axis): three
+        1-D arrays [rad, rad, mm]; the pose-space weight of pose (i, j, k) is their product."""
         out = []
         for a in (self.beta, self.gamma, self.z0):
             w = np.gradient(a) if a.size > 1 else np.zeros(1)
@@ -114,7 +115,7 @@ class WorkspaceResult:
 
     def pose_volume(self, variant="ends", limit=None):
         """Pose-space volume [rad^2 mm]: the poses counted with trapezoid cell weights."""
-        wb, wg, wz = self._weights()
+        wb, wg, wz = self.cell_weights()
         m = self.mask(variant, limit)
         return float(np.einsum("ijk,i,j,k->", m.astype(float), wb, wg, wz))
 
@@ -314,3 +315,66 @@ def _search(b_ax, g_ax, z_ax, design, margin, readings, chunk=1 << 16, backend="
             largest[reading][s:s + per] = np.where(ok, ang, np.nan)
     return WorkspaceResult(b_ax, g_ax, z_ax, regular, largest, design, float(margin),
                            tuple(readings))
+
+
+def _lattice_axes(steps, ranges, stride=1):
+    """Grid axes of index ranges [(lo, hi)] * 3 on a lattice of ``steps``: every
+    ``stride``-th lattice node (plus both ends)."""
+    out = []
+    for step, (lo, hi) in zip(steps, ranges):
+        k = np.arange(lo, hi + 1)
+        if stride > 1:
+            k = np.unique(np.concatenate([k[(k % stride) == 0], [lo, hi]]))
+        out.append(k * step)
+    return out
+
+
+def search_lattice(design: Design, steps, outer, coarse=3, readings=READINGS,
+                   margin=SINGULARITY_MARGIN, max_poses=None):
+    """The workspace search on a lattice, over a box grown to hold every reading's workspace.
+
+    The lattice has nodes ``k * steps[n]`` on axis n (beta, gamma [rad], z0 [mm]) for integer
+    k in the index ranges ``outer`` ((lo, hi) per axis, both included). A first search on every
+    ``coarse``-th node of ``outer`` finds the workspace roughly; the full lattice is then
+    searched on its bounding box, one coarse step wider on every side, widened again wherever
+    the workspace touches an inner face, until it touches none (or only the faces of
+    ``outer``). ``max_poses`` bounds ``outer``'s pose count (:class:`GridTooLargeError`).
+
+    Returns the :class:`WorkspaceResult` of the final box.
+    """
+    c = check_count(coarse, "coarse")
+    outer = [(int(lo), int(hi)) for lo, hi in outer]
+    check_grid_size([hi - lo + 1 for lo, hi in outer], "design grid", 8 * (1 + len(readings)),
+                    max_poses)
+    coarse_axes = _lattice_axes(steps, outer, c)
+    # validated once here (the lattice's axes are valid poses); the searches trust them
+    _, readings, margin, _ = _check_search_arguments(coarse_axes, design, margin, readings, 1,
+                                                     None)
+    rough = _search(*coarse_axes, design, margin, readings)
+    union = np.zeros(rough.regular.shape, bool)
+    for r in readings:
+        union |= rough.mask(r)
+    ranges = list(outer)
+    if union.any():
+        idx = np.nonzero(union)
+        ranges = []
+        for n, (lo, hi) in enumerate(outer):
+            k = np.rint(coarse_axes[n] / steps[n]).astype(int)
+            ranges.append((max(lo, int(k[idx[n].min()]) - c), min(hi, int(k[idx[n].max()]) + c)))
+    for _ in range(64):  # widen wherever the workspace touches an inner face
+        result = _search(*_lattice_axes(steps, ranges), design, margin, readings)
+        touched = {}
+        for r in readings:
+            for face, hit in result.touches_box(r).items():
+                touched[face] = touched.get(face, False) or hit
+        grown = False
+        for n, name in enumerate(("beta", "gamma", "z0")):
+            lo, hi = ranges[n]
+            if touched[f"{name}_low"] and lo > outer[n][0]:
+                lo, grown = max(outer[n][0], lo - c), True
+            if touched[f"{name}_high"] and hi < outer[n][1]:
+                hi, grown = min(outer[n][1], hi + c), True
+            ranges[n] = (lo, hi)
+        if not grown:
+            return result
+    return result
