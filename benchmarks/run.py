@@ -162,25 +162,27 @@ def bench_ik_batch(rng, check_err):
          "input_angles(beta, gamma, z0, backend='numpy'): the numpy kernel, the fallback "
          "when the compiled one is not built"),
         ("ik_full_batch_1e6", lambda: inverse_kinematics(b, g, z),
-         "inverse_kinematics(beta, gamma, z0): also proximal and joint angles, elbow and "
-         "platform points (more than the baseline computes)"),
+         "inverse_kinematics(beta, gamma, z0): the full record, also proximal and joint "
+         "angles, elbow and platform points (more than the baseline computes; the compiled "
+         "kernel _ikkernel.inverse_full writes it block by block into the record's arrays)"),
     )
-    # the full IK (not a target, 1-2 s a call) once; the others in turn with the baseline
-    base, *times = best_times([loop] + [fn for _, fn, _ in cases[:2]])
-    times.append(best_time(cases[2][1], 1))
+    # every case in turn with the baseline (the loaded machine slows them alike)
+    base, *times = best_times([loop] + [fn for _, fn, _ in cases])
+    targets = {"ik_batch_1e6": 150, "ik_full_batch_1e6": 20}
     out = []
     for (name, fn, what), seconds in zip(cases, times, strict=True):
         ratio = base / len(sub) / (seconds / N_BATCH)
         peak = peak_memory_mb(fn)
+        target = targets.get(name)
         out.append(entry(
             name, N_BATCH, seconds, len(sub), base,
             f"{what}, on {N_BATCH} random reachable poses as arrays (one call, best of "
-            f"{1 if name == 'ik_full_batch_1e6' else REPEATS}). Baseline: scalar loop on "
-            f"the first {len(sub)} poses (best of {REPEATS}, timed in turn with the "
-            "package), extrapolated per item. Target ratio >= 150.",
+            f"{REPEATS}). Baseline: scalar loop on the first {len(sub)} poses (best of "
+            f"{REPEATS}, timed in turn with the package), extrapolated per item."
+            + ("" if target is None else f" Target ratio >= {target}."),
             baseline_seconds_extrapolated=base / len(sub) * N_BATCH,
-            **({"target_ratio": 150, "meets_target": bool(ratio >= 150)}
-               if name == "ik_batch_1e6" else {}),
+            **({} if target is None else {"target_ratio": target,
+                                          "meets_target": bool(ratio >= target)}),
             baseline_check_max_abs_diff_rad=check_err, peak_memory_mb=peak))
     return out
 

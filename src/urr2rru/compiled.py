@@ -17,16 +17,22 @@ try:  # the optional compiled kernels (see setup.py); without them numpy runs
     from . import _kernels
 except ImportError:  # pragma: no cover - depends on the build
     _kernels = None
+try:
+    from . import _ikkernel
+except ImportError:  # pragma: no cover - depends on the build
+    _ikkernel = None
 
-__all__ = ["BACKENDS", "kernel_backend", "kernels", "select"]
+__all__ = ["BACKENDS", "ik_kernel", "kernel_backend", "kernels", "select"]
 
 BACKENDS = ("auto", "compiled", "numpy")
 """Backends of the batch kernels: the compiled one if it was built, else numpy ("auto")."""
 
 
 def kernel_backend():
-    """Which backend "auto" uses for the kernels of ``_kernels.c``: "compiled" or "numpy"."""
-    return "compiled" if _kernels is not None else "numpy"
+    """Which backend "auto" uses: "compiled" when the C kernels (``_kernels.c`` and
+    ``_ikkernel.c``, built together by ``setup.py`` when a C compiler is available) can be
+    imported, else "numpy"."""
+    return "compiled" if _kernels is not None and _ikkernel is not None else "numpy"
 
 
 def select(backend, module, what="the compiled kernels (_kernels.c) are"):
@@ -38,6 +44,12 @@ def select(backend, module, what="the compiled kernels (_kernels.c) are"):
         raise InvalidOptionError(f"{what} not built (no C compiler at install?); use "
                                  "backend='numpy' or 'auto'")
     return None if backend == "numpy" else module
+
+
+def ik_kernel(backend="auto"):
+    """The ``_ikkernel`` module (the batch inverse kinematics) for ``backend``, or None for
+    numpy (:func:`select`)."""
+    return select(backend, _ikkernel, "the compiled IK kernel (_ikkernel.c) is")
 
 
 def kernels(backend="auto"):

@@ -29,6 +29,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..checks import check_choice
+from ..checks import check_threads
+from ..compiled import ik_kernel
 from ..errors import InvalidPoseError
 from ..errors import UnreachablePoseError
 from ..geometry import DEFAULT_MODES
@@ -46,6 +48,7 @@ from ..geometry import inputs_from_branch_angles
 from ..geometry import mode_signs
 from ..geometry import within_reach
 from ..geometry import wrap_angle
+from ..parallel import fan_out
 
 __all__ = ["InverseSolution", "inverse_kinematics", "joint_points", "loop_closure_residual",
            "unreachable_error"]
@@ -139,8 +142,46 @@ def joint_points(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_M
     return elbows, platform
 
 
+COMPILED_MIN_POSES = 256
+"""Batches of at least this many poses go to the compiled kernel (``backend="auto"``);
+smaller ones (and every scalar call) to numpy, whose per-call overhead is lower there."""
+
+CHUNK = 1 << 15
+"""Poses per block of the compiled kernel (its working set; the blocks go to the threads)."""
+
+
+def _compiled_record(kernel, beta, gamma, z0, design, signs, threads):
+    """(theta, proximal, base_u, joint, elbows, platform) of the poses by the compiled kernel
+    (``_ikkernel.inverse_full``), written block by block straight into the record's arrays;
+    None if some pose is invalid or unreachable (the numpy path then names it)."""
+    b, g, z = (np.ascontiguousarray(a, float).reshape(-1)
+               for a in np.broadcast_arrays(beta, gamma, z0))
+    n = b.size
+    theta, proximal, joint = np.empty((n, 4)), np.empty((n, 4)), np.empty((n, 4))
+    elbows, platform = np.empty((n, 4, 3)), np.empty((n, 4, 3))
+    args = (float(design.l), float(design.e1), float(design.e2), tuple(float(x) for x in signs))
+
+    def run(starts):
+        bad = 0
+        for s in starts:
+            e = s + CHUNK
+            bad += kernel.inverse_full(b[s:e], g[s:e], z[s:e], theta[s:e], proximal[s:e],
+                                       joint[s:e], elbows[s:e], platform[s:e], *args)
+        return bad
+
+    starts = range(0, n, CHUNK)
+    if sum(fan_out(run, starts, threads if n >= 2 * CHUNK else 1, dynamic=True)):
+        return None
+    shape = np.broadcast_shapes(np.shape(beta), np.shape(gamma), np.shape(z0))
+    base_u = np.empty((n, 2))
+    np.negative(b[:, None], out=base_u)
+    return (theta.reshape(shape + (4,)), proximal.reshape(shape + (4,)),
+            base_u.reshape(shape + (2,)), joint.reshape(shape + (4,)),
+            elbows.reshape(shape + (4, 3)), platform.reshape(shape + (4, 3)))
+
+
 def inverse_kinematics(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES,
-                       on_unreachable="raise"):
+                       on_unreachable="raise", backend="auto", threads=None):
     """Inverse position kinematics (eqs 19–20), vectorized over poses.
 
     Parameters
@@ -158,15 +199,47 @@ def inverse_kinematics(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEF
         ``"raise"`` (default) raises :class:`UnreachablePoseError` naming the
         first branch that cannot reach; ``"nan"`` marks those entries with NaN
         (explicit opt-in for batch searches such as the workspace).
+    backend : {"auto", "compiled", "numpy"}
+        "auto" (default): batches of at least :data:`COMPILED_MIN_POSES` poses go to the
+        compiled kernel (``_ikkernel.c``, the same formulas, held to numpy by a parity
+        test) if it was built; "numpy" always uses numpy.
+    threads : int, optional
+        Threads for the compiled kernel's blocks (default
+        :func:`urr2rru.parallel.default_threads`).
 
     Returns
     -------
     InverseSolution
+        Arrays with the pose dimensions leading: ``theta``, ``proximal``, ``joint``
+        (..., 4) [rad], ``base_u`` (..., 2) [rad], ``elbows``, ``platform`` (..., 4, 3)
+        [mm].
+
+    Examples
+    --------
+    The first pose of the paper's Table 2 (beta = 12.40°, gamma = 30.99°, z0 = 603.02 mm),
+    every elbow out: its inputs [theta13, theta23, theta32, theta42] in degrees are Table 1's
+    first row (20, 120, 40, 39.22) except theta42 (see the errata):
+
+    >>> import numpy as np
+    >>> sol = inverse_kinematics(np.radians(12.40), np.radians(30.99), 603.02)
+    >>> np.round(np.degrees(sol.theta), 2).tolist()
+    [20.0, 120.0, 40.0, 40.99]
+    >>> sol.elbows.shape, sol.platform.shape
+    ((4, 3), (4, 3))
     """
     modes = check_modes(modes)
     check_design(design)
     check_choice(on_unreachable, "on_unreachable", ("raise", "nan"))
+    threads = check_threads(threads)
+    kernel = ik_kernel(backend)
     beta, gamma, z0 = check_pose(beta, gamma, z0)
+    if kernel is not None and (backend == "compiled"
+                               or np.broadcast(beta, gamma, z0).size >= COMPILED_MIN_POSES):
+        record = _compiled_record(kernel, beta, gamma, z0, design, mode_signs(modes), threads)
+        if record is not None:
+            theta, proximal, base_u, joint, elbows, platform = record
+            return InverseSolution(theta=theta, proximal=proximal, base_u=base_u,
+                                   joint=joint, elbows=elbows, platform=platform, modes=modes)
     chords = branch_chords(design, beta, gamma, z0)
     error = unreachable_error(design, chords)
     if error is not None and on_unreachable == "raise":

@@ -14,7 +14,8 @@ import numpy as np
 
 from ..checks import check_threads
 from ..compiled import BACKENDS
-from ..compiled import select
+from ..compiled import ik_kernel
+from ..compiled import kernel_backend
 from ..errors import InvalidOptionError
 from ..errors import UnreachablePoseError
 from ..geometry import BRANCH_SIGN
@@ -31,20 +32,7 @@ from ..geometry import stretch_slack
 from ..parallel import fan_out
 from .inverse import inverse_kinematics
 
-try:  # the optional compiled kernel (see setup.py); without it the numpy kernel runs
-    from .. import _ikkernel
-except ImportError:  # pragma: no cover - depends on the build
-    _ikkernel = None
-
 __all__ = ["BACKENDS", "input_angles", "kernel_backend"]
-
-def kernel_backend():
-    """Which kernel ``input_angles(..., backend="auto")`` uses: "compiled" or "numpy".
-
-    "compiled" when the optional C kernel (``src/urr2rru/_ikkernel.c``, built at
-    install when a C compiler is available, see ``setup.py``) can be imported.
-    """
-    return "compiled" if _ikkernel is not None else "numpy"
 
 
 def _block_is_valid(b, g, z):
@@ -79,13 +67,13 @@ def _numpy_block(b, g, z, out, design, signs):
     return True
 
 
-def _compiled_block(design, signs):
+def _compiled_block(kernel, design, signs):
     l, e1, e2 = float(design.l), float(design.e1), float(design.e2)
     signs = tuple(float(x) for x in signs)
 
     def block(b, g, z, out):
-        return _ikkernel.input_angles(b, g, z, out[0], out[1], out[2], out[3],
-                                      l, e1, e2, signs) == 0
+        return kernel.input_angles(b, g, z, out[0], out[1], out[2], out[3],
+                                   l, e1, e2, signs) == 0
     return block
 
 
@@ -96,7 +84,8 @@ def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_M
     The same values as ``inverse_kinematics(...).theta`` (tested to 1e-12 rad, for
     both kernels), computed block by block of ``chunk`` poses on ``threads`` threads
     (:func:`urr2rru.parallel.fan_out`). ``backend`` is "compiled" (``_ikkernel.c``),
-    "numpy" or "auto" (the compiled one if it was built, see :func:`kernel_backend`).
+    "numpy" or "auto" (the compiled one if it was built, see
+    :func:`urr2rru.compiled.kernel_backend`).
     Invalid or unreachable poses raise the same errors as :func:`inverse_kinematics`.
     Returns shape (..., 4).
     """
@@ -104,7 +93,7 @@ def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_M
     check_design(design)
     threads = check_threads(threads)
     signs = mode_signs(modes)
-    kernel = select(backend, _ikkernel, "the compiled IK kernel (_ikkernel.c) is")
+    kernel = ik_kernel(backend)
     if isinstance(chunk, bool) or not isinstance(chunk, (int, np.integer)) or chunk < 1:
         raise InvalidOptionError(f"chunk must be a positive integer, got {chunk!r}")
     try:
@@ -116,7 +105,7 @@ def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_M
     b, g, z = (np.ascontiguousarray(a).reshape(-1) for a in arrays)
     out = np.empty((4, b.size))  # branch-major: each branch writes a contiguous row
     if kernel is not None:
-        block = _compiled_block(design, signs)
+        block = _compiled_block(kernel, design, signs)
     else:
         def block(b, g, z, out):
             return _numpy_block(b, g, z, out, design, signs)
