@@ -166,6 +166,14 @@ def count(text):
     return int(value)
 
 
+def count0(text):
+    """A whole number >= 0 (argparse type)."""
+    value = number(text)
+    if value < 0 or value != int(value):
+        raise argparse.ArgumentTypeError(f"not a whole number >= 0: {text!r}")
+    return int(value)
+
+
 def add_max_poses(parser):
     """--max-poses: the grid size limit (default :data:`urr2rru.grid.DEFAULT_MAX_POSES`)."""
     parser.add_argument("--max-poses", type=count, default=None,

@@ -10,6 +10,7 @@ record's ``missing`` says why).
 
 from __future__ import annotations
 
+import sys
 from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
@@ -22,6 +23,14 @@ from ..design.front import feasible
 from ..design.front import pareto_mask
 from ..design.indices import INDICES
 from ..design.indices import describe_indices
+from ..design.optimize import CONSTRAINTS
+from ..design.optimize import DEFAULT_OBJECTIVES
+from ..design.optimize import HELD_VALUES
+from ..design.optimize import MAX_GRID_DESIGNS
+from ..design.optimize import VARIABLES
+from ..design.optimize import check_variables
+from ..design.optimize import optimize as run_optimize
+from ..design.optimize import parse_objectives
 from ..design.sweep import BOOK_ATLAS
 from ..design.sweep import AtlasSpec
 from ..design.sweep import atlas as compute_atlas
@@ -31,11 +40,13 @@ from ..workspace import READINGS
 from .arguments import add_design
 from .arguments import add_json
 from .arguments import add_max_poses
+from .arguments import count
+from .arguments import count0
 from .arguments import design_from
 from .arguments import number
 from .arguments import positive
 
-__all__ = ["atlas", "design", "indices", "register"]
+__all__ = ["atlas", "design", "indices", "optimization_record", "optimize_command", "register"]
 
 MAX_ATLAS_N = 100
 """Largest atlas the command computes: 100 x 100 designs (about an hour on two cores)."""
@@ -99,6 +110,7 @@ def register(subparsers):
                     "every length is x k), which direction is better, readings of Γ.")
     add_json(i)
     i.set_defaults(handler=indices)
+    _register_optimize(subparsers)
 
 
 def _grid(args):
@@ -191,3 +203,126 @@ def atlas(args):
                      f"{100 * share:.2f} %, tool-tip volume "
                      f"{r['workspace']['tool_tip_volume_mm3']:.4g} mm^3")
     return "\n".join(lines)
+
+
+def _register_optimize(subparsers):
+    o = subparsers.add_parser(
+        "optimize", help="dimensional synthesis by NSGA-II on indices of the list",
+        description="NSGA-II (pymoo) over design variables (ratios to l at the paper's l, and "
+                    "the joint-angle limit) on objectives from `urr2rru indices`, with the "
+                    "front of a grid over the same variables for comparison (hypervolumes in "
+                    "one normalised objective space). Feasible designs: "
+                    + "; ".join(CONSTRAINTS) + ".")
+    o.add_argument("--vary", default="e1,e2",
+                   help="variables, comma-separated, of " + ", ".join(
+                       f"{k} [{a:g}, {b:g}]" for k, (a, b) in VARIABLES.items())
+                   + " (e1, e2, H as ratios to l; limit_deg in degrees; default e1,e2; the "
+                     "others held at the paper's)")
+    o.add_argument("--objectives", default=",".join(DEFAULT_OBJECTIVES),
+                   help="NAME[.READING][:max|min], comma-separated, names as in `urr2rru "
+                        "indices` (default: " + ",".join(DEFAULT_OBJECTIVES) + ", the atlas's "
+                        "front; without :max|min an index's own direction)")
+    o.add_argument("--pop", type=count, default=24, help="population size (default 24)")
+    o.add_argument("--gen", type=count, default=20, help="generations (default 20)")
+    o.add_argument("--seed", type=count0, default=0, help="random seed (default 0)")
+    o.add_argument("--grid-n", type=count0, default=None,
+                   help="comparison grid: n values per varied variable, n^k designs (default: "
+                        "the largest n with n^k <= pop x gen, the same budget; 0: no grid)")
+    where = o.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=count, default=1,
+                       help="processes (default 1: in this process, on its worker threads)")
+    where.add_argument("--scheduler", default=None,
+                       help="address of a Dask scheduler (e.g. tcp://127.0.0.1:8786): the "
+                            "evaluations run on its cluster")
+    o.add_argument("--checkpoint", default=None,
+                   help="file saved after each generation; a rerun with the same file and "
+                        "options resumes from it and ends on the same front")
+    _grid_options(o, 2.0, 0.02)
+    add_json(o)
+    o.set_defaults(handler=optimize_command)
+
+
+def _executor(args):
+    """(executor or None, closer) for --workers / --scheduler."""
+    if args.scheduler is not None:
+        try:
+            from distributed import Client
+            client = Client(args.scheduler, timeout="5s")
+        except (OSError, TimeoutError, ValueError) as exc:
+            raise InvalidOptionError(f"optimize: cannot reach the Dask scheduler at "
+                                     f"{args.scheduler}: {exc}") from None
+        return client.get_executor(), client.close
+    if args.workers > 1:
+        pool = ProcessPoolExecutor(args.workers)
+        return pool, pool.shutdown
+    return None, lambda: None
+
+
+def optimize_command(args):
+    """``urr2rru optimize``: NSGA-II on indices of the list, against a grid."""
+    vary = check_variables([v.strip() for v in args.vary.split(",") if v.strip()])
+    objectives = parse_objectives([o for o in args.objectives.split(",") if o.strip()])
+    if not 1 <= args.workers <= MAX_WORKERS:
+        raise InvalidOptionError(f"optimize: --workers must be in [1, {MAX_WORKERS}], got "
+                                 f"{args.workers}")
+    grid_n = args.grid_n
+    if grid_n is None:
+        grid_n = max(2, int(np.floor((args.pop * args.gen) ** (1 / len(vary)) + 1e-9)))
+        while grid_n ** len(vary) > min(MAX_GRID_DESIGNS, args.pop * args.gen) and grid_n > 2:
+            grid_n -= 1
+    grid = _grid(args)
+    executor, close = _executor(args)
+    bar = None
+    if sys.stderr is not None and sys.stderr.isatty():
+        from tqdm import tqdm
+        bar = tqdm(total=args.gen, desc="optimize", unit="gen", file=sys.stderr, leave=False)
+    try:
+        result = run_optimize(vary=vary, objectives=objectives, pop=args.pop, gen=args.gen,
+                              seed=args.seed, grid=grid, reading=args.reading, grid_n=grid_n,
+                              executor=executor, checkpoint=args.checkpoint, progress=bar)
+    finally:
+        if bar is not None:
+            bar.close()
+        close()
+    out = optimization_record(result, grid)
+    if args.json:
+        return out
+    lines = [f"NSGA-II over {', '.join(vary)}: {out['evaluations']} evaluations, front of "
+             f"{len(out['front'])} designs, hypervolume {out['hypervolume']:.4f}"
+             + ("" if out["grid_hypervolume"] is None else
+                f"; grid {grid_n}^{len(vary)} ({out['grid_evaluations']} evaluations): "
+                f"hypervolume {out['grid_hypervolume']:.4f}")]
+    for member in out["front"]:
+        d = member["design"]
+        values = ", ".join(f"{k} {v:.6g}" for k, v in member["objectives"].items())
+        lines.append(f"  e1/l = {d['e1'] / d['l']:.4f}, e2/l = {d['e2'] / d['l']:.4f}, "
+                     f"H/l = {d['H'] / d['l']:.4f}, limit {d['limit_deg']:.2f} deg: {values}")
+    return "\n".join(lines)
+
+
+def optimization_record(result, grid):
+    """The JSON record of ``urr2rru optimize``."""
+    sign = {o.label: (-1.0 if o.direction == "max" else 1.0) for o in result.objectives}
+    labels = [o.label for o in result.objectives]
+    return {
+        "objectives": [{"name": o.label, "direction": o.direction} for o in result.objectives],
+        "variables": [{"name": v, "bounds": list(VARIABLES[v]),
+                       "unit": "degrees" if v == "limit_deg" else "l"} for v in result.vary],
+        "held": {k: v for k, v in HELD_VALUES.items() if k not in result.vary},
+        "constraints": list(CONSTRAINTS),
+        "front": [{"design": m.record()["design"],
+                   "objectives": {o.label: o.value(m) for o in result.objectives}}
+                  for m in result.front],
+        "hypervolume": result.hypervolume,
+        "grid_hypervolume": result.grid_hypervolume,
+        **({} if result.grid_hypervolume is not None else
+           {"grid_hypervolume_reason": "no comparison grid (--grid-n 0)"}),
+        "hypervolume_space": "pymoo's hypervolume in the objective space normalised per "
+                             "objective: the ideal point 0, the reference point 1",
+        "reference_point": {k: sign[k] * float(v) for k, v in zip(labels,
+                                                                  result.reference_point)},
+        "ideal_point": {k: sign[k] * float(v) for k, v in zip(labels, result.ideal_point)},
+        "evaluations": result.evaluations, "grid_evaluations": result.grid_evaluations,
+        "grid_n": result.grid_n, "seed": result.seed, "grid": grid.describe(),
+        "history": result.history,
+    }

@@ -1,0 +1,68 @@
+"""Benchmark of the optimizer against the grid (beyond the paper).
+
+``optimize_vs_grid``: on ``--vary e1,e2`` with the atlas's two objectives (the GTW share
+under the paper's Γ and the workspace's tool-tip volume, both maximized) at the book atlas's
+pose grid, the front of the 30 x 30 grid (900 designs) and NSGA-II runs of :data:`SEEDS`;
+per seed, the evaluations NSGA-II needs until the hypervolume of its front reaches the grid
+front's (both in the objective space normalised by the grid front: its ideal point 0, its
+worst point plus a tenth of the range 1). ``evaluations_fraction`` is their mean over 900
+(target <= 1/3); a seed that does not reach it within :data:`BUDGET` counts as the budget.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from urr2rru.design.optimize import DEFAULT_OBJECTIVES
+from urr2rru.design.optimize import _Evaluations
+from urr2rru.design.optimize import grid_front
+from urr2rru.design.optimize import hypervolume
+from urr2rru.design.optimize import optimize
+from urr2rru.design.optimize import parse_objectives
+from urr2rru.design.sweep import BOOK_ATLAS
+
+SEEDS = (0, 1, 2)
+POP = 20
+BUDGET = 900
+GRID_N = 30
+TARGET = 1 / 3
+
+
+def run(rng):
+    from run import entry
+
+    objectives = parse_objectives(DEFAULT_OBJECTIVES)
+    vary = ("e1", "e2")
+    t0 = time.perf_counter()
+    evaluations = _Evaluations(BOOK_ATLAS.grid, "ends", None, None)
+    _, _, F, on = grid_front(vary, GRID_N, objectives, evaluations)
+    grid_seconds = time.perf_counter() - t0
+    front = F[on]
+    ideal, worst = front.min(0), front.max(0)
+    ref = worst + np.where(worst > ideal, 0.1 * (worst - ideal), 1.0)
+    target_hv = hypervolume(front, ref, ideal)
+    needed, reached, seconds = [], [], 0.0
+    for seed in SEEDS:
+        t0 = time.perf_counter()
+        result = optimize(vary, objectives, pop=POP, gen=BUDGET // POP, seed=seed,
+                          grid=BOOK_ATLAS.grid)
+        seconds += time.perf_counter() - t0
+        hit = next((n for n, Fg in result.generation_fronts
+                    if hypervolume(Fg, ref, ideal) >= target_hv), None)
+        needed.append(BUDGET if hit is None else hit)
+        reached.append(hit is not None)
+    fraction = float(np.mean(needed)) / GRID_N**2
+    return entry(
+        "optimize_vs_grid", float(np.mean(needed)), seconds / len(SEEDS), GRID_N**2,
+        grid_seconds,
+        f"NSGA-II (pymoo, pop {POP}) on --vary e1,e2 with the atlas's objectives "
+        f"({', '.join(DEFAULT_OBJECTIVES)}) at the book atlas's pose grid, against the "
+        f"{GRID_N} x {GRID_N} grid's front: the evaluations until NSGA-II's front reaches the "
+        "grid front's hypervolume, mean over the seeds, as a fraction of the grid's "
+        f"{GRID_N**2} (target <= 1/3; a seed that never reaches it within {BUDGET} counts "
+        "as the budget). 'seconds' is one NSGA-II run of the budget, the baseline one grid.",
+        evaluations_fraction=fraction, evaluations_needed=needed, reached=reached,
+        seeds=list(SEEDS), grid_hypervolume=target_hv, target_fraction=TARGET,
+        meets_target=bool(fraction <= TARGET))

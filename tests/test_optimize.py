@@ -1,0 +1,162 @@
+"""Dimensional synthesis by NSGA-II: the optimizer wrapper on a known problem (ZDT1's
+hypervolume), reproducibility (two runs, processes, a Dask cluster, a checkpoint resumed
+mid-run), a non-dominated front whose values are those of ``urr2rru design``, objectives
+read from the index list, and hostile options."""
+
+import json
+
+import numpy as np
+import pytest
+
+from _helpers import run_handler
+from urr2rru.cli import main
+from urr2rru.design import INDICES
+from urr2rru.design import PoseGrid
+from urr2rru.design import optimize as O
+from urr2rru.errors import InvalidOptionError
+
+GRID = PoseGrid(angle_step=float(np.radians(6.0)), length_step=0.06)
+GRID_ARGS = ["--angle-step-deg", "6", "--length-step", "0.06"]
+SMALL = ["--pop", "8", "--gen", "3", "--grid-n", "0", *GRID_ARGS, "--json"]
+
+
+def _json(capsys, argv):
+    status = main(argv)
+    captured = capsys.readouterr()
+    assert status == 0, captured.err
+    return captured.out
+
+
+def test_nsga2_wrapper_reaches_zdt1s_hypervolume():
+    """ZDT1 (30 variables in [0, 1]; the front f2 = 1 - sqrt(f1)) through the same ask-and-tell
+    wrapper: the hypervolume at (1.1, 1.1) of the true front is 2/3 + 0.1 + 0.11, reached
+    within 1 %."""
+    def zdt1(X):
+        f1 = X[:, 0]
+        g = 1 + 9 * X[:, 1:].mean(1)
+        return np.stack([f1, g * (1 - np.sqrt(f1 / g))], 1), np.zeros(len(X))
+
+    algorithm = O.run_nsga2(zdt1, np.zeros(30), np.ones(30), 2, pop=100, gen=250, seed=3)
+    F = algorithm.pop.get("F")
+    true = 2 / 3 + 0.1 + 0.11
+    assert O.hypervolume(F, [1.1, 1.1]) == pytest.approx(true, rel=0.01)
+    # the hypervolume itself, against a hand case: two points, ref (1, 1): two rectangles
+    # of 0.75 x 0.5 overlapping in 0.5 x 0.5
+    assert O.hypervolume([[0.25, 0.5], [0.5, 0.25]], [1.0, 1.0]) == pytest.approx(
+        2 * 0.75 * 0.5 - 0.5 * 0.5)
+
+
+def test_same_seed_same_front_byte_for_byte_and_another_seed_differs(capsys):
+    a = _json(capsys, ["optimize", *SMALL, "--seed", "5"])
+    assert a == _json(capsys, ["optimize", *SMALL, "--seed", "5"])
+    assert a != _json(capsys, ["optimize", *SMALL, "--seed", "6"])
+
+
+@pytest.mark.filterwarnings("ignore::DeprecationWarning")
+@pytest.mark.filterwarnings("ignore::ResourceWarning")
+@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")
+def test_processes_and_a_dask_cluster_give_the_same_front(capsys):
+    distributed = pytest.importorskip("distributed")
+    here = json.loads(_json(capsys, ["optimize", *SMALL, "--seed", "2"]))
+    pool = json.loads(_json(capsys, ["optimize", *SMALL, "--seed", "2", "--workers", "2"]))
+    assert pool == here
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster:
+        dask = json.loads(_json(capsys, ["optimize", *SMALL, "--seed", "2", "--scheduler",
+                                         cluster.scheduler_address]))
+    assert dask == here
+
+
+class _Interrupt(Exception):
+    pass
+
+
+class _StopAfter:
+    """A progress bar that interrupts the run after ``n`` generations."""
+
+    def __init__(self, n):
+        self.n, self.seen = n, 0
+
+    def update(self, k):
+        self.seen += k
+        if self.seen >= self.n:
+            raise _Interrupt
+
+
+def test_a_checkpoint_resumed_mid_run_ends_on_the_same_front(tmp_path):
+    settings = {"pop": 8, "gen": 4, "seed": 1, "grid": GRID}
+    whole = O.optimize(**settings)
+    path = str(tmp_path / "run.pkl")
+    with pytest.raises(_Interrupt):
+        O.optimize(**settings, checkpoint=path, progress=_StopAfter(2))
+    resumed = O.optimize(**settings, checkpoint=path)
+    np.testing.assert_array_equal(resumed.front_objectives, whole.front_objectives)
+    assert [m.design for m in resumed.front] == [m.design for m in whole.front]
+    with pytest.raises(InvalidOptionError, match="other settings"):
+        O.optimize(pop=8, gen=5, seed=1, grid=GRID, checkpoint=path)
+
+
+def test_front_is_non_dominated_feasible_and_equal_to_design(capsys):
+    out = json.loads(_json(capsys, ["optimize", "--pop", "10", "--gen", "3", "--grid-n", "3",
+                                    *GRID_ARGS, "--json", "--objectives",
+                                    "gti.paper:max,footprint:min"]))
+    assert [o["name"] for o in out["objectives"]] == ["gti.paper", "footprint"]
+    assert out["front"], "no feasible design found"
+    F = np.array([[-m["objectives"]["gti.paper"], m["objectives"]["footprint"]]
+                  for m in out["front"]])
+    assert O.non_dominated(F).all()
+    for member in out["front"]:
+        d = member["design"]
+        record = run_handler(["design", "--json", *GRID_ARGS, "--l", repr(d["l"]),
+                              "--e1", repr(d["e1"]), "--e2", repr(d["e2"]), "--H", repr(d["H"]),
+                              "--limit-deg", repr(d["limit_deg"])])
+        assert record["gti"]["paper"] == member["objectives"]["gti.paper"]
+        assert record["footprint"] == member["objectives"]["footprint"]
+        assert record["workspace"]["poses"] >= 50
+    assert 0 <= out["hypervolume"] <= 1
+    assert 0 <= out["grid_hypervolume"] <= 1
+    assert out["grid_evaluations"] == 9
+    assert out["evaluations"] == 30
+
+
+def test_non_dominated_against_brute_force(rng):
+    F = rng.normal(size=(200, 3))
+    F[7] = np.nan
+    mask = O.non_dominated(F)
+    for i in range(200):
+        dominated = any(np.all(F[j] <= F[i]) and np.any(F[j] < F[i]) for j in range(200)
+                        if j != i and np.all(np.isfinite(F[j])))
+        assert mask[i] == (np.all(np.isfinite(F[i])) and not dominated)
+
+
+def test_every_index_of_the_list_is_an_objective():
+    for ix in INDICES:
+        specs = [ix.name] if ix.readings is None else [f"{ix.name}.{r}" for r in ix.readings]
+        for spec in specs:
+            (objective,) = O.parse_objectives([spec])
+            assert objective.direction == ix.direction
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["--pop", "0"], "--pop"),
+    (["--gen", "-1"], "--gen"),
+    (["--pop", "2"], "at least 4"),
+    (["--pop", "1000", "--gen", "1000"], "exceeds the limit"),
+    (["--objectives", "nope:max"], "unknown objective 'nope'"),
+    (["--objectives", "gti"], "needs a reading"),
+    (["--objectives", "gti.paper:up"], "direction must be max or min"),
+    (["--objectives", "footprint.paper"], "has no readings"),
+    (["--vary", "e1,x"], "variables must be some of"),
+    (["--vary", ""], "variables must be some of"),
+    (["--workers", "1000"], "--workers must be in"),
+    (["--grid-n", "1"], "--grid-n"),
+    (["--scheduler", "tcp://127.0.0.1:9"], "cannot reach the Dask scheduler"),
+])
+def test_hostile_options_get_one_line(capsys, args, message):
+    status = main(["optimize", *args, *GRID_ARGS])
+    captured = capsys.readouterr()
+    assert status == 2
+    assert captured.out == ""
+    lines = captured.err.strip().splitlines()
+    assert len(lines) == 1
+    assert message in lines[0]
