@@ -8,9 +8,12 @@
 #   make pdf        the whole book as one PDF (xelatex), after `make book` without
 #                   executing anything again; copied into the HTML (footer link)
 #   make book-pdf   check the PDF: every caption, heading and erratum id, no ?? refs
-#   make test       lint, unit tests, book build (its execution compared with the stored
-#                   notebooks), offline check, headless-Chromium test, PDF (if xelatex)
+#   make test       system set-up (Chromium, TeX Live, poppler, CJK font: installed when
+#                   missing, tools/setup_system.sh), lint, unit tests, nbval, book build
+#                   (its execution compared with the stored notebooks), the offline,
+#                   headless-Chromium and PDF checks; the chapters' reruns (`make reruns`)
 #   make nbval      nbval on the stored notebooks (one more execution of every chapter)
+#   make reruns     the chapters rerun by papermill with other parameters (issue 31)
 #   make determinism  two clean book builds, outputs compared (numbers, figure pixels)
 #   make notebooks  notebooks/NAME.py (jupytext percent) -> NAME.ipynb, executed in place
 #   make bench      benchmarks/run.py
@@ -33,6 +36,10 @@ MATHJAX_STAMP := $(VENDOR)/mathjax/VERSION
 PLOTLY_STAMP := $(VENDOR)/plotly/VERSION
 HTML   := book/_build/html
 PDF    := book/_build/latex/urr2rru.pdf
+SETUP  := tools/setup_system.sh
+# The opt-outs of the system set-up (tools/setup_system.sh prints what they skip).
+SKIP_BROWSER := $(filter 1,$(URR2RRU_SKIP_BROWSER))
+SKIP_PDF     := $(filter 1,$(URR2RRU_SKIP_PDF))
 
 # Jupyter: use the venv's paths first (kernelspec installed into the venv),
 # silence the platformdirs migration notice and debugpy's frozen-modules notice.
@@ -49,8 +56,9 @@ define pytest_allow_empty
 	exit $$rc
 endef
 
-.PHONY: .venv venv assets book test lint unit nbval book-offline book-browser bench lock clean \
-	notebooks determinism pdf book-pdf lab
+.PHONY: .venv venv assets book test lint unit nbval reruns book-offline book-browser bench lock \
+	clean notebooks determinism pdf book-pdf lab system test-book test-book-checks test-unit \
+	test-nbval test-reruns
 
 .venv venv: $(KERNEL)
 
@@ -100,6 +108,12 @@ book: $(KERNEL) $(MATHJAX_STAMP) $(PLOTLY_STAMP)
 lint: $(STAMP)
 	$(BIN)/ruff check .
 
+# Chromium, TeX Live, poppler and the CJK font (see tools/setup_system.sh): installed when
+# missing and the machine can (apt, root or sudo); else one line saying what to install,
+# and a failure, unless URR2RRU_SKIP_BROWSER=1 / URR2RRU_SKIP_PDF=1 skips their checks.
+system:
+	$(SETUP)
+
 # The whole book as one PDF: Jupyter Book 1's LaTeX route (xelatex; book/_config.yml
 # `latex:` and `sphinx.config.latex_*`, book/latex/, book/_ext/). It shares the Sphinx
 # environment (book/_build/.doctrees) of `make book`: after it, nothing is read or
@@ -107,6 +121,8 @@ lint: $(STAMP)
 # executes the notebooks once. TeX stops at the first error instead of prompting.
 # The PDF is then copied to the root of the HTML, whose footer links it.
 pdf: $(KERNEL)
+	$(SETUP) pdf
+ifeq ($(SKIP_PDF),)
 	rm -f $(PDF)
 	LATEXOPTS="-interaction=nonstopmode -halt-on-error" \
 		$(BIN)/jupyter-book build . --config book/_config.yml --toc book/_toc.yml \
@@ -114,21 +130,37 @@ pdf: $(KERNEL)
 	test -s $(PDF)
 	if [ -d $(HTML) ]; then cp $(PDF) $(HTML)/urr2rru.pdf; fi
 	@echo "PDF: $(abspath $(PDF))"
+endif
 
 # After `make pdf` (and `make book`): pdftotext finds every caption, heading and
-# erratum id; no undefined reference, lost glyph or TeX error (skipped without the
-# PDF unless URR2RRU_REQUIRE_PDF=1).
+# erratum id; no undefined reference, lost glyph or TeX error. Required (a missing PDF
+# fails) unless URR2RRU_SKIP_PDF=1, which skips it saying so.
 book-pdf: $(KERNEL)
-	$(BIN)/pytest tests/test_book_pdf.py
+	$(SETUP) pdf
+ifeq ($(SKIP_PDF),)
+	URR2RRU_REQUIRE_PDF=1 $(BIN)/pytest tests/test_book_pdf.py
+endif
 
 unit: $(KERNEL)
 	$(call pytest_allow_empty,tests --ignore=tests/test_book_offline.py \
 		--ignore=tests/test_book_browser.py --ignore=tests/test_book_determinism.py \
 		--ignore=tests/test_explorer_browser.py --ignore=tests/test_book_pdf.py \
-		--ignore=tests/test_figures_browser.py --ignore=tests/test_book_text.py)
+		--ignore=tests/test_figures_browser.py --ignore=tests/test_book_text.py \
+		--ignore-glob='tests/test_rerun*.py')
 
-# nbval compares fresh outputs with those stored in the .ipynb files (images
-# are not compared; object addresses such as matplotlib's reprs are masked).
+# nbval and the determinism test (in book-offline) both compare a fresh execution of
+# every chapter with the stored notebooks/*.ipynb, after the substitutions of
+# tools/nbval_sanitize.cfg (object addresses, the provenance page's commit and time).
+# - nbval (pytest --nbval) executes the chapters once more, in its own kernel, and
+#   compares every cell's text outputs as a pytest item of its own: the community's
+#   tool, independent of our comparison code; it does NOT compare images (PNGs are
+#   skipped), so a figure that changes passes it.
+# - tests/test_book_determinism.py executes nothing: it reads the book build's own
+#   execution (book/_build/jupyter_execute) and compares its text and every figure
+#   PIXEL by pixel (tools/compare_outputs.py), and that the book ran every chapter; it
+#   needs `make book` first and rests on our comparison code alone.
+# Both run in `make test`: the determinism check costs no execution, nbval one (136 s
+# idle), which `make test` runs beside the book build, on the second core.
 nbval: $(KERNEL)
 	shopt -s nullglob; nbs=(notebooks/*.ipynb); \
 	if [ $${#nbs[@]} -eq 0 ]; then echo "nbval: no notebooks"; exit 0; fi; \
@@ -155,24 +187,58 @@ determinism: $(KERNEL) $(MATHJAX_STAMP) $(PLOTLY_STAMP)
 	$(BIN)/python tools/compare_outputs.py build/determinism/first/book \
 		book/_build/jupyter_execute/book
 
-# The built book in headless Chromium served on 127.0.0.1 (skipped without
-# chromium unless URR2RRU_REQUIRE_BROWSER=1); screenshots in book/_build/screenshots.
-book-browser: $(KERNEL)
-	$(BIN)/pytest tests/test_book_browser.py tests/test_explorer_browser.py tests/test_figures_browser.py
+# The chapters rerun by papermill with other parameters than the stored ones (another
+# design, grid or threshold), their headline values held to the package's: the place of
+# issue 31's tests/test_rerun*.py (kept out of `make unit`), run by `make test`.
+reruns: $(KERNEL)
+	shopt -s nullglob; tests=(tests/test_rerun*.py); \
+	if [ $${#tests[@]} -eq 0 ]; then echo "reruns: no tests/test_rerun*.py yet"; exit 0; fi; \
+	$(BIN)/pytest -p no:cacheprovider "$${tests[@]}"
 
-# The PDF is built when xelatex is there (or required: URR2RRU_REQUIRE_PDF=1).
-# nbval is not part of it: book-offline's determinism test compares the book build's
-# execution of every chapter with the stored notebooks (text and figure pixels), what
-# nbval would check with one more execution of the whole book.
-test: $(KERNEL)
+# After `make book`: the built book in headless Chromium served on 127.0.0.1; screenshots
+# in book/_build/screenshots. Required (a missing browser or book fails, never pytest's
+# "all skipped") unless URR2RRU_SKIP_BROWSER=1, which skips it saying so.
+book-browser: $(KERNEL)
+	$(SETUP) browser
+ifeq ($(SKIP_BROWSER),)
+	URR2RRU_REQUIRE_BROWSER=1 $(BIN)/pytest tests/test_book_browser.py \
+		tests/test_explorer_browser.py tests/test_figures_browser.py
+endif
+
+# The set-up first (a missing tool stops the run before anything is built), the venv,
+# lint, then four chains, TEST_JOBS (2) at a time, each step's output printed when it
+# ends:
+#   book, pdf, book-offline, book-browser, book-pdf   (the longest: started first)
+#   unit  |  nbval  |  reruns
+# nbval and the book build execute the chapters side by side, one on each core (see
+# nbval above for what it and the determinism test check). TEST_JOBS=1: one at a time.
+# The browser and PDF checks are required; URR2RRU_SKIP_BROWSER=1 / URR2RRU_SKIP_PDF=1
+# skip them, and the last line says so.
+TEST_JOBS ?= 2
+test:
+	$(SETUP) browser pdf
+	$(MAKE) venv
 	$(MAKE) lint
-	$(MAKE) unit
+	$(MAKE) -j$(TEST_JOBS) --output-sync=target test-book-checks test-unit test-nbval test-reruns
+	@echo "make test: passed$(if $(SKIP_BROWSER)$(SKIP_PDF),$(TEST_SKIPPED))"
+
+TEST_SKIPPED = ; SKIPPED on purpose:$(if $(SKIP_BROWSER), the headless-Chromium checks \
+	(URR2RRU_SKIP_BROWSER=1))$(if $(SKIP_PDF), the PDF book and its check (URR2RRU_SKIP_PDF=1))
+
+# The steps of `make test` (each a make of its own, so that -j runs them side by side).
+test-book:
 	$(MAKE) book
-	if command -v xelatex >/dev/null 2>&1 || [ "$${URR2RRU_REQUIRE_PDF:-0}" = 1 ]; then \
-		$(MAKE) pdf; else echo "make test: no xelatex, no PDF"; fi
+test-book-checks: test-book
+	$(MAKE) pdf
 	$(MAKE) book-offline
 	$(MAKE) book-browser
 	$(MAKE) book-pdf
+test-unit:
+	$(MAKE) unit
+test-nbval:
+	$(MAKE) nbval
+test-reruns:
+	$(MAKE) reruns
 
 bench: $(KERNEL)
 	$(BIN)/python benchmarks/run.py
