@@ -12,6 +12,7 @@
 #                   missing, tools/setup_system.sh), lint, unit tests, nbval, book build
 #                   (its execution compared with the stored notebooks), the offline,
 #                   headless-Chromium and PDF checks; the chapters' reruns (`make reruns`)
+#   make system     the system set-up of make test alone (tools/setup_system.sh)
 #   make nbval      nbval on the stored notebooks (one more execution of every chapter)
 #   make reruns     the chapters rerun by papermill with other parameters (issue 31)
 #   make determinism  two clean book builds, outputs compared (numbers, figure pixels)
@@ -171,6 +172,7 @@ nbval: $(KERNEL)
 # the chapters equals the stored notebooks (text and pixels), and no text is lost to
 # math (no inline formula holds words: a stray `$` in prose).
 book-offline: $(KERNEL)
+	@[ -f $(HTML)/index.html ] || { echo "book-offline: no $(HTML): run make book first" >&2; exit 1; }
 	$(BIN)/pytest tests/test_book_offline.py tests/test_book_determinism.py \
 		tests/test_book_text.py
 

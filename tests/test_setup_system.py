@@ -113,8 +113,10 @@ here=$(dirname "$0")
 echo "apt-get $*" >> "$here/apt.calls"
 case " $* " in
     *" update "*) touch "$here/apt.updated" ;;
-    *" install "*) [ -e "$here/apt.updated" ] || { echo "E: Unable to locate package chromium"; exit 100; }
-                   printf '#!/bin/sh\\necho fake chromium\\n' > "$here/chromium"; chmod +x "$here/chromium" ;;
+    *" install "*)
+        [ -e "$here/apt.updated" ] || { echo "E: Unable to locate package chromium"; exit 100; }
+        printf '#!/bin/sh\\necho fake chromium\\n' > "$here/chromium"
+        chmod +x "$here/chromium" ;;
 esac
 """
 FAKE_SUDO = """#!/bin/bash
@@ -161,7 +163,8 @@ def test_make_book_browser_without_chromium_stops_with_the_line(no_chromium):
     out = run.stdout + run.stderr
     assert run.returncode != 0
     assert "setup: missing Chromium (chromium)" in out
-    assert "pytest" not in out and "collected" not in out  # stopped before pytest (exit 5)
+    assert "pytest" not in out  # stopped before pytest (its exit 5: all skipped)
+    assert "collected" not in out
 
 
 def test_make_book_browser_opted_out_is_the_skip_line_and_zero(no_chromium):
