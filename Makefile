@@ -208,24 +208,28 @@ ifeq ($(SKIP_BROWSER),)
 endif
 
 # The set-up first (a missing tool stops the run before anything is built), the venv,
-# lint, then four chains, TEST_JOBS (2) at a time, each step's output printed when it
-# ends:
+# lint, then four chains, TEST_JOBS at a time (2, or 1 on a one-core machine), each
+# step's output printed when it ends:
 #   book, pdf, book-offline, book-browser, book-pdf   (the longest: started first)
 #   unit  |  nbval  |  reruns
 # nbval and the book build execute the chapters side by side, one on each core (see
 # nbval above for what it and the determinism test check). TEST_JOBS=1: one at a time.
 # The browser and PDF checks are required; URR2RRU_SKIP_BROWSER=1 / URR2RRU_SKIP_PDF=1
 # skip them, and the last line says so.
-TEST_JOBS ?= 2
+TEST_JOBS ?= $(shell [ "$$(nproc 2>/dev/null || echo 1)" -ge 2 ] && echo 2 || echo 1)
 test:
 	$(SETUP) browser pdf
 	$(MAKE) venv
 	$(MAKE) lint
-	$(MAKE) -j$(TEST_JOBS) --output-sync=target test-book-checks test-unit test-nbval test-reruns
-	@echo "make test: passed$(if $(SKIP_BROWSER)$(SKIP_PDF),$(TEST_SKIPPED))"
+	@echo "make test: book, pdf and the book checks | unit | nbval | reruns, $(TEST_JOBS) at a time;" \
+		"each step's output when it ends"
+	$(MAKE) --no-print-directory -j$(TEST_JOBS) --output-sync=target \
+		test-book-checks test-unit test-nbval test-reruns
+	@echo "make test: passed$(TEST_SKIPPED)"
 
-TEST_SKIPPED = ; SKIPPED on purpose:$(if $(SKIP_BROWSER), the headless-Chromium checks \
-	(URR2RRU_SKIP_BROWSER=1))$(if $(SKIP_PDF), the PDF book and its check (URR2RRU_SKIP_PDF=1))
+TEST_SKIPPED = $(if $(SKIP_BROWSER), -- SKIPPED on purpose: the headless-Chromium checks \
+	(URR2RRU_SKIP_BROWSER=1))$(if $(SKIP_PDF), -- SKIPPED on purpose: the PDF book and its check \
+	(URR2RRU_SKIP_PDF=1))
 
 # The steps of `make test` (each a make of its own, so that -j runs them side by side).
 test-book:

@@ -172,3 +172,48 @@ def test_make_book_browser_opted_out_is_the_skip_line_and_zero(no_chromium):
     assert run.returncode == 0, run.stdout + run.stderr
     assert "setup: URR2RRU_SKIP_BROWSER=1: skipping the headless-Chromium checks" in run.stdout
     assert "pytest" not in run.stdout + run.stderr
+
+
+def make_dry_run(*targets, **extra):
+    """What `make -n` would run (sub-makes are followed, nothing is executed)."""
+    make = shutil.which("make")
+    if make is None:
+        pytest.skip("no make")
+    run = subprocess.run([make, "-n", "--no-print-directory", *targets], cwd=ROOT,
+                         env=environment(os.environ.get("PATH", ""), **extra),
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    return run.stdout
+
+
+def test_make_test_runs_every_check_required():
+    plan = make_dry_run("test")
+    assert plan.startswith("tools/setup_system.sh browser pdf\n")  # before anything else
+    assert "--nbval" in plan
+    assert "tests/test_book_determinism.py" in plan
+    assert "URR2RRU_REQUIRE_BROWSER=1 .venv/bin/pytest tests/test_book_browser.py" in plan
+    assert "URR2RRU_REQUIRE_PDF=1 .venv/bin/pytest tests/test_book_pdf.py" in plan
+    assert "--builder pdflatex" in plan
+    assert "tests/test_rerun*.py" in plan  # the place of the chapters' reruns
+
+
+def test_make_test_opted_out_runs_neither_check_and_says_so():
+    plan = make_dry_run("test", URR2RRU_SKIP_BROWSER="1", URR2RRU_SKIP_PDF="1")
+    assert "pytest tests/test_book_browser.py" not in plan
+    assert "pytest tests/test_book_pdf.py" not in plan
+    assert "--builder pdflatex" not in plan
+    assert "--nbval" in plan  # the rest still runs: never a run of skips only
+    assert "tests/test_book_determinism.py" in plan
+    last = plan.rstrip().splitlines()[-1]
+    assert "SKIPPED on purpose: the headless-Chromium checks (URR2RRU_SKIP_BROWSER=1)" in last
+    assert "the PDF book and its check (URR2RRU_SKIP_PDF=1)" in last
+
+
+def test_ci_names_no_path_of_the_build_machine():
+    """.ci/run finds the paper beside the project (../shared/paper), not at an absolute
+    path; and it runs `make test`, the README's command."""
+    lines = [x for x in (ROOT / ".ci" / "run").read_text().splitlines()
+             if x.strip() and not x.lstrip().startswith("#")]
+    assert not [x for x in lines if " /" in x or x.startswith("/")]
+    assert "[ -d ../shared/paper ] && export URR2RRU_REQUIRE_PAPER=1" in lines
+    assert lines[-1] == "exec make test </dev/null"
