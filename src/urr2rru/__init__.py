@@ -3,14 +3,19 @@ redundantly actuated 2URR-2RRU parallel mechanism.
 
 The public API: the design (:class:`Design`, :data:`PAPER_DESIGN`), the position
 analysis (:func:`inverse_kinematics`, :func:`input_angles`, :func:`forward_kinematics`),
-the velocity matrices (:func:`velocity_matrices`), the singularity and workspace searches
+the velocity matrices and Jacobians (:func:`velocity_matrices`, :func:`input_jacobian`,
+:func:`actuated_joint_jacobian`), the singularity and workspace searches
 (:func:`search_box`, :func:`workspace_search`), the transmission index
-(:func:`local_transmission_index`) and the error types. Everything else is in the
+(:func:`local_transmission_index`), a design's indices over its workspace
+(:func:`evaluate_design`, the list :data:`INDICES`) and the error types. Each function's
+docstring has an example that runs in the tests. Everything else is in the
 section modules (``urr2rru.position``, ``urr2rru.workspace`` ...) and in the layers that
 mirror the paper's sections: ``urr2rru.paper`` (printed values), ``urr2rru.errata``,
 ``urr2rru.figures``, ``urr2rru.cli``.
 """
 
+from .design import INDICES
+from .design import evaluate as evaluate_design
 from .errors import DerivationError
 from .errors import GridTooLargeError
 from .errors import InvalidDesignError
@@ -31,16 +36,19 @@ from .position import input_angles
 from .position import inverse_kinematics
 from .singularity import search_box
 from .transmission import local_transmission_index
+from .velocity import actuated_joint_jacobian
+from .velocity import input_jacobian
 from .velocity import velocity_matrices
 from .workspace import WorkspaceResult
 from .workspace import search as workspace_search
 
 __version__ = "0.1.0"
 
-__all__ = ["DEFAULT_MODES", "MODES", "PAPER_DESIGN", "DerivationError", "Design",
+__all__ = ["DEFAULT_MODES", "INDICES", "MODES", "PAPER_DESIGN", "DerivationError", "Design",
            "ForwardSolution", "GridTooLargeError", "InvalidDesignError", "InvalidOptionError",
            "InvalidPoseError", "InvalidScrewError", "InverseSolution", "NoSolutionError",
            "UnreachablePoseError", "Urr2rruError",
-           "WorkspaceResult", "__version__", "forward_kinematics", "input_angles",
+           "WorkspaceResult", "__version__", "actuated_joint_jacobian", "evaluate_design",
+           "forward_kinematics", "input_angles", "input_jacobian",
            "inverse_kinematics", "local_transmission_index", "search_box", "velocity_matrices",
            "workspace_search"]

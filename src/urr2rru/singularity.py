@@ -431,7 +431,34 @@ def search_box(design: Design = PAPER_DESIGN, box=None, step=DEFAULT_STEP, modes
     fills the result grids 4 beta rows at a time, handed out to ``threads`` threads
     (default :func:`urr2rru.parallel.default_threads`); numpy takes one beta row and
     ``slab`` z0 values at a time. ``backend``: "auto", "compiled" or "numpy". The memory is
-    the result plus one block. Returns :class:`BoxSearch`.
+    the result plus one block.
+
+    Parameters
+    ----------
+    design : Design
+    box : dict, optional
+        {"beta": (lo, hi), "gamma": (lo, hi)} [rad] and {"z0": (lo, hi)} [mm].
+    step : tuple
+        (dbeta [rad], dgamma [rad], dz0 [mm]).
+    modes, slab, threads, max_poses, backend
+        As above.
+
+    Returns
+    -------
+    BoxSearch
+        sigma_min and conditioning of every measure over the grid; ``minimum(measure)``
+        gives the smallest and its pose.
+
+    Examples
+    --------
+    The paper's box on a 5° x 5° x 20 mm grid: the smallest sigma_min of the actuated
+    joints' normalised G, and where (beta, gamma [rad], z0 [mm]):
+
+    >>> import numpy as np
+    >>> found = search_box(step=(np.radians(5.0), np.radians(5.0), 20.0))
+    >>> value, (b, g, z) = found.minimum("G_actuated")
+    >>> round(value, 4), round(float(np.degrees(b)), 1), round(float(np.degrees(g)), 1), z
+    (0.1761, -45.0, -50.0, 250.0)
     """
     kernel = compiled.kernels(backend)
     modes, (b_axis, g_axis, z_axis) = _check_search_arguments(design, box, step, modes, slab,

@@ -417,6 +417,32 @@ def local_transmission_index(beta, gamma, z0, design: Design = PAPER_DESIGN, mod
     defined combinations). η is NaN (0/0) too where the output twist leaves the driving
     branch's platform joint at rest. ``modes`` is validated; the indices do not depend on
     it. Poses out of reach raise :class:`UnreachablePoseError`.
+
+    Parameters
+    ----------
+    beta, gamma : array_like
+        Platform rotations [rad]; z0 : array_like, height [mm] (broadcast together).
+    design : Design; modes : the assembly modes (validated only).
+    reading : {"paper", "best-combination"}
+    conditioning : bool
+        Whether to return the locks' conditioning.
+
+    Returns
+    -------
+    dict
+        ``lambda`` (..., 4), ``eta`` (..., 6, 2), ``conditioning`` (..., 6) or None,
+        ``Gamma`` (...), all dimensionless in [0, 1].
+
+    Examples
+    --------
+    The pose of §7.1 (beta = 10°, gamma = -15°, z0 = 560 mm):
+
+    >>> import numpy as np
+    >>> lti = local_transmission_index(np.radians(10.0), np.radians(-15.0), 560.0)
+    >>> np.round(lti["lambda"], 4).tolist()
+    [0.5779, 0.751, 0.5757, 0.7605]
+    >>> round(float(lti["Gamma"]), 4)
+    0.5757
     """
     check_modes(modes)
     _check_index_arguments(design, reading)

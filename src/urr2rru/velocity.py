@@ -136,6 +136,18 @@ def velocity_matrices(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFA
 
     T and G follow the paper's sign and scale (T = -1/2 dF/dtheta, G = 1/2 dF/dx of
     eqs 21–24). J and J_actuated are infinite where T_ii = 0 (inverse singularity).
+
+    Examples
+    --------
+    At beta = 5°, gamma = -10°, z0 = 550 mm (the paper's design, every elbow out): the
+    diagonal of T [mm²] and how far each branch is stretched (r_i / 2l, 1 at full stretch):
+
+    >>> import numpy as np
+    >>> v = velocity_matrices(np.radians(5.0), np.radians(-10.0), 550.0)
+    >>> np.round(v.T, 1).tolist()
+    [157323.2, -158892.7, 158296.5, 159275.5]
+    >>> np.round(v.reach, 4).tolist()
+    [0.7688, 0.6643, 0.7568, 0.6727]
     """
     return VelocityMatrices(**_velocity(beta, gamma, z0, design, modes, on_unreachable, backend,
                                         threads, _FIELDS))
@@ -229,9 +241,28 @@ def input_jacobian(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT
                    on_unreachable="raise", backend="auto", threads=None):
     """J = T^-1 G = d[theta13, theta23, theta32, theta42]/d[beta, gamma, z0] (eq 30).
 
-    Shape (..., 4, 3); columns rad/rad, rad/rad, rad/mm. The options are those of
-    :func:`velocity_matrices`; the compiled kernel writes J alone (96 bytes a pose instead
-    of 512) and skips the input angles' acos and atan2.
+    Parameters
+    ----------
+    beta, gamma : array_like
+        Platform rotations [rad]; z0 : array_like, height [mm] (broadcast together).
+    design, modes, on_unreachable, backend, threads
+        As in :func:`velocity_matrices`.
+
+    Returns
+    -------
+    numpy.ndarray
+        (..., 4, 3): rows the four inputs, columns d/dbeta [rad/rad], d/dgamma [rad/rad],
+        d/dz0 [rad/mm]; infinite where T_ii = 0. The compiled kernel writes J alone (96
+        bytes a pose instead of 512) and skips the input angles' acos and atan2.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> J = input_jacobian(np.radians(5.0), np.radians(-10.0), 550.0)
+    >>> J.shape
+    (4, 3)
+    >>> np.round(J[0], 4).tolist()  # d theta13 / d(beta, gamma, z0)
+    [0.1111, -0.5189, 0.0023]
     """
     return _velocity(beta, gamma, z0, design, modes, on_unreachable, backend, threads,
                      ("J",))["J"]
@@ -243,8 +274,26 @@ def actuated_joint_jacobian(beta, gamma, z0, design: Design = PAPER_DESIGN,
     """d phi / d[beta, gamma, z0] of the actuated relative middle-joint angles.
 
     phi_i = ``inverse_kinematics(...).joint`` (distal minus proximal link angle);
-    dphi_i/dx = -(c_i . dc_i/dx) / (l^2 sin phi_i). Shape (..., 4, 3). The options are
-    those of :func:`velocity_matrices` (J_actuated alone is written).
+    dphi_i/dx = -(c_i . dc_i/dx) / (l^2 sin phi_i).
+
+    Parameters
+    ----------
+    beta, gamma : array_like
+        Platform rotations [rad]; z0 : array_like, height [mm] (broadcast together).
+    design, modes, on_unreachable, backend, threads
+        As in :func:`velocity_matrices` (J_actuated alone is written).
+
+    Returns
+    -------
+    numpy.ndarray
+        (..., 4, 3): rows the four actuated joints, columns [rad/rad, rad/rad, rad/mm].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> A = actuated_joint_jacobian(np.radians(5.0), np.radians(-10.0), 550.0)
+    >>> np.round(A[:, 2], 5).tolist()  # d phi_i / d z0 [rad/mm]
+    [0.0038, 0.00321, 0.00372, 0.00326]
     """
     return _velocity(beta, gamma, z0, design, modes, on_unreachable, backend, threads,
                      ("J_actuated",))["J_actuated"]

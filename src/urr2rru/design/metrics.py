@@ -293,8 +293,35 @@ def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_R
     (module doc), one search and one evaluation of Γ shared by all readings, and every index
     of :data:`urr2rru.design.indices.INDICES` on each reading's :class:`WorkspaceSample`.
 
-    Returns {reading: :class:`DesignMetrics`}. With ``keep_poses`` each record holds its
-    workspace poses and their Γ in ``poses_data`` (beta, gamma [rad], z0 [mm], Gamma).
+    Parameters
+    ----------
+    design : Design
+    grid : PoseGrid
+        The pose lattice (angle steps, z0 steps as a fraction of l).
+    readings : tuple of str
+        Readings of the joint-angle limit (default "ends" and "ujoint").
+    margin : float
+        The singularity margin [rad] of the workspace search.
+    keep_poses : bool
+        Keep each record's workspace poses and their Γ in ``poses_data`` (beta, gamma
+        [rad], z0 [mm], Gamma).
+
+    Returns
+    -------
+    dict
+        {reading: :class:`DesignMetrics`}; each record's ``indices`` holds every index of
+        the list by name.
+
+    Examples
+    --------
+    The paper's design on a coarse lattice (5°, 0.05 l): its workspace's pose count, GTI
+    under the paper's Γ and tool-tip volume [dm³]:
+
+    >>> import numpy as np
+    >>> from urr2rru.geometry import PAPER_DESIGN
+    >>> m = evaluate(PAPER_DESIGN, PoseGrid(np.radians(5.0), 0.05), ("ends",))["ends"]
+    >>> m.poses, round(m.gti["paper"], 3), round(m.indices["tool_tip_volume"] / 1e6, 3)
+    (50, 0.278, 0.291)
     """
     for r in readings:
         if r not in READINGS:

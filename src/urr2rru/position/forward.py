@@ -697,6 +697,18 @@ def forward_kinematics(theta, design: Design = PAPER_DESIGN, drop=None, tol=EXAC
     when every route is degenerate or a continuum (self-motion), InvalidPoseError for
     inputs that are not 4 finite angles in radians, InvalidOptionError for a bad ``drop``,
     ``tol`` or ``backend``, InvalidDesignError for a ``design`` that is not a Design.
+
+    Examples
+    --------
+    The first three inputs of the paper's Table 1 (20°, 120°, 40°), the fourth dropped: two
+    assembly modes with every elbow out, the second the paper's Table 2 pose (12.40°,
+    30.99°, 603.02 mm):
+
+    >>> import numpy as np
+    >>> solutions = forward_kinematics(np.radians([20.0, 120.0, 40.0, np.nan]), drop=4)
+    >>> [(round(float(np.degrees(s.beta)), 2), round(float(np.degrees(s.gamma)), 2),
+    ...   round(float(s.z0), 2)) for s in solutions]
+    [(-8.31, 30.99, 610.94), (12.4, 30.99, 603.02)]
     """
     try:
         shape = np.shape(theta)

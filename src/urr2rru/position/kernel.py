@@ -87,7 +87,29 @@ def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_M
     "numpy" or "auto" (the compiled one if it was built, see
     :func:`urr2rru.compiled.kernel_backend`).
     Invalid or unreachable poses raise the same errors as :func:`inverse_kinematics`.
-    Returns shape (..., 4).
+
+    Parameters
+    ----------
+    beta, gamma : array_like
+        Platform rotations [rad]; z0 : array_like, height [mm] (broadcast together).
+    design : Design; modes : the assembly modes (default every elbow out).
+    chunk, threads, backend
+        Block size, threads and kernel (above).
+
+    Returns
+    -------
+    numpy.ndarray
+        (..., 4) [theta13, theta23, theta32, theta42] [rad].
+
+    Examples
+    --------
+    Two poses at once, in degrees (the second is the paper's Table 2, first row):
+
+    >>> import numpy as np
+    >>> theta = input_angles(np.radians([5.0, 12.40]), np.radians([-10.0, 30.99]),
+    ...                      [550.0, 603.02])
+    >>> np.round(np.degrees(theta), 2).tolist()
+    [[35.77, 155.19, 29.99, 31.26], [20.0, 120.0, 40.0, 40.99]]
     """
     modes = check_modes(modes)
     check_design(design)

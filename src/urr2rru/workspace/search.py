@@ -256,7 +256,38 @@ def search(beta_axis, gamma_axis, z0_axis, design: Design = PAPER_DESIGN,
     pose, held to it by a parity test), "compiled" or "numpy" (:mod:`urr2rru.compiled`);
     the compiled slabs are handed out to ``threads`` threads (default
     :func:`urr2rru.parallel.default_threads`; a grid of fewer than 2^18 poses or of one
-    slab runs in the calling thread). Returns a :class:`WorkspaceResult`.
+    slab runs in the calling thread).
+
+    Parameters
+    ----------
+    beta_axis, gamma_axis : array_like
+        1-D grid axes [rad]; z0_axis : array_like, 1-D [mm].
+    design : Design
+    margin : float
+        Singularity margin [rad] (§6: the bend of every branch kept away from 0 and 180°).
+    readings : tuple of str
+        Readings of the joint-angle limit to evaluate (:data:`READINGS`).
+    chunk, max_poses, backend, threads
+        Slab size, grid-size limit, kernel choice and threads (above).
+
+    Returns
+    -------
+    WorkspaceResult
+        The grid, the mask of regular poses and, per reading, the largest joint angle;
+        its methods give each variant's poses, volumes and summary.
+
+    Examples
+    --------
+    The paper's design on a coarse grid over eq 37's box (5°, 20 mm): the poses of the
+    workspace with cones at both ends of every branch, and its tool-tip volume [dm³]:
+
+    >>> import numpy as np
+    >>> from urr2rru import workspace
+    >>> from urr2rru.grid import pose_axes
+    >>> axes = pose_axes(workspace.eq37_box(), np.radians(5.0), 20.0)
+    >>> result = search(*axes)
+    >>> result.summary("ends")["points"], round(result.tool_tip_volume("ends") / 1e6, 3)
+    (48, 0.271)
     """
     compiled.kernels(backend)  # checks the backend's name (and that it was built)
     axes, readings, margin, chunk = _check_search_arguments(
