@@ -343,6 +343,22 @@ def mjcf_model(design: Design = PAPER_DESIGN, pose=None, modes=DEFAULT_MODES, el
     ``pose`` is the assembled pose. The topology, frame and units are those of the
     module docstring. Raises the errors of :func:`urr2rru.inverse_kinematics`
     (:class:`UnreachablePoseError` where a branch cannot reach the pose).
+
+    Examples
+    --------
+    The paper's design at its home pose (0, 0, 550 mm): the hinges' reference angles are
+    ik's, in radians (the elbows' ``ref`` is ``joint_deg``):
+
+    >>> import xml.etree.ElementTree as ET
+    >>> import numpy as np
+    >>> root = ET.fromstring(mjcf_model())
+    >>> [w.get("name") for w in root.iter("weld")]
+    ['branch1_weld', 'branch2_weld', 'branch3_weld', 'branch4_weld']
+    >>> elbow = next(j for j in root.iter("joint") if j.get("name") == "elbow1")
+    >>> round(float(np.degrees(float(elbow.get("ref")))), 4)
+    -89.1047
+    >>> root.find("option").get("gravity")  # Z points down
+    '0.0 0.0 9.81'
     """
     check_design(design)
     modes = check_modes(modes)
@@ -490,8 +506,32 @@ def _comment_safe(text):
 
 def write_mjcf(path, design: Design = PAPER_DESIGN, pose=None, modes=DEFAULT_MODES,
                elbows="locked"):
-    """Write :func:`mjcf_model` to ``path``; returns the path. Raises
-    :class:`urr2rru.errors.OutputError` (one line) when the file cannot be written."""
+    """Write :func:`mjcf_model` to a file.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file to write (UTF-8; replaced if it exists).
+    design, pose, modes, elbows
+        As :func:`mjcf_model`.
+
+    Returns
+    -------
+    The path. Raises :class:`urr2rru.errors.OutputError` (one line naming the file and
+    the reason) when it cannot be written, and the errors of :func:`mjcf_model`.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> path = write_mjcf(pathlib.Path(tempfile.mkdtemp()) / "model.xml", pose=(0.1, 0, 500))
+    >>> path.read_text().startswith('<mujoco model="urr2rru 2URR-2RRU')
+    True
+    >>> try:
+    ...     write_mjcf("/nonexistent-directory/model.xml")
+    ... except OutputError as exc:
+    ...     print(exc)
+    cannot write the model to '/nonexistent-directory/model.xml': No such file or directory
+    """
     text = mjcf_model(design, pose, modes, elbows)
     try:
         with open(os.fspath(path), "w", encoding="utf-8") as handle:
