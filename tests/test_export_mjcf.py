@@ -421,3 +421,31 @@ def test_render_or_draw():
     fig, how = figure_model(model, data, PAPER_DESIGN, renderer=False)
     assert how == "package"
     plt.close(fig)
+
+
+def _random_designs(n=12, seed=31):
+    """Designs drawn log-uniformly over the whole design domain (l from 1 micrometre to 1 km,
+    e1/l, e2/l in [1e-3, 1e3] with |e2 - e1| < 2l, H/l in [0, 1e3])."""
+    from urr2rru.geometry import DESIGN_LENGTH_RANGE
+    from urr2rru.geometry import DESIGN_RATIO_RANGE
+    rng = np.random.default_rng(seed)
+    out = []
+    while len(out) < n:
+        l = 10 ** rng.uniform(*np.log10(DESIGN_LENGTH_RANGE))
+        e1 = l * 10 ** rng.uniform(*np.log10(DESIGN_RATIO_RANGE))
+        e2 = e1 + l * rng.uniform(-1.99, 1.99)
+        H = l * 10 ** rng.uniform(-3, 3) * (rng.random() < 0.9)
+        if e2 / l >= DESIGN_RATIO_RANGE[0]:
+            out.append(Design(l=l, e1=e1, e2=e2, H=H))
+    return out
+
+
+@needs_mujoco
+@pytest.mark.parametrize("design", _random_designs(), ids=lambda d: f"l{d.l:.3g}-e1{d.e1:.3g}")
+def test_random_designs_of_the_domain_load(design):
+    """Anywhere in the design domain the XML loads, its keyframe assembles (1e-12 of the
+    largest length in metres, at least 1e-12 m) and the closure has 3 degrees of freedom."""
+    model, data = S.load_model(mjcf_model(design))
+    size = max(design.l, design.e1, design.e2, design.H) * LENGTH_SCALE
+    assert S.closure_residual(model, data) <= 1e-12 * max(1.0, size)
+    assert model.nv - rank(S.dimensionless_rows(model, data)[0]) == 3
