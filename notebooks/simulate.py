@@ -205,7 +205,9 @@ display(Markdown(
     f"from the assembled β and {abs(export_row['Δz0 (mm)']):.1e} mm from its z0 "
     f"(the stated bound, `SOFT_ERROR`: {M.SOFT_ERROR['deg']:g}° and {M.SOFT_ERROR['mm']:g} mm, "
     "held by a test at the paper's design); MuJoCo's defaults leave "
-    f"{abs(soft.iloc[0]['Δβ (deg)']):.2g}° and {abs(soft.iloc[0]['Δz0 (mm)']):.2g} mm. "
+    f"{abs(soft.iloc[0]['Δβ (deg)']):.2g}° and {abs(soft.iloc[0]['Δz0 (mm)']):.2g} mm"
+    + (f", and the model is still moving after {settle_s:g} s. "
+       if soft.iloc[0]["largest speed (rad/s, m/s)"] > 1e-3 else ". ") +
     "The servos add their own compliance (the gravity moment over kp). For the exact "
     "pose, use Newton steps on the residuals as above, not the dynamics."))
 

@@ -24,6 +24,7 @@ from urr2rru import Design
 from urr2rru import forward_kinematics
 from urr2rru import inverse_kinematics
 from urr2rru.errors import InvalidOptionError
+from urr2rru.errors import InvalidPoseError
 from urr2rru.errors import OutputError
 from urr2rru.errors import UnreachablePoseError
 from urr2rru.export import CONVENTIONS
@@ -137,6 +138,12 @@ def test_home_pose():
 def test_bad_arguments():
     with pytest.raises(UnreachablePoseError, match="branch 1 cannot reach"):
         mjcf_model(pose=(0.0, 0.0, 2000.0))
+    with pytest.raises(InvalidPoseError, match="three numbers"):
+        mjcf_model(pose=(0.0, [0.0, 0.1], 500.0))
+    with pytest.raises(InvalidPoseError, match="pose must be"):
+        mjcf_model(pose=0.5)
+    with pytest.raises(InvalidPoseError, match="z0 must be > 0"):
+        mjcf_model(pose=(0.0, 0.0, -5.0))
     with pytest.raises(InvalidOptionError, match="elbows"):
         mjcf_model(elbows="welded")
     with pytest.raises(OutputError, match="cannot write"):

@@ -45,6 +45,7 @@ import numpy as np
 
 from ..checks import check_choice
 from ..design.metrics import LINK_DIAMETER
+from ..errors import InvalidPoseError
 from ..errors import OutputError
 from ..geometry import DEFAULT_MODES
 from ..geometry import PAPER_DESIGN
@@ -256,10 +257,10 @@ def home_pose(design: Design = PAPER_DESIGN):
 
 
 def hinge_angles(design: Design, beta, gamma, z0, modes=DEFAULT_MODES):
-    """The 16 hinge angles [rad] of the exported model at a pose (scalars), a dict hinge
-    name -> angle in the conventions of :data:`CONVENTIONS`, from
-    :func:`urr2rru.position.inverse_kinematics` (raises its errors). Also returns the
-    solution: (angles, InverseSolution)."""
+    """The 16 hinge angles [rad] of the exported model at a pose (scalars [rad, rad, mm]):
+    returns (angles, solution), angles a dict hinge name -> angle in the conventions of
+    :data:`CONVENTIONS`, solution the :class:`urr2rru.position.InverseSolution` they come
+    from (raises the errors of :func:`urr2rru.position.inverse_kinematics`)."""
     sol = inverse_kinematics(beta, gamma, z0, design, modes=modes)
     th, pr, jt = (np.asarray(a, float) for a in (sol.theta, sol.proximal, sol.joint))
     b, g = float(beta), float(gamma)
@@ -363,8 +364,7 @@ def mjcf_model(design: Design = PAPER_DESIGN, pose=None, modes=DEFAULT_MODES, el
     check_design(design)
     modes = check_modes(modes)
     check_choice(elbows, "elbows", ELBOW_MODES)
-    beta, gamma, z0 = home_pose(design) if pose is None else pose
-    beta, gamma, z0 = (float(v) for v in check_pose(beta, gamma, z0))
+    beta, gamma, z0 = home_pose(design) if pose is None else _one_pose(pose)
     angles, sol = hinge_angles(design, beta, gamma, z0, modes)
     s = LENGTH_SCALE
     R = rotation_matrix(beta, gamma)
@@ -467,6 +467,20 @@ def mjcf_model(design: Design = PAPER_DESIGN, pose=None, modes=DEFAULT_MODES, el
     _sub(keyframe, "key", name="pose", qpos=qpos, ctrl=[angles[n] for n in ELBOW_JOINTS])
     ET.indent(root)
     return ET.tostring(root, encoding="unicode") + "\n"
+
+
+def _one_pose(pose):
+    """(beta, gamma, z0) as three floats of a valid pose (:func:`check_pose`), or
+    :class:`InvalidPoseError`: the model is assembled at one pose."""
+    try:
+        values = [np.asarray(v, float) for v in pose]
+    except (TypeError, ValueError):
+        raise InvalidPoseError(f"pose must be (beta [rad], gamma [rad], z0 [mm]), got "
+                               f"{pose!r:.80}") from None
+    if len(values) != 3 or any(v.shape != () for v in values):
+        raise InvalidPoseError(f"pose must be three numbers (beta [rad], gamma [rad], z0 [mm]),"
+                               f" got {pose!r:.80}")
+    return tuple(float(v) for v in check_pose(*values))
 
 
 def _header(design, beta, gamma, z0, modes, elbows):
