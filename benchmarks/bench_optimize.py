@@ -24,7 +24,7 @@ from urr2rru.design.optimize import parse_objectives
 from urr2rru.design.sweep import BOOK_ATLAS
 
 SEEDS = (0, 1, 2)
-POP = 20
+POP = 12
 BUDGET = 900
 GRID_N = 30
 TARGET = 1 / 3
