@@ -416,6 +416,66 @@ fig = figures_design.figure_mechanisms([PAPER_DESIGN, recommended],
                                        ["paper's design", "recommended"])
 
 # %% [markdown]
+# ## Dimensional synthesis by a real optimizer
+#
+# A grid does not scale past two variables. `urr2rru optimize` runs NSGA-II (pymoo) over the
+# design's variables (e1/l, e2/l, H/l and the joint-angle limit, l the unit) on any indices of
+# the list (`urr2rru indices`) as objectives, under the feasibility rule of the fronts above,
+# and draws the front of a grid over the same variables beside it; both hypervolumes are taken
+# in one normalised objective space. First on the atlas's two objectives over (e1/l, e2/l), at
+# the atlas's pose grid:
+
+# %% tags=["hide-input"]
+from urr2rru.design import optimize as O  # noqa: E402
+
+OPT_POP, OPT_GEN, OPT_GRID_N, OPT_SEED = 12, 10, 10, 0
+two = O.optimize(("e1", "e2"), O.DEFAULT_OBJECTIVES, pop=OPT_POP, gen=OPT_GEN, seed=OPT_SEED,
+                 grid=S.BOOK_ATLAS.grid, grid_n=OPT_GRID_N)
+display(Markdown(
+    f"NSGA-II ({OPT_POP} designs a generation, {OPT_GEN} generations, seed {OPT_SEED}) made "
+    f"{two.evaluations} evaluations and reached a hypervolume of {two.hypervolume:.3f}; the "
+    f"{OPT_GRID_N} × {OPT_GRID_N} grid, {two.grid_evaluations} evaluations, "
+    f"{two.grid_hypervolume:.3f}. Its front:"))
+display(frame_table(figures_design.metrics_frame(
+    [(f"NSGA-II {k + 1}", m) for k, m in enumerate(two.front)]).rename_axis("design"),
+    index=True))
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "NSGA-II against the grid on the atlas's two objectives (GTW share under the paper's Γ and the workspace's tool-tip volume, both maximized) over (e1/l, e2/l): the two fronts (left) and the hypervolume of NSGA-II's front after each generation against the evaluations, with the grid's (right). Regenerate with `figure_optimization` of `urr2rru.figures.design`.", "name": "fig-design-optimizer"}, "image": {"alt": "Left: two nearly coinciding fronts, a steep drop of tool-tip volume as the GTW share rises from 0 to under 2 per cent. Right: the hypervolume of the NSGA-II front rising with the evaluations towards the grid's level."}}
+fig = figures_design.figure_optimization(two, scales=(100, 1e-6), labels=[
+    "GTW share [%] (paper's Γ)", "tool-tip workspace [dm³]"])
+
+# %% [markdown]
+# Then over all four variables, the joint-angle limit and the tool length free too, on the
+# global transmission index under the best lock combination against the footprint (an index
+# to minimize): the optimizer never names an index by hand, so every index on the list is an
+# objective at once.
+
+# %% tags=["hide-input"]
+four = O.optimize(tuple(O.VARIABLES), ("gti.best-combination:max", "footprint:min"),
+                  pop=16, gen=8, seed=OPT_SEED, grid=S.BOOK_ATLAS.grid, grid_n=3)
+display(Markdown(
+    f"{four.evaluations} evaluations, hypervolume {four.hypervolume:.3f}; the 3⁴ grid "
+    f"({four.grid_evaluations} evaluations) {four.grid_hypervolume:.3f}. The front's "
+    f"{len(four.front)} designs (joint limits "
+    + ", ".join(f"{deg(m.design.joint_limit):.0f}°" for m in four.front) + "):"))
+display(frame_table(figures_design.metrics_frame(
+    [(f"NSGA-II {k + 1}", m) for k, m in enumerate(four.front)]).rename_axis("design"),
+    index=True))
+
+# %% [markdown]
+# A larger study is one command, here on a Dask cluster (or `--workers N` for local
+# processes); `--checkpoint` saves each generation, and a rerun with the same file resumes:
+#
+# ```bash
+# urr2rru optimize --vary e1,e2,H,limit_deg --objectives gti.paper:max,tool_tip_volume:max \
+#     --pop 48 --gen 60 --grid-n 6 --scheduler tcp://scheduler:8786 --checkpoint run.pkl --json
+# ```
+#
+# The same seed gives the same front byte for byte on any executor (tested with processes and
+# a Dask cluster), and every front member's objectives are what `urr2rru design` reports for
+# it with the same pose-grid options (tested).
+
+# %% [markdown]
 # ## Running the sweep elsewhere
 #
 # Each design is independent. In process, `urr2rru.design.sweep.atlas(spec)` hands chunks of

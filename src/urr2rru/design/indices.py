@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from dataclasses import field
 
 import numpy as np
 
@@ -68,6 +69,14 @@ class WorkspaceSample:
     gamma_index: dict
     sigma_actuated: np.ndarray
     sigma_paper: np.ndarray
+    _memo: dict = field(default_factory=dict, compare=False, repr=False)
+
+    def memo(self, key, compute):
+        """``compute()`` once per sample and ``key``: what several indices share (e.g. the
+        statics or the constraint indices at a strided subset of W) is computed once."""
+        if key not in self._memo:
+            self._memo[key] = compute()
+        return self._memo[key]
 
     @property
     def size(self):

@@ -299,7 +299,8 @@ class OptimizationResult:
     """What :func:`optimize` found: the front's designs and metrics, the hypervolumes, the
     evaluation counts and the settings, and per generation the evaluations so far and the
     hypervolume of the front so far (``history``; ``generation_fronts``: (evaluations so
-    far, the front's objectives as minimized) per generation)."""
+    far, the front's objectives as minimized) per generation; ``grid_front_objectives``: the
+    grid front's, as minimized, or None)."""
 
     objectives: tuple
     vary: tuple
@@ -315,6 +316,7 @@ class OptimizationResult:
     seed: int
     grid_n: int
     generation_fronts: list = None
+    grid_front_objectives: np.ndarray | None = None
 
 
 def optimize(vary=("e1", "e2"), objectives=DEFAULT_OBJECTIVES, pop=24, gen=20, seed=0,
@@ -391,7 +393,8 @@ def optimize(vary=("e1", "e2"), objectives=DEFAULT_OBJECTIVES, pop=24, gen=20, s
         grid_hypervolume=None if grid_F is None else hypervolume(grid_F, ref, ideal),
         reference_point=ref, ideal_point=ideal, evaluations=int(evaluations.count - grid_count),
         grid_evaluations=int(grid_count), history=hist, seed=int(seed), grid_n=int(grid_n),
-        generation_fronts=[(evals_per_gen[k], h[1]) for k, h in enumerate(history)])
+        generation_fronts=[(evals_per_gen[k], h[1]) for k, h in enumerate(history)],
+        grid_front_objectives=grid_F)
 
 
 def _metrics_of(seen, x, vary, evaluations):

@@ -26,7 +26,7 @@ from .style import setup_3d
 from .style import use_style
 
 __all__ = ["DPI", "figure_atlas", "figure_fronts", "figure_mechanisms", "figure_workspace_atlas",
-           "metrics_frame"]
+           "figure_optimization", "metrics_frame"]
 
 DPI = 200
 """Resolution of the design figures [dots per inch]."""
@@ -268,3 +268,49 @@ def metrics_frame(rows):
         row["rank drop at β = 0 in W"] = "yes" if m.rank_drop else "no"
         out[label] = row
     return pd.DataFrame(out).T
+
+
+def _natural(result, F):
+    """Objective values in their own sign (a maximized one was negated for pymoo)."""
+    sign = np.array([-1.0 if o.direction == "max" else 1.0 for o in result.objectives])
+    return np.asarray(F, float).reshape(-1, sign.size) * sign
+
+
+def figure_optimization(result, scales=(1.0, 1.0), labels=None):
+    """NSGA-II against the grid (:func:`urr2rru.design.optimize.optimize` with a grid): the
+    two fronts in the plane of the first two objectives (values x ``scales``, axes
+    ``labels``), and the hypervolume of NSGA-II's front after each generation against the
+    evaluations, with the grid's at its evaluation count. Returns the Figure."""
+    use_style()
+    fig = _figure((6.6, 3.4))
+    with mpl.rc_context(TEXT):
+        ax, hv = fig.subplots(1, 2)
+        names = labels or [o.label for o in result.objectives[:2]]
+        if result.grid_front_objectives is not None and len(result.grid_front_objectives):
+            g = _natural(result, result.grid_front_objectives)[:, :2] * scales
+            order = np.argsort(g[:, 0])
+            ax.plot(g[order, 0], g[order, 1], "s--", color=COLORS["printed"], ms=4, lw=0.8,
+                    label=f"grid front ({result.grid_n}$^{len(result.vary)}$ designs)")
+        f = _natural(result, result.front_objectives)[:, :2] * scales
+        order = np.argsort(f[:, 0])
+        ax.plot(f[order, 0], f[order, 1], "o-", color=COLORS["consistent"], ms=4, lw=0.8,
+                label=f"NSGA-II front ({result.evaluations} evaluations)")
+        ax.set_xlabel(names[0])
+        ax.set_ylabel(names[1])
+        ax.legend(loc="best", frameon=False)
+        ax.set_title("Fronts (both maximized)")
+        evals = [h["evaluations"] for h in result.history]
+        hv.plot(evals, [h["hypervolume"] for h in result.history], "o-",
+                color=COLORS["consistent"], ms=3, label="NSGA-II, after each generation")
+        if result.grid_hypervolume is not None:
+            hv.axhline(result.grid_hypervolume, color=COLORS["printed"], ls="--", lw=1.0,
+                       label=f"grid ({result.grid_evaluations} evaluations)")
+            hv.plot([result.grid_evaluations], [result.grid_hypervolume], "s",
+                    color=COLORS["printed"])
+        hv.set_xlabel("evaluations (designs)")
+        hv.set_ylabel("hypervolume (normalised)")
+        hv.set_title("Hypervolume against evaluations")
+        hv.legend(loc="center right", frameon=False)
+        fig.suptitle(_credit_lines("NSGA-II against the grid on the same objectives",
+                                   "design.figure_optimization"), fontsize=10)
+    return fig
