@@ -1,41 +1,17 @@
 """Singularity analysis (paper §5, eqs 31–35): inverse and forward singularities.
 
-Inverse singularity (|T| = 0). By :mod:`urr2rru.velocity`,
-T_ii = sigma_i s_i r_i q_i / 2 with r_i = |B_iA_i| and q_i = sqrt(4l^2 - r_i^2):
-T_ii = 0 exactly when branch i is fully stretched (r_i = 2l, the distal link
-along the chord, B_i, elbow and A_i collinear), or folded with A_i on B_i
-(r_i = 0, outside every pose of the paper's box). It is the boundary of the
-branch's reach: the *boundary singularity* of the paper. Solving T_ii = 0 for
-z0 symbolically gives the corrected eqs 31–34
-(:func:`inverse_singularity_conditions_symbolic`).
+- Inverse (|T| = 0): T_ii vanishes exactly where branch i is fully stretched (r_i = 2l) or
+  folded (r_i = 0), the boundary of its reach; the corrected eqs 31–34 are
+  :func:`inverse_singularity_conditions_symbolic`.
+- Forward: G is 4 x 3, so "|G| = 0" is read as the smallest singular value of the
+  dimensionless G_n = G diag(1, 1, l) / l^2 (and of J_n) vanishing, for the paper's inputs
+  (G of eq 29) and for the actuated middle joints (``G_actuated``); :func:`search_box`
+  maps it over a box (closed-form 3 x 3 eigenproblems per pose, the compiled kernel
+  ``_kernels.singularity_grid`` or numpy slabs, held together by a parity test).
 
-Forward singularity. G is 4 x 3, so |G| (§5 (2)) is undefined. The platform can
-move with the four inputs locked exactly when rank G < 3; the measure used here
-is the smallest singular value of G made dimensionless,
-
-    G_n = G diag(1, 1, L) / (l L),   L = l (the link length),
-
-(rows of G in mm^2/rad, mm^2/rad, mm: the z0 column is multiplied by L, all
-entries divided by l L), and of J_n = J diag(1, 1, L) (J = T^-1 G: rad per rad
-and rad per (z0/L)). Since the product of the singular values is
-sqrt(det(G^T G)), the square root of the sum of the squared 3 x 3 minors
-(Cauchy–Binet), sigma_min = 0 is the proper form of "|G| = 0".
-
-Two input sets are checked: the paper's (absolute distal-link angles theta13 …,
-G of eq 29) and the physically actuated relative middle-joint angles
-(``G_actuated = c_i . dc_i/dx``). Per pose the four branches' rows are accumulated into
-the four 3 x 3 Gram matrices G^T G, whose eigenproblem is solved in closed form (the
-trigonometric solution of the characteristic cubic), with the reach test fused in; no
-(..., 4, 3) array is formed. The compiled kernel (``urr2rru._kernels.singularity_grid``)
-fills the result grids of the box search row by row (beta fixed; cos and sin of the axes
-computed once), on two threads; without it numpy takes one beta row and a slab of z0 at
-a time (:func:`_slab`). Either way the memory is the result plus one block; the two are
-held together by a parity test.
-
-Finding: for the paper's design (e2 = l) the paper's G has rank 2 on the whole
-surface z0 = sqrt(l^2 - e1^2) cos(beta) (:func:`parallelogram_height`), a finite
-self-motion with the four printed inputs locked; the actuated joints have no
-rank drop in the paper's box.
+The derivations, and the finding that the paper's design has a self-motion of its printed
+inputs on z0 = sqrt(l^2 - e1^2) cos(beta) (:func:`parallelogram_height`), are in the book's
+singularity chapter (``notebooks/singularity.py``).
 """
 
 from __future__ import annotations

@@ -1,31 +1,13 @@
 """Self-motions of the paper's input model for a general design (beyond §5).
 
-The paper's inputs theta13, theta23, theta32, theta42 are the absolute angles of the distal
-links in their branch planes (§3, eq 20). With the four held, the platform can still move
-on two families of surfaces, each a parallelogram linkage:
-
-- **e2 = l** (the paper's design, e1 < l): rotation about the Y axis through O, gamma held.
-  With the distal links of branches 3, 4 parallel to B_iO, the quadrilaterals
-  O-B_i-E_i-A_i (i = 3, 4) are rhombi of side l when |OA_i| = l, i.e. on
-  w = z0 sec(beta) = sqrt(l^2 - e1^2); branches 1, 2 turn rigidly with their planes
-  (:func:`urr2rru.singularity.parallelogram_height`).
-- **e1 = l** (e2 < l): rotation about the platform's u axis through P, beta and z0 held.
-  A3, A4 lie on that axis and stay put; A1, A2 turn on a circle of radius e1 about P in
-  the planes of branches 1, 2. With the distal links parallel to B_iP (i = 1, 2), the
-  quadrilaterals B_i-E_i-A_i-P are parallelograms (proximal link = A_i - P, of length
-  e1 = l) when |B_iP| = l, i.e. on w = sqrt(l^2 - e2^2), z0 = w cos(beta).
-
-Both surfaces are z0 = w* cos(beta) in pose space, with the distal links fixed along the
-motion, so the four inputs do not change (tested: the IK along the motion, and rank G = 2).
-Besides these finite motions the paper's G also drops rank, for every design, on the
-curve beta = 0, z0 = z* (gamma free) (:func:`beta_zero_rank_drop_heights`): at beta = 0
-the rows of branches 1, 2 have no beta entry (their chords do not change with beta to
-first order), and the beta entries of branches 3, 4 are ±(p_h z0 + p_v e1), the proximal
-link (p_h, p_v) dotted with the velocity (z0, e1) of A3 under beta; where the proximal
-links are perpendicular to it, beta is not sensed by the four inputs to first order. It
-is an instantaneous singularity (the inputs of branches 1, 2 change along gamma), not a
-self-motion, and it concerns the paper's inputs only: the actuated joints sense the
-chord lengths, whose beta entries are ±r dr/dbeta != 0 there.
+With the paper's four inputs (absolute distal-link angles, eq 20) held, the platform can
+still move on two families of surfaces z0 = w* cos(beta), each a parallelogram linkage:
+e2 = l (rotation about Y through O, w* = sqrt(l^2 - e1^2); the paper's design) and e1 = l
+(rotation about u through P, w* = sqrt(l^2 - e2^2)) (:func:`self_motion_families`). The
+paper's G also drops rank for every design on the curve beta = 0, z0 = z*
+(:func:`beta_zero_rank_drop_heights`, a cubic in z0^2), an instantaneous singularity of the
+paper's inputs only. The derivations are in the book's design chapter
+(``notebooks/design.py``) and the singularity chapter.
 """
 
 from __future__ import annotations

@@ -1,48 +1,18 @@
 """Workspace conditions (paper §6 (1)–(4), eqs 35–37): reach, interference, singularity,
-joint-angle limit.
+joint-angle limit, evaluated in pose space (beta, gamma, z0), every elbow ``"out"``.
 
-The workspace is searched in pose space (beta, gamma, z0) on a grid, in the
-assembly mode of Table 1 (every elbow ``"out"``), under four conditions:
-
-1. **Reach** (§6 (1)): every chord B_iA_i is at most 2l long
-   (:func:`urr2rru.geometry.branch_chords`).
-2. **Interference** (§6 (2)): the paper argues there is none; here it is checked
-   as the smallest distance between link segments of different branches
+1. Reach: every chord B_iA_i at most 2l (:func:`urr2rru.geometry.branch_chords`).
+2. Interference: the smallest distance between links of different branches
    (:func:`branch_link_distance`).
-3. **Singularity** (§6 (3), eq 35). Differentiating a branch's loop equation
-   F = h^2 + v^2 - 2l (h cos psi + v sin psi) = 0 (eqs 21–24) in its input psi
-   gives T_ii ∝ dF/dpsi = 2l (h sin psi - v cos psi) = 2l r sin(psi - phi),
-   with (h, v) = r (cos phi, sin phi) the chord. It vanishes exactly when the
-   distal link is along the chord: then the proximal link, chord minus distal
-   link, is along it too, so the branch is stretched (r = 2l) or folded
-   (r = 0). With the elbow half-angle delta = acos(r / 2l), psi - phi = -delta
-   and |T_ii| / l^2 = |sin 2 delta| = |sin(bend)|, where bend = psi_p - psi_d
-   is the relative angle of the two links (:func:`inverse_singularity_measure`).
-   A pose is kept when every bend lies in [margin, pi - margin]
-   (``SINGULARITY_MARGIN``), i.e. 2l sin(margin/2) <= r <= 2l cos(margin/2).
-4. **Joint-angle limit** (eq 36): theta_Ti = acos(q_i . n_Ti / |q_i|) <= theta_Timax.
-   The paper does not define q_i and n_Ti. For the revolute joints n_Ti cannot
-   be the joint axis (every link is perpendicular to its revolute axes, the
-   angle is identically 90 deg). The readings implemented (``READINGS``):
+3. Singularity (eq 35): |T_ii| / l^2 = |sin(bend)|; a pose is kept when every bend lies
+   in [margin, pi - margin] (:data:`SINGULARITY_MARGIN`).
+4. Joint-angle limit (eq 36), whose q_i and n_Ti the paper leaves undefined; the readings
+   (:data:`READINGS`): ``"base"`` (proximal links within a cone about +Z), ``"platform"``
+   (distal links within a cone about -w), ``"ends"`` (both), ``"middle"`` (the bend of the
+   actuated joint), ``"ujoint"`` (the two angles of each U joint).
 
-   - ``"base"``: at the base joints B_i, q_i = the proximal link B_i -> E_i and
-     n_Ti = +Z, the base normal (a cone of half-angle theta_Timax about Z);
-   - ``"platform"``: at the platform joints A_i, q_i = the distal link A_i -> E_i
-     and n_Ti = -w, the platform normal pointing to the base;
-   - ``"ends"``: both (8 angles). At beta = gamma = 0 it bounds both links to
-     theta_Timax from the vertical, the reading under which eq 37's lower bound
-     z0 >= 2l cos(theta_Timax) is a necessary condition;
-   - ``"middle"``: at the actuated middle joint, the angle between the two
-     links' directions (0 when the branch is straight);
-   - ``"ujoint"``: each of the two rotation angles of the four U joints
-     (B1, B2 of the URR branches, A3, A4 of the RRU branches), measured from
-     the configuration where the link is along the mount normal. At B1, B2
-     they are theta11 = -beta and the proximal link's angle from the
-     branch-plane downward axis; at A3, A4, gamma and the distal link's angle
-     about Y relative to the platform. (Hooke: cos(cone angle) = product of the
-     cosines of the two, which ties this reading to ``"base"``/``"platform"``.)
-
-Angles in radians, lengths in millimetres. The grid search is :mod:`.search`.
+Why each reading, and the derivation of 3, are in the book's workspace chapter
+(``notebooks/workspace.py``). Radians and millimetres; the grid search is :mod:`.search`.
 """
 
 from __future__ import annotations
