@@ -7,6 +7,10 @@ per seed, the evaluations NSGA-II needs until the hypervolume of its front reach
 front's (both in the objective space normalised by the grid front: its ideal point 0, its
 worst point plus a tenth of the range 1). ``evaluations_fraction`` is their mean over 900
 (target <= 1/3); a seed that does not reach it within :data:`BUDGET` counts as the budget.
+``optimize_vs_grid_gti`` does the same on the GTI under the paper's Γ against the tool-tip
+volume (no target): the atlas's GTW share is a step function that is zero on all but 17 of
+the grid's 900 designs (a band about e1 = e2 near the box's corner), which no search
+samples as well as a grid whose two axes are equal.
 """
 
 from __future__ import annotations
@@ -23,17 +27,17 @@ from urr2rru.design.optimize import optimize
 from urr2rru.design.optimize import parse_objectives
 from urr2rru.design.sweep import BOOK_ATLAS
 
-SEEDS = (0, 1, 2)
+SEEDS = (0, 1, 2, 3, 4, 5)
 POP = 12
 BUDGET = 900
 GRID_N = 30
 TARGET = 1 / 3
 
 
-def run(rng):
+def _compare(name, specs, target):
     from run import entry
 
-    objectives = parse_objectives(DEFAULT_OBJECTIVES)
+    objectives = parse_objectives(specs)
     vary = ("e1", "e2")
     t0 = time.perf_counter()
     evaluations = _Evaluations(BOOK_ATLAS.grid, "ends", None, None)
@@ -54,15 +58,21 @@ def run(rng):
         needed.append(BUDGET if hit is None else hit)
         reached.append(hit is not None)
     fraction = float(np.mean(needed)) / GRID_N**2
+    extra = ({"target_fraction": target, "meets_target": bool(fraction <= target)}
+             if target is not None else {})
     return entry(
-        "optimize_vs_grid", float(np.mean(needed)), seconds / len(SEEDS), GRID_N**2,
-        grid_seconds,
-        f"NSGA-II (pymoo, pop {POP}) on --vary e1,e2 with the atlas's objectives "
-        f"({', '.join(DEFAULT_OBJECTIVES)}) at the book atlas's pose grid, against the "
-        f"{GRID_N} x {GRID_N} grid's front: the evaluations until NSGA-II's front reaches the "
-        "grid front's hypervolume, mean over the seeds, as a fraction of the grid's "
-        f"{GRID_N**2} (target <= 1/3; a seed that never reaches it within {BUDGET} counts "
-        "as the budget). 'seconds' is one NSGA-II run of the budget, the baseline one grid.",
+        name, float(np.mean(needed)), seconds / len(SEEDS), GRID_N**2, grid_seconds,
+        f"NSGA-II (pymoo, pop {POP}) on --vary e1,e2 with the objectives {', '.join(specs)} "
+        f"at the book atlas's pose grid, against the {GRID_N} x {GRID_N} grid's front: the "
+        "evaluations until NSGA-II's front reaches the grid front's hypervolume, mean over the "
+        f"seeds, as a fraction of the grid's {GRID_N**2}"
+        + ("" if target is None else " (target <= 1/3)")
+        + f"; a seed that never reaches it within {BUDGET} counts as the budget. 'seconds' is "
+        "one NSGA-II run of the budget, the baseline one grid.",
         evaluations_fraction=fraction, evaluations_needed=needed, reached=reached,
-        seeds=list(SEEDS), grid_hypervolume=target_hv, target_fraction=TARGET,
-        meets_target=bool(fraction <= TARGET))
+        seeds=list(SEEDS), grid_hypervolume=target_hv, grid_front_size=int(on.sum()), **extra)
+
+
+def run(rng):
+    return [_compare("optimize_vs_grid", DEFAULT_OBJECTIVES, TARGET),
+            _compare("optimize_vs_grid_gti", ("gti.paper:max", "tool_tip_volume:max"), None)]
