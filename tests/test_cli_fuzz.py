@@ -30,7 +30,7 @@ from hypothesis import strategies as st
 import _cli_harness as H
 
 SUBCOMMANDS = ("ik", "fk", "lti", "errata", "mobility", "jacobian", "singularity", "workspace",
-               "claims", "design", "atlas", "export")
+               "claims", "design", "atlas", "export", "indices", "optimize")
 POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility")
 EXAMPLES = int(os.environ.get("URR2RRU_FUZZ_EXAMPLES", "150"))
 TIMEOUT = 6.0
@@ -214,9 +214,15 @@ def command_line(data, cmd):
         argv = _design_argv(data, cmd)
     elif cmd == "export":
         argv = _export_argv(data)
+    elif cmd == "optimize":  # the smallest run (one generation of 4 on a coarse lattice)
+        argv = ["optimize", "--pop", "4", "--gen", "1", "--grid-n", "0", "--angle-step-deg",
+                "10", "--length-step", "0.1", *data.draw(st.sampled_from((
+                    [], ["--vary", "e1,H"], ["--objectives", "footprint:min"], ["--pop", "0"],
+                    ["--objectives", "nope"], ["--vary", "x"], ["--seed", "-1"], ["extra"],
+                    ["--grid-n", "1"], ["--workers", "0"])))]
     else:
         argv = [cmd, *data.draw(st.sampled_from(([], [], ["extra"], ["--foo"], ["-5"])))]
-    if cmd not in ("errata", "claims", "atlas"):  # atlas has no design options
+    if cmd not in ("errata", "claims", "atlas", "indices", "optimize"):  # no design options
         argv += data.draw(ABSURD_DESIGN) + data.draw(BAD_OPTION)
     argv += data.draw(JSON)
     return argv, data.draw(STDOUT)

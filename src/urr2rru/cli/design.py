@@ -158,7 +158,7 @@ def indices(args):
         return {"indices": listed}
     lines = [f"{'name':<24} {'units':<10} {'scaling':>7} {'better':>6}  readings / description"]
     for ix in listed:
-        readings = "" if ix["readings"] is None else "[" + ", ".join(ix["readings"]) + "] "
+        readings = "[" + ", ".join(ix["readings"]) + "] " if ix["readings"] else ""
         lines.append(f"{ix['name']:<24} {ix['units']:<10} {'k^' + format(ix['scaling'], 'g'):>7}"
                      f" {ix['direction']:>6}  {readings}{ix['description']}")
     return "\n".join(lines)
@@ -300,6 +300,18 @@ def optimize_command(args):
     return "\n".join(lines)
 
 
+def _points(result, labels, sign):
+    """The reference and ideal points in each objective's own sign, or null with the reason
+    when no feasible design was found (there is then nothing to measure)."""
+    if not result.front and not result.grid_hypervolume:
+        why = "no feasible design was evaluated: no front to measure"
+        return {"reference_point": None, "reference_point_reason": why, "ideal_point": None,
+                "ideal_point_reason": why}
+    return {name: {k: sign[k] * float(v) + 0.0 for k, v in zip(labels, values)}
+            for name, values in (("reference_point", result.reference_point),
+                                 ("ideal_point", result.ideal_point))}
+
+
 def optimization_record(result, grid):
     """The JSON record of ``urr2rru optimize``."""
     sign = {o.label: (-1.0 if o.direction == "max" else 1.0) for o in result.objectives}
@@ -319,9 +331,7 @@ def optimization_record(result, grid):
            {"grid_hypervolume_reason": "no comparison grid (--grid-n 0)"}),
         "hypervolume_space": "pymoo's hypervolume in the objective space normalised per "
                              "objective: the ideal point 0, the reference point 1",
-        "reference_point": {k: sign[k] * float(v) for k, v in zip(labels,
-                                                                  result.reference_point)},
-        "ideal_point": {k: sign[k] * float(v) for k, v in zip(labels, result.ideal_point)},
+        **_points(result, labels, sign),
         "evaluations": result.evaluations, "grid_evaluations": result.grid_evaluations,
         "grid_n": result.grid_n, "seed": result.seed, "grid": grid.describe(),
         "history": result.history,

@@ -130,10 +130,11 @@ class Index:
         return float(value)
 
     def describe(self):
-        """JSON-ready: every field but the function and the table layout."""
+        """JSON-ready: every field but the function and the table layout (``readings`` an
+        empty list for an index without readings)."""
         return {"name": self.name, "units": self.units, "scaling": self.scaling,
                 "direction": self.direction, "description": self.description,
-                "readings": None if self.readings is None else list(self.readings)}
+                "readings": list(self.readings or ())}
 
 
 def poses(sample, reading=None):

@@ -414,9 +414,10 @@ def _front_of(algorithm):
     X, F, G = pop.get("X"), pop.get("F"), pop.get("G").reshape(-1)
     ok = G <= 0
     X, F = X[ok], F[ok]
-    keep = non_dominated(F) if len(F) else np.zeros(0, bool)
+    if len(F) == 0:  # no feasible design yet
+        return X, F
+    keep = non_dominated(F)
     X, F = X[keep], F[keep]
-    # duplicates of one design (the same objectives) once
-    _, first = np.unique(np.round(X, 15), axis=0, return_index=True) if len(X) else (None, [])
+    _, first = np.unique(X, axis=0, return_index=True)  # a design once
     first = np.sort(first)
     return X[first], F[first]
