@@ -208,16 +208,20 @@ class _Evaluations:
 
 
 def run_nsga2(evaluate_batch, xl, xu, n_obj, pop=24, gen=20, seed=0, checkpoint=None,
-              progress=None, on_generation=None):
+              progress=None, on_generation=None, archive=None):
     """NSGA-II (pymoo) by ask and tell: ``evaluate_batch(X)`` (X (n, n_var)) returns
     (F (n, n_obj) minimized, G (n,) violation, 0 feasible). ``checkpoint``: a file the
     algorithm is pickled to after each generation and resumed from if it exists (with the
     same settings). ``progress``: a tqdm-like bar updated per generation;
-    ``on_generation(algorithm)`` is called after each. Returns the algorithm."""
+    ``on_generation(algorithm)`` is called after each. ``archive``: a dict the caller keeps
+    its record of the evaluations in, saved with the checkpoint and restored in place from it.
+    Returns the algorithm."""
     from pymoo.algorithms.moo.nsga2 import NSGA2
     from pymoo.core.evaluator import Evaluator
     from pymoo.core.problem import Problem
     from pymoo.problems.static import StaticProblem
+
+    from .sampling import CornersAndLHS
 
     xl, xu = np.asarray(xl, float), np.asarray(xu, float)
     settings = {"xl": xl.tolist(), "xu": xu.tolist(), "n_obj": int(n_obj), "pop": int(pop),
@@ -235,8 +239,11 @@ def run_nsga2(evaluate_batch, xl, xu, n_obj, pop=24, gen=20, seed=0, checkpoint=
             raise InvalidOptionError(f"--checkpoint {checkpoint}: saved with other settings; "
                                      "use another file or the same options")
         algorithm = saved["algorithm"]
+        if archive is not None:
+            archive.clear()
+            archive.update(saved.get("archive") or {})
     if algorithm is None:
-        algorithm = NSGA2(pop_size=int(pop), sampling=_corners_and_lhs(xl, xu),
+        algorithm = NSGA2(pop_size=int(pop), sampling=CornersAndLHS(),
                           eliminate_duplicates=True)
         algorithm.setup(problem, termination=("n_gen", int(gen)), seed=int(seed))
     if progress is not None:
@@ -252,27 +259,12 @@ def run_nsga2(evaluate_batch, xl, xu, n_obj, pop=24, gen=20, seed=0, checkpoint=
         if checkpoint is not None:
             tmp = f"{checkpoint}.tmp"
             with open(tmp, "wb") as f:
-                pickle.dump({"settings": settings, "algorithm": algorithm}, f)
+                pickle.dump({"settings": settings, "algorithm": algorithm,
+                             "archive": archive}, f)
             os.replace(tmp, checkpoint)
         if progress is not None:
             progress.update(1)
     return algorithm
-
-
-def _corners_and_lhs(xl, xu):
-    """The initial population: the corners of the variables' box (at most half the
-    population; the bounds are where the grid's extreme designs lie), then a Latin
-    hypercube sample (pymoo's LHS) for the rest."""
-    from pymoo.core.sampling import Sampling
-    from pymoo.operators.sampling.lhs import LHS
-
-    class CornersAndLHS(Sampling):
-        def _do(self, problem, n_samples, *args, random_state=None, **kwargs):
-            corners = np.array(list(product(*zip(xl, xu))), float)[: n_samples // 2]
-            rest = LHS()._do(problem, n_samples - len(corners), random_state=random_state)
-            return np.vstack([corners, rest])
-
-    return CornersAndLHS()
 
 
 def grid_front(vary, n, objectives, evaluations):
@@ -322,7 +314,9 @@ class OptimizationResult:
 def optimize(vary=("e1", "e2"), objectives=DEFAULT_OBJECTIVES, pop=24, gen=20, seed=0,
              grid=DEFAULT_GRID, reading="ends", grid_n=0, executor=None, threads=None,
              checkpoint=None, progress=None):
-    """NSGA-II over the varied variables on the objectives (module doc); with ``grid_n`` > 0
+    """NSGA-II over the varied variables on the objectives (module doc): its front is that of
+    every feasible design it evaluated (an archive, saved with the checkpoint), not only of
+    its last population, whose size would bound the front's. With ``grid_n`` > 0
     also the front of a ``grid_n``**k grid on the same objectives and constraints. Both
     hypervolumes are taken in one normalised objective space: per objective (minimized), the
     ideal point is the best value on either method's fronts (every generation's included)
@@ -345,26 +339,32 @@ def optimize(vary=("e1", "e2"), objectives=DEFAULT_OBJECTIVES, pop=24, gen=20, s
                                  f"{MAX_GRID_DESIGNS} designs ({len(vary)} varied variables), "
                                  f"got {grid_n!r}")
     evaluations = _Evaluations(grid, reading, executor, threads)
-    seen = {"F": [], "metrics": {}}
+    seen = {}  # DesignMetrics by design variables, of this process's evaluations
+    archive = {"X": [], "F": [], "G": []}  # every generation's evaluations (checkpointed)
 
     def evaluate_batch(X):
         metrics = evaluations([design_of(x, vary) for x in X])
         F, G = _objective_matrix(objectives, metrics)
-        seen["F"].append(F)
-        seen["metrics"].update({tuple(x): m for x, m in zip(np.asarray(X, float).tolist(),
-                                                            metrics)})
+        seen.update({tuple(x): m for x, m in zip(np.asarray(X, float).tolist(), metrics)})
+        archive["X"].append(np.asarray(X, float))
+        archive["F"].append(F)
+        archive["G"].append(G)
         return np.where(np.isfinite(F), F, 0.0), G
 
-    history = []
-    algorithm = run_nsga2(
-        evaluate_batch, [VARIABLES[v][0] for v in vary], [VARIABLES[v][1] for v in vary],
-        len(objectives), pop, gen, seed, checkpoint, progress,
-        on_generation=lambda a: history.append(_front_of(a)))
-    X, F = _front_of(algorithm)
-    front_metrics = [_metrics_of(seen["metrics"], x, vary, evaluations) for x in X]
+    run_nsga2(evaluate_batch, [VARIABLES[v][0] for v in vary], [VARIABLES[v][1] for v in vary],
+              len(objectives), pop, gen, seed, checkpoint, progress, archive=archive)
+    history = []  # (evaluations so far, (X, F) of the front of every design evaluated so far)
+    for k in range(len(archive["X"])):
+        X = np.vstack(archive["X"][:k + 1])
+        history.append((len(X), _archive_front(X, np.vstack(archive["F"][:k + 1]),
+                                               np.concatenate(archive["G"][:k + 1]))))
+    X, F = history[-1][1] if history else (np.zeros((0, len(vary))),
+                                           np.zeros((0, len(objectives))))
+    front_metrics = [_metrics_of(seen, x, vary, evaluations) for x in X]
     order = np.lexsort(F.T[::-1]) if len(F) else np.zeros(0, int)
     front = [front_metrics[i] for i in order]
     front_F = F[order] if len(F) else F
+    searched = history[-1][0] if history else 0
     grid_F = None
     grid_count = 0
     if grid_n:
@@ -372,28 +372,23 @@ def optimize(vary=("e1", "e2"), objectives=DEFAULT_OBJECTIVES, pop=24, gen=20, s
         _, _, grid_F, on = grid_front(vary, grid_n, objectives, evaluations)
         grid_count = evaluations.count - before
         grid_F = grid_F[on]
-    pool = [f for f in ([front_F] + [h[1] for h in history] + ([grid_F] if grid_F is not None
-                                                              else [])) if len(f)]
+    pool = [f for f in ([front_F] + [h[1][1] for h in history]
+                        + ([grid_F] if grid_F is not None else [])) if len(f)]
     allF = np.vstack(pool) if pool else np.zeros((0, len(objectives)))
     if allF.size:
         ideal, hi = allF.min(0), allF.max(0)
         ref = hi + np.where(hi > ideal, 0.1 * (hi - ideal), 1.0)
     else:
         ideal, ref = np.zeros(len(objectives)), np.ones(len(objectives))
-    evals_per_gen = []
-    total = 0
-    for F_gen in seen["F"]:
-        total += len(F_gen)
-        evals_per_gen.append(total)
-    hist = [{"generation": k + 1, "evaluations": evals_per_gen[k],
-             "hypervolume": hypervolume(h[1], ref, ideal)} for k, h in enumerate(history)]
+    hist = [{"generation": k + 1, "evaluations": n, "hypervolume": hypervolume(f[1], ref, ideal)}
+            for k, (n, f) in enumerate(history)]
     return OptimizationResult(
         objectives=objectives, vary=vary, front=front, front_objectives=front_F,
         hypervolume=hypervolume(front_F, ref, ideal),
         grid_hypervolume=None if grid_F is None else hypervolume(grid_F, ref, ideal),
-        reference_point=ref, ideal_point=ideal, evaluations=int(evaluations.count - grid_count),
+        reference_point=ref, ideal_point=ideal, evaluations=int(searched),
         grid_evaluations=int(grid_count), history=hist, seed=int(seed), grid_n=int(grid_n),
-        generation_fronts=[(evals_per_gen[k], h[1]) for k, h in enumerate(history)],
+        generation_fronts=[(n, f[1]) for n, f in history],
         grid_front_objectives=grid_F)
 
 
@@ -408,16 +403,15 @@ def _metrics_of(seen, x, vary, evaluations):
     return m
 
 
-def _front_of(algorithm):
-    """(X, F) of the feasible non-dominated members of the algorithm's population."""
-    pop = algorithm.pop
-    X, F, G = pop.get("X"), pop.get("F"), pop.get("G").reshape(-1)
+def _archive_front(X, F, G):
+    """(X, F) of the feasible non-dominated designs among those evaluated, each design once
+    (the front NSGA-II has found: every evaluated design counts, not only its population)."""
     ok = G <= 0
     X, F = X[ok], F[ok]
     if len(F) == 0:  # no feasible design yet
         return X, F
     keep = non_dominated(F)
     X, F = X[keep], F[keep]
-    _, first = np.unique(X, axis=0, return_index=True)  # a design once
+    _, first = np.unique(X, axis=0, return_index=True)
     first = np.sort(first)
     return X[first], F[first]
