@@ -1,0 +1,634 @@
+"""Statics of the redundant actuation (beyond the paper): what the fourth actuator buys.
+
+Four actuated middle joints drive three degrees of freedom. With A = dphi/dx the
+actuated-joint Jacobian (:func:`urr2rru.velocity.actuated_joint_jacobian`, (..., 4, 3),
+x = (beta [rad], gamma [rad], z0 [mm])), virtual work gives
+
+    A^T tau = f,
+
+tau the four actuated-joint torques [N mm] (positive in the sense of increasing phi_i)
+and f the generalized force [N mm, N mm, N] of the load the actuators hold. A load is
+the force F [N] (and moment M [N mm]) the platform exerts on what it holds, at the tool
+tip D or at the moving frame's origin o: its power F . v + M . omega equals the
+actuators' tau . phi', so
+
+    f = J_p^T F + J_w^T M,
+
+J_p = dp/dx the point's Jacobian (:func:`urr2rru.velocity.tool_tip_jacobian` at D) and
+J_w the angular-velocity Jacobian, omega = beta' Y + gamma' u (R = R_Y(beta) R_u(gamma),
+eq 8). Holding a payload of mass m against gravity (Z points down) is F = (0, 0, -m g).
+
+Everything below follows from the four 3 x 3 minors of A. With a_i the rows of A and
+d_m = det of A without row m (the three-actuator subset that leaves actuator m passive):
+
+- the null vector of A^T (the internal force, the preload direction) is
+  n ~ (d_0, -d_1, d_2, -d_3) (the cofactor identity sum_i (-1)^i d_i a_i = 0), made a unit
+  vector. **Sign rule**: n points along these signed cofactors (continuous over the poses,
+  never flipped to make a component positive). n_m = 0 exactly where the subset without
+  actuator m is singular.
+- a subset's torques (unique, three equations in three unknowns) by Cramer's rule from
+  the pair cross products a_j x a_k; tau_2 = A (A^T A)^-1 f, the minimum-2-norm torques,
+  is the best-conditioned subset's torques with their n component removed; every
+  solution is tau_2 + lambda n, the subset without m at lambda = -tau_2,m / n_m.
+- tau_inf = argmin over lambda of max_i |tau_2,i + lambda n_i|: a convex piecewise linear
+  function of lambda, minimised where two of the eight lines +-(tau_2,i + lambda n_i) with
+  different slopes cross; the twelve crossings (six pairs, two signs) are evaluated and
+  the best taken (exact, no iteration).
+- the force capability with |tau_i| <= tau_max: the generalized forces the actuators can
+  hold form the zonotope Z = A^T [-tau_max, tau_max]^4, support h(u) = tau_max sum_i
+  |a_i . u|, facet normals a_i x a_j with h = tau_max (|d_k| + |d_m|) ({k, m} the other
+  two actuators). A force F at the point is held when (J_p c) . F <= h(c) for every facet
+  normal c, so the largest force held in every direction (the isotropic capability, the
+  inradius of the force set) is tau_max min over pairs (|d_k| + |d_m|) / |J_p (a_i x a_j)|;
+  a subset's parallelepiped gives tau_max |d_m| / max over its pairs |J_p (a_i x a_j)|.
+  Along the load, the largest multiple t f held is t = tau_max / ||tau_inf(f)||_inf.
+
+All functions take and return arrays with the pose dimensions leading; they return NaN
+(never raise) where a quantity does not exist at some poses (A rank deficient, a branch
+stretched so that A is infinite), and :func:`pose_status` says why.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .checks import check_choice
+from .checks import check_real
+from .errors import InvalidOptionError
+from .geometry import DEFAULT_MODES
+from .geometry import PAPER_DESIGN
+from .geometry import Design
+from .geometry import check_design
+from .geometry import check_pose
+from .velocity import actuated_joint_jacobian
+from .velocity import tool_tip_jacobian
+
+__all__ = ["DEFAULT_PAYLOAD_KG", "DEFAULT_PRELOAD_MIN", "DEFAULT_TAU_MAX", "GRAVITY", "POINTS",
+           "SUBSETS", "SUBSET_EXCLUDED", "RANK_TOLERANCE", "Statics", "along_load_capability",
+           "angular_jacobian", "check_load", "force_capability", "generalized_force",
+           "isotropic_capability", "minimum_norm_torques", "minimum_peak_torques", "minors",
+           "null_vector", "payload_force", "peak_torque_ratio", "point_jacobian",
+           "preload_interval", "statics", "statics_maps", "StaticsMaps", "subset_sigma_min",
+           "subset_torques", "support", "workspace_summary", "worst_isotropic_capability",
+           "worst_peak_torque_ratio", "INDEX_POSES"]
+
+GRAVITY = 9.80665
+"""Standard gravity [m/s^2]: a mass of m kg weighs m g newtons."""
+
+DEFAULT_PAYLOAD_KG = 10.0
+"""The default load: a 10 kg payload held at the tool tip against gravity (F = (0, 0,
+-98.07) N: Z points down, the platform pushes up)."""
+
+DEFAULT_TAU_MAX = 50e3
+"""The default torque limit of every actuated joint [N mm] (50 N m: a geared servo of
+the size the paper's 400 mm links need; a 10 kg payload takes at most a few N m ... a
+few tens of N m over the paper's workspace, see the statics chapter)."""
+
+DEFAULT_PRELOAD_MIN = 1e3
+"""The default least torque of a preloaded actuator [N mm] (1 N m, 2 % of
+:data:`DEFAULT_TAU_MAX`: enough to keep each gear train loaded on one flank)."""
+
+POINTS = ("tip", "o")
+"""Where a load is applied: the tool tip D (eqs 27–28) or the moving frame's origin o."""
+
+SUBSETS = ("123", "124", "134", "234")
+"""The three-actuator subsets, named by the actuators kept (the fourth joint passive)."""
+
+SUBSET_EXCLUDED = (3, 2, 1, 0)
+"""The actuator (0-based) each subset of :data:`SUBSETS` leaves passive."""
+
+RANK_TOLERANCE = 1e-9
+"""A 3 x 3 subset, or A itself, counts as singular where its smallest singular value
+(normalised: :func:`subset_sigma_min`) is below this."""
+
+_PAIRS = ((0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3))
+_OTHERS = ((2, 3), (1, 3), (1, 2), (0, 3), (0, 2), (0, 1))  # the two actuators not in a pair
+
+
+# ---------------------------------------------------------------------------
+# The load
+# ---------------------------------------------------------------------------
+
+def payload_force(mass_kg=DEFAULT_PAYLOAD_KG):
+    """The force [N] the platform exerts to hold a payload of ``mass_kg`` against gravity:
+    (0, 0, -m g) (Z points down)."""
+    return np.array([0.0, 0.0, -float(mass_kg) * GRAVITY])
+
+
+def check_load(force, moment=None, shape=()):
+    """Validate a load: ``force`` [N] and ``moment`` [N mm] (..., 3) finite arrays, (None:
+    no moment). Returns the two arrays (moment zeros if None); raises InvalidOptionError."""
+    out = []
+    for name, value in (("force", force), ("moment", np.zeros(3) if moment is None else moment)):
+        try:
+            a = np.asarray(value, dtype=float)
+        except (TypeError, ValueError):
+            raise InvalidOptionError(f"{name} must be an array of numbers (..., 3), got "
+                                     f"{value!r:.80}") from None
+        if a.ndim == 0 or a.shape[-1] != 3:
+            raise InvalidOptionError(f"{name} must have three components (..., 3), got shape "
+                                     f"{a.shape}")
+        if not np.isfinite(a).all():
+            raise InvalidOptionError(f"{name} must be finite, got {a.reshape(-1)[:3]}")
+        if np.abs(a).max(initial=0.0) > 1e150:  # its squares would overflow
+            raise InvalidOptionError(f"{name} is too large to be a load (|component| > 1e150), "
+                                     f"got {np.abs(a).max():g}")
+        out.append(a)
+    return out[0], out[1]
+
+
+def point_jacobian(beta, gamma, z0, design: Design = PAPER_DESIGN, at="tip"):
+    """dp/d(beta, gamma, z0) of the tool tip D (``at="tip"``) or of the origin o = (z0 tan
+    beta, 0, z0) (``at="o"``), (..., 3, 3): rows X, Y, Z; columns mm/rad, mm/rad, mm/mm.
+    At o the Y row is zero: o never leaves the XZ plane (y0 = 0, §3.1)."""
+    check_choice(at, "at", POINTS)
+    if at == "tip":
+        return tool_tip_jacobian(beta, gamma, z0, design)
+    beta, gamma, z0 = check_pose(beta, gamma, z0)
+    cb, tb = np.cos(beta), np.tan(beta)
+    zero, one = np.zeros_like(cb), np.ones_like(cb)
+    return np.stack([np.stack([z0 / cb ** 2, zero, tb], -1),
+                     np.stack([zero, zero, zero], -1),
+                     np.stack([zero, zero, one], -1)], -2)
+
+
+def angular_jacobian(beta):
+    """omega = J_w (beta', gamma', z0')^T, (..., 3, 3): omega = beta' Y + gamma' u with
+    u = (cos beta, 0, -sin beta), the platform's u axis (R = R_Y(beta) R_u(gamma), eq 8);
+    columns rad/rad, rad/rad, rad/mm (the last zero)."""
+    beta = np.asarray(beta, float)
+    cb, sb = np.cos(beta), np.sin(beta)
+    zero, one = np.zeros_like(cb), np.ones_like(cb)
+    return np.stack([np.stack([zero, cb, zero], -1),
+                     np.stack([one, zero, zero], -1),
+                     np.stack([zero, -sb, zero], -1)], -2)
+
+
+def generalized_force(beta, gamma, z0, force, moment=None, design: Design = PAPER_DESIGN,
+                      at="tip"):
+    """f = J_p^T F + J_w^T M, the generalized force of a load in (beta, gamma, z0).
+
+    ``force`` F [N] and ``moment`` M [N mm] (..., 3) in the fixed frame: what the platform
+    exerts at the point ``at`` ("tip" or "o"). Returns (..., 3) [N mm, N mm, N]: the power
+    f . x' = F . p' + M . omega for every motion x' (virtual work).
+    """
+    check_design(design)
+    force, moment = check_load(force, moment)
+    beta, gamma, z0 = check_pose(beta, gamma, z0)
+    Jp = point_jacobian(beta, gamma, z0, design, at)
+    Jw = angular_jacobian(beta)
+    return (np.einsum("...ij,...i->...j", Jp, force)
+            + np.einsum("...ij,...i->...j", Jw, moment))
+
+
+# ---------------------------------------------------------------------------
+# Torques
+# ---------------------------------------------------------------------------
+
+def _pair_crosses(A):
+    """a_i x a_j of the six pairs of rows of A, (..., 6, 3) (:data:`_PAIRS` order)."""
+    i, j = np.array(_PAIRS).T
+    with np.errstate(invalid="ignore", over="ignore"):
+        return np.cross(A[..., i, :], A[..., j, :])
+
+
+def minors(A):
+    """d_m = det(A without row m), (..., 4): the determinant of the subset that leaves
+    actuator m passive (rows in increasing order). Units of A's columns multiplied."""
+    A = np.asarray(A, float)
+    C = _pair_crosses(A)
+    a0, a1 = A[..., 0, :], A[..., 1, :]
+    with np.errstate(invalid="ignore", over="ignore"):
+        return np.stack([np.einsum("...k,...k->...", a1, C[..., 5, :]),   # 1 2 3
+                         np.einsum("...k,...k->...", a0, C[..., 5, :]),   # 0 2 3
+                         np.einsum("...k,...k->...", a0, C[..., 4, :]),   # 0 1 3
+                         np.einsum("...k,...k->...", a0, C[..., 3, :])], -1)  # 0 1 2
+
+
+_COFACTOR_SIGNS = np.array([1.0, -1.0, 1.0, -1.0])
+
+
+def null_vector(A):
+    """The unit null vector n of A^T (A^T n = 0), (..., 4), from the signed minors:
+    n = (d_0, -d_1, d_2, -d_3) / norm (sign rule of the module docstring). NaN where A has
+    rank < 3 (every minor zero) or is not finite."""
+    c = minors(A) * _COFACTOR_SIGNS
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        scale = np.max(np.abs(c), axis=-1, keepdims=True)
+        c = c / scale  # no overflow in the norm
+        return c / np.linalg.norm(c, axis=-1, keepdims=True)
+
+
+def subset_torques(A, f):
+    """The torques of each three-actuator subset, (..., 4 subsets, 4 actuators) [N mm]:
+    subset k (:data:`SUBSETS`) solves A_S^T tau_S = f by Cramer's rule with actuator
+    :data:`SUBSET_EXCLUDED`\\ [k] passive (its torque 0). inf/NaN where the subset is
+    singular."""
+    A = np.asarray(A, float)
+    f = np.asarray(f, float)
+    C = _pair_crosses(A)
+    fC = np.einsum("...pk,...k->...p", C, f)
+    d = minors(A)
+    shape = np.broadcast_shapes(d.shape, fC.shape[:-1] + (4,))
+    out = np.zeros(shape[:-1] + (4, 4))
+    pair = {p: n for n, p in enumerate(_PAIRS)}
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for k, m in enumerate(SUBSET_EXCLUDED):
+            j, q, r = (i for i in range(4) if i != m)
+            D = d[..., m]
+            # Cramer: tau_j = det(f, a_q, a_r) / D, tau_q = det(a_j, f, a_r) / D, ...
+            out[..., k, j] = fC[..., pair[(q, r)]] / D
+            out[..., k, q] = -fC[..., pair[(j, r)]] / D
+            out[..., k, r] = fC[..., pair[(j, q)]] / D
+    return out
+
+
+def minimum_norm_torques(A, f):
+    """tau_2 = A (A^T A)^-1 f, the torques of least 2-norm that hold f, (..., 4) [N mm].
+
+    The torques of the best-conditioned three-actuator subset (largest |n_m|) with their
+    component along the null vector n removed. NaN where A has rank < 3 or is not finite.
+    """
+    tau_s = subset_torques(A, f)
+    n = null_vector(A)
+    best = np.argmax(np.where(np.isfinite(n), np.abs(n), -1.0), axis=-1)  # actuator m
+    best = np.asarray(SUBSET_EXCLUDED)[best]  # the subset leaving m passive (k = 3 - m)
+    t = np.take_along_axis(tau_s, best[..., None, None], axis=-2)[..., 0, :]
+    with np.errstate(invalid="ignore"):
+        return t - np.sum(t * n, axis=-1, keepdims=True) * n
+
+
+def _peak(tau2, n, lam):
+    return np.max(np.abs(tau2[..., None, :] + lam[..., :, None] * n[..., None, :]), axis=-1)
+
+
+def minimum_peak_torques(tau2, n):
+    """tau_inf = tau_2 + lambda* n minimising max_i |tau_i| (exactly, at a breakpoint).
+
+    Parameters
+    ----------
+    tau2 : (..., 4) minimum-norm torques [N mm]; n : (..., 4) unit null vector of A^T.
+
+    Returns
+    -------
+    tau_inf : (..., 4) [N mm]; lam : (..., ) lambda* [N mm].
+
+    max_i |tau_2,i + lambda n_i| is the upper envelope of the eight lines
+    +-(tau_2,i + lambda n_i); its minimum lies where two lines of different slope cross:
+    lambda = (tau_2,j - tau_2,i) / (n_i - n_j) or -(tau_2,i + tau_2,j) / (n_i + n_j) for
+    the six pairs i < j. The twelve candidates are evaluated and the best taken (ties:
+    the smallest |lambda|). With n = 0 (no redundancy left) lambda* = 0.
+    """
+    tau2 = np.asarray(tau2, float)
+    n = np.asarray(n, float)
+    i, j = np.array(_PAIRS).T
+    ti, tj, ni, nj = tau2[..., i], tau2[..., j], n[..., i], n[..., j]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cand = np.concatenate([(tj - ti) / (ni - nj), -(ti + tj) / (ni + nj),
+                               np.zeros(tau2.shape[:-1] + (1,))], -1)
+    cand = np.where(np.isfinite(cand), cand, 0.0)
+    peak = _peak(tau2, n, cand)
+    # ties (a flat minimum): prefer the smallest |lambda| among the near-best candidates
+    best_peak = np.min(peak, axis=-1, keepdims=True)
+    near = peak <= best_peak * (1 + 1e-13)
+    k = np.argmin(np.where(near, np.abs(cand), np.inf), axis=-1)
+    lam = np.take_along_axis(cand, k[..., None], -1)[..., 0]
+    bad = ~(np.isfinite(tau2).all(-1) & np.isfinite(n).all(-1))
+    lam = np.where(bad, np.nan, lam)
+    return tau2 + lam[..., None] * n, lam
+
+
+def peak_torque_ratio(tau_inf, tau_subsets):
+    """max |tau_inf| over the smallest peak torque of a three-actuator subset, (...,):
+    <= 1, the share of the best non-redundant machine's peak torque the fourth actuator
+    needs (NaN for a zero load)."""
+    peak = np.max(np.abs(tau_inf), axis=-1)
+    with np.errstate(invalid="ignore"):
+        best = np.min(np.where(np.isfinite(tau_subsets).all(-1),
+                               np.max(np.abs(tau_subsets), axis=-1), np.inf), axis=-1)
+        return np.where(best > 0, peak / best, np.nan)
+
+
+def preload_interval(tau2, n, minimum=DEFAULT_PRELOAD_MIN, tau_max=None):
+    """The interval [lo, hi] of lambda for which tau = tau_2 + lambda n has every
+    tau_i >= ``minimum`` [N mm] (and |tau_i| <= ``tau_max`` if given), (..., 2).
+
+    Empty (no preload possible) where lo > hi (an n_i = 0 with tau_2,i out of bounds:
+    (inf, -inf)); lo = -inf or hi = +inf where a side is
+    unbounded (n of one sign, no tau_max). Each constraint is linear in lambda: n_i > 0
+    bounds lambda below, n_i < 0 above, n_i = 0 needs tau_2,i itself within the bounds.
+    """
+    tau2, n = np.asarray(tau2, float), np.asarray(n, float)
+    lows = [minimum - tau2]
+    highs = [] if tau_max is None else [tau_max - tau2]
+    if tau_max is not None:
+        lows.append(-tau_max - tau2)
+    lo, hi = np.full(tau2.shape[:-1], -np.inf), np.full(tau2.shape[:-1], np.inf)
+    empty = np.zeros(tau2.shape[:-1], bool)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for bound in lows:          # lambda n_i >= bound_i
+            b = bound / n
+            lo = np.maximum(lo, np.max(np.where(n > 0, b, -np.inf), -1))
+            hi = np.minimum(hi, np.min(np.where(n < 0, b, np.inf), -1))
+            empty |= np.any((n == 0) & (bound > 0), -1)
+        for bound in highs:         # lambda n_i <= bound_i
+            b = bound / n
+            hi = np.minimum(hi, np.min(np.where(n > 0, b, np.inf), -1))
+            lo = np.maximum(lo, np.max(np.where(n < 0, b, -np.inf), -1))
+            empty |= np.any((n == 0) & (bound < 0), -1)
+    out = np.stack([np.where(empty, np.inf, lo), np.where(empty, -np.inf, hi)], -1)
+    bad = ~(np.isfinite(tau2).all(-1) & np.isfinite(n).all(-1))
+    return np.where(bad[..., None], np.nan, out)
+
+
+# ---------------------------------------------------------------------------
+# Force capability
+# ---------------------------------------------------------------------------
+
+def support(A, u, tau_max=DEFAULT_TAU_MAX):
+    """h(u) = max over |tau_i| <= tau_max of u . A^T tau = tau_max sum_i |a_i . u|, the
+    support function of the zonotope of generalized forces; ``u`` (..., k, 3) directions in
+    (f_beta, f_gamma, f_z0) coordinates; returns (..., k) in the units of u . f."""
+    A = np.asarray(A, float)
+    return tau_max * np.sum(np.abs(np.einsum("...ij,...kj->...ki", A, u)), axis=-1)
+
+
+def isotropic_capability(A, Jp, tau_max=DEFAULT_TAU_MAX):
+    """The largest force [N] held in every direction at the point of ``Jp``, (..., 5):
+    the redundant machine (index 0) and each subset of :data:`SUBSETS` (1..4).
+
+    ``A`` (..., 4, 3) the actuated-joint Jacobian, ``Jp`` (..., 3, 3) the point's
+    Jacobian (:func:`point_jacobian`), ``tau_max`` [N mm]. The inradius of the set of
+    forces F with J_p^T F in the torque zonotope (module docstring); 0 where A (or the
+    subset) is singular, NaN where A is not finite.
+    """
+    A = np.asarray(A, float)
+    C = _pair_crosses(A)                                     # facet normals (..., 6, 3)
+    d = np.abs(minors(A))
+    with np.errstate(invalid="ignore", over="ignore"):
+        reach = np.linalg.norm(np.einsum("...ij,...pj->...pi", Jp, C), axis=-1)  # |J_p c|
+    o1, o2 = np.array(_OTHERS).T
+    h = d[..., o1] + d[..., o2]                              # h(c) / tau_max per pair
+    with np.errstate(divide="ignore", invalid="ignore"):
+        per_pair = np.where(reach > 0, h / reach, np.inf)
+    full = np.min(per_pair, axis=-1)
+    out = [np.where(np.max(d, -1) > 0, full, 0.0)]
+    for m in SUBSET_EXCLUDED:
+        inside = [p for p, (i, j) in enumerate(_PAIRS) if m not in (i, j)]
+        widest = np.max(reach[..., inside], axis=-1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            out.append(np.where(d[..., m] > 0, d[..., m] / widest, 0.0))
+    r = tau_max * np.stack(out, -1)
+    bad = ~np.isfinite(A).all((-1, -2))
+    return np.where(bad[..., None], np.nan, r)
+
+
+def along_load_capability(tau_inf, tau_subsets, tau_max=DEFAULT_TAU_MAX):
+    """The largest multiple t of the load held, (..., 5): the redundant machine (from its
+    tau_inf, t = tau_max / max |tau_inf|) and each subset (t = tau_max / max |tau_S|); inf
+    for a zero load, 0 where a singular subset cannot hold it."""
+    peaks = np.concatenate([np.max(np.abs(tau_inf), -1)[..., None],
+                            np.max(np.abs(tau_subsets), -1)], -1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return tau_max / peaks  # inf peak (singular subset) -> 0, zero load -> inf
+
+
+def force_capability(A, Jp, tau_inf, tau_subsets, tau_max=DEFAULT_TAU_MAX):
+    """(isotropic (..., 5) [N], load multiple (..., 5)): :func:`isotropic_capability` and
+    :func:`along_load_capability` together (index 0 the redundant machine)."""
+    return isotropic_capability(A, Jp, tau_max), along_load_capability(tau_inf, tau_subsets,
+                                                                        tau_max)
+
+
+def subset_sigma_min(A, length):
+    """The smallest singular value of each 3 x 3 subset of A diag(1, 1, L), (..., 4) in the
+    order of :data:`SUBSETS`, and of A diag(1, 1, L) itself (..., ) as a second result.
+
+    Normalised as the project's sigma_min maps (:func:`urr2rru.singularity
+    .normalised_matrices`, J_n = J diag(1, 1, L), L = ``length``, the link length l):
+    dimensionless. Where one tends to 0 the three-actuator machine is singular; where the
+    full one does, the redundant machine is too. NaN where A is not finite.
+    """
+    A = np.asarray(A, float) * np.array([1.0, 1.0, float(length)])
+    finite = np.isfinite(A).all((-1, -2))
+    A = np.where(finite[..., None, None], A, 0.0)
+    rows = np.array([[i for i in range(4) if i != m] for m in SUBSET_EXCLUDED])
+    sub = A[..., rows, :]                                    # (..., 4, 3, 3)
+    s_sub = np.linalg.svd(sub, compute_uv=False)[..., -1]
+    s_full = np.linalg.svd(A, compute_uv=False)[..., -1]
+    return (np.where(finite[..., None], s_sub, np.nan), np.where(finite, s_full, np.nan))
+
+
+# ---------------------------------------------------------------------------
+# All of it at a batch of poses
+# ---------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Statics:
+    """The statics of a load at a batch of poses (shapes with the pose dimensions ``...``).
+
+    Attributes
+    ----------
+    A : (..., 4, 3) actuated-joint Jacobian [rad/rad, rad/rad, rad/mm].
+    Jp : (..., 3, 3) the load point's Jacobian [mm/rad, mm/rad, 1].
+    f : (..., 3) generalized force [N mm, N mm, N].
+    n : (..., 4) unit null vector of A^T.
+    tau_min_norm : (..., 4) tau_2 [N mm].
+    tau_min_max : (..., 4) tau_inf [N mm]; lam : (...,) its lambda [N mm].
+    tau_subsets : (..., 4, 4) each subset's torques [N mm] (:data:`SUBSETS` order).
+    preload : (..., 2) the lambda interval of :func:`preload_interval` [N mm].
+    isotropic : (..., 5) isotropic capability [N], redundant then subsets.
+    along_load : (..., 5) the largest multiple of the load held, redundant then subsets.
+    sigma_subsets : (..., 4) and sigma_full : (...,) of :func:`subset_sigma_min`.
+    tau_max, preload_min : the torque limit and the least preload torque [N mm].
+    """
+
+    A: np.ndarray
+    Jp: np.ndarray
+    f: np.ndarray
+    n: np.ndarray
+    tau_min_norm: np.ndarray
+    tau_min_max: np.ndarray
+    lam: np.ndarray
+    tau_subsets: np.ndarray
+    preload: np.ndarray
+    isotropic: np.ndarray
+    along_load: np.ndarray
+    sigma_subsets: np.ndarray
+    sigma_full: np.ndarray
+    tau_max: float
+    preload_min: float
+
+    @property
+    def peak_ratio(self):
+        """max |tau_inf| / the best subset's max |tau_S| (...,) (:func:`peak_torque_ratio`)."""
+        return peak_torque_ratio(self.tau_min_max, self.tau_subsets)
+
+    @property
+    def preload_feasible(self):
+        """(...,) bool: some lambda preloads every actuator within the limits."""
+        with np.errstate(invalid="ignore"):
+            return self.preload[..., 0] <= self.preload[..., 1]
+
+
+def statics(beta, gamma, z0, force=None, moment=None, design: Design = PAPER_DESIGN,
+            modes=DEFAULT_MODES, at="tip", tau_max=DEFAULT_TAU_MAX,
+            preload_min=DEFAULT_PRELOAD_MIN, sigma=True, on_unreachable="raise",
+            backend="auto"):
+    """Statics of a load at a batch of poses: torques, preload, force capability.
+
+    Parameters
+    ----------
+    beta, gamma : array_like [rad]; z0 : array_like [mm] (broadcast together).
+    force : (..., 3) [N] the force the platform exerts at ``at`` (default
+        :func:`payload_force`: a 10 kg payload held against gravity); moment : (..., 3)
+        [N mm] or None.
+    design, modes : as in :func:`urr2rru.position.inverse_kinematics`.
+    at : "tip" (the tool tip D) or "o" (the moving frame's origin).
+    tau_max : the torque limit of every actuator [N mm] (> 0); preload_min : the least
+        torque of a preloaded actuator [N mm] (>= 0).
+    sigma : compute the subsets' sigma_min (an SVD per subset; False: NaN).
+    on_unreachable, backend : as in :func:`urr2rru.velocity.velocity_matrices`.
+
+    Returns
+    -------
+    Statics
+    """
+    check_design(design)
+    tau_max = check_real(tau_max, "tau_max", 0.0, 1e150, low_open=True)
+    preload_min = check_real(preload_min, "preload_min", 0.0, 1e150)
+    force, moment = check_load(payload_force() if force is None else force, moment)
+    beta, gamma, z0 = check_pose(beta, gamma, z0)
+    A = actuated_joint_jacobian(beta, gamma, z0, design, modes=modes,
+                                on_unreachable=on_unreachable, backend=backend)
+    Jp = point_jacobian(beta, gamma, z0, design, at)
+    f = (np.einsum("...ij,...i->...j", Jp, force)
+         + np.einsum("...ij,...i->...j", angular_jacobian(beta), moment))
+    n = null_vector(A)
+    tau_s = subset_torques(A, f)
+    tau2 = minimum_norm_torques(A, f)
+    tau_inf, lam = minimum_peak_torques(tau2, n)
+    iso, along = force_capability(A, Jp, tau_inf, tau_s, tau_max)
+    if sigma:
+        s_sub, s_full = subset_sigma_min(A, design.l)
+    else:
+        s_sub, s_full = np.full(beta.shape + (4,), np.nan), np.full(beta.shape, np.nan)
+    return Statics(A=A, Jp=Jp, f=f, n=n, tau_min_norm=tau2, tau_min_max=tau_inf, lam=lam,
+                   tau_subsets=tau_s, preload=preload_interval(tau2, n, preload_min, tau_max),
+                   isotropic=iso, along_load=along, sigma_subsets=s_sub, sigma_full=s_full,
+                   tau_max=tau_max, preload_min=preload_min)
+
+
+# ---------------------------------------------------------------------------
+# Maps over a grid of poses, the workspace's summary and the design indices
+# ---------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class StaticsMaps:
+    """:func:`statics` on a (n_beta, n_gamma, n_z0) grid with the workspace marked.
+
+    Attributes
+    ----------
+    beta, gamma : grid axes [rad]; z0 : grid axis [mm].
+    reach : (nb, ng, nz) the largest r_i / 2l (> 1 unreachable, 1 stretched).
+    workspace : (nb, ng, nz) bool, the poses of the workspace W (every branch reaches, away
+        from the stretched branch by the workspace's margin, every joint angle within the
+        design's limit under ``reading``).
+    result : Statics on the grid (NaN where a branch cannot reach).
+    reading : the reading of the joint-angle limit.
+    """
+
+    beta: np.ndarray
+    gamma: np.ndarray
+    z0: np.ndarray
+    reach: np.ndarray
+    workspace: np.ndarray
+    result: Statics
+    reading: str
+
+
+def statics_maps(beta, gamma, z0, force=None, moment=None, design: Design = PAPER_DESIGN,
+                 at="tip", tau_max=DEFAULT_TAU_MAX, preload_min=DEFAULT_PRELOAD_MIN,
+                 reading="ends"):
+    """:func:`statics` on the grid of the axes ``beta``, ``gamma`` [rad] and ``z0`` [mm]
+    (1-D each), elbows out, with the workspace's poses marked (:class:`StaticsMaps`)."""
+    from .singularity import reach_ratio
+    from .workspace.conditions import largest_joint_angle
+    from .workspace.conditions import reach_and_regular
+
+    axes = [np.atleast_1d(np.asarray(a, float)) for a in (beta, gamma, z0)]
+    if any(a.ndim != 1 for a in axes):
+        raise InvalidOptionError("statics_maps: beta, gamma and z0 must be 1-D axes")
+    b, g, z = np.meshgrid(*axes, indexing="ij")
+    s = statics(b, g, z, force, moment, design, at=at, tau_max=tau_max,
+                preload_min=preload_min, on_unreachable="nan")
+    reach = np.max(reach_ratio(b, g, z, design), axis=-1)
+    with np.errstate(invalid="ignore"):
+        inside = (reach_and_regular(b, g, z, design)
+                  & (largest_joint_angle(b, g, z, design, reading) <= design.joint_limit))
+    return StaticsMaps(*axes, reach=reach, workspace=inside, result=s, reading=reading)
+
+
+def workspace_summary(maps: StaticsMaps, singular_below=0.02):
+    """What the fourth actuator buys over the workspace of ``maps``: a dict of the worst and
+    median peak-torque ratio, the worst isotropic capability [N] of the redundant machine
+    and of its best subset, the share of W where preload is feasible, the share where the
+    best subset's capability is below half the redundant one's, and the share where some
+    subset's sigma_min is below ``singular_below`` while A's is not (None where W is
+    empty)."""
+    w = maps.workspace
+    s = maps.result
+    if not w.any():
+        return {"poses": 0, "reason": "the workspace is empty on this grid"}
+    ratio = s.peak_ratio[w]
+    iso = s.isotropic[w]
+    sub_min = np.min(s.sigma_subsets[w], axis=-1)
+    return {
+        "poses": int(w.sum()),
+        "peak_ratio_worst": float(np.nanmax(ratio)),
+        "peak_ratio_median": float(np.nanmedian(ratio)),
+        "peak_ratio_best": float(np.nanmin(ratio)),
+        "isotropic_worst_N": float(np.nanmin(iso[:, 0])),
+        "isotropic_best_subset_worst_N": float(np.nanmin(np.max(iso[:, 1:], -1))),
+        "isotropic_gain_median": float(np.nanmedian(iso[:, 0] / np.max(iso[:, 1:], -1))),
+        "preload_feasible_share": float(np.mean(s.preload_feasible[w])),
+        "subset_near_singular_share": float(np.mean((sub_min < singular_below)
+                                                    & (s.sigma_full[w] >= singular_below))),
+        "sigma_full_worst": float(np.nanmin(s.sigma_full[w])),
+    }
+
+
+INDEX_POSES = 2000
+"""How many poses of a workspace sample the statics indices evaluate (evenly strided)."""
+
+
+def _sample_statics(sample):
+    """:func:`statics` of the default payload at the tool tip (torque limit 1 N mm) at an
+    evenly strided subset of a workspace sample's poses, or None for an empty sample."""
+    if sample.size == 0:
+        return None
+    k = sample.strided(INDEX_POSES)
+    return statics(sample.beta[k], sample.gamma[k], sample.z0[k], design=sample.design,
+                   tau_max=1.0, preload_min=0.0, sigma=False, on_unreachable="nan")
+
+
+def worst_isotropic_capability(sample, reading=None):
+    """The smallest isotropic force capability at the tool tip over a workspace sample, per
+    unit torque limit [N per N mm = 1/mm] (scales as 1/length); None for an empty W."""
+    s = _sample_statics(sample)
+    if s is None or not np.isfinite(s.isotropic[..., 0]).any():
+        return None
+    return float(np.nanmin(s.isotropic[..., 0]))
+
+
+def worst_peak_torque_ratio(sample, reading=None):
+    """The largest peak-torque ratio (the redundant machine's least peak torque over its
+    best three-actuator subset's) over a workspace sample, for a payload at the tool tip
+    (unit-free, <= 1; lower: the fourth actuator saves more); None for an empty W."""
+    s = _sample_statics(sample)
+    if s is None:
+        return None
+    ratio = s.peak_ratio
+    return float(np.nanmax(ratio)) if np.isfinite(ratio).any() else None
