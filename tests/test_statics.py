@@ -214,26 +214,38 @@ def test_along_load_capability_against_an_lp(poses, loads):
 
 
 def test_preload_interval_against_linprog(poses, loads):
+    """Both senses: the ends of the lambda interval are the LP's least and largest lambda
+    with every tau_i >= P (or <= -P) and |tau_i| <= tau_max; empty exactly where the LP is
+    infeasible; the torques at the ends keep the bounds."""
     b, g, z = poses
     P = 2e3
-    s = st.statics(b, g, z, loads[0] * 0.3, tau_max=TAU_MAX, preload_min=P)
-    feasible = 0
-    for k in range(b.size):
-        A_ub = np.r_[-s.n[k], s.n[k], -s.n[k]][:, None]
-        b_ub = np.r_[s.tau_min_norm[k] - P, TAU_MAX - s.tau_min_norm[k],
-                     TAU_MAX + s.tau_min_norm[k]]
-        ends = []
-        for c in (1.0, -1.0):
-            r = linprog([c], A_ub=A_ub, b_ub=b_ub, bounds=[(None, None)], method="highs")
-            ends.append(r.x[0] if r.status == 0 else None)
-        lo, hi = s.preload[k]
-        if ends[0] is None:
-            assert not lo <= hi
-        else:
-            feasible += 1
+    F = np.where(np.arange(b.size)[:, None] % 2, loads[0] * 0.3, st.payload_force())
+    s = st.statics(b, g, z, F, tau_max=TAU_MAX, preload_min=P)
+    feasible = {1.0: 0, -1.0: 0}
+    for sense, interval in ((1.0, s.preload), (-1.0, s.preload_negative)):
+        for k in range(b.size):
+            t2, n = s.tau_min_norm[k], s.n[k]
+            A_ub = np.r_[-sense * n, n, -n][:, None]
+            b_ub = np.r_[sense * t2 - P, TAU_MAX - t2, TAU_MAX + t2]
+            ends = []
+            for c in (1.0, -1.0):
+                r = linprog([c], A_ub=A_ub, b_ub=b_ub, bounds=[(None, None)], method="highs")
+                ends.append(r.x[0] if r.status == 0 else None)
+            lo, hi = interval[k]
+            if ends[0] is None:
+                assert not lo <= hi
+                continue
+            feasible[sense] += 1
             assert lo == pytest.approx(ends[0], abs=1e-7 * TAU_MAX)
             assert hi == pytest.approx(ends[1], abs=1e-7 * TAU_MAX)
-    assert feasible > 0
+            for lam in (lo, hi):
+                tau = t2 + lam * n
+                assert np.all(sense * tau >= P * (1 - 1e-9))
+                assert np.all(np.abs(tau) <= TAU_MAX * (1 + 1e-9))
+    assert feasible[-1.0] > 0  # a payload: every actuator loaded one way
+    assert feasible[1.0] + feasible[-1.0] < 2 * b.size  # and some infeasible
+    assert np.array_equal(s.preload_feasible, (s.preload[:, 0] <= s.preload[:, 1])
+                          | (s.preload_negative[:, 0] <= s.preload_negative[:, 1]))
 
 
 def test_preload_by_hand():

@@ -438,7 +438,10 @@ class Statics:
     tau_min_norm : (..., 4) tau_2 [N mm].
     tau_min_max : (..., 4) tau_inf [N mm]; lam : (...,) its lambda [N mm].
     tau_subsets : (..., 4, 4) each subset's torques [N mm] (:data:`SUBSETS` order).
-    preload : (..., 2) the lambda interval of :func:`preload_interval` [N mm].
+    preload : (..., 2) the lambda interval of :func:`preload_interval` [N mm] in which every
+        tau_i >= preload_min; preload_negative : (..., 2) the one in which every
+        tau_i <= -preload_min (the same sense in every branch: the four branches' phi are
+        measured alike, distal minus proximal link in the branch plane).
     isotropic : (..., 5) isotropic capability [N], redundant then subsets.
     along_load : (..., 5) the largest multiple of the load held, redundant then subsets.
     sigma_subsets : (..., 4) and sigma_full : (...,) of :func:`subset_sigma_min`.
@@ -454,6 +457,7 @@ class Statics:
     lam: np.ndarray
     tau_subsets: np.ndarray
     preload: np.ndarray
+    preload_negative: np.ndarray
     isotropic: np.ndarray
     along_load: np.ndarray
     sigma_subsets: np.ndarray
@@ -468,9 +472,11 @@ class Statics:
 
     @property
     def preload_feasible(self):
-        """(...,) bool: some lambda preloads every actuator within the limits."""
+        """(...,) bool: some lambda preloads every actuator, all in one sense or all in the
+        other, within the limits."""
         with np.errstate(invalid="ignore"):
-            return self.preload[..., 0] <= self.preload[..., 1]
+            return ((self.preload[..., 0] <= self.preload[..., 1])
+                    | (self.preload_negative[..., 0] <= self.preload_negative[..., 1]))
 
 
 def statics(beta, gamma, z0, force=None, moment=None, design: Design = PAPER_DESIGN,
@@ -517,6 +523,7 @@ def statics(beta, gamma, z0, force=None, moment=None, design: Design = PAPER_DES
         s_sub, s_full = np.full(beta.shape + (4,), np.nan), np.full(beta.shape, np.nan)
     return Statics(A=A, Jp=Jp, f=f, n=n, tau_min_norm=tau2, tau_min_max=tau_inf, lam=lam,
                    tau_subsets=tau_s, preload=preload_interval(tau2, n, preload_min, tau_max),
+                   preload_negative=preload_interval(-tau2, -n, preload_min, tau_max),
                    isotropic=iso, along_load=along, sigma_subsets=s_sub, sigma_full=s_full,
                    tau_max=tau_max, preload_min=preload_min)
 

@@ -22,7 +22,6 @@ from ..statics import RANK_TOLERANCE
 from ..statics import SUBSET_EXCLUDED
 from ..statics import SUBSETS
 from ..statics import payload_force
-from ..statics import preload_interval
 from ..statics import statics as statics_model
 from ..statics import support
 from .arguments import number
@@ -216,13 +215,12 @@ def _preload(s, args, reason):
         return out
     why = ("no lambda makes every torque reach the preload within the torque limit")
     pos = _interval(s.preload, why)
-    neg = _interval(preload_interval(-s.tau_min_norm, -s.n, args.preload_min, args.tau_max),
-                    why)
-    for entry, sign in ((pos, 1.0), (neg, -1.0)):
+    neg = _interval(s.preload_negative, why)
+    for entry in (pos, neg):
         if entry["feasible"]:
             lo, hi = entry["lambda_low"], entry["lambda_high"]
             mid = lo if hi is None else hi if lo is None else 0.5 * (lo + hi)
-            entry["torques_mid"] = _vec(s.tau_min_norm + sign * mid * s.n)
+            entry["torques_mid"] = _vec(s.tau_min_norm + mid * s.n)
     out.update(positive=pos, negative=neg, feasible=bool(pos["feasible"] or neg["feasible"]))
     return out
 
@@ -274,7 +272,7 @@ def _support(s, reason):
 
 
 def _fmt(v, width=11):
-    return f"{'—':>{width}}" if v is None else f"{v:{width}.1f}"
+    return f"{'—':>{width}}" if v is None else f"{v + 0.0:{width}.1f}"
 
 
 def _text(args, out):
@@ -286,7 +284,7 @@ def _text(args, out):
              ""]
     if "reason" in out:
         lines.append(f"  {out['reason']}")
-    heads = ["tau_2", "tau_inf", *(f"S{k}" for k in SUBSETS)]
+    heads = ["min-norm", "min-peak", *(f"S{k}" for k in SUBSETS)]
     lines.append("torque [N mm]  " + "".join(f"{h:>11}" for h in heads))
     cols = [out["tau_min_norm"], out["tau_min_max"],
             *(out["subsets"][k]["torques"] for k in SUBSETS)]
