@@ -187,38 +187,138 @@ def generalized_force(beta, gamma, z0, force, moment=None, design: Design = PAPE
 # Torques
 # ---------------------------------------------------------------------------
 
-def _pair_crosses(A):
-    """a_i x a_j of the six pairs of rows of A, (..., 6, 3) (:data:`_PAIRS` order)."""
-    i, j = np.array(_PAIRS).T
-    with np.errstate(invalid="ignore", over="ignore"):
-        return np.cross(A[..., i, :], A[..., j, :])
+# The formulas, written per component (each an array over the poses): one home for each,
+# used by the public functions below on stacked arrays and by :func:`statics` on
+# contiguous blocks of poses (no (..., 4, 3) temporaries, no fancy indexing).
+
+def _cross3(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def _dot3(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def _rows(A):
+    """The rows of A (..., 4, 3) as 4 x 3 component arrays (views)."""
+    A = np.asarray(A, float)
+    return [[A[..., i, c] for c in range(3)] for i in range(4)]
+
+
+def _crosses(a):
+    """a_i x a_j of the six pairs (:data:`_PAIRS` order), each a 3-tuple of arrays."""
+    return [_cross3(a[i], a[j]) for i, j in _PAIRS]
+
+
+def _minors(a, C):
+    """d_m = det(A without row m), m = 0..3, from the rows and their pair crosses."""
+    return [_dot3(a[1], C[5]), _dot3(a[0], C[5]), _dot3(a[0], C[4]), _dot3(a[0], C[3])]
+
+
+def _null(d):
+    """The unit null vector (d_0, -d_1, d_2, -d_3) / norm (scaled first: no overflow)."""
+    c = [d[0], -d[1], d[2], -d[3]]
+    scale = np.maximum(np.maximum(abs(c[0]), abs(c[1])), np.maximum(abs(c[2]), abs(c[3])))
+    c = [x / scale for x in c]
+    norm = np.sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3])
+    return [x / norm for x in c]
+
+
+_PAIR_INDEX = {p: k for k, p in enumerate(_PAIRS)}
+
+
+def _subsets(C, d, f):
+    """Each subset's torques by Cramer's rule: a list over :data:`SUBSETS` of four arrays
+    (the passive actuator's 0)."""
+    fC = [_dot3(f, c) for c in C]
+    out = []
+    for m in SUBSET_EXCLUDED:
+        j, q, r = (i for i in range(4) if i != m)
+        tau = [0.0] * 4
+        tau[j] = fC[_PAIR_INDEX[(q, r)]] / d[m]   # det(f, a_q, a_r) / D
+        tau[q] = -fC[_PAIR_INDEX[(j, r)]] / d[m]  # det(a_j, f, a_r) / D
+        tau[r] = fC[_PAIR_INDEX[(j, q)]] / d[m]   # det(a_j, a_q, f) / D
+        out.append(tau)
+    return out
+
+
+def _min_norm(tau_s, n):
+    """tau_2: the torques of the subset with the largest |n_m| (the best conditioned), their
+    n component removed."""
+    best = abs(n[3])
+    t = tau_s[0]                       # subset 123 leaves actuator 4 (m = 3) passive
+    for k in (1, 2, 3):
+        m = SUBSET_EXCLUDED[k]
+        better = abs(n[m]) > best
+        t = [np.where(better, x, y) for x, y in zip(tau_s[k], t)]
+        best = np.where(better, abs(n[m]), best)
+    proj = t[0] * n[0] + t[1] * n[1] + t[2] * n[2] + t[3] * n[3]
+    return [x - proj * y for x, y in zip(t, n)]
+
+
+def _peak_at(tau2, n, lam):
+    return np.maximum(np.maximum(abs(tau2[0] + lam * n[0]), abs(tau2[1] + lam * n[1])),
+                      np.maximum(abs(tau2[2] + lam * n[2]), abs(tau2[3] + lam * n[3])))
+
+
+def _min_peak(tau2, n):
+    """lambda* of tau_inf: the best of lambda = 0 and the twelve breakpoints (ties within
+    1e-13: the smallest |lambda|); NaN where tau_2 or n is not finite."""
+    lam = np.zeros_like(tau2[0] + n[0])
+    peak = _peak_at(tau2, n, lam)
+    for i, j in _PAIRS:
+        for num, den in ((tau2[j] - tau2[i], n[i] - n[j]), (-(tau2[i] + tau2[j]), n[i] + n[j])):
+            c = num / den
+            c = np.where(np.isfinite(c), c, 0.0)
+            p = _peak_at(tau2, n, c)
+            better = (p < peak * (1 - 1e-13)) | ((p <= peak * (1 + 1e-13))
+                                                 & (abs(c) < abs(lam)))
+            lam = np.where(better, c, lam)
+            peak = np.where(better, p, peak)
+    return np.where(np.isfinite(peak), lam, np.nan)
+
+
+def _isotropic(C, d, jp, tau_max):
+    """The isotropic capability [N], redundant then the four subsets (a list of five)."""
+    reach = []
+    for c in C:  # |J_p c|: the facet's normal in force space
+        v = [jp[r][0] * c[0] + jp[r][1] * c[1] + jp[r][2] * c[2] for r in range(3)]
+        reach.append(np.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]))
+    ad = [abs(x) for x in d]
+    full = np.inf
+    for p, (o1, o2) in enumerate(_OTHERS):
+        full = np.minimum(full, np.where(reach[p] > 0, (ad[o1] + ad[o2]) / reach[p], np.inf))
+    largest = np.maximum(np.maximum(ad[0], ad[1]), np.maximum(ad[2], ad[3]))
+    out = [tau_max * np.where(largest > 0, full, 0.0)]
+    for m in SUBSET_EXCLUDED:
+        widest = 0.0
+        for p, (i, j) in enumerate(_PAIRS):
+            if m not in (i, j):
+                widest = np.maximum(widest, reach[p])
+        out.append(tau_max * np.where(ad[m] > 0, ad[m] / widest, 0.0))
+    bad = ~np.isfinite(largest)
+    return [np.where(bad, np.nan, x) for x in out]
+
+
+def _quiet():
+    return np.errstate(divide="ignore", invalid="ignore", over="ignore")
 
 
 def minors(A):
     """d_m = det(A without row m), (..., 4): the determinant of the subset that leaves
     actuator m passive (rows in increasing order). Units of A's columns multiplied."""
-    A = np.asarray(A, float)
-    C = _pair_crosses(A)
-    a0, a1 = A[..., 0, :], A[..., 1, :]
-    with np.errstate(invalid="ignore", over="ignore"):
-        return np.stack([np.einsum("...k,...k->...", a1, C[..., 5, :]),   # 1 2 3
-                         np.einsum("...k,...k->...", a0, C[..., 5, :]),   # 0 2 3
-                         np.einsum("...k,...k->...", a0, C[..., 4, :]),   # 0 1 3
-                         np.einsum("...k,...k->...", a0, C[..., 3, :])], -1)  # 0 1 2
-
-
-_COFACTOR_SIGNS = np.array([1.0, -1.0, 1.0, -1.0])
+    a = _rows(A)
+    with _quiet():
+        return np.stack(np.broadcast_arrays(*_minors(a, _crosses(a))), -1)
 
 
 def null_vector(A):
     """The unit null vector n of A^T (A^T n = 0), (..., 4), from the signed minors:
     n = (d_0, -d_1, d_2, -d_3) / norm (sign rule of the module docstring). NaN where A has
     rank < 3 (every minor zero) or is not finite."""
-    c = minors(A) * _COFACTOR_SIGNS
-    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        scale = np.max(np.abs(c), axis=-1, keepdims=True)
-        c = c / scale  # no overflow in the norm
-        return c / np.linalg.norm(c, axis=-1, keepdims=True)
+    a = _rows(A)
+    with _quiet():
+        return np.stack(_null(_minors(a, _crosses(a))), -1)
 
 
 def subset_torques(A, f):
@@ -226,23 +326,12 @@ def subset_torques(A, f):
     subset k (:data:`SUBSETS`) solves A_S^T tau_S = f by Cramer's rule with actuator
     :data:`SUBSET_EXCLUDED`\\ [k] passive (its torque 0). inf/NaN where the subset is
     singular."""
-    A = np.asarray(A, float)
+    a = _rows(A)
     f = np.asarray(f, float)
-    C = _pair_crosses(A)
-    fC = np.einsum("...pk,...k->...p", C, f)
-    d = minors(A)
-    shape = np.broadcast_shapes(d.shape, fC.shape[:-1] + (4,))
-    out = np.zeros(shape[:-1] + (4, 4))
-    pair = {p: n for n, p in enumerate(_PAIRS)}
-    with np.errstate(divide="ignore", invalid="ignore"):
-        for k, m in enumerate(SUBSET_EXCLUDED):
-            j, q, r = (i for i in range(4) if i != m)
-            D = d[..., m]
-            # Cramer: tau_j = det(f, a_q, a_r) / D, tau_q = det(a_j, f, a_r) / D, ...
-            out[..., k, j] = fC[..., pair[(q, r)]] / D
-            out[..., k, q] = -fC[..., pair[(j, r)]] / D
-            out[..., k, r] = fC[..., pair[(j, q)]] / D
-    return out
+    with _quiet():
+        C = _crosses(a)
+        tau = _subsets(C, _minors(a, C), [f[..., c] for c in range(3)])
+        return np.stack([np.stack(np.broadcast_arrays(*t), -1) for t in tau], -2)
 
 
 def minimum_norm_torques(A, f):
@@ -251,17 +340,13 @@ def minimum_norm_torques(A, f):
     The torques of the best-conditioned three-actuator subset (largest |n_m|) with their
     component along the null vector n removed. NaN where A has rank < 3 or is not finite.
     """
-    tau_s = subset_torques(A, f)
-    n = null_vector(A)
-    best = np.argmax(np.where(np.isfinite(n), np.abs(n), -1.0), axis=-1)  # actuator m
-    best = np.asarray(SUBSET_EXCLUDED)[best]  # the subset leaving m passive (k = 3 - m)
-    t = np.take_along_axis(tau_s, best[..., None, None], axis=-2)[..., 0, :]
-    with np.errstate(invalid="ignore"):
-        return t - np.sum(t * n, axis=-1, keepdims=True) * n
-
-
-def _peak(tau2, n, lam):
-    return np.max(np.abs(tau2[..., None, :] + lam[..., :, None] * n[..., None, :]), axis=-1)
+    a = _rows(A)
+    f = np.asarray(f, float)
+    with _quiet():
+        C = _crosses(a)
+        d = _minors(a, C)
+        tau_s = _subsets(C, d, [f[..., c] for c in range(3)])
+        return np.stack(np.broadcast_arrays(*_min_norm(tau_s, _null(d))), -1)
 
 
 def minimum_peak_torques(tau2, n):
@@ -278,25 +363,13 @@ def minimum_peak_torques(tau2, n):
     max_i |tau_2,i + lambda n_i| is the upper envelope of the eight lines
     +-(tau_2,i + lambda n_i); its minimum lies where two lines of different slope cross:
     lambda = (tau_2,j - tau_2,i) / (n_i - n_j) or -(tau_2,i + tau_2,j) / (n_i + n_j) for
-    the six pairs i < j. The twelve candidates are evaluated and the best taken (ties:
-    the smallest |lambda|). With n = 0 (no redundancy left) lambda* = 0.
+    the six pairs i < j. The twelve candidates and lambda = 0 are evaluated and the best
+    taken (ties: the smallest |lambda|). With n = 0 (no redundancy left) lambda* = 0.
     """
     tau2 = np.asarray(tau2, float)
     n = np.asarray(n, float)
-    i, j = np.array(_PAIRS).T
-    ti, tj, ni, nj = tau2[..., i], tau2[..., j], n[..., i], n[..., j]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        cand = np.concatenate([(tj - ti) / (ni - nj), -(ti + tj) / (ni + nj),
-                               np.zeros(tau2.shape[:-1] + (1,))], -1)
-    cand = np.where(np.isfinite(cand), cand, 0.0)
-    peak = _peak(tau2, n, cand)
-    # ties (a flat minimum): prefer the smallest |lambda| among the near-best candidates
-    best_peak = np.min(peak, axis=-1, keepdims=True)
-    near = peak <= best_peak * (1 + 1e-13)
-    k = np.argmin(np.where(near, np.abs(cand), np.inf), axis=-1)
-    lam = np.take_along_axis(cand, k[..., None], -1)[..., 0]
-    bad = ~(np.isfinite(tau2).all(-1) & np.isfinite(n).all(-1))
-    lam = np.where(bad, np.nan, lam)
+    with _quiet():
+        lam = _min_peak([tau2[..., i] for i in range(4)], [n[..., i] for i in range(4)])
     return tau2 + lam[..., None] * n, lam
 
 
@@ -305,10 +378,26 @@ def peak_torque_ratio(tau_inf, tau_subsets):
     <= 1, the share of the best non-redundant machine's peak torque the fourth actuator
     needs (NaN for a zero load)."""
     peak = np.max(np.abs(tau_inf), axis=-1)
-    with np.errstate(invalid="ignore"):
+    with _quiet():
         best = np.min(np.where(np.isfinite(tau_subsets).all(-1),
                                np.max(np.abs(tau_subsets), axis=-1), np.inf), axis=-1)
         return np.where(best > 0, peak / best, np.nan)
+
+
+def _preload(tau2, n, minimum, tau_max):
+    """(lo, hi) of lambda with minimum <= tau_2,i + lambda n_i <= tau_max for every i
+    (component form; empty: lo > hi; an n_i = 0 out of bounds: (inf, -inf))."""
+    low = max(minimum, -tau_max)
+    lo, hi = -np.inf, np.inf
+    for t, m in zip(tau2, n):
+        a, b = (low - t) / m, (tau_max - t) / m
+        zero_ok = (t >= low) & (t <= tau_max)
+        lo = np.maximum(lo, np.where(m > 0, a, np.where(m < 0, b, np.where(zero_ok, -np.inf,
+                                                                            np.inf))))
+        hi = np.minimum(hi, np.where(m > 0, b, np.where(m < 0, a, np.where(zero_ok, np.inf,
+                                                                            -np.inf))))
+    bad = ~np.isfinite(tau2[0] + tau2[1] + tau2[2] + tau2[3] + n[0] + n[1] + n[2] + n[3])
+    return np.where(bad, np.nan, lo), np.where(bad, np.nan, hi)
 
 
 def preload_interval(tau2, n, minimum=DEFAULT_PRELOAD_MIN, tau_max=None):
@@ -316,36 +405,17 @@ def preload_interval(tau2, n, minimum=DEFAULT_PRELOAD_MIN, tau_max=None):
     tau_i >= ``minimum`` [N mm] (and |tau_i| <= ``tau_max`` if given), (..., 2).
 
     Empty (no preload possible) where lo > hi (an n_i = 0 with tau_2,i out of bounds:
-    (inf, -inf)); lo = -inf or hi = +inf where a side is
-    unbounded (n of one sign, no tau_max). Each constraint is linear in lambda: n_i > 0
-    bounds lambda below, n_i < 0 above, n_i = 0 needs tau_2,i itself within the bounds.
+    (inf, -inf)); lo = -inf or hi = +inf where a side is unbounded (n of one sign, no
+    tau_max). Each constraint is linear in lambda: n_i > 0 bounds lambda below by the
+    least torque and above by the limit, n_i < 0 the other way round, n_i = 0 needs
+    tau_2,i itself within the bounds. NaN where tau_2 or n is not finite.
     """
     tau2, n = np.asarray(tau2, float), np.asarray(n, float)
-    lows = [minimum - tau2]
-    highs = [] if tau_max is None else [tau_max - tau2]
-    if tau_max is not None:
-        lows.append(-tau_max - tau2)
-    lo, hi = np.full(tau2.shape[:-1], -np.inf), np.full(tau2.shape[:-1], np.inf)
-    empty = np.zeros(tau2.shape[:-1], bool)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        for bound in lows:          # lambda n_i >= bound_i
-            b = bound / n
-            lo = np.maximum(lo, np.max(np.where(n > 0, b, -np.inf), -1))
-            hi = np.minimum(hi, np.min(np.where(n < 0, b, np.inf), -1))
-            empty |= np.any((n == 0) & (bound > 0), -1)
-        for bound in highs:         # lambda n_i <= bound_i
-            b = bound / n
-            hi = np.minimum(hi, np.min(np.where(n > 0, b, np.inf), -1))
-            lo = np.maximum(lo, np.max(np.where(n < 0, b, -np.inf), -1))
-            empty |= np.any((n == 0) & (bound < 0), -1)
-    out = np.stack([np.where(empty, np.inf, lo), np.where(empty, -np.inf, hi)], -1)
-    bad = ~(np.isfinite(tau2).all(-1) & np.isfinite(n).all(-1))
-    return np.where(bad[..., None], np.nan, out)
+    with _quiet():
+        lo, hi = _preload([tau2[..., i] for i in range(4)], [n[..., i] for i in range(4)],
+                          float(minimum), np.inf if tau_max is None else float(tau_max))
+    return np.stack(np.broadcast_arrays(lo, hi), -1)
 
-
-# ---------------------------------------------------------------------------
-# Force capability
-# ---------------------------------------------------------------------------
 
 def support(A, u, tau_max=DEFAULT_TAU_MAX):
     """h(u) = max over |tau_i| <= tau_max of u . A^T tau = tau_max sum_i |a_i . u|, the
@@ -364,25 +434,12 @@ def isotropic_capability(A, Jp, tau_max=DEFAULT_TAU_MAX):
     forces F with J_p^T F in the torque zonotope (module docstring); 0 where A (or the
     subset) is singular, NaN where A is not finite.
     """
-    A = np.asarray(A, float)
-    C = _pair_crosses(A)                                     # facet normals (..., 6, 3)
-    d = np.abs(minors(A))
-    with np.errstate(invalid="ignore", over="ignore"):
-        reach = np.linalg.norm(np.einsum("...ij,...pj->...pi", Jp, C), axis=-1)  # |J_p c|
-    o1, o2 = np.array(_OTHERS).T
-    h = d[..., o1] + d[..., o2]                              # h(c) / tau_max per pair
-    with np.errstate(divide="ignore", invalid="ignore"):
-        per_pair = np.where(reach > 0, h / reach, np.inf)
-    full = np.min(per_pair, axis=-1)
-    out = [np.where(np.max(d, -1) > 0, full, 0.0)]
-    for m in SUBSET_EXCLUDED:
-        inside = [p for p, (i, j) in enumerate(_PAIRS) if m not in (i, j)]
-        widest = np.max(reach[..., inside], axis=-1)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            out.append(np.where(d[..., m] > 0, d[..., m] / widest, 0.0))
-    r = tau_max * np.stack(out, -1)
-    bad = ~np.isfinite(A).all((-1, -2))
-    return np.where(bad[..., None], np.nan, r)
+    a = _rows(A)
+    Jp = np.asarray(Jp, float)
+    jp = [[Jp[..., r, c] for c in range(3)] for r in range(3)]
+    with _quiet():
+        C = _crosses(a)
+        return np.stack(np.broadcast_arrays(*_isotropic(C, _minors(a, C), jp, tau_max)), -1)
 
 
 def along_load_capability(tau_inf, tau_subsets, tau_max=DEFAULT_TAU_MAX):
@@ -391,7 +448,7 @@ def along_load_capability(tau_inf, tau_subsets, tau_max=DEFAULT_TAU_MAX):
     for a zero load, 0 where a singular subset cannot hold it."""
     peaks = np.concatenate([np.max(np.abs(tau_inf), -1)[..., None],
                             np.max(np.abs(tau_subsets), -1)], -1)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with _quiet():
         return tau_max / peaks  # inf peak (singular subset) -> 0, zero load -> inf
 
 
@@ -479,6 +536,51 @@ class Statics:
                     | (self.preload_negative[..., 0] <= self.preload_negative[..., 1]))
 
 
+_BLOCK = 4096
+
+
+def _batch(A, Jp, f, tau_max, preload_min):
+    """The torques and capabilities of :func:`statics` on blocks of poses: each block's
+    components copied contiguous once, the formulas above per component."""
+    shape = A.shape[:-2]
+    N = int(np.prod(shape, dtype=int))
+    A2, J2, f2 = A.reshape(N, 12), np.broadcast_to(Jp, shape + (3, 3)).reshape(N, 9), \
+        np.broadcast_to(f, shape + (3,)).reshape(N, 3)
+    sizes = {"n": (4,), "tau2": (4,), "tau_inf": (4,), "lam": (), "tau_s": (4, 4),
+             "iso": (5,), "along": (5,), "preload": (2,), "preload_negative": (2,)}
+    res = {k: np.empty(v + (N,)) for k, v in sizes.items()}  # component-major
+    for s0 in range(0, N, _BLOCK):
+        sl = slice(s0, s0 + _BLOCK)
+        ac, jc, fc = (np.ascontiguousarray(x[sl].T) for x in (A2, J2, f2))
+        a = [[ac[3 * i + c] for c in range(3)] for i in range(4)]
+        jp = [[jc[3 * r + c] for c in range(3)] for r in range(3)]
+        with _quiet():
+            C = _crosses(a)
+            d = _minors(a, C)
+            n = _null(d)
+            tau_s = _subsets(C, d, list(fc))
+            tau2 = _min_norm(tau_s, n)
+            lam = _min_peak(tau2, n)
+            tau_inf = [x + lam * y for x, y in zip(tau2, n)]
+            iso = _isotropic(C, d, jp, tau_max)
+            peaks = [np.maximum(np.maximum(abs(t[0]), abs(t[1])), np.maximum(abs(t[2]),
+                                                                              abs(t[3])))
+                     for t in [tau_inf, *tau_s]]
+            along = [tau_max / p for p in peaks]
+            pre = _preload(tau2, n, preload_min, tau_max)
+            pre_neg = _preload([-x for x in tau2], [-x for x in n], preload_min, tau_max)
+        res["lam"][sl] = lam
+        for key, parts in (("n", n), ("tau2", tau2), ("tau_inf", tau_inf), ("iso", iso),
+                           ("along", along), ("preload", pre), ("preload_negative", pre_neg)):
+            for i, x in enumerate(parts):
+                res[key][i, sl] = x
+        for k, t in enumerate(tau_s):
+            for i, x in enumerate(t):
+                res["tau_s"][k, i, sl] = x
+    return {k: np.moveaxis(v.reshape(sizes[k] + shape), tuple(range(len(sizes[k]))),
+                           tuple(range(-len(sizes[k]), 0))) for k, v in res.items()}
+
+
 def statics(beta, gamma, z0, force=None, moment=None, design: Design = PAPER_DESIGN,
             modes=DEFAULT_MODES, at="tip", tau_max=DEFAULT_TAU_MAX,
             preload_min=DEFAULT_PRELOAD_MIN, sigma=True, on_unreachable="raise",
@@ -512,18 +614,16 @@ def statics(beta, gamma, z0, force=None, moment=None, design: Design = PAPER_DES
     Jp = point_jacobian(beta, gamma, z0, design, at)
     f = (np.einsum("...ij,...i->...j", Jp, force)
          + np.einsum("...ij,...i->...j", angular_jacobian(beta), moment))
-    n = null_vector(A)
-    tau_s = subset_torques(A, f)
-    tau2 = minimum_norm_torques(A, f)
-    tau_inf, lam = minimum_peak_torques(tau2, n)
-    iso, along = force_capability(A, Jp, tau_inf, tau_s, tau_max)
+    out = _batch(A, Jp, f, tau_max, preload_min)
+    n, tau2, tau_inf, lam = out["n"], out["tau2"], out["tau_inf"], out["lam"]
+    tau_s, iso, along = out["tau_s"], out["iso"], out["along"]
     if sigma:
         s_sub, s_full = subset_sigma_min(A, design.l)
     else:
         s_sub, s_full = np.full(beta.shape + (4,), np.nan), np.full(beta.shape, np.nan)
     return Statics(A=A, Jp=Jp, f=f, n=n, tau_min_norm=tau2, tau_min_max=tau_inf, lam=lam,
-                   tau_subsets=tau_s, preload=preload_interval(tau2, n, preload_min, tau_max),
-                   preload_negative=preload_interval(-tau2, -n, preload_min, tau_max),
+                   tau_subsets=tau_s, preload=out["preload"],
+                   preload_negative=out["preload_negative"],
                    isotropic=iso, along_load=along, sigma_subsets=s_sub, sigma_full=s_full,
                    tau_max=tau_max, preload_min=preload_min)
 
@@ -545,6 +645,7 @@ class StaticsMaps:
         design's limit under ``reading``).
     result : Statics on the grid (NaN where a branch cannot reach).
     reading : the reading of the joint-angle limit.
+    design : the design.
     """
 
     beta: np.ndarray
@@ -554,6 +655,7 @@ class StaticsMaps:
     workspace: np.ndarray
     result: Statics
     reading: str
+    design: Design = PAPER_DESIGN
 
 
 def statics_maps(beta, gamma, z0, force=None, moment=None, design: Design = PAPER_DESIGN,
@@ -575,7 +677,8 @@ def statics_maps(beta, gamma, z0, force=None, moment=None, design: Design = PAPE
     with np.errstate(invalid="ignore"):
         inside = (reach_and_regular(b, g, z, design)
                   & (largest_joint_angle(b, g, z, design, reading) <= design.joint_limit))
-    return StaticsMaps(*axes, reach=reach, workspace=inside, result=s, reading=reading)
+    return StaticsMaps(*axes, reach=reach, workspace=inside, result=s, reading=reading,
+                       design=design)
 
 
 def workspace_summary(maps: StaticsMaps, singular_below=0.02):
