@@ -50,6 +50,7 @@ stretched so that A is infinite), and :func:`pose_status` says why.
 
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass
 
 import numpy as np
@@ -710,27 +711,38 @@ def workspace_summary(maps: StaticsMaps, singular_below=0.02):
     }
 
 
-INDEX_POSES = 2000
+INDEX_POSES = 400
 """How many poses of a workspace sample the statics indices evaluate (evenly strided)."""
+
+_LAST = threading.local()  # the last sample's statics, per thread (both indices share it)
 
 
 def _sample_statics(sample):
-    """:func:`statics` of the default payload at the tool tip (torque limit 1 N mm) at an
-    evenly strided subset of a workspace sample's poses, or None for an empty sample."""
+    """Torques and capability of the default payload at the tool tip (torque limit 1 N mm)
+    at an evenly strided subset of a workspace sample's poses, computed once per sample
+    (per thread): a dict of :func:`_batch`'s results, or None for an empty sample."""
     if sample.size == 0:
         return None
+    last = getattr(_LAST, "value", None)
+    if last is not None and last[0] is sample:
+        return last[1]
     k = sample.strided(INDEX_POSES)
-    return statics(sample.beta[k], sample.gamma[k], sample.z0[k], design=sample.design,
-                   tau_max=1.0, preload_min=0.0, sigma=False, on_unreachable="nan")
+    b, g, z = sample.beta[k], sample.gamma[k], sample.z0[k]
+    A = actuated_joint_jacobian(b, g, z, sample.design, on_unreachable="nan")
+    Jp = tool_tip_jacobian(b, g, z, sample.design)
+    f = np.einsum("...ij,...i->...j", Jp, payload_force())
+    out = _batch(A, Jp, f, 1.0, 0.0)
+    _LAST.value = (sample, out)
+    return out
 
 
 def worst_isotropic_capability(sample, reading=None):
     """The smallest isotropic force capability at the tool tip over a workspace sample, per
     unit torque limit [N per N mm = 1/mm] (scales as 1/length); None for an empty W."""
     s = _sample_statics(sample)
-    if s is None or not np.isfinite(s.isotropic[..., 0]).any():
+    if s is None or not np.isfinite(s["iso"][..., 0]).any():
         return None
-    return float(np.nanmin(s.isotropic[..., 0]))
+    return float(np.nanmin(s["iso"][..., 0]))
 
 
 def worst_peak_torque_ratio(sample, reading=None):
@@ -740,5 +752,5 @@ def worst_peak_torque_ratio(sample, reading=None):
     s = _sample_statics(sample)
     if s is None:
         return None
-    ratio = s.peak_ratio
+    ratio = peak_torque_ratio(s["tau_inf"], s["tau_s"])
     return float(np.nanmax(ratio)) if np.isfinite(ratio).any() else None

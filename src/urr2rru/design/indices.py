@@ -24,6 +24,8 @@ import numpy as np
 from ..geometry import Design
 from ..geometry import base_points
 from ..paper.transmission import LTI_GOOD_PRINTED
+from ..statics import worst_isotropic_capability
+from ..statics import worst_peak_torque_ratio
 from ..transmission import READINGS as GAMMA_READINGS
 from ..workspace import link_distance_of_points
 
@@ -227,6 +229,12 @@ INDICES = [
     Index("footprint", "mm^2", 2, "min",
           "area of the smallest disk about Z holding every joint over W", footprint,
           label="footprint [m²]", factor=1e-6),
+    Index("statics_isotropic_min", "1/mm", -1, "max",
+          "worst isotropic force capability at the tool tip over W per unit torque limit "
+          "(N per N mm; urr2rru.statics, a strided sample of W)", worst_isotropic_capability),
+    Index("statics_peak_ratio_max", "1", 0, "min",
+          "worst peak torque of the four actuators over the best three's, a payload at the "
+          "tool tip, over W (urr2rru.statics, a strided sample of W)", worst_peak_torque_ratio),
 ]
 """The indices of the design space, in the order of the records and tables."""
 
