@@ -52,10 +52,13 @@ payload_kg = 10.0        # held at the tool tip against gravity
 tau_max = 50e3           # torque limit of every actuator [N mm] (50 N m)
 preload_min = 1e3        # least torque of a preloaded actuator [N mm] (1 N m)
 step_deg, step_mm = 2.0, 8.0          # the maps' grid over eq 37's box
-map_heights = (600.0, 680.0, 760.0)   # z0 of the maps [mm]
+map_heights = (650.0, 700.0, 750.0)   # z0 of the maps [mm] (the workspace's heights)
+wide_deg, wide_step_deg = 84.0, 2.0   # the subsets' map: |beta|, |gamma| <= wide_deg
+subset_heights = (300.0, 450.0, 550.0)  # its z0 [mm] (within §5's box, 250-650 mm)
 singular_below = 0.05    # a subset counts as nearly singular below this sigma_min
 
 # %% tags=["hide-input"]
+# ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
 import numpy as np
 import pandas as pd
 from IPython.display import Markdown
@@ -103,6 +106,7 @@ figures_statics.pose_summary_table(poses, names, force, **options, preload_min=p
 
 # %% tags=["hide-input"]
 ratio = at_poses.peak_ratio
+one_sign = np.abs(np.sign(at_poses.tau_min_norm).sum(-1)) == 4
 display(Markdown(
     f"At these poses the redundant machine's peak torque is {ratio.min():.2f}–"
     f"{ratio.max():.2f} of the best three-actuator subset's: the fourth actuator takes "
@@ -111,9 +115,10 @@ display(Markdown(
     "position control realises τ₂, and its peak is "
     + ", ".join(f"{np.max(np.abs(a)) / np.max(np.abs(b)):.2f}" for a, b in
                 zip(at_poses.tau_min_norm, at_poses.tau_min_max))
-    + " times τ∞'s. The payload loads every actuator in the same sense (all torques of τ₂ "
-    "have one sign), so the one-sense preload is feasible wherever the torques can be "
-    "pushed past the threshold without reaching τ_max."))
+    + " times τ∞'s. "
+    + (f"At {int(np.sum(one_sign))} of the {len(names)} poses the payload loads every "
+       "actuator in the same sense (τ₂ of one sign); preload is feasible at "
+       f"{int(np.sum(at_poses.preload_feasible))} of them.")))
 
 # %% [markdown]
 # ## Over the workspace
@@ -128,7 +133,7 @@ box = eq37_box(design)
 maps = st.statics_maps(*pose_axes(box, np.radians(step_deg), step_mm), force, design=design,
                        tau_max=tau_max, preload_min=preload_min)
 summary = st.workspace_summary(maps, singular_below)
-frame_table(pd.DataFrame([
+display(frame_table(pd.DataFrame([
     ("poses of W on the grid", summary["poses"]),
     ("peak torque ratio, worst over W", summary["peak_ratio_worst"]),
     ("peak torque ratio, median over W", summary["peak_ratio_median"]),
@@ -142,13 +147,14 @@ frame_table(pd.DataFrame([
     (f"share of W with a subset σ_min < {singular_below:g} (A's not)",
      summary["subset_near_singular_share"]),
     ("σ_min of A diag(1, 1, l), worst over W", summary["sigma_full_worst"]),
-], columns=["over the workspace", "value"]), digits=3)
+], columns=["over the workspace", "value"]).assign(value=lambda f: [
+    f"{v:.0f}" if k == 0 else f"{v:.3f}" for k, v in enumerate(f["value"])])))
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The least peak torque of the four actuators over that of the best three-actuator subset, for the payload at the tool tip, over β and γ at three heights (1 is no saving; 0.5 halves the peak). The black outline is the workspace W, grey poses cannot be assembled, the dashed red line is a stretched branch (§5's inverse singularity). Not a figure of the paper. Regenerate with `statics_map(maps, 'peak_ratio', …)` of `urr2rru.figures.statics`.", "name": "fig-statics-peak-ratio"}, "image": {"alt": "Three colour maps over gamma (horizontal) and beta (vertical): the ratio is near 0.5 at the centre, beta = gamma = 0, and rises towards 1 at large tilts; the workspace outline is a small region around the centre at each height, and grey unreachable borders grow with the height."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The least peak torque of the four actuators over that of the best three-actuator subset, for the payload at the tool tip, over β and γ at three heights (1 is no saving; 0.5 halves the peak). The black outline is the workspace W, grey poses cannot be assembled, the dashed red line is a stretched branch (§5's inverse singularity). Not a figure of the paper. Regenerate with `statics_map(maps, 'peak_ratio', …)` of `urr2rru.figures.statics`.", "name": "fig-statics-peak-ratio"}, "image": {"alt": "Three colour maps over gamma (horizontal) and beta (vertical): the ratio is 0.5 at the centre, beta = gamma = 0, and rises towards 1 in bands at larger |beta| and in the corners; the workspace outline is a small region around the centre at each height, and the grey unreachable border closes in with the height."}}
 fig = figures_statics.statics_map(maps, "peak_ratio", map_heights,
                                   title="Peak torque: four actuators / the best three")
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The isotropic force capability at the tool tip: the largest force the four actuators hold in every direction with |τ_i| ≤ τ_max, over β and γ at three heights; outlines and loci as in the previous figure. Not a figure of the paper. Regenerate with `statics_map(maps, 'isotropic', …)` of `urr2rru.figures.statics`.", "name": "fig-statics-isotropic"}, "image": {"alt": "Three colour maps over gamma and beta at the same heights: the capability is largest in the centre and falls off towards the stretched-branch borders, where it goes to zero."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The isotropic force capability at the tool tip: the largest force the four actuators hold in every direction with |τ_i| ≤ τ_max, over β and γ at three heights; outlines and loci as in the previous figure. Not a figure of the paper. Regenerate with `statics_map(maps, 'isotropic', …)` of `urr2rru.figures.statics`.", "name": "fig-statics-isotropic"}, "image": {"alt": "Three colour maps over gamma and beta at the same heights: the capability is lowest along beta = 0 and grows with |beta| and with the height."}}
 fig = figures_statics.statics_map(maps, "isotropic", map_heights,
                                   title="Isotropic force capability at the tool tip")
 
@@ -156,35 +162,65 @@ fig = figures_statics.statics_map(maps, "isotropic", map_heights,
 fig = figures_statics.statics_map(maps, "preload", map_heights,
                                   title="Preload feasible (every actuator loaded one way)")
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The singularities the fourth actuator removes: σ_min of the four-actuator A diag(1, 1, l) in colour, and in four colours the loci where a three-actuator subset is singular (its minor is zero, n_m = 0). Where those lines cross the reachable poses a three-actuator machine would lose control of the platform and the redundant one does not. Not a figure of the paper. Regenerate with `statics_map(maps, 'subsets', …)` of `urr2rru.figures.statics`.", "name": "fig-statics-subsets"}, "image": {"alt": "Three colour maps over gamma and beta of the four-actuator sigma_min, away from zero everywhere that can be assembled, with coloured lines where a three-actuator subset is singular, running near the borders of the reachable region at large gamma."}}
-fig = figures_statics.statics_map(maps, "subsets", map_heights,
-                                  title="Singular subsets over A's σ_min")
+# %% [markdown]
+# ## The singularities one actuator more removes
+#
+# Inside W no three-actuator subset comes near a singularity; they lie beyond it, where
+# the platform tilts far. On a wider grid of tilts (|β|, |γ| up to the value in the
+# parameters cell) at heights of §5's search box, the loci where each subset's minor
+# vanishes (n_m = 0: the three remaining actuators cannot hold a general load) are drawn
+# over the four-actuator σ_min, which stays away from zero there.
 
 # %% tags=["hide-input"]
-s = maps.result
+wide = np.radians(np.arange(-wide_deg, wide_deg + 1e-9, wide_step_deg))
+wide_maps = st.statics_maps(wide, wide, np.asarray(subset_heights), force, design=design,
+                            tau_max=tau_max, preload_min=preload_min)
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The singularities the fourth actuator removes: σ_min of the four-actuator A diag(1, 1, l) in colour over β and γ at three heights of §5's box, and in four colours the loci where a three-actuator subset is singular (its minor is zero, n_m = 0). On those lines a three-actuator machine loses control of the platform; the redundant one does not. Dotted white: the paper's forward-singular surface z0 = w*·cos β (§5, its inputs' self-motion), where it crosses the height. Not a figure of the paper. Regenerate with `statics_map(maps, 'subsets', …)` of `urr2rru.figures.statics`.", "name": "fig-statics-subsets"}, "image": {"alt": "Three colour maps over gamma and beta of the four-actuator sigma_min, away from zero wherever the mechanism can be assembled, crossed by coloured lines where a three-actuator subset is singular, at large tilts towards the borders of the reachable region."}}
+fig = figures_statics.statics_map(wide_maps, "subsets", subset_heights,
+                                  title="Singular three-actuator subsets over A's σ_min")
+
+# %% tags=["hide-input"]
+s = wide_maps.result
 reach_ok = np.isfinite(s.sigma_full)
 sub_min = np.nanmin(np.where(reach_ok[..., None], s.sigma_subsets, np.nan), axis=(0, 1, 2))
+near = (np.min(s.sigma_subsets, -1) < singular_below) & (s.sigma_full >= singular_below)
+box_s = maps.result
+inside = maps.workspace
 display(Markdown(
-    f"Over the reachable poses of the box the four-actuator σ_min never falls below "
-    f"{np.nanmin(s.sigma_full):.2f}, while the subsets reach "
+    f"On this grid the four-actuator σ_min never falls below {np.nanmin(s.sigma_full):.2f}, "
+    "while the subsets' smallest values are "
     + ", ".join(f"{k}: {v:.3f}" for k, v in zip(st.SUBSETS, sub_min))
-    + f"; inside W the smallest subset σ_min is "
-    f"{np.nanmin(s.sigma_subsets[maps.workspace]):.2f}: the paper's workspace keeps away "
-    "from the subsets' singularities, which lie outside it, near the reach boundary. "
-    f"The worst isotropic capability over W is {summary['isotropic_worst_N']:.0f} N with "
-    f"four actuators against {summary['isotropic_best_subset_worst_N']:.0f} N for the best "
-    f"subset, and the peak torque is at worst {summary['peak_ratio_worst']:.2f} and in the "
-    f"median {summary['peak_ratio_median']:.2f} of the best subset's."))
+    + f"; {100 * near.sum() / max(reach_ok.sum(), 1):.1f} % of its reachable poses have a "
+    f"subset below {singular_below:g} and A above it. Inside W the smallest subset σ_min is "
+    + (f"{np.nanmin(box_s.sigma_subsets[inside]):.2f}" if inside.any() else "— (W is empty)")
+    + ": the paper's workspace keeps away from the subsets' singularities."))
 
 # %% [markdown]
 # ## Reading it
-#
-# - A preload in Müller's sense (every actuator loaded one way, to take up backlash)
-#   needs the internal force n to be of one sign or the load to bias the torques: the
-#   null vector here has two positive and two negative components at every pose (it
-#   couples the branch pairs 1, 2 and 3, 4), so without a load no λ loads all four one
-#   way; with the payload it depends on how far the torques are from τ_max.
-# - The peak-torque ratio falls to exactly 0.5 at β = γ = 0, where by symmetry each
-#   actuator of a subset carries twice τ∞'s share.
-# - The larger study reruns this chapter on a finer grid with papermill:
-#   `papermill notebooks/statics.ipynb /tmp/statics.ipynb -p step_deg 1 -p step_mm 2`.
+
+# %% tags=["hide-input"]
+finite = np.isfinite(box_s.n).all(-1)
+patterns, counts = np.unique(np.sign(box_s.n[finite]), axis=0, return_counts=True)
+shown = "; ".join(f"({', '.join('+' if v > 0 else '−' if v < 0 else '0' for v in p)}) at "
+                  f"{100 * c / finite.sum():.0f} %" for p, c in zip(patterns, counts))
+mixed = bool(patterns.shape[0]) and bool((np.abs(patterns.sum(-1)) < 4).all())
+z_centre = float(np.mean(box["z0"]))
+centre = st.statics(0.0, 0.0, z_centre, force, **options)
+idle = [int(np.sum(np.abs(t) < 1e-9 * np.max(np.abs(t)))) - 1 for t in centre.tau_subsets]
+display(Markdown(
+    "- **Preload needs the load's help.** The signs of the null vector n over the reachable "
+    f"poses of eq 37's box: {shown}. "
+    + ("With mixed signs no internal force alone loads all four actuators one way: a "
+       "preload in Müller's sense exists only where the load itself biases the torques, "
+       if mixed else
+       "Where n has one sign an internal force alone preloads every actuator; ")
+    + f"and with the payload it exists on {100 * summary['preload_feasible_share']:.0f} % "
+    "of W.\n"
+    f"- **At the centre.** At β = γ = 0 (z0 = {z_centre:.0f} mm) the peak-torque ratio is "
+    f"{float(centre.peak_ratio):.3f}; τ∞ is "
+    + ", ".join(f"{t / 1e3:.2f}" for t in centre.tau_min_max)
+    + " N m, and the subsets " + ", ".join(st.SUBSETS) + " leave, besides their passive "
+    "actuator, " + ", ".join(str(k) for k in idle) + " more actuators idle.\n"
+    "- **The larger study** reruns this chapter on a finer grid with papermill: "
+    "`papermill notebooks/statics.ipynb /tmp/statics.ipynb -p step_deg 1 -p step_mm 2`."))

@@ -6,12 +6,12 @@ import json
 
 import numpy as np
 import pytest
+from scipy.optimize import brentq
+
 from _cli_harness import judge
 from _cli_harness import nulls_without_reason
 from _cli_harness import run_main
 from _cli_harness import strict_loads
-from scipy.optimize import brentq
-
 from urr2rru import statics as st
 from urr2rru.singularity import stretched_height
 from urr2rru.velocity import actuated_joint_jacobian

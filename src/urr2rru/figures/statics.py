@@ -21,14 +21,18 @@ from ..statics import StaticsMaps
 from ..statics import payload_force
 from ..statics import statics
 from ..tables import frame_table
+from .singularity import OUTLINED
 from .style import WIDTH
 from .style import credited
 from .style import use_style
 
 __all__ = ["MAP_QUANTITIES", "pose_summary_table", "pose_torque_table", "statics_map"]
 
-SUBSET_COLORS = {"123": "#d1495b", "124": "#e9a03b", "134": "#2a9d8f", "234": "#7b2cbf"}
-"""One colour per three-actuator subset (its singular locus on the maps)."""
+SUBSET_STYLES = {"123": ("#ff7f0e", "-"), "124": ("#ffd166", "--"), "134": ("#06d6a0", "-"),
+                 "234": ("#c77dff", "--")}
+"""Colour and line style of each three-actuator subset's singular locus on the maps (the
+mirror pairs 123/124 and 134/234, swapped by beta -> -beta, dashed over solid: where their
+loci coincide both show)."""
 
 MAP_QUANTITIES = {
     "peak_ratio": ("peak torque: redundant / best subset", "viridis_r"),
@@ -141,6 +145,8 @@ def statics_map(maps: StaticsMaps, quantity, heights, title=None):
         vmax = float(np.nanmax(finite)) if finite.size else 1.0
         if quantity == "peak_ratio":
             vmin, vmax = 0.5, 1.0
+        if quantity == "subsets":
+            vmin = 0.0  # how far from singular A is
     w_star = parallelogram_height(maps.design)
     image = None
     for ax, z in zip(axes, heights):
@@ -157,14 +163,15 @@ def statics_map(maps: StaticsMaps, quantity, heights, title=None):
         if maps.z0[k] <= w_star:
             bs = np.degrees(np.arccos(maps.z0[k] / w_star))
             for sign in (1, -1):
-                ax.axhline(sign * bs, color="white", ls=":", lw=1.4)
+                ax.axhline(sign * bs, color="white", ls=":", lw=1.4, path_effects=OUTLINED)
         if quantity == "subsets":
             n = maps.result.n[:, :, k]
             for key, m in zip(SUBSETS, SUBSET_EXCLUDED):
                 nm = n[..., m]
                 if np.nanmin(nm) < 0 < np.nanmax(nm):
-                    ax.contour(G, B, nm, levels=[0.0], colors=SUBSET_COLORS[key],
-                               linewidths=1.6)
+                    color, style = SUBSET_STYLES[key]
+                    ax.contour(G, B, nm, levels=[0.0], colors=color, linewidths=1.8,
+                               linestyles=style)
         ax.set_title(f"$z_0$ = {maps.z0[k]:.0f} mm")
         ax.set_xlabel("γ [°]")
         ax.grid(False)
@@ -174,11 +181,11 @@ def statics_map(maps: StaticsMaps, quantity, heights, title=None):
                       label="a branch stretched (§5 inverse singularity)"),
                Patch(color="#bbbbbb", label="a branch cannot reach")]
     if any(maps.z0[int(np.argmin(np.abs(maps.z0 - z)))] <= w_star for z in heights):
-        handles.append(Line2D([], [], color="white", ls=":", lw=1.4,
+        handles.append(Line2D([], [], color="white", ls=":", lw=1.4, path_effects=OUTLINED,
                               label=r"$z_0 = w^*\cos\beta$ (§5, paper's G)"))
     if quantity == "subsets":
-        handles += [Line2D([], [], color=SUBSET_COLORS[key], lw=1.6,
-                           label=f"subset {key} singular ({m + 1} passive)")
+        handles += [Line2D([], [], color=SUBSET_STYLES[key][0], ls=SUBSET_STYLES[key][1],
+                           lw=1.8, label=f"subset {key} singular ({m + 1} passive)")
                     for key, m in zip(SUBSETS, SUBSET_EXCLUDED)]
     if quantity == "preload":
         handles += [Patch(color="#2a9d8f", label="preload feasible"),
