@@ -263,17 +263,24 @@ def _peak_at(tau2, n, lam):
 
 
 def _min_peak(tau2, n):
-    """lambda* of tau_inf: the best of lambda = 0 and the twelve breakpoints (ties within
-    1e-13: the smallest |lambda|); NaN where tau_2 or n is not finite."""
+    """lambda* of tau_inf: the best of lambda = 0 and the breakpoints, NaN where tau_2 or n
+    is not finite.
+
+    At the minimum two lines of opposite slopes cross, so each pair (i, j) has one
+    candidate: the crossing of +line i with +line j where n_i n_j < 0, with -line j where
+    n_i n_j > 0 (six in all). Where some n_i is exactly 0 (a subset exactly singular, the
+    minimum possibly a plateau) all twelve crossings are tried.
+    """
     lam = np.zeros_like(tau2[0] + n[0])
     peak = _peak_at(tau2, n, lam)
+    exact_zero = np.any((n[0] == 0) | (n[1] == 0) | (n[2] == 0) | (n[3] == 0))
     for i, j in _PAIRS:
-        for num, den in ((tau2[j] - tau2[i], n[i] - n[j]), (-(tau2[i] + tau2[j]), n[i] + n[j])):
-            c = num / den
-            c = np.where(np.isfinite(c), c, 0.0)
+        opposite = (tau2[j] - tau2[i]) / (n[i] - n[j])
+        same = -(tau2[i] + tau2[j]) / (n[i] + n[j])
+        cands = (opposite, same) if exact_zero else (np.where(n[i] * n[j] < 0, opposite, same),)
+        for c in cands:
             p = _peak_at(tau2, n, c)
-            better = (p < peak * (1 - 1e-13)) | ((p <= peak * (1 + 1e-13))
-                                                 & (abs(c) < abs(lam)))
+            better = p < peak  # False for a NaN peak (a breakpoint at infinity)
             lam = np.where(better, c, lam)
             peak = np.where(better, p, peak)
     return np.where(np.isfinite(peak), lam, np.nan)
@@ -287,8 +294,8 @@ def _isotropic(C, d, jp, tau_max):
         reach.append(np.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]))
     ad = [abs(x) for x in d]
     full = np.inf
-    for p, (o1, o2) in enumerate(_OTHERS):
-        full = np.minimum(full, np.where(reach[p] > 0, (ad[o1] + ad[o2]) / reach[p], np.inf))
+    for p, (o1, o2) in enumerate(_OTHERS):  # h / 0 = inf: no facet; 0 / 0 skipped by fmin
+        full = np.fmin(full, (ad[o1] + ad[o2]) / reach[p])
     largest = np.maximum(np.maximum(ad[0], ad[1]), np.maximum(ad[2], ad[3]))
     out = [tau_max * np.where(largest > 0, full, 0.0)]
     for m in SUBSET_EXCLUDED:
@@ -364,8 +371,8 @@ def minimum_peak_torques(tau2, n):
     max_i |tau_2,i + lambda n_i| is the upper envelope of the eight lines
     +-(tau_2,i + lambda n_i); its minimum lies where two lines of different slope cross:
     lambda = (tau_2,j - tau_2,i) / (n_i - n_j) or -(tau_2,i + tau_2,j) / (n_i + n_j) for
-    the six pairs i < j. The twelve candidates and lambda = 0 are evaluated and the best
-    taken (ties: the smallest |lambda|). With n = 0 (no redundancy left) lambda* = 0.
+    the six pairs i < j. lambda = 0 and the twelve candidates are evaluated in turn and the
+    first best taken. With n = 0 (no redundancy left) lambda* = 0.
     """
     tau2 = np.asarray(tau2, float)
     n = np.asarray(n, float)
@@ -392,11 +399,14 @@ def _preload(tau2, n, minimum, tau_max):
     lo, hi = -np.inf, np.inf
     for t, m in zip(tau2, n):
         a, b = (low - t) / m, (tau_max - t) / m
-        zero_ok = (t >= low) & (t <= tau_max)
-        lo = np.maximum(lo, np.where(m > 0, a, np.where(m < 0, b, np.where(zero_ok, -np.inf,
-                                                                            np.inf))))
-        hi = np.minimum(hi, np.where(m > 0, b, np.where(m < 0, a, np.where(zero_ok, np.inf,
-                                                                            -np.inf))))
+        up = m > 0
+        lo_i, hi_i = np.where(up, a, b), np.where(up, b, a)
+        zero = m == 0
+        if np.any(zero):  # the bound holds for every lambda or for none
+            ok = (t >= low) & (t <= tau_max)
+            lo_i = np.where(zero, np.where(ok, -np.inf, np.inf), lo_i)
+            hi_i = np.where(zero, np.where(ok, np.inf, -np.inf), hi_i)
+        lo, hi = np.maximum(lo, lo_i), np.minimum(hi, hi_i)
     bad = ~np.isfinite(tau2[0] + tau2[1] + tau2[2] + tau2[3] + n[0] + n[1] + n[2] + n[3])
     return np.where(bad, np.nan, lo), np.where(bad, np.nan, hi)
 

@@ -260,14 +260,16 @@ def tool_tip_jacobian(beta, gamma, z0, design: Design = PAPER_DESIGN):
     beta, gamma, z0 = check_pose(beta, gamma, z0)
     H = design.H
     cb, sb, cg, sg = np.cos(beta), np.sin(beta), np.cos(gamma), np.sin(gamma)
-    zero = np.zeros_like(cb)
+    out = np.zeros(cb.shape + (3, 3))  # filled in place: no stacked temporaries
     with np.errstate(over="ignore"):  # inf for z0 near the largest float, not a warning
-        dx_db = H * cb * cg + z0 / cb ** 2
-    return np.stack([
-        np.stack([dx_db, -H * sb * sg, sb / cb], -1),
-        np.stack([zero, -H * cg, zero], -1),
-        np.stack([-H * sb * cg, -H * cb * sg, np.ones_like(cb)], -1),
-    ], -2)
+        out[..., 0, 0] = H * cb * cg + z0 / cb ** 2
+    out[..., 0, 1] = -H * sb * sg
+    out[..., 0, 2] = sb / cb
+    out[..., 1, 1] = -H * cg
+    out[..., 2, 0] = -H * sb * cg
+    out[..., 2, 1] = -H * cb * sg
+    out[..., 2, 2] = 1.0
+    return out
 
 
 def scale_columns(matrix, length):
