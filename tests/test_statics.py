@@ -355,3 +355,84 @@ def test_stretched_branch_gives_nan():
     z = float(stretched_height(0.1, 0.05, 3, PAPER_DESIGN))
     s = st.statics(0.1, 0.05, z)
     assert not np.isfinite(s.tau_min_max).any()
+
+
+def test_minimum_peak_against_linprog_on_random_cases():
+    """Random tau_2 and n (some n_i exactly 0, where the minimum can be a plateau): the
+    peak of tau_inf is the LP's min over lambda of max |tau_2 + lambda n|."""
+    rng = np.random.default_rng(5)
+    for k in range(60):
+        tau2 = rng.normal(0, 1e3, 4)
+        n = rng.normal(size=4)
+        if k % 3 == 0:
+            n[rng.integers(4)] = 0.0
+        n /= np.linalg.norm(n)
+        tau, lam = st.minimum_peak_torques(tau2, n)
+        A_ub = np.r_[np.c_[n, -np.ones(4)], np.c_[-n, -np.ones(4)]]
+        r = linprog([0, 1], A_ub=A_ub, b_ub=np.r_[-tau2, tau2], bounds=[(None, None)] * 2,
+                    method="highs")
+        assert np.max(np.abs(tau)) == pytest.approx(r.x[1], rel=1e-9)
+        assert np.allclose(tau, tau2 + lam * n)
+
+
+def test_block_path_equals_the_stacked_functions():
+    """statics() runs the formulas on blocks of poses (more than one block here, a 2-D
+    batch); the public functions run them on stacked arrays: the same numbers."""
+    rng = np.random.default_rng(9)
+    b, g, z = (v.reshape(2, -1) for v in _poses(rng, 2 * 2600))
+    F = rng.normal(0, 50, b.shape + (3,))
+    s = st.statics(b, g, z, F, tau_max=TAU_MAX)
+    assert s.tau_min_norm.shape == b.shape + (4,)
+    assert np.allclose(s.n, st.null_vector(s.A), rtol=0, atol=1e-15)
+    assert np.allclose(s.tau_subsets, st.subset_torques(s.A, s.f), rtol=1e-13)
+    assert np.allclose(s.tau_min_norm, st.minimum_norm_torques(s.A, s.f), rtol=1e-13)
+    assert np.allclose(s.tau_min_max, st.minimum_peak_torques(s.tau_min_norm, s.n)[0],
+                       rtol=1e-13)
+    assert np.allclose(s.isotropic, st.isotropic_capability(s.A, s.Jp, TAU_MAX), rtol=1e-13)
+    assert np.allclose(s.along_load,
+                       st.along_load_capability(s.tau_min_max, s.tau_subsets, TAU_MAX))
+    pre = st.preload_interval(s.tau_min_norm, s.n, s.preload_min, TAU_MAX)
+    assert np.array_equal(s.preload, pre)
+
+
+def test_workspace_maps_summary_and_indices():
+    """The maps mark W as the workspace conditions do; the summary's worst values are the
+    maps' over W; the two design indices agree with the maps' numbers on W (per unit
+    torque limit) within the stride's sampling."""
+    from urr2rru.design import PoseGrid
+    from urr2rru.design import evaluate
+    from urr2rru.grid import pose_axes
+    from urr2rru.workspace import eq37_box
+
+    axes = pose_axes(eq37_box(), np.radians(4.0), 16.0)
+    maps = st.statics_maps(*axes, tau_max=TAU_MAX)
+    w = maps.workspace
+    assert w.any()
+    summary = st.workspace_summary(maps)
+    assert summary["poses"] == int(w.sum())
+    assert summary["isotropic_worst_N"] == pytest.approx(np.min(maps.result.isotropic[w][:, 0]))
+    assert 0.5 - 1e-12 <= summary["peak_ratio_best"] <= summary["peak_ratio_worst"] <= 1
+    m = evaluate(PAPER_DESIGN, PoseGrid(angle_step=float(np.radians(4.0)), length_step=0.04))
+    values = m["ends"].indices
+    assert 0.5 <= values["statics_peak_ratio_max"] <= 1
+    assert values["statics_isotropic_min"] * TAU_MAX == pytest.approx(
+        summary["isotropic_worst_N"], rel=0.1)
+
+
+def test_figures_and_tables_build():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from urr2rru.figures import statics as figures_statics
+
+    axes = (np.radians(np.arange(-40, 41, 10.0)),) * 2 + (np.array([300.0, 700.0]),)
+    maps = st.statics_maps(*axes)
+    for quantity in figures_statics.MAP_QUANTITIES:
+        fig = figures_statics.statics_map(maps, quantity, (300.0, 700.0))
+        assert len(fig.axes) >= 2
+        plt.close(fig)
+    poses = np.array([[0.0, 0.0, 650.0], [0.1, -0.1, 700.0]])
+    html = str(figures_statics.pose_torque_table(poses, ["a", "b"]))
+    assert "subset 123" in html
+    assert "isotropic" in str(figures_statics.pose_summary_table(poses, ["a", "b"]))
