@@ -242,7 +242,10 @@ def _capability(s, force, reason):
                           load_multiple_reason=why)
         else:
             target["load_multiple"] = float(t)
-            target["along_load_N"] = float(t * fnorm)
+            target["along_load_N"] = float(t * fnorm) if fnorm > 0 else None
+            if fnorm == 0:
+                target["along_load_N_reason"] = ("the load is a pure moment: its largest "
+                                                 "multiple held is load_multiple")
     load_entry(out, along[0])
     per = {}
     for k, key in enumerate(SUBSETS):
