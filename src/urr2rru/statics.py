@@ -180,8 +180,14 @@ def generalized_force(beta, gamma, z0, force, moment=None, design: Design = PAPE
     beta, gamma, z0 = check_pose(beta, gamma, z0)
     Jp = point_jacobian(beta, gamma, z0, design, at)
     Jw = angular_jacobian(beta)
-    return (np.einsum("...ij,...i->...j", Jp, force)
-            + np.einsum("...ij,...i->...j", Jw, moment))
+    return _transpose_times(Jp, force) + _transpose_times(Jw, moment)
+
+
+def _transpose_times(J, v):
+    """J^T v for (..., 3, 3) J and (..., 3) v (broadcast): three row-times-scalar sums."""
+    v = np.asarray(v, float)
+    return (J[..., 0, :] * v[..., 0, None] + J[..., 1, :] * v[..., 1, None]
+            + J[..., 2, :] * v[..., 2, None])
 
 
 # ---------------------------------------------------------------------------
@@ -623,8 +629,9 @@ def statics(beta, gamma, z0, force=None, moment=None, design: Design = PAPER_DES
     A = actuated_joint_jacobian(beta, gamma, z0, design, modes=modes,
                                 on_unreachable=on_unreachable, backend=backend)
     Jp = point_jacobian(beta, gamma, z0, design, at)
-    f = (np.einsum("...ij,...i->...j", Jp, force)
-         + np.einsum("...ij,...i->...j", angular_jacobian(beta), moment))
+    f = _transpose_times(Jp, force)
+    if np.any(moment):
+        f = f + _transpose_times(angular_jacobian(beta), moment)
     out = _batch(A, Jp, f, tau_max, preload_min)
     n, tau2, tau_inf, lam = out["n"], out["tau2"], out["tau_inf"], out["lam"]
     tau_s, iso, along = out["tau_s"], out["iso"], out["along"]
