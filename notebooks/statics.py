@@ -118,7 +118,7 @@ display(Markdown(
     + " times τ∞'s. "
     + (f"At {int(np.sum(one_sign))} of the {len(names)} poses the payload loads every "
        "actuator in the same sense (τ₂ of one sign); preload is feasible at "
-       f"{int(np.sum(at_poses.preload_feasible))} of them.")))
+       f"{int(np.sum(at_poses.preload_feasible))} of the {len(names)}.")))
 
 # %% [markdown]
 # ## Over the workspace
