@@ -118,7 +118,7 @@ def payload_force(mass_kg=DEFAULT_PAYLOAD_KG):
     return np.array([0.0, 0.0, -float(mass_kg) * GRAVITY])
 
 
-def check_load(force, moment=None, shape=()):
+def check_load(force, moment=None):
     """Validate a load: ``force`` [N] and ``moment`` [N mm] (..., 3) finite arrays, (None:
     no moment). Returns the two arrays (moment zeros if None); raises InvalidOptionError."""
     out = []
