@@ -50,7 +50,6 @@ stretched so that A is infinite), and :func:`pose_status` says why.
 
 from __future__ import annotations
 
-import threading
 from dataclasses import dataclass
 
 import numpy as np
@@ -731,26 +730,21 @@ def workspace_summary(maps: StaticsMaps, singular_below=0.02):
 INDEX_POSES = 400
 """How many poses of a workspace sample the statics indices evaluate (evenly strided)."""
 
-_LAST = threading.local()  # the last sample's statics, per thread (both indices share it)
-
-
 def _sample_statics(sample):
     """Torques and capability of the default payload at the tool tip (torque limit 1 N mm)
     at an evenly strided subset of a workspace sample's poses, computed once per sample
-    (per thread): a dict of :func:`_batch`'s results, or None for an empty sample."""
+    (``sample.memo``): a dict of :func:`_batch`'s results, or None for an empty sample."""
     if sample.size == 0:
         return None
-    last = getattr(_LAST, "value", None)
-    if last is not None and last[0] is sample:
-        return last[1]
+    return sample.memo("statics", lambda: _strided_statics(sample))
+
+
+def _strided_statics(sample):
     k = sample.strided(INDEX_POSES)
     b, g, z = sample.beta[k], sample.gamma[k], sample.z0[k]
     A = actuated_joint_jacobian(b, g, z, sample.design, on_unreachable="nan")
     Jp = tool_tip_jacobian(b, g, z, sample.design)
-    f = np.einsum("...ij,...i->...j", Jp, payload_force())
-    out = _batch(A, Jp, f, 1.0, 0.0)
-    _LAST.value = (sample, out)
-    return out
+    return _batch(A, Jp, _transpose_times(Jp, payload_force()), 1.0, 0.0)
 
 
 def worst_isotropic_capability(sample, reading=None):
