@@ -557,7 +557,8 @@ _BLOCK = 4096
 
 def _batch(A, Jp, f, tau_max, preload_min):
     """The torques and capabilities of :func:`statics` on blocks of poses: each block's
-    components copied contiguous once, the formulas above per component."""
+    components copied contiguous once, the formulas above per component (the preload
+    intervals NaN if ``preload_min`` is None)."""
     shape = A.shape[:-2]
     N = int(np.prod(shape, dtype=int))
     A2, J2, f2 = A.reshape(N, 12), np.broadcast_to(Jp, shape + (3, 3)).reshape(N, 9), \
@@ -583,8 +584,11 @@ def _batch(A, Jp, f, tau_max, preload_min):
                                                                               abs(t[3])))
                      for t in [tau_inf, *tau_s]]
             along = [tau_max / p for p in peaks]
-            pre = _preload(tau2, n, preload_min, tau_max)
-            pre_neg = _preload([-x for x in tau2], [-x for x in n], preload_min, tau_max)
+            if preload_min is None:  # not asked for (the design indices)
+                pre = pre_neg = (np.nan, np.nan)
+            else:
+                pre = _preload(tau2, n, preload_min, tau_max)
+                pre_neg = _preload([-x for x in tau2], [-x for x in n], preload_min, tau_max)
         res["lam"][sl] = lam
         for key, parts in (("n", n), ("tau2", tau2), ("tau_inf", tau_inf), ("iso", iso),
                            ("along", along), ("preload", pre), ("preload_negative", pre_neg)):
@@ -744,7 +748,7 @@ def _strided_statics(sample):
     b, g, z = sample.beta[k], sample.gamma[k], sample.z0[k]
     A = actuated_joint_jacobian(b, g, z, sample.design, on_unreachable="nan")
     Jp = tool_tip_jacobian(b, g, z, sample.design)
-    return _batch(A, Jp, _transpose_times(Jp, payload_force()), 1.0, 0.0)
+    return _batch(A, Jp, _transpose_times(Jp, payload_force()), 1.0, None)
 
 
 def worst_isotropic_capability(sample, reading=None):
