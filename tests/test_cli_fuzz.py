@@ -30,8 +30,8 @@ from hypothesis import strategies as st
 import _cli_harness as H
 
 SUBCOMMANDS = ("ik", "fk", "lti", "errata", "mobility", "jacobian", "singularity", "workspace",
-               "claims", "design", "atlas", "export")
-POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility")
+               "claims", "design", "atlas", "export", "statics")
+POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility", "statics")
 EXAMPLES = int(os.environ.get("URR2RRU_FUZZ_EXAMPLES", "150"))
 TIMEOUT = 6.0
 
@@ -121,6 +121,12 @@ def _pose_argv(data, cmd):
     else:
         b, g, z = data.draw(reachable_pose(angle=30.0))
         pos = [f"{-abs(b):.3e}", data.draw(st.sampled_from(NEGATIVE)), _text(z, "fixed")]
+    if cmd == "statics":  # the load and the limits, hostile ones among them
+        pos += data.draw(st.sampled_from((
+            [], [], ["--force", "0", "-1e3", "5"], ["--force", "1e308", "0", "0"],
+            ["--moment", "0", "1e5", "0"], ["--at", "o"], ["--at", "elbow"],
+            ["--tau-max", "0"], ["--tau-max", "1e3", "--preload-min", "900"],
+            ["--preload-min", "-1"], ["--force", "0", "0", "0"])))
     return [cmd, *pos]
 
 
