@@ -32,7 +32,8 @@ actuator already locks the platform, R_j does not exist and the index is undefin
 - OCI_S = min_j κ_{j,S}; Θ_S = min(min_{i∈S} λ_i, min_{k∈S} η_{k,S}, OCI_S);
 - the readings, as Γ's (:data:`READINGS`): "paper", Θ = min_S Θ_S and OCI = min_S OCI_S
   (all that can go wrong); "best-combination", Θ = max_S Θ_S (the best subset to hold)
-  and OCI the OCI_S of that subset.
+  and OCI the OCI_S of that subset (where subsets tie in Θ_S, as they often do when Θ_S
+  is a λ they share, the one with the larger OCI_S: :data:`TIE`).
 
 Since every (locked pair, driving branch) of Table 3 is one (S, k), the paper-reading Θ is
 min(Γ_paper, OCI_paper): never above Γ.
@@ -65,10 +66,10 @@ from .transmission import PARALLEL
 from .transmission import READINGS
 from .transmission import mechanism_constraint_wrenches
 
-__all__ = ["CONSTRAINT_POINTS", "READINGS", "SINGULAR", "SUBSETS", "SUBSET_NAMES",
-           "constraint_indices", "constraint_map", "four_locked_ranks", "four_locked_kappa",
-           "released_twists", "screw_constraint_indices", "subset_indices",
-           "subset_systems"]
+__all__ = ["CONSTRAINT_POINTS", "READINGS", "SINGULAR", "SUBSETS", "SUBSET_NAMES", "TIE",
+           "best_subset", "constraint_indices", "constraint_map", "four_locked_kappa",
+           "four_locked_ranks", "four_locked_systems", "released_twists",
+           "screw_constraint_indices", "subset_indices", "subset_systems"]
 
 SUBSETS = ((1, 2, 3), (1, 2, 4), (1, 3, 4), (2, 3, 4))
 """The four three-actuator subsets S (branches, increasing)."""
@@ -302,14 +303,28 @@ def _combine(lam, kappa, eta, readings):
         if r == "paper":
             oci[r], theta[r] = oci_s.min(-1), theta_s.min(-1)
             continue
-        defined = np.isfinite(theta_s)
-        best = np.argmax(np.where(defined, theta_s, -np.inf), -1)
-        any_ = defined.any(-1)
-        pick = np.take_along_axis(oci_s, best[..., None], -1)[..., 0]
-        oci[r] = np.where(any_, pick, np.nan)
-        theta[r] = np.where(any_, np.take_along_axis(theta_s, best[..., None], -1)[..., 0],
-                            np.nan)
+        top = np.fmax.reduce(theta_s, axis=-1)
+        best = best_subset(theta_s, oci_s)
+        pick = np.take_along_axis(oci_s, np.maximum(best, 0)[..., None], -1)[..., 0]
+        oci[r] = np.where(best >= 0, pick, np.nan)
+        theta[r] = top
     return oci_s, theta_s, oci, theta
+
+
+TIE = 1e-12
+"""Subsets whose Θ_S is within this of the largest tie for the best-combination reading (Θ_S
+is often a λ that two subsets share); the tie goes to the larger OCI_S."""
+
+
+def best_subset(theta_s, oci_s):
+    """Index (...) of the subset of the best-combination reading: the largest Θ_S, ties
+    (within :data:`TIE`) to the larger OCI_S, then to the first; -1 where no Θ_S is
+    defined."""
+    top = np.fmax.reduce(theta_s, axis=-1)
+    with np.errstate(invalid="ignore"):
+        tied = theta_s >= top[..., None] - TIE
+    score = np.where(tied, np.where(np.isfinite(oci_s), oci_s, -1.0), -np.inf)
+    return np.where(np.isfinite(top), np.argmax(score, -1), -1)
 
 
 def _screws_of_poses(b, g, z, design):
