@@ -27,14 +27,18 @@ from ..paper.transmission import LTI_GOOD_PRINTED
 from ..transmission import READINGS as GAMMA_READINGS
 from ..workspace import link_distance_of_points
 
-__all__ = ["CLEARANCE_SAMPLE", "GOOD_TRANSMISSION", "INDICES", "Index", "WorkspaceSample",
-           "describe_indices", "index_by_name"]
+__all__ = ["CLEARANCE_SAMPLE", "CONSTRAINT_SAMPLE", "GOOD_TRANSMISSION", "INDICES", "Index",
+           "WorkspaceSample", "describe_indices", "index_by_name"]
 
 GOOD_TRANSMISSION = LTI_GOOD_PRINTED
 """The threshold of good transmission, the paper's 0.7 (§7.2): GTW is where Γ >= 0.7."""
 
 CLEARANCE_SAMPLE = 100
 """At most this many workspace poses (evenly strided) are checked for interference."""
+
+CONSTRAINT_SAMPLE = 256
+"""At most this many workspace poses (evenly strided) carry the constraint indices (κ, OCI,
+Θ of :mod:`urr2rru.constraint`, a few ms a design)."""
 
 
 @dataclass(frozen=True)
@@ -194,6 +198,40 @@ def gtw_per_footprint(sample, reading):
     return gtw_tool_tip_volume(sample, reading) / footprint(sample) ** 1.5
 
 
+_CONSTRAINT_CACHE = []
+
+
+def _constraint(sample):
+    """(indices of the strided poses, :func:`urr2rru.constraint.constraint_indices` there),
+    computed once per sample (the last few samples are kept)."""
+    from ..constraint import constraint_indices
+
+    for held, value in _CONSTRAINT_CACHE:
+        if held is sample:
+            return value
+    idx = sample.strided(CONSTRAINT_SAMPLE)
+    value = (idx, constraint_indices(sample.beta[idx], sample.gamma[idx], sample.z0[idx],
+                                     sample.design, on_unreachable="nan"))
+    _CONSTRAINT_CACHE.insert(0, (sample, value))
+    del _CONSTRAINT_CACHE[4:]
+    return value
+
+
+def oci_min(sample, reading):
+    """The smallest output constraint index OCI (``reading``: min over the three-actuator
+    subsets, or that of the best subset) over a strided sample of W."""
+    _, res = _constraint(sample)
+    return np.nanmin(res["OCI"][reading]) if np.isfinite(res["OCI"][reading]).any() else None
+
+
+def gtcw_share(sample, reading):
+    """Share of W's pose-space volume (over a strided sample) where Θ (``reading``) >= 0.7:
+    the good transmission-and-constraint workspace."""
+    idx, res = _constraint(sample)
+    good = res["Theta"][reading] >= GOOD_TRANSMISSION
+    return np.sum(sample.cell[idx][good]) / np.sum(sample.cell[idx])
+
+
 INDICES = [
     Index("poses", "1", 0, "max", "grid poses in the workspace W", poses, empty=0,
           label="poses", fmt=".0f"),
@@ -227,6 +265,13 @@ INDICES = [
     Index("footprint", "mm^2", 2, "min",
           "area of the smallest disk about Z holding every joint over W", footprint,
           label="footprint [m²]", factor=1e-6),
+    Index("oci_min", "1", 0, "max",
+          "smallest output constraint index over W (κ per three-actuator subset; min over "
+          "the subsets, or the best subset's)", oci_min, readings=GAMMA_READINGS),
+    Index("gtcw_share", "1", 0, "max",
+          "share of W's pose-space volume where Θ = min(λ, η, OCI) of the subsets >= 0.7 "
+          "(good transmission-and-constraint workspace)", gtcw_share,
+          readings=GAMMA_READINGS),
 ]
 """The indices of the design space, in the order of the records and tables."""
 
