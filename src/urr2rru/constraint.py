@@ -205,14 +205,34 @@ SUBSET_INDEX = np.array([[i - 1 for i in s] for s in SUBSETS])
 """The branches (0-based) of each subset, (4, 3)."""
 
 
-def _point_velocity(x, q, z, cb, sb, tb, sec2):
-    """Velocity (3 arrays) of the point P + q under the pose-rate twist x = (β', γ', z0')
-    (each component broadcast against q's): ω = (γ' cos β, β', −γ' sin β),
-    Ṗ = (β' z0 sec²β + z0' tan β, 0, z0'), v = Ṗ + ω × q."""
+def _dot3(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def _cross3(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def _velocity_rows(q, z, cb, sb, tb, sec2):
+    """The pose-rate velocity of the point P + q (q: 3 arrays): v = M x with
+    M = [[z0 sec²β + q_z, sin β q_y, tan β], [0, −(sin β q_x + cos β q_z), 0],
+    [−q_x, cos β q_y, 1]] (ω = (γ' cos β, β', −γ' sin β), Ṗ = (β' z0 sec²β + z0' tan β, 0,
+    z0'), v = Ṗ + ω × q); returns its five varying entries."""
     qx, qy, qz = q
-    return (x[0] * (z * sec2 + qz) + x[1] * (sb * qy) + x[2] * tb,
-            -x[1] * (sb * qx + cb * qz),
-            x[1] * (cb * qy) - x[0] * qx + x[2])
+    return (z * sec2 + qz, sb * qy, tb, -(sb * qx + cb * qz), -qx, cb * qy)
+
+
+def _speed(x, rows, extra=None, det=None):
+    """|M x + det extra| (extra: a constant direction (3 arrays) or None)."""
+    m00, m01, m02, m11, m20, m21 = rows
+    vx = x[0] * m00 + x[1] * m01 + x[2] * m02
+    vy = x[1] * m11
+    vz = x[0] * m20 + x[1] * m21 + x[2]
+    if extra is not None:
+        vx += det * extra[0]
+        vy += det * extra[1]
+        vz += det * extra[2]
+    return np.sqrt(vx * vx + vy * vy + vz * vz)
 
 
 def _closed_form(b, g, z, design):
@@ -237,59 +257,60 @@ def _closed_form(b, g, z, design):
     tb, sec2 = sb / cb, 1.0 / (cb * cb)
     e1, l = float(design.e1), float(design.l)
     zero = np.zeros_like(b)
-    vv = np.stack([sb * sg, cg, cb * sg])           # the platform's v axis (3, n)
-    u = np.stack([cb, zero, -sb])                   # its u axis = x1
-    rel = np.stack([-e1 * vv, e1 * vv, -e1 * u, e1 * u])           # A_i − P (4, 3, n)
-    P = np.stack([z * tb, zero, z])
-    base = base_points(design)[:, :, None] - P[None]                # B_i − P (4, 3, n)
-    d = rel - base
-    f = d / np.sqrt(np.einsum("ikn,ikn->in", d, d))[:, None]
-    # n_i: the velocity of A_i along f_i under each pose rate (4, 3, n)
-    qx, qy, qz = rel[:, 0], rel[:, 1], rel[:, 2]
-    N = np.stack([f[:, 0] * (z * sec2 + qz) - f[:, 2] * qx,
-                  f[:, 0] * (sb * qy) - f[:, 1] * (sb * qx + cb * qz) + f[:, 2] * (cb * qy),
-                  f[:, 0] * tb + f[:, 2]], 1)
-    # T_i o D_j (4, 3, n): the velocity of A_i along f_i under D_j
-    a = np.stack([f[:, 0] * (-cb * qy) + f[:, 1] * (e1 + cb * qx - sb * qz) + f[:, 2] * (sb * qy),
-                  f[:, 0] * cb - f[:, 2] * sb,
-                  f[:, 1]], 1)
-    NS = N[SUBSET_INDEX]                            # (4 subsets, 3 members, 3, n)
-    aS = a[SUBSET_INDEX]
-    cyc = [(1, 2), (2, 0), (0, 1)]
-    cr = np.stack([np.cross(NS[:, p], NS[:, q], axis=1) for p, q in cyc], 1)  # (4, 3, 3, n)
-    det = np.einsum("skn,skn->sn", NS[:, 0], cr[:, 0])                       # (4, n)
-    scale = np.array([1.0 / l, 1.0 / l, 1.0])[None, None, :, None]
-    unit = NS * scale
-    unit = unit / np.sqrt(np.einsum("smkn,smkn->smn", unit, unit))[:, :, None]
-    cond = np.abs(np.einsum("skn,skn->sn", unit[:, 0], np.cross(unit[:, 1], unit[:, 2], axis=1)))
+    vv = (sb * sg, cg, cb * sg)                      # the platform's v axis
+    u = (cb, zero, -sb)                              # its u axis = x1
+    rel = [tuple(-e1 * c for c in vv), tuple(e1 * c for c in vv),
+           tuple(-e1 * c for c in u), tuple(e1 * c for c in u)]        # A_i − P
+    P = (z * tb, zero, z)
+    base = [tuple(c - p for c, p in zip(B, P)) for B in base_points(design)]   # B_i − P
+    rows = [_velocity_rows(q, z, cb, sb, tb, sec2) for q in rel]
+    N, a, norms = [], [], []
+    for i in range(4):
+        d = tuple(r - q for r, q in zip(rel[i], base[i]))
+        inv = 1.0 / np.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+        f = tuple(c * inv for c in d)
+        m00, m01, m02, m11, m20, m21 = rows[i]
+        # n_i: the velocity of A_i along f_i under each pose rate
+        n = (f[0] * m00 + f[2] * m20, f[0] * m01 + f[1] * m11 + f[2] * m21, f[0] * m02 + f[2])
+        N.append(n)
+        norms.append(np.sqrt((n[0] * n[0] + n[1] * n[1]) / (l * l) + n[2] * n[2]))
+        # T_i o D_j: the velocity of A_i along f_i under D_1, D_2, D_3
+        qx, qy, qz = rel[i]
+        a.append((-f[0] * (cb * qy) + f[1] * (e1 + cb * qx - sb * qz) + f[2] * (sb * qy),
+                  f[0] * cb - f[2] * sb, f[1]))
+    # stack over the subsets: (4, n) arrays
+    SI = SUBSET_INDEX
+
+    def per_subset(values, m):
+        return tuple(np.stack([values[SI[s, m]][c] for s in range(4)]) for c in range(3))
+
+    n1, n2, n3 = (per_subset(N, m) for m in range(3))
+    a1, a2, a3 = (per_subset(a, m) for m in range(3))
+    cr = [_cross3(n2, n3), _cross3(n3, n1), _cross3(n1, n2)]
+    det = _dot3(n1, cr[0])
     adet = np.abs(det)
-    n_pts = b.size
-    kappa = np.empty((n_pts, 4, 3))
-    eta = np.empty((n_pts, 4, 3))
-    # x_j = −Σ_m a_{m j} cr_m (4, 3 j, 3 comps, n)
-    x = -np.einsum("smjn,smkn->sjkn", aS, cr)
-    # C1: ω = J_ω x + det n
-    w = (x[:, 0, 1] * cb + det * sb, x[:, 0, 0], -x[:, 0, 1] * sb + det * cb)
-    kappa[:, :, 0] = (adet / np.sqrt(w[0] ** 2 + w[1] ** 2 + w[2] ** 2)).T
+    nrm = np.stack(norms)
+    cond = adet / (l * l * nrm[SI[:, 0]] * nrm[SI[:, 1]] * nrm[SI[:, 2]])
+    kappa = np.empty((3, 4, b.size))
+    eta = np.empty((3, 4, b.size))
+    xs = [tuple(-(a1[j] * p + a2[j] * q + a3[j] * r) for p, q, r in zip(*cr))
+          for j in range(3)]
+    # C1: ω = J_ω x + det n, n = (sin β, 0, cos β)
+    x = xs[0]
+    w0, w1, w2 = x[1] * cb + det * sb, x[0], det * cb - x[1] * sb
+    kappa[0] = adet / np.sqrt(w0 * w0 + w1 * w1 + w2 * w2)
     # C2 at B1, B2 (D_2: + det u); C3 at A3, A4 (D_3: + det Y)
-    for j, points, extra in ((1, base[[0, 1]], (cb, zero, -sb)),
-                             (2, rel[[2, 3]], (zero, 1.0, zero))):
-        xj = (x[:, j, 0], x[:, j, 1], x[:, j, 2])
-        worst = None
-        for q in points:
-            v = _point_velocity(xj, q, z, cb, sb, tb, sec2)
-            speed = np.sqrt(sum((v[c] + det * extra[c]) ** 2 for c in range(3)))
-            k = adet / speed
-            worst = k if worst is None else np.minimum(worst, k)
-        kappa[:, :, j] = worst.T
-    # eta: O_{k,S} = J cr_m
+    one = np.ones_like(b)
+    for j, points, extra in ((1, (base[0], base[1]), u), (2, (rel[2], rel[3]), (zero, one, zero))):
+        speeds = [_speed(xs[j], _velocity_rows(q, z, cb, sb, tb, sec2) if j == 1 else
+                         rows[2 + k], extra, det) for k, q in enumerate(points)]
+        kappa[j] = adet / np.maximum(speeds[0], speeds[1])
+    # eta: O_{k,S} = J cr_m, at A_k
     for m in range(3):
-        q = rel[SUBSET_INDEX[:, m]]                   # (4, 3, n)
-        xo = (cr[:, m, 0], cr[:, m, 1], cr[:, m, 2])
-        v = _point_velocity(xo, (q[:, 0], q[:, 1], q[:, 2]), z, cb, sb, tb, sec2)
-        eta[:, :, m] = (adet / np.sqrt(v[0] ** 2 + v[1] ** 2 + v[2] ** 2)).T
-    np.minimum(kappa, 1.0, out=kappa)
-    np.minimum(eta, 1.0, out=eta)
+        rk = tuple(np.stack([rows[SI[s, m]][c] for s in range(4)]) for c in range(6))
+        eta[m] = adet / _speed(cr[m], rk)
+    kappa = np.minimum(kappa, 1.0).transpose(2, 1, 0)
+    eta = np.minimum(eta, 1.0).transpose(2, 1, 0)
     return kappa, eta, cond.T
 
 
