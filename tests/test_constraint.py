@@ -67,7 +67,7 @@ def test_released_twists_are_reciprocal(rng):
     """Each released twist, unit in (ω; v/l), has products <= 1e-10 with the five other unit
     wrenches of its subset (dimensionless) and a clearly non-zero one with its own."""
     b, g, z = random_poses(rng, 300)
-    T, C, A, B = K._screws_of_poses(b, g, z, D)
+    T, C, A, B = K.pose_screws(b, g, z, D)
     twists = K.subset_indices(T, C, A, B, D.l)["twists"]
     W = K.subset_systems(T, C)
     unit_t = twists / np.linalg.norm(np.concatenate([twists[..., :3], twists[..., 3:] / D.l],
@@ -92,7 +92,7 @@ def test_kappa_is_the_pressure_angle_at_the_joint_centres(rng):
     """κ of C3 from the released twist by hand: the velocities of A3 and A4 (platform
     points, rigid-body formula) against Y; κ of C2 likewise at B1, B2 against x1."""
     b, g, z = random_poses(rng, 50)
-    T, C, A, B = K._screws_of_poses(b, g, z, D)
+    T, C, A, B = K.pose_screws(b, g, z, D)
     out = K.subset_indices(T, C, A, B, D.l)
     for s in range(4):
         R3 = out["twists"][:, s, 5]
@@ -110,7 +110,7 @@ def test_invariant_to_moving_the_origin(rng):
     """Every screw and point written in a frame whose origin is 1e3 l away: κ and η agree
     to 1e-12 relative."""
     b, g, z = random_poses(rng, 200)
-    T, C, A, B = K._screws_of_poses(b, g, z, D)
+    T, C, A, B = K.pose_screws(b, g, z, D)
     ref = K.subset_indices(T, C, A, B, D.l)
     for direction in np.eye(3).tolist() + [rng.normal(size=3).tolist()]:
         p = 1e3 * D.l * np.asarray(direction) / np.linalg.norm(direction)
@@ -206,7 +206,7 @@ def test_bad_input():
 def test_singular_subset_falls_back_to_the_five_systems():
     """A 6-system below :data:`SINGULAR`: the released twists come from the generalized cross
     products of the 5-systems (a subset whose T rows make it singular by construction)."""
-    T, C, A, B = K._screws_of_poses(np.array([0.1]), np.array([-0.2]), np.array([560.0]), D)
+    T, C, A, B = K.pose_screws(np.array([0.1]), np.array([-0.2]), np.array([560.0]), D)
     W = K.subset_systems(T, C).copy()
     W[..., 0, 2, :] = W[..., 0, 0, :] + 1e-14        # T3 of subset 123 := T1: rank 5
     twists, cond = K.released_twists(W, D.l)
@@ -237,3 +237,27 @@ def test_cli_lti_subsets_json():
     table = text[text.index("subset"):].splitlines()
     assert len(table) == 1 + 4 + 2
     assert table[-1].startswith("best-combination")
+
+
+def test_index_list_entries():
+    """oci_min and gtcw_share of the index list against the indices over the whole workspace
+    (fewer poses than CONSTRAINT_SAMPLE here, so the sample is all of W); the paper-reading
+    GTCW inside the GTW."""
+    from urr2rru.design import GOOD_TRANSMISSION
+    from urr2rru.design import PoseGrid
+    from urr2rru.design import evaluate
+    from urr2rru.design import indices as ix
+
+    grid = PoseGrid(angle_step=float(np.radians(4.0)), length_step=0.04)
+    design = Design(joint_limit=float(np.radians(70.0)))
+    m = evaluate(design, grid, readings=("ends",), keep_poses=True)["ends"]
+    data = m.poses_data
+    assert 0 < m.poses <= ix.CONSTRAINT_SAMPLE
+    res = K.constraint_indices(data["beta"], data["gamma"], data["z0"], design)
+    for r in K.READINGS:
+        assert m.indices["oci_min"][r] == pytest.approx(float(res["OCI"][r].min()), abs=1e-15)
+        good = res["Theta"][r] >= GOOD_TRANSMISSION
+        share = float(np.sum(data["cell"][good]) / np.sum(data["cell"]))
+        assert m.indices["gtcw_share"][r] == pytest.approx(share, abs=1e-15)
+    assert m.indices["gtcw_share"]["paper"] <= m.indices["gtw_share"]["paper"]
+    assert m.indices["gtw_share"]["best-combination"] > 0

@@ -9,9 +9,11 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 from _helpers import design_figure_builders  # noqa: E402
+from urr2rru import constraint  # noqa: E402
 from urr2rru import singularity as sg  # noqa: E402
 from urr2rru import transmission  # noqa: E402
 from urr2rru import workspace as W  # noqa: E402
+from urr2rru.figures import constraint as figures_constraint  # noqa: E402
 from urr2rru.figures import mechanism as figures_mechanism  # noqa: E402
 from urr2rru.figures import mobility as figures_mobility  # noqa: E402
 from urr2rru.figures import position as figures_position  # noqa: E402
@@ -26,11 +28,12 @@ from urr2rru.position import examples  # noqa: E402
 from urr2rru.velocity import velocity_matrices  # noqa: E402
 
 FIGURE_MODULES = (figures_mechanism, figures_mobility, figures_position, figures_velocity,
-                  figures_singularity, figures_workspace, figures_transmission)
+                  figures_singularity, figures_workspace, figures_transmission,
+                  figures_constraint)
 # Public names of the figure modules that are not figures: helpers that draw onto a given
 # axis, and the compared tables.
 HELPERS = {"draw_mechanism", "draw_branch1_screws"}
-TABLES = {"BRANCH_LABELS", "table1", "table2", "table3", "roots_frame"}
+TABLES = {"BRANCH_LABELS", "table1", "table2", "table3", "roots_frame", "LEVELS"}
 
 
 # --- cheap but real inputs (coarse grids), built with the package's own functions ---
@@ -119,6 +122,33 @@ def _jacobian_comparison():
     return figures_velocity.jacobian_comparison(sweep, mm.J, mm.J_actuated, gamma, z0)
 
 
+def _constraint_maps():
+    panels = []
+    for z in (300.0, 650.0):
+        b, g, G = transmission.lti_atlas(z, PAPER_DESIGN, n=9)
+        _, _, M = constraint.constraint_map(z, PAPER_DESIGN, n=9)
+        panels += [{"row": "Γ", "z0": z, "beta": b, "gamma": g, "values": G},
+                   {"row": "Θ", "z0": z, "beta": b, "gamma": g, "values": M["Theta"]["paper"]}]
+    return figures_constraint.figure_maps(panels)
+
+
+def _constraint_distribution():
+    b, g, z = np.zeros(5), np.linspace(-0.3, 0.3, 5), np.full(5, 560.0)
+    theta = constraint.constraint_indices(b, g, z)["Theta"]["paper"]
+    return figures_constraint.figure_distribution(
+        [{"label": "Θ", "values": theta, "weights": np.ones(5)}])
+
+
+def _constraint_atlas():
+    from dataclasses import replace
+
+    from urr2rru.design import PoseGrid
+    from urr2rru.design import sweep
+    spec = replace(sweep.BOOK_LIMIT_ATLAS, n=2, grid=PoseGrid(angle_step=float(np.radians(8.0)),
+                                                                length_step=0.08))
+    return figures_constraint.figure_atlas_shift(sweep.atlas(spec), "ends", paper=(0.6, 1.0))
+
+
 # (function name, builder, expected paper figure text or None)
 CASES = [
     ("figure_mechanism", _figure_mechanism, "Figs. 1, 2, 4"),
@@ -134,6 +164,9 @@ CASES = [
     ("figure6", _figure6, "Fig. 6"),
     ("sigma_slices", _sigma_slices, None),
     ("jacobian_comparison", _jacobian_comparison, None),
+    ("figure_maps", _constraint_maps, None),
+    ("figure_distribution", _constraint_distribution, None),
+    ("figure_atlas_shift", _constraint_atlas, None),
 ]
 
 

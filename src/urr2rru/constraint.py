@@ -43,7 +43,7 @@ Numerics: every wrench's moment is first taken about the centroid of the platfor
 dimensionless with L = l and scaled to unit norm; |det| of that 6×6 matrix (a number in
 [0, 1], the **conditioning** of the subset) tells a regular W_S from a singular one. Where
 it is at most :data:`SINGULAR` the released twists are the generalized cross products of
-the 5-systems instead (:func:`urr2rru.transmission._null_twist`), NaN where a 5-system has
+the 5-systems instead (:func:`urr2rru.transmission.null_twist`), NaN where a 5-system has
 lost rank too (σ5/σ1 ≤ :data:`urr2rru.transmission.PARALLEL`). At a singular W_S whose
 5-systems are regular the platform moves with S locked: the released twists are that motion
 and the indices of S are 0, their continuous limit.
@@ -68,7 +68,7 @@ from .transmission import mechanism_constraint_wrenches
 
 __all__ = ["CONSTRAINT_POINTS", "READINGS", "SINGULAR", "SUBSETS", "SUBSET_NAMES", "TIE",
            "best_subset", "constraint_indices", "constraint_map", "four_locked_kappa",
-           "four_locked_ranks", "four_locked_systems", "released_twists",
+           "four_locked_ranks", "four_locked_systems", "pose_screws", "released_twists",
            "screw_constraint_indices", "subset_indices", "subset_systems"]
 
 SUBSETS = ((1, 2, 3), (1, 2, 4), (1, 3, 4), (2, 3, 4))
@@ -130,7 +130,7 @@ def released_twists(W, length_scale):
         Wb = W[bad]
         for k in range(6):
             keep = [i for i in range(6) if i != k]
-            tw, sig = transmission._null_twist(Wb[..., keep, :], L)
+            tw, sig = transmission.null_twist(Wb[..., keep, :], L)
             # back to (ω; v/L), unit; NaN where the 5-system has lost rank
             tw = np.concatenate([tw[..., :3], tw[..., 3:] / L], -1)
             tw = tw / np.linalg.norm(tw, axis=-1, keepdims=True)
@@ -348,8 +348,10 @@ def best_subset(theta_s, oci_s):
     return np.where(np.isfinite(top), np.argmax(score, -1), -1)
 
 
-def _screws_of_poses(b, g, z, design):
-    """T (..., 4, 6), C (..., 3, 6), A (..., 4, 3), B (4, 3) at trusted poses."""
+def pose_screws(b, g, z, design):
+    """The screws and points of :func:`subset_indices` at poses (trusted: validate first),
+    fixed frame: T (..., 4, 6) the unit chord forces through A_i, C (..., 3, 6) the
+    constraint wrenches, A (..., 4, 3) the platform joints [mm], B (4, 3) the base joints."""
     A = platform_points(design, b, g, z)
     B = base_points(design)
     d = A - B
@@ -402,7 +404,7 @@ def screw_constraint_indices(beta, gamma, z0, design: Design = PAPER_DESIGN,
     readings = _check(design, readings, "raise")
     beta, gamma, z0 = check_pose(beta, gamma, z0)
     lam = transmission.transmission_indices(beta, gamma, z0, design, readings=())["lambda"]
-    T, C, A, B = _screws_of_poses(beta, gamma, z0, design)
+    T, C, A, B = pose_screws(beta, gamma, z0, design)
     with np.errstate(invalid="ignore", divide="ignore"):
         out = subset_indices(T, C, A, B, design.l)
     return _assemble(lam, out["kappa"], out["eta"], out["conditioning"], readings)
@@ -466,7 +468,7 @@ def four_locked_systems(beta, gamma, z0, design: Design = PAPER_DESIGN):
     beta, gamma, z0 = check_pose(beta, gamma, z0)
     check_design(design)
     transmission.transmission_indices(beta, gamma, z0, design, readings=())  # reach
-    T, C, _, _ = _screws_of_poses(beta, gamma, z0, design)
+    T, C, _, _ = pose_screws(beta, gamma, z0, design)
     return np.stack([np.concatenate([T, C[..., [k for k in range(3) if k != j], :]], -2)
                      for j in range(3)], -3)
 
@@ -492,7 +494,7 @@ def four_locked_kappa(beta, gamma, z0, design: Design = PAPER_DESIGN):
 
     W = four_locked_systems(beta, gamma, z0, design)
     ranks, _ = four_locked_ranks(beta, gamma, z0, design)
-    T, C, A, B = _screws_of_poses(*check_pose(beta, gamma, z0), design)
+    T, C, A, B = pose_screws(*check_pose(beta, gamma, z0), design)
     R = reciprocal_system(W, design.l)[..., -1, :]        # the last right singular vector
     out = np.empty(R.shape[:-1])
     with np.errstate(invalid="ignore", divide="ignore"):

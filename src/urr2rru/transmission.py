@@ -86,9 +86,9 @@ from .workspace.conditions import eq37_box
 __all__ = ["ACTUATED_JOINT", "ATLAS_RANGE", "COMBINATIONS", "DRIVING", "PARALLEL", "READINGS",
            "actuated_twists", "five_system", "good_transmission_share",
            "input_transmission_index", "largest_gamma_inside_eq37", "local_transmission_index",
-           "lti_atlas", "mechanism_constraint_wrenches", "output_transmission_index",
-           "output_twists", "passive_twists", "screw_transmission_indices",
-           "transmission_indices", "transmission_wrenches"]
+           "lti_atlas", "mechanism_constraint_wrenches", "null_twist",
+           "output_transmission_index", "output_twists", "passive_twists",
+           "screw_transmission_indices", "transmission_indices", "transmission_wrenches"]
 
 ACTUATED_JOINT = (2, 2, 1, 1)
 """Index of the actuated middle joint in each branch's joint list of
@@ -203,6 +203,14 @@ def _null_twist(wrenches, length_scale, conditioning=True):
         sigma = np.linalg.svd(rows, compute_uv=False)
         cond = sigma[..., 4] / sigma[..., 0]
     return twist, cond
+
+
+def null_twist(wrenches, length_scale):
+    """The twist reciprocal to each 5-system of wrenches (..., 5, 6) (the generalized cross
+    product of its unit dimensionless rows, fixed frame of the wrenches, unit in (ω; v/L)
+    up to the scale back to mm) and σ5/σ1 of the rows (0 where the twist is not unique):
+    the computation of :func:`output_twists`, for any 5-system."""
+    return _null_twist(wrenches, length_scale)
 
 
 def _systems(T, C):

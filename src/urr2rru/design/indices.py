@@ -36,9 +36,12 @@ GOOD_TRANSMISSION = LTI_GOOD_PRINTED
 CLEARANCE_SAMPLE = 100
 """At most this many workspace poses (evenly strided) are checked for interference."""
 
-CONSTRAINT_SAMPLE = 256
+CONSTRAINT_SAMPLE = 1024
 """At most this many workspace poses (evenly strided) carry the constraint indices (κ, OCI,
-Θ of :mod:`urr2rru.constraint`, a few ms a design)."""
+Θ of :mod:`urr2rru.constraint`, about 1.5 µs a pose on an idle core): exact for a W of at
+most this many poses (the paper's design on the book atlas's grid has 219 and 599), an
+evenly strided sample beyond (then the paper-reading GTCW share is not bounded by the GTW
+share pose for pose)."""
 
 
 @dataclass(frozen=True)
@@ -225,11 +228,27 @@ def oci_min(sample, reading):
 
 
 def gtcw_share(sample, reading):
-    """Share of W's pose-space volume (over a strided sample) where Θ (``reading``) >= 0.7:
-    the good transmission-and-constraint workspace."""
-    idx, res = _constraint(sample)
-    good = res["Theta"][reading] >= GOOD_TRANSMISSION
-    return np.sum(sample.cell[idx][good]) / np.sum(sample.cell[idx])
+    """Share of W's pose-space volume where Θ (``reading``) >= 0.7: the good
+    transmission-and-constraint workspace (GTCW). Under the paper's reading Θ = min(Γ, OCI),
+    so only the GTW's poses can count and only they are evaluated (at most
+    :data:`CONSTRAINT_SAMPLE` of them, evenly strided: the GTCW share never exceeds the
+    GTW's); under the best combination, the strided sample of W of :func:`oci_min`."""
+    from ..constraint import constraint_indices
+
+    total = np.sum(sample.cell)
+    if reading != "paper":
+        idx, res = _constraint(sample)
+        good = res["Theta"][reading] >= GOOD_TRANSMISSION
+        return np.sum(sample.cell[idx][good]) / np.sum(sample.cell[idx])
+    gtw = np.flatnonzero(_good(sample, "paper"))
+    if gtw.size == 0:
+        return 0.0
+    pick = gtw[::max(1, -(-gtw.size // CONSTRAINT_SAMPLE))]
+    theta = constraint_indices(sample.beta[pick], sample.gamma[pick], sample.z0[pick],
+                               sample.design, readings=("paper",),
+                               on_unreachable="nan")["Theta"]["paper"]
+    held = np.sum(sample.cell[pick][theta >= GOOD_TRANSMISSION]) / np.sum(sample.cell[pick])
+    return held * np.sum(sample.cell[gtw]) / total
 
 
 INDICES = [

@@ -294,7 +294,8 @@ def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_R
     of :data:`urr2rru.design.indices.INDICES` on each reading's :class:`WorkspaceSample`.
 
     Returns {reading: :class:`DesignMetrics`}. With ``keep_poses`` each record holds its
-    workspace poses and their Γ in ``poses_data`` (beta, gamma [rad], z0 [mm], Gamma).
+    workspace poses and their Γ in ``poses_data`` (beta, gamma [rad], z0 [mm], cell
+    [rad² mm], Gamma).
     """
     for r in readings:
         if r not in READINGS:
@@ -346,7 +347,7 @@ def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_R
         data = None
         if keep_poses:
             data = {"beta": sample.beta, "gamma": sample.gamma, "z0": sample.z0,
-                    "Gamma": dict(sample.gamma_index)}
+                    "cell": sample.cell, "Gamma": dict(sample.gamma_index)}
         out[r] = DesignMetrics(
             design=design, reading=r, grid=grid, indices=values, self_motion=bool(inside[r]),
             self_motion_family=", ".join(families) if inside[r] else None,
