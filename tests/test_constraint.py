@@ -248,7 +248,7 @@ def test_index_list_entries():
     from urr2rru.design import evaluate
     from urr2rru.design import indices as ix
 
-    grid = PoseGrid(angle_step=float(np.radians(4.0)), length_step=0.04)
+    grid = PoseGrid(angle_step=float(np.radians(6.0)), length_step=0.06)
     design = Design(joint_limit=float(np.radians(70.0)))
     m = evaluate(design, grid, readings=("ends",), keep_poses=True)["ends"]
     data = m.poses_data

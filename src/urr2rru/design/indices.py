@@ -36,12 +36,11 @@ GOOD_TRANSMISSION = LTI_GOOD_PRINTED
 CLEARANCE_SAMPLE = 100
 """At most this many workspace poses (evenly strided) are checked for interference."""
 
-CONSTRAINT_SAMPLE = 1024
+CONSTRAINT_SAMPLE = 256
 """At most this many workspace poses (evenly strided) carry the constraint indices (κ, OCI,
-Θ of :mod:`urr2rru.constraint`, about 1.5 µs a pose on an idle core): exact for a W of at
-most this many poses (the paper's design on the book atlas's grid has 219 and 599), an
-evenly strided sample beyond (then the paper-reading GTCW share is not bounded by the GTW
-share pose for pose)."""
+Θ of :mod:`urr2rru.constraint`; a call's cost is mostly fixed, a few ms a design). Exact for
+a W (a GTW, for the paper-reading GTCW share) of at most this many poses, an evenly strided
+sample beyond."""
 
 
 @dataclass(frozen=True)
