@@ -261,3 +261,33 @@ def test_index_list_entries():
         assert m.indices["gtcw_share"][r] == pytest.approx(share, abs=1e-15)
     assert m.indices["gtcw_share"]["paper"] <= m.indices["gtw_share"]["paper"]
     assert m.indices["gtw_share"]["best-combination"] > 0
+
+
+def test_platform_in_the_base_plane_does_not_underflow():
+    """z0 = 1e-300 mm: every index is finite, the couple's κ 0 (its limit, as at 1e-3 mm)."""
+    near = K.constraint_indices(0.0, 0.0, 1e-3)
+    plane = K.constraint_indices(0.0, 0.0, 1e-300)
+    for key in ("kappa", "eta", "theta_subset"):
+        assert np.all(np.isfinite(plane[key])), key
+    np.testing.assert_allclose(plane["kappa"], near["kappa"], atol=1e-5)
+
+
+def test_cli_null_with_reason():
+    """A subset whose indices are NaN is null in the JSON, with its reason beside it, and so
+    are the paper reading's OCI and Θ; strict JSON."""
+    from urr2rru.cli.transmission import _constraint_entries
+
+    c = K.constraint_indices(0.1, -0.2, 560.0)
+    c["kappa"][1, 0] = np.nan
+    c["oci_subset"][1] = c["theta_subset"][1] = np.nan
+    c["OCI"]["paper"], c["Theta"]["paper"] = np.nan, np.nan
+    subsets, top, best = _constraint_entries(c)
+    assert subsets["124"]["kappa"][0] is None
+    assert "124" in subsets["124"]["kappa_reason"]
+    assert subsets["124"]["theta"] is None
+    assert subsets["124"]["theta_reason"]
+    assert top["theta"]["paper"] is None
+    assert top["theta"]["paper_reason"]
+    assert top["theta"]["best-combination"] is not None
+    assert best != "124"
+    json.dumps({"subsets": subsets, **top}, allow_nan=False)

@@ -595,7 +595,8 @@ def _same(a, b, tol):
     return a == b
 
 
-SCALE_FREE = {"ik": ("theta_deg", "proximal_deg", "joint_deg"), "lti": ("lambda", "eta", "Gamma"),
+SCALE_FREE = {"ik": ("theta_deg", "proximal_deg", "joint_deg"),
+              "lti": ("lambda", "eta", "Gamma", "subsets", "oci", "theta", "best_subset"),
               "mobility": ("dof", "common_constraints", "redundant_constraints",
                            "claimed_motions_allowed"),
               "jacobian": ("theta_deg", "joint_deg"),

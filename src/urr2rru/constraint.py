@@ -264,7 +264,7 @@ def _closed_form(b, g, z, design):
     P = (z * tb, zero, z)
     base = [tuple(c - p for c, p in zip(B, P)) for B in base_points(design)]   # B_i − P
     rows = [_velocity_rows(q, z, cb, sb, tb, sec2) for q in rel]
-    N, a, norms = [], [], []
+    N, a, norms, scales = [], [], [], []
     for i in range(4):
         d = tuple(r - q for r, q in zip(rel[i], base[i]))
         inv = 1.0 / np.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
@@ -272,12 +272,18 @@ def _closed_form(b, g, z, design):
         m00, m01, m02, m11, m20, m21 = rows[i]
         # n_i: the velocity of A_i along f_i under each pose rate
         n = (f[0] * m00 + f[2] * m20, f[0] * m01 + f[1] * m11 + f[2] * m21, f[0] * m02 + f[2])
+        # each row (n_i; T_i o D_j) over its largest dimensionless entry: the solutions do not
+        # change, and a platform near the base plane (z0 ~ 1e-300) does not underflow
+        scale = np.maximum(np.maximum(np.abs(n[0]), np.abs(n[1])) / l, np.abs(n[2]))
+        scales.append(scale)
+        n = tuple(c / scale for c in n)
         N.append(n)
         norms.append(np.sqrt((n[0] * n[0] + n[1] * n[1]) / (l * l) + n[2] * n[2]))
         # T_i o D_j: the velocity of A_i along f_i under D_1, D_2, D_3
         qx, qy, qz = rel[i]
-        a.append((-f[0] * (cb * qy) + f[1] * (e1 + cb * qx - sb * qz) + f[2] * (sb * qy),
-                  f[0] * cb - f[2] * sb, f[1]))
+        a.append(tuple(c / scale for c in (
+            -f[0] * (cb * qy) + f[1] * (e1 + cb * qx - sb * qz) + f[2] * (sb * qy),
+            f[0] * cb - f[2] * sb, f[1])))
     # stack over the subsets: (4, n) arrays
     SI = SUBSET_INDEX
 
@@ -305,10 +311,11 @@ def _closed_form(b, g, z, design):
         speeds = [_speed(xs[j], _velocity_rows(q, z, cb, sb, tb, sec2) if j == 1 else
                          rows[2 + k], extra, det) for k, q in enumerate(points)]
         kappa[j] = adet / np.maximum(speeds[0], speeds[1])
-    # eta: O_{k,S} = J cr_m, at A_k
+    # eta: O_{k,S} = J cr_m, at A_k; its power with the unit T_k is the unscaled n_k · cr_m
     for m in range(3):
         rk = tuple(np.stack([rows[SI[s, m]][c] for s in range(4)]) for c in range(6))
-        eta[m] = adet / _speed(cr[m], rk)
+        sk = np.stack([scales[SI[s, m]] for s in range(4)])
+        eta[m] = sk * adet / _speed(cr[m], rk)
     kappa = np.minimum(kappa, 1.0).transpose(2, 1, 0)
     eta = np.minimum(eta, 1.0).transpose(2, 1, 0)
     return kappa, eta, cond.T
