@@ -397,7 +397,7 @@ def constraint_indices(beta, gamma, z0, design: Design = PAPER_DESIGN, readings=
                                             on_unreachable=on_unreachable)["lambda"]
     shape = beta.shape
     flat = [np.ascontiguousarray(a, dtype=float).reshape(-1) for a in (beta, gamma, z0)]
-    with np.errstate(invalid="ignore", divide="ignore"):
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         kappa, eta, cond = _closed_form(*flat, design)
     return _assemble(lam, kappa.reshape(shape + (4, 3)), eta.reshape(shape + (4, 3)),
                      cond.reshape(shape + (4,)), readings)
