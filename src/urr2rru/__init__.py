@@ -6,7 +6,8 @@ analysis (:func:`inverse_kinematics`, :func:`input_angles`, :func:`forward_kinem
 the velocity matrices and Jacobians (:func:`velocity_matrices`, :func:`input_jacobian`,
 :func:`actuated_joint_jacobian`), the singularity and workspace searches
 (:func:`search_box`, :func:`workspace_search`), the transmission index
-(:func:`local_transmission_index`), a design's indices over its workspace
+(:func:`local_transmission_index`) and the constraint indices of the three-actuator subsets
+(:func:`constraint_indices`), a design's indices over its workspace
 (:func:`evaluate_design`, the list :data:`INDICES`) and the error types. Each function's
 docstring has an example that runs in the tests. Everything else is in the
 section modules (``urr2rru.position``, ``urr2rru.workspace`` ...) and in the layers that
@@ -14,6 +15,7 @@ mirror the paper's sections: ``urr2rru.paper`` (printed values), ``urr2rru.errat
 ``urr2rru.figures``, ``urr2rru.cli``.
 """
 
+from .constraint import constraint_indices
 from .design import INDICES
 from .design import evaluate as evaluate_design
 from .errors import DerivationError
@@ -48,7 +50,8 @@ __all__ = ["DEFAULT_MODES", "INDICES", "MODES", "PAPER_DESIGN", "DerivationError
            "ForwardSolution", "GridTooLargeError", "InvalidDesignError", "InvalidOptionError",
            "InvalidPoseError", "InvalidScrewError", "InverseSolution", "NoSolutionError",
            "UnreachablePoseError", "Urr2rruError",
-           "WorkspaceResult", "__version__", "actuated_joint_jacobian", "evaluate_design",
+           "WorkspaceResult", "__version__", "actuated_joint_jacobian", "constraint_indices",
+           "evaluate_design",
            "forward_kinematics", "input_angles", "input_jacobian",
            "inverse_kinematics", "local_transmission_index", "search_box", "velocity_matrices",
            "workspace_search"]

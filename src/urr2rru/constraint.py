@@ -384,12 +384,39 @@ def constraint_indices(beta, gamma, z0, design: Design = PAPER_DESIGN, readings=
     closed form (pose-rate coordinates, 3×3 systems; held to the screw computation
     :func:`screw_constraint_indices` to 1e-10).
 
-    ``beta``, ``gamma`` [rad], ``z0`` [mm] broadcast together. ``on_unreachable``: "raise"
-    (:class:`~urr2rru.errors.UnreachablePoseError` naming the branch) or "nan". Returns a
-    dict: ``lambda`` (..., 4) (:func:`urr2rru.transmission.transmission_indices`),
-    ``kappa`` (..., 4, 3) [subset of :data:`SUBSETS`, C1..C3], ``eta`` (..., 4, 3) [subset,
-    driving branch k ∈ S increasing], ``conditioning`` (..., 4), ``oci_subset`` and
-    ``theta_subset`` (..., 4), ``OCI`` and ``Theta`` {reading: (...)}.
+    Parameters
+    ----------
+    beta, gamma : array_like
+        Platform rotations about Y and about u [rad]; broadcast with ``z0``.
+    z0 : array_like
+        Height of the platform origin below the base [mm], > 0.
+    design : Design
+        Dimensions (default: the paper's).
+    readings : tuple of str
+        Readings of OCI and Θ, of :data:`READINGS` ("paper": min over the subsets;
+        "best-combination": the subset with the largest Θ_S).
+    on_unreachable : {"raise", "nan"}
+        "raise" (:class:`~urr2rru.errors.UnreachablePoseError` naming the branch) or "nan".
+
+    Returns
+    -------
+    dict
+        ``lambda`` (..., 4) (:func:`urr2rru.transmission.transmission_indices`); ``kappa``
+        (..., 4, 3) [subset of :data:`SUBSETS`, C1..C3]; ``eta`` (..., 4, 3) [subset, driving
+        branch k ∈ S increasing]; ``conditioning`` (..., 4); ``oci_subset`` and
+        ``theta_subset`` (..., 4); ``OCI`` and ``Theta`` {reading: (...)}.
+
+    Examples
+    --------
+    At β = 10°, γ = −15°, z0 = 560 mm: κ of subset 123 (C1, C2, C3) and Θ of both readings;
+    the paper-reading Θ is min(Γ, OCI):
+
+    >>> import numpy as np
+    >>> r = constraint_indices(np.radians(10), np.radians(-15), 560.0)
+    >>> r["kappa"][0].round(4).tolist()
+    [0.9586, 1.0, 0.9928]
+    >>> round(float(r["Theta"]["paper"]), 4), round(float(r["Theta"]["best-combination"]), 4)
+    (0.5757, 0.5779)
     """
     readings = _check(design, readings, on_unreachable)
     beta, gamma, z0 = check_pose(beta, gamma, z0)
