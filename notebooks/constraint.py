@@ -171,7 +171,7 @@ for z in heights:
     b_, g_, G = tr.lti_atlas(z, design, n=n_map)
     _, _, M = K.constraint_map(z, design, n=n_map)
     panels += [{"row": "Γ (paper), Fig. 10", "z0": z, "beta": b_, "gamma": g_, "values": G},
-               {"row": "OCI (paper)", "z0": z, "beta": b_, "gamma": g_, "values": M["OCI"]["paper"]},
+               {"row": "OCI = min κ (paper)", "z0": z, "beta": b_, "gamma": g_, "values": M["OCI"]["paper"]},
                {"row": "Θ (paper)", "z0": z, "beta": b_, "gamma": g_, "values": M["Theta"]["paper"]},
                {"row": "Θ (best comb.)", "z0": z, "beta": b_, "gamma": g_,
                 "values": M["Theta"]["best-combination"]}]
@@ -188,7 +188,7 @@ for p in panels:
 frame_table(pd.DataFrame(rows), digits=3)
 
 # %% tags=["remove-input"]
-low_oci = min((r for r in rows if r["map"] == "OCI (paper)"), key=lambda r: r["smallest"])
+low_oci = min((r for r in rows if r["map"] == "OCI = min κ (paper)"), key=lambda r: r["smallest"])
 same = [p["z0"] for p, q in zip(panels[0::4], panels[2::4])
         if np.array_equal(np.isfinite(p["values"]), np.isfinite(q["values"]))
         and np.array_equal(p["values"][np.isfinite(p["values"])] >= good,

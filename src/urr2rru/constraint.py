@@ -38,15 +38,24 @@ actuator already locks the platform, R_j does not exist and the index is undefin
 Since every (locked pair, driving branch) of Table 3 is one (S, k), the paper-reading Θ is
 min(Γ_paper, OCI_paper): never above Γ.
 
-Numerics: every wrench's moment is first taken about the centroid of the platform joints
-(so the answer does not depend on where the frame's origin is), the rows (m/L; f) made
-dimensionless with L = l and scaled to unit norm; |det| of that 6×6 matrix (a number in
-[0, 1], the **conditioning** of the subset) tells a regular W_S from a singular one. Where
-it is at most :data:`SINGULAR` the released twists are the generalized cross products of
-the 5-systems instead (:func:`urr2rru.transmission.null_twist`), NaN where a 5-system has
-lost rank too (σ5/σ1 ≤ :data:`urr2rru.transmission.PARALLEL`). At a singular W_S whose
-5-systems are regular the platform moves with S locked: the released twists are that motion
-and the indices of S are 0, their continuous limit.
+Two computations, held together to 1e-10 by the tests (and by the benchmark's scalar
+baseline, a third):
+
+- the **closed form** (:func:`constraint_indices`, :func:`constraint_map`, the CLI and the
+  index list): the platform's twists reciprocal to C1..C3 are those of the pose rates
+  (β', γ', z0'), so every released twist solves a 3×3 system (:func:`_closed_form`). Each
+  index comes out as |det(n_S)| over a speed: it tends to 0, with no division by zero,
+  where a subset and the constraints leave the platform a motion. Its **conditioning** is
+  |det| of the subset's unit dimensionless rows (n_β / l, n_γ / l, n_z), in [0, 1];
+- the **screw computation** (:func:`screw_constraint_indices`, :func:`subset_indices`):
+  every moment first taken about the centroid of the platform joints (the answer does not
+  depend on where the frame's origin is), rows (m/L; f) dimensionless with L = l and of
+  unit norm, each W_S inverted (:func:`released_twists`); where |det| of those rows is at
+  most :data:`SINGULAR` the released twists are the generalized cross products of the
+  5-systems instead (:func:`urr2rru.transmission.null_twist`), NaN where a 5-system has
+  lost rank too (σ5/σ1 ≤ :data:`urr2rru.transmission.PARALLEL`). At a singular W_S whose
+  5-systems are regular the platform moves with S locked: the released twists are that
+  motion and the indices of S are 0, the closed form's limit.
 """
 
 from __future__ import annotations
@@ -55,6 +64,8 @@ import numpy as np
 
 from . import transmission
 from .checks import check_choice
+from .checks import check_count
+from .checks import check_real
 from .errors import InvalidOptionError
 from .geometry import PAPER_DESIGN
 from .geometry import Design
@@ -62,6 +73,10 @@ from .geometry import base_points
 from .geometry import check_design
 from .geometry import check_pose
 from .geometry import platform_points
+from .grid import check_box
+from .grid import check_grid_size
+from .screws import reciprocal_system
+from .screws import system_rank
 from .transmission import PARALLEL
 from .transmission import READINGS
 from .transmission import mechanism_constraint_wrenches
@@ -454,25 +469,22 @@ def _assemble(lam, kappa, eta, cond, readings):
 
 
 def constraint_map(z0, design: Design = PAPER_DESIGN, beta_range=transmission.ATLAS_RANGE,
-                   gamma_range=transmission.ATLAS_RANGE, n=201, readings=READINGS):
+                   gamma_range=transmission.ATLAS_RANGE, n=201, readings=READINGS,
+                   max_poses=None):
     """κ, OCI and Θ of every subset over an n × n β–γ grid at height z0 (the constraint
     counterpart of :func:`urr2rru.transmission.lti_atlas`), in blocks of :data:`BLOCK`
-    poses; poses a branch cannot reach are NaN.
+    poses; poses a branch cannot reach are NaN. The n × n grid may hold at most
+    ``max_poses`` poses (:func:`urr2rru.grid.check_grid_size`).
 
     Returns (beta [rad] (n,), gamma [rad] (n,), dict of arrays indexed [i_beta, i_gamma]:
     ``kappa`` (n, n, 4, 3), ``oci_subset``, ``theta_subset`` (n, n, 4), ``OCI`` and
     ``Theta`` {reading: (n, n)}).
     """
-    from .checks import check_count
-    from .checks import check_real
-    from .grid import check_box
-    from .grid import check_grid_size
-
     n = check_count(n, "n")
     readings = _check(design, readings, "nan")
     ranges = check_box({"beta": beta_range, "gamma": gamma_range}, keys=("beta", "gamma"))
     z0 = check_real(z0, "z0")
-    check_grid_size((n, n), "constraint_map", 8 * 40, None)
+    check_grid_size((n, n), "constraint_map", 8 * 24, max_poses)  # 24 results a pose
     beta = np.linspace(*ranges["beta"], n)
     gamma = np.linspace(*ranges["gamma"], n)
     check_pose(beta[[0, -1]], gamma[[0, -1]], z0)
@@ -514,7 +526,6 @@ def four_locked_ranks(beta, gamma, z0, design: Design = PAPER_DESIGN):
     W = four_locked_systems(beta, gamma, z0, design)
     rows = np.concatenate([W[..., 3:] / design.l, W[..., :3]], -1)
     rows = rows / np.linalg.norm(rows, axis=-1, keepdims=True)
-    from .screws import system_rank
     return system_rank(W, design.l), np.abs(np.linalg.det(rows))
 
 
@@ -524,8 +535,6 @@ def four_locked_kappa(beta, gamma, z0, design: Design = PAPER_DESIGN):
     independent rows, those after dropping the row that depends most on the others), and
     κ_j its pressure-angle cosine as in :func:`subset_indices`. Returns (..., 3); NaN where
     the rank is not 5 (at tolerance :data:`urr2rru.screws.DEFAULT_TOLERANCE`)."""
-    from .screws import reciprocal_system
-
     W = four_locked_systems(beta, gamma, z0, design)
     ranks, _ = four_locked_ranks(beta, gamma, z0, design)
     T, C, A, B = pose_screws(*check_pose(beta, gamma, z0), design)
