@@ -29,14 +29,20 @@
 # `urr2rru atlas --n 30 --limit-deg 70 --json`.
 
 # %% tags=["parameters"]
-l, e1, e2, H, limit_deg = 400.0, 250.0, 400.0, 50.0, 50.0   # the design [mm, deg] (the paper's)
-pose_deg = (10.0, -15.0, 560.0)    # β, γ [deg], z0 [mm]: the pose of the tables
-heights = None                     # z0 [mm] of the maps; None: those of Fig. 10's chapter
-n_map = 201                        # β–γ samples a side of the maps (Fig. 10's)
-n_random = 168                     # random poses of the four-locked rank check
+l = 400.0                  # the design [mm]: link length (the paper's)
+e1 = 250.0                 # platform half-diagonal [mm]
+e2 = 400.0                 # base half-diagonal [mm]
+H = 50.0                   # tool length [mm]
+limit_deg = 50.0           # joint-angle limit θ_Timax [deg]
+pose_deg = (10.0, -15.0, 560.0)   # β, γ [deg], z0 [mm]: the pose of the tables
+heights = None             # z0 [mm] of the maps; None: those of Fig. 10's chapter
+n_map = 201                # β–γ samples a side of the maps (Fig. 10's)
+n_random = 168             # random poses of the four-locked rank check
 seed = 24
-workspace_step = (3.0, 0.03)       # the lattice of W: angle step [deg], z0 step [l]
-atlas_n, atlas_step, atlas_limit_deg = 8, (4.0, 0.04), 70.0   # the small atlas
+workspace_step = (3.0, 0.03)      # the lattice of W: angle step [deg], z0 step [l]
+atlas_n = 8                # designs a side of the small atlas
+atlas_step = (4.0, 0.04)   # its pose lattice: angle step [deg], z0 step [l]
+atlas_limit_deg = 70.0     # its joint-angle limit [deg] (the design chapter's raised one)
 
 # %% tags=["hide-input"]
 # ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
