@@ -195,14 +195,17 @@ frame_table(pd.DataFrame(rows), digits=3)
 
 # %% tags=["remove-input"]
 low_oci = min((r for r in rows if r["map"] == "OCI = min κ (paper)"), key=lambda r: r["smallest"])
-same = [p["z0"] for p, q in zip(panels[0::4], panels[2::4])
-        if np.array_equal(np.isfinite(p["values"]), np.isfinite(q["values"]))
+good_heights = [p["z0"] for p in panels[0::4] if np.nanmax(p["values"]) >= good]
+same = [p["z0"] for p, q in zip(panels[0::4], panels[2::4]) if p["z0"] in good_heights
+        and np.array_equal(np.isfinite(p["values"]), np.isfinite(q["values"]))
         and np.array_equal(p["values"][np.isfinite(p["values"])] >= good,
                            q["values"][np.isfinite(q["values"])] >= good)]
 display(Markdown(
-    "Where Γ ≥ 0.7 the OCI is at least 0.7 too at "
-    + (", ".join(f"{z:g} mm" for z in same) if same else "none of these heights")
-    + ": there the paper-reading region Θ ≥ 0.7 is Fig. 10's region Γ ≥ 0.7. The OCI is "
+    "Γ reaches 0.7 at "
+    + (", ".join(f"{z:g} mm" for z in good_heights) if good_heights else "none of these heights")
+    + "; the OCI is at least 0.7 wherever it does at "
+    + (", ".join(f"{z:g} mm" for z in same) if same else "none of them")
+    + ", where the paper-reading region Θ ≥ 0.7 is Fig. 10's region Γ ≥ 0.7. The OCI is "
     f"lowest at z0 = {low_oci['z0 [mm]']:g} mm ({low_oci['smallest']:.4f}), where a three-actuator "
     "subset comes close to losing rank."))
 
@@ -294,6 +297,7 @@ oci_all = small.field("oci_min", "ends", "paper")
 frame_table(pd.DataFrame(best_rows), digits=3)
 
 # %% tags=["remove-input"]
+READING_NAMES = {"paper": "paper's", "best-combination": "best-combination"}
 lost = {gr: (small.field("gtw_share", "ends", gr) > 0) & (small.field("gtcw_share", "ends", gr) == 0)
         for gr in tr.READINGS}
 gained = {gr: (small.field("gtw_share", "ends", gr) == 0) & (small.field("gtcw_share", "ends", gr) > 0)
@@ -305,11 +309,12 @@ display(Markdown(
     f"Over the {atlas_n} × {atlas_n} atlas the smallest OCI of a design over its workspace "
     f"ranges from {np.nanmin(oci_all):.3f} to {np.nanmax(oci_all):.3f} (paper's reading). "
     + "".join(
-        f"Under the {gr.replace('paper', 'paper’s')} reading {int(np.sum(lost[gr]))} of the {lost[gr].size} designs have "
+        f"Under the {READING_NAMES[gr]} reading {int(np.sum(lost[gr]))} of the {lost[gr].size} designs have "
         f"good transmission somewhere (GTW > 0) and no pose of good transmission and "
         f"constraint, and {int(np.sum(gained[gr]))} the reverse. " for gr in tr.READINGS)
-    + "(Θ_S needs each of its three drive-one-hold-two transmissions to be good, where Γ's "
-    "best combination needs only the best pair's.) "
+    + "(A subset's Θ_S needs its three drive-one-hold-two transmissions, its three λ and its "
+    "OCI all good, where Γ's best combination needs every λ and the best pair's "
+    "transmissions.) "
     + "Under the paper's reading the best design by share "
     f"{'moves' if moved['paper'] else 'does not move'} when constraint is counted; under the "
     f"best combination it {'moves' if moved['best-combination'] else 'does not move'}. "
