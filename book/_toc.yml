@@ -11,6 +11,7 @@ chapters:
   - file: notebooks/transmission
   - file: notebooks/constraint
   - file: notebooks/design
+  - file: notebooks/simulate
   - file: book/explorer
   - file: notebooks/errata
   - file: notebooks/provenance

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from dataclasses import field
 
 import numpy as np
 
@@ -74,6 +75,14 @@ class WorkspaceSample:
     gamma_index: dict
     sigma_actuated: np.ndarray
     sigma_paper: np.ndarray
+    _memo: dict = field(default_factory=dict, compare=False, repr=False)
+
+    def memo(self, key, compute):
+        """``compute()`` once per sample and ``key``: what several indices share (e.g. the
+        statics or the constraint indices at a strided subset of W) is computed once."""
+        if key not in self._memo:
+            self._memo[key] = compute()
+        return self._memo[key]
 
     @property
     def size(self):
@@ -127,10 +136,11 @@ class Index:
         return float(value)
 
     def describe(self):
-        """JSON-ready: every field but the function and the table layout."""
+        """JSON-ready: every field but the function and the table layout (``readings`` an
+        empty list for an index without readings)."""
         return {"name": self.name, "units": self.units, "scaling": self.scaling,
                 "direction": self.direction, "description": self.description,
-                "readings": None if self.readings is None else list(self.readings)}
+                "readings": list(self.readings or ())}
 
 
 def poses(sample, reading=None):
@@ -200,23 +210,16 @@ def gtw_per_footprint(sample, reading):
     return gtw_tool_tip_volume(sample, reading) / footprint(sample) ** 1.5
 
 
-_CONSTRAINT_CACHE = []
-
-
 def _constraint(sample):
     """(indices of the strided poses, :func:`urr2rru.constraint.constraint_indices` there),
-    computed once per sample (the last few samples are kept)."""
+    computed once per sample (:meth:`WorkspaceSample.memo`)."""
     from ..constraint import constraint_indices
 
-    for held, value in _CONSTRAINT_CACHE:
-        if held is sample:
-            return value
-    idx = sample.strided(CONSTRAINT_SAMPLE)
-    value = (idx, constraint_indices(sample.beta[idx], sample.gamma[idx], sample.z0[idx],
-                                     sample.design, on_unreachable="nan"))
-    _CONSTRAINT_CACHE.insert(0, (sample, value))
-    del _CONSTRAINT_CACHE[4:]
-    return value
+    def compute():
+        idx = sample.strided(CONSTRAINT_SAMPLE)
+        return idx, constraint_indices(sample.beta[idx], sample.gamma[idx], sample.z0[idx],
+                                       sample.design, on_unreachable="nan")
+    return sample.memo("constraint", compute)
 
 
 def oci_min(sample, reading):
