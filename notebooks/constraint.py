@@ -23,9 +23,10 @@
 # and counts it in the design space. Everything is computed by `urr2rru.constraint` when the
 # notebook runs; this is beyond the paper, so there is nothing printed to compare.
 #
-# The parameters cell below holds the design and the chapter's grids. At its default sizes
-# the chapter runs in well under 30 s; the larger study (the book's 30 × 30 atlas with the
-# constraint indices, on every design's full workspace) is one command:
+# The parameters cell below holds the design and the chapter's grids, sized for the book's
+# build (a small atlas of 8 × 8 designs). The larger study, the design chapter's 30 × 30
+# atlas at the raised joint limit with every index of the list, the constraint indices
+# included (`oci_min`, `gtcw_share`), is one command:
 # `urr2rru atlas --n 30 --limit-deg 70 --json`.
 
 # %% tags=["parameters"]
