@@ -10,6 +10,7 @@ chapters:
   - file: notebooks/workspace
   - file: notebooks/transmission
   - file: notebooks/statics
+  - file: notebooks/constraint
   - file: notebooks/design
   - file: notebooks/simulate
   - file: book/explorer

@@ -30,14 +30,20 @@ from ..statics import worst_peak_torque_ratio
 from ..transmission import READINGS as GAMMA_READINGS
 from ..workspace import link_distance_of_points
 
-__all__ = ["CLEARANCE_SAMPLE", "GOOD_TRANSMISSION", "INDICES", "Index", "WorkspaceSample",
-           "describe_indices", "index_by_name"]
+__all__ = ["CLEARANCE_SAMPLE", "CONSTRAINT_SAMPLE", "GOOD_TRANSMISSION", "INDICES", "Index",
+           "WorkspaceSample", "describe_indices", "index_by_name"]
 
 GOOD_TRANSMISSION = LTI_GOOD_PRINTED
 """The threshold of good transmission, the paper's 0.7 (§7.2): GTW is where Γ >= 0.7."""
 
 CLEARANCE_SAMPLE = 100
 """At most this many workspace poses (evenly strided) are checked for interference."""
+
+CONSTRAINT_SAMPLE = 256
+"""At most this many workspace poses (evenly strided) carry the constraint indices (κ, OCI,
+Θ of :mod:`urr2rru.constraint`; a call's cost is mostly fixed, a few ms a design). Exact for
+a W (a GTW, for the paper-reading GTCW share) of at most this many poses, an evenly strided
+sample beyond."""
 
 
 @dataclass(frozen=True)
@@ -206,6 +212,49 @@ def gtw_per_footprint(sample, reading):
     return gtw_tool_tip_volume(sample, reading) / footprint(sample) ** 1.5
 
 
+def _constraint(sample):
+    """(indices of the strided poses, :func:`urr2rru.constraint.constraint_indices` there),
+    computed once per sample (:meth:`WorkspaceSample.memo`)."""
+    from ..constraint import constraint_indices
+
+    def compute():
+        idx = sample.strided(CONSTRAINT_SAMPLE)
+        return idx, constraint_indices(sample.beta[idx], sample.gamma[idx], sample.z0[idx],
+                                       sample.design, on_unreachable="nan")
+    return sample.memo("constraint", compute)
+
+
+def oci_min(sample, reading):
+    """The smallest output constraint index OCI (``reading``: min over the three-actuator
+    subsets, or that of the best subset) over a strided sample of W."""
+    _, res = _constraint(sample)
+    return np.nanmin(res["OCI"][reading]) if np.isfinite(res["OCI"][reading]).any() else None
+
+
+def gtcw_share(sample, reading):
+    """Share of W's pose-space volume where Θ (``reading``) >= 0.7: the good
+    transmission-and-constraint workspace (GTCW). Under the paper's reading Θ = min(Γ, OCI),
+    so only the GTW's poses can count and only they are evaluated (at most
+    :data:`CONSTRAINT_SAMPLE` of them, evenly strided: the GTCW share never exceeds the
+    GTW's); under the best combination, the strided sample of W of :func:`oci_min`."""
+    from ..constraint import constraint_indices
+
+    total = np.sum(sample.cell)
+    if reading != "paper":
+        idx, res = _constraint(sample)
+        good = res["Theta"][reading] >= GOOD_TRANSMISSION
+        return np.sum(sample.cell[idx][good]) / np.sum(sample.cell[idx])
+    gtw = np.flatnonzero(_good(sample, "paper"))
+    if gtw.size == 0:
+        return 0.0
+    pick = gtw[::max(1, -(-gtw.size // CONSTRAINT_SAMPLE))]
+    theta = constraint_indices(sample.beta[pick], sample.gamma[pick], sample.z0[pick],
+                               sample.design, readings=("paper",),
+                               on_unreachable="nan")["Theta"]["paper"]
+    held = np.sum(sample.cell[pick][theta >= GOOD_TRANSMISSION]) / np.sum(sample.cell[pick])
+    return held * np.sum(sample.cell[gtw]) / total
+
+
 INDICES = [
     Index("poses", "1", 0, "max", "grid poses in the workspace W", poses, empty=0,
           label="poses", fmt=".0f"),
@@ -245,6 +294,13 @@ INDICES = [
     Index("statics_peak_ratio_max", "1", 0, "min",
           "worst peak torque of the four actuators over the best three's, a payload at the "
           "tool tip, over W (urr2rru.statics, a strided sample of W)", worst_peak_torque_ratio),
+    Index("oci_min", "1", 0, "max",
+          "smallest output constraint index over W (κ per three-actuator subset; min over "
+          "the subsets, or the best subset's)", oci_min, readings=GAMMA_READINGS),
+    Index("gtcw_share", "1", 0, "max",
+          "share of W's pose-space volume where Θ = min(λ, η, OCI) of the subsets >= 0.7 "
+          "(good transmission-and-constraint workspace)", gtcw_share,
+          readings=GAMMA_READINGS),
 ]
 """The indices of the design space, in the order of the records and tables."""
 

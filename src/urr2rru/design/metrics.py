@@ -303,8 +303,8 @@ def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_R
     margin : float
         The singularity margin [rad] of the workspace search.
     keep_poses : bool
-        Keep each record's workspace poses and their Γ in ``poses_data`` (beta, gamma
-        [rad], z0 [mm], Gamma).
+        Keep each record's workspace poses, their cell weights and their Γ in
+        ``poses_data`` (beta, gamma [rad], z0 [mm], cell [rad² mm], Gamma).
 
     Returns
     -------
@@ -373,7 +373,7 @@ def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_R
         data = None
         if keep_poses:
             data = {"beta": sample.beta, "gamma": sample.gamma, "z0": sample.z0,
-                    "Gamma": dict(sample.gamma_index)}
+                    "cell": sample.cell, "Gamma": dict(sample.gamma_index)}
         out[r] = DesignMetrics(
             design=design, reading=r, grid=grid, indices=values, self_motion=bool(inside[r]),
             self_motion_family=", ".join(families) if inside[r] else None,
