@@ -1,0 +1,359 @@
+"""The 6×6 stiffness of the overconstrained, redundantly actuated machine by virtual joints
+(Pashkevich, Chablat & Wenger, Mech. Mach. Theory 44(5), 2009).
+
+Per branch i, with J_θ the twists of its virtual springs (the actuator's 1-D torsion spring
+at the elbow, a 6-D spring at the free end of each of its two links) and J_q the twists of
+its three passive joints, all written at one platform point c,
+
+    K0_i = (J_θ K_θ⁻¹ J_θᵀ)⁻¹,    K_i = K0_i − K0_i J_q (J_qᵀ K0_i J_q)⁻¹ J_qᵀ K0_i,
+
+and K = Σ_i K_i. J_θ K_θ⁻¹ J_θᵀ is the branch's compliance at c: the compliance of each
+element, shifted from its own end to c, summed (the elements are in series). The twists are
+those of :func:`urr2rru.mobility.branch_joint_twists` (the joint axes through B_i, E_i, A_i).
+
+Conventions. A small displacement of the point c of the platform is the 6-vector
+δ = (δp; δφ) — the translation of c [mm], then the rotation vector [rad], fixed frame, the
+order :data:`ORDER` — and K maps it to the wrench (f; m) that holds it, the force [N] then
+the moment about c [N mm] (the power pairing δ·w = δp·f + δφ·m). A package twist (ω; v),
+v the velocity of the body point at O, is the displacement (v + ω × c; ω) at c.
+
+Assumptions (:class:`StiffnessParameters`, each overridable): links are Euler–Bernoulli
+cylinders of one material (Young's modulus E, shear modulus G, diameter d; axial, two
+bendings, torsion) clamped at their proximal joint; the actuated elbow joints are torsion
+springs k_actuator; joints are otherwise ideal (rigid, frictionless, no play); the platform
+and the base are rigid. The defaults are steel and d = :data:`urr2rru.design.LINK_DIAMETER`
+l; k_actuator is 10⁷ N mm/rad (10 kN m/rad, a stiff gearmotor) at the paper's l = 400 mm,
+scaled as l³ (a geometrically similar drive).
+
+Scaling law: every length and d × k (E, G unchanged) with k_actuator × k³ multiplies the
+translational stiffness by k, the coupling blocks by k², the rotational stiffness by k³.
+
+Internally the matrices are made unit-free with the length l (δp / l, f l): their blocks are
+then of one size and the 6×6 solves well conditioned.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from dataclasses import replace
+
+import numpy as np
+
+from ..checks import check_choice
+from ..checks import check_real
+from ..design.metrics import LINK_DIAMETER
+from ..errors import InvalidOptionError
+from ..geometry import DEFAULT_MODES
+from ..geometry import PAPER_DESIGN
+from ..geometry import Design
+from ..geometry import base_points
+from ..geometry import branch_chords
+from ..geometry import check_design
+from ..geometry import check_modes
+from ..geometry import check_pose
+from ..geometry import mode_signs
+from ..geometry import platform_origin
+from ..geometry import tool_tip
+from ..mobility import branch_joint_twists
+from ..mobility import pose_rate_twists
+from ..position.inverse import _joint_points
+from ..position.inverse import unreachable_error
+from ..transmission import ACTUATED_JOINT
+from ..velocity import actuated_joint_jacobian
+
+__all__ = ["ACTUATOR_REFERENCE", "LINK_DIAMETER_RATIO", "ORDER", "POINTS", "STEEL",
+           "StiffnessParameters", "branch_compliance", "branch_stiffness", "check_parameters",
+           "decoupled", "default_parameters", "displacement_columns", "link_compliance",
+           "pose_rate_displacements", "reference_point", "rigid_stiffness", "shift_compliance",
+           "stiffness_matrix", "subset_stiffness"]
+
+ORDER = ("x", "y", "z", "rx", "ry", "rz")
+"""Components of a displacement (translation of the chosen point, then rotation vector,
+fixed frame) and of the wrench that holds it (force, then moment about the point)."""
+
+POINTS = ("o", "tip")
+"""The platform points K can be written at: o, the moving frame's origin (mid A1A2), and
+the tool tip D = o + H w."""
+
+STEEL = {"E": 210000.0, "G": 81000.0}
+"""Structural steel [N/mm²]: Young's modulus 210 GPa, shear modulus 81 GPa."""
+
+LINK_DIAMETER_RATIO = LINK_DIAMETER
+"""Default link diameter over l: the cylinders of the interference check (0.05)."""
+
+ACTUATOR_REFERENCE = (1e7, 400.0)
+"""Default actuator stiffness: 10⁷ N mm/rad at l = 400 mm, scaled as (l / 400 mm)³."""
+
+
+@dataclass(frozen=True)
+class StiffnessParameters:
+    """The stated assumptions of the stiffness model.
+
+    Attributes
+    ----------
+    E : float  Young's modulus of the links [N/mm²].
+    G : float  shear modulus of the links [N/mm²].
+    link_diameter : float  diameter of the cylindrical links [mm].
+    k_actuator : float  torsional stiffness of each actuated elbow joint [N mm/rad].
+    """
+
+    E: float
+    G: float
+    link_diameter: float
+    k_actuator: float
+
+    def scaled(self, link_factor):
+        """These parameters with the links ``link_factor`` times stiffer (E and G times it)."""
+        return replace(self, E=self.E * link_factor, G=self.G * link_factor)
+
+
+def default_parameters(design: Design = PAPER_DESIGN, **overrides):
+    """The documented defaults for ``design`` (steel, d = 0.05 l, k_actuator 10⁷ N mm/rad
+    × (l / 400 mm)³), with ``overrides`` (E, G, link_diameter, k_actuator; None keeps the
+    default). Validated (:func:`check_parameters`)."""
+    check_design(design)
+    k_ref, l_ref = ACTUATOR_REFERENCE
+    values = {"E": STEEL["E"], "G": STEEL["G"], "link_diameter": LINK_DIAMETER_RATIO * design.l,
+              "k_actuator": k_ref * (design.l / l_ref) ** 3}
+    unknown = set(overrides) - set(values)
+    if unknown:
+        raise InvalidOptionError(f"stiffness: unknown parameters {sorted(unknown)}")
+    values.update({k: v for k, v in overrides.items() if v is not None})
+    return check_parameters(StiffnessParameters(**values))
+
+
+def check_parameters(params):
+    """Validate :class:`StiffnessParameters`: every value a finite number > 0. Returns it."""
+    if not isinstance(params, StiffnessParameters):
+        raise InvalidOptionError(f"stiffness parameters must be StiffnessParameters, got "
+                                 f"{params!r:.80}")
+    units = {"E": "N/mm^2", "G": "N/mm^2", "link_diameter": "mm", "k_actuator": "N mm/rad"}
+    for name, unit in units.items():
+        value = getattr(params, name)
+        try:
+            check_real(value, name, 0.0, np.inf, low_open=True, high_open=True)
+        except InvalidOptionError:
+            raise InvalidOptionError(f"stiffness: {name} must be a finite number > 0 "
+                                     f"[{unit}], got {value!r:.40}") from None
+    return params
+
+
+def reference_point(design, beta, gamma, z0, at="o"):
+    """The point c [mm], (..., 3): o (mid A1A2) or the tool tip D."""
+    check_choice(at, "at", POINTS)
+    return platform_origin(beta, z0) if at == "o" else tool_tip(design, beta, gamma, z0)
+
+
+def displacement_columns(twists, point):
+    """Package twists (ω; v) (..., k, 6), fixed frame, as displacements (v + ω × c; ω) of
+    the point c (..., 3) in :data:`ORDER`, returned as columns (..., 6, k)."""
+    w, v = twists[..., :3], twists[..., 3:]
+    d = np.concatenate([v + np.cross(w, point[..., None, :]), w], -1)
+    return np.swapaxes(d, -1, -2)
+
+
+def pose_rate_displacements(beta, gamma, z0, design: Design = PAPER_DESIGN, at="o"):
+    """M: displacements of the point c for unit rates of (beta, gamma, z0), (..., 6, 3)
+    [mm/rad, mm/rad, mm/mm over rows x, y, z; rad/rad, rad/mm over rx, ry, rz]."""
+    c = reference_point(design, beta, gamma, z0, at)
+    return displacement_columns(pose_rate_twists(beta, gamma, z0), c)
+
+
+def _skew(a):
+    zero = np.zeros_like(a[..., 0])
+    return np.stack([np.stack([zero, -a[..., 2], a[..., 1]], -1),
+                     np.stack([a[..., 2], zero, -a[..., 0]], -1),
+                     np.stack([-a[..., 1], a[..., 0], zero], -1)], -2)
+
+
+def link_compliance(start, end, params: StiffnessParameters):
+    """Compliance of a cylindrical link clamped at ``start`` and loaded at ``end``
+    (..., 3) [mm], at its free end, fixed frame, :data:`ORDER`: (δp; δφ) = C (f; m),
+    (..., 6, 6).
+
+    With a the unit axis, L the length, A = πd²/4, I = πd⁴/64, J = 2I (Euler–Bernoulli):
+    C_tt = L/(EA) aaᵀ + L³/(3EI) (1 − aaᵀ), C_rr = L/(GJ) aaᵀ + L/(EI) (1 − aaᵀ),
+    C_rt = L²/(2EI) [a]× (a force across the tip turns it), C_tr = C_rtᵀ.
+    """
+    axis = end - start
+    L = np.linalg.norm(axis, axis=-1)[..., None, None]
+    a = axis / L[..., 0]
+    d = params.link_diameter
+    area, inertia = np.pi * d * d / 4.0, np.pi * d ** 4 / 64.0
+    E, G = params.E, params.G
+    aa = a[..., :, None] * a[..., None, :]
+    across = np.eye(3) - aa
+    tt = L / (E * area) * aa + L ** 3 / (3 * E * inertia) * across
+    rr = L / (G * 2 * inertia) * aa + L / (E * inertia) * across
+    rt = L ** 2 / (2 * E * inertia) * _skew(a)
+    return np.concatenate([np.concatenate([tt, np.swapaxes(rt, -1, -2)], -1),
+                           np.concatenate([rt, rr], -1)], -2)
+
+
+def shift_compliance(C, origin, point):
+    """A compliance (..., 6, 6) written at ``origin`` moved to ``point`` (..., 3) [mm] of the
+    same rigid body: T C Tᵀ with T = [[1, −[r]×], [0, 1]], r = point − origin."""
+    r = point - origin
+    T = np.broadcast_to(np.eye(6), r.shape[:-1] + (6, 6)).copy()
+    T[..., :3, 3:] = -_skew(r)
+    return T @ C @ np.swapaxes(T, -1, -2)
+
+
+def _unitless(length):
+    """D = diag(1/l, 1/l, 1/l, 1, 1, 1): δ' = D δ, w' = D⁻¹ w, C' = D C D, K = D K' D."""
+    return np.array([1 / length] * 3 + [1.0] * 3)
+
+
+def _geometry(beta, gamma, z0, design, modes, at):
+    """Validated pose arrays, the joint twists (..., 4, 4, 6), points B, E, A and c."""
+    modes = check_modes(modes)
+    check_design(design)
+    beta, gamma, z0 = check_pose(beta, gamma, z0)
+    chords = branch_chords(design, beta, gamma, z0)
+    error = unreachable_error(design, chords)
+    if error is not None:
+        raise error
+    _, elbows, platform = _joint_points(design, beta, chords, mode_signs(modes))
+    twists = branch_joint_twists(beta, gamma, z0, design, modes)
+    c = reference_point(design, beta, gamma, z0, at)
+    B = np.broadcast_to(base_points(design), platform.shape)
+    return twists, B, elbows, platform, c
+
+
+def branch_compliance(beta, gamma, z0, design: Design = PAPER_DESIGN, params=None,
+                      modes=DEFAULT_MODES, at="o", geometry=None):
+    """The branches' compliances at c without their passive joints, J_θ K_θ⁻¹ J_θᵀ
+    (..., 4, 6, 6) [mm/N, 1/N, rad/(N mm)], and the passive-joint displacements J_q
+    (..., 4, 6, 3) and the actuated joint's j_a (..., 4, 6), both at c."""
+    params = check_parameters(params if params is not None else default_parameters(design))
+    twists, B, E, A, c = geometry or _geometry(beta, gamma, z0, design, modes, at)
+    cc = c[..., None, :]
+    C = (shift_compliance(link_compliance(B, E, params), E, cc)
+         + shift_compliance(link_compliance(E, A, params), A, cc))
+    cols = displacement_columns(twists, cc)                    # (..., 4, 6, 4)
+    act = np.array(ACTUATED_JOINT)
+    ja = np.take_along_axis(cols, act[:, None, None] + np.zeros(cols.shape[:-1] + (1,), int),
+                            -1)[..., 0]
+    keep = np.array([[j for j in range(4) if j != ACTUATED_JOINT[i]] for i in range(4)])
+    index = np.broadcast_to(keep[:, None, :], cols.shape[:-1] + (3,))
+    Jq = np.take_along_axis(cols, index, -1)
+    return C, Jq, ja
+
+
+def _condense(K0, Jq):
+    """K0 − K0 Jq (Jqᵀ K0 Jq)⁻¹ Jqᵀ K0 (unit-free, stacked)."""
+    KJ = K0 @ Jq
+    return K0 - KJ @ np.linalg.solve(np.swapaxes(Jq, -1, -2) @ KJ, np.swapaxes(KJ, -1, -2))
+
+
+def _symmetric(K):
+    return 0.5 * (K + np.swapaxes(K, -1, -2))
+
+
+def branch_stiffness(beta, gamma, z0, design: Design = PAPER_DESIGN, params=None,
+                     modes=DEFAULT_MODES, at="o", passive=(), geometry=None):
+    """K_i of the four branches at c, (..., 4, 6, 6) [N/mm, N, N mm/rad] in :data:`ORDER`.
+
+    ``passive``: branches (1-4) whose actuator is released (a passive joint: its column
+    joins J_q), for the three-actuator subsets."""
+    params = check_parameters(params if params is not None else default_parameters(design))
+    C, Jq, ja = branch_compliance(beta, gamma, z0, design, params, modes, at, geometry)
+    D = _unitless(design.l)
+    released = np.array([i + 1 in passive for i in range(4)])
+    spring = np.where(released, 0.0, 1.0 / params.k_actuator)[:, None, None]
+    C0 = (C + spring * ja[..., :, None] * ja[..., None, :]) * D[:, None] * D
+    Jq = Jq * D[:, None]
+    ja_u = ja * D
+    K0 = np.linalg.inv(C0)
+    K = np.empty_like(K0)
+    act = ~released
+    if act.any():
+        K[..., act, :, :] = _condense(K0[..., act, :, :], Jq[..., act, :, :])
+    if released.any():
+        Jr = np.concatenate([Jq[..., released, :, :], ja_u[..., released, :, None]], -1)
+        K[..., released, :, :] = _condense(K0[..., released, :, :], Jr)
+    return K * D[:, None] * D
+
+
+def stiffness_matrix(beta, gamma, z0, design: Design = PAPER_DESIGN, params=None,
+                     modes=DEFAULT_MODES, at="o", rigid_links=False, passive=()):
+    """K = Σ_i K_i at the point c (``at``: "o" or "tip"), (..., 6, 6) [N/mm, N, N mm/rad],
+    :data:`ORDER`; K δ = (f; m). Vectorized over poses.
+
+    ``rigid_links=True``: the actuation-only limit :func:`rigid_stiffness` (rank 3).
+    ``passive``: branches (1-4) with the actuator released (:func:`subset_stiffness`).
+    Raises :class:`urr2rru.errors.UnreachablePoseError` where a branch cannot reach; K is
+    not finite at a stretched branch (its passive joints are then dependent).
+    """
+    params = check_parameters(params if params is not None else default_parameters(design))
+    passive = _check_passive(passive)
+    if rigid_links:
+        return rigid_stiffness(beta, gamma, z0, design, params, modes, at, passive)
+    return branch_stiffness(beta, gamma, z0, design, params, modes, at, passive).sum(-3)
+
+
+def _check_passive(passive):
+    try:
+        passive = tuple(int(i) for i in passive)
+    except (TypeError, ValueError):
+        raise InvalidOptionError(f"passive must be branch numbers 1-4, got {passive!r:.40}"
+                                 ) from None
+    if any(i not in (1, 2, 3, 4) for i in passive) or len(set(passive)) != len(passive):
+        raise InvalidOptionError(f"passive must be distinct branch numbers 1-4, got {passive}")
+    if len(passive) > 1:
+        raise InvalidOptionError("at most one actuator can be released: three are needed for "
+                                 "the three degrees of freedom")
+    return passive
+
+
+def subset_stiffness(beta, gamma, z0, design: Design = PAPER_DESIGN, params=None,
+                     modes=DEFAULT_MODES, at="o", rigid_links=False):
+    """K of the four three-actuator subsets (actuator k released), (..., 4, 6, 6):
+    index k − 1 is the machine without actuator k."""
+    return np.stack([stiffness_matrix(beta, gamma, z0, design, params, modes, at,
+                                      rigid_links, (k,)) for k in (1, 2, 3, 4)], -3)
+
+
+def rigid_stiffness(beta, gamma, z0, design: Design = PAPER_DESIGN, params=None,
+                    modes=DEFAULT_MODES, at="o", passive=()):
+    """The actuation-only limit (rigid links), (..., 6, 6): K = N (k_a AᵀA) Nᵀ with
+    A = dφ/d(β, γ, z0) of the actuated elbows (:func:`urr2rru.velocity.actuated_joint_jacobian`,
+    rows of released actuators dropped) and N the wrenches dual to the pose-rate
+    displacements M (unit-free least squares, NᵀM = 1), so that MᵀKM = k_a AᵀA.
+
+    Its rank is 3: it is singular in the three constrained directions, which rigid links
+    hold with infinite stiffness (the elastic model's K grows without bound there)."""
+    params = check_parameters(params if params is not None else default_parameters(design))
+    passive = _check_passive(passive)
+    _geometry(beta, gamma, z0, design, modes, at)  # validation, reach
+    beta, gamma, z0 = check_pose(beta, gamma, z0)
+    A = actuated_joint_jacobian(beta, gamma, z0, design, modes)
+    keep = [i for i in range(4) if i + 1 not in passive]
+    A = A[..., keep, :]
+    D = _unitless(design.l)
+    M = pose_rate_displacements(beta, gamma, z0, design, at) * D[:, None]
+    N = M @ np.linalg.inv(np.swapaxes(M, -1, -2) @ M)
+    K = params.k_actuator * N @ (np.swapaxes(A, -1, -2) @ A) @ np.swapaxes(N, -1, -2)
+    return K * D[:, None] * D
+
+
+def decoupled(K):
+    """The translational and rotational stiffness of the point from the compliance C = K⁻¹:
+    K_t = (C_tt)⁻¹ [N/mm] (a pure force, the platform free to turn) and K_r = (C_rr)⁻¹
+    [N mm/rad] (a pure moment), each (..., 3, 3), and their eigenvalues (ascending) and
+    eigenvectors (columns). Returns a dict: translational, rotational (matrices),
+    translational_values, translational_directions, rotational_values,
+    rotational_directions, compliance (C, (..., 6, 6))."""
+    K = np.asarray(K, float)
+    scale = np.sqrt(np.abs(np.diagonal(K, axis1=-2, axis2=-1)))  # row/column equilibration
+    scale = np.where(scale > 0, scale, 1.0)
+    Ks = K / scale[..., :, None] / scale[..., None, :]
+    C = np.linalg.inv(Ks) / scale[..., :, None] / scale[..., None, :]
+    C = _symmetric(C)
+    Kt = _symmetric(np.linalg.inv(C[..., :3, :3]))
+    Kr = _symmetric(np.linalg.inv(C[..., 3:, 3:]))
+    tv, td = np.linalg.eigh(Kt)
+    rv, rd = np.linalg.eigh(Kr)
+    return {"translational": Kt, "rotational": Kr, "translational_values": tv,
+            "translational_directions": td, "rotational_values": rv,
+            "rotational_directions": rd, "compliance": C}
