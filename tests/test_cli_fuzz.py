@@ -29,9 +29,9 @@ from hypothesis import strategies as st
 
 import _cli_harness as H
 
-SUBCOMMANDS = ("ik", "fk", "lti", "errata", "mobility", "jacobian", "singularity", "workspace",
-               "claims", "design", "atlas")
-POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility")
+SUBCOMMANDS = ("ik", "fk", "lti", "errata", "mobility", "jacobian", "stiffness", "accuracy",
+               "singularity", "workspace", "claims", "design", "atlas")
+POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility", "stiffness", "accuracy")
 EXAMPLES = int(os.environ.get("URR2RRU_FUZZ_EXAMPLES", "150"))
 TIMEOUT = 6.0
 
@@ -194,6 +194,8 @@ def command_line(data, cmd):
     """(argv, stdout mode) for one subcommand."""
     if cmd in POSE_COMMANDS:
         argv = _pose_argv(data, cmd)
+        if cmd == "accuracy":
+            argv += ["--samples", "300"]  # a short Monte Carlo: the run's time limit
     elif cmd == "fk":
         argv = _fk_argv(data)
     elif cmd in ("singularity", "workspace"):

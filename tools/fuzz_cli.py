@@ -37,9 +37,10 @@ import numpy as np  # noqa: E402
 import _cli_harness as H  # noqa: E402
 
 PAPER = H.PAPER
-COMMANDS = ("ik", "fk", "lti", "jacobian", "mobility", "singularity", "workspace", "design",
+COMMANDS = ("ik", "fk", "lti", "jacobian", "mobility", "stiffness", "accuracy", "singularity",
+            "workspace", "design",
             "atlas", "errata", "claims", "(top level)")
-POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility")
+POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility", "stiffness", "accuracy")
 MODE_COMMANDS = ("ik", "jacobian", "singularity", "mobility")
 FAMILIES = ("valid", "special-number", "negative-positional", "degenerate-pose",
             "fk-ill-conditioned", "absurd-design", "scaled-design", "bad-option", "grid-size",
@@ -81,6 +82,8 @@ def fmt(rng, x):
 
 
 def case(argv, family, expect=None, stdout="ok", **meta):
+    if argv and argv[0] == "accuracy" and "--samples" not in argv:
+        argv = [*argv, "--samples", "300"]  # a short Monte Carlo: the run's time limit
     return {"argv": [str(a) for a in argv], "family": family, "expect": expect,
             "stdout": stdout, "meta": meta}
 

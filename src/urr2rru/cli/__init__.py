@@ -1,6 +1,7 @@
 """Command-line interface ``urr2rru``: one module per section of the paper, each adding its
 subcommands (``ik``/``fk`` §3, ``mobility`` §2, ``jacobian`` §4, ``singularity`` §5,
-``workspace`` §6, ``lti`` §7, ``design``/``atlas`` beyond the paper,
+``workspace`` §6, ``lti`` §7, ``stiffness``/``accuracy``, ``design``/``atlas`` beyond the
+paper,
 ``errata``/``claims``).
 
 Degrees and millimetres on the command line and in the output; radians and millimetres
@@ -24,6 +25,7 @@ from . import errata
 from . import mobility
 from . import position
 from . import singularity
+from . import stiffness
 from . import transmission
 from . import velocity
 from . import workspace
@@ -36,7 +38,8 @@ from .arguments import jsonable
 
 __all__ = ["main", "parser"]
 
-SECTIONS = (position, mobility, velocity, singularity, workspace, transmission, design, errata)
+SECTIONS = (position, mobility, velocity, singularity, workspace, transmission, stiffness, design,
+            errata)
 """The modules that add subcommands, each with ``register(subparsers)``."""
 
 

@@ -37,6 +37,7 @@ import numpy as np
 from ..checks import check_count
 from ..checks import check_real
 from ..errors import InvalidOptionError
+from ..errors import InvalidPoseError
 from ..geometry import DEFAULT_MODES
 from ..geometry import PAPER_DESIGN
 from ..geometry import Design
@@ -54,8 +55,10 @@ from ..position.inverse import unreachable_error
 from ..velocity import actuated_joint_jacobian
 from ..velocity import tool_tip_jacobian
 from .model import default_parameters
+from .model import refuse_stretched
 
-__all__ = ["ARCSEC", "DEFAULT_ACTUATOR_TOL", "DEFAULT_JOINT_TOL", "MAX_SAMPLES", "PARAMETERS",
+__all__ = ["ARCSEC", "DEFAULT_ACTUATOR_TOL", "DEFAULT_JOINT_TOL", "FORWARD_SINGULAR",
+           "MAX_SAMPLES", "PARAMETERS",
            "VERTICES", "accuracy", "actuated_angles", "geometric_jacobian", "linear_response",
            "nonlinear_pose", "vertex_bound", "joint_tolerance_bound"]
 
@@ -131,10 +134,22 @@ def geometric_jacobian(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEF
     return k[..., None] * out
 
 
-def _pinv(A):
-    """(AᵀA)⁻¹Aᵀ of stacked (..., m, 3)."""
+FORWARD_SINGULAR = 1e-10
+"""The actuators do not determine the pose where the smallest singular value of A (its z0
+column times l, so unit-free: O(1) at a regular pose) is at most this times the largest, or
+than 1: the maps are NaN there."""
+
+
+def _pinv(A, length):
+    """(AᵀA)⁻¹Aᵀ of stacked (..., m, 3); NaN where A is rank-deficient
+    (:data:`FORWARD_SINGULAR`) or not finite."""
+    As = A * np.array([1.0, 1.0, length])
+    finite = np.all(np.isfinite(As), axis=(-2, -1))
+    sv = np.linalg.svd(np.where(finite[..., None, None], As, 0.0), compute_uv=False)
+    bad = ~finite | ~(sv[..., -1] > FORWARD_SINGULAR * np.maximum(sv[..., 0], 1.0))
+    A = np.where(bad[..., None, None], np.eye(A.shape[-2], 3), A)
     At = np.swapaxes(A, -1, -2)
-    return np.linalg.solve(At @ A, At)
+    return np.where(bad[..., None, None], np.nan, np.linalg.solve(At @ A, At))
 
 
 def linear_response(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES,
@@ -151,7 +166,7 @@ def linear_response(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAUL
     Pg = geometric_jacobian(beta, gamma, z0, design, modes)
     keep = [i for i in range(4) if i + 1 != drop]
     A, Pg = A[..., keep, :], Pg[..., keep, :]
-    pinv = _pinv(A)
+    pinv = _pinv(A, design.l)
     JD = tool_tip_jacobian(beta, gamma, z0, design)
     return {"A": A, "pose_per_actuator": pinv, "tip_per_actuator": JD @ pinv,
             "geometric": Pg, "tip_jacobian": JD,
@@ -165,6 +180,7 @@ def _validated(beta, gamma, z0, design, modes):
     error = unreachable_error(design, branch_chords(design, beta, gamma, z0))
     if error is not None:
         raise error
+    refuse_stretched(design, beta, gamma, z0, "accuracy")
     return beta, gamma, z0, modes
 
 
@@ -277,6 +293,9 @@ def accuracy(beta, gamma, z0, design: Design = PAPER_DESIGN, joint_tol=DEFAULT_J
     seed = check_count(seed, "seed", minimum=0)
     k_a = default_parameters(design, k_actuator=k_actuator).k_actuator
     lin = linear_response(beta, gamma, z0, design, modes)
+    if not np.all(np.isfinite(lin["pose_per_actuator"])):
+        raise InvalidPoseError("accuracy: the four actuators do not determine the pose here "
+                               "(A = dphi/dx has rank < 3: a forward singularity)")
     Q, Pg, proj = lin["tip_per_actuator"], lin["geometric"], lin["torque_projector"]
     tol = actuator_tol * ARCSEC
     bound, worst = vertex_bound(beta, gamma, z0, design, actuator_tol, modes)
@@ -316,12 +335,26 @@ def accuracy(beta, gamma, z0, design: Design = PAPER_DESIGN, joint_tol=DEFAULT_J
            "linear": {f"{k}_mm": v for k, v in _summary(np.concatenate(lin_tip)).items()},
            "linear_internal_torque_Nmm": _summary(np.concatenate(lin_tau))}
     if nonlinear:
-        nl = np.concatenate(nl_tip)
-        geo["nonlinear"] = {f"{k}_mm": v for k, v in _summary(nl).items()}
-        geo["nonlinear_internal_torque_Nmm"] = _summary(np.concatenate(nl_tau))
-        geo["p95_relative_difference"] = (abs(geo["nonlinear"]["p95_mm"]
-                                              - geo["linear"]["p95_mm"])
-                                          / geo["linear"]["p95_mm"])
+        nl, nl_tau = np.concatenate(nl_tip), np.concatenate(nl_tau)
+        solved = np.isfinite(nl) & np.isfinite(nl_tau)
+        geo["nonlinear_unsolved"] = int(np.sum(~solved))
+        if not solved.any():
+            why = ("no sample could be solved: with the errors a branch cannot close (the "
+                   "pose is within the tolerances of the reach boundary)")
+            for key in ("nonlinear", "nonlinear_internal_torque_Nmm", "p95_relative_difference"):
+                geo[key] = None
+                geo[f"{key}_reason"] = why
+        else:
+            if not solved.all():
+                geo["nonlinear_note"] = (f"{int(np.sum(~solved))} of {samples} samples left out: "
+                                         "with their errors a branch cannot close")
+            geo["nonlinear"] = {f"{k}_mm": v for k, v in _summary(nl[solved]).items()}
+            geo["nonlinear_internal_torque_Nmm"] = _summary(nl_tau[solved])
+            lin_p95 = geo["linear"]["p95_mm"]
+            geo["p95_relative_difference"] = (abs(geo["nonlinear"]["p95_mm"] - lin_p95)
+                                              / lin_p95 if lin_p95 > 0 else None)
+            if geo["p95_relative_difference"] is None:
+                geo["p95_relative_difference_reason"] = "the linear p95 is 0"
     return {"vertex_bound_mm": float(bound), "worst_vertex": worst.tolist(),
             "subset_vertex_bound_mm": subsets, "monte_carlo": mc, "geometric": geo,
             "k_actuator_Nmm_per_rad": k_a, "actuator_samples_mm": act_tip}

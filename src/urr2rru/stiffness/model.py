@@ -43,6 +43,7 @@ from ..checks import check_choice
 from ..checks import check_real
 from ..design.metrics import LINK_DIAMETER
 from ..errors import InvalidOptionError
+from ..errors import InvalidPoseError
 from ..geometry import DEFAULT_MODES
 from ..geometry import PAPER_DESIGN
 from ..geometry import Design
@@ -51,6 +52,7 @@ from ..geometry import branch_chords
 from ..geometry import check_design
 from ..geometry import check_modes
 from ..geometry import check_pose
+from ..geometry import fully_stretched
 from ..geometry import mode_signs
 from ..geometry import platform_origin
 from ..geometry import tool_tip
@@ -61,11 +63,15 @@ from ..position.inverse import unreachable_error
 from ..transmission import ACTUATED_JOINT
 from ..velocity import actuated_joint_jacobian
 
-__all__ = ["ACTUATOR_REFERENCE", "LINK_DIAMETER_RATIO", "ORDER", "POINTS", "STEEL",
+__all__ = ["ACTUATOR_REFERENCE", "LINK_DIAMETER_RATIO", "ORDER", "POINTS", "SINGULAR", "STEEL",
            "StiffnessParameters", "branch_compliance", "branch_stiffness", "check_parameters",
            "decoupled", "default_parameters", "displacement_columns", "link_compliance",
-           "pose_rate_displacements", "reference_point", "rigid_stiffness", "shift_compliance",
-           "stiffness_matrix", "subset_stiffness"]
+           "pose_rate_displacements", "reference_point", "refuse_stretched", "rigid_stiffness",
+           "shift_compliance", "stiffness_matrix", "subset_stiffness"]
+
+SINGULAR = 1e-12
+"""K counts as singular (no compliance) where the smallest eigenvalue of its equilibrated
+form (unit diagonal) is at most this times the largest."""
 
 ORDER = ("x", "y", "z", "rx", "ry", "rz")
 """Components of a displacement (translation of the chosen point, then rotation vector,
@@ -243,7 +249,12 @@ def branch_compliance(beta, gamma, z0, design: Design = PAPER_DESIGN, params=Non
 def _condense(K0, Jq):
     """K0 − K0 Jq (Jqᵀ K0 Jq)⁻¹ Jqᵀ K0 (unit-free, stacked)."""
     KJ = K0 @ Jq
-    return K0 - KJ @ np.linalg.solve(np.swapaxes(Jq, -1, -2) @ KJ, np.swapaxes(KJ, -1, -2))
+    S = np.swapaxes(Jq, -1, -2) @ KJ
+    try:
+        return K0 - KJ @ np.linalg.solve(S, np.swapaxes(KJ, -1, -2))
+    except np.linalg.LinAlgError:  # dependent passive joints (a stretched branch): the
+        # projection onto their span, by the pseudo-inverse
+        return K0 - KJ @ np.linalg.pinv(S, rcond=1e-12, hermitian=True) @ np.swapaxes(KJ, -1, -2)
 
 
 def _symmetric(K):
@@ -292,6 +303,19 @@ def stiffness_matrix(beta, gamma, z0, design: Design = PAPER_DESIGN, params=None
     return branch_stiffness(beta, gamma, z0, design, params, modes, at, passive).sum(-3)
 
 
+def refuse_stretched(design, beta, gamma, z0, what):
+    """Raise :class:`urr2rru.errors.InvalidPoseError` where a branch is fully stretched
+    (the inverse singularity of eqs 31–34: dφ/dx is infinite, the actuator no longer moves
+    the pose), naming the branch; ``what`` names the computation that needs the actuators."""
+    chords = branch_chords(design, beta, gamma, z0)
+    bad = fully_stretched(design, chords[..., 0], chords[..., 1])
+    if bad.any():
+        i = int(np.argwhere(bad.reshape(-1, 4).any(0))[0, 0])
+        raise InvalidPoseError(f"{what}: branch {i + 1} is fully stretched at this pose "
+                               "(inverse singularity, T_ii = 0): its actuated joint's "
+                               "Jacobian is infinite")
+
+
 def _check_passive(passive):
     try:
         passive = tuple(int(i) for i in passive)
@@ -327,6 +351,7 @@ def rigid_stiffness(beta, gamma, z0, design: Design = PAPER_DESIGN, params=None,
     passive = _check_passive(passive)
     _geometry(beta, gamma, z0, design, modes, at)  # validation, reach
     beta, gamma, z0 = check_pose(beta, gamma, z0)
+    refuse_stretched(design, beta, gamma, z0, "rigid-link stiffness")
     A = actuated_joint_jacobian(beta, gamma, z0, design, modes)
     keep = [i for i in range(4) if i + 1 not in passive]
     A = A[..., keep, :]
@@ -341,19 +366,35 @@ def decoupled(K):
     """The translational and rotational stiffness of the point from the compliance C = K⁻¹:
     K_t = (C_tt)⁻¹ [N/mm] (a pure force, the platform free to turn) and K_r = (C_rr)⁻¹
     [N mm/rad] (a pure moment), each (..., 3, 3), and their eigenvalues (ascending) and
-    eigenvectors (columns). Returns a dict: translational, rotational (matrices),
+    eigenvectors (columns); NaN where K is singular (smallest eigenvalue of the equilibrated
+    K at most :data:`SINGULAR` times the largest). Returns a dict: translational, rotational
+    (matrices),
     translational_values, translational_directions, rotational_values,
-    rotational_directions, compliance (C, (..., 6, 6))."""
+    rotational_directions, compliance (C, (..., 6, 6)), singular (...)."""
     K = np.asarray(K, float)
     scale = np.sqrt(np.abs(np.diagonal(K, axis1=-2, axis2=-1)))  # row/column equilibration
     scale = np.where(scale > 0, scale, 1.0)
     Ks = K / scale[..., :, None] / scale[..., None, :]
+    w = np.linalg.eigvalsh(_symmetric(Ks))
+    singular = ~(w[..., 0] > SINGULAR * w[..., -1])          # NaN entries count as singular
+    Ks = np.where(singular[..., None, None], np.eye(6), Ks)
     C = np.linalg.inv(Ks) / scale[..., :, None] / scale[..., None, :]
+    C = np.where(singular[..., None, None], np.nan, C)
     C = _symmetric(C)
-    Kt = _symmetric(np.linalg.inv(C[..., :3, :3]))
-    Kr = _symmetric(np.linalg.inv(C[..., 3:, 3:]))
-    tv, td = np.linalg.eigh(Kt)
-    rv, rd = np.linalg.eigh(Kr)
+    safe = np.where(singular[..., None, None], np.eye(6), C)
+    Kt = _symmetric(np.linalg.inv(safe[..., :3, :3]))
+    Kr = _symmetric(np.linalg.inv(safe[..., 3:, 3:]))
+    Kt = np.where(singular[..., None, None], np.nan, Kt)
+    Kr = np.where(singular[..., None, None], np.nan, Kr)
+    tv, td = _eigh(Kt)
+    rv, rd = _eigh(Kr)
     return {"translational": Kt, "rotational": Kr, "translational_values": tv,
             "translational_directions": td, "rotational_values": rv,
-            "rotational_directions": rd, "compliance": C}
+            "rotational_directions": rd, "compliance": C, "singular": singular}
+
+
+def _eigh(S):
+    """eigh of stacked symmetric 3×3, NaN where S has NaN entries."""
+    bad = ~np.all(np.isfinite(S), axis=(-2, -1))
+    v, d = np.linalg.eigh(np.where(bad[..., None, None], np.eye(3), S))
+    return np.where(bad[..., None], np.nan, v), np.where(bad[..., None, None], np.nan, d)
