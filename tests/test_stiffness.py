@@ -365,3 +365,23 @@ def test_nonlinear_pose_recovers_nominal_without_errors():
 def test_accuracy_bad_input(kwargs, match):
     with pytest.raises(InvalidOptionError, match=match):
         st.accuracy(*POSES_1, D, **kwargs)
+
+
+def test_joint_columns_are_the_mobility_twists(rng):
+    """The actuated and passive joints of the model are those of
+    :func:`urr2rru.mobility.branch_joint_twists` (ACTUATED_JOINT the actuated one)."""
+    beta, gamma, z0 = random_poses(rng, 10)
+    _, Jq, ja = st.branch_compliance(beta, gamma, z0, D, at="tip")
+    c = tool_tip(D, beta, gamma, z0)[:, None, :]
+    cols = st.displacement_columns(branch_joint_twists(beta, gamma, z0, D), c)
+    for i in range(4):
+        np.testing.assert_allclose(ja[:, i], cols[:, i, :, ACTUATED_JOINT[i]], atol=1e-9)
+        keep = [j for j in range(4) if j != ACTUATED_JOINT[i]]
+        np.testing.assert_allclose(Jq[:, i], cols[:, i][..., keep], atol=1e-9)
+
+
+def test_lean_worst_stiffness_is_decoupled_first_value(rng):
+    beta, gamma, z0 = random_poses(rng, 20)
+    K = st.stiffness_matrix(beta, gamma, z0, D, at="tip")
+    np.testing.assert_allclose(st.worst_translational_stiffness(K),
+                               st.decoupled(K)["translational_values"][:, 0], rtol=1e-9)

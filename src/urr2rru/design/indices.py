@@ -27,7 +27,8 @@ from ..paper.transmission import LTI_GOOD_PRINTED
 from ..transmission import READINGS as GAMMA_READINGS
 from ..workspace import link_distance_of_points
 
-__all__ = ["CLEARANCE_SAMPLE", "GOOD_TRANSMISSION", "INDICES", "Index", "WorkspaceSample",
+__all__ = ["CLEARANCE_SAMPLE", "GOOD_TRANSMISSION", "INDICES", "STIFFNESS_SAMPLE", "Index",
+           "WorkspaceSample",
            "describe_indices", "index_by_name"]
 
 GOOD_TRANSMISSION = LTI_GOOD_PRINTED
@@ -194,6 +195,36 @@ def gtw_per_footprint(sample, reading):
     return gtw_tool_tip_volume(sample, reading) / footprint(sample) ** 1.5
 
 
+STIFFNESS_SAMPLE = 32
+"""At most this many workspace poses (evenly strided) enter the stiffness and accuracy
+indices (:mod:`urr2rru.stiffness`: a few ms a design)."""
+
+
+def stiffness_min(sample, reading=None):
+    """The worst translational stiffness of the tool tip over a strided sample of W [N/mm]:
+    the smallest eigenvalue of (C_tt)⁻¹, C = K⁻¹ at D, under the stiffness model's stated
+    defaults (steel, link diameter 0.05 l, k_actuator 10⁷ N mm/rad x (l / 400 mm)³)."""
+    from ..stiffness import stiffness_matrix
+    from ..stiffness import worst_translational_stiffness
+    idx = sample.strided(STIFFNESS_SAMPLE)
+    K = stiffness_matrix(sample.beta[idx], sample.gamma[idx], sample.z0[idx], sample.design,
+                         at="tip")
+    k = worst_translational_stiffness(K)
+    return np.nanmin(k) if np.isfinite(k).any() else None
+
+
+def accuracy_worst(sample, reading=None):
+    """The worst tool-tip error from actuator errors over a strided sample of W [mm]: the
+    largest exact 16-vertex bound for errors within ±10 arcsec
+    (:func:`urr2rru.stiffness.vertex_bound`; forward-singular poses left out)."""
+    from ..stiffness import DEFAULT_ACTUATOR_TOL
+    from ..stiffness import vertex_bound
+    idx = sample.strided(STIFFNESS_SAMPLE)
+    bound, _ = vertex_bound(sample.beta[idx], sample.gamma[idx], sample.z0[idx], sample.design,
+                            DEFAULT_ACTUATOR_TOL)
+    return np.nanmax(bound) if np.isfinite(bound).any() else None
+
+
 INDICES = [
     Index("poses", "1", 0, "max", "grid poses in the workspace W", poses, empty=0,
           label="poses", fmt=".0f"),
@@ -227,6 +258,13 @@ INDICES = [
     Index("footprint", "mm^2", 2, "min",
           "area of the smallest disk about Z holding every joint over W", footprint,
           label="footprint [m²]", factor=1e-6),
+    Index("stiffness_min", "N/mm", 1, "max",
+          "worst translational stiffness of the tool tip over W (virtual joints; steel, "
+          "d = 0.05 l, k_actuator ∝ l³)", stiffness_min, label="worst stiffness [N/mm]",
+          fmt=".1f"),
+    Index("accuracy_worst", "mm", 1, "min",
+          "worst tool-tip error over W from actuator errors within ±10 arcsec (16 vertices)",
+          accuracy_worst, label="worst error [µm]", factor=1e3, fmt=".1f"),
 ]
 """The indices of the design space, in the order of the records and tables."""
 

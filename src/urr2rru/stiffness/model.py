@@ -56,18 +56,17 @@ from ..geometry import fully_stretched
 from ..geometry import mode_signs
 from ..geometry import platform_origin
 from ..geometry import tool_tip
-from ..mobility import branch_joint_twists
 from ..mobility import pose_rate_twists
 from ..position.inverse import _joint_points
 from ..position.inverse import unreachable_error
-from ..transmission import ACTUATED_JOINT
 from ..velocity import actuated_joint_jacobian
 
 __all__ = ["ACTUATOR_REFERENCE", "LINK_DIAMETER_RATIO", "ORDER", "POINTS", "SINGULAR", "STEEL",
            "StiffnessParameters", "branch_compliance", "branch_stiffness", "check_parameters",
            "decoupled", "default_parameters", "displacement_columns", "link_compliance",
            "pose_rate_displacements", "reference_point", "refuse_stretched", "rigid_stiffness",
-           "shift_compliance", "stiffness_matrix", "subset_stiffness"]
+           "shift_compliance", "stiffness_matrix", "subset_stiffness",
+           "worst_translational_stiffness"]
 
 SINGULAR = 1e-12
 """K counts as singular (no compliance) where the smallest eigenvalue of its equilibrated
@@ -211,7 +210,12 @@ def _unitless(length):
 
 
 def _geometry(beta, gamma, z0, design, modes, at):
-    """Validated pose arrays, the joint twists (..., 4, 4, 6), points B, E, A and c."""
+    """Validated poses: the points B, E, A (..., 4, 3) [mm], c (..., 3) and the joint axes,
+    actuated (..., 4, 3) and passive (..., 4, 3, 3) with their points, in the reading of
+    :mod:`urr2rru.mobility` (:func:`~urr2rru.mobility.branch_joint_twists`, the actuated joint
+    :data:`urr2rru.transmission.ACTUATED_JOINT`): branches 1, 2 turn about x = (cos β, 0,
+    −sin β) at E (actuated), and about x at B, Y at B, x at A (passive); branches 3, 4
+    about Y at E (actuated), and Y at B, Y at A, u at A (passive)."""
     modes = check_modes(modes)
     check_design(design)
     beta, gamma, z0 = check_pose(beta, gamma, z0)
@@ -219,11 +223,26 @@ def _geometry(beta, gamma, z0, design, modes, at):
     error = unreachable_error(design, chords)
     if error is not None:
         raise error
-    _, elbows, platform = _joint_points(design, beta, chords, mode_signs(modes))
-    twists = branch_joint_twists(beta, gamma, z0, design, modes)
+    _, E, A = _joint_points(design, beta, chords, mode_signs(modes))
     c = reference_point(design, beta, gamma, z0, at)
-    B = np.broadcast_to(base_points(design), platform.shape)
-    return twists, B, elbows, platform, c
+    B = np.broadcast_to(base_points(design), A.shape)
+    zero = np.zeros_like(beta)
+    x = np.stack([np.cos(beta), zero, -np.sin(beta)], -1)        # x_1 = x_2 = u (eqs 8, 11)
+    y = np.broadcast_to(np.array([0.0, 1.0, 0.0]), x.shape)
+    act_axes = np.stack([x, x, y, y], -2)
+    passive_axes = np.stack([np.stack([x, y, x], -2), np.stack([x, y, x], -2),
+                             np.stack([y, y, x], -2), np.stack([y, y, x], -2)], -3)
+    passive_points = np.stack([np.stack([B[..., i, :], B[..., i, :], A[..., i, :]], -2)
+                               for i in (0, 1)]
+                              + [np.stack([B[..., i, :], A[..., i, :], A[..., i, :]], -2)
+                                 for i in (2, 3)], -3)
+    return (act_axes, passive_axes, passive_points), B, E, A, c
+
+
+def _columns(axes, points, c):
+    """Displacements of c (..., 6) under unit rotations about ``axes`` through ``points``
+    (..., 3): (ω × (c − q); ω)."""
+    return np.concatenate([np.cross(axes, c - points), axes], -1)
 
 
 def branch_compliance(beta, gamma, z0, design: Design = PAPER_DESIGN, params=None,
@@ -232,17 +251,13 @@ def branch_compliance(beta, gamma, z0, design: Design = PAPER_DESIGN, params=Non
     (..., 4, 6, 6) [mm/N, 1/N, rad/(N mm)], and the passive-joint displacements J_q
     (..., 4, 6, 3) and the actuated joint's j_a (..., 4, 6), both at c."""
     params = check_parameters(params if params is not None else default_parameters(design))
-    twists, B, E, A, c = geometry or _geometry(beta, gamma, z0, design, modes, at)
+    (act_axes, passive_axes, passive_points), B, E, A, c = (
+        geometry or _geometry(beta, gamma, z0, design, modes, at))
     cc = c[..., None, :]
     C = (shift_compliance(link_compliance(B, E, params), E, cc)
          + shift_compliance(link_compliance(E, A, params), A, cc))
-    cols = displacement_columns(twists, cc)                    # (..., 4, 6, 4)
-    act = np.array(ACTUATED_JOINT)
-    ja = np.take_along_axis(cols, act[:, None, None] + np.zeros(cols.shape[:-1] + (1,), int),
-                            -1)[..., 0]
-    keep = np.array([[j for j in range(4) if j != ACTUATED_JOINT[i]] for i in range(4)])
-    index = np.broadcast_to(keep[:, None, :], cols.shape[:-1] + (3,))
-    Jq = np.take_along_axis(cols, index, -1)
+    ja = _columns(act_axes, E, cc)
+    Jq = np.swapaxes(_columns(passive_axes, passive_points, cc[..., None, :]), -1, -2)
     return C, Jq, ja
 
 
@@ -391,6 +406,21 @@ def decoupled(K):
     return {"translational": Kt, "rotational": Kr, "translational_values": tv,
             "translational_directions": td, "rotational_values": rv,
             "rotational_directions": rd, "compliance": C, "singular": singular}
+
+
+def worst_translational_stiffness(K):
+    """The smallest translational stiffness of the point, 1 / λ_max(C_tt) with C = K⁻¹
+    [N/mm], (...): the first of :func:`decoupled`'s translational values, by one 6×6
+    inverse and one 3×3 eigvalsh (the design indices' lean path); NaN where K is singular."""
+    K = np.asarray(K, float)
+    scale = np.sqrt(np.abs(np.diagonal(K, axis1=-2, axis2=-1)))
+    scale = np.where(scale > 0, scale, 1.0)
+    Ks = K / scale[..., :, None] / scale[..., None, :]
+    w = np.linalg.eigvalsh(_symmetric(Ks))
+    singular = ~(w[..., 0] > SINGULAR * w[..., -1])
+    C = np.linalg.inv(np.where(singular[..., None, None], np.eye(6), Ks))
+    Ctt = C[..., :3, :3] / scale[..., :3, None] / scale[..., None, :3]
+    return np.where(singular, np.nan, 1.0 / np.linalg.eigvalsh(_symmetric(Ctt))[..., -1])
 
 
 def _eigh(S):
