@@ -35,7 +35,8 @@ from urr2rru.position import inverse_kinematics  # noqa: E402
 from urr2rru.position import kernel_backend  # noqa: E402
 
 # modules in benchmarks/ with run(rng)
-CHAPTER_BENCHMARKS = ("bench_velocity", "bench_workspace", "bench_transmission", "bench_design")
+CHAPTER_BENCHMARKS = ("bench_velocity", "bench_workspace", "bench_transmission", "bench_stiffness",
+                      "bench_design")
 SEED = 20180917
 N_BATCH = 10**6
 N_BASELINE_BATCH = 2 * 10**4
