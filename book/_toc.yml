@@ -9,6 +9,7 @@ chapters:
   - file: notebooks/singularity
   - file: notebooks/workspace
   - file: notebooks/transmission
+  - file: notebooks/stiffness
   - file: notebooks/design
   - file: book/explorer
   - file: notebooks/errata

@@ -118,7 +118,8 @@ def _assert_renders(path, what):
 
 FIGURE_PAGES = {"book/intro.html": 1, "notebooks/mobility.html": 1, "notebooks/position.html": 1,
                 "notebooks/singularity.html": 3, "notebooks/velocity.html": 1,
-                "notebooks/workspace.html": 5, "notebooks/transmission.html": 1}
+                "notebooks/workspace.html": 5, "notebooks/transmission.html": 1,
+                "notebooks/stiffness.html": 1}
 """Pages that draw figures and how many at least (each drawn by urr2rru.figures)."""
 
 

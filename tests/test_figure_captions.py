@@ -16,6 +16,7 @@ from urr2rru.figures import mechanism as figures_mechanism  # noqa: E402
 from urr2rru.figures import mobility as figures_mobility  # noqa: E402
 from urr2rru.figures import position as figures_position  # noqa: E402
 from urr2rru.figures import singularity as figures_singularity  # noqa: E402
+from urr2rru.figures import stiffness as figures_stiffness  # noqa: E402
 from urr2rru.figures import transmission as figures_transmission  # noqa: E402
 from urr2rru.figures import velocity as figures_velocity  # noqa: E402
 from urr2rru.figures import workspace as figures_workspace  # noqa: E402
@@ -26,7 +27,8 @@ from urr2rru.position import examples  # noqa: E402
 from urr2rru.velocity import velocity_matrices  # noqa: E402
 
 FIGURE_MODULES = (figures_mechanism, figures_mobility, figures_position, figures_velocity,
-                  figures_singularity, figures_workspace, figures_transmission)
+                  figures_singularity, figures_workspace, figures_transmission,
+                  figures_stiffness)
 # Public names of the figure modules that are not figures: helpers that draw onto a given
 # axis, and the compared tables.
 HELPERS = {"draw_mechanism", "draw_branch1_screws"}
@@ -119,6 +121,12 @@ def _jacobian_comparison():
     return figures_velocity.jacobian_comparison(sweep, mm.J, mm.J_actuated, gamma, z0)
 
 
+def _figure_maps():
+    from urr2rru.stiffness import stiffness_maps
+    axis = np.radians(np.arange(-12.0, 12.1, 3.0))
+    return figures_stiffness.figure_maps(stiffness_maps(axis, axis, 700.0))
+
+
 # (function name, builder, expected paper figure text or None)
 CASES = [
     ("figure_mechanism", _figure_mechanism, "Figs. 1, 2, 4"),
@@ -134,6 +142,7 @@ CASES = [
     ("figure6", _figure6, "Fig. 6"),
     ("sigma_slices", _sigma_slices, None),
     ("jacobian_comparison", _jacobian_comparison, None),
+    ("figure_maps", _figure_maps, None),
 ]
 
 

@@ -385,3 +385,33 @@ def test_lean_worst_stiffness_is_decoupled_first_value(rng):
     K = st.stiffness_matrix(beta, gamma, z0, D, at="tip")
     np.testing.assert_allclose(st.worst_translational_stiffness(K),
                                st.decoupled(K)["translational_values"][:, 0], rtol=1e-9)
+
+
+def test_constrained_stiffness_is_the_links_alone():
+    """Against the constraint forces the actuators do not count: links 10⁶ times stiffer
+    multiply it by 10⁶, actuators 100 times stiffer leave it (relative 1e-2)."""
+    b, g, z = POSES_1
+    p = st.default_parameters(D)
+    k0 = st.constrained_stiffness(st.stiffness_matrix(b, g, z, D, p, at="tip"), b, g, z, D)
+    k_links = st.constrained_stiffness(st.stiffness_matrix(b, g, z, D, p.scaled(1e6),
+                                                           at="tip"), b, g, z, D)
+    stiff_act = st.StiffnessParameters(p.E, p.G, p.link_diameter, 100 * p.k_actuator)
+    k_act = st.constrained_stiffness(st.stiffness_matrix(b, g, z, D, stiff_act, at="tip"),
+                                     b, g, z, D)
+    np.testing.assert_allclose(k_links, 1e6 * k0, rtol=1e-2)
+    np.testing.assert_allclose(k_act, k0, rtol=1e-2)
+
+
+def test_maps_inside_the_workspace_only():
+    axis = np.radians(np.arange(-20.0, 20.1, 4.0))
+    m = st.stiffness_maps(axis, axis, 700.0, D)
+    assert m["inside"].any()
+    assert not m["inside"].all()
+    for key in st.MAP_FIELDS:
+        assert np.all(np.isfinite(m[key][m["inside"]]))
+        assert np.all(np.isnan(m[key][~m["inside"]]))
+    assert np.all(m["subset_ratio"][m["inside"]] >= 1 - 1e-9)
+    # the map's actuator error is the vertex bound, pose by pose
+    i, j = np.argwhere(m["inside"])[0]
+    bound, _ = st.vertex_bound(axis[i], axis[j], 700.0, D)
+    np.testing.assert_allclose(m["actuator_error"][i, j], 1e3 * bound, rtol=1e-12)
