@@ -153,19 +153,20 @@ def _pinv(A, length):
 
 
 def linear_response(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES,
-                    drop=None):
-    """The first-order maps at poses: ``pose`` (..., 3, 4) δx per δθ... returned as a dict
+                    drop=None, geometric=True):
+    """The first-order maps at poses, a dict:
 
     - ``A`` (..., m, 3): ∂φ/∂x of the actuators kept (all four, or three with ``drop``);
     - ``pose_per_actuator`` (..., 3, m) = A⁺: δx = A⁺ (δθ − ∂φ/∂p δp);
     - ``tip_per_actuator`` (..., 3, m) = J_D A⁺ [mm/rad];
-    - ``geometric`` (..., m, 8) ∂φ_i/∂p_i, ``tip_jacobian`` (..., 3, 3);
+    - ``geometric`` (..., m, 8) ∂φ_i/∂p_i (None unless ``geometric``), ``tip_jacobian``
+      (..., 3, 3);
     - ``torque_projector`` (..., m, m) = 1 − A A⁺: τ = −k_a (1 − A A⁺)(δθ − ∂φ/∂p δp).
     """
     A = actuated_joint_jacobian(beta, gamma, z0, design, modes)
-    Pg = geometric_jacobian(beta, gamma, z0, design, modes)
     keep = [i for i in range(4) if i + 1 != drop]
-    A, Pg = A[..., keep, :], Pg[..., keep, :]
+    A = A[..., keep, :]
+    Pg = geometric_jacobian(beta, gamma, z0, design, modes)[..., keep, :] if geometric else None
     pinv = _pinv(A, design.l)
     JD = tool_tip_jacobian(beta, gamma, z0, design)
     return {"A": A, "pose_per_actuator": pinv, "tip_per_actuator": JD @ pinv,
@@ -191,7 +192,7 @@ def vertex_bound(beta, gamma, z0, design: Design = PAPER_DESIGN, actuator_tol=DE
     Returns (bound (...), worst vertex (..., m) in units of actuator_tol)."""
     beta, gamma, z0, modes = _validated(beta, gamma, z0, design, modes)
     tol = _tolerance(actuator_tol, "actuator_tol") * ARCSEC
-    lin = linear_response(beta, gamma, z0, design, modes, drop)
+    lin = linear_response(beta, gamma, z0, design, modes, drop, geometric=False)
     m = len(lin["keep"])
     V = np.array(list(product((-1.0, 1.0), repeat=m)))
     e = np.einsum("...ij,vj->...vi", lin["tip_per_actuator"], V) * tol

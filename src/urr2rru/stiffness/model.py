@@ -209,6 +209,14 @@ def _unitless(length):
     return np.array([1 / length] * 3 + [1.0] * 3)
 
 
+_PASSIVE_AXES = np.array([[0, 1, 0], [0, 1, 0], [1, 1, 0], [1, 1, 0]])
+"""The passive joints' axes per branch (0: x = u, 1: Y): x, Y, x at B, B, A (branches 1, 2);
+Y, Y, u at B, A, A (branches 3, 4)."""
+_PASSIVE_POINTS = np.array([[0, 0, 1], [0, 0, 1], [0, 1, 1], [0, 1, 1]])
+"""Their points per branch (0: B_i, 1: A_i)."""
+_BRANCHES = np.arange(4)[:, None]
+
+
 def _geometry(beta, gamma, z0, design, modes, at):
     """Validated poses: the points B, E, A (..., 4, 3) [mm], c (..., 3) and the joint axes,
     actuated (..., 4, 3) and passive (..., 4, 3, 3) with their points, in the reading of
@@ -226,16 +234,13 @@ def _geometry(beta, gamma, z0, design, modes, at):
     _, E, A = _joint_points(design, beta, chords, mode_signs(modes))
     c = reference_point(design, beta, gamma, z0, at)
     B = np.broadcast_to(base_points(design), A.shape)
-    zero = np.zeros_like(beta)
-    x = np.stack([np.cos(beta), zero, -np.sin(beta)], -1)        # x_1 = x_2 = u (eqs 8, 11)
-    y = np.broadcast_to(np.array([0.0, 1.0, 0.0]), x.shape)
-    act_axes = np.stack([x, x, y, y], -2)
-    passive_axes = np.stack([np.stack([x, y, x], -2), np.stack([x, y, x], -2),
-                             np.stack([y, y, x], -2), np.stack([y, y, x], -2)], -3)
-    passive_points = np.stack([np.stack([B[..., i, :], B[..., i, :], A[..., i, :]], -2)
-                               for i in (0, 1)]
-                              + [np.stack([B[..., i, :], A[..., i, :], A[..., i, :]], -2)
-                                 for i in (2, 3)], -3)
+    axes = np.zeros(beta.shape + (2, 3))
+    axes[..., 0, 0], axes[..., 0, 2] = np.cos(beta), -np.sin(beta)   # x_1 = x_2 = u (eqs 8, 11)
+    axes[..., 1, 1] = 1.0                                            # Y
+    act_axes = axes[..., [0, 0, 1, 1], :]
+    passive_axes = axes[..., _PASSIVE_AXES, :]
+    ends = np.stack([B, A], -2)                                      # (..., 4, 2, 3)
+    passive_points = ends[..., _BRANCHES, _PASSIVE_POINTS, :]
     return (act_axes, passive_axes, passive_points), B, E, A, c
 
 
@@ -291,6 +296,8 @@ def branch_stiffness(beta, gamma, z0, design: Design = PAPER_DESIGN, params=None
     Jq = Jq * D[:, None]
     ja_u = ja * D
     K0 = np.linalg.inv(C0)
+    if not released.any():
+        return _condense(K0, Jq) * D[:, None] * D
     K = np.empty_like(K0)
     act = ~released
     if act.any():
