@@ -195,7 +195,7 @@ def gtw_per_footprint(sample, reading):
     return gtw_tool_tip_volume(sample, reading) / footprint(sample) ** 1.5
 
 
-STIFFNESS_SAMPLE = 32
+STIFFNESS_SAMPLE = 16
 """At most this many workspace poses (evenly strided) enter the stiffness and accuracy
 indices (:mod:`urr2rru.stiffness`: a few ms a design)."""
 

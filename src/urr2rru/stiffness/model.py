@@ -164,11 +164,14 @@ def pose_rate_displacements(beta, gamma, z0, design: Design = PAPER_DESIGN, at="
     return displacement_columns(pose_rate_twists(beta, gamma, z0), c)
 
 
+_LEVI_CIVITA = np.zeros((3, 3, 3))
+_LEVI_CIVITA[0, 1, 2] = _LEVI_CIVITA[1, 2, 0] = _LEVI_CIVITA[2, 0, 1] = 1.0
+_LEVI_CIVITA[0, 2, 1] = _LEVI_CIVITA[2, 1, 0] = _LEVI_CIVITA[1, 0, 2] = -1.0
+
+
 def _skew(a):
-    zero = np.zeros_like(a[..., 0])
-    return np.stack([np.stack([zero, -a[..., 2], a[..., 1]], -1),
-                     np.stack([a[..., 2], zero, -a[..., 0]], -1),
-                     np.stack([-a[..., 1], a[..., 0], zero], -1)], -2)
+    """[a]× (..., 3, 3), [a]× b = a × b: −ε_ijk a_k in one einsum."""
+    return -np.einsum("ijk,...k->...ij", _LEVI_CIVITA, a)
 
 
 def link_compliance(start, end, params: StiffnessParameters):
@@ -255,12 +258,15 @@ def branch_compliance(beta, gamma, z0, design: Design = PAPER_DESIGN, params=Non
     """The branches' compliances at c without their passive joints, J_θ K_θ⁻¹ J_θᵀ
     (..., 4, 6, 6) [mm/N, 1/N, rad/(N mm)], and the passive-joint displacements J_q
     (..., 4, 6, 3) and the actuated joint's j_a (..., 4, 6), both at c."""
-    params = check_parameters(params if params is not None else default_parameters(design))
+    if geometry is None:
+        params = check_parameters(params if params is not None else
+                                  default_parameters(design))
     (act_axes, passive_axes, passive_points), B, E, A, c = (
         geometry or _geometry(beta, gamma, z0, design, modes, at))
     cc = c[..., None, :]
-    C = (shift_compliance(link_compliance(B, E, params), E, cc)
-         + shift_compliance(link_compliance(E, A, params), A, cc))
+    starts, ends = np.stack([B, E], -2), np.stack([E, A], -2)   # both links at once
+    C = shift_compliance(link_compliance(starts, ends, params), ends,
+                         cc[..., None, :]).sum(-3)
     ja = _columns(act_axes, E, cc)
     Jq = np.swapaxes(_columns(passive_axes, passive_points, cc[..., None, :]), -1, -2)
     return C, Jq, ja
@@ -288,6 +294,7 @@ def branch_stiffness(beta, gamma, z0, design: Design = PAPER_DESIGN, params=None
     ``passive``: branches (1-4) whose actuator is released (a passive joint: its column
     joins J_q), for the three-actuator subsets."""
     params = check_parameters(params if params is not None else default_parameters(design))
+    geometry = geometry or _geometry(beta, gamma, z0, design, modes, at)
     C, Jq, ja = branch_compliance(beta, gamma, z0, design, params, modes, at, geometry)
     D = _unitless(design.l)
     released = np.array([i + 1 in passive for i in range(4)])
