@@ -525,8 +525,8 @@ def generate(seed=12, total=2350):
     """Every subcommand, every family; about ``total`` cases, deterministic for a seed."""
     rng = random.Random(seed)
     share = {"ik": 0.15, "fk": 0.16, "lti": 0.13, "jacobian": 0.13, "mobility": 0.13,
-             "singularity": 0.1, "workspace": 0.1, "design": 0.02, "atlas": 0.01,
-             "errata": 0.02, "claims": 0.02}
+             "stiffness": 0.04, "accuracy": 0.04, "singularity": 0.1, "workspace": 0.1,
+             "design": 0.02, "atlas": 0.01, "errata": 0.02, "claims": 0.02}
     cases = []
     for cmd, frac in share.items():
         n = max(20, int(total * frac))
