@@ -340,7 +340,8 @@ def test_nonredundant_subset_has_no_internal_torque():
     assert np.linalg.matrix_rank(lin4["torque_projector"], tol=1e-9) == 1
 
 
-@pytest.mark.parametrize("pose", [POSES_1, (np.radians(-12.0), np.radians(10.0), 600.0)])
+@pytest.mark.parametrize("pose", [POSES_1, (np.radians(-12.0), np.radians(10.0), 600.0),
+                                  (np.radians(8.0), np.radians(-6.0), 700.0)])
 def test_linear_and_nonlinear_monte_carlo_agree(pose):
     """p95 of the tool-tip error with geometric errors (0.01 mm) and actuator errors:
     the linear model against the nonlinear elastic solve, within 2 %."""
