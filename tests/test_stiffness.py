@@ -416,3 +416,14 @@ def test_maps_inside_the_workspace_only():
     i, j = np.argwhere(m["inside"])[0]
     bound, _ = st.vertex_bound(axis[i], axis[j], 700.0, D)
     np.testing.assert_allclose(m["actuator_error"][i, j], 1e3 * bound, rtol=1e-12)
+
+
+def test_blocks_match_one_batch(rng, monkeypatch):
+    """A batch computed in blocks equals the same batch in one piece."""
+    import urr2rru.stiffness.model as model
+    beta, gamma, z0 = random_poses(rng, 50)
+    whole = st.stiffness_matrix(beta, gamma, z0, D)
+    monkeypatch.setattr(model, "_BLOCK", 7)
+    np.testing.assert_array_equal(st.stiffness_matrix(beta, gamma, z0, D), whole)
+    with pytest.raises(UnreachablePoseError):
+        st.stiffness_matrix(np.r_[beta, 0.0], np.r_[gamma, 0.0], np.r_[z0, 2000.0], D)

@@ -322,14 +322,33 @@ def stiffness_matrix(beta, gamma, z0, design: Design = PAPER_DESIGN, params=None
 
     ``rigid_links=True``: the actuation-only limit :func:`rigid_stiffness` (rank 3).
     ``passive``: branches (1-4) with the actuator released (:func:`subset_stiffness`).
-    Raises :class:`urr2rru.errors.UnreachablePoseError` where a branch cannot reach; K is
-    not finite at a stretched branch (its passive joints are then dependent).
+    Raises :class:`urr2rru.errors.UnreachablePoseError` where a branch cannot reach. At a
+    stretched branch K stays finite (its links hold it; its passive joints, then dependent,
+    are condensed by a pseudo-inverse). Batches are computed in blocks of :data:`_BLOCK`.
     """
     params = check_parameters(params if params is not None else default_parameters(design))
     passive = _check_passive(passive)
     if rigid_links:
         return rigid_stiffness(beta, gamma, z0, design, params, modes, at, passive)
-    return branch_stiffness(beta, gamma, z0, design, params, modes, at, passive).sum(-3)
+    check_design(design)
+    beta, gamma, z0 = check_pose(beta, gamma, z0)
+    if beta.size <= _BLOCK:
+        return branch_stiffness(beta, gamma, z0, design, params, modes, at, passive).sum(-3)
+    error = unreachable_error(design, branch_chords(design, beta, gamma, z0))
+    if error is not None:   # one message for the whole batch, before any block
+        raise error
+    b, g, z = (a.reshape(-1) for a in (beta, gamma, z0))
+    out = np.empty((b.size, 6, 6))
+    for s in range(0, b.size, _BLOCK):
+        block = slice(s, s + _BLOCK)
+        out[block] = branch_stiffness(b[block], g[block], z[block], design, params, modes,
+                                      at, passive).sum(-3)
+    return out.reshape(beta.shape + (6, 6))
+
+
+_BLOCK = 2048
+"""Poses per block of :func:`stiffness_matrix`: the (block, 4, 6, 6) temporaries stay in
+the cache (a few MB) instead of growing with the batch."""
 
 
 def refuse_stretched(design, beta, gamma, z0, what):
