@@ -73,7 +73,9 @@ subsets = st.subset_stiffness(beta, gamma, z0, design, params, at="tip")
 
 # %% tags=["hide-input"]
 order = list(st.ORDER)
-frame_table(pd.DataFrame(K, index=pd.Index(order, name=""), columns=order), index=True)
+scale = np.sqrt(np.outer(np.diag(K), np.diag(K)))      # round-off below 1e-12 of it shown as 0
+frame_table(pd.DataFrame(np.where(np.abs(K) < 1e-12 * scale, 0.0, K),
+                         index=pd.Index(order, name=""), columns=order), index=True)
 
 # %% [markdown]
 # Its translational stiffness (the tip under a pure force, free to turn: (C_tt)⁻¹ with

@@ -427,3 +427,27 @@ def test_blocks_match_one_batch(rng, monkeypatch):
     np.testing.assert_array_equal(st.stiffness_matrix(beta, gamma, z0, D), whole)
     with pytest.raises(UnreachablePoseError):
         st.stiffness_matrix(np.r_[beta, 0.0], np.r_[gamma, 0.0], np.r_[z0, 2000.0], D)
+
+
+@pytest.mark.parametrize("passive", [(), (1,), (3,)])
+def test_wrench_projection_is_the_condensation(rng, passive):
+    """K_i = W (Wᵀ C0 W)⁻¹ Wᵀ (closed-form reciprocal wrenches) against the formula of
+    Pashkevich et al. as written (6×6 inverse, condensation of the passive joints)."""
+    beta, gamma, z0 = random_poses(rng, 20)
+    a = st.branch_stiffness(beta, gamma, z0, D, at="tip", passive=passive)
+    b = st.branch_stiffness(beta, gamma, z0, D, at="tip", passive=passive,
+                            method="condensation")
+    Du = np.array([1 / D.l] * 3 + [1.0] * 3)
+    np.testing.assert_allclose(a / Du[:, None] / Du, b / Du[:, None] / Du, rtol=1e-7,
+                               atol=1e-9 * np.abs(b / Du[:, None] / Du).max())
+
+
+def test_reciprocal_wrenches_are_reciprocal(rng):
+    from urr2rru.stiffness.model import _geometry
+    beta, gamma, z0 = random_poses(rng, 10)
+    geometry = _geometry(beta, gamma, z0, D, "out", "tip")
+    _, Jq, ja = st.branch_compliance(beta, gamma, z0, D, at="tip", geometry=geometry)
+    W = st.reciprocal_wrenches(geometry)
+    np.testing.assert_allclose(np.swapaxes(W, -1, -2) @ Jq, 0, atol=1e-9)
+    np.testing.assert_allclose(np.einsum("...ik,...i->...k", W[..., :2], ja), 0, atol=1e-9)
+    assert np.all(np.abs(np.einsum("...i,...i->...", W[..., 2], ja)) > 1.0)   # transmits

@@ -65,7 +65,7 @@ __all__ = ["ACTUATOR_REFERENCE", "LINK_DIAMETER_RATIO", "ORDER", "POINTS", "SING
            "StiffnessParameters", "branch_compliance", "branch_stiffness", "check_parameters",
            "decoupled", "default_parameters", "displacement_columns", "link_compliance",
            "pose_rate_displacements", "reference_point", "refuse_stretched", "rigid_stiffness",
-           "shift_compliance", "stiffness_matrix", "subset_stiffness",
+           "reciprocal_wrenches", "shift_compliance", "stiffness_matrix", "subset_stiffness",
            "worst_translational_stiffness"]
 
 SINGULAR = 1e-12
@@ -258,9 +258,9 @@ def branch_compliance(beta, gamma, z0, design: Design = PAPER_DESIGN, params=Non
     """The branches' compliances at c without their passive joints, J_θ K_θ⁻¹ J_θᵀ
     (..., 4, 6, 6) [mm/N, 1/N, rad/(N mm)], and the passive-joint displacements J_q
     (..., 4, 6, 3) and the actuated joint's j_a (..., 4, 6), both at c."""
+    params = params if params is not None else default_parameters(design)
     if geometry is None:
-        params = check_parameters(params if params is not None else
-                                  default_parameters(design))
+        params = check_parameters(params)
     (act_axes, passive_axes, passive_points), B, E, A, c = (
         geometry or _geometry(beta, gamma, z0, design, modes, at))
     cc = c[..., None, :]
@@ -287,19 +287,58 @@ def _symmetric(K):
     return 0.5 * (K + np.swapaxes(K, -1, -2))
 
 
+def reciprocal_wrenches(geometry):
+    """A basis of the wrenches (f; m about c) reciprocal to each branch's passive joints,
+    (..., 4, 6, 3), in closed form: the common constraint couple along (sin β, 0, cos β),
+    the branch's constraint force (along x = u through B_i for branches 1, 2, along Y
+    through A_i for branches 3, 4) and its transmission wrench, the force along the chord
+    B_iA_i through A_i (:func:`urr2rru.transmission.transmission_wrenches`). The first two
+    are reciprocal to the actuated joint as well."""
+    (act_axes, _, _), B, E, A, c = geometry
+    x, y = act_axes[..., 0, :], act_axes[..., 2, :]            # u = x_1, Y
+    couple = np.zeros(x.shape[:-1] + (6,))
+    couple[..., 3], couple[..., 5] = -x[..., 2], x[..., 0]     # (sin β, 0, cos β)
+    chord = A - B
+    chord = chord / np.linalg.norm(chord, axis=-1, keepdims=True)
+    force_dir = np.stack([x, x, y, y], -2)
+    force_at = np.stack([B[..., 0, :], B[..., 1, :], A[..., 2, :], A[..., 3, :]], -2)
+    cc = c[..., None, :]
+
+    def force(direction, point):
+        return np.concatenate([direction, np.cross(point - cc, direction)], -1)
+
+    return np.stack([np.broadcast_to(couple[..., None, :], force_dir.shape[:-1] + (6,)),
+                     force(force_dir, force_at), force(chord, A)], -1)
+
+
 def branch_stiffness(beta, gamma, z0, design: Design = PAPER_DESIGN, params=None,
-                     modes=DEFAULT_MODES, at="o", passive=(), geometry=None):
+                     modes=DEFAULT_MODES, at="o", passive=(), geometry=None,
+                     method="wrenches"):
     """K_i of the four branches at c, (..., 4, 6, 6) [N/mm, N, N mm/rad] in :data:`ORDER`.
 
     ``passive``: branches (1-4) whose actuator is released (a passive joint: its column
-    joins J_q), for the three-actuator subsets."""
+    joins J_q), for the three-actuator subsets. ``method``: "condensation", the formula of
+    Pashkevich et al. as written, K0 = C0⁻¹, K_i = K0 − K0 J_q (J_qᵀ K0 J_q)⁻¹ J_qᵀ K0 (a 6×6
+    inverse and a 3×3 solve a branch); or "wrenches" (default, the same matrix): with W a
+    basis of the wrenches reciprocal to the passive joints (:func:`reciprocal_wrenches`,
+    the transmission wrench left out for a released actuator), K_i = W (Wᵀ C0 W)⁻¹ Wᵀ, one
+    3×3 solve. Held together by a test."""
     params = check_parameters(params if params is not None else default_parameters(design))
+    check_choice(method, "method", ("wrenches", "condensation"))
     geometry = geometry or _geometry(beta, gamma, z0, design, modes, at)
     C, Jq, ja = branch_compliance(beta, gamma, z0, design, params, modes, at, geometry)
     D = _unitless(design.l)
     released = np.array([i + 1 in passive for i in range(4)])
     spring = np.where(released, 0.0, 1.0 / params.k_actuator)[:, None, None]
     C0 = (C + spring * ja[..., :, None] * ja[..., None, :]) * D[:, None] * D
+    if method == "wrenches":
+        W = reciprocal_wrenches(geometry) / D[:, None]           # unit-free: w' = D⁻¹ w
+        if not released.any():
+            return _project(C0, W) * D[:, None] * D
+        K = np.empty(C0.shape)
+        K[..., ~released, :, :] = _project(C0[..., ~released, :, :], W[..., ~released, :, :])
+        K[..., released, :, :] = _project(C0[..., released, :, :], W[..., released, :, :2])
+        return K * D[:, None] * D
     Jq = Jq * D[:, None]
     ja_u = ja * D
     K0 = np.linalg.inv(C0)
@@ -309,10 +348,15 @@ def branch_stiffness(beta, gamma, z0, design: Design = PAPER_DESIGN, params=None
     act = ~released
     if act.any():
         K[..., act, :, :] = _condense(K0[..., act, :, :], Jq[..., act, :, :])
-    if released.any():
-        Jr = np.concatenate([Jq[..., released, :, :], ja_u[..., released, :, None]], -1)
-        K[..., released, :, :] = _condense(K0[..., released, :, :], Jr)
+    Jr = np.concatenate([Jq[..., released, :, :], ja_u[..., released, :, None]], -1)
+    K[..., released, :, :] = _condense(K0[..., released, :, :], Jr)
     return K * D[:, None] * D
+
+
+def _project(C0, W):
+    """W (Wᵀ C0 W)⁻¹ Wᵀ (stacked; W (..., 6, k))."""
+    Wt = np.swapaxes(W, -1, -2)
+    return W @ np.linalg.solve(Wt @ C0 @ W, Wt)
 
 
 def stiffness_matrix(beta, gamma, z0, design: Design = PAPER_DESIGN, params=None,
