@@ -125,17 +125,19 @@ expected = params.k_actuator * A.T @ A
 scale = np.array([1.0, 1.0, l])
 unit = np.array([1 / l] * 3 + [1.0] * 3)
 rigid = st.stiffness_matrix(beta, gamma, z0, design, params, at="tip", rigid_links=True)
+asymmetry = np.abs(K - K.T).max() / np.abs(K).max()
+limit_error = (np.linalg.norm((M.T @ stiff @ M - expected) * scale[:, None] * scale)
+               / np.linalg.norm(expected * scale[:, None] * scale))
+unit_free_rigid = rigid / unit[:, None] / unit
 frame_table(pd.DataFrame([
-    {"check": "asymmetry of K (relative)",
-     "value": np.abs(K - K.T).max() / np.abs(K).max()},
-    {"check": "smallest / largest eigenvalue of K (unit-free)",
-     "value": (lambda w: w[0] / w[-1])(np.linalg.eigvalsh(K / unit[:, None] / unit))},
-    {"check": "MᵀKM vs k_a AᵀA, links 10⁶ stiffer (relative)",
-     "value": np.linalg.norm((M.T @ stiff @ M - expected) * scale[:, None] * scale)
-     / np.linalg.norm(expected * scale[:, None] * scale)},
-    {"check": "rank of the rigid-link K",
-     "value": float(np.linalg.matrix_rank(rigid / unit[:, None] / unit, tol=1e-9 * np.abs(
-         rigid / unit[:, None] / unit).max()))},
+    {"check": "K symmetric: relative asymmetry below 1e-9", "holds": asymmetry < 1e-9},
+    {"check": "K positive definite (smallest / largest unit-free eigenvalue > 0)",
+     "holds": bool(np.linalg.eigvalsh(K / unit[:, None] / unit)[0] > 0)},
+    {"check": "links 10⁶ stiffer: MᵀKM = k_a AᵀA within 1e-3 (relative)",
+     "holds": limit_error < 1e-3},
+    {"check": "rigid links: K of rank 3",
+     "holds": int(np.linalg.matrix_rank(unit_free_rigid,
+                                        tol=1e-9 * np.abs(unit_free_rigid).max())) == 3},
 ]))
 
 # %% [markdown]
@@ -174,7 +176,9 @@ sub = np.array(acc["subset_vertex_bound_mm"])
 four = acc["vertex_bound_mm"]
 better = [str(i + 1) for i in range(4) if sub[i] > four]
 worse = [str(i + 1) for i in range(4) if sub[i] <= four]
-Markdown(f"Linear and nonlinear p95 differ by {100 * geo['p95_relative_difference']:.4f} %: "
+difference = geo["p95_relative_difference"]
+shown = "less than 0.1" if difference < 1e-3 else f"{100 * difference:.1f}"
+Markdown(f"Linear and nonlinear p95 differ by {shown} %: "
          "at these tolerances the first-order model is exact for practical purposes. The "
          "three-actuator subsets' worst cases from actuator errors are "
          + ", ".join(f"{1e3 * v:.1f}" for v in sub)
