@@ -1,7 +1,7 @@
 """Command-line interface ``urr2rru``: one module per section of the paper, each adding its
 subcommands (``ik``/``fk`` §3, ``mobility`` §2, ``jacobian`` §4, ``singularity`` §5,
 ``workspace`` §6, ``lti`` §7, ``stiffness``/``accuracy``, ``design``/``atlas`` beyond the
-paper,
+paper, ``export`` (MuJoCo),
 ``errata``/``claims``).
 
 Degrees and millimetres on the command line and in the output; radians and millimetres
@@ -19,9 +19,11 @@ import os
 import sys
 
 from ..errors import NoSolutionError
+from ..errors import OutputError
 from ..errors import Urr2rruError
 from . import design
 from . import errata
+from . import export
 from . import mobility
 from . import position
 from . import singularity
@@ -39,7 +41,7 @@ from .arguments import jsonable
 __all__ = ["main", "parser"]
 
 SECTIONS = (position, mobility, velocity, singularity, workspace, transmission, stiffness, design,
-            errata)
+            export, errata)
 """The modules that add subcommands, each with ``register(subparsers)``."""
 
 
@@ -113,6 +115,8 @@ def _run(argv):
         return None, 2, str(exc)
     except NoSolutionError as exc:
         return None, 1, f"urr2rru: no solution: {exc}"
+    except OutputError as exc:
+        return None, 1, f"urr2rru: {exc}"
     except Urr2rruError as exc:
         return None, 2, f"urr2rru: {exc}"
     except MemoryError:
