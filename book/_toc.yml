@@ -11,6 +11,7 @@ chapters:
   - file: notebooks/transmission
   - file: notebooks/statics
   - file: notebooks/constraint
+  - file: notebooks/stiffness
   - file: notebooks/design
   - file: notebooks/simulate
   - file: book/explorer

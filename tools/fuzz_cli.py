@@ -38,9 +38,9 @@ import numpy as np  # noqa: E402
 import _cli_harness as H  # noqa: E402
 
 PAPER = H.PAPER
-COMMANDS = ("ik", "fk", "lti", "jacobian", "mobility", "singularity", "workspace", "design",
-            "atlas", "errata", "claims", "export", "(top level)")
-POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility")
+COMMANDS = ("ik", "fk", "lti", "jacobian", "mobility", "stiffness", "accuracy", "singularity",
+            "workspace", "design", "atlas", "errata", "claims", "export", "(top level)")
+POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility", "stiffness", "accuracy")
 MODE_COMMANDS = ("ik", "jacobian", "singularity", "mobility")
 FAMILIES = ("valid", "special-number", "negative-positional", "degenerate-pose",
             "fk-ill-conditioned", "absurd-design", "scaled-design", "bad-option", "grid-size",
@@ -82,6 +82,8 @@ def fmt(rng, x):
 
 
 def case(argv, family, expect=None, stdout="ok", **meta):
+    if argv and argv[0] == "accuracy" and "--samples" not in argv:
+        argv = [*argv, "--samples", "300"]  # a short Monte Carlo: the run's time limit
     return {"argv": [str(a) for a in argv], "family": family, "expect": expect,
             "stdout": stdout, "meta": meta}
 
@@ -557,8 +559,8 @@ def generate(seed=12, total=2350):
     """Every subcommand, every family; about ``total`` cases, deterministic for a seed."""
     rng = random.Random(seed)
     share = {"ik": 0.15, "fk": 0.16, "lti": 0.13, "jacobian": 0.13, "mobility": 0.13,
-             "singularity": 0.1, "workspace": 0.1, "design": 0.02, "atlas": 0.01,
-             "errata": 0.02, "claims": 0.02, "export": 0.02}
+             "stiffness": 0.04, "accuracy": 0.04, "singularity": 0.1, "workspace": 0.1,
+             "design": 0.02, "atlas": 0.01, "errata": 0.02, "claims": 0.02, "export": 0.02}
     cases = []
     for cmd, frac in share.items():
         n = max(20, int(total * frac))

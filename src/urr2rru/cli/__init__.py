@@ -1,7 +1,7 @@
 """Command-line interface ``urr2rru``: one module per section of the paper, each adding its
 subcommands (``ik``/``fk`` §3, ``mobility`` §2, ``jacobian`` §4, ``singularity`` §5,
-``workspace`` §6, ``lti`` §7, ``statics`` (the redundant actuation), ``design``/``atlas``
-beyond the paper, ``export`` (MuJoCo), ``errata``/``claims``).
+``workspace`` §6, ``lti`` §7, ``statics`` (the redundant actuation), ``stiffness``/``accuracy``,
+``design``/``atlas`` beyond the paper, ``export`` (MuJoCo), ``errata``/``claims``).
 
 Degrees and millimetres on the command line and in the output; radians and millimetres
 inside. Every command has ``--json`` (strict JSON: a value that does not exist is null
@@ -27,6 +27,7 @@ from . import mobility
 from . import position
 from . import singularity
 from . import statics
+from . import stiffness
 from . import transmission
 from . import velocity
 from . import workspace
@@ -39,7 +40,8 @@ from .arguments import jsonable
 
 __all__ = ["main", "parser"]
 
-SECTIONS = (position, mobility, velocity, singularity, workspace, transmission, statics, design,
+SECTIONS = (position, mobility, velocity, singularity, workspace, transmission, statics,
+            stiffness, design,
             export, errata)
 """The modules that add subcommands, each with ``register(subparsers)``."""
 
