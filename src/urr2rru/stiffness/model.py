@@ -53,11 +53,10 @@ from ..geometry import check_design
 from ..geometry import check_modes
 from ..geometry import check_pose
 from ..geometry import fully_stretched
-from ..geometry import mode_signs
 from ..geometry import platform_origin
 from ..geometry import tool_tip
 from ..mobility import pose_rate_twists
-from ..position.inverse import _joint_points
+from ..position.inverse import joint_points
 from ..position.inverse import unreachable_error
 from ..velocity import actuated_joint_jacobian
 
@@ -234,7 +233,7 @@ def _geometry(beta, gamma, z0, design, modes, at):
     error = unreachable_error(design, chords)
     if error is not None:
         raise error
-    _, E, A = _joint_points(design, beta, chords, mode_signs(modes))
+    E, A = joint_points(beta, gamma, z0, design, modes)
     c = reference_point(design, beta, gamma, z0, at)
     B = np.broadcast_to(base_points(design), A.shape)
     axes = np.zeros(beta.shape + (2, 3))
