@@ -1081,11 +1081,12 @@ typedef struct {
     double cpsi[4], spsi[4];
 } FKParams;
 
-/* f_r = F_i / (2l)^2 of the branches used[r] and their gradients in (beta, gamma, w)
-   (J may be NULL); returns sum f_r^2. The chords are those of geometry.branch_chords
+/* f_r = F_i / (2l)^2 of the branches used[r], their gradients in (beta, gamma, w)
+   (J may be NULL) and the relative chord lengths rho_r = r_i / 2l (rho may be NULL);
+   returns sum f_r^2. The chords are those of geometry.branch_chords
    with z0 = w cos(beta). */
 static double loop_equations(const FKParams *P, const double x[3], const int *used, int m,
-                             double f[4], double J[4][3])
+                             double f[4], double J[4][3], double rho[4])
 {
     double cb = cos(x[0]), sb = sin(x[0]), cg = cos(x[1]), sg = sin(x[1]), w = x[2];
     double e1 = P->e1, e2 = P->e2, l = P->l, scale = 1.0 / (4.0 * l * l), sum = 0.0;
@@ -1108,6 +1109,7 @@ static double loop_equations(const FKParams *P, const double x[3], const int *us
         }
         f[r] = (h * h + v * v - 2 * l * (h * P->cpsi[i] + v * P->spsi[i])) * scale;
         sum += f[r] * f[r];
+        if (rho) rho[r] = hypot(h, v) / (2 * l);
         if (J) {
             double a = (2 * h - 2 * l * P->cpsi[i]) * scale;
             double b = (2 * v - 2 * l * P->spsi[i]) * scale;
@@ -1213,6 +1215,12 @@ static void lstsq3(const double J[4][3], const double *rhs, int m, double x[3])
     x[2] = (m02 * c0 + m12 * c1 + m22 * c2) / det;
 }
 
+/* forward._FOLD_SCALE, _SLOPE_FLOOR, _MINIMAX_ITERATIONS, _PROVEN_UNMET */
+#define FOLD_SCALE 0.1
+#define SLOPE_FLOOR 1e-12
+#define MINIMAX_ITERATIONS 4
+#define PROVEN_UNMET 1.5
+
 /* As forward._polish: Gauss-Newton on the loop equations of `used`, 8 iterations at
    most, stopping when max |f| < 1e-15, when a step is not finite or raises |f|, or after
    a step below 1e-15 relative (round-off). Leaves the loop residuals at the result in f
@@ -1220,7 +1228,7 @@ static void lstsq3(const double J[4][3], const double *rhs, int m, double x[3])
 static double polish(const FKParams *P, double x[3], const int *used, int m, double f[4])
 {
     double J[4][3];
-    double norm2 = loop_equations(P, x, used, m, f, J);
+    double norm2 = loop_equations(P, x, used, m, f, J, NULL);
     for (int it = 0; it < 8; it++) {
         double mx = 0.0, rhs[4];
         for (int r = 0; r < m; r++) {
@@ -1232,7 +1240,7 @@ static double polish(const FKParams *P, double x[3], const int *used, int m, dou
         lstsq3(J, rhs, m, step);
         for (int k = 0; k < 3; k++) xn[k] = x[k] + step[k];
         if (!(isfinite(xn[0]) && isfinite(xn[1]) && isfinite(xn[2]))) break;
-        double norm2n = loop_equations(P, xn, used, m, fn, Jn);
+        double norm2n = loop_equations(P, xn, used, m, fn, Jn, NULL);
         if (sqrt(norm2n) > sqrt(norm2)) break;
         int tiny = 1;
         for (int k = 0; k < 3; k++) {
@@ -1247,6 +1255,59 @@ static double polish(const FKParams *P, double x[3], const int *used, int m, dou
     double mx = 0.0;
     for (int r = 0; r < m; r++) mx = fabs(f[r]) > mx ? fabs(f[r]) : mx;
     return mx;
+}
+
+static double det3(const double a[3], const double b[3], const double c[3])
+{
+    return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+         + a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
+
+/* forward._minimax_step: the Chebyshev solution dx of the linear model e + A dx (4 x 3);
+   returns the least achievable max |e + A dx| (INFINITY when A has no left null vector) */
+static double minimax_step(const double e[4], const double A[4][3], double dx[3])
+{
+    double lam[4], norm1 = 0.0, c = 0.0;
+    for (int r = 0; r < 4; r++) {
+        const double *rows[3];
+        for (int k = 0, n = 0; k < 4; k++) if (k != r) rows[n++] = A[k];
+        lam[r] = (r % 2 ? -1.0 : 1.0) * det3(rows[0], rows[1], rows[2]);
+        norm1 += fabs(lam[r]);
+        c += lam[r] * e[r];
+    }
+    if (!(norm1 > 0.0 && isfinite(norm1))) return INFINITY;
+    c /= norm1;
+    double rhs[4];
+    for (int r = 0; r < 4; r++)
+        rhs[r] = (lam[r] > 0 ? c : lam[r] < 0 ? -c : 0.0) - e[r];
+    lstsq3_svd(A, rhs, 4, dx);
+    return fabs(c);
+}
+
+/* forward._refine_minimax, one iteration: a Chebyshev step on the first-order input
+   errors f_r / s_r, s_r = (h sin psi - v cos psi) / 2l. Returns 0 when the iteration ends
+   (no first order, or the linear model proves the test unmet), else 1 with x moved. */
+static int minimax_iteration(const FKParams *P, double x[3], const int *used,
+                             double precision)
+{
+    double f[4], J[4][3], e[4], A[4][3];
+    loop_equations(P, x, used, 4, f, J, NULL);
+    double cb = cos(x[0]), sb = sin(x[0]), cg = cos(x[1]), sg = sin(x[1]);
+    Chords c;
+    chords(cb, sb, cg, sg, x[2] * cb, P->e1, P->e2, &c);
+    for (int r = 0; r < 4; r++) {
+        int i = used[r];
+        double s = (c.h[i] * P->spsi[i] - c.v[i] * P->cpsi[i]) / (2 * P->l);
+        if (!(fabs(s) > SLOPE_FLOOR)) return 0;
+        e[r] = f[r] / s;
+        for (int k = 0; k < 3; k++) A[r][k] = J[r][k] / s;
+    }
+    double dx[3] = {0.0, 0.0, 0.0};
+    double least = minimax_step(e, A, dx);
+    if (!(least <= PROVEN_UNMET * precision)) return 0;
+    if (!(isfinite(dx[0]) && isfinite(dx[1]) && isfinite(dx[2]))) return 0;
+    for (int k = 0; k < 3; k++) x[k] += dx[k];
+    return 1;
 }
 
 /* position.inverse_kinematics (on_unreachable="nan"), one branch, one mode */
@@ -1294,7 +1355,8 @@ static int certify(const FKParams *P, const double theta[4], const int *used, in
         s->modes[i] = (int8_t)best_in;
         double e = best_in ? e_in : e_out;
         /* the loop equation F_i / (2 l r_i) = r_i / 2l - cos(psi_i - phi_i) to round-off */
-        double loop = fabs(f[r]) * 2.0 * l / hypot(c.h[i], c.v[i]);
+        double chord = hypot(c.h[i], c.v[i]), resolved = 2.0 * l * FOLD_SCALE;
+        double loop = fabs(f[r]) * 2.0 * l / (chord > resolved ? chord : resolved);
         if (!(e <= precision || loop <= EXACT_LOOP_RESIDUAL)) return 0;
         res = e > res ? e : res;
         double eh = c.h[i] - l * P->cpsi[i], ev = c.v[i] - l * P->spsi[i];
@@ -1400,6 +1462,13 @@ static int route_candidates(const FKParams *P, const BranchEq eq[4], const doubl
     return count;
 }
 
+/* forward._in_domain: |beta|, |gamma| < 90 deg, z0 = w cos(beta) >= Z0_MIN l */
+#define Z0_MIN 1e-9
+static int in_domain(const double x[3], double l)
+{
+    return fabs(x[0]) < PI / 2 && fabs(wrap(x[1])) < PI / 2 && x[2] * cos(x[0]) >= Z0_MIN * l;
+}
+
 /* The forward problem of one input set given the real roots phi of the two pair
    resultants (phis[0..6]: pair 1-2, phis[7..13]: pair 3-4, NaN for none), as
    forward._solve_set_python. Returns the number of solutions written to out (at most
@@ -1460,17 +1529,31 @@ static int fk_set(const FKParams *base, const double theta[4], const double *phi
     for (int u = 0; u < nu; u++) {
         double x[3] = {uniq[u].beta, uniq[u].gamma, uniq[u].w}, f[4];
         double fmax = polish(&P, x, used, m, f);
-        if (!(fabs(x[0]) < PI / 2 && x[2] > 0 && fabs(wrap(x[1])) < PI / 2)) continue;
+        if (!in_domain(x, P.l)) continue;
         /* |f_i| <= (r_i / 2l) |theta_IK,i - theta_i| <= |theta_IK,i - theta_i| in either
            mode (F = 2 l r (cos(psi_IK - phi) - cos(psi - phi)), |cos a - cos b| <= |a - b|):
-           a loop residual above the precision (and above round-off) cannot pass */
-        if (fmax > precision * (1 + 1e-6) + 1e-14 && fmax > EXACT_LOOP_RESIDUAL * (1 + 1e-9))
+           a loop residual above the precision (and above round-off) cannot pass; with
+           four inputs the polish minimised the 2-norm, whose max is at most twice the
+           least max */
+        double bound = precision * (m == 4 ? 2.0 : 1.0);
+        if (fmax > bound * (1 + 1e-6) + 1e-14 && fmax > EXACT_LOOP_RESIDUAL * (1 + 1e-9))
             continue;
         Solution *s = &sols[ns];
         s->beta = x[0];
         s->gamma = wrap(x[1]);
         s->z0 = x[2] * cos(x[0]);
-        ns += certify(&P, theta, used, m, dropped, precision, f, s);
+        int ok = certify(&P, theta, used, m, dropped, precision, f, s);
+        /* forward._refine_minimax: polish in the acceptance metric, the largest input
+           error, each iterate certified */
+        for (int it = 0; !ok && m == 4 && it < MINIMAX_ITERATIONS; it++) {
+            if (!minimax_iteration(&P, x, used, precision) || !in_domain(x, P.l)) break;
+            loop_equations(&P, x, used, m, f, NULL, NULL);
+            s->beta = x[0];
+            s->gamma = wrap(x[1]);
+            s->z0 = x[2] * cos(x[0]);
+            ok = certify(&P, theta, used, m, dropped, precision, f, s);
+        }
+        ns += ok;
     }
     /* stable insertion sort (forward._order) */
     for (int i = 1; i < ns; i++) {

@@ -12,11 +12,13 @@ P = (z0 tan(beta), 0, z0) (the parasitic motion of §3.1).
 
 from __future__ import annotations
 
+import numbers
 from dataclasses import dataclass
 from dataclasses import field
 
 import numpy as np
 
+from .checks import check_real_array
 from .errors import InvalidDesignError
 from .errors import InvalidOptionError
 from .errors import InvalidPoseError
@@ -28,8 +30,8 @@ __all__ = ["BRANCH_INPUT_NAMES", "BRANCH_SIGN", "DEFAULT_MODES", "MODES", "PAPER
            "chord_derivative_components", "chord_derivatives", "mode_signs", "paper_symbols",
            "platform_origin", "platform_points", "platform_points_local", "rotation_matrix",
            "STRETCH_TOLERANCE", "inputs_from_branch_angles", "tool_tip", "wrap_angle",
-           "DESIGN_LENGTH_RANGE", "DESIGN_RATIO_RANGE", "check_design", "fully_stretched",
-           "stretch_slack", "within_reach"]
+           "DESIGN_LENGTH_RANGE", "DESIGN_RATIO_RANGE", "Z0_MIN", "check_design",
+           "check_height", "fully_stretched", "stretch_slack", "within_reach"]
 
 MODES = ("out", "in")
 """Assembly modes of a branch: the elbow (the actuated middle joint) on the outer side of
@@ -50,6 +52,14 @@ STRETCH_TOLERANCE = 1e-12
 """Relative tolerance on r_i / 2l, the one of the whole package: a chord up to
 2l (1 + tol) long counts as fully stretched (round-off at full stretch); a longer one
 cannot be spanned by the two links (the branch cannot reach)."""
+
+Z0_MIN = 1e-9
+"""The lower end of the height domain shared by the inverse and the forward kinematics,
+relative to the link length: z0 >= Z0_MIN l. Below it the inputs cannot tell the height
+apart from round-off (the loop equations resolve w = z0 sec(beta) to about 1e-16 l:
+``ik 5 -10 1e-308`` and ``ik 5 -10 1e-20`` give the same inputs), so the inverse
+kinematics refuses such a pose (:class:`InvalidPoseError`) and the forward kinematics
+returns none."""
 
 DESIGN_LENGTH_RANGE = (1e-3, 1e6)
 """The design domain's link lengths l [mm], 1 micrometre to 1 km. Inside it (and inside
@@ -94,8 +104,11 @@ class Design:
     def __post_init__(self):
         for name in ("l", "e1", "e2", "H", "joint_limit"):
             value = getattr(self, name)
-            if isinstance(value, (bool, np.bool_)):
-                raise InvalidDesignError(f"design: {name} must be a number, got {value!r}")
+            if isinstance(value, np.ndarray) and value.ndim == 0:
+                value = value[()]
+            if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+                # not '400' (a string) or 400j: a dimension is a real number
+                raise InvalidDesignError(f"design: {name} must be a number, got {value!r:.80}")
             try:
                 value = float(value)
             except (TypeError, ValueError):
@@ -213,6 +226,21 @@ def branch_angles_from_inputs(theta):
     return np.where(BRANCH_SIGN < 0, np.pi - theta, theta)
 
 
+def check_height(z0, design):
+    """Raise :class:`InvalidPoseError` where a (validated) height z0 [mm] is below the
+    domain's lower end :data:`Z0_MIN` l, which the forward kinematics shares."""
+    low = Z0_MIN * design.l
+    z0 = np.asarray(z0)
+    if z0.size and not (z0 >= low).all():
+        bad = ~(z0 >= low)
+        where = f", at index {_first(bad)}" if z0.ndim else ""
+        raise InvalidPoseError(
+            f"pose: z0 = {z0[bad].flat[0]:g} mm is below the height domain's lower end "
+            f"{low:.3g} mm (1e-9 l{where}): the input angles cannot tell such a height "
+            "from round-off")
+    return z0
+
+
 def check_pose(beta, gamma, z0):
     """Validate and broadcast a pose (beta, gamma, z0) [rad, rad, mm].
 
@@ -223,11 +251,7 @@ def check_pose(beta, gamma, z0):
     """
     arrays = []
     for name, value in (("beta", beta), ("gamma", gamma), ("z0", z0)):
-        try:
-            arrays.append(np.asarray(value, dtype=float))
-        except (TypeError, ValueError):
-            raise InvalidPoseError(f"pose: {name} must be a number or an array of numbers, "
-                                   f"got {value!r:.80}") from None
+        arrays.append(check_real_array(value, f"pose: {name}", InvalidPoseError))
     try:
         beta, gamma, z0 = np.broadcast_arrays(*arrays)
     except ValueError as exc:

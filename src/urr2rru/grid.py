@@ -12,6 +12,7 @@ block, so that their memory is the result grids plus one block.
 
 from __future__ import annotations
 
+import functools
 import math
 import numbers
 
@@ -24,7 +25,7 @@ from .errors import InvalidOptionError
 from .geometry import check_pose
 
 __all__ = ["DEFAULT_MAX_POSES", "axis", "axis_size", "box_axes", "check_box", "check_grid_size",
-           "check_max_poses", "pose_axes"]
+           "check_max_poses", "format_count", "pose_axes", "refuse_out_of_memory"]
 
 DEFAULT_MAX_POSES = 20_000_000
 """Largest grid a search builds unless told otherwise (``max_poses=``, ``--max-poses``):
@@ -45,6 +46,13 @@ def _size(nbytes):
     return f"{nbytes:.0f} B"
 
 
+def format_count(n):
+    """A pose count as it reads best: every digit up to 1e15 (so that 20000001 does not
+    read as the limit 2e+07), else 3 significant digits."""
+    n = float(n)
+    return f"{int(n):d}" if n < 1e15 and n == int(n) else f"{n:.3g}"
+
+
 def check_grid_size(shape, what, bytes_per_pose, max_poses=None):
     """Refuse a grid of ``shape`` (counts, floats allowed for estimates beyond int) with
     more than ``max_poses`` poses; returns the number of poses (int).
@@ -56,8 +64,9 @@ def check_grid_size(shape, what, bytes_per_pose, max_poses=None):
     if not poses <= limit:
         dims = " x ".join(f"{float(n):.6g}" for n in shape)
         raise GridTooLargeError(
-            f"{what}: the grid {dims} = {poses:.3g} poses (about {_size(poses * bytes_per_pose)}"
-            f" of results) exceeds the limit of {limit:.3g} poses; use a coarser step or a "
+            f"{what}: the grid {dims} = {format_count(poses)} poses (about "
+            f"{_size(poses * bytes_per_pose)} of results) exceeds the limit of "
+            f"{format_count(limit)} poses; use a coarser step or a "
             "smaller range, or raise the limit (max_poses=, or --max-poses on the command "
             "line)", poses=poses, limit=limit)
     return int(poses)
@@ -129,3 +138,20 @@ def pose_axes(box, step_angle, step_length, max_poses=None, what="pose grid",
     """:func:`box_axes` with one step for beta and gamma [rad] and one for z0 [mm]."""
     return box_axes(box, (step_angle, step_angle, step_length), what, bytes_per_pose,
                     max_poses)
+
+
+def refuse_out_of_memory(what):
+    """Decorator of a batch entry point without a grid (a batch of poses the caller
+    built): a :class:`MemoryError` inside becomes :class:`GridTooLargeError` naming
+    ``what``, so that only the package's errors leave it."""
+    def decorate(function):
+        @functools.wraps(function)
+        def guarded(*args, **kwargs):
+            try:
+                return function(*args, **kwargs)
+            except MemoryError:
+                raise GridTooLargeError(
+                    f"{what}: the batch needs more memory than is available; split it into "
+                    "smaller batches") from None
+        return guarded
+    return decorate

@@ -54,6 +54,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import compiled
+from ..checks import check_real_array
+from ..checks import check_threads
 from ..errors import InvalidDesignError
 from ..errors import InvalidOptionError
 from ..errors import InvalidPoseError
@@ -61,11 +63,13 @@ from ..errors import NoSolutionError
 from ..geometry import BRANCH_INPUT_NAMES
 from ..geometry import MODES
 from ..geometry import PAPER_DESIGN
+from ..geometry import Z0_MIN
 from ..geometry import Design
 from ..geometry import branch_angles_from_inputs
 from ..geometry import chord_components
 from ..geometry import chord_derivative_components
 from ..geometry import wrap_angle
+from ..grid import refuse_out_of_memory
 from ..parallel import default_threads
 from ..parallel import fan_out
 from .inverse import inverse_kinematics
@@ -107,6 +111,11 @@ _MESSAGES = {
                  "other inputs)",
 }
 _ROUTES_ALL = (((0, 1), 2), ((0, 1), 3), ((2, 3), 0), ((2, 3), 1))
+_FOLD_SCALE = 0.1     # r_i / 2l below which a branch is near folded (_loop_measure)
+_RESCUE_ITERATIONS = 40
+_SLOPE_FLOOR = 1e-12  # |df_i / dpsi_i| below which an input error has no first order
+_MINIMAX_ITERATIONS = 4
+_PROVEN_UNMET = 1.5   # the linear model's least max input error / precision that ends it
 
 
 # ---------------------------------------------------------------------------
@@ -231,13 +240,14 @@ def real_roots_phi(coeffs, scale=0.0):
 # ---------------------------------------------------------------------------
 
 def _loop_equations(x, psi, used, design):
-    """f = F_i / (2l)^2 of the branches ``used`` and the Jacobian df/d(beta, gamma, w)
-    (m, 3), with z0 = w cos(beta) in the chords of eq 19 (eqs 21-24)."""
+    """f = F_i / (2l)^2 of the branches ``used``, the Jacobian df/d(beta, gamma, w) (m, 3),
+    with z0 = w cos(beta) in the chords of eq 19 (eqs 21-24), and the relative chord
+    lengths rho_i = r_i / 2l (m,)."""
     beta, gamma, w = x
     cb, sb, cg, sg = np.cos(beta), np.sin(beta), np.cos(gamma), np.sin(gamma)
     trig = (cb, sb, cg, sg, w * cb)
     scale = 1.0 / (2 * design.l) ** 2
-    f, J = [], []
+    f, J, rho = [], [], []
     for i in used:
         h, v = chord_components(design, *trig)[i]
         dh, dv = chord_derivative_components(design, *trig)[i]
@@ -249,15 +259,17 @@ def _loop_equations(x, psi, used, design):
         f.append((h * h + v * v - 2 * design.l * (h * np.cos(psi[i]) + v * np.sin(psi[i])))
                  * scale)
         J.append([(a * dh[k] + b * dv[k]) * scale for k in range(3)])
-    return np.array(f, float), np.array(J, float)
+        rho.append(np.hypot(h, v) / (2 * design.l))
+    return np.array(f, float), np.array(J, float), np.array(rho, float)
 
 
 def _polish(x, psi, used, design, iterations=8):
     """Gauss-Newton on the loop equations of ``used`` (lstsq steps): stops when
     max |f| < 1e-15, when a step is not finite or raises |f|, or after a step below 1e-15
-    relative (round-off). Returns (x, f)."""
+    relative (round-off). Returns (x, f). The stop is the scale of the acceptance test
+    (:func:`_loop_measure`) at every chord length, a near-folded branch included."""
     x = np.array(x, float)
-    f, J = _loop_equations(x, psi, used, design)
+    f, J, _ = _loop_equations(x, psi, used, design)
     for _ in range(iterations):
         if np.max(np.abs(f)) < 1e-15:
             break
@@ -265,7 +277,7 @@ def _polish(x, psi, used, design, iterations=8):
         x_new = x + step
         if not np.all(np.isfinite(x_new)):
             break
-        f_new, J_new = _loop_equations(x_new, psi, used, design)
+        f_new, J_new, _ = _loop_equations(x_new, psi, used, design)
         if np.linalg.norm(f_new) > np.linalg.norm(f):
             break
         tiny = np.all(np.abs(step) <= 1e-15 * np.maximum(np.abs(x), 1.0))
@@ -273,6 +285,62 @@ def _polish(x, psi, used, design, iterations=8):
         if tiny:
             break
     return x, f
+
+
+def _loop_measure(f, chord_length, length):
+    """The loop equation of the acceptance test, F_i / (2 l max(r_i, 2l FOLD_SCALE)):
+    F_i / (2 l r_i) = r_i / 2l - cos(psi_i - phi_i) where the chord B_i A_i is resolved,
+    and the closure F_i / (2l)^2 itself (over FOLD_SCALE) near a folded branch (r_i / 2l
+    below :data:`_FOLD_SCALE`, a platform joint near its base joint). There the chord's
+    direction phi_i, and with it the input angle, is lost in the round-off of the pose
+    (|f_i| cannot go below about 1e-16 when w is rounded), while the input hardly moves
+    the platform: the closure to round-off is what certifies the branch."""
+    return abs(f) * 2 * length / max(chord_length, 2 * length * _FOLD_SCALE)
+
+
+def _input_slopes(x, psi, used, design):
+    """s_i = df_i / dpsi_i = (h_i sin psi_i - v_i cos psi_i) / 2l at x: f_i / s_i is the
+    first-order input error theta_IK,i - theta_i (up to the sign of dpsi/dtheta)."""
+    beta, gamma, w = x
+    cb, sb, cg, sg = np.cos(beta), np.sin(beta), np.cos(gamma), np.sin(gamma)
+    chords = chord_components(design, cb, sb, cg, sg, w * cb)
+    return np.array([(chords[i][0] * np.sin(psi[i]) - chords[i][1] * np.cos(psi[i]))
+                     / (2 * design.l) for i in used], float)
+
+
+def _minimax_step(e, A):
+    """The Chebyshev (min-max) solution of the linear model e + A dx, A (4, 3): (dx, the
+    least achievable max |e + A dx|). With lambda spanning the left null space of A
+    (lambda . A = 0, its entries the signed 3 x 3 minors), lambda . (e + A dx) = lambda . e
+    for every dx, so max_i |e_i + A_i dx| >= |lambda . e| / |lambda|_1, with equality at
+    e + A dx = sign(lambda) |lambda . e| / |lambda|_1 (Cheney, Approximation Theory, ch. 2)."""
+    lam = np.array([(-1) ** r * np.linalg.det(np.delete(A, r, 0)) for r in range(4)])
+    norm1 = float(np.sum(np.abs(lam)))
+    if not (norm1 > 0 and np.isfinite(norm1)):
+        return None, np.inf
+    c = float(lam @ e) / norm1
+    target = np.sign(lam) * c
+    dx = np.linalg.lstsq(A, target - e, rcond=None)[0]
+    return dx, abs(c)
+
+
+def _refine_minimax(x, psi, used, design, precision, iterations=_MINIMAX_ITERATIONS):
+    """Polish (beta, gamma, w) in the acceptance metric, the largest input error, for four
+    inputs (an overdetermined system): Chebyshev steps on the first-order input errors
+    f_i / s_i. Stops early when the linear model proves the test unmet (its least max
+    error above 1.5 ``precision``). Returns the iterates (each to be certified)."""
+    out = []
+    for _ in range(iterations):
+        f, J, _ = _loop_equations(x, psi, used, design)
+        s = _input_slopes(x, psi, used, design)
+        if not np.all(np.abs(s) > _SLOPE_FLOOR):
+            break
+        dx, least = _minimax_step(f / s, J / s[:, None])
+        if dx is None or least > _PROVEN_UNMET * precision or not np.all(np.isfinite(dx)):
+            break
+        x = x + dx
+        out.append(x)
+    return out
 
 
 def _solve_trig_linear(A, B, C, scale):
@@ -341,7 +409,7 @@ def _certify(x, f, theta, used, dropped, precision, design):
         errs = [e if np.isfinite(e) else np.inf for e in errs]
         best = int(errs[1] < errs[0])
         modes[i] = MODES[best]
-        loop = abs(f[r]) * 2 * design.l / np.hypot(*chords[i])  # F_i / (2 l r_i)
+        loop = _loop_measure(f[r], np.hypot(*chords[i]), design.l)
         if not (errs[best] <= precision or loop <= EXACT_LOOP_RESIDUAL):
             return None
         res = max(res, errs[best])
@@ -372,6 +440,13 @@ def _same_solution(a, b, used, merge, length):
     rows = list(used)
     return bool(np.max(np.abs(a[7][rows] @ dx)) < merge
                 and np.max(np.abs(b[7][rows] @ dx)) < merge)
+
+
+def _in_domain(x, design):
+    """The polished (beta, gamma, w) is a pose of the domain: |beta|, |gamma| < 90 deg and
+    z0 = w cos(beta) at least :data:`urr2rru.geometry.Z0_MIN` l."""
+    return bool(abs(x[0]) < np.pi / 2 and abs(wrap_angle(x[1])) < np.pi / 2
+                and x[2] * np.cos(x[0]) >= Z0_MIN * design.l)
 
 
 def _solve_set_python(theta, phis, degenerate, dropped, precision, design):
@@ -412,14 +487,25 @@ def _solve_set_python(theta, phis, degenerate, dropped, precision, design):
     certified = []
     for c in unique:
         x, f = _polish(c, psi, used, design)
-        if not (abs(x[0]) < np.pi / 2 and x[2] > 0 and abs(wrap_angle(x[1])) < np.pi / 2):
+        if not _in_domain(x, design):
             continue
         # |f_i| <= |theta_IK,i - theta_i| in either mode, and |f_i| <= F_i / (2 l r_i):
-        # beyond the precision and round-off it cannot pass
+        # beyond the precision and round-off it cannot pass. With four inputs the polish
+        # minimised the 2-norm: the min-max of f is at least half its max there
+        # (|f|_inf >= |f|_2 / 2 >= ...), so only twice the precision excludes a pose.
         fmax = float(np.max(np.abs(f)))
-        if fmax > precision * (1 + 1e-6) + 1e-14 and fmax > EXACT_LOOP_RESIDUAL * (1 + 1e-9):
+        bound = precision * (2.0 if len(used) == 4 else 1.0)
+        if fmax > bound * (1 + 1e-6) + 1e-14 and fmax > EXACT_LOOP_RESIDUAL * (1 + 1e-9):
             continue
         s = _certify(x, f, theta, used, dropped, precision, design)
+        if s is None and len(used) == 4:
+            for y in _refine_minimax(x, psi, used, design, precision):
+                if not _in_domain(y, design):
+                    break
+                s = _certify(y, _loop_equations(y, psi, used, design)[0], theta, used,
+                             dropped, precision, design)
+                if s is not None:
+                    break
         if s is not None:
             certified.append(s)
     certified.sort(key=_order)
@@ -542,12 +628,21 @@ def _check_options(design, drop, tol):
     return dropped, (EXACT_PRECISION if dropped >= 0 else float(tol))
 
 
-def _check_inputs(theta):
-    """Validated input sets (N, 4) [rad] (a copy)."""
-    try:
-        theta = np.array(theta, dtype=float, copy=True)
-    except (TypeError, ValueError):
-        raise InvalidPoseError(f"forward kinematics needs input angles, got {theta!r}") from None
+def _check_inputs(theta, precision=None):
+    """Validated input sets (N, 4) [rad] (a copy). Inputs of a narrower float type than
+    float64 (float32: about 1e-7 of rounding) are refused when ``precision`` is below
+    their rounding: they could reproduce no pose within it."""
+    dtype = getattr(theta, "dtype", None)
+    theta = np.array(check_real_array(theta, "forward kinematics: the input angles",
+                                      InvalidPoseError), dtype=float, copy=True)
+    if (precision is not None and dtype is not None and np.dtype(dtype).kind == "f"
+            and np.dtype(dtype).itemsize < 8):
+        rounding = float(np.finfo(dtype).eps) * 2 * np.pi
+        if precision < rounding:
+            raise InvalidPoseError(
+                f"forward kinematics: the inputs are {np.dtype(dtype)} (rounded to about "
+                f"{rounding:.1g} rad), coarser than tol = {precision:g} rad: pass float64 "
+                f"inputs or tol >= {rounding:.1g}")
     if theta.ndim != 2 or theta.shape[1] != 4:
         raise InvalidPoseError(f"forward kinematics needs input sets of 4 angles (N, 4), got "
                                f"shape {theta.shape}")
@@ -598,18 +693,154 @@ def _allocate(n):
     return out
 
 
+NEAR_DEGENERATE = 1e-6
+"""A pair resultant whose largest coefficient is below this fraction of (2l)^4 is near
+degenerate: within about 1e-3 l of a self-motion (the resultant vanishes to second order
+in the distance there), its roots and the w they give lose most of their digits."""
+
+_SEED_ANGLES = np.radians(np.linspace(-84.0, 84.0, 15))
+
+
+def _seed_candidates(psi, used, phis, degenerate, design):
+    """Starting points (beta, gamma, w) for a set near a self-motion: the shared angle of
+    each pair from its roots (or a grid where the pair is degenerate), w from the pair's
+    two quadratics, the other angle on a grid (:data:`_SEED_ANGLES`) - the routes' third
+    equation, near degenerate there, cannot give it."""
+    seeds = []
+    pairs = [(slot, pair, [i for i in pair if i in used])
+             for slot, pair in enumerate(((0, 1), (2, 3)))]
+    resolved = [len(inside) == 2 and not degenerate[slot] for slot, _, inside in pairs]
+    if not any(resolved):  # neither pair's roots: a grid on the pair with both inputs
+        pairs = [max(pairs, key=lambda p: len(p[2]))]
+        resolved = [False]
+    for (slot, pair, inside), known in zip(pairs, resolved):
+        if not inside or (any(resolved) and not known):
+            continue  # a pair whose roots are known is enough
+        shared = phis[slot][np.isfinite(phis[slot])] if known else _SEED_ANGLES
+        for phi in shared:
+            sp, cp = np.sin(phi), np.cos(phi)
+            ws = set()
+            for i in inside:
+                p0, ps, pc, q0, qs, qc = branch_equation_coefficients(psi[i], i, design)
+                p, q = p0 + ps * sp + pc * cp, q0 + qs * sp + qc * cp
+                sq = np.sqrt(max(p * p - 4 * q, 0.0))
+                ws.update(((-p + sq) / 2, (-p - sq) / 2))
+            for w in ws:
+                if not w > 0:
+                    continue
+                for other in _SEED_ANGLES:
+                    seeds.append((other, phi, w) if slot == 0 else (phi, other, w))
+    return seeds
+
+
+def _rescue(theta, dropped, precision, design):
+    """The solutions of one set near a self-motion (a needed pair resultant near
+    degenerate, :data:`NEAR_DEGENERATE`) that the routes missed, from seeds
+    (:func:`_seed_candidates`) polished and certified as usual: (status, solutions) as
+    :func:`_solve_set_python`, or None when the set is not near a self-motion or nothing
+    was found. Solutions whose conditioning is at most the precision are not isolated
+    poses (inputs on the self-motion within tolerance): then the status is _CONTINUUM."""
+    coeffs = pair_resultants(theta[None], design)[0]
+    slots = _needed_slots(dropped)
+    natural = (2 * design.l) ** 4
+    size = np.max(np.abs(coeffs), -1) / natural
+    if not any(size[k] <= NEAR_DEGENERATE for k in slots):
+        return None
+    phis, degenerate = real_roots_phi(coeffs, natural)
+    psi = branch_angles_from_inputs(theta)
+    used = tuple(i for i in range(4) if i != dropped)
+    certified = []
+    seeds = np.array(_seed_candidates(psi, used, phis, degenerate, design), float)
+    for c in _polish_many(seeds, psi, used, design):
+        x, f = _polish(c, psi, used, design)
+        if not _in_domain(x, design):
+            continue
+        s = _certify(x, f, theta, used, dropped, precision, design)
+        if s is not None:
+            certified.append(s)
+    if not certified:
+        return None
+    if all(s[8] <= precision for s in certified):
+        return _CONTINUUM, []
+    certified.sort(key=_order)
+    merge = max(precision, MERGE_EXACT)
+    kept = []
+    for s in certified:
+        if not any(_same_solution(k, s, used, merge, design.l) for k in kept):
+            kept.append(s)
+    kept = kept[:SOLUTION_BOUND]
+    return len(kept), kept
+
+
+def _polish_many(seeds, psi, used, design, iterations=_RESCUE_ITERATIONS):
+    """Gauss-Newton from many seeds (n, 3) at once (each step kept only where it lowers
+    |f|): the seeds that end with max |f| below 1e-12, one per 1e-6 (relative), for the
+    scalar :func:`_polish` to finish."""
+    if seeds.size == 0:
+        return seeds
+    x = seeds.T.copy()
+    f, J, _ = _loop_equations(x, psi, used, design)
+    norm = np.linalg.norm(f, axis=0)
+    with np.errstate(all="ignore"):
+        for _ in range(iterations):
+            A = np.moveaxis(J, -1, 0)                       # (n, m, 3)
+            step = -(np.linalg.pinv(A) @ f.T[..., None])[..., 0]
+            x_new = x + step.T
+            f_new, J_new, _ = _loop_equations(x_new, psi, used, design)
+            norm_new = np.linalg.norm(f_new, axis=0)
+            better = np.isfinite(norm_new) & (norm_new < norm)
+            if not better.any():
+                break
+            x[:, better], f[:, better], J[..., better] = (x_new[:, better], f_new[:, better],
+                                                          J_new[..., better])
+            norm = np.where(better, norm_new, norm)
+    good = x[:, np.max(np.abs(f), 0) < 1e-12].T
+    out = []
+    for c in good:  # a valley's points: one in 1e-6 (rad, and of w) is enough
+        if not any(np.max(np.abs(c - u) / (1.0, 1.0, max(1.0, abs(c[2])))) < 1e-6
+                   for u in out):
+            out.append(c)
+    return out
+
+
+def _write_set(out, s, status, sols):
+    out["count"][s] = status
+    for j, (b, g, z, r, c, p, m, _, k) in enumerate(sols):
+        out["beta"][s, j], out["gamma"][s, j], out["z0"][s, j] = b, g, z
+        out["residual"][s, j], out["closure"][s, j], out["conditioning"][s, j] = r, c, k
+        out["predicted"][s, j] = p
+        out["modes"][s, j] = [-1 if x is None else MODES.index(x) for x in m]
+
+
+def _rescue_sets(theta, dropped, precision, design, out):
+    """:func:`_rescue` of every set that got no solution or a continuum/degenerate status:
+    near a self-motion a pose the routes missed is returned, or the self-motion error;
+    never an empty answer there."""
+    for s in np.flatnonzero(out["count"] <= 0):
+        got = _rescue(theta[s], dropped, precision, design)
+        if got is None:
+            if out["count"][s] == 0 and _near_self_motion(theta[s], dropped, design):
+                out["count"][s] = _CONTINUUM  # near it and no pose: the self-motion error
+            continue
+        for key in ("beta", "gamma", "z0", "residual", "closure", "conditioning",
+                    "predicted"):
+            out[key][s] = np.nan
+        out["modes"][s] = -1
+        _write_set(out, s, *got)
+
+
+def _near_self_motion(theta, dropped, design):
+    coeffs = pair_resultants(theta[None], design)[0]
+    size = np.max(np.abs(coeffs), -1) / (2 * design.l) ** 4
+    return any(size[k] <= NEAR_DEGENERATE for k in _needed_slots(dropped))
+
+
 def _solve_numpy(theta, dropped, precision, design, out):
     phis, degenerate = _numpy_roots(theta, dropped, design)
     phis = phis.reshape(-1, 2, 7)
     for s in range(theta.shape[0]):
-        status, sols = _solve_set_python(theta[s], phis[s], degenerate[s], dropped, precision,
-                                         design)
-        out["count"][s] = status
-        for j, (b, g, z, r, c, p, m, _, k) in enumerate(sols):
-            out["beta"][s, j], out["gamma"][s, j], out["z0"][s, j] = b, g, z
-            out["residual"][s, j], out["closure"][s, j], out["conditioning"][s, j] = r, c, k
-            out["predicted"][s, j] = p
-            out["modes"][s, j] = [-1 if x is None else MODES.index(x) for x in m]
+        _write_set(out, s, *_solve_set_python(theta[s], phis[s], degenerate[s], dropped,
+                                              precision, design))
 
 
 def _run_compiled(kernel, theta, phis, degenerate, dropped, precision, design, out, s0, s1):
@@ -639,6 +870,7 @@ def _solve_compiled(kernel, theta, dropped, precision, design, threads, out):
             out[key][deferred] = value
 
 
+@refuse_out_of_memory("forward kinematics")
 def forward_kinematics_batch(theta, design: Design = PAPER_DESIGN, drop=None,
                              tol=EXACT_PRECISION, backend="auto", threads=None):
     """Forward kinematics of many input sets at once: every real assembly mode of each.
@@ -657,14 +889,16 @@ def forward_kinematics_batch(theta, design: Design = PAPER_DESIGN, drop=None,
     """
     kernel = compiled.kernels(backend)
     dropped, precision = _check_options(design, drop, tol)
-    theta = _check_values(_check_inputs(theta), dropped)
+    threads = check_threads(threads)
+    theta = _check_values(_check_inputs(theta, float(tol)), dropped)
     out = _allocate(theta.shape[0])
     if theta.shape[0]:
         if kernel is None:
             _solve_numpy(theta, dropped, precision, design, out)
         else:
-            threads = default_threads() if threads is None else max(1, int(threads))
+            threads = default_threads() if threads is None else threads
             _solve_compiled(kernel, theta, dropped, precision, design, threads, out)
+        _rescue_sets(theta, dropped, precision, design, out)
     return ForwardBatch(theta=theta, drop=None if drop is None else int(drop), **out)
 
 

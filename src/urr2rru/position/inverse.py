@@ -40,12 +40,14 @@ from ..geometry import branch_chords
 from ..geometry import branch_links
 from ..geometry import branch_plane_axes
 from ..geometry import check_design
+from ..geometry import check_height
 from ..geometry import check_modes
 from ..geometry import check_pose
 from ..geometry import inputs_from_branch_angles
 from ..geometry import mode_signs
 from ..geometry import within_reach
 from ..geometry import wrap_angle
+from ..grid import refuse_out_of_memory
 
 __all__ = ["InverseSolution", "inverse_kinematics", "joint_points", "loop_closure_residual",
            "unreachable_error"]
@@ -139,6 +141,7 @@ def joint_points(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_M
     return elbows, platform
 
 
+@refuse_out_of_memory("inverse kinematics")
 def inverse_kinematics(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES,
                        on_unreachable="raise"):
     """Inverse position kinematics (eqs 19–20), vectorized over poses.
@@ -167,6 +170,8 @@ def inverse_kinematics(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEF
     check_design(design)
     check_choice(on_unreachable, "on_unreachable", ("raise", "nan"))
     beta, gamma, z0 = check_pose(beta, gamma, z0)
+    if on_unreachable == "raise":  # the domain the forward kinematics shares
+        check_height(z0, design)
     chords = branch_chords(design, beta, gamma, z0)
     error = unreachable_error(design, chords)
     if error is not None and on_unreachable == "raise":

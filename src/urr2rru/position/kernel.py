@@ -21,6 +21,7 @@ from ..geometry import BRANCH_SIGN
 from ..geometry import DEFAULT_MODES
 from ..geometry import PAPER_DESIGN
 from ..geometry import STRETCH_TOLERANCE
+from ..geometry import Z0_MIN
 from ..geometry import Design
 from ..geometry import check_design
 from ..geometry import check_modes
@@ -28,6 +29,7 @@ from ..geometry import check_pose
 from ..geometry import chord_components
 from ..geometry import mode_signs
 from ..geometry import stretch_slack
+from ..grid import refuse_out_of_memory
 from ..parallel import fan_out
 from .inverse import inverse_kinematics
 
@@ -89,6 +91,7 @@ def _compiled_block(design, signs):
     return block
 
 
+@refuse_out_of_memory("input angles")
 def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES,
                  chunk=65536, threads=None, backend="auto"):
     """The four input angles [theta13, theta23, theta32, theta42] only (eq 20), fast.
@@ -127,6 +130,8 @@ def input_angles(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_M
                              out[:, s:s + chunk]) for s in starts)
 
     starts = range(0, b.size, chunk)
+    if b.size and not (z >= Z0_MIN * design.l).all():  # the height domain FK shares
+        inverse_kinematics(b, g, z, design, modes=modes)
     if not all(fan_out(run, starts, threads if b.size >= 2 * chunk else 1, dynamic=True)):
         # let the full routine name the pose, the branch and the reason
         inverse_kinematics(b, g, z, design, modes=modes)
