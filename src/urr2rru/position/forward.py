@@ -713,7 +713,7 @@ def _seed_candidates(psi, used, phis, degenerate, design):
     if not any(resolved):  # neither pair's roots: a grid on the pair with both inputs
         pairs = [max(pairs, key=lambda p: len(p[2]))]
         resolved = [False]
-    for (slot, pair, inside), known in zip(pairs, resolved):
+    for (slot, _pair, inside), known in zip(pairs, resolved):
         if not inside or (any(resolved) and not known):
             continue  # a pair whose roots are known is enough
         shared = phis[slot][np.isfinite(phis[slot])] if known else _SEED_ANGLES
