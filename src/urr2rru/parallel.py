@@ -11,7 +11,10 @@ import threading
 from concurrent.futures import ThreadPoolExecutor
 from contextlib import contextmanager
 
-__all__ = ["default_threads", "fan_out", "serial"]
+from .checks import check_count
+from .checks import environment_threads
+
+__all__ = ["default_threads", "environment_threads", "fan_out", "serial"]
 
 _LOCAL = threading.local()
 
@@ -24,8 +27,9 @@ def default_threads():
     :func:`serial` it is 1."""
     if getattr(_LOCAL, "serial", False):
         return 1
-    if "URR2RRU_THREADS" in os.environ:
-        return max(1, int(os.environ["URR2RRU_THREADS"]))
+    threads = environment_threads()
+    if threads is not None:
+        return threads
     return 1 if "ipykernel" in sys.modules else min(2, os.cpu_count() or 1)
 
 
@@ -40,7 +44,7 @@ def fan_out(work, items, threads=None, dynamic=False):
     two items, ``work`` runs in the calling thread.
     """
     items = list(items)
-    threads = default_threads() if threads is None else int(threads)
+    threads = default_threads() if threads is None else check_count(threads, "threads")
     if threads <= 1 or len(items) < 2:
         return [work([item]) for item in items] if dynamic else [work(items)]
     threads = min(threads, len(items))

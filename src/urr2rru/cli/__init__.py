@@ -19,6 +19,7 @@ import sys
 
 from ..errors import NoSolutionError
 from ..errors import Urr2rruError
+from ..parallel import environment_threads
 from . import design
 from . import errata
 from . import mobility
@@ -59,36 +60,56 @@ def _render(result):
 
 
 def _error(message, status):
-    """One line on stderr; returns ``status``."""
+    """One line on stderr; returns ``status``. Never on stdout: with stderr closed
+    (``2>&-``, ``sys.stderr`` is None, where ``print`` would fall back to stdout) the
+    status is all that is left, as with the coreutils."""
+    stream = sys.stderr
+    if stream is None:
+        return status
     try:
-        print(message, file=sys.stderr)
-    except (OSError, ValueError):  # stderr closed too: the status is all that is left
+        print(message, file=stream)
+        stream.flush()
+    except (OSError, ValueError):  # stderr closed or full too: the status is all that is left
         pass
     return status
 
 
 def _silence_stdout():
-    """After a broken pipe: point stdout at /dev/null, so that the interpreter's final
-    flush does not report the pipe again."""
-    fd = os.open(os.devnull, os.O_WRONLY)
+    """After a failed write: point stdout's descriptor at /dev/null, so that the
+    interpreter's final flush of what is still buffered does not report it again (a
+    multi-line "Exception ignored" on stderr)."""
     try:
-        os.dup2(fd, sys.stdout.fileno())
-    except (OSError, ValueError):  # no descriptor behind sys.stdout
+        fd = os.open(os.devnull, os.O_WRONLY)
+    except OSError:  # pragma: no cover - no /dev/null
+        return
+    try:
+        target = sys.stdout.fileno()
+        if target != fd:
+            os.dup2(fd, target)
+    except (AttributeError, OSError, ValueError):  # no descriptor behind sys.stdout
         pass
     finally:
-        os.close(fd)
+        if fd > 2:
+            os.close(fd)
 
 
 def _emit(text):
     """Print ``text`` on stdout; False (after one line on stderr) if it could not be
-    written. A closed pipe, as into ``head``, is not an error of ours: True."""
+    written: a closed descriptor (``>&-``: ``sys.stdout`` is None), a full disk
+    (``>/dev/full``). A closed pipe, as into ``head``, is not an error of ours: True."""
+    stream = sys.stdout
+    if stream is None:
+        _error("urr2rru: cannot write the output: standard output is closed", 1)
+        return False
     try:
-        print(text)
-        sys.stdout.flush()
+        print(text, file=stream)
+        stream.flush()
     except BrokenPipeError:
         _silence_stdout()
     except (OSError, ValueError) as exc:  # a full disk, a closed descriptor
-        _error(f"urr2rru: cannot write the output: {exc}", 1)
+        _silence_stdout()
+        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else exc
+        _error(f"urr2rru: cannot write the output: {reason}", 1)
         return False
     return True
 
@@ -97,6 +118,7 @@ def _run(argv):
     """(text for stdout or None, status, error line or None) of one command line."""
     try:
         args = parser().parse_args(argv)
+        environment_threads()  # a bad URR2RRU_THREADS: the same line in every subcommand
         result = args.handler(args)
         if isinstance(result, Failed):
             text = None if result.output is None else _render(result.output)
