@@ -63,6 +63,10 @@ NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*([eE][-+]?\d+)?|\.\d+([eE][-+]?\d+)?|
 option. No option of urr2rru looks like a number."""
 
 
+LOOKS_NUMERIC = re.compile(r"^-[0-9.]")
+"""An argument that starts like a negative number: a value, or a typo of one."""
+
+
 class Parser(argparse.ArgumentParser):
     """An ArgumentParser whose errors are one line (no usage dump), that reads negative
     numbers in every notation as values, and that returns instead of exiting."""
@@ -73,6 +77,16 @@ class Parser(argparse.ArgumentParser):
 
     def error(self, message):
         raise UsageError(f"{self.prog}: {message}")
+
+    def parse_known_args(self, args=None, namespace=None):
+        # '-1e-', '-5..2': neither a number nor an option (no option of urr2rru starts
+        # with a digit or a dot); argparse would take it for an unknown option and then
+        # report a missing argument ("required: z0"), so say what it is
+        for arg in (args or ()):
+            if (isinstance(arg, str) and LOOKS_NUMERIC.match(arg)
+                    and not NEGATIVE_NUMBER.match(arg)):
+                raise UsageError(f"{self.prog}: not a number: {arg!r}")
+        return super().parse_known_args(args, namespace)
 
     def exit(self, status=0, message=None):
         raise ParserExit(status, message)
@@ -151,9 +165,9 @@ def add_design(parser, joint_limit=False):
 def design_from(args):
     """The Design of the parsed design options (--limit-deg validated in degrees first)."""
     limit = getattr(args, "limit_deg", None)
-    if limit is not None and not 0 < limit < 90:
-        raise InvalidDesignError(f"{args.command}: --limit-deg must be in (0, 90) deg, got "
-                                 f"{limit:g}")
+    if limit is not None and not (0 < limit < 90 and np.radians(limit) > 0):
+        raise InvalidDesignError(f"{args.command}: --limit-deg must be in (0, 90) deg (and "
+                                 f"not below 1e-300 deg), got {limit:g}")
     extra = {} if limit is None else {"joint_limit": float(np.radians(limit))}
     return Design(l=args.l, e1=args.e1, e2=args.e2, H=args.H, **extra)
 

@@ -20,14 +20,17 @@ from ..design import normalization
 from ..design.front import feasible
 from ..design.front import pareto_mask
 from ..design.sweep import BOOK_ATLAS
+from ..design.sweep import DEFAULT_MAX_ATLAS_POSES
 from ..design.sweep import AtlasSpec
 from ..design.sweep import atlas as compute_atlas
+from ..design.sweep import check_atlas_work
 from ..errors import InvalidDesignError
 from ..errors import InvalidOptionError
 from ..workspace import READINGS
 from .arguments import add_design
 from .arguments import add_json
 from .arguments import add_max_poses
+from .arguments import count
 from .arguments import design_from
 from .arguments import number
 from .arguments import positive
@@ -81,6 +84,10 @@ def register(subparsers):
                    help="reading of Γ of the front's GTW share (default: the paper's)")
     a.add_argument("--workers", type=int, default=1,
                    help="processes (default 1: in this process, on its worker threads)")
+    a.add_argument("--max-total-poses", type=count, default=None,
+                   help=f"refuse an atlas of more work, designs x poses of each design's "
+                        f"lattice (default {DEFAULT_MAX_ATLAS_POSES:.0e}; estimated before "
+                        "anything runs)")
     add_json(a)
     a.set_defaults(handler=atlas)
 
@@ -92,8 +99,9 @@ def _grid(args):
 
 
 def _limit(args):
-    if not 0 < args.limit_deg <= 90:
-        raise InvalidDesignError(f"--limit-deg must be in (0, 90], got {args.limit_deg:g}")
+    if not (0 < args.limit_deg < 90 and np.radians(args.limit_deg) > 0):
+        raise InvalidDesignError(f"{args.command}: --limit-deg must be in (0, 90) deg (and "
+                                 f"not below 1e-300 deg), got {args.limit_deg:g}")
     return float(np.radians(args.limit_deg))
 
 
@@ -133,11 +141,14 @@ def atlas(args):
                                  f"{args.workers}")
     spec = AtlasSpec(n=args.n, grid=_grid(args), readings=(args.reading,),
                      joint_limit=_limit(args))
+    check_atlas_work(spec, args.max_total_poses)  # before any process starts
+    # a progress bar on stderr when it is a terminal (progress=None), silent otherwise
     if args.workers > 1:
         with ProcessPoolExecutor(args.workers) as pool:
-            result = compute_atlas(spec, pool)
+            result = compute_atlas(spec, pool, max_total_poses=args.max_total_poses,
+                                   progress=None)
     else:
-        result = compute_atlas(spec)
+        result = compute_atlas(spec, max_total_poses=args.max_total_poses, progress=None)
     records = result.records(args.reading)
     gr = args.front_reading
     objectives = np.array([[np.nan, np.nan] if not feasible(m) else

@@ -40,11 +40,17 @@ from dataclasses import field
 
 import numpy as np
 
+from ..checks import check_choice
+from ..checks import check_count
+from ..checks import check_instance
+from ..checks import check_real
 from ..errors import InvalidOptionError
 from ..geometry import Design
 from ..geometry import base_points
+from ..geometry import check_design
 from ..geometry import rotation_matrix
 from ..grid import check_grid_size
+from ..grid import check_max_poses
 from ..paper.transmission import LTI_GOOD_PRINTED
 from ..position import inverse_kinematics
 from ..position import joint_points
@@ -102,6 +108,11 @@ class PoseGrid:
     max_poses: int | None = None
 
     def __post_init__(self):
+        check_real(self.angle_step, "design grid: angle_step [rad]")
+        check_real(self.length_step, "design grid: length_step [l]")
+        check_count(self.coarse, "design grid: coarse")
+        if self.max_poses is not None:
+            check_max_poses(self.max_poses)
         if not (np.isfinite(self.angle_step) and 0 < self.angle_step <= np.radians(10.0)):
             raise InvalidOptionError(f"design grid: angle step must be in (0, 10 deg], got "
                                      f"{np.degrees(self.angle_step):g} deg")
@@ -122,11 +133,29 @@ DEFAULT_GRID = PoseGrid()
 """2° in beta and gamma, 0.02 l in z0 (8 mm at l = 400 mm)."""
 
 
-def _lattice_limits(design, grid):
-    """Outer index ranges of the lattice: angles -K..K, z0 1..Kz."""
-    K = int(np.ceil(design.joint_limit / grid.angle_step - 1e-9)) + 1
-    K = min(K, int(np.floor(np.radians(89.0) / grid.angle_step)))
-    Kz = int(np.floor(2.0 / grid.length_step + 1e-9)) + 1
+def _lattice_counts(design, grid):
+    """(K, Kz) of :func:`_lattice_limits` as floats (inf for a step below ~1e-307, which
+    the grid-size check then refuses instead of an int overflow)."""
+    with np.errstate(over="ignore", divide="ignore"):
+        K = float(np.ceil(design.joint_limit / grid.angle_step - 1e-9)) + 1
+        K = min(K, float(np.floor(np.radians(89.0) / grid.angle_step)))
+        Kz = float(np.floor(2.0 / grid.length_step + 1e-9)) + 1
+    return K, Kz
+
+
+def lattice_size(design, grid):
+    """The poses of the whole lattice box of ``design`` on ``grid`` (a float, inf if huge):
+    the most a design's search visits."""
+    K, Kz = _lattice_counts(design, grid)
+    return (2 * K + 1) ** 2 * Kz
+
+
+def _lattice_limits(design, grid, bytes_per_pose=8):
+    """Outer index ranges of the lattice: angles -K..K, z0 1..Kz (its size checked against
+    ``grid.max_poses`` first)."""
+    K, Kz = _lattice_counts(design, grid)
+    check_grid_size([2 * K + 1, 2 * K + 1, Kz], "design grid", bytes_per_pose, grid.max_poses)
+    K, Kz = int(K), int(Kz)
     return (-K, K), (-K, K), (1, Kz)
 
 
@@ -148,13 +177,11 @@ def workspace_grid(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKS
     """The workspace search of ``design`` on its lattice (:class:`PoseGrid`), over a box that
     holds every reading's workspace without touching it (except on the faces of the whole
     box). Returns the :class:`urr2rru.workspace.WorkspaceResult`."""
-    outer = _lattice_limits(design, grid)
-    check_grid_size([hi - lo + 1 for lo, hi in outer], "design grid", 8 * (1 + len(readings)),
-                    grid.max_poses)
+    outer = _lattice_limits(design, grid, 8 * (1 + len(readings)))
     c = int(grid.coarse)
     # validated once here (the lattice's axes are valid poses); the searches trust them
     _, readings, margin, _ = _check_search_arguments(_axes(design, grid, outer, c), design,
-                                                     margin, readings, 1, None)
+                                                     margin, readings, 1, grid.max_poses)
     coarse = _search(*_axes(design, grid, outer, c), design, margin, readings)
     union = np.zeros(coarse.regular.shape, bool)
     for r in readings:
@@ -321,9 +348,12 @@ def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_R
     Returns {reading: :class:`DesignMetrics`}. With ``keep_poses`` each record holds its
     workspace poses and their Γ in ``poses_data`` (beta, gamma [rad], z0 [mm], Gamma).
     """
+    check_design(design)
+    check_instance(grid, "grid", PoseGrid)
+    if isinstance(readings, str) or not isinstance(readings, (tuple, list)):
+        raise InvalidOptionError(f"readings must be a tuple of {READINGS}, got {readings!r:.80}")
     for r in readings:
-        if r not in READINGS:
-            raise InvalidOptionError(f"reading must be one of {READINGS}, got {r!r}")
+        check_choice(r, "reading", READINGS)
     ws = workspace_grid(design, grid, readings, margin)
     masks = {r: ws.mask(r) for r in readings}
     union = np.zeros(ws.regular.shape, bool)

@@ -10,28 +10,39 @@ back in the order of the designs, whatever the executor.
 
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass
 from dataclasses import field
 
 import numpy as np
 
+from ..checks import check_choice
+from ..checks import check_count
+from ..checks import check_executor
+from ..checks import check_instance
+from ..checks import check_real
 from ..checks import check_threads
+from ..errors import GridTooLargeError
 from ..errors import InvalidOptionError
 from ..geometry import Design
+from ..grid import format_count
 from ..parallel import fan_out
 from ..parallel import serial
+from ..workspace import READINGS as WORKSPACE_READINGS_ALL
 from .metrics import DEFAULT_GRID
 from .metrics import GAMMA_READINGS
 from .metrics import WORKSPACE_READINGS
 from .metrics import PoseGrid
 from .metrics import evaluate
+from .metrics import lattice_size
 from .space import DESIGN_BOX
 from .space import HELD
+from .space import PAPER_RATIOS
 from .space import design_from_ratios
 from .space import ratio_axes
 
-__all__ = ["BOOK_ATLAS", "BOOK_LIMIT_ATLAS", "FIELDS", "Atlas", "AtlasSpec", "atlas",
-           "evaluate_chunk", "sweep"]
+__all__ = ["BOOK_ATLAS", "BOOK_LIMIT_ATLAS", "DEFAULT_MAX_ATLAS_POSES", "FIELDS", "Atlas",
+           "AtlasSpec", "atlas", "check_atlas_work", "evaluate_chunk", "sweep"]
 
 
 @dataclass(frozen=True)
@@ -45,6 +56,34 @@ class AtlasSpec:
     box: dict = field(default_factory=lambda: dict(DESIGN_BOX))
     readings: tuple = WORKSPACE_READINGS
     joint_limit: float = HELD["joint_limit"]
+
+    def __post_init__(self):
+        check_count(self.n, "atlas: n")
+        check_instance(self.grid, "atlas: grid", PoseGrid)
+        box = self.box
+        if not hasattr(box, "keys") or any(k not in box for k in DESIGN_BOX):
+            raise InvalidOptionError(f"atlas: box must map {', '.join(DESIGN_BOX)} to (low, "
+                                     f"high), got {box!r:.80}")
+        for key in DESIGN_BOX:
+            pair = box[key]
+            if isinstance(pair, (str, bytes)) or not hasattr(pair, "__len__") or len(pair) != 2:
+                raise InvalidOptionError(f"atlas: box[{key!r}] must be a pair (low, high), "
+                                         f"got {pair!r:.80}")
+            low = check_real(pair[0], f"atlas: box[{key!r}] low", 0.0, low_open=True)
+            check_real(pair[1], f"atlas: box[{key!r}] high", low)
+        if isinstance(self.readings, str) or not isinstance(self.readings, (tuple, list)):
+            raise InvalidOptionError(f"atlas: readings must be a tuple of "
+                                     f"{WORKSPACE_READINGS_ALL}, got {self.readings!r:.80}")
+        for r in self.readings:
+            check_choice(r, "atlas: reading", WORKSPACE_READINGS_ALL)
+        check_real(self.joint_limit, "atlas: joint_limit [rad]", 0.0, np.pi / 2, True, True)
+
+    def work(self):
+        """The estimated total work: designs x the poses of each design's lattice box
+        (:func:`~urr2rru.design.metrics.lattice_size` at the paper's l, an upper bound of
+        what each design's search visits). A float (inf if huge)."""
+        design = design_from_ratios(*PAPER_RATIOS, joint_limit=self.joint_limit)
+        return float(self.n) ** 2 * lattice_size(design, self.grid)
 
     def describe(self):
         """JSON-ready."""
@@ -80,7 +119,7 @@ def _evaluate_chunk_serial(designs, grid, readings):
 
 
 def sweep(designs, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_READINGS, executor=None,
-          chunk=4, timeout=None, threads=None):
+          chunk=4, timeout=None, threads=None, progress=False):
     """The metrics of every design (a list of {reading: DesignMetrics}, in the order of
     ``designs``), in process (``executor`` None) or on ``executor``, ``chunk`` designs a
     task; ``timeout`` [s] bounds the wait for each task's result (the executor's
@@ -90,21 +129,55 @@ def sweep(designs, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_READINGS, e
     :func:`urr2rru.parallel.default_threads`: 2 on this project's machines, 1 inside a
     Jupyter kernel), each design's kernels in its worker's thread: the compiled kernels
     and numpy release the GIL, and a design's arrays (~10^4 poses) are too small to be
-    worth splitting. The results do not depend on the thread count (tested)."""
+    worth splitting. The results do not depend on the thread count (tested). ``progress``:
+    a progress bar (tqdm) on stderr, True, False (default) or None (when stderr is a
+    terminal)."""
+    if isinstance(designs, (str, bytes, Design)) or not hasattr(designs, "__iter__"):
+        raise InvalidOptionError(f"sweep: designs must be a sequence of Design objects, got "
+                                 f"{designs!r:.80}")
     designs = list(designs)
     for d in designs:
         if not isinstance(d, Design):
-            raise InvalidOptionError(f"sweep: designs must be Design objects, got {d!r}")
-    chunk = max(1, int(chunk))
+            raise InvalidOptionError(f"sweep: designs must be Design objects, got {d!r:.80}")
+    check_instance(grid, "sweep: grid", PoseGrid)
+    chunk = check_count(chunk, "sweep: chunk")
     threads = check_threads(threads)
+    executor = check_executor(executor)
+    if timeout is not None:
+        timeout = check_real(timeout, "sweep: timeout [s]", 0.0, low_open=True)
     parts = [designs[i:i + chunk] for i in range(0, len(designs), chunk)]
-    if executor is None:
-        done = fan_out(lambda part: _evaluate_chunk_serial(part[0], grid, readings), parts,
-                       threads, dynamic=True)
-    else:
-        futures = [executor.submit(evaluate_chunk, p, grid, readings) for p in parts]
-        done = [f.result(timeout=timeout) for f in futures]
+    bar = _progress_bar(len(designs), progress)
+    try:
+        if executor is None:
+            def work(part):
+                result = _evaluate_chunk_serial(part[0], grid, readings)
+                if bar is not None:
+                    bar.update(len(part[0]))
+                return result
+            done = fan_out(work, parts, threads, dynamic=True)
+        else:
+            futures = [executor.submit(evaluate_chunk, p, grid, readings) for p in parts]
+            done = []
+            for p, f in zip(parts, futures):
+                done.append(f.result(timeout=timeout))
+                if bar is not None:
+                    bar.update(len(p))
+    finally:
+        if bar is not None:
+            bar.close()
     return [m for part in done for m in part]
+
+
+def _progress_bar(total, progress):
+    """A tqdm bar on stderr counting designs when ``progress`` is True, or when it is
+    None ("auto") and stderr is a terminal; else None (silent)."""
+    if progress is None:
+        stream = sys.stderr
+        progress = bool(stream is not None and hasattr(stream, "isatty") and stream.isatty())
+    if not progress or sys.stderr is None:
+        return None
+    from tqdm import tqdm
+    return tqdm(total=total, unit="design", file=sys.stderr, leave=False, dynamic_ncols=True)
 
 
 FIELDS = ("poses", "pose_volume", "tool_tip_volume", "gtw_share", "gtw_tool_tip_volume", "gti",
@@ -155,12 +228,41 @@ class Atlas:
         return [by_reading[reading] for row in self.metrics for by_reading in row]
 
 
-def atlas(spec: AtlasSpec = BOOK_ATLAS, executor=None, chunk=4, timeout=None, threads=None):
+DEFAULT_MAX_ATLAS_POSES = 500_000_000
+"""Largest total work an atlas does unless told otherwise (``max_total_poses=``,
+``atlas --max-total-poses``): designs x lattice poses (:meth:`AtlasSpec.work`), 5e8. The
+book's atlas (30 x 30 designs, 3 deg, 0.03 l) is 8.3e7, about a minute on two cores."""
+
+
+def check_atlas_work(spec, max_total_poses=None):
+    """Refuse an atlas whose estimated work (:meth:`AtlasSpec.work`) exceeds
+    ``max_total_poses`` (default :data:`DEFAULT_MAX_ATLAS_POSES`) with
+    :class:`GridTooLargeError` naming the estimate; returns the estimate."""
+    limit = (DEFAULT_MAX_ATLAS_POSES if max_total_poses is None
+             else check_count(max_total_poses, "max_total_poses"))
+    work = spec.work()
+    if not work <= limit:
+        per = work / float(spec.n) ** 2
+        raise GridTooLargeError(
+            f"atlas: {spec.n} x {spec.n} designs x up to {format_count(per)} poses each = "
+            f"about {format_count(work)} pose evaluations, which exceeds the limit of "
+            f"{format_count(limit)}; use a smaller --n or a coarser step, or raise the limit "
+            "(max_total_poses=, or --max-total-poses on the command line)", poses=work,
+            limit=limit)
+    return work
+
+
+def atlas(spec: AtlasSpec = BOOK_ATLAS, executor=None, chunk=4, timeout=None, threads=None,
+          max_total_poses=None, progress=False):
     """Compute the atlas of ``spec`` (in process on ``threads`` threads, or on ``executor``:
     :func:`sweep`). Designs at the paper's link length with H/l and the joint limit held
-    (:mod:`.space`)."""
+    (:mod:`.space`). The estimated work is bounded first (:func:`check_atlas_work`);
+    ``progress`` as :func:`sweep`'s."""
+    check_instance(spec, "atlas: spec", AtlasSpec)
+    check_atlas_work(spec, max_total_poses)
     e1, e2 = ratio_axes(spec.n, spec.box)
     designs = [design_from_ratios(a, b, joint_limit=spec.joint_limit) for a in e1 for b in e2]
-    flat = sweep(designs, spec.grid, spec.readings, executor, chunk, timeout, threads)
+    flat = sweep(designs, spec.grid, spec.readings, executor, chunk, timeout, threads,
+                 progress)
     metrics = [flat[i * e2.size:(i + 1) * e2.size] for i in range(e1.size)]
     return Atlas(e1, e2, metrics, spec)

@@ -172,8 +172,9 @@ def inverse_kinematics(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEF
     beta, gamma, z0 = check_pose(beta, gamma, z0)
     if on_unreachable == "raise":  # the domain the forward kinematics shares
         check_height(z0, design)
-    chords = branch_chords(design, beta, gamma, z0)
-    error = unreachable_error(design, chords)
+    with np.errstate(over="ignore", invalid="ignore"):  # a huge z0: unreachable, said once
+        chords = branch_chords(design, beta, gamma, z0)
+        error = unreachable_error(design, chords)
     if error is not None and on_unreachable == "raise":
         raise error
     (p_h, p_v, d_h, d_v), elbows, platform = _joint_points(design, beta, chords,
