@@ -71,6 +71,7 @@ from .geometry import inputs_from_branch_angles
 from .geometry import mode_signs
 from .geometry import within_reach
 from .geometry import wrap_angle
+from .grid import refuse_out_of_memory
 from .parallel import fan_out
 from .position.inverse import unreachable_error
 
@@ -112,6 +113,7 @@ _FIELDS = ("T", "G", "J", "G_actuated", "J_actuated", "theta", "joint", "reach")
 _MATRICES = ("G", "J", "G_actuated", "J_actuated")
 
 
+@refuse_out_of_memory("velocity matrices")
 def velocity_matrices(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES,
                       on_unreachable="raise", backend="auto", threads=None):
     """T, G (eq 29), J = T^-1 G (eq 30) and the actuated-joint Jacobian, vectorized.

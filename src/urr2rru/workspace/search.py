@@ -14,6 +14,7 @@ import numpy as np
 from .. import compiled
 from ..checks import check_choice
 from ..checks import check_count
+from ..checks import check_threads
 from ..errors import InvalidOptionError
 from ..geometry import PAPER_DESIGN
 from ..geometry import Design
@@ -258,6 +259,7 @@ def search(beta_axis, gamma_axis, z0_axis, design: Design = PAPER_DESIGN,
     slab runs in the calling thread). Returns a :class:`WorkspaceResult`.
     """
     compiled.kernels(backend)  # checks the backend's name (and that it was built)
+    threads = check_threads(threads)
     axes, readings, margin, chunk = _check_search_arguments(
         (beta_axis, gamma_axis, z0_axis), design, margin, readings, chunk, max_poses)
     return _search(*axes, design, margin, readings, chunk, backend, threads)
