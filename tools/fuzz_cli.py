@@ -43,7 +43,8 @@ POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility")
 MODE_COMMANDS = ("ik", "jacobian", "singularity", "mobility")
 FAMILIES = ("valid", "special-number", "negative-positional", "degenerate-pose",
             "fk-ill-conditioned", "absurd-design", "scaled-design", "bad-option", "grid-size",
-            "closed-stdout", "usage")
+            "closed-stdout", "usage", "fk-rounded", "fk-near-fold", "fk-near-self-motion",
+            "environment", "denormal", "huge")
 
 SPECIAL = ["nan", "NaN", "-nan", "inf", "-inf", "+inf", "Infinity", "-Infinity", "1e300",
            "-1e300", "1e308", "1e309", "-1e309", "1e-300", "-1e-300", "5e-324", "0", "-0",
@@ -518,6 +519,82 @@ def top_level_cases():
         (["singularity", "--step-deg"], "error"), (["workspace", "--box"], "error")]]
 
 
+BAD_THREADS = ["", "abc", "1.5", "1e3", "0", "-1", " "]
+
+
+def edge_cases(rng, n):
+    """Issue 23's families: rounded FK inputs of well-conditioned poses (must be found at
+    the default 0.01 deg), exact inputs of near-folded poses (a design with e1 > e2, r/2l
+    1e-4..1e-8) and near the self-motion (never an empty answer: exit 0, or 1 with the
+    self-motion line), a bad URR2RRU_THREADS (one line, status 2), steps below 1e-300 and
+    values near the largest double (one line, no warning)."""
+    out = []
+    all_modes = [tuple(m) for m in __import__("itertools").product(("out", "in"), repeat=4)]
+    fold = {"l": 400.0, "e1": 300.0, "e2": 250.0, "H": 50.0}
+    fold_args = ["--l", "400", "--e1", "300", "--e2", "250"]
+    while len(out) < n:
+        k = rng.random()
+        if k < 0.3:
+            b, g, z = valid_pose(rng, angle=40, inner=0.1)
+            modes = rng.choice(all_modes)
+            try:
+                th = ik_degrees(b, g, z, modes)
+            except ValueError:
+                continue
+            out.append(case(["fk", *(f"{v:.2f}" for v in th), "--json"], "fk-rounded", "ok",
+                            pose=[b, g, z], modes=modes, drop=None, exact=False))
+        elif k < 0.45:
+            rel = 10.0 ** rng.uniform(-8, -4)
+            ang = rng.uniform(0, 2 * math.pi)
+            h, v = rel * 800 * math.cos(ang), rel * 800 * math.sin(ang)
+            g = math.acos((fold["e2"] - h) / fold["e1"])
+            w = v + fold["e1"] * math.sin(g)
+            b = rng.uniform(-0.4, 0.4)
+            modes = rng.choice(all_modes)
+            try:
+                th = ik_degrees(math.degrees(b), math.degrees(g), w * math.cos(b), modes, fold)
+            except ValueError:
+                continue
+            out.append(case(["fk", *map(repr, th), "--tol", "1e-9", *fold_args, "--json"],
+                            "fk-near-fold", "ok"))
+        elif k < 0.55:
+            b = rng.uniform(-30, 30)
+            z = self_motion_z0(math.radians(b)) + 10.0 ** rng.uniform(-9, -6)
+            modes = rng.choice([("in", "out", "out", "out"), ("out",) * 4])
+            th = ik_degrees(b, 0.0, z, modes)
+            argv = ["fk", *map(repr, th), "--tol", "1e-9", "--json"]
+            if rng.random() < 0.3:
+                argv[1] = "-"
+                argv += ["--drop", "1"]
+            out.append(case(argv, "fk-near-self-motion", None, nonempty=True))
+        elif k < 0.7:
+            cmd = rng.choice([["ik", "5", "-10", "550"], ["singularity", "--step-deg", "10",
+                                                          "--step-mm", "100"],
+                              ["workspace", "--step-deg", "10", "--step-mm", "100"],
+                              ["fk", "20", "120", "40", "39.22"], ["claims"]])
+            out.append(case(cmd, "environment", "error", env={
+                "URR2RRU_THREADS": rng.choice(BAD_THREADS)}))
+        elif k < 0.85:
+            tiny = rng.choice(["5e-324", "1e-310", "1e-308", "2.2e-308"])
+            argv = rng.choice([["design", "--length-step", tiny],
+                               ["design", "--angle-step-deg", tiny],
+                               ["atlas", "--angle-step-deg", tiny],
+                               ["workspace", "--step-mm", tiny],
+                               ["workspace", "--limit-deg", tiny],
+                               ["singularity", "--step-deg", tiny],
+                               ["ik", "5", "-10", tiny]])
+            out.append(case(argv, "denormal", "error"))
+        else:
+            huge = rng.choice(["1.7976931348623157e308", "1e308", "8.98846567431158e307"])
+            argv = rng.choice([["ik", "5", "-10", huge], ["lti", "5", "-10", huge],
+                               ["jacobian", "5", "-10", huge], ["mobility", "5", "-10", huge],
+                               ["design", "--max-poses", huge, "--angle-step-deg", "10",
+                                "--length-step", "0.2"],
+                               ["fk", "20", "120", "40", "39.22", "--l", huge]])
+            out.append(case(argv, "huge", None))
+    return out
+
+
 def generate(seed=12, total=2350):
     """Every subcommand, every family; about ``total`` cases, deterministic for a seed."""
     rng = random.Random(seed)
@@ -540,6 +617,7 @@ def generate(seed=12, total=2350):
         else:
             cases += simple_cases(rng, cmd, n)
     cases += top_level_cases()
+    cases += edge_cases(rng, max(40, int(total * 0.06)))
     for i, c in enumerate(cases):
         c["id"] = i
     return cases
@@ -557,6 +635,8 @@ subset of the solutions of any three of them (<= 12; generically 1)."""
 
 def _fk_checks(meta):
     def check(outcome):
+        if meta.get("nonempty") and outcome.status == 1 and "no pose" in outcome.stderr:
+            return "an empty answer near the self-motion (neither the pose nor its error)"
         doc = H.json_document(outcome)
         if doc is None:
             return None
@@ -564,8 +644,11 @@ def _fk_checks(meta):
         if len(sols) > FK_BOUND:
             return f"{len(sols)} solutions > the bound {FK_BOUND}"
         tol = doc.get("tol_deg")
+        # a near-folded branch's input is lost in the round-off of the pose: such a
+        # solution is certified by its closed loops (closure at round-off), not its residual
         loose = [s for s in sols if tol is not None and s.get("residual_deg") is not None
-                 and s["residual_deg"] > tol * (1 + 1e-9)]
+                 and s["residual_deg"] > tol * (1 + 1e-9)
+                 and not (s.get("closure_mm") is not None and s["closure_mm"] <= 1e-9)]
         if loose:
             return f"a solution reproduces the inputs to {loose[0]['residual_deg']:.3g} deg " \
                    f"> the stated precision {tol:g} deg"
@@ -707,7 +790,17 @@ def _worker(cases, start, timeout, wfd):
     with os.fdopen(wfd, "w", buffering=1) as pipe:
         for c in cases[start:]:
             pipe.write(json.dumps({"start": c["id"]}) + "\n")
-            o = H.run_main(c["argv"], stdout=c["stdout"], timeout=timeout)
+            env = c["meta"].get("env") or {}
+            saved = {k: os.environ.get(k) for k in env}
+            os.environ.update(env)
+            try:
+                o = H.run_main(c["argv"], stdout=c["stdout"], timeout=timeout)
+            finally:
+                for key, value in saved.items():
+                    if value is None:
+                        os.environ.pop(key, None)
+                    else:
+                        os.environ[key] = value
             try:
                 found = judge_case(c, o, run_reference)
             except Exception:  # a bug of this tool, not of urr2rru: stop loudly
