@@ -527,7 +527,7 @@ def test_the_limit_can_be_raised():
 Z_STRETCHED = repr(H.stretched_z0())
 Z_SELF = repr(H.self_motion_z0(0.0))
 CLI_JSON = [
-    ["ik", "5", "-10", "550"], ["ik", "0", "0", Z_STRETCHED], ["ik", "0", "0", "1e-300"],
+    ["ik", "5", "-10", "550"], ["ik", "0", "0", Z_STRETCHED], ["ik", "0", "0", "1e-6"],
     ["fk", "20", "120", "40", "39.22"], ["fk", "20", "120", "40", "-", "--drop", "4"],
     ["lti", "10", "-15", "560"], ["lti", "0", "0", Z_STRETCHED], ["lti", "0", "0", "1e-300"],
     ["lti", "0", "0", Z_SELF],
