@@ -1215,7 +1215,7 @@ static void lstsq3(const double J[4][3], const double *rhs, int m, double x[3])
     x[2] = (m02 * c0 + m12 * c1 + m22 * c2) / det;
 }
 
-/* forward._FOLD_SCALE, _SLOPE_FLOOR, _MINIMAX_ITERATIONS, _PROVEN_UNMET */
+/* forward._FOLD_SCALE and refine.SLOPE_FLOOR, MINIMAX_ITERATIONS, PROVEN_UNMET */
 #define FOLD_SCALE 0.1
 #define SLOPE_FLOOR 1e-12
 #define MINIMAX_ITERATIONS 4
@@ -1284,7 +1284,7 @@ static double minimax_step(const double e[4], const double A[4][3], double dx[3]
     return fabs(c);
 }
 
-/* forward._refine_minimax, one iteration: a Chebyshev step on the first-order input
+/* refine.refine_minimax, one iteration: a Chebyshev step on the first-order input
    errors f_r / s_r, s_r = (h sin psi - v cos psi) / 2l. Returns 0 when the iteration ends
    (no first order, or the linear model proves the test unmet), else 1 with x moved. */
 static int minimax_iteration(const FKParams *P, double x[3], const int *used,
@@ -1543,7 +1543,7 @@ static int fk_set(const FKParams *base, const double theta[4], const double *phi
         s->gamma = wrap(x[1]);
         s->z0 = x[2] * cos(x[0]);
         int ok = certify(&P, theta, used, m, dropped, precision, f, s);
-        /* forward._refine_minimax: polish in the acceptance metric, the largest input
+        /* refine.refine_minimax: polish in the acceptance metric, the largest input
            error, each iterate certified */
         for (int it = 0; !ok && m == 4 && it < MINIMAX_ITERATIONS; it++) {
             if (!minimax_iteration(&P, x, used, precision) || !in_domain(x, P.l)) break;
