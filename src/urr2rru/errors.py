@@ -43,7 +43,11 @@ class InvalidScrewError(Urr2rruError):
 class GridTooLargeError(Urr2rruError):
     """A grid would exceed its documented size limit. Raised before anything is allocated;
     the message names the grid, its estimated size (poses and memory) and the limit, and
-    how to raise it (``max_poses=`` in the API, ``--max-poses`` on the command line)."""
+    how to raise it (``max_poses=`` in the API, ``--max-poses`` on the command line). Also
+    raised for an atlas whose estimated work exceeds its limit (``max_total_poses=``,
+    ``--max-total-poses``), and by the batch entry points without a grid (inverse and
+    forward kinematics, input angles, velocity matrices) when a batch runs out of memory,
+    instead of a bare :class:`MemoryError`."""
 
     def __init__(self, message, poses=None, limit=None):
         super().__init__(message)
