@@ -40,9 +40,16 @@ from dataclasses import field
 
 import numpy as np
 
+from ..checks import check_choice
+from ..checks import check_count
+from ..checks import check_instance
+from ..checks import check_real
 from ..errors import InvalidOptionError
 from ..geometry import Design
+from ..geometry import check_design
 from ..geometry import rotation_matrix
+from ..grid import check_grid_size
+from ..grid import check_max_poses
 from ..position import inverse_kinematics
 from ..position import joint_points
 from ..singularity import forward_measures
@@ -94,6 +101,11 @@ class PoseGrid:
     max_poses: int | None = None
 
     def __post_init__(self):
+        check_real(self.angle_step, "design grid: angle_step [rad]")
+        check_real(self.length_step, "design grid: length_step [l]")
+        check_count(self.coarse, "design grid: coarse")
+        if self.max_poses is not None:
+            check_max_poses(self.max_poses)
         if not (np.isfinite(self.angle_step) and 0 < self.angle_step <= np.radians(10.0)):
             raise InvalidOptionError(f"design grid: angle step must be in (0, 10 deg], got "
                                      f"{np.degrees(self.angle_step):g} deg")
@@ -114,11 +126,29 @@ DEFAULT_GRID = PoseGrid()
 """2° in beta and gamma, 0.02 l in z0 (8 mm at l = 400 mm)."""
 
 
-def _lattice_limits(design, grid):
-    """Outer index ranges of the lattice: angles -K..K, z0 1..Kz."""
-    K = int(np.ceil(design.joint_limit / grid.angle_step - 1e-9)) + 1
-    K = min(K, int(np.floor(np.radians(89.0) / grid.angle_step)))
-    Kz = int(np.floor(2.0 / grid.length_step + 1e-9)) + 1
+def _lattice_counts(design, grid):
+    """(K, Kz) of :func:`_lattice_limits` as floats (inf for a step below ~1e-307, which
+    the grid-size check then refuses instead of an int overflow)."""
+    with np.errstate(over="ignore", divide="ignore"):
+        K = float(np.ceil(design.joint_limit / grid.angle_step - 1e-9)) + 1
+        K = min(K, float(np.floor(np.radians(89.0) / grid.angle_step)))
+        Kz = float(np.floor(2.0 / grid.length_step + 1e-9)) + 1
+    return K, Kz
+
+
+def lattice_size(design, grid):
+    """The poses of the whole lattice box of ``design`` on ``grid`` (a float, inf if huge):
+    the most a design's search visits."""
+    K, Kz = _lattice_counts(design, grid)
+    return (2 * K + 1) ** 2 * Kz
+
+
+def _lattice_limits(design, grid, bytes_per_pose=8):
+    """Outer index ranges of the lattice: angles -K..K, z0 1..Kz (its size checked against
+    ``grid.max_poses`` first)."""
+    K, Kz = _lattice_counts(design, grid)
+    check_grid_size([2 * K + 1, 2 * K + 1, Kz], "design grid", bytes_per_pose, grid.max_poses)
+    K, Kz = int(K), int(Kz)
     return (-K, K), (-K, K), (1, Kz)
 
 
@@ -129,8 +159,8 @@ def workspace_grid(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKS
     box): :func:`urr2rru.workspace.search_lattice`. Returns the
     :class:`urr2rru.workspace.WorkspaceResult`."""
     steps = (grid.angle_step, grid.angle_step, grid.length_step * design.l)
-    return search_lattice(design, steps, _lattice_limits(design, grid), grid.coarse, readings,
-                          margin, grid.max_poses)
+    outer = _lattice_limits(design, grid, 8 * (1 + len(readings)))
+    return search_lattice(design, steps, outer, grid.coarse, readings, margin, grid.max_poses)
 
 
 def links_between_plates(beta, gamma, z0, design: Design, solution=None):
@@ -323,9 +353,12 @@ def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_R
     >>> m.poses, round(m.gti["paper"], 3), round(m.indices["tool_tip_volume"] / 1e6, 3)
     (50, 0.278, 0.291)
     """
+    check_design(design)
+    check_instance(grid, "grid", PoseGrid)
+    if isinstance(readings, str) or not isinstance(readings, (tuple, list)):
+        raise InvalidOptionError(f"readings must be a tuple of {READINGS}, got {readings!r:.80}")
     for r in readings:
-        if r not in READINGS:
-            raise InvalidOptionError(f"reading must be one of {READINGS}, got {r!r}")
+        check_choice(r, "reading", READINGS)
     ws = workspace_grid(design, grid, readings, margin)
     masks = {r: ws.mask(r) for r in readings}
     union = np.zeros(ws.regular.shape, bool)

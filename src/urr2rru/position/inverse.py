@@ -42,12 +42,14 @@ from ..geometry import branch_chords
 from ..geometry import branch_links
 from ..geometry import branch_plane_axes
 from ..geometry import check_design
+from ..geometry import check_height
 from ..geometry import check_modes
 from ..geometry import check_pose
 from ..geometry import inputs_from_branch_angles
 from ..geometry import mode_signs
 from ..geometry import within_reach
 from ..geometry import wrap_angle
+from ..grid import refuse_out_of_memory
 from ..parallel import fan_out
 
 __all__ = ["InverseSolution", "inverse_kinematics", "joint_points", "loop_closure_residual",
@@ -200,6 +202,7 @@ def _compiled_record(kernel, beta, gamma, z0, design, signs, threads):
             elbows.reshape(shape + (4, 3)), platform.reshape(shape + (4, 3)))
 
 
+@refuse_out_of_memory("inverse kinematics")
 def inverse_kinematics(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEFAULT_MODES,
                        on_unreachable="raise", backend="auto", threads=None):
     """Inverse position kinematics (eqs 19–20), vectorized over poses.
@@ -253,6 +256,8 @@ def inverse_kinematics(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEF
     threads = check_threads(threads)
     kernel = ik_kernel(backend)
     beta, gamma, z0 = check_pose(beta, gamma, z0)
+    if on_unreachable == "raise":  # the domain the forward kinematics shares
+        check_height(z0, design)
     if kernel is not None and (backend == "compiled"
                                or np.broadcast(beta, gamma, z0).size >= COMPILED_MIN_POSES):
         record = _compiled_record(kernel, beta, gamma, z0, design, mode_signs(modes), threads)
@@ -260,8 +265,9 @@ def inverse_kinematics(beta, gamma, z0, design: Design = PAPER_DESIGN, modes=DEF
             theta, proximal, base_u, joint, elbows, platform = record
             return InverseSolution(theta=theta, proximal=proximal, base_u=base_u,
                                    joint=joint, elbows=elbows, platform=platform, modes=modes)
-    chords = branch_chords(design, beta, gamma, z0)
-    error = unreachable_error(design, chords)
+    with np.errstate(over="ignore", invalid="ignore"):  # a huge z0: unreachable, said once
+        chords = branch_chords(design, beta, gamma, z0)
+        error = unreachable_error(design, chords)
     if error is not None and on_unreachable == "raise":
         raise error
     (p_h, p_v, d_h, d_v), elbows, platform = _joint_points(design, beta, chords,

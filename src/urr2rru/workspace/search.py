@@ -14,6 +14,7 @@ import numpy as np
 from .. import compiled
 from ..checks import check_choice
 from ..checks import check_count
+from ..checks import check_threads
 from ..errors import InvalidOptionError
 from ..geometry import PAPER_DESIGN
 from ..geometry import Design
@@ -290,6 +291,7 @@ def search(beta_axis, gamma_axis, z0_axis, design: Design = PAPER_DESIGN,
     (48, 0.271)
     """
     compiled.kernels(backend)  # checks the backend's name (and that it was built)
+    threads = check_threads(threads)
     axes, readings, margin, chunk = _check_search_arguments(
         (beta_axis, gamma_axis, z0_axis), design, margin, readings, chunk, max_poses)
     return _search(*axes, design, margin, readings, chunk, backend, threads)
@@ -380,7 +382,7 @@ def search_lattice(design: Design, steps, outer, coarse=3, readings=READINGS,
     coarse_axes = _lattice_axes(steps, outer, c)
     # validated once here (the lattice's axes are valid poses); the searches trust them
     _, readings, margin, _ = _check_search_arguments(coarse_axes, design, margin, readings, 1,
-                                                     None)
+                                                     max_poses)
     rough = _search(*coarse_axes, design, margin, readings)
     union = np.zeros(rough.regular.shape, bool)
     for r in readings:
