@@ -173,9 +173,17 @@ test: $(KERNEL)
 	$(MAKE) book-offline
 	$(MAKE) book-browser
 	$(MAKE) book-pdf
+	$(MAKE) rerun
 
 bench: $(KERNEL)
 	$(BIN)/python benchmarks/run.py
+
+# Every chapter rerun by papermill with other parameters (another design, another grid or
+# threshold: tests/test_reruns.py, about three minutes on two cores), each checked against
+# the package's own values for those parameters.
+.PHONY: rerun
+rerun: $(KERNEL)
+	URR2RRU_RERUN=1 $(BIN)/pytest tests/test_reruns.py
 
 # Chapters are authored as jupytext percent scripts notebooks/NAME.py; this
 # regenerates NAME.ipynb from each and executes it in place, so the stored

@@ -25,13 +25,30 @@
 # back-substitution), and compares every printed equation and table cell with
 # the computation. Everything below is computed by the `urr2rru` package when
 # this notebook runs; the only typed-in numbers are the paper's, in
-# `urr2rru.paper`.
+# `urr2rru.paper`, and the parameters cell below (the design under study and its
+# evidence poses: change them and rerun, README "Rerun a chapter").
 #
-# **What holds, in short:** the loop equations 18, 21–23 and the printed
+# What the paper printed (eqs 20–28 as numbers, Tables 1 and 2, Fig. 5) is about the
+# paper's design: those comparisons are always made **at the paper's design**,
+# whatever the parameters hold. The derivations (§3.1, §3.2) and the last section
+# (the design under study at its evidence poses) follow the parameters.
+#
+# **What holds, in short** (at the paper's design): the loop equations 18, 21–23 and the printed
 # a1…c4 except the sign of a4; Table 1 (each row is reproduced by exactly one
 # pose). **What does not:** R2 (eq 12), a4 (eq 19), the root of θ23 in eq 20,
 # eq 25, the claimed degree of the forward polynomial, eq 27, and every row of
 # Table 2.
+
+# %% tags=["parameters"]
+# The design under study (default: the paper's, urr2rru.paper.mechanism.DIMENSIONS_PRINTED)
+l = 400.0  # link length [mm]
+e1 = 250.0  # platform half-diagonal [mm]
+e2 = 400.0  # base half-diagonal [mm]
+H = 50.0  # tool length [mm]
+limit_deg = 50.0  # joint-angle limit θ_Timax [deg]
+# Its evidence poses [(β [deg], γ [deg], z0 [mm]), ...]; None: the four poses that reproduce
+# the paper's Table 1 at the paper's design
+poses_deg = None
 
 # %% tags=["hide-input"]
 # ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
@@ -44,12 +61,14 @@ from IPython.display import display
 from urr2rru import symbolic
 from urr2rru.errata import render as errata_render
 from urr2rru.figures import position as figures_position
-from urr2rru.formatting import design_text
-from urr2rru.geometry import PAPER_DESIGN as design
+from urr2rru.formatting import chapter_design
+from urr2rru.formatting import design_banner
+from urr2rru.geometry import PAPER_DESIGN
 from urr2rru.geometry import paper_symbols
 from urr2rru.geometry import tool_tip
 from urr2rru.paper import position as paper_position
 from urr2rru.position import examples
+from urr2rru.position import forward_kinematics
 from urr2rru.position import inverse_kinematics
 from urr2rru.position import pair_resultant_polynomial
 from urr2rru.symbolic import evaluate_printed
@@ -58,7 +77,8 @@ from urr2rru.tables import math
 from urr2rru.tables import number
 
 symbolic.seed_sympy()  # this chapter calls sympy itself
-display(Markdown(f"The paper's design: {design_text(design)}."))
+design = chapter_design(l, e1, e2, H, limit_deg)
+display(Markdown(design_banner(design)))
 
 # %% [markdown]
 # ## 3.1 The loop equations, derived
@@ -75,8 +95,9 @@ display(Markdown(f"The paper's design: {design_text(design)}."))
 k = symbolic.chords_symbolic()
 s = symbolic.symbols()
 rng = np.random.default_rng(3)
-b, g, z = rng.uniform(-0.4, 0.4, 50), rng.uniform(-0.4, 0.4, 50), rng.uniform(400, 600, 50)
-printed_k = paper_position.coefficients_printed(b, g, z)
+b, g = rng.uniform(-0.4, 0.4, 50), rng.uniform(-0.4, 0.4, 50)
+z = rng.uniform(1.0, 1.5, 50) * design.l
+printed_k = paper_position.coefficients_printed(b, g, z, design.e1, design.e2)
 args = [s["beta"], s["gamma"], s["z0"], s["e1"], s["e2"]]
 rows = []
 for name, expr in k.items():
@@ -93,15 +114,15 @@ frame_table(pd.DataFrame(rows))
 
 # %%
 derived24 = symbolic.branch_loop_equations()[3]
-a4, c4, l, t42 = k["a4"], k["c4"], s["l"], s["theta42"]
-printed24 = a4**2 + c4**2 - 2 * a4 * l * sp.cos(t42) - 2 * c4 * l * sp.sin(t42)
+a4, c4, sl, t42 = k["a4"], k["c4"], s["l"], s["theta42"]
+printed24 = a4**2 + c4**2 - 2 * a4 * sl * sp.cos(t42) - 2 * c4 * sl * sp.sin(t42)
 frame_table(pd.DataFrame({
     "eq 24 with": ["a4 as printed", "a4 → −a4"],
     "derived − printed (simplified)": [
         math(sp.latex(sp.factor(sp.simplify(sp.expand(derived24 - printed24))))),
         math(sp.latex(sp.simplify(sp.expand(
-            derived24 - (a4**2 + c4**2 + 2 * a4 * l * sp.cos(t42)
-                         - 2 * c4 * l * sp.sin(t42))))))],
+            derived24 - (a4**2 + c4**2 + 2 * a4 * sl * sp.cos(t42)
+                         - 2 * c4 * sl * sp.sin(t42))))))],
 }))
 
 # %% [markdown]
@@ -117,17 +138,17 @@ frame_table(pd.DataFrame({
 # the outer side of the chord B_iA_i (`out`) or on the inner side (`in`). Eq 20
 # prints the '−' root of the half-angle formula for all four inputs. At the
 # four poses that reproduce Table 1 (found in §3.3 below), the printed formulas
-# give:
+# give (at the paper's design, the one of Table 1):
 
 # %% tags=["hide-input"]
-t1 = examples.table1_analysis()
+t1 = examples.table1_analysis(PAPER_DESIGN)
 pose = np.array([(x[2][0].beta, x[2][0].gamma, x[2][0].z0) for x in t1])
 bb, gg, zz = pose.T
 eq20 = np.degrees(paper_position.inverse_kinematics_printed(bb, gg, zz))
 eq20_a4 = np.degrees(paper_position.inverse_kinematics_printed(
-    bb, gg, zz, a4=paper_symbols(design, bb, gg, zz)["a4"]))
-out_ = np.degrees(inverse_kinematics(bb, gg, zz, design, modes="out").theta)
-in_ = np.degrees(inverse_kinematics(bb, gg, zz, design, modes="in").theta)
+    bb, gg, zz, a4=paper_symbols(PAPER_DESIGN, bb, gg, zz)["a4"]))
+out_ = np.degrees(inverse_kinematics(bb, gg, zz, PAPER_DESIGN, modes="out").theta)
+in_ = np.degrees(inverse_kinematics(bb, gg, zz, PAPER_DESIGN, modes="in").theta)
 rows = [{"Table 1 row": k + 1, "input": math(rf"\theta_{{{name[1:]}}}"),
          "Table 1 [°]": paper_position.TABLE1_PRINTED[k][i], "eq 20 printed [°]": eq20[k, i],
          "eq 20, a4 corrected [°]": eq20_a4[k, 3] if i == 3 else None,
@@ -137,17 +158,18 @@ frame_table(pd.DataFrame(rows), digits=2,
             missing_note="a4 enters eq 20 only through θ42: the other inputs do not change.")
 
 # %% [markdown]
-# Table 1 is the mode with every elbow outwards. Eq 20 as printed gives it for
+# At the paper's design Table 1 is the mode with every elbow outwards. Eq 20 as printed gives it for
 # θ13 and θ32, for θ42 only with the corrected a4, and for θ23 it gives the
 # elbow-**in** mode: branch 2 is the mirror image of branch 1 across the XZ
 # plane, so its outward root is the '+' root (erratum `eq20-theta23-root`).
 # The package's `inverse_kinematics` takes the mode per branch (`modes=`) and
 # defaults to all `out`; it works on whole arrays of poses and names the
-# branch that cannot reach a pose:
+# branch that cannot reach a pose (here Table 2 row 3 as printed, at the paper's design):
 
 # %%
+b2, g2, z2 = paper_position.TABLE2_PRINTED[2]
 try:
-    inverse_kinematics(np.radians(10.28), 0.0, 880.74, design)  # Table 2 row 3 as printed
+    inverse_kinematics(np.radians(b2), np.radians(g2), z2, PAPER_DESIGN)
 except ValueError as exc:
     print(type(exc).__name__, "-", exc)
 
@@ -158,19 +180,20 @@ except ValueError as exc:
 # coefficients are linear in the sine and cosine of **one** angle: γ for
 # branches 1–2, β for branches 3–4. So eqs 21–22 alone fix (w, γ) and
 # eq 23 (or 24) then gives β. Subtracting eq 22 from eq 21 makes the equation
-# linear in w — the paper's eq 25 — but the derivation has no −4e1e2cγ term:
+# linear in w — the paper's eq 25 — but the derivation has no −4e1e2cγ term (the
+# table: at Table 1's poses and the paper's design, with which eq 25 is printed):
 
 # %%
 N, D = symbolic.eq25_derived()
 display(Markdown(f"derived eq 25: $z_0\\sec\\beta = {sp.latex(N / D)}$"))
 
 # %% tags=["hide-input"]
-sol_in = inverse_kinematics(bb, gg, zz, design).theta
+sol_in = inverse_kinematics(bb, gg, zz, PAPER_DESIGN).theta
 f25 = sp.lambdify([s["gamma"], s["theta13"], s["theta23"], s["e1"], s["e2"], s["l"]],
                            [N, D])
-num, den = (np.asarray(v, float) for v in f25(gg, sol_in[:, 0], sol_in[:, 1], design.e1,
-                                              design.e2, design.l))
-zero = np.abs(den) < 1e-9 * design.l  # 0/0 at symmetric inputs (row 3)
+num, den = (np.asarray(v, float) for v in f25(gg, sol_in[:, 0], sol_in[:, 1], PAPER_DESIGN.e1,
+                                              PAPER_DESIGN.e2, PAPER_DESIGN.l))
+zero = np.abs(den) < 1e-9 * PAPER_DESIGN.l  # 0/0 at symmetric inputs (row 3)
 with np.errstate(divide="ignore", invalid="ignore"):
     printed25 = paper_position.z0_sec_beta_printed(gg, sol_in[:, 0], sol_in[:, 1])
     derived25 = num / den
@@ -192,11 +215,12 @@ frame_table(pd.DataFrame({
 # number of (complex) solutions (w, γ) of the two branches. The paper's route —
 # eq 25 substituted into eq 21, without using sin²γ + cos²γ = 1 — gives a
 # polynomial with spurious factors 1 + t², which have no real root. Exactly,
-# for one input pair with rational sines:
+# for the design under study and one input pair with rational sines:
 
 # %%
 R = sp.Rational
-vals = {s["e1"]: 250, s["e2"]: 400, s["l"]: 400,
+vals = {s["e1"]: sp.nsimplify(design.e1), s["e2"]: sp.nsimplify(design.e2),
+        s["l"]: sp.nsimplify(design.l),
         sp.sin(s["theta13"]): R(3, 5), sp.cos(s["theta13"]): R(4, 5),
         sp.sin(s["theta23"]): R(12, 13), sp.cos(s["theta23"]): R(-5, 13)}
 exact, _ = symbolic.pair_resultant((0, 1), vals)
@@ -237,8 +261,11 @@ display(Markdown(
 # polishes it by Gauss–Newton and certifies it by back-substitution into the
 # loop closure.
 #
-# ## 3.3 Table 1 and Table 2, recomputed
+# ## 3.3 Table 1 and Table 2, recomputed (at the paper's design)
 #
+# Tables 1 and 2 are the paper's examples for its design, so they are recomputed at
+# the paper's design whatever the parameters cell holds (the design under study
+# meets them in the last section).
 # The mechanism has three degrees of freedom and four inputs, so each row of
 # Table 1 is over-determined: it is consistent only if a single pose
 # reproduces all four inputs. Solving the redundant system, every row has
@@ -258,14 +285,14 @@ frame_table(pd.DataFrame([{
 # against the printed ones:
 
 # %% tags=["hide-input"]
-figures_position.table1()
+figures_position.table1(PAPER_DESIGN)
 
 # %% [markdown]
 # **Table 2 does not.** Side by side with the consistent poses, with the reason
 # of every disagreement:
 
 # %% tags=["hide-input"]
-figures_position.table2()
+figures_position.table2(PAPER_DESIGN)
 
 # %% [markdown]
 # Where rows 1 and 2 come from: dropping one input at a time, every real root
@@ -275,7 +302,7 @@ figures_position.table2()
 # checks eq 24 (or checks it with the printed a4) finds them:
 
 # %% tags=["hide-input"]
-frame_table(figures_position.roots_frame(), digits={"β [°]": 2, "γ [°]": 2, "z0 [mm]": 2})
+frame_table(figures_position.roots_frame(PAPER_DESIGN), digits={"β [°]": 2, "γ [°]": 2, "z0 [mm]": 2})
 
 # %% [markdown]
 # Row 3 as printed (z0 = 880.74 mm) lies beyond the reach of every branch; with
@@ -285,12 +312,12 @@ frame_table(figures_position.roots_frame(), digits={"β [°]": 2, "γ [°]": 2, 
 #
 # ## Fig. 5
 #
-# The mechanism at each row's consistent pose (solid) and, where it can be
+# At the paper's design, the mechanism at each row's consistent pose (solid) and, where it can be
 # assembled at all, at the pose printed in Table 2 (dashed): the dashed
 # mechanisms are real configurations, but not those of the Table 1 inputs.
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 5, recomputed: the mechanism at the one pose that reproduces each row of Table 1 (solid) and, where it can be assembled, at the pose Table 2 prints for that row (dashed); the printed pose of row 3 cannot be assembled. Corrects Fig. 5, which draws the printed Table 2 poses. Regenerate with `figure5(…)` of `urr2rru.figures.position` (the call is this cell's source).", "name": "fig-position-figure5"}, "image": {"alt": "Four 3-D drawings of the mechanism, one per Table 1 row: the consistent pose in solid blue and, in rows 1, 2 and 4, the printed Table 2 pose in dashed red, visibly different; row 3 shows only the consistent pose."}}
-fig = figures_position.figure5(examples.table2_analysis())
+fig = figures_position.figure5(examples.table2_analysis(PAPER_DESIGN), PAPER_DESIGN)
 
 # %% [markdown]
 # The same four solutions in 3-D, to turn (drag) and zoom (scroll):
@@ -298,29 +325,76 @@ fig = figures_position.figure5(examples.table2_analysis())
 # %% tags=["remove-input"]
 from urr2rru.figures import interactive
 
-interactive.position.figure5(examples.table2_analysis())
+interactive.position.figure5(examples.table2_analysis(PAPER_DESIGN))
+
+# %% [markdown]
+# ## The design under study at its evidence poses
+#
+# The poses of the parameters cell (by default the four that reproduce Table 1 at the
+# paper's design): the inverse kinematics of the design under study in both modes, and
+# its forward kinematics from those inputs — every real assembly mode, and whether the
+# pose is among them. A pose that a branch cannot reach has no row values; the chapter
+# goes on with the others.
+
+# %% tags=["hide-input"]
+evidence = (pose if poses_deg is None else
+            np.column_stack([np.radians(np.asarray(poses_deg, float)[:, :2]),
+                             np.asarray(poses_deg, float)[:, 2]]))
+eb, eg, ez = evidence.T
+ik_out = inverse_kinematics(eb, eg, ez, design, modes="out", on_unreachable="nan").theta
+ik_in = inverse_kinematics(eb, eg, ez, design, modes="in", on_unreachable="nan").theta
+reachable = np.all(np.isfinite(ik_out), axis=1)
+fk_rows = []
+for k in range(evidence.shape[0]):
+    row = {"pose": k + 1, "β [°]": np.degrees(eb[k]), "γ [°]": np.degrees(eg[k]),
+           "z0 [mm]": ez[k]}
+    row.update({f"{n} out [°]": np.degrees(ik_out[k, i]) if reachable[k] else None
+                for i, n in enumerate(figures_position.BRANCH_LABELS)})
+    if reachable[k]:
+        sols = forward_kinematics(ik_out[k], design)
+        back = min(max(abs(s.beta - eb[k]), abs(s.gamma - eg[k]), abs(s.z0 - ez[k]) / design.l)
+                   for s in sols) if sols else np.inf
+        row.update({"forward solutions": len(sols), "the pose among them": bool(back < 1e-6)})
+    else:
+        row.update({"forward solutions": None, "the pose among them": None})
+    fk_rows.append(row)
+frame_table(pd.DataFrame(fk_rows), digits=2,
+            missing_note="the design under study cannot reach this pose: a branch is too short.")
+
+# %% tags=["remove-input"]
+unreachable = [k + 1 for k in np.flatnonzero(~reachable)]
+display(Markdown(
+    f"{int(reachable.sum())} of {reachable.size} evidence poses are reachable by the design "
+    "under study" + (f"; pose{'s' if len(unreachable) > 1 else ''} "
+                     f"{', '.join(map(str, unreachable))} cannot be computed (a branch cannot "
+                     "reach it)." if unreachable else ".")
+    + f" In the `in` mode {int(np.all(np.isfinite(ik_in), axis=1).sum())} are reachable."))
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The design under study (the parameters cell) at its evidence poses, elbows out; a pose that a branch cannot reach is named in its panel instead of drawn. At the paper's design and the default poses these are the consistent poses of Fig. 5. Regenerate with `figure_poses(…)` of `urr2rru.figures.position` (the call is this cell's source).", "name": "fig-position-evidence"}, "image": {"alt": "Up to four 3-D drawings of the mechanism, one per evidence pose, in solid blue."}}
+fig = figures_position.figure_poses(evidence[:4], design)
 
 # %% [markdown]
 # ### Tool tip (§3.4)
 #
 # The tool tip is D = P + R·[0 0 H]ᵀ. Eq 28 prints it right; eq 27 prints
-# cβsγ for cβcγ in its Z component:
+# cβsγ for cβcγ in its Z component (both formulas evaluated with the design under
+# study's H, at its evidence poses):
 
 # %% tags=["hide-input"]
 frame_table(pd.DataFrame({
-    "Table 1 row": [1, 2, 3, 4],
-    "tool tip Z, P + R d (package) [mm]": tool_tip(design, bb, gg, zz)[:, 2],
-    "eq 27 printed [mm]": evaluate_printed(paper_position.TOOL_TIP_EQ27_PRINTED, beta=bb,
-                                           gamma=gg, z0=zz, H=design.H)[:, 2],
-    "eq 28 printed [mm]": evaluate_printed(paper_position.TOOL_TIP_EQ28_PRINTED, beta=bb,
-                                           gamma=gg, z0=zz, H=design.H)[:, 2],
+    "pose": np.arange(1, evidence.shape[0] + 1),
+    "tool tip Z, P + R d (package) [mm]": tool_tip(design, eb, eg, ez)[:, 2],
+    "eq 27 printed [mm]": evaluate_printed(paper_position.TOOL_TIP_EQ27_PRINTED, beta=eb,
+                                           gamma=eg, z0=ez, H=design.H)[:, 2],
+    "eq 28 printed [mm]": evaluate_printed(paper_position.TOOL_TIP_EQ28_PRINTED, beta=eb,
+                                           gamma=eg, z0=ez, H=design.H)[:, 2],
 }), digits=3)
 
 # %% [markdown]
 # ## Errata of §3
 #
-# From the errata registry (`urr2rru.errata`), each entry backed by a test that
-# fails on the printed version:
+# From the errata registry (`urr2rru.errata`), about the paper's design, each entry
+# backed by a test that fails on the printed version:
 
 # %% tags=["remove-input"]
 display(Markdown(errata_render.markdown(sections=["§3"])))

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["degrees_list", "design_text", "format_small", "millimetres_list", "pose_text",
-           "rounded", "signed"]
+__all__ = ["at_paper_design", "chapter_design", "degrees_list", "design_banner", "design_text",
+           "format_small", "millimetres_list", "pose_text", "rounded", "signed"]
 
 
 def rounded(values, digits=3):
@@ -53,3 +53,43 @@ def design_text(design):
     limit = f"{np.degrees(design.joint_limit):.2f}".rstrip("0").rstrip(".")
     return (f"l = {length(design.l)} mm, e1 = {length(design.e1)} mm, "
             f"e2 = {length(design.e2)} mm, H = {length(design.H)} mm, θ_Timax = {limit}°")
+
+
+def chapter_design(l, e1, e2, H, limit_deg):
+    """The design a chapter studies, from its parameters cell (lengths [mm], the joint
+    limit θ_Timax [deg]): a :class:`urr2rru.geometry.Design` (validated)."""
+    from .geometry import Design
+    return Design(l=l, e1=e1, e2=e2, H=H, joint_limit=float(np.radians(limit_deg)))
+
+
+def _is_paper(design):
+    from .geometry import PAPER_DESIGN
+    return all(np.isclose(getattr(design, k), getattr(PAPER_DESIGN, k), rtol=0, atol=1e-12)
+               for k in ("l", "e1", "e2", "H", "joint_limit"))
+
+
+def design_banner(design):
+    """The sentence at the top of a chapter: the design under study, and, when it is not
+    the paper's, what differs and that every comparison with the paper is made at the
+    paper's design."""
+    from .geometry import PAPER_DESIGN
+    if _is_paper(design):
+        return f"The design under study is the paper's: {design_text(design)}."
+    changed = []
+    for key, name, unit in (("l", "l", " mm"), ("e1", "e1", " mm"), ("e2", "e2", " mm"),
+                            ("H", "H", " mm"), ("joint_limit", "θ_Timax", "°")):
+        a, b = getattr(PAPER_DESIGN, key), getattr(design, key)
+        if not np.isclose(a, b, rtol=0, atol=1e-12):
+            if key == "joint_limit":
+                a, b = np.degrees(a), np.degrees(b)
+            changed.append(f"{name} {a:g}{unit} → {b:g}{unit}")
+    return (f"**The design under study is not the paper's**: {design_text(design)} "
+            f"({', '.join(changed)}). What the paper printed, and its errata, are about the "
+            f"paper's design ({design_text(PAPER_DESIGN)}): every comparison with the paper "
+            "below is made at the paper's design and says so.")
+
+
+def at_paper_design(design):
+    """'' for the paper's design, else ' (at the paper's design)': the mark of a
+    comparison with the paper in a chapter that studies another design."""
+    return "" if _is_paper(design) else " (at the paper's design)"

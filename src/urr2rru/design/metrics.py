@@ -314,12 +314,13 @@ def _num(value):
 
 
 def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_READINGS,
-             margin=SINGULARITY_MARGIN, keep_poses=False):
+             margin=SINGULARITY_MARGIN, keep_poses=False, good=GOOD_TRANSMISSION):
     """The metrics of ``design`` under each reading of the joint-angle limit in ``readings``
     (module doc), one search and one evaluation of Γ shared by all readings.
 
     Returns {reading: :class:`DesignMetrics`}. With ``keep_poses`` each record holds its
     workspace poses and their Γ in ``poses_data`` (beta, gamma [rad], z0 [mm], Gamma).
+    ``good``: the threshold of good transmission, GTW = {Γ >= good} (default the paper's 0.7).
     """
     for r in readings:
         if r not in READINGS:
@@ -362,9 +363,9 @@ def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_R
         volume = float(np.sum(cell[sel])) if n else 0.0
         share, gtw_volume, gti, missing = {}, {}, {}, {}
         for gr in GAMMA_READINGS:
-            good = sel & (gamma_index[gr] >= GOOD_TRANSMISSION) if n else None
-            share[gr] = float(np.sum(cell[good])) / volume if n else None
-            gtw_volume[gr] = float(np.sum(tip[good])) if n else 0.0
+            in_gtw = sel & (gamma_index[gr] >= good) if n else None
+            share[gr] = float(np.sum(cell[in_gtw])) / volume if n else None
+            gtw_volume[gr] = float(np.sum(tip[in_gtw])) if n else 0.0
             gti[gr] = float(np.mean(gamma_index[gr][sel])) if n else None
         if n:
             idx = np.flatnonzero(sel)

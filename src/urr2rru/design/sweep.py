@@ -22,6 +22,7 @@ from ..parallel import fan_out
 from ..parallel import serial
 from .metrics import DEFAULT_GRID
 from .metrics import GAMMA_READINGS
+from .metrics import GOOD_TRANSMISSION
 from .metrics import WORKSPACE_READINGS
 from .metrics import PoseGrid
 from .metrics import evaluate
@@ -38,20 +39,22 @@ __all__ = ["BOOK_ATLAS", "BOOK_LIMIT_ATLAS", "FIELDS", "Atlas", "AtlasSpec", "at
 class AtlasSpec:
     """What an atlas computes: ``n`` x ``n`` designs over ``box`` (ratios to l), each on
     the pose grid ``grid``, under the joint-angle ``readings``, with the joint limit
-    ``joint_limit`` [rad] (default: the paper's) and H/l held."""
+    ``joint_limit`` [rad] (default: the paper's) and H/l held; GTW is Γ >= ``good``."""
 
     n: int = 30
     grid: PoseGrid = DEFAULT_GRID
     box: dict = field(default_factory=lambda: dict(DESIGN_BOX))
     readings: tuple = WORKSPACE_READINGS
     joint_limit: float = HELD["joint_limit"]
+    good: float = GOOD_TRANSMISSION
 
     def describe(self):
         """JSON-ready."""
         return {"n": int(self.n), "grid": self.grid.describe(),
                 "box": {k: list(v) for k, v in self.box.items()},
                 "readings": list(self.readings),
-                "joint_limit_deg": float(np.degrees(self.joint_limit))}
+                "joint_limit_deg": float(np.degrees(self.joint_limit)),
+                "good": float(self.good)}
 
 
 BOOK_ATLAS = AtlasSpec(n=30, grid=PoseGrid(angle_step=float(np.radians(3.0)), length_step=0.03))
@@ -66,21 +69,22 @@ BOOK_LIMIT_ATLAS = AtlasSpec(n=30, grid=PoseGrid(angle_step=float(np.radians(4.0
 designs, 4° and 0.04 l, cones at both ends)."""
 
 
-def evaluate_chunk(designs, grid=DEFAULT_GRID, readings=WORKSPACE_READINGS):
+def evaluate_chunk(designs, grid=DEFAULT_GRID, readings=WORKSPACE_READINGS,
+                   good=GOOD_TRANSMISSION):
     """:func:`~urr2rru.design.metrics.evaluate` of each design of a list (the unit of work
     the sweep submits; a module-level function, so that it pickles)."""
-    return [evaluate(d, grid, readings) for d in designs]
+    return [evaluate(d, grid, readings, good=good) for d in designs]
 
 
-def _evaluate_chunk_serial(designs, grid, readings):
+def _evaluate_chunk_serial(designs, grid, readings, good=GOOD_TRANSMISSION):
     """:func:`evaluate_chunk` with the kernels in the calling thread (a worker of the
     in-process fan-out over designs)."""
     with serial():
-        return evaluate_chunk(designs, grid, readings)
+        return evaluate_chunk(designs, grid, readings, good)
 
 
 def sweep(designs, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_READINGS, executor=None,
-          chunk=4, timeout=None, threads=None):
+          chunk=4, timeout=None, threads=None, good=GOOD_TRANSMISSION):
     """The metrics of every design (a list of {reading: DesignMetrics}, in the order of
     ``designs``), in process (``executor`` None) or on ``executor``, ``chunk`` designs a
     task; ``timeout`` [s] bounds the wait for each task's result (the executor's
@@ -99,10 +103,10 @@ def sweep(designs, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_READINGS, e
     threads = check_threads(threads)
     parts = [designs[i:i + chunk] for i in range(0, len(designs), chunk)]
     if executor is None:
-        done = fan_out(lambda part: _evaluate_chunk_serial(part[0], grid, readings), parts,
+        done = fan_out(lambda part: _evaluate_chunk_serial(part[0], grid, readings, good), parts,
                        threads, dynamic=True)
     else:
-        futures = [executor.submit(evaluate_chunk, p, grid, readings) for p in parts]
+        futures = [executor.submit(evaluate_chunk, p, grid, readings, good) for p in parts]
         done = [f.result(timeout=timeout) for f in futures]
     return [m for part in done for m in part]
 
@@ -161,6 +165,6 @@ def atlas(spec: AtlasSpec = BOOK_ATLAS, executor=None, chunk=4, timeout=None, th
     (:mod:`.space`)."""
     e1, e2 = ratio_axes(spec.n, spec.box)
     designs = [design_from_ratios(a, b, joint_limit=spec.joint_limit) for a in e1 for b in e2]
-    flat = sweep(designs, spec.grid, spec.readings, executor, chunk, timeout, threads)
+    flat = sweep(designs, spec.grid, spec.readings, executor, chunk, timeout, threads, spec.good)
     metrics = [flat[i * e2.size:(i + 1) * e2.size] for i in range(e1.size)]
     return Atlas(e1, e2, metrics, spec)

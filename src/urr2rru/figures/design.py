@@ -14,7 +14,6 @@ import numpy as np
 import pandas as pd
 
 from ..design import GAMMA_READINGS
-from ..design import GOOD_TRANSMISSION
 from ..design import PAPER_RATIOS
 from ..design.front import feasible
 from ..design.front import pareto_mask
@@ -61,8 +60,9 @@ def _mesh(atlas):
     return edges(atlas.e1_over_l), edges(atlas.e2_over_l)
 
 
-def _overlay(ax, atlas, reading, legend=False):
-    """The self-motion ridges, the designs that fail the feasibility test, the paper."""
+def _overlay(ax, atlas, reading, legend=False, design=None):
+    """The self-motion ridges, the designs that fail the feasibility test, the design
+    marked (``design``, default the paper's)."""
     x0, x1 = atlas.e1_over_l[0], atlas.e1_over_l[-1]
     y0, y1 = atlas.e2_over_l[0], atlas.e2_over_l[-1]
     ax.plot([x0, min(1.0, x1)], [1.0, 1.0], color="white", lw=1.6, ls="--",
@@ -79,8 +79,9 @@ def _overlay(ax, atlas, reading, legend=False):
     if inside.any():
         ax.scatter(E1[inside], E2[inside], marker="o", s=14, facecolors="none",
                    edgecolors="white", lw=0.9, label="self-motion inside the workspace")
-    ax.plot(*PAPER_RATIOS, marker="*", ms=13, color="#f4d03f", mec="black", mew=0.8, ls="",
-            label="paper's design")
+    mark = PAPER_RATIOS if design is None else (design.e1 / design.l, design.e2 / design.l)
+    ax.plot(*mark, marker="*", ms=13, color="#f4d03f", mec="black", mew=0.8, ls="",
+            label="paper's design" if mark == PAPER_RATIOS else "the design under study")
     ax.set_xlabel("e1 / l (platform)")
     ax.set_ylabel("e2 / l (base)")
     ax.set_aspect("equal")
@@ -90,9 +91,11 @@ def _overlay(ax, atlas, reading, legend=False):
                          frameon=False)
 
 
-def figure_atlas(atlas, reading, title=None):
-    """Atlases of the GTW share (Γ >= 0.7) and the GTI over the design space, one row per
-    reading of Γ, for one reading of the joint-angle limit. Returns the Figure."""
+def figure_atlas(atlas, reading, title=None, design=None):
+    """Atlases of the GTW share (Γ >= the atlas's ``spec.good``, the paper's 0.7 by default)
+    and the GTI over the design space, one row per reading of Γ, for one reading of the
+    joint-angle limit; the star marks ``design`` (default the paper's). Returns the
+    Figure."""
     use_style()
     fig = _figure((6.6, 7.4))  # outside rc_context: the first figure may set up the backend
     with mpl.rc_context(TEXT):
@@ -101,7 +104,7 @@ def figure_atlas(atlas, reading, title=None):
         share_max = max(np.nanmax(atlas.field("gtw_share", reading, r)) for r in GAMMA_READINGS)
         for row, r in enumerate(GAMMA_READINGS):
             for col, (name, label, vmax) in enumerate((
-                    ("gtw_share", f"GTW share (Γ ≥ {GOOD_TRANSMISSION:g})",
+                    ("gtw_share", f"GTW share (Γ ≥ {atlas.spec.good:g})",
                      max(share_max, 1e-3)),
                     ("gti", "GTI (mean Γ)", 1.0))):
                 ax = axes[row, col]
@@ -111,7 +114,7 @@ def figure_atlas(atlas, reading, title=None):
                                          [np.nanmax(atlas.field("gti", reading, q))
                                           for q in GAMMA_READINGS]),
                                      shading="flat")
-                _overlay(ax, atlas, reading, legend=(row == 1 and col == 0))
+                _overlay(ax, atlas, reading, legend=(row == 1 and col == 0), design=design)
                 ax.set_title(f"{label}\n{GAMMA_LABEL[r]}")
                 fig.colorbar(mesh, ax=ax, shrink=0.85, label=name.replace("_", " ").upper()
                              if name == "gti" else "GTW share")
@@ -121,7 +124,7 @@ def figure_atlas(atlas, reading, title=None):
     return fig
 
 
-def figure_workspace_atlas(atlas, reading, title=None):
+def figure_workspace_atlas(atlas, reading, title=None, design=None):
     """Atlases of the workspace (tool-tip volume over l³), the footprint (over l²), the
     worst forward conditioning of the actuated joints and that of the paper's inputs
     (log scale) over the design space, for one reading of the joint-angle limit."""
@@ -147,7 +150,7 @@ def figure_workspace_atlas(atlas, reading, title=None):
             else:
                 mesh = ax.pcolormesh(X, Y, values.T, cmap=cmap, shading="flat")
                 fig.colorbar(mesh, ax=ax, shrink=0.85, label=label.split("\n")[0])
-            _overlay(ax, atlas, reading, legend=(name == "forward_sigma_min"))
+            _overlay(ax, atlas, reading, legend=(name == "forward_sigma_min"), design=design)
             ax.set_title(label)
         text = title or (f"Workspace, footprint and forward conditioning, reading '{reading}', "
                          f"$\\theta_{{Ti\\,\\max}}$ = {np.degrees(atlas.spec.joint_limit):g}°")

@@ -31,7 +31,7 @@ from .style import finish_3d_grid
 from .style import setup_3d
 from .style import use_style
 
-__all__ = ["BRANCH_LABELS", "figure5", "roots_frame", "table1", "table2"]
+__all__ = ["BRANCH_LABELS", "figure5", "figure_poses", "roots_frame", "table1", "table2"]
 
 
 def figure5(rows, design: Design = PAPER_DESIGN):
@@ -162,3 +162,27 @@ def roots_frame(design: Design = PAPER_DESIGN):
                     "printed [°]": signed(r.inputs_deg[drop - 1], 2),
                 })
     return pd.DataFrame(out)
+
+
+def figure_poses(poses, design: Design = PAPER_DESIGN, title="the evidence poses"):
+    """The mechanism of ``design`` at each of up to four poses (β, γ [rad], z0 [mm]), elbows
+    out, one 3-D panel each; a pose that a branch cannot reach is stated in its panel
+    instead of drawn (the design under study of a position chapter's rerun)."""
+    use_style()
+    fig = plt.figure(figsize=(WIDTH, 7.6))
+    for k, (b, g, z) in enumerate(poses):
+        ax = fig.add_subplot(2, 2, k + 1, projection="3d")
+        reach = inverse_kinematics(b, g, z, design, on_unreachable="nan").theta
+        note = ""
+        if np.all(np.isfinite(reach)):
+            draw_mechanism(ax, b, g, z, design, label="the design under study")
+        else:
+            note = "\nunreachable: not drawn"
+        setup_3d(ax, design)
+        ax.set_title(f"pose {k + 1}: β = {signed(np.degrees(b), 2)}°,\n"
+                     f"γ = {signed(np.degrees(g), 2)}°, $z_0$ = {z:.1f} mm{note}",
+                     fontsize=MIN_FONT)
+        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+            axis.set_major_locator(MaxNLocator(3))
+    return finish_3d_grid(fig, f"The design under study at {title}\n"
+                               "urr2rru.figures.position.figure_poses")
