@@ -29,13 +29,32 @@
 # and at general poses, instantaneously and for finite motion (loops closed by
 # Newton's method from perturbed joints). Everything below is computed when the
 # notebook runs; the only typed-in numbers are the paper's, in
-# `urr2rru.paper`.
+# `urr2rru.paper`, and the parameters cell below (the design under study and its
+# poses: change them and rerun, README "Rerun a chapter"). The printed screws of
+# §2 are formulas in the pose and the joint angles: they are checked for the design under
+# study.
 #
 # **Conventions** (`urr2rru.screws`): twists (ω; v), v the velocity of the body
 # point at the frame's origin; wrenches (f; m), m the moment about the origin;
 # reciprocal product ω·m + v·f; millimetres. Ranks and null spaces use the
 # dimensionless screws (ω; v/l), (f; m/l) with l the link length and a relative
 # tolerance of `screws.DEFAULT_TOLERANCE`.
+
+# %% tags=["parameters"]
+# The design under study (default: the paper's, urr2rru.paper.mechanism.DIMENSIONS_PRINTED)
+l = 400.0  # link length [mm]
+e1 = 250.0  # platform half-diagonal [mm]
+e2 = 400.0  # base half-diagonal [mm]
+H = 50.0  # tool length [mm]
+limit_deg = 50.0  # joint-angle limit θ_Timax [deg]
+# Its poses (β [deg], γ [deg], z0 [mm]): home, tilted, and a third start of the
+# finite-motion check
+home_deg = (0.0, 0.0, 550.0)
+tilted_deg = (20.0, 10.0, 500.0)
+third_deg = (-15.0, 20.0, 600.0)
+# The random poses: z0 between these multiples of l, |β|, |γ| ≤ this many degrees
+sample_z0_over_l = (1.05, 1.625)
+sample_angle_deg = 30.0
 
 # %% tags=["hide-input"]
 # ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
@@ -48,19 +67,27 @@ from urr2rru import mobility as mo
 from urr2rru import screws as sc
 from urr2rru.errata import render as errata_render
 from urr2rru.figures import mobility as figures_mobility
-from urr2rru.formatting import design_text
+from urr2rru.formatting import chapter_design
+from urr2rru.formatting import design_banner
 from urr2rru.formatting import format_small
 from urr2rru.formatting import rounded
 from urr2rru.formatting import signed
-from urr2rru.geometry import PAPER_DESIGN as design
+from urr2rru.geometry import PAPER_DESIGN
 from urr2rru.paper import mobility as paper_mobility
 from urr2rru.position import inverse_kinematics
 from urr2rru.symbolic import evaluate_printed
 from urr2rru.tables import frame_table
 from urr2rru.tables import math
 
-HOME = (0.0, 0.0, 550.0)
-TILTED = (np.radians(20.0), np.radians(10.0), 500.0)
+design = chapter_design(l, e1, e2, H, limit_deg)
+
+
+def pose_rad(p):
+    """(β, γ [deg], z0 [mm]) -> (β, γ [rad], z0 [mm])."""
+    return (float(np.radians(p[0])), float(np.radians(p[1])), float(p[2]))
+
+
+HOME, TILTED, THIRD = pose_rad(home_deg), pose_rad(tilted_deg), pose_rad(third_deg)
 COLS = ["ω1 | f1", "ω2 | f2", "ω3 | f3", "v1 | m1", "v2 | m2", "v3 | m3"]
 
 
@@ -80,7 +107,7 @@ def screw_frame(screws, names, **extra):
     return frame_table(frame, digits={c: 3 for c in COLS})
 
 
-display(Markdown(f"The paper's design: {design_text(design)}."))
+display(Markdown(design_banner(design)))
 
 # %% [markdown]
 # ## The branches, read from §1
@@ -109,8 +136,8 @@ display(Markdown(f"The paper's design: {design_text(design)}."))
 
 # %% tags=["hide-input"]
 def eq1_table(pose):
-    tb = mo.to_branch_frames(mo.branch_joint_twists(*pose), pose[0])[0]
-    sol = inverse_kinematics(*pose)
+    tb = mo.to_branch_frames(mo.branch_joint_twists(*pose, design), pose[0], design)[0]
+    sol = inverse_kinematics(*pose, design)
     t12, t13, l = sol.proximal[0], sol.theta[0], design.l
     printed = paper_mobility.branch1_twists_printed(l * np.sin(t12), -l * np.cos(t12),
                                         l * (np.sin(t12) + np.sin(t13)),
@@ -119,7 +146,8 @@ def eq1_table(pose):
                        **{"= eq 1": np.all(np.abs(tb - printed) < 1e-9, axis=1)})
 
 
-display(Markdown(f"At the home pose (β = γ = 0, z0 = {HOME[2]:.0f} mm):"), eq1_table(HOME))
+display(Markdown(f"At the home pose (β = {np.degrees(HOME[0]):.0f}°, γ = {np.degrees(HOME[1]):.0f}°, "
+                 f"z0 = {HOME[2]:.0f} mm):"), eq1_table(HOME))
 display(Markdown(f"At a tilted pose (β = {np.degrees(TILTED[0]):.0f}°, "
                  f"γ = {np.degrees(TILTED[1]):.0f}°, z0 = {TILTED[2]:.0f} mm):"),
         eq1_table(TILTED))
@@ -131,7 +159,7 @@ display(Markdown(f"At a tilted pose (β = {np.degrees(TILTED[0]):.0f}°, "
 # branch 1's); all sixteen at the tilted pose:
 
 # %% tags=["hide-input"]
-T_tilt = mo.branch_joint_twists(*TILTED)
+T_tilt = mo.branch_joint_twists(*TILTED, design)
 screw_frame(T_tilt.reshape(16, 6), [f"${i}{k}" for i in range(1, 5) for k in range(1, 5)])
 
 # %% [markdown]
@@ -149,7 +177,7 @@ PRINTED = [paper_mobility.BRANCH1_CONSTRAINTS_PRINTED, paper_mobility.BRANCH2_CO
            paper_mobility.BRANCH3_CONSTRAINTS_PRINTED, paper_mobility.BRANCH4_CONSTRAINTS_PRINTED]
 EQ = ["2", "2", "3", "3", "5", "5", "5", "5"]
 NAMES = [f"$r{i}{k}" for i in range(1, 5) for k in range(1, 3)]
-branch_twists = {pose: mo.to_branch_frames(mo.branch_joint_twists(*pose), pose[0])
+branch_twists = {pose: mo.to_branch_frames(mo.branch_joint_twists(*pose, design), pose[0], design)
                  for pose in (HOME, TILTED)}
 rows = []
 for n, (_name, eq) in enumerate(zip(NAMES, EQ)):
@@ -165,8 +193,8 @@ display(Markdown("Each printed wrench against its branch's joint twists (the pro
         frame_table(pd.DataFrame(rows)))
 
 # %% tags=["hide-input"]
-Wb_tilt = mo.to_branch_frames(mo.branch_constraint_wrenches(mo.branch_joint_twists(*TILTED)),
-                              TILTED[0])
+Wb_tilt = mo.to_branch_frames(mo.branch_constraint_wrenches(mo.branch_joint_twists(*TILTED, design),
+                                                            design), TILTED[0], design)
 canon = np.concatenate([sc.normalize(sc.reduced_row_echelon(Wb_tilt[i], design.l))
                         for i in range(4)])
 display(Markdown("The computed systems at the tilted pose, in the branch frames (canonical "
@@ -201,15 +229,17 @@ display(Markdown("The computed systems at the tilted pose, in the branch frames 
 
 # %% tags=["hide-input"]
 rng = np.random.default_rng(2018)
-b, g, z = rng.uniform(-0.5, 0.5, 300), rng.uniform(-0.5, 0.5, 300), rng.uniform(420, 650, 300)
-reach = np.isfinite(inverse_kinematics(b, g, z, on_unreachable="nan").theta).all(-1)
+a = float(np.radians(sample_angle_deg))
+b, g = rng.uniform(-a, a, 300), rng.uniform(-a, a, 300)
+z = rng.uniform(*sample_z0_over_l, 300) * design.l
+reach = np.isfinite(inverse_kinematics(b, g, z, design, on_unreachable="nan").theta).all(-1)
 b, g, z = b[reach][:200], g[reach][:200], z[reach][:200]  # poses every branch reaches
-T = mo.branch_joint_twists(b, g, z)
-W = mo.branch_constraint_wrenches(T)
-Tb, C = mo.to_branch_frames(T, b), mo.constraint_wrenches_closed_form(b, g, z)
+T = mo.branch_joint_twists(b, g, z, design)
+W = mo.branch_constraint_wrenches(T, design)
+Tb, C = mo.to_branch_frames(T, b, design), mo.constraint_wrenches_closed_form(b, g, z, design)
 same = sc.system_rank(np.concatenate([mo.to_branch_frames(W, b), C], -2), design.l) == 2
 display(Markdown(
-    f"Over {b.size} random poses (seed 2018, |β|, |γ| ≤ {np.degrees(0.5):.1f}°, z0 in "
+    f"Over {b.size} random poses (seed 2018, |β|, |γ| ≤ {sample_angle_deg:.1f}°, z0 in "
     f"[{z.min():.0f}, {z.max():.0f}] mm): closed form = SVD span at "
     f"{int(same.all(axis=-1).sum())} poses; largest |closed form ∘ joint twists|: "
     f"{format_small(mo.reciprocity_residual(Tb, C).max())} mm; smallest "
@@ -228,7 +258,7 @@ display(Markdown(
 # the name 2URR-2RRU (`mobility.mechanism_counts`):
 
 # %% tags=["hide-input"]
-counts = mo.mobility_counts(T)
+counts = mo.mobility_counts(T, design)
 mech = mo.mechanism_counts()
 p = paper_mobility.GK_COUNTS_PRINTED
 
@@ -263,7 +293,7 @@ frame_table(pd.DataFrame({
 # equations.
 
 # %% tags=["remove-input"]
-W_tilt = mo.branch_constraint_wrenches(T_tilt)
+W_tilt = mo.branch_constraint_wrenches(T_tilt, design)
 common = sc.normalize(sc.span_intersection([W_tilt[i] for i in range(4)], design.l))[0]
 common = common * np.sign(common[5])
 bt = TILTED[0]
@@ -283,8 +313,8 @@ display(Markdown(
 # oA3, the direction Oo) and tested one by one at the random poses:
 
 # %% tags=["hide-input"]
-P = mo.platform_twist_system(W)
-claimed = mo.claimed_platform_twists(b, g, z)
+P = mo.platform_twist_system(W, design)
+claimed = mo.claimed_platform_twists(b, g, z, design)
 rates = mo.pose_rate_twists(b, g, z)
 W8 = W.reshape(-1, 8, 6)
 rows = {name: {"allowed at (of poses)": int(sc.span_contains(P, claimed[:, k], design.l).sum()),
@@ -309,10 +339,16 @@ display(Markdown(f"{b.size} random poses:"),
 # x1 × Y ∝ (sβ, 0, cβ), the only translation both kinds of constraint force
 # allow. The twists of the paper's parameterisation (β, γ, z0) span the same
 # space. A basis at the tilted pose, in the fixed frame (reduced row echelon
-# form; the same is printed by `urr2rru mobility 20 10 500`):
+# form; the same is printed by the command below):
+
+# %% tags=["remove-input"]
+display(Markdown(f"`urr2rru mobility {tilted_deg[0]:g} {tilted_deg[1]:g} {tilted_deg[2]:g}"
+                 + ("" if design == PAPER_DESIGN else
+                    f" --l {l:g} --e1 {e1:g} --e2 {e2:g} --H {H:g}") + "`"))
 
 # %% tags=["hide-input"]
-screw_frame(sc.normalize(sc.reduced_row_echelon(mo.platform_twist_system(W_tilt), design.l)),
+screw_frame(sc.normalize(sc.reduced_row_echelon(mo.platform_twist_system(W_tilt, design),
+                                                design.l)),
             ["basis 1", "basis 2", "basis 3"])
 
 # %% [markdown]
@@ -349,7 +385,7 @@ display(Markdown(
 
 # %% tags=["hide-input"]
 rows = []
-for pose in (HOME, TILTED, (-0.25, 0.35, 600.0)):
+for pose in (HOME, TILTED, THIRD):
     f = mo.finite_motion_check(*pose, design)
     db, dz = np.degrees(f["beta_change"]), f["z0_change"]
     start = f"({np.degrees(pose[0]):.1f}°, {np.degrees(pose[1]):.1f}°, {pose[2]:.0f} mm)"

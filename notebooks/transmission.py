@@ -33,6 +33,27 @@
 # force and the velocity of the platform point A_k. The paper's overall index is
 # the minimum of everything; the alternative shown below takes the best lock
 # combination instead.
+#
+# The design, the pose of §7.1–7.2, the threshold of good transmission and the atlases'
+# size are the parameters cell's (change them and rerun, README "Rerun a chapter"); the
+# paper's claim and the errata are about the paper's design, at its printed height and
+# threshold, and are always computed there.
+
+# %% tags=["parameters"]
+# The design under study (default: the paper's, urr2rru.paper.mechanism.DIMENSIONS_PRINTED)
+l = 400.0  # link length [mm]
+e1 = 250.0  # platform half-diagonal [mm]
+e2 = 400.0  # base half-diagonal [mm]
+H = 50.0  # tool length [mm]
+limit_deg = 50.0  # joint-angle limit θ_Timax [deg]
+# The pose of §7.1–7.2: β [deg], γ [deg], z0 [mm]
+pose_deg = (10.0, -15.0, 560.0)
+# Good transmission: Γ ≥ good (the paper's 0.7, §7.2)
+good = 0.7
+# The atlases (Fig. 10): points per axis over ±50°; two heights inside eq 37's z0 range,
+# as fractions of it (0 its lower bound, 1 its upper bound), beside the paper's 300 mm
+atlas_n = 201
+atlas_heights_in_eq37 = (0.15, 0.5)
 
 # %% tags=["hide-input"]
 # ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
@@ -45,7 +66,10 @@ from urr2rru import screws
 from urr2rru import transmission
 from urr2rru.errata import render as errata_render
 from urr2rru.figures import transmission as figures_transmission
-from urr2rru.geometry import PAPER_DESIGN as design
+from urr2rru.formatting import chapter_design
+from urr2rru.formatting import design_banner
+from urr2rru.formatting import pose_text
+from urr2rru.geometry import PAPER_DESIGN
 from urr2rru.mobility import branch_joint_twists
 from urr2rru.paper import transmission as paper_transmission
 from urr2rru.position import inverse_kinematics
@@ -53,7 +77,10 @@ from urr2rru.tables import frame_table
 from urr2rru.tables import math
 from urr2rru.workspace import eq37_box
 
-beta, gamma, z0 = np.radians(10.0), np.radians(-15.0), 560.0
+design = chapter_design(l, e1, e2, H, limit_deg)
+display(Markdown(design_banner(design)))
+beta, gamma, z0 = float(np.radians(pose_deg[0])), float(np.radians(pose_deg[1])), pose_deg[2]
+POSE = pose_text(beta, gamma, z0, 1)
 sol = inverse_kinematics(beta, gamma, z0, design)
 th11, prox, th = sol.base_u[0], sol.proximal, sol.theta
 J = branch_joint_twists(beta, gamma, z0, design)
@@ -61,13 +88,16 @@ J = branch_joint_twists(beta, gamma, z0, design)
 # %% [markdown]
 # ## 7.1 The screws, printed and computed
 #
-# At β = 10°, γ = −15°, z0 = 560 mm. Eq 38, branch 1's joint twists in the fixed
-# frame, as printed (evaluated with the pose's joint angles) and from the joint
-# geometry:
+# At the pose of the parameters cell (below), for the design under study. Eq 38, branch
+# 1's joint twists in the fixed frame, as printed (evaluated with the pose's joint angles)
+# and from the joint geometry:
+
+# %% tags=["remove-input"]
+display(Markdown(f"The pose: {POSE}."))
 
 # %% tags=["hide-input"]
 cols = ["ω1", "ω2", "ω3", "v1 [mm]", "v2 [mm]", "v3 [mm]"]
-eq38 = paper_transmission.branch1_twists_eq38_printed(th11, prox[0], th[0])
+eq38 = paper_transmission.branch1_twists_eq38_printed(th11, prox[0], th[0], design.l, design.e2)
 twists = [math(rf"\$_{{1{k}}}") for k in range(1, 5)]
 frame_table(pd.DataFrame(
     [{"twist": t, "form": form, **dict(zip(cols, (v + 0.0).round(3)))}
@@ -81,17 +111,22 @@ frame_table(pd.DataFrame(
 
 # %% tags=["hide-input"]
 C = paper_transmission.constraint_wrenches_eq39_41_printed(th11, th11, beta, prox[2], th[2],
-                                                         prox[3], th[3])
+                                                         prox[3], th[3], design.l, design.e2)
 owner = [1, 1, 2, 2, 3, 3, 4, 4]
-frame_table(pd.DataFrame({
+products = [float(np.max(np.abs(screws.reciprocal_product(J[b - 1], C[k]))))
+            for k, b in enumerate(owner)]
+display(frame_table(pd.DataFrame({
     "wrench": [math(rf"\$C_{{{k + 1}}}") for k in range(8)], "branch": owner,
-    "largest |product| with its branch's joints": [
-        float(np.max(np.abs(screws.reciprocal_product(J[b - 1], C[k]))))
-        for k, b in enumerate(owner)],
-}), digits=6)
+    "largest |product| with its branch's joints": products,
+}), digits=6))
+failing = [k + 1 for k, v in enumerate(products) if v > 1e-9]
+display(Markdown("At this pose " + (
+    "every printed constraint wrench holds." if not failing else
+    "all hold but " + ", ".join(rf"$\$_{{C{k}}}$" for k in failing)
+    + f" (largest product {max(products):.3g}).")))
 
 # %% [markdown]
-# All hold but $\$_{C5}$: branch 3's couple must be normal to Y and to u, i.e. along
+# The printed $\$_{C5}$ fails wherever β ≠ 0: branch 3's couple must be normal to Y and to u, i.e. along
 # (sβ, 0, cβ) — the same couple as the other branches' (the common constraint
 # of §2); the printed sign of its tβ is wrong. The transmission wrenches of
 # eqs 40, 42 are the chord forces, once θ33 is read θ32 and the undefined w, m
@@ -102,7 +137,8 @@ w = design.l * (np.cos(prox[3]) - np.cos(th[3]))
 m = design.l * (np.sin(prox[3]) + np.sin(th[3]))
 T_pr = paper_transmission.transmission_wrenches_eq40_42_printed(th11, prox[0], th[0], th11,
                                                                 prox[1], th[1],
-                                                     prox[2], th[2], theta33=th[2], w=w, m=m)
+                                                     prox[2], th[2], theta33=th[2], w=w, m=m,
+                                                     l=design.l, e2=design.e2)
 T = transmission.transmission_wrenches(beta, gamma, z0, design)
 unit = T_pr / np.linalg.norm(T_pr[:, :3], axis=1, keepdims=True)
 frame_table(pd.DataFrame({
@@ -137,6 +173,9 @@ frame_table(pd.DataFrame(
 # %% [markdown]
 # ## 7.2 The indices at a pose
 
+# %% tags=["remove-input"]
+display(Markdown(f"At {POSE} (the parameters cell), for the design under study:"))
+
 # %% tags=["hide-input"]
 readings = {r: transmission.local_transmission_index(beta, gamma, z0, design, reading=r)
             for r in ("paper", "best-combination")}
@@ -152,20 +191,23 @@ display(Markdown(" · ".join(f"Γ ({r}) = **{v['Gamma']:.4f}**" for r, v in read
 # %% [markdown]
 # ## Fig. 10: the atlas
 #
-# Γ over −50° ≤ β, γ ≤ 50° (201 × 201, batched), at the paper's z0 = 300 mm
-# and at heights inside the range that eq 37 gives for z0, under both readings:
+# Γ over −50° ≤ β, γ ≤ 50° (batched), at the paper's z0 = 300 mm and at heights inside
+# the range that eq 37 gives for z0, under both readings, for the design under study:
 
 # %% tags=["hide-input"]
-z_low = eq37_box(design)["z0"][0]  # eq 37's lower bound of z0
-heights = [paper_transmission.LTI_Z0_PRINTED, round(z_low + 36), 650.0]
+z_low, z_high = eq37_box(design)["z0"]  # eq 37's range of z0
+heights = [paper_transmission.LTI_Z0_PRINTED] + [float(round(z_low + f * (z_high - z_low)))
+                                                 for f in atlas_heights_in_eq37]
 atlases = []
 for z in heights:
     for reading in ("paper", "best-combination"):
-        b_, g_, G = transmission.lti_atlas(z, design, reading=reading)
+        b_, g_, G = transmission.lti_atlas(z, design, n=atlas_n, reading=reading)
         atlases.append({"z0": z, "reading": reading, "beta": b_, "gamma": g_, "Gamma": G})
+display(Markdown(f"{atlas_n} × {atlas_n} poses per atlas, at z0 = "
+                 + ", ".join(f"{z:.0f}" for z in heights) + f" mm; contour Γ = {good:g}."))
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 10, recomputed and extended: the local transmission index Γ over β and γ, one row per reading of Γ (the paper's minimum of all indices; the best lock combination), one column per height: the paper's z0 = 300 mm, which lies below the workspace of §6, and two heights inside eq 37's z0 range. Grey: poses that a branch cannot reach; white: the contour Γ = 0.7. Corrects Fig. 10's claim of a large good-transmission region. Regenerate with `figure10(atlases)` of `urr2rru.figures.transmission`, the atlases from `lti_atlas(z0, reading=...)` of `urr2rru.transmission`.", "name": "fig-transmission-figure10"}, "image": {"alt": "Six colour maps of the transmission index over beta and gamma from -50 to 50 degrees, in two rows (paper's reading, best lock combination) and three columns (z0 = 300 mm and two greater heights). At 300 mm the maps fill the square and show a region above 0.7 in the middle, larger for the best combination; at the greater heights the reachable region shrinks to a grey-bordered patch where the index stays low under the paper's reading."}}
-fig = figures_transmission.figure10(atlases)
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 10, recomputed and extended: the local transmission index Γ over β and γ, one row per reading of Γ (the paper's minimum of all indices; the best lock combination), one column per height: the paper's z0 = 300 mm (below the workspace of §6 at the paper's design) and two heights inside eq 37's z0 range (the parameters cell). Grey: poses that a branch cannot reach; white: the contour Γ = good (the parameters cell, the paper's 0.7 by default). Corrects Fig. 10's claim of a large good-transmission region. Regenerate with `figure10(atlases)` of `urr2rru.figures.transmission`, the atlases from `lti_atlas(z0, reading=...)` of `urr2rru.transmission`.", "name": "fig-transmission-figure10"}, "image": {"alt": "Six colour maps of the transmission index over beta and gamma from -50 to 50 degrees, in two rows (paper's reading, best lock combination) and three columns (z0 = 300 mm and two greater heights). At 300 mm the maps fill the square and show a region above 0.7 in the middle, larger for the best combination; at the greater heights the reachable region shrinks to a grey-bordered patch where the index stays low under the paper's reading."}}
+fig = figures_transmission.figure10(atlases, threshold=good)
 
 # %% [markdown]
 # Both readings at 13 heights from the paper's 300 mm to eq 37's upper bound of z0 (the
@@ -174,35 +216,52 @@ fig = figures_transmission.figure10(atlases)
 # %% tags=["remove-input"]
 from urr2rru.figures import interactive
 
-interactive.transmission.figure10(design)
+interactive.transmission.figure10(design, threshold=good)
 
 # %% tags=["hide-input"]
+SHARE = f"share Γ > {good:g} (of reachable)"
 frame_table(pd.DataFrame([{
     "z0 [mm]": a["z0"], "reading": a["reading"],
     "reachable share": float(np.isfinite(a["Gamma"]).mean()),
-    "share Γ > 0.7 (of reachable)": float(np.mean(
-        a["Gamma"][np.isfinite(a["Gamma"])] > paper_transmission.LTI_GOOD_PRINTED)),
-    "largest Γ": float(np.nanmax(a["Gamma"])),
-} for a in atlases]), digits={"reachable share": 3, "share Γ > 0.7 (of reachable)": 3,
-                              "largest Γ": 3})
+    SHARE: (float(np.mean(a["Gamma"][np.isfinite(a["Gamma"])] > good))
+            if np.isfinite(a["Gamma"]).any() else None),
+    "largest Γ": float(np.nanmax(a["Gamma"])) if np.isfinite(a["Gamma"]).any() else None,
+} for a in atlases]), digits={"reachable share": 3, SHARE: 3, "largest Γ": 3},
+    missing_note="no pose of this atlas is reachable.")
 
 # %% tags=["remove-input"]
-z_printed, good = paper_transmission.LTI_Z0_PRINTED, paper_transmission.LTI_GOOD_PRINTED
-share = {r: transmission.good_transmission_share(z_printed, design, good, reading=r)
+z_printed, good_printed = paper_transmission.LTI_Z0_PRINTED, paper_transmission.LTI_GOOD_PRINTED
+share = {r: transmission.good_transmission_share(z_printed, PAPER_DESIGN, good_printed, reading=r)
          for r in transmission.READINGS}
-best_inside = {r: transmission.largest_gamma_inside_eq37(design, reading=r)[0]
+best_inside = {r: transmission.largest_gamma_inside_eq37(PAPER_DESIGN, reading=r)[0]
                for r in transmission.READINGS}
 display(Markdown(
-    f"**The claim.** At the paper's z0 = {z_printed:.0f} mm and with its own "
-    f"definition of Γ, the region with Γ > {good} covers {100 * share['paper']:.1f} % of the "
+    f"**The claim** (the paper's, about its design: computed at the paper's design and its "
+    f"threshold {good_printed:g}, whatever the parameters cell holds). At the paper's z0 = "
+    f"{z_printed:.0f} mm and with its own "
+    f"definition of Γ, the region with Γ > {good_printed} covers {100 * share['paper']:.1f} % of the "
     f"atlas ({100 * share['best-combination']:.1f} % if the redundancy is used at its best). "
     f"Inside eq 37 (atlases at 12 heights spanning its z0 range), the largest Γ is "
     f"{best_inside['paper']:.3f} (paper's reading) and {best_inside['best-combination']:.3f} "
-    f"(best combination): the region with Γ > {good} is "
-    f"{'empty' if best_inside['paper'] <= good else 'not empty'} under the paper's reading."))
+    f"(best combination): the region with Γ > {good_printed} is "
+    f"{'empty' if best_inside['paper'] <= good_printed else 'not empty'} under the paper's reading."))
+if design != PAPER_DESIGN or good != good_printed:
+    own = {r: transmission.good_transmission_share(z_printed, design, good, atlas_n, reading=r)
+           for r in transmission.READINGS}
+    own_inside = {r: transmission.largest_gamma_inside_eq37(design, reading=r)[0]
+                  for r in transmission.READINGS}
+    display(Markdown(
+        f"**The design under study** (Γ > {good:g}): at z0 = {z_printed:.0f} mm the region "
+        f"covers {100 * own['paper']:.1f} % of the {atlas_n} × {atlas_n} atlas "
+        f"({100 * own['best-combination']:.1f} % with the best combination); inside its eq 37 "
+        f"the largest Γ is {own_inside['paper']:.3f} (paper's Γ) and "
+        f"{own_inside['best-combination']:.3f} (best combination)."))
 
 # %% [markdown]
 # ## Errata of §7
+#
+# About the paper's design, at the poses and heights of their evidence (whatever the
+# parameters cell holds):
 
 # %% tags=["remove-input"]
 display(Markdown(errata_render.markdown(sections=["§7"])))

@@ -25,11 +25,33 @@
 # θ13 … θ42 are absolute angles of the distal links, while the actuated middle
 # revolutes turn by the *relative* angle between the two links of a branch.
 #
-# **What holds, in short:** every printed entry T11 … T44 and G11 … G43 (with
+# **What holds, in short** (at the paper's design): every printed entry T11 … T44 and G11 … G43 (with
 # the a_i, c_i printed under eq 19, a4 included), up to a common factor −½ that
 # cancels in J. **What does not:** the layout of G (G42 printed where G43
 # belongs), and the reading of θ13 … as the drive parameters: J is not the
 # Jacobian of the actuated joints.
+#
+# The design under study, its random and evidence poses are the parameters cell's
+# (change them and rerun, README "Rerun a chapter"); the printed entries are formulas in
+# the pose, the joint angles and the dimensions, evaluated for the design under study.
+
+# %% tags=["parameters"]
+# The design under study (default: the paper's, urr2rru.paper.mechanism.DIMENSIONS_PRINTED)
+l = 400.0  # link length [mm]
+e1 = 250.0  # platform half-diagonal [mm]
+e2 = 400.0  # base half-diagonal [mm]
+H = 50.0  # tool length [mm]
+limit_deg = 50.0  # joint-angle limit θ_Timax [deg]
+# Random poses: z0 between these multiples of l, |β|, |γ| ≤ 0.5 rad, kept where every
+# chord is below this share of its full stretch 2l
+sample_z0_over_l = (1.0, 1.625)
+reach_limit = 0.97
+# The evidence pose of the table of J (β [deg], γ [deg], z0 [mm])
+pose_deg = (8.0, -12.0, 480.0)
+# The sweep of the figure: β over ± this [deg], at γ [deg] and z0 [mm]
+sweep_beta_deg = 40.0
+sweep_gamma_deg = 10.0
+sweep_z0_mm = 400.0
 
 # %% tags=["hide-input"]
 # ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
@@ -41,8 +63,10 @@ from IPython.display import display
 
 from urr2rru.errata import render as errata_render
 from urr2rru.figures import velocity as figures_velocity
+from urr2rru.formatting import chapter_design
+from urr2rru.formatting import design_banner
 from urr2rru.formatting import format_small
-from urr2rru.geometry import PAPER_DESIGN as design
+from urr2rru.formatting import pose_text
 from urr2rru.geometry import paper_symbols
 from urr2rru.geometry import tool_tip
 from urr2rru.paper import position as paper_position
@@ -57,6 +81,8 @@ from urr2rru.velocity import tool_tip_jacobian
 from urr2rru.velocity import velocity_matrices
 
 seed_sympy()  # this chapter calls sympy itself
+design = chapter_design(l, e1, e2, H, limit_deg)
+display(Markdown(design_banner(design)))
 
 
 def show_errata(ids):
@@ -67,8 +93,9 @@ def show_errata(ids):
 rng = np.random.default_rng(29)
 beta = rng.uniform(-0.5, 0.5, 400)
 gamma = rng.uniform(-0.5, 0.5, 400)
-z0 = rng.uniform(400.0, 650.0, 400)
-reachable = velocity_matrices(beta, gamma, z0, on_unreachable="nan").reach.max(-1) < 0.97
+z0 = rng.uniform(*sample_z0_over_l, 400) * design.l
+reachable = (velocity_matrices(beta, gamma, z0, design, on_unreachable="nan").reach.max(-1)
+             < reach_limit)
 beta, gamma, z0 = beta[reachable], gamma[reachable], z0[reachable]
 display(Markdown(f"{beta.size} random reachable poses (seed 29) are used below."))
 
@@ -114,10 +141,11 @@ frame_table(pd.DataFrame({
 # erratum `a4-definition`):
 
 # %% tags=["hide-input"]
-T_pr = paper_velocity.T_entries_printed(m.theta, beta, gamma, z0)
-G_pr = paper_velocity.G_entries_printed(m.theta, beta, gamma, z0)
+dims = (design.l, design.e1, design.e2)
+T_pr = paper_velocity.T_entries_printed(m.theta, beta, gamma, z0, *dims)
+G_pr = paper_velocity.G_entries_printed(m.theta, beta, gamma, z0, *dims)
 a4_corrected = paper_symbols(design, beta, gamma, z0)["a4"]
-a4_printed = paper_position.coefficients_printed(beta, gamma, z0)["a4"]
+a4_printed = paper_position.coefficients_printed(beta, gamma, z0, design.e1, design.e2)["a4"]
 T44_other = T_pr[:, 3] + (a4_corrected - a4_printed) * design.l * np.sin(m.theta[:, 3])
 
 
@@ -162,10 +190,11 @@ display(frame_table(pd.DataFrame(
     [[f"row {k + 1}"] + [math(f"{e[0]}_{{{e[1:]}}}") for e in row]
      for k, row in enumerate(paper_velocity.G_MATRIX_LAYOUT_PRINTED)],
     columns=["G as printed", "β", "γ", "z0"])))
-J_printed = paper_velocity.G_matrix_printed(m.theta, beta, gamma, z0) / T_pr[..., None]
+J_printed = paper_velocity.G_matrix_printed(m.theta, beta, gamma, z0, *dims) / T_pr[..., None]
 layout = list(paper_velocity.G_MATRIX_LAYOUT_PRINTED)
 layout[3] = ("G41", "G42", "G43")
-J_fixed = paper_velocity.G_matrix_printed(m.theta, beta, gamma, z0, layout=layout) / T_pr[..., None]
+J_fixed = (paper_velocity.G_matrix_printed(m.theta, beta, gamma, z0, *dims, layout=layout)
+           / T_pr[..., None])
 
 # %% [markdown]
 # ## 4.3 J against finite differences of the inverse kinematics
@@ -212,7 +241,7 @@ display(Markdown(
 
 # %% tags=["hide-input"]
 fd_tip = finite_difference(lambda *x: tool_tip(design, *x))
-tip_error = np.abs(tool_tip_jacobian(beta, gamma, z0) - fd_tip).max()
+tip_error = np.abs(tool_tip_jacobian(beta, gamma, z0, design) - fd_tip).max()
 display(Markdown(f"max |∂D/∂x − FD| = {tip_error:.1e} "
                  f"(mm/rad, mm/mm), max |∂D/∂x| = {np.abs(fd_tip).max():.1f}."))
 
@@ -231,7 +260,7 @@ display(Markdown(f"max |∂D/∂x − FD| = {tip_error:.1e} "
 # rate of the proximal link, σ_iθ̇_i − φ̇_i = ψ̇_proximal,i (tested). At one pose:
 
 # %% tags=["hide-input"]
-pose = (np.radians(8.0), np.radians(-12.0), 480.0)
+pose = (float(np.radians(pose_deg[0])), float(np.radians(pose_deg[1])), float(pose_deg[2]))
 one = velocity_matrices(*pose, design)
 fd_joint = finite_difference(lambda *x: inverse_kinematics(*x, design).joint)
 display(Markdown(
@@ -240,6 +269,7 @@ display(Markdown(
     f"{np.abs(m.J - m.J_actuated).max():.2f} (rad/rad or rad/mm)."))
 branches = ["1 (θ13 / φ1)", "2 (θ23 / φ2)", "3 (θ32 / φ3)", "4 (θ42 / φ4)"]
 columns = ["β", "γ", "z0 [1/mm]"]
+display(Markdown(f"At {pose_text(*pose)}:"))
 frame_table(pd.DataFrame(
     {("", "branch"): branches,
      **{("J (paper's inputs)", c): one.J[:, k] for k, c in enumerate(columns)},
@@ -250,10 +280,11 @@ frame_table(pd.DataFrame(
 # agree nowhere in general. The difference matters for §5: the forward
 # singularity found there is one of the absolute angles only.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The β column of the Jacobian along a sweep of β at γ = 10°, z0 = 400 mm: the rates of the paper's inputs θ13 … θ42 (solid) against those of the actuated middle joints φ1 … φ4 (dashed). Not a figure of the paper: it shows that J of eq 30 is not the Jacobian of the actuated joints. Regenerate with `jacobian_comparison(…)` of `urr2rru.figures.velocity` (J from `velocity_matrices` of `urr2rru.velocity`) (the call is this cell's source).", "name": "fig-velocity-jacobian"}, "image": {"alt": "Line plot over beta from -40 to 40 degrees of eight curves in four colours, one solid and one dashed per branch; the solid and dashed curve of a branch differ almost everywhere."}}
-sweep = np.radians(np.linspace(-40, 40, 81))
-mm = velocity_matrices(sweep, np.radians(10.0), 400.0, design)
-fig = figures_velocity.jacobian_comparison(sweep, mm.J, mm.J_actuated, np.radians(10.0), 400.0)
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The β column of the Jacobian along a sweep of β at the γ and z0 of the parameters cell (in the title): the rates of the paper's inputs θ13 … θ42 (solid) against those of the actuated middle joints φ1 … φ4 (dashed). Not a figure of the paper: it shows that J of eq 30 is not the Jacobian of the actuated joints. Regenerate with `jacobian_comparison(…)` of `urr2rru.figures.velocity` (J from `velocity_matrices` of `urr2rru.velocity`) (the call is this cell's source).", "name": "fig-velocity-jacobian"}, "image": {"alt": "Line plot over beta of eight curves in four colours, one solid and one dashed per branch; the solid and dashed curve of a branch differ almost everywhere."}}
+sweep = np.radians(np.linspace(-sweep_beta_deg, sweep_beta_deg, 81))
+g_sweep = float(np.radians(sweep_gamma_deg))
+mm = velocity_matrices(sweep, g_sweep, sweep_z0_mm, design, on_unreachable="nan")
+fig = figures_velocity.jacobian_comparison(sweep, mm.J, mm.J_actuated, g_sweep, sweep_z0_mm)
 
 # %% [markdown]
 # ## Command line

@@ -204,6 +204,23 @@ def test_the_threshold_of_good_transmission_is_an_argument():
     assert spec.describe()["good"] == 0.6
 
 
+def test_tables_1_and_2_at_another_design_say_that_no_pose_reproduces_a_row():
+    """At l = 420 mm the printed inputs of Table 1 (four inputs, three degrees of freedom)
+    are inconsistent: the compared tables say so instead of failing."""
+    from urr2rru.figures import position as figures_position
+    from urr2rru.paper.position import TABLE1_PRINTED
+    from urr2rru.position import forward_kinematics
+
+    design = study(l=420.0)
+    empty = [not forward_kinematics(np.radians(r), design, tol=np.radians(0.01))
+             for r in TABLE1_PRINTED]
+    assert any(empty)
+    text = html.unescape(figures_position.table1(design)._repr_html_())
+    assert text.count("no pose of this design reproduces the four inputs") == sum(empty)
+    assert html.unescape(figures_position.table2(design)._repr_html_()).count(
+        "no pose reproduces the four printed inputs") == sum(empty)
+
+
 def test_the_banner_says_which_design_and_where_the_paper_is_compared():
     from urr2rru.formatting import design_banner
     from urr2rru.geometry import PAPER_DESIGN
@@ -212,7 +229,7 @@ def test_the_banner_says_which_design_and_where_the_paper_is_compared():
     text = design_banner(study(l=450.0))
     assert "not the paper's" in text
     assert "l 400 mm → 450 mm" in text
-    assert "made at the paper's design" in text
+    assert "compared at the paper's design" in text
 
 
 # ---------------------------------------------------------------- the reruns
@@ -267,7 +284,7 @@ def assert_banner(text, design: Design):
     from urr2rru.formatting import design_text
     assert "The design under study is not the paper's" in text
     assert design_text(design) in text
-    assert "made at the paper's design" in text
+    assert "compared at the paper's design" in text
 
 
 def fmt(v, digits):

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["at_paper_design", "chapter_design", "degrees_list", "design_banner", "design_text",
+__all__ = ["chapter_design", "degrees_list", "design_banner", "design_text",
            "format_small", "millimetres_list", "pose_text", "rounded", "signed"]
 
 
@@ -70,8 +70,8 @@ def _is_paper(design):
 
 def design_banner(design):
     """The sentence at the top of a chapter: the design under study, and, when it is not
-    the paper's, what differs and that every comparison with the paper is made at the
-    paper's design."""
+    the paper's, what differs and that the paper's printed numbers and errata are compared
+    at the paper's design (its formulas at the design under study)."""
     from .geometry import PAPER_DESIGN
     if _is_paper(design):
         return f"The design under study is the paper's: {design_text(design)}."
@@ -84,12 +84,7 @@ def design_banner(design):
                 a, b = np.degrees(a), np.degrees(b)
             changed.append(f"{name} {a:g}{unit} → {b:g}{unit}")
     return (f"**The design under study is not the paper's**: {design_text(design)} "
-            f"({', '.join(changed)}). What the paper printed, and its errata, are about the "
-            f"paper's design ({design_text(PAPER_DESIGN)}): every comparison with the paper "
-            "below is made at the paper's design and says so.")
-
-
-def at_paper_design(design):
-    """'' for the paper's design, else ' (at the paper's design)': the mark of a
-    comparison with the paper in a chapter that studies another design."""
-    return "" if _is_paper(design) else " (at the paper's design)"
+            f"({', '.join(changed)}). The paper's printed numbers (its tables, figures and "
+            f"claims) and its errata are about the paper's design ({design_text(PAPER_DESIGN)}): "
+            "below they are compared at the paper's design, and say so; the paper's printed "
+            "formulas are evaluated for the design under study.")

@@ -88,6 +88,11 @@ def table1(design: Design = PAPER_DESIGN):
     the verdict of the row. Returns an :class:`urr2rru.tables.HtmlTable`."""
     rows = []
     for k, inputs, sols in table1_analysis(design):
+        if not sols:  # another design: the over-determined row has no solution
+            rows += _value_rows(str(k), inputs, [np.nan] * 4, [np.nan] * 4,
+                                "does not hold: no pose of this design reproduces the four "
+                                "inputs", (2, 4, 4))
+            continue
         s = sols[0]
         recomputed = np.degrees(inverse_kinematics(s.beta, s.gamma, s.z0, design).theta)
         delta = recomputed - np.asarray(inputs)
@@ -129,6 +134,10 @@ def table2(design: Design = PAPER_DESIGN):
     Returns an :class:`urr2rru.tables.HtmlTable`."""
     rows = []
     for r in table2_analysis(design):
+        if not r.solutions:  # another design: no consistent pose to compare with
+            rows += _value_rows(str(r.row), r.printed_pose, [np.nan] * 3, [np.nan] * 3,
+                                r.verdict, (2, 2, 2))
+            continue
         s = r.solutions[0]
         good = (np.degrees(s.beta), np.degrees(s.gamma), s.z0)
         delta = [p - g for p, g in zip(r.printed_pose, good)]
