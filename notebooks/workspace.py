@@ -27,11 +27,43 @@
 # (Fig. 7 is only described), so the chapter implements every plausible
 # reading and shows how much each changes the workspace. All numbers are
 # computed when the notebook runs (`urr2rru.workspace`); the only typed-in
-# numbers are the paper's, in `urr2rru.paper`. The assembly mode
-# is the one of Table 1: every elbow out.
+# numbers are the paper's, in `urr2rru.paper`, and the parameters cell below (the
+# design under study, the grid steps, the hand-built poses: change them and rerun,
+# README "Rerun a chapter"). The assembly mode is the one of Table 1: every elbow out.
+# Eq 37's formulas are evaluated for the design under study; the heights that §5 and §7
+# print (last section) are about the paper's design and are checked there.
+
+# %% tags=["parameters"]
+# The design under study (default: the paper's, urr2rru.paper.mechanism.DIMENSIONS_PRINTED)
+l = 400.0  # link length [mm]
+e1 = 250.0  # platform half-diagonal [mm]
+e2 = 400.0  # base half-diagonal [mm]
+H = 50.0  # tool length [mm]
+limit_deg = 50.0  # joint-angle limit θ_Timax [deg]
+# Grid steps [deg, mm]: eq 37's box (Fig. 9, the tables) and the wider box
+step_deg = 1.0
+step_mm = 2.0
+wide_step_deg = 2.0
+wide_step_mm = 4.0
+# Singularity margin m [deg]: every bend angle in [m, 180° − m]
+margin_deg = 5.0
+# (β, γ) [deg] of the hand-built poses with branch 1 stretched (eq 35's check)
+stretched_deg = ((6.0, -15.0), (-4.0, -20.0), (2.0, -10.0))
+# Fig. 7: branch 3 drawn at β [deg], z0 [mm] (γ = 0)
+figure7_beta_deg = -5.0
+figure7_z0_mm = 660.0
+# Tool lengths H [mm] of the Y-extent check: start, stop, step
+tool_lengths_mm = (0.0, 200.0, 25.0)
+# The grids of the check of §5's and §7's heights (at the paper's design): the (β, γ) step
+# at §7's height [deg]; the (β, γ) and z0 steps in §5's box [deg, mm]
+check_step_deg = 1.0
+box_step_deg = 2.0
+box_step_mm = 5.0
 
 # %% tags=["hide-input"]
 # ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
+import dataclasses
+
 import numpy as np
 import pandas as pd
 from IPython.display import Markdown
@@ -39,9 +71,9 @@ from IPython.display import display
 
 from urr2rru import workspace as W
 from urr2rru.figures import workspace as figures_workspace
-from urr2rru.formatting import design_text
-from urr2rru.geometry import PAPER_DESIGN as design
-from urr2rru.geometry import Design
+from urr2rru.formatting import chapter_design
+from urr2rru.formatting import design_banner
+from urr2rru.geometry import PAPER_DESIGN
 from urr2rru.geometry import branch_chords
 from urr2rru.grid import pose_axes
 from urr2rru.paper import singularity as paper_singularity
@@ -51,7 +83,9 @@ from urr2rru.position import inverse_kinematics
 from urr2rru.tables import frame_table
 
 deg = np.degrees
-display(Markdown(f"The paper's design: {design_text(design)}."))
+design = chapter_design(l, e1, e2, H, limit_deg)
+margin = float(np.radians(margin_deg))
+display(Markdown(design_banner(design)))
 
 # %% [markdown]
 # ## 6 (3) Inverse singularities and eq 35
@@ -70,7 +104,7 @@ display(Markdown(f"The paper's design: {design_text(design)}."))
 # %% tags=["hide-input"]
 rng = np.random.default_rng(6)
 b, g = rng.uniform(-0.3, 0.3, 2000), rng.uniform(-0.3, 0.3, 2000)
-z = rng.uniform(560, 760, 2000)
+z = rng.uniform(1.4, 1.9, 2000) * design.l
 keep = W.reach_and_regular(b, g, z, design, margin=0.0)
 b, g, z = b[keep], g[keep], z[keep]
 ch = branch_chords(design, b, g, z)
@@ -89,15 +123,21 @@ display(Markdown(f"Largest difference between |sin(bend)| and |dF/dψ|/2l² over
 # of each line — zero if the line describes the singularity:
 
 # %% tags=["hide-input"]
-b, g = np.radians([6.0, -4.0, 2.0]), np.radians([-15.0, -20.0, -10.0])  # branch 1 the longest
+b, g = np.radians(np.asarray(stretched_deg, float)).T  # branch 1 the longest
 hh = design.e2 - design.e1 * np.cos(g)
 z1 = np.cos(b) * (np.sqrt(4 * design.l**2 - hh**2) + design.e1 * np.sin(g)) * (1 - 1e-14)
+reach1 = np.all(np.isfinite(inverse_kinematics(b, g, z1, design, on_unreachable="nan").theta), -1)
+if not reach1.all():
+    display(Markdown(f"Poses {', '.join(str(k + 1) for k in np.flatnonzero(~reach1))} of "
+                     "`stretched_deg`: another branch cannot reach them; not computed."))
+b, g, z1 = b[reach1], g[reach1], z1[reach1]
 theta = inverse_kinematics(b, g, z1, design).theta  # all four branches reach
 frame_table(pd.DataFrame({
     "β [°]": deg(b), "γ [°]": deg(g), "z0 [mm] (branch 1 stretched)": z1,
-    "|B1A1| / 2l": np.hypot(*np.moveaxis(branch_chords(design, b, g, z1), -1, 0))[:, 0] / 800,
+    "|B1A1| / 2l": np.hypot(*np.moveaxis(branch_chords(design, b, g, z1), -1, 0))[:, 0]
+                   / (2 * design.l),
     "eq 35 line 1 printed, residual [mm]": paper_workspace.singularity_exclusion_printed(
-        theta, b, g, z1)[:, 0],
+        theta, b, g, z1, design.e1, design.e2)[:, 0],
     "derived, residual [mm]": W.singular_loci_residuals(theta, b, g, z1, design)[:, 0],
 }), digits={"β [°]": 0, "γ [°]": 0, "z0 [mm] (branch 1 stretched)": 3, "|B1A1| / 2l": 6,
             "eq 35 line 1 printed, residual [mm]": 3, "derived, residual [mm]": 4})
@@ -111,7 +151,7 @@ frame_table(pd.DataFrame({
 # bend angle in [m, 180° − m], i.e. |T_ii|/l² ≥ sin m:
 
 # %% tags=["remove-input"]
-m = W.SINGULARITY_MARGIN
+m = margin
 display(Markdown(
     f"Margin m = {deg(m):.0f}°: 2l·sin(m/2) = {2 * design.l * np.sin(m / 2):.1f} mm ≤ |B_iA_i| ≤ "
     f"2l·cos(m/2) = {2 * design.l * np.cos(m / 2):.2f} mm, |T_ii|/l² ≥ {np.sin(m):.3f}."))
@@ -123,8 +163,9 @@ display(Markdown(
 # revolute joint's axis — that angle is 90° at every pose:
 
 # %% tags=["hide-input"]
-b, g, z = rng.uniform(-0.2, 0.2, 800), rng.uniform(-0.2, 0.2, 800), rng.uniform(650, 750, 800)
-keep = W.reach_and_regular(b, g, z, design)
+b, g = rng.uniform(-0.2, 0.2, 800), rng.uniform(-0.2, 0.2, 800)
+z = rng.uniform(1.625, 1.875, 800) * design.l
+keep = W.reach_and_regular(b, g, z, design, margin)
 b, g, z = b[keep], g[keep], z[keep]
 pts = W.branch_points(b, g, z, design)
 angle_to_axis = deg(paper_workspace.joint_angle_printed(pts[:, 2, 1] - pts[:, 2, 0],
@@ -150,10 +191,11 @@ display(Markdown(f"Angle between branch 3's proximal link and its base R axis (Y
 # sense (below). The U joints' two angles multiply to the cone angle
 # (cos θ = cos a·cos b, tested), and at B1, B2 one of them is θ11 = −β, at A3,
 # A4 one is γ: the reading under which eq 37's ±θ_Timax for β and γ are
-# joint limits. Fig. 7 draws the two cone readings on branch 3, from the model:
+# joint limits. Fig. 7 draws the two cone readings on branch 3, from the model (the
+# design under study, at the pose of the parameters cell, in the figure's title):
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 7, drawn from the model: the joint-angle constraint of eq 36 on branch 3 at β = −5°, γ = 0, z0 = 660 mm, under the cone reading (q the link leaving the joint, n the mount's normal: +Z at the base joint B3, −w at the platform joint A3); shaded: the cones θ_T ≤ θ_Timax = 50°. The paper's Fig. 7 is only described; this is one reading of it. Regenerate with `figure7()` of `urr2rru.figures.workspace`.", "name": "fig-workspace-figure7"}, "image": {"alt": "A drawing in the XZ plane of branch 3: the base line at the top, the two links down to the platform edge, shaded cones of 50 degrees half-angle about the base normal at B3 and about the platform normal at A3, with arrows for n and q and arcs marking the joint angles."}}
-fig = figures_workspace.figure7()
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 7, drawn from the model: the joint-angle constraint of eq 36 on branch 3 (the design under study, at the pose in the title, γ = 0), under the cone reading (q the link leaving the joint, n the mount's normal: +Z at the base joint B3, −w at the platform joint A3); shaded: the cones θ_T ≤ θ_Timax (value in the legend). The paper's Fig. 7 is only described; this is one reading of it. Regenerate with `figure7()` of `urr2rru.figures.workspace`.", "name": "fig-workspace-figure7"}, "image": {"alt": "A drawing in the XZ plane of branch 3: the base line at the top, the two links down to the platform edge, shaded cones of 50 degrees half-angle about the base normal at B3 and about the platform normal at A3, with arrows for n and q and arcs marking the joint angles."}}
+fig = figures_workspace.figure7(float(np.radians(figure7_beta_deg)), figure7_z0_mm, design)
 
 # %% [markdown]
 # ## Eq 37: the box searched
@@ -166,10 +208,11 @@ fig = figures_workspace.figure7()
 # β = γ = 0 the chord spans e2 − e1 across, and the lowest z0 with both links
 # within θ_Timax of the vertical is l·cos θ_Timax + l·√(1 − ((e2 − e1)/l − sin θ_Timax)²)
 # (one link at the limit; `W.lowest_z0_derived`, tested against brute force).
+# Eq 37's printed formulas are evaluated for the design under study:
 
 # %% tags=["hide-input"]
 box = W.eq37_box(design)
-pb = paper_workspace.pose_ranges_printed()
+pb = paper_workspace.pose_ranges_printed(design.l, design.e1, design.e2, limit_deg)
 frame_table(pd.DataFrame({
     "bound": ["β", "γ", "z0 low", "z0 high"],
     "eq 37 printed": [f"±{deg(pb['beta'][1]):.0f}°", f"±{deg(pb['gamma'][1]):.0f}°",
@@ -191,14 +234,16 @@ frame_table(pd.DataFrame({
 fig = figures_workspace.figure8()
 
 # %% [markdown]
-# Eq 37's box at 1° and 2 mm, and a wider box (|β|, |γ| ≤ 85°,
-# l/100 ≤ z0 ≤ 2l) at 2° and 4 mm to show what eq 37 cuts off. One row per
+# Eq 37's box and a wider box (|β|, |γ| ≤ 85°, l/100 ≤ z0 ≤ 2l, on a coarser grid) to
+# show what eq 37 cuts off; the grid steps are the parameters cell's (below). One row per
 # variant: `reach` applies reach and the singularity margin only; every other
 # variant adds one reading of eq 36.
 
 # %% tags=["hide-input"]
-res = W.search(*pose_axes(box, np.radians(1.0), 2.0), design)
-wide = W.search(*pose_axes(W.wide_box(design), np.radians(2.0), 4.0), design)
+res = W.search(*pose_axes(box, np.radians(step_deg), step_mm), design, margin)
+wide = W.search(*pose_axes(W.wide_box(design), np.radians(wide_step_deg), wide_step_mm), design,
+                margin)
+GRID = f"{step_deg:g}°, {step_mm:g} mm"
 
 
 BOUND_NAMES = {"beta_low": "β low", "beta_high": "β high", "gamma_low": "γ low",
@@ -227,28 +272,34 @@ def table(result):
 
 
 display(Markdown(f"{res.regular.size} + {wide.regular.size} poses searched (timings: "
-                 "`benchmarks/bench_workspace.py`). **Eq 37's box:**"))
+                 "`benchmarks/bench_workspace.py`). **Eq 37's box** at " + GRID + ":"))
 table(res)
 
 # %% tags=["hide-input"]
-display(Markdown("**The wider box:**"))
+display(Markdown(f"**The wider box** at {wide_step_deg:g}°, {wide_step_mm:g} mm:"))
 table(wide)
 
 # %% tags=["remove-input"]
 s_reach, s_ends, s_base = (res.summary(v) for v in ("reach", "ends", "base"))
 w_reach = wide.summary("reach")
 display(Markdown(
-    f"In eq 37's box, reach alone gives β within ±{s_reach['beta_deg'][1]:.0f}°, not ±50°; "
+    f"In eq 37's box, reach alone gives β within ±{s_reach['beta_deg'][1]:.0f}°, not "
+    f"±{deg(pb['beta'][1]):.0f}°; "
     f"γ is cut by the box at ±{s_reach['gamma_deg'][1]:.0f}° and z0 at its lower bound "
     f"{s_reach['z0_mm'][0]:.1f} mm. In the wide box reach alone reaches z0 = "
     f"{w_reach['z0_mm'][0]:.0f} mm (the lowest searched) and |β| = {w_reach['beta_deg'][1]:.0f}°: "
     f"eq 37 cuts these off. With the cones at both ends the workspace lies well inside "
     f"eq 37's box: β ∈ ±{s_ends['beta_deg'][1]:.0f}°, γ ∈ ±{s_ends['gamma_deg'][1]:.0f}°, "
-    f"z0 ∈ [{s_ends['z0_mm'][0]:.1f}, {s_ends['z0_mm'][1]:.1f}] mm — its lowest z0 is the "
-    f"derived {W.lowest_z0_derived(design):.1f} mm (to the grid step), not the printed "
+    f"z0 ∈ [{s_ends['z0_mm'][0]:.1f}, {s_ends['z0_mm'][1]:.1f}] mm — its lowest z0 is "
+    + (f"the derived {W.lowest_z0_derived(design):.1f} mm (to the grid step)"
+       if abs(s_ends['z0_mm'][0] - W.lowest_z0_derived(design)) <= step_mm else
+       f"{s_ends['z0_mm'][0] - W.lowest_z0_derived(design):.1f} mm above the derived "
+       f"{W.lowest_z0_derived(design):.1f} mm of β = γ = 0")
+    + ", not eq 37's "
     f"{pb['z0'][0]:.1f} mm (errata `eq37-z0-lower-bound`, `eq37-angle-ranges`). The upper "
-    f"end {s_ends['z0_mm'][1]:.1f} mm is the singularity margin below the printed "
-    f"{pb['z0'][1]:.1f} mm."))
+    f"end {s_ends['z0_mm'][1]:.1f} mm is "
+    + ("the singularity margin below" if s_ends['z0_mm'][1] > s_reach['z0_mm'][1] - 2 * step_mm
+       else "below") + f" eq 37's {pb['z0'][1]:.1f} mm."))
 same = np.array_equal(res.mask("ends"), res.mask("platform"))
 BINDING = {True: "the platform cone is always the binding one — whenever the base cone is "
                  "violated, so is the platform cone",
@@ -263,16 +314,17 @@ display(Markdown(
 # %% [markdown]
 # ### Grid convergence
 #
-# Halving the steps twice (reach and `ends`; pose-space volume with trapezoid
+# The grid steps doubled, as given and halved (reach and `ends`; pose-space volume with trapezoid
 # weights, tool-tip volume as the sum of |det ∂D/∂(β, γ, z0)| over the cells,
 # det = −H cγ secβ (H cγ + z0 secβ)):
 
 # %% tags=["hide-input"]
 rows = []
-for step_deg, step_mm in ((2.0, 4.0), (1.0, 2.0), (0.5, 1.0)):
-    r = W.search(*pose_axes(box, np.radians(step_deg), step_mm), design, readings=("ends",))
+for a_deg, a_mm in ((2 * step_deg, 2 * step_mm), (step_deg, step_mm),
+                   (step_deg / 2, step_mm / 2)):
+    r = W.search(*pose_axes(box, np.radians(a_deg), a_mm), design, margin, readings=("ends",))
     for v in ("reach", "ends"):
-        rows.append({"step": f"{step_deg}°, {step_mm} mm", "variant": v,
+        rows.append({"step": f"{a_deg}°, {a_mm} mm", "variant": v,
                      "poses": int(r.mask(v).sum()),
                      "pose volume [deg²·mm]": r.pose_volume(v) * deg(1.0) ** 2,
                      "tool-tip volume [mm³]": r.tool_tip_volume(v)})
@@ -285,9 +337,9 @@ display(frame_table(conv, digits={"pose volume [deg²·mm]": 0, "tool-tip volume
                                   "change vs previous step [%]": 2},
                     missing_note="the coarsest grid has no previous step."))
 display(Markdown(
-    "From 1°, 2 mm to 0.5°, 1 mm the tool-tip volume changes by "
+    f"From {GRID} to {step_deg / 2:g}°, {step_mm / 2:g} mm the tool-tip volume changes by "
     + ", ".join(f"{last.loc[v, 'change vs previous step [%]']:.2f} % ({v})" for v in last.index)
-    + f": the default grid gives the volumes to better than "
+    + f": the grid of {GRID} gives the volumes to better than "
     f"{np.ceil(last['change vs previous step [%]'].abs().max() * 2) / 2:.1f} %; the changes "
     "are not monotone because the error comes from the staircase of boundary cells."))
 
@@ -300,7 +352,7 @@ display(Markdown(
 # adjacent branches are √2·e1 apart, an upper bound):
 
 # %% tags=["hide-input"]
-coarse = W.search(*pose_axes(box, np.radians(2.0), 4.0), design)
+coarse = W.search(*pose_axes(box, np.radians(2 * step_deg), 2 * step_mm), design, margin)
 rows = {}
 for name, result, v in (("eq 37 box, reach", coarse, "reach"), ("eq 37 box, ends", coarse, "ends"),
                         ("wide box, reach", wide, "reach")):
@@ -312,18 +364,26 @@ for name, result, v in (("eq 37 box, reach", coarse, "reach"), ("eq 37 box, ends
 display(frame_table(pd.DataFrame(rows).T.rename_axis("search"), index=True,
                     digits={"smallest link distance [mm]": 1, "at β [°]": 0, "γ [°]": 0,
                             "z0 [mm]": 0}))
+near = {k: v["smallest link distance [mm]"] for k, v in rows.items()}
+inside = min(near["eq 37 box, reach"], near["eq 37 box, ends"])
 display(Markdown(f"√2·e1 = {np.sqrt(2) * design.e1:.1f} mm. Within eq 37's box the links "
-                 "of different branches stay far apart, so the conclusion holds there; "
-                 "in the wide box they come close at extreme poses."))
+                 f"of different branches stay at least {inside:.1f} mm apart"
+                 + (", so the conclusion holds there" if inside > 0 else
+                    ": they touch, and the conclusion fails there")
+                 + f"; in the wide box they come within {near['wide box, reach']:.1f} mm at "
+                 "extreme poses."))
 
 # %% [markdown]
 # ## Fig. 9: the tool-tip workspace
 #
 # The reading `ends` (cones at both ends of every branch), coloured by the
 # joint-angle margin θ_Timax − max θ_Ti; in grey the reach-only set (reach and
-# singularity margin), both from eq 37's box at 1°, 2 mm:
+# singularity margin), both from eq 37's box on the grid of the parameters cell:
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 9, recomputed: the tool-tip workspace with cones at both ends of every branch (eq 37's box at 1°, 2 mm), coloured by the margin to the joint-angle limit, in 3-D at true aspect (the box's sides in the ratio of the data's ranges: the workspace is thin along Y) and in three projections, over the reach-only set in grey. Corrects Fig. 9's ranges. Regenerate with `figure9(result, 'ends')` of `urr2rru.figures.workspace`, result from `urr2rru.workspace.search`.", "name": "fig-workspace-figure9"}, "image": {"alt": "A 3-D scatter of tool-tip points forming a thin curved slab, much wider in X than in Y, and its XY, XZ and YZ projections; coloured points from yellow at the centre to dark at the border lie inside a larger grey cloud of the reach-only workspace."}}
+# %% tags=["remove-input"]
+display(Markdown(f"Fig. 9's grid: {GRID} (`step_deg`, `step_mm`)."))
+
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 9, recomputed: the tool-tip workspace with cones at both ends of every branch (eq 37's box on the grid of the parameters cell, stated above the figure), coloured by the margin to the joint-angle limit, in 3-D at true aspect (the box's sides in the ratio of the data's ranges: the workspace is thin along Y) and in three projections, over the reach-only set in grey. Corrects Fig. 9's ranges. Regenerate with `figure9(result, 'ends')` of `urr2rru.figures.workspace`, result from `urr2rru.workspace.search`.", "name": "fig-workspace-figure9"}, "image": {"alt": "A 3-D scatter of tool-tip points forming a thin curved slab, much wider in X than in Y, and its XY, XZ and YZ projections; coloured points from yellow at the centre to dark at the border lie inside a larger grey cloud of the reach-only workspace."}}
 fig = figures_workspace.figure9(res, "ends", rng=np.random.default_rng(9), max_points=3000)
 
 # %% [markdown]
@@ -349,57 +409,67 @@ fig = figures_workspace.figure_variants(res)
 # Searched for several tool lengths:
 
 # %% tags=["hide-input"]
-H_values = np.arange(0.0, 201.0, 25.0)
-axes_coarse = pose_axes(box, np.radians(1.0), 4.0)
+h0, h1, dh = tool_lengths_mm
+H_values = np.arange(h0, h1 + dh / 2, dh)
+axes_coarse = pose_axes(box, np.radians(step_deg), 2 * step_mm)
 y_extent, predicted = [], []
-for H in H_values:
-    s = W.search(*axes_coarse, Design(H=H), readings=("ends",)).summary("ends")
+for tool in H_values:
+    s = W.search(*axes_coarse, dataclasses.replace(design, H=float(tool)), margin,
+                 readings=("ends",)).summary("ends")
     y_extent.append(s["tool_tip_mm"]["y"][1] - s["tool_tip_mm"]["y"][0])
-    predicted.append(H * (np.sin(np.radians(s["gamma_deg"][1]))
+    predicted.append(tool * (np.sin(np.radians(s["gamma_deg"][1]))
                           - np.sin(np.radians(s["gamma_deg"][0]))))
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "§6's claim that the tool length sets the workspace's extent along Y, checked: the Y extent of the searched tool-tip workspace (cones at both ends) against the tool length H, with the prediction H (sin γ_max − sin γ_min) of eq 28. Regenerate with `figure_y_extent(…)` of `urr2rru.figures.workspace` (the call is this cell's source).", "name": "fig-workspace-y-extent"}, "image": {"alt": "Line plot of the Y extent in millimetres against the tool length from 0 to 200 mm: the searched points lie on the straight predicted line through the origin."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "§6's claim that the tool length sets the workspace's extent along Y, checked: the Y extent of the searched tool-tip workspace (cones at both ends) against the tool length H, with the prediction H (sin γ_max − sin γ_min) of eq 28. Regenerate with `figure_y_extent(…)` of `urr2rru.figures.workspace` (the call is this cell's source).", "name": "fig-workspace-y-extent"}, "image": {"alt": "Line plot of the Y extent in millimetres against the tool length: the searched points lie on the straight predicted line through the origin."}}
 fig = figures_workspace.figure_y_extent(H_values, y_extent, predicted)
 
 # %% tags=["remove-input"]
 display(Markdown(
     f"Largest difference between the searched Y extent and H·(sin γ_max − sin γ_min): "
-    f"{np.max(np.abs(np.array(y_extent) - predicted)):.1e} mm; at H = 0 the extent is "
-    f"{y_extent[0]:.1f} mm. The claim holds, trivially: the platform origin never leaves the "
+    f"{np.max(np.abs(np.array(y_extent) - predicted)):.1e} mm; at H = {H_values[0]:g} mm the "
+    f"extent is {y_extent[0]:.1f} mm. The claim holds, trivially: the platform origin never leaves the "
     "XZ plane, so only the tool's tilt by γ moves the tip along Y, and without a tool the "
     "tool-tip set is a planar region of volume zero (det ∂D/∂pose = 0 at H = 0)."))
 
 # %% [markdown]
-# ## The z0 values of §5 and §7 against §6
+# ## The z0 values of §5 and §7 against §6 (at the paper's design)
 #
 # §7 draws its LTI atlas (Fig. 10) at z0 = 300 mm, "β, γ as in the workspace";
-# §5 searches |G| ≠ 0 over −50° ≤ β, γ ≤ 50°, 250 ≤ z0 ≤ 650 mm:
+# §5 searches |G| ≠ 0 over −50° ≤ β, γ ≤ 50°, 250 ≤ z0 ≤ 650 mm. These heights are
+# printed for the paper's design, so they are checked at the paper's design, whatever the
+# parameters cell holds:
 
 # %% tags=["hide-input"]
-bb, gg = np.meshgrid(np.radians(np.arange(-50, 51, 1.0)), np.radians(np.arange(-50, 51, 1.0)))
-ok300 = W.reach_and_regular(bb, gg, paper_transmission.LTI_Z0_PRINTED, design)
-z300 = paper_transmission.LTI_Z0_PRINTED
-worst = np.where(ok300, W.largest_joint_angle(bb, gg, z300, design, "ends"),
-                 np.nan)
+pp = paper_workspace.pose_ranges_printed()            # eq 37 at the paper's design
 sb = paper_singularity.SINGULARITY_BOX_PRINTED
-B5, G5, Z5 = np.meshgrid(np.radians(np.arange(-50, 51, 2.0)), np.radians(np.arange(-50, 51, 2.0)),
-                         np.arange(sb["z0_mm"][0], sb["z0_mm"][1] + 1, 5.0), indexing="ij")
-reach5 = W.reach_and_regular(B5, G5, Z5, design, margin=0.0)
+(b_lo, b_hi), (g_lo, g_hi) = sb["beta_deg"], sb["gamma_deg"]
+b_axis = np.arange(b_lo, b_hi + check_step_deg / 2, check_step_deg)
+g_axis = np.arange(g_lo, g_hi + check_step_deg / 2, check_step_deg)
+bb, gg = np.meshgrid(np.radians(b_axis), np.radians(g_axis))
+ok300 = W.reach_and_regular(bb, gg, paper_transmission.LTI_Z0_PRINTED, PAPER_DESIGN)
+z300 = paper_transmission.LTI_Z0_PRINTED
+worst = np.where(ok300, W.largest_joint_angle(bb, gg, z300, PAPER_DESIGN, "ends"),
+                 np.nan)
+b_axis = np.arange(b_lo, b_hi + box_step_deg / 2, box_step_deg)
+g_axis = np.arange(g_lo, g_hi + box_step_deg / 2, box_step_deg)
+z_axis = np.arange(sb["z0_mm"][0], sb["z0_mm"][1] + box_step_mm / 2, box_step_mm)
+B5, G5, Z5 = np.meshgrid(np.radians(b_axis), np.radians(g_axis), z_axis, indexing="ij")
+reach5 = W.reach_and_regular(B5, G5, Z5, PAPER_DESIGN, margin=0.0)
 display(Markdown(
     f"- z0 = {paper_transmission.LTI_Z0_PRINTED:.0f} mm is below eq 37's lower bound "
-    f"{pb['z0'][0]:.1f} mm. "
-    f"The mechanism can be assembled at {int(ok300.sum())} of {ok300.size} (β, γ) of a 1° grid "
+    f"{pp['z0'][0]:.1f} mm. "
+    f"The mechanism can be assembled at {int(ok300.sum())} of {ok300.size} (β, γ) of a {check_step_deg:g}° grid "
     f"there, but the smallest largest joint angle (cones at both ends) is "
     f"{deg(np.nanmin(worst)):.1f}°: no pose at that height is in the joint-limited workspace "
     f"(erratum `lti-z0-outside-workspace`).\n"
-    f"- §5's box: {100 * (1 - reach5.mean()):.0f} % of its poses (2°, 5 mm grid) cannot be "
-    f"assembled at all, and {100 * (Z5 < pb['z0'][0]).mean():.0f} % lie below eq 37's "
+    f"- §5's box: {100 * (1 - reach5.mean()):.0f} % of its poses ({box_step_deg:g}°, {box_step_mm:g} mm grid) cannot be "
+    f"assembled at all, and {100 * (Z5 < pp['z0'][0]).mean():.0f} % lie below eq 37's "
     "z0 range (erratum `singularity-search-box`)."))
 
 # %% [markdown]
 # ## Errata of §6
 #
-# From the errata registry (`urr2rru.errata`), each entry backed by a test that
+# From the errata registry (`urr2rru.errata`), about the paper's design, each entry backed by a test that
 # fails on the printed version, in `tests/test_workspace.py` (this chapter also
 # checks the z0 values that §5 and §7 use against eq 37) and, for the two
 # ambiguities of §6 (eq 36's joint angle, the search "combined with eq (26)"),
