@@ -25,10 +25,10 @@
 # This chapter derives the inverse-singularity conditions, gives their
 # geometric meaning, draws Fig. 6 from computed singular poses, and replaces
 # |G| of a 4×3 matrix by its rank, measured by the smallest singular value, on
-# the paper's box at 1° × 1° × 2 mm — for the paper's inputs (absolute
+# the paper's box (by default at 1° × 1° × 2 mm) — for the paper's inputs (absolute
 # distal-link angles) and for the physically actuated middle joints.
 #
-# **What holds, in short:** inverse singularities are exactly the four cases
+# **What holds, in short** (at the paper's design): inverse singularities are exactly the four cases
 # T_ii = 0; the actuated joints have no forward singularity in the box.
 # **What does not:** eqs 31–34 (each one), eq 35, the criterion |G|, the claim
 # that the paper's G is never singular in the box (it has rank 2 on a whole
@@ -36,9 +36,38 @@
 # z0 ≈ 643 mm at every γ, which the grid misses), the claim that there is no
 # combined singularity (that line ends on the reach boundary inside the box),
 # and the English abstract.
+#
+# The design under study, the box and grid searched, the heights drawn and the sweeps are
+# the parameters cell's (change them and rerun, README "Rerun a chapter"); by default the
+# paper's design and §5's box. The verdicts on the paper's claims at the end are about the
+# paper's design and are computed there.
+
+# %% tags=["parameters"]
+# The design under study (default: the paper's, urr2rru.paper.mechanism.DIMENSIONS_PRINTED)
+l = 400.0  # link length [mm]
+e1 = 250.0  # platform half-diagonal [mm]
+e2 = 400.0  # base half-diagonal [mm]
+H = 50.0  # tool length [mm]
+limit_deg = 50.0  # joint-angle limit θ_Timax [deg]
+# The box searched: None for §5's (SINGULARITY_BOX_PRINTED), else (|β|, |γ| ≤ [deg],
+# z0 low [mm], z0 high [mm]); the grid steps [deg, mm]
+box_deg_mm = None
+step_deg = 1.0
+step_mm = 2.0
+# The heights of the σ_min maps [mm]
+heights_mm = (260.0, 312.0, 450.0, 600.0)
+# The sweep along the self-motion surface: β over ± this [deg] in 7 steps, at γ [deg]; the
+# designs compared with it: e2 = l + these [mm]
+sweep_beta_deg = 30.0
+sweep_gamma_deg = 15.0
+e2_offsets_mm = (-20.0, 0.0, 20.0)
+# The γ [deg] at which the line β = 0, z0 = z* is shown
+line_gammas_deg = (-30.0, -15.0, 0.0, 15.0, 30.0)
 
 # %% tags=["hide-input"]
 # ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
+import dataclasses
+
 import numpy as np
 import pandas as pd
 import sympy as sp
@@ -50,8 +79,9 @@ from urr2rru import singularity as sg
 from urr2rru import symbolic
 from urr2rru.errata import render as errata_render
 from urr2rru.figures import singularity as figures_singularity
+from urr2rru.formatting import chapter_design
+from urr2rru.formatting import design_banner
 from urr2rru.formatting import format_small
-from urr2rru.geometry import PAPER_DESIGN as design
 from urr2rru.paper import singularity as paper_singularity
 from urr2rru.position import inverse_kinematics
 from urr2rru.tables import frame_table
@@ -59,6 +89,16 @@ from urr2rru.tables import math
 from urr2rru.velocity import velocity_matrices
 
 symbolic.seed_sympy()  # this chapter calls sympy itself
+design = chapter_design(l, e1, e2, H, limit_deg)
+box = (dict(sg.PAPER_BOX) if box_deg_mm is None else
+       {"beta": tuple(np.radians([-box_deg_mm[0], box_deg_mm[0]])),
+        "gamma": tuple(np.radians([-box_deg_mm[0], box_deg_mm[0]])),
+        "z0": (float(box_deg_mm[1]), float(box_deg_mm[2]))})
+step = (float(np.radians(step_deg)), float(np.radians(step_deg)), float(step_mm))
+display(Markdown(design_banner(design) + f" The box searched: |β|, |γ| ≤ "
+                 f"{np.degrees(box['beta'][1]):g}°, {box['z0'][0]:g} ≤ z0 ≤ {box['z0'][1]:g} mm"
+                 + (" (§5's)" if box_deg_mm is None else "")
+                 + f", grid {step_deg:g}° × {step_deg:g}° × {step_mm:g} mm."))
 
 
 def show_errata(ids):
@@ -80,8 +120,9 @@ def show_errata(ids):
 
 # %% tags=["hide-input"]
 rng = np.random.default_rng(31)
-b, g, z = rng.uniform(-0.6, 0.6, 500), rng.uniform(-0.6, 0.6, 500), rng.uniform(250, 650, 500)
-m = velocity_matrices(b, g, z, on_unreachable="nan")
+b, g = rng.uniform(-0.6, 0.6, 500), rng.uniform(-0.6, 0.6, 500)
+z = rng.uniform(*box["z0"], 500)
+m = velocity_matrices(b, g, z, design, on_unreachable="nan")
 r = 2 * design.l * m.reach
 with np.errstate(invalid="ignore"):  # NaN where a branch cannot reach
     formula = np.array([1, -1, 1, 1]) * r * np.sqrt(4 * design.l ** 2 - r ** 2) / 2
@@ -89,7 +130,8 @@ ok = np.isfinite(m.T)
 display(Markdown(
     f"max |T − σ r q/2| / max |T| = {np.abs(m.T - formula)[ok].max() / np.abs(m.T[ok]).max():.1e} "
     f"over {int(ok.all(-1).sum())} reachable random poses; the shortest chord in the box is "
-    f"{2 * design.l * sg.reach_ratio(0.0, 0.0, 250.0).min():.1f} mm (r = 0 never occurs)."))
+    f"{2 * design.l * sg.reach_ratio(0.0, 0.0, box['z0'][0], design).min():.1f} mm "
+    "(r = 0 never occurs)."))
 
 # %% [markdown]
 # **Eqs 31–34.** Each T_ii is linear in z0; sympy solves T_ii = 0 for z0.
@@ -102,8 +144,8 @@ printed_tex = [r"c\beta\, t\theta_{13}(e_2 - e_1c\gamma)",
                r"\frac{t\theta_{32}(e_2 - e_1c\gamma) - e_1s\beta}{1 - t\beta t\theta_{32}}",
                r"x_0 = \frac{e_1s\beta + t\theta_{42}(e_2 - e_1c\beta)}{1 - t\beta t\theta_{42}}"]
 lines = []
-for i, (expr, ptex) in enumerate(zip(conditions, printed_tex)):
-    lines.append(f"- eq {31 + i}, T{i + 1}{i + 1} = 0: derived $z_0 = {sp.latex(expr)}$; "
+for i, (eq, expr, ptex) in enumerate(zip(range(31, 35), conditions, printed_tex)):
+    lines.append(f"- eq {eq}, T{i + 1}{i + 1} = 0: derived $z_0 = {sp.latex(expr)}$; "
                  f"printed ${'' if i == 3 else 'z_0 = '}{ptex}$")
 display(Markdown("\n".join(lines)))
 
@@ -118,15 +160,17 @@ display(Markdown("\n".join(lines)))
 # %% tags=["hide-input"]
 poses = sg.singular_poses(design)
 theta = np.array([inverse_kinematics(*p, design).theta for p in poses])
-derived = np.array([sg.inverse_singularity_height(theta[i], *poses[i, :2])[i] for i in range(4)])
-printed = np.array([paper_singularity.inverse_singularity_printed(theta[i], *poses[i, :2])[i]
+derived = np.array([sg.inverse_singularity_height(theta[i], *poses[i, :2], design)[i]
+                    for i in range(4)])
+printed = np.array([paper_singularity.inverse_singularity_printed(theta[i], *poses[i, :2],
+                                                                  design.e1, design.e2)[i]
                     for i in range(4)])
 frame_table(pd.DataFrame({
     "singular pose": [f"branch {i}" for i in range(1, 5)],
     "β [°]": np.degrees(poses[:, 0]), "γ [°]": np.degrees(poses[:, 1]),
     "z0 [mm]": poses[:, 2],
-    "|B_iA_i| / 2l": [sg.reach_ratio(*p)[i] for i, p in enumerate(poses)],
-    "T_ii / l²": [format_small(velocity_matrices(*p).T[i] / design.l ** 2)
+    "|B_iA_i| / 2l": [sg.reach_ratio(*p, design)[i] for i, p in enumerate(poses)],
+    "T_ii / l²": [format_small(velocity_matrices(*p, design).T[i] / design.l ** 2)
                   for i, p in enumerate(poses)],
     "derived condition [mm]": derived, "printed eqs 31–34 (= eq 35) [mm]": printed,
 }), digits={"β [°]": 2, "γ [°]": 2, "z0 [mm]": 3, "|B_iA_i| / 2l": 6,
@@ -164,12 +208,12 @@ fig = figures_singularity.figure6(poses, design)
 # - `*_paper`: the paper's inputs θ13, θ23, θ32, θ42 (absolute distal-link angles, G of eq 29);
 # - `*_actuated`: the relative middle-joint angles φ_i that the actuators turn.
 #
-# The search covers the paper's box on the 1° × 1° × 2 mm grid (vectorized, the
-# 3×3 eigenproblem of GᵀG in closed form); poses that some branch cannot reach
-# are excluded:
+# The search covers the box on the grid of the parameters cell (by default §5's box at
+# 1° × 1° × 2 mm; vectorized, the 3×3 eigenproblem of GᵀG in closed form); poses that some
+# branch cannot reach are excluded:
 
 # %% tags=["hide-input"]
-search = sg.search_box(design)  # about a second (benchmarks/bench_velocity.py)
+search = sg.search_box(design, box, step)  # about a second (benchmarks/bench_velocity.py)
 summary = search.summary()
 display(Markdown(
     f"{summary['grid']['poses']} grid poses ({' × '.join(map(str, summary['grid']['shape']))}), "
@@ -195,11 +239,11 @@ frame_table(pd.DataFrame([{
 # in the next section):
 
 # %% tags=["hide-input"]
-heights = [260.0, 312.0, 450.0, 600.0]
+heights = list(heights_mm)
 w_star = sg.parallelogram_height(design)
 vmax = max(float(np.nanmax(search.sigma[k])) for k in ("G_paper", "G_actuated"))  # one scale
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The forward-singularity measure of the paper's inputs: σ_min of the normalised G over β and γ at four heights of the paper's box, on the colour scale of the next figure; grey: poses a branch cannot reach; dashed: the self-motion surface z0 = w*·cos β. Not a figure of the paper: it replaces §5's |G| ≠ 0 search, whose claim it refutes. Regenerate with `sigma_slices(…)` of `urr2rru.figures.singularity` (the call is this cell's source).", "name": "fig-singularity-sigma-paper"}, "image": {"alt": "Four colour maps on a two by two grid over gamma (horizontal) and beta (vertical), with one colour bar: at the two lower heights a dark band of near-zero values runs across all gamma at the dashed lines; grey borders where a branch cannot reach grow with the height."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The forward-singularity measure of the paper's inputs: σ_min of the normalised G over β and γ at the heights of the parameters cell (in the panel titles; by default four heights of the paper's box), on the colour scale of the next figure; grey: poses a branch cannot reach; dashed: the self-motion surface z0 = w*·cos β. Not a figure of the paper: it replaces §5's |G| ≠ 0 search, whose claim it refutes. Regenerate with `sigma_slices(…)` of `urr2rru.figures.singularity` (the call is this cell's source).", "name": "fig-singularity-sigma-paper"}, "image": {"alt": "Four colour maps on a two by two grid over gamma (horizontal) and beta (vertical), with one colour bar: at the two lower heights a dark band of near-zero values runs across all gamma at the dashed lines; grey borders where a branch cannot reach grow with the height."}}
 fig = figures_singularity.sigma_slices(search, "G_paper", heights, vmax=vmax,
                                        self_motion_height=w_star)
 
@@ -218,7 +262,7 @@ interactive.singularity.sigma_maps(search, self_motion_height=w_star)
 # ### The paper's G is singular on a whole surface: a self-motion
 #
 # The grid's near-zeros of the paper's G lie on one curve of (β, z0) for every γ
-# (a second, thinner locus follows below). It is
+# (a second, thinner locus follows below). For the paper's design it is
 # exact: with e2 = l (400 = 400 mm in the paper), at w = z0 secβ = √(l² − e1²)
 # the joints A3, A4 are at distance l from O, the distal links of branches 3, 4
 # are horizontal, and O-B3-E3-A3 and O-B4-E4-A4 are rhombi of side l. Turning
@@ -226,13 +270,15 @@ interactive.singularity.sigma_maps(search, self_motion_height=w_star)
 # links and leaves the chords of branches 1, 2 unchanged in their turning
 # planes: **all four of the paper's inputs stay constant while β changes** —
 # a finite self-motion, not only an infinitesimal one. The actuated joints of
-# branches 3 and 4 turn along it, so the real machine does not move:
+# branches 3 and 4 turn along it, so the real machine does not move. Along the surface
+# z0 = w*·cβ of the design under study:
 
 # %% tags=["hide-input"]
-sweep = np.radians(np.linspace(-30, 30, 7))
-sol = inverse_kinematics(sweep, np.radians(15.0), w_star * np.cos(sweep), design)
-sv = np.linalg.svd(velocity_matrices(sweep, np.radians(15.0), w_star * np.cos(sweep)).G,
-                   compute_uv=False)
+sweep = np.radians(np.linspace(-sweep_beta_deg, sweep_beta_deg, 7))
+g_sweep = float(np.radians(sweep_gamma_deg))
+sol = inverse_kinematics(sweep, g_sweep, w_star * np.cos(sweep), design, on_unreachable="nan")
+sv = np.linalg.svd(velocity_matrices(sweep, g_sweep, w_star * np.cos(sweep), design,
+                                     on_unreachable="nan").G, compute_uv=False)
 frame = pd.DataFrame(np.degrees(sol.theta), columns=["θ13 [°]", "θ23 [°]", "θ32 [°]", "θ42 [°]"])
 frame.insert(0, "β [°]", np.degrees(sweep))
 frame.insert(1, "z0 [mm]", w_star * np.cos(sweep))
@@ -243,24 +289,28 @@ display(frame_table(frame, digits={"β [°]": 0, "z0 [mm]": 3, "θ13 [°]": 6, "
                                    "θ32 [°]": 6, "θ42 [°]": 6, "φ3 [°] (actuated)": 3,
                                    "φ4 [°] (actuated)": 3}))
 lim = np.degrees(np.arccos(search.z0[0] / w_star))
+spread = np.nanmax(np.degrees(sol.theta), 0) - np.nanmin(np.degrees(sol.theta), 0)
 display(Markdown(
-    f"w* = √(l² − e1²) = {w_star:.2f} mm; the surface z0 = w*·cβ lies inside the box for "
-    f"|β| ≤ {lim:.1f}° (every γ). The grid minimum of the search sits next to it."))
+    f"At γ = {sweep_gamma_deg:g}° the four inputs change by at most "
+    f"{format_small(np.nanmax(spread))}° "
+    f"along the sweep (e2 − l = {design.e2 - design.l:g} mm): "
+    + ("a self-motion." if np.nanmax(spread) < 1e-6 else "no self-motion for this design.")
+    + f" w* = √(l² − e1²) = {w_star:.2f} mm; the surface z0 = w*·cβ lies inside the box for "
+    f"|β| ≤ {lim:.1f}° (every γ)."))
 
 # %% [markdown]
 # It is a property of the design: with e2 ≠ l the rhombi do not close, and the
-# same surface is regular:
+# same surface is regular (the design under study with e2 varied about l):
 
 # %% tags=["hide-input"]
-from urr2rru.geometry import Design  # noqa: E402
-
 rows = []
-for e2 in (380.0, 400.0, 420.0):
-    other = Design(e2=e2)
-    G = velocity_matrices(sweep, np.radians(15.0), w_star * np.cos(sweep), other).G
-    s_ = np.linalg.svd(G, compute_uv=False)
-    rows.append({"e2 [mm]": e2, "largest σ3/σ1 of G on z0 = w*·cβ":
-                 format_small((s_[:, 2] / s_[:, 0]).max())})
+for offset in e2_offsets_mm:
+    other = dataclasses.replace(design, e2=design.l + offset)
+    G = velocity_matrices(sweep, g_sweep, w_star * np.cos(sweep), other, on_unreachable="nan").G
+    s_ = np.linalg.svd(G, compute_uv=False) if np.isfinite(G).all() else np.full((1, 3), np.nan)
+    rows.append({"e2 [mm]": other.e2, "largest σ3/σ1 of G on z0 = w*·cβ":
+                 format_small((s_[:, 2] / s_[:, 0]).max()) if np.isfinite(s_).all()
+                 else "unreachable"})
 frame_table(pd.DataFrame(rows))
 
 # %% [markdown]
@@ -282,8 +332,8 @@ frame_table(pd.DataFrame(rows))
 # %% tags=["hide-input"]
 z_line = [h for h in sg.tilt_stationary_heights(design) if not np.isclose(h, w_star)][0]
 g_end = float(sg.tilt_line_reach_limit(z_line, design))
-gammas = np.radians([-30.0, -15.0, 0.0, 15.0, 30.0])
-G_line = velocity_matrices(0.0, gammas, z_line, design).G * np.array([1.0, 1.0, design.l])
+gammas = np.radians(np.asarray(line_gammas_deg, float))
+G_line = velocity_matrices(0.0, gammas, z_line, design, on_unreachable="nan").G * np.array([1.0, 1.0, design.l])
 s_line = np.linalg.svd(G_line, compute_uv=False)
 m_line = sg.forward_measures(0.0, gammas, z_line, design)
 display(frame_table(pd.DataFrame({
@@ -327,7 +377,7 @@ display(Markdown(
     f"σ3/σ1 of G {format_small(s_end[2] / s_end[0])}."))
 
 # %% [markdown]
-# ## The claims of the paper, checked
+# ## The claims of the paper, checked (at the paper's design)
 
 # %% tags=["hide-input"]
 # (each verdict computed: urr2rru.errata.singularity, also `urr2rru claims --json`)
@@ -340,6 +390,8 @@ display(HTML(errata_render.claims_html(chapter="notebooks/singularity")))
 # reachable share, the smallest σ_min of each measure and where).
 #
 # ## Errata of §5
+#
+# About the paper's design, whatever the parameters cell holds:
 
 # %% tags=["remove-input"]
 show_errata(["eq31-missing-term", "eq32-missing-term", "eq33-cos-gamma", "eq34-x0-and-sign",
