@@ -367,7 +367,7 @@ display(Markdown(
     f"{int(reachable.sum())} of {reachable.size} evidence poses are reachable by the design "
     "under study" + (f"; pose{'s' if len(unreachable) > 1 else ''} "
                      f"{', '.join(map(str, unreachable))} cannot be computed (a branch cannot "
-                     "reach it)." if unreachable else ".")
+                     f"reach {'them' if len(unreachable) > 1 else 'it'})." if unreachable else ".")
     + f" In the `in` mode {int(np.all(np.isfinite(ik_in), axis=1).sum())} are reachable."))
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "The design under study (the parameters cell) at its evidence poses, elbows out; a pose that a branch cannot reach is named in its panel instead of drawn. At the paper's design and the default poses these are the consistent poses of Fig. 5. Regenerate with `figure_poses(…)` of `urr2rru.figures.position` (the call is this cell's source).", "name": "fig-position-evidence"}, "image": {"alt": "Up to four 3-D drawings of the mechanism, one per evidence pose, in solid blue."}}
@@ -378,16 +378,17 @@ fig = figures_position.figure_poses(evidence[:4], design)
 #
 # The tool tip is D = P + R·[0 0 H]ᵀ. Eq 28 prints it right; eq 27 prints
 # cβsγ for cβcγ in its Z component (both formulas evaluated with the design under
-# study's H, at its evidence poses):
+# study's H, at its reachable evidence poses):
 
 # %% tags=["hide-input"]
+rb, rg, rz = eb[reachable], eg[reachable], ez[reachable]
 frame_table(pd.DataFrame({
-    "pose": np.arange(1, evidence.shape[0] + 1),
-    "tool tip Z, P + R d (package) [mm]": tool_tip(design, eb, eg, ez)[:, 2],
-    "eq 27 printed [mm]": evaluate_printed(paper_position.TOOL_TIP_EQ27_PRINTED, beta=eb,
-                                           gamma=eg, z0=ez, H=design.H)[:, 2],
-    "eq 28 printed [mm]": evaluate_printed(paper_position.TOOL_TIP_EQ28_PRINTED, beta=eb,
-                                           gamma=eg, z0=ez, H=design.H)[:, 2],
+    "pose": np.flatnonzero(reachable) + 1,
+    "tool tip Z, P + R d (package) [mm]": tool_tip(design, rb, rg, rz)[:, 2],
+    "eq 27 printed [mm]": evaluate_printed(paper_position.TOOL_TIP_EQ27_PRINTED, beta=rb,
+                                           gamma=rg, z0=rz, H=design.H)[..., 2],
+    "eq 28 printed [mm]": evaluate_printed(paper_position.TOOL_TIP_EQ28_PRINTED, beta=rb,
+                                           gamma=rg, z0=rz, H=design.H)[..., 2],
 }), digits=3)
 
 # %% [markdown]

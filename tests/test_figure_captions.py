@@ -119,10 +119,17 @@ def _jacobian_comparison():
     return figures_velocity.jacobian_comparison(sweep, mm.J, mm.J_actuated, gamma, z0)
 
 
+def _figure_poses():
+    # three consistent poses of Table 1 and one beyond every branch's reach
+    poses = [(s[0].beta, s[0].gamma, s[0].z0) for _, _, s in examples.table1_analysis()][:3]
+    return figures_position.figure_poses(poses + [(0.0, 0.0, 4 * PAPER_DESIGN.l)], PAPER_DESIGN)
+
+
 # (function name, builder, expected paper figure text or None)
 CASES = [
     ("figure_mechanism", _figure_mechanism, "Figs. 1, 2, 4"),
     ("figure5", _figure5, "Fig. 5"),
+    ("figure_poses", _figure_poses, None),
     ("figure10", _figure10, "Fig. 10"),
     ("figure10", _figure10_with_blank_panel, "Fig. 10"),
     ("figure3", _figure3, "Fig. 3"),
