@@ -25,7 +25,35 @@
 # designs, and finds the Pareto fronts and the best designs under stated constraints.
 #
 # Everything is recomputed when the chapter runs (`urr2rru.design`); the numbers in the
-# text are the computation's. The code is behind the toggles.
+# text are the computation's. The code is behind the toggles. The design under study (by
+# default the paper's), the threshold of good transmission, the atlases' sizes and grids
+# and the joint limits are the parameters cell's (change them and rerun, README "Rerun a
+# chapter"); the paper's closing claims, at the end, are judged at the paper's design.
+
+# %% tags=["parameters"]
+# The design under study (default: the paper's, urr2rru.paper.mechanism.DIMENSIONS_PRINTED)
+l = 400.0  # link length [mm]
+e1 = 250.0  # platform half-diagonal [mm]
+e2 = 400.0  # base half-diagonal [mm]
+H = 50.0  # tool length [mm]
+limit_deg = 50.0  # joint-angle limit θ_Timax [deg]
+# Good transmission: Γ ≥ good (the paper's 0.7, §7.2)
+good = 0.7
+# The atlas at the design's joint limit: n × n designs, pose grid [deg, fraction of l]
+atlas_n = 30
+atlas_step_deg = 3.0
+atlas_step_l = 0.03
+# The atlas with the joint limit raised [deg]
+raised_limit_deg = 70.0
+raised_n = 30
+raised_step_deg = 4.0
+raised_step_l = 0.04
+# One design's metrics: its pose grid, and the grid-convergence ladder [deg, fraction of l]
+step_deg = 2.0
+step_l = 0.02
+convergence_grids = ((4.0, 0.04), (3.0, 0.03), (2.0, 0.02), (1.0, 0.01))
+# The joint limits [deg] of the last table
+limits_deg = (50.0, 60.0, 70.0, 80.0)
 
 # %% tags=["hide-input"]
 # ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
@@ -43,20 +71,26 @@ from urr2rru.design import front as F
 from urr2rru.design import sweep as S
 from urr2rru.errata import render as errata_render
 from urr2rru.figures import design as figures_design
+from urr2rru.formatting import chapter_design
+from urr2rru.formatting import design_banner
 from urr2rru.geometry import PAPER_DESIGN
 from urr2rru.paper import design as paper_design
 from urr2rru.tables import frame_table
 from urr2rru.transmission import local_transmission_index
 
 deg = np.degrees
-GOOD = D.GOOD_TRANSMISSION
+design = chapter_design(l, e1, e2, H, limit_deg)
+IS_PAPER = design == PAPER_DESIGN
+NAME = "the paper's design" if IS_PAPER else "the design under study"
 GAMMA_NAMES = {"paper": "paper's Γ", "best-combination": "best lock combination"}
-LIM = f"{deg(S.BOOK_ATLAS.joint_limit):.0f}°"          # the paper's joint limit
-RAISED = f"{deg(S.BOOK_LIMIT_ATLAS.joint_limit):.0f}°"  # the raised one
-printed = paper_design.DESIGN_PRINTED
-display(Markdown(
-    "The paper's design: " + ", ".join(f"{k} = {printed[k]:g} mm" for k in ("l", "e1", "e2", "H"))
-    + f", θ_Timax = {printed['joint_limit_deg']:g}°."))
+grid = D.PoseGrid(float(np.radians(step_deg)), step_l)
+spec50 = S.AtlasSpec(n=atlas_n, grid=D.PoseGrid(float(np.radians(atlas_step_deg)), atlas_step_l),
+                     joint_limit=design.joint_limit, good=good)
+spec70 = S.AtlasSpec(n=raised_n, grid=D.PoseGrid(float(np.radians(raised_step_deg)), raised_step_l),
+                     readings=("ends",), joint_limit=float(np.radians(raised_limit_deg)), good=good)
+LIM = f"{deg(spec50.joint_limit):.0f}°"    # the design's joint limit
+RAISED = f"{deg(spec70.joint_limit):.0f}°"  # the raised one
+display(Markdown(design_banner(design)))
 
 # %% [markdown]
 # ## The design space and its normalization
@@ -73,15 +107,17 @@ display(Markdown(
 
 # %% tags=["hide-input"]
 norm = D.normalization()
-e1_axis, e2_axis = D.ratio_axes(S.BOOK_ATLAS.n)
+e1_axis, e2_axis = D.ratio_axes(spec50.n)
 display(Markdown(
-    f"The paper's design sits at e1/l = {D.PAPER_RATIOS[0]:.3f}, e2/l = {D.PAPER_RATIOS[1]:.3f}, "
-    f"H/l = {D.HELD['H_over_l']:.3f}. The atlas spans e1/l and e2/l over "
+    f"{NAME.capitalize()} sits at e1/l = {design.e1 / design.l:.3f}, e2/l = "
+    f"{design.e2 / design.l:.3f}, H/l = {design.H / design.l:.3f} (the atlases hold H/l at "
+    f"the paper's {D.HELD['H_over_l']:.3f} and l at its {PAPER_DESIGN.l:g} mm). The atlas spans "
+    f"e1/l and e2/l over "
     f"[{e1_axis[0]:.2f}, {e1_axis[-1]:.2f}] in {e1_axis.size} steps each, so that the lines "
     f"e1 = l and e2 = l are on the grid. Inside that box |e2 − e1| ≤ "
     f"{np.max(np.abs(e2_axis[None, :] - e1_axis[:, None])):.2f} l: every design can be "
     f"assembled (|e2 − e1| < 2l) and meets the bound |e2 − e1| ≤ 2l·sin θ_Timax = "
-    f"{2 * np.sin(D.HELD['joint_limit']):.2f} l under which a pose at β = γ = 0 can satisfy "
+    f"{2 * np.sin(design.joint_limit):.2f} l under which a pose at β = γ = 0 can satisfy "
     "the joint-angle limit with cones at both ends (`urr2rru.workspace.lowest_z0_derived`)."))
 
 # %% [markdown]
@@ -99,7 +135,8 @@ display(Markdown(
 #   searched box (|β|, |γ| ≤ θ_Timax + one step, 0 < z0 ≤ 2l, found coarse to fine) never
 #   touches the workspace (tested).
 # - **GTW** under each reading of Γ (the paper's minimum over all indices, or the best
-#   lock combination; `urr2rru.transmission`): the poses of W with Γ ≥ 0.7, as a share of
+#   lock combination; `urr2rru.transmission`): the poses of W with Γ ≥ good (the parameters
+#   cell; the paper's 0.7 by default), as a share of
 #   W's pose-space volume and as a tool-tip volume.
 # - **GTI**: the mean of Γ over W.
 # - **self-motion**: whether a self-motion surface of the paper's input model (absolute
@@ -113,22 +150,25 @@ display(Markdown(
 #
 # The readings of the joint-angle limit used are `ends` (cones at both ends of every
 # branch, the workspace chapter's Fig. 9) and `ujoint` (the two angles of each U joint);
-# under both |β|, |γ| ≤ θ_Timax. The paper's design:
+# under both |β|, |γ| ≤ θ_Timax. The design under study:
 
 # %% tags=["hide-input"]
-paper = D.evaluate(PAPER_DESIGN, D.DEFAULT_GRID)
-frame_table(figures_design.metrics_frame([(f"paper's design, {r}", m) for r, m in paper.items()])
-            .rename_axis("design"), index=True)
+study = D.evaluate(design, grid, good=good)
+display(Markdown(f"{NAME.capitalize()} on a {step_deg:g}°, {step_l:g} l grid, "
+                 f"GTW where Γ ≥ {good:g}:"))
+display(frame_table(figures_design.metrics_frame([(f"{NAME[4:]}, {r}", m)
+                                                  for r, m in study.items()])
+                    .rename_axis("design"), index=True))
 
 # %% [markdown]
 # ### Grid convergence
 #
-# The same design on four grids (the atlases use the coarser two):
+# The same design on the grids of the parameters cell (by default the atlases use the
+# coarser two):
 
 # %% tags=["hide-input"]
-grids = [D.PoseGrid(float(np.radians(a)), s) for a, s in ((4, 0.04), (3, 0.03), (2, 0.02),
-                                                         (1, 0.01))]
-ladder = [(g, D.evaluate(PAPER_DESIGN, g)) for g in grids]
+grids = [D.PoseGrid(float(np.radians(a)), s) for a, s in convergence_grids]
+ladder = [(g, D.evaluate(design, g, good=good)) for g in grids]
 
 
 def convergence(ladder):
@@ -145,36 +185,52 @@ def convergence(ladder):
 
 conv = convergence(ladder)
 display(frame_table(conv, digits=4))
-fine, mid, atlas_grid = ladder[-1][1], ladder[-2][1], ladder[1][1]
-gti_gap = max(abs(atlas_grid[r].gti["paper"] - fine[r].gti["paper"]) for r in fine)
-volume_gap = max(abs(atlas_grid[r].tool_tip_volume / fine[r].tool_tip_volume - 1) for r in fine)
+fine, mid = ladder[-1][1], ladder[-2][1]
+atlas_grid = next((m for g, m in ladder if g == spec50.grid), None) or D.evaluate(
+    design, spec50.grid, good=good)
+def ratio(a, b):
+    return f"{100 * (a / b - 1):+.1f} %" if a and b else "—"
+
+
+def diff(a, b):
+    return "—" if a is None or b is None else f"{a - b:+.4f}"
+
+
+gti_gap = max(abs(atlas_grid[r].gti["paper"] - fine[r].gti["paper"]) for r in fine
+              if atlas_grid[r].gti["paper"] is not None and fine[r].gti["paper"] is not None)
+volume_gap = max(abs(atlas_grid[r].tool_tip_volume / fine[r].tool_tip_volume - 1) for r in fine
+                 if fine[r].tool_tip_volume)
 display(Markdown(
-    "From 2°, 0.02 l to 1°, 0.01 l the tool-tip workspace changes by " + ", ".join(
-        f"{100 * (fine[r].tool_tip_volume / mid[r].tool_tip_volume - 1):+.1f} % ({r})"
+    f"From {deg(grids[-2].angle_step):.0f}°, {grids[-2].length_step:g} l to "
+    f"{deg(grids[-1].angle_step):.0f}°, {grids[-1].length_step:g} l the tool-tip workspace "
+    "changes by " + ", ".join(
+        f"{ratio(fine[r].tool_tip_volume, mid[r].tool_tip_volume)} ({r})"
         for r in fine) + " and the GTI by " + ", ".join(
-        f"{fine[r].gti['paper'] - mid[r].gti['paper']:+.4f} ({r})" for r in fine)
-    + f"; the atlas grid ({deg(S.BOOK_ATLAS.grid.angle_step):.0f}°, "
-      f"{S.BOOK_ATLAS.grid.length_step:g} l) gives the GTI to within {gti_gap:.3f} and the "
+        f"{diff(fine[r].gti['paper'], mid[r].gti['paper'])} ({r})" for r in fine)
+    + f"; the atlas grid ({deg(spec50.grid.angle_step):.0f}°, "
+      f"{spec50.grid.length_step:g} l) gives the GTI to within {gti_gap:.3f} and the "
       f"workspace to within {100 * volume_gap:.0f} % of the finest grid: enough to rank "
       "designs; the designs singled out below are recomputed on the finer grids."))
 
 # %% [markdown]
-# ## The atlases at the paper's joint limit
+# ## The atlases at the design's joint limit
 #
-# The whole design space at the paper's θ_Timax, both readings of the joint-angle limit. The
-# grid sizes are one constant, `urr2rru.design.sweep.BOOK_ATLAS`.
+# The whole design space at the θ_Timax of the design under study (by default the
+# paper's), both readings of the joint-angle limit; the sizes and grid are the parameters
+# cell's (by default those of `urr2rru.design.sweep.BOOK_ATLAS`).
 
 # %% tags=["hide-input"]
-atlas50 = S.atlas(S.BOOK_ATLAS)
-display(Markdown(f"{S.BOOK_ATLAS.n} × {S.BOOK_ATLAS.n} designs on a "
-                 f"{deg(S.BOOK_ATLAS.grid.angle_step):.0f}°, {S.BOOK_ATLAS.grid.length_step:g} l "
-                 f"pose grid, θ_Timax = {LIM} (the benchmark `design_atlas_30x30` times it)."))
+atlas50 = S.atlas(spec50)
+display(Markdown(f"{spec50.n} × {spec50.n} designs on a "
+                 f"{deg(spec50.grid.angle_step):.0f}°, {spec50.grid.length_step:g} l "
+                 f"pose grid, θ_Timax = {LIM}, GTW where Γ ≥ {good:g} (the benchmark "
+                 "`design_atlas_30x30` times the default atlas)."))
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The good-transmission share (left) and the global transmission index (right) over the design space at the paper's joint limit, cones at both ends of every branch; top row Γ as in the paper, bottom row the best lock combination. The dashed and dotted white lines are the two self-motion ridges of the paper's input model, the star is the paper's design, crosses mark designs that fail the feasibility test. Regenerate with `figure_atlas(…)` of `urr2rru.figures.design` (the call is this cell's source).", "name": "fig-design-atlas-ends"}, "image": {"alt": "Four heat maps over e1/l (horizontal) and e2/l (vertical). The GTW share is zero almost everywhere and small even along the diagonal e1 = e2; the GTI is highest along that diagonal and lower off it; the paper's design lies above the diagonal on the line e2 = l."}}
-fig = figures_design.figure_atlas(atlas50, "ends")
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The good-transmission share (left; the threshold in the panel's title) and the global transmission index (right) over the design space at the design's joint limit, cones at both ends of every branch; top row Γ as in the paper, bottom row the best lock combination. The dashed and dotted white lines are the two self-motion ridges of the paper's input model, the star is the design under study (by default the paper's), crosses mark designs that fail the feasibility test. Regenerate with `figure_atlas(…)` of `urr2rru.figures.design` (the call is this cell's source).", "name": "fig-design-atlas-ends"}, "image": {"alt": "Four heat maps over e1/l (horizontal) and e2/l (vertical). The GTW share is zero almost everywhere and small even along the diagonal e1 = e2; the GTI is highest along that diagonal and lower off it; the paper's design lies above the diagonal on the line e2 = l."}}
+fig = figures_design.figure_atlas(atlas50, "ends", design=design)
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "As the previous figure, with the U-joint reading of the joint-angle limit (the two angles of each U joint within the limit). Regenerate with `figure_atlas(…)` of `urr2rru.figures.design` (the call is this cell's source).", "name": "fig-design-atlas-ujoint"}, "image": {"alt": "Four heat maps over e1/l and e2/l for the U-joint reading: GTW shares are again near zero except at the smallest platforms and bases under the best lock combination, and the GTI is highest along the diagonal e1 = e2."}}
-fig = figures_design.figure_atlas(atlas50, "ujoint")
+fig = figures_design.figure_atlas(atlas50, "ujoint", design=design)
 
 
 # %% tags=["hide-input"]
@@ -195,19 +251,24 @@ def where(m):
 lines = []
 for reading in D.WORKSPACE_READINGS:
     recs, ext = extremes(atlas50, reading)
-    better = np.mean([m.gti["paper"] > paper[reading].gti["paper"] for m in recs])
+    if not recs:
+        lines.append(f"- `{reading}`: no feasible design in this atlas.")
+        continue
+    own = study[reading].gti["paper"]
+    better = np.mean([m.gti["paper"] > own for m in recs]) if own is not None else np.nan
     lines.append(
         f"- `{reading}` ({len(recs)} feasible designs): the largest GTW share is "
         + "; ".join(f"{100 * ext[r][0].gtw_share[r]:.1f} % ({GAMMA_NAMES[r]}, at "
                     f"{where(ext[r][0])})" for r in D.GAMMA_READINGS)
         + f"; the largest GTI {ext['paper'][1].gti['paper']:.3f} (paper's Γ, at "
-          f"{where(ext['paper'][1])}) against the paper's design's "
-          f"{paper[reading].gti['paper']:.3f}; {100 * better:.0f} % of the feasible designs "
-          "have a higher GTI than the paper's.")
+          f"{where(ext['paper'][1])}) against {NAME}'s "
+          + ("—" if own is None else f"{own:.3f}") + f"; {100 * better:.0f} % of the feasible "
+          f"designs have a higher GTI than {NAME}.")
 display(Markdown("\n".join(lines)))
 
 # %% [markdown]
-# **Why there is almost no good transmission at the paper's joint limit.** λ_i = sin δ_i,
+# **Why there is almost no good transmission at the paper's joint limit** (the argument, for
+# any design; the numbers below for the design under study). λ_i = sin δ_i,
 # δ_i the angle
 # between a link and the chord of branch i (§7); the two links make the angle 2δ_i. Under
 # the cones at both ends the proximal link is within θ_Timax of +Z and the distal link
@@ -217,21 +278,24 @@ display(Markdown("\n".join(lines)))
 # the workspace, and the η of the locked combinations on top. The computation:
 
 # %% tags=["hide-input"]
-fine_ends = D.evaluate(PAPER_DESIGN, D.DEFAULT_GRID, ("ends",), keep_poses=True)["ends"]
+fine_ends = D.evaluate(design, grid, ("ends",), keep_poses=True, good=good)["ends"]
 p = fine_ends.poses_data
-lti = local_transmission_index(p["beta"], p["gamma"], p["z0"], PAPER_DESIGN)
-lam_min = lti["lambda"].min(-1)
-tau = np.arccos(np.cos(p["beta"]) * np.cos(p["gamma"]))
-bound = np.sin(np.minimum(PAPER_DESIGN.joint_limit + tau / 2, np.pi / 2))
-display(Markdown(
-    f"Over the paper's workspace (`ends`, {fine_ends.poses} poses) the smallest λ of a pose "
-    f"is at most {lam_min.max():.3f}, below the bound sin(θ_Timax + τ/2) at every pose "
-    f"(largest excess {np.max(lam_min - bound):+.2e}); Γ ≥ {GOOD} needs λ ≥ {GOOD}, i.e. "
-    f"δ ≥ {deg(np.arcsin(GOOD)):.1f}° in every branch, which "
-    f"{100 * np.mean(lam_min >= GOOD):.1f} % of the poses reach."))
+if fine_ends.poses:
+    lti = local_transmission_index(p["beta"], p["gamma"], p["z0"], design)
+    lam_min = lti["lambda"].min(-1)
+    tau = np.arccos(np.cos(p["beta"]) * np.cos(p["gamma"]))
+    bound = np.sin(np.minimum(design.joint_limit + tau / 2, np.pi / 2))
+    display(Markdown(
+        f"Over the workspace of {NAME} (`ends`, {fine_ends.poses} poses) the smallest λ of a "
+        f"pose is at most {lam_min.max():.3f}, below the bound sin(θ_Timax + τ/2) at every pose "
+        f"(largest excess {np.max(lam_min - bound):+.2e}); Γ ≥ {good:g} needs λ ≥ {good:g}, "
+        f"i.e. δ ≥ {deg(np.arcsin(good)):.1f}° in every branch, which "
+        f"{100 * np.mean(lam_min >= good):.1f} % of the poses reach."))
+else:
+    display(Markdown(f"The workspace of {NAME} (`ends`) is empty on this grid."))
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The workspace (tool-tip volume over l³), the footprint (over l²), the worst forward conditioning of the actuated joints and whether the rank drop of the paper's G at β = 0 lies inside the workspace, at the paper's joint limit with cones at both ends. Regenerate with `figure_workspace_atlas(…)` of `urr2rru.figures.design` (the call is this cell's source).", "name": "fig-design-workspace-ends"}, "image": {"alt": "Four maps over e1/l and e2/l: the workspace is largest for small and equal platform and base; the footprint grows with the base and the platform; the actuated joints' conditioning grows with both ratios; the paper's input model has its beta = 0 rank drop inside the workspace in the lower part of the map."}}
-fig = figures_design.figure_workspace_atlas(atlas50, "ends")
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The workspace (tool-tip volume over l³), the footprint (over l²), the worst forward conditioning of the actuated joints and whether the rank drop of the paper's G at β = 0 lies inside the workspace, at the design's joint limit with cones at both ends; the star is the design under study. Regenerate with `figure_workspace_atlas(…)` of `urr2rru.figures.design` (the call is this cell's source).", "name": "fig-design-workspace-ends"}, "image": {"alt": "Four maps over e1/l and e2/l: the workspace is largest for small and equal platform and base; the footprint grows with the base and the platform; the actuated joints' conditioning grows with both ratios; the paper's input model has its beta = 0 rank drop inside the workspace in the lower part of the map."}}
+fig = figures_design.figure_workspace_atlas(atlas50, "ends", design=design)
 
 # %% [markdown]
 # ### The self-motions of the paper's input model
@@ -247,27 +311,34 @@ fig = figures_design.figure_workspace_atlas(atlas50, "ends")
 # velocity of A3 under β, so β is not sensed by the paper's four inputs to first order.
 
 # %% tags=["hide-input"]
-found = D.self_motion_in_workspace(PAPER_DESIGN, W.VARIANTS)
+found = D.self_motion_in_workspace(design, W.VARIANTS)
+families = D.self_motion_families(design)
 on_ridge = [m for m in atlas50.records("ends") if D.self_motion_families(m.design)]
 counts = {r: sum(m.self_motion for m in atlas50.records(r)) for r in D.WORKSPACE_READINGS}
 drops = {r: np.mean([m.rank_drop for m in atlas50.records(r) if m.poses]) for r in
          D.WORKSPACE_READINGS}
 actuated = min(m.forward_sigma_min for r in D.WORKSPACE_READINGS for m in atlas50.records(r)
                if m.poses)
+z_star = D.beta_zero_rank_drop_heights(design)
+drop_in = [r for r in D.WORKSPACE_READINGS if study[r].rank_drop]
+SURFACE = (
+    f"- The self-motion surface of {NAME} lies in the workspace under the readings "
+    f"{', '.join(f'`{v}`' for v in W.VARIANTS if found[v]) or 'none'} and outside it under "
+    f"{', '.join(f'`{v}`' for v in W.VARIANTS if not found[v]) or 'none'}"
+    + (": the cones at the platform joints keep the distal links of branches 3, 4 off the "
+       "horizontal that the parallelogram needs.\n" if found["reach"] and not found["ends"]
+       else ".\n")
+    if families else f"- {NAME.capitalize()} has no self-motion family (e2 ≠ l and e1 ≠ l).\n")
 display(Markdown(
-    f"- The paper's self-motion surface lies in the workspace under the readings "
-    f"{', '.join(f'`{v}`' for v in W.VARIANTS if found[v])} and outside it under "
-    f"{', '.join(f'`{v}`' for v in W.VARIANTS if not found[v])}: the cones at the platform "
-    "joints keep the distal links of branches 3, 4 off the horizontal that the parallelogram "
-    "needs.\n"
-    f"- Of the {len(on_ridge)} atlas designs on a ridge, "
+    SURFACE
+    + f"- Of the {len(on_ridge)} atlas designs on a ridge, "
     + ", ".join(f"{counts[r]} have a self-motion inside the `{r}` workspace" for r in counts)
     + ". Off the ridges there is none: any e2 ≠ l and e1 ≠ l designs the self-motion away.\n"
     "- The rank drop at β = 0 lies inside the workspace of "
     + ", ".join(f"{100 * drops[r]:.0f} % of the designs (`{r}`)" for r in drops)
-    + f", the paper's included (z* = "
-      f"{', '.join(f'{z:.1f}' for z in D.beta_zero_rank_drop_heights(PAPER_DESIGN))} mm): it "
-      "belongs to the paper's choice of inputs, not to the dimensions. The actuated joints "
+    + f"; for {NAME} (z* = {', '.join(f'{z:.1f}' for z in z_star) or 'none'} mm) it lies "
+      + (f"inside the workspace (`{'`, `'.join(drop_in)}`)" if drop_in else "outside it")
+      + ": it belongs to the paper's choice of inputs, not to the dimensions. The actuated joints "
       f"keep full rank: their smallest sampled σ_min over the workspace of any design is "
       f"{actuated:.3f} (at the tiniest platforms and bases, which the feasibility floor below "
       "excludes)."))
@@ -276,23 +347,24 @@ display(Markdown(
 # ## The joint limit, varied explicitly
 #
 # At the paper's joint limit the dimensions cannot buy good transmission. The same atlas
-# with a larger joint limit (cones at both ends; `urr2rru.design.sweep.BOOK_LIMIT_ATLAS`,
-# a coarser pose grid since the workspaces are larger):
+# with a larger joint limit (cones at both ends; by default
+# `urr2rru.design.sweep.BOOK_LIMIT_ATLAS`, a coarser pose grid since the workspaces are
+# larger):
 
 # %% tags=["hide-input"]
-atlas70 = S.atlas(S.BOOK_LIMIT_ATLAS)
-spec70 = S.BOOK_LIMIT_ATLAS
+atlas70 = S.atlas(spec70)
 display(Markdown(
     f"θ_Timax = {deg(spec70.joint_limit):.0f}°: {spec70.n} × {spec70.n} designs on a "
     f"{deg(spec70.grid.angle_step):.0f}°, {spec70.grid.length_step:g} l pose grid."))
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "GTW share and GTI over the design space with the joint limit raised (`BOOK_LIMIT_ATLAS`), cones at both ends; rows as in the first atlas. Regenerate with `figure_atlas(…)` of `urr2rru.figures.design` (the call is this cell's source).", "name": "fig-design-atlas-70"}, "image": {"alt": "Four heat maps over e1/l and e2/l at the larger joint limit: a band of good-transmission share along the diagonal e1 = e2, wider for the best lock combination, and the GTI highest along the same diagonal; the paper's design lies off the band."}}
-fig = figures_design.figure_atlas(atlas70, "ends")
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "GTW share and GTI over the design space with the joint limit raised (the parameters cell; by default `BOOK_LIMIT_ATLAS`), cones at both ends; rows as in the first atlas; the star is the design under study. Regenerate with `figure_atlas(…)` of `urr2rru.figures.design` (the call is this cell's source).", "name": "fig-design-atlas-70"}, "image": {"alt": "Four heat maps over e1/l and e2/l at the larger joint limit: a band of good-transmission share along the diagonal e1 = e2, wider for the best lock combination, and the GTI highest along the same diagonal; the paper's design lies off the band."}}
+fig = figures_design.figure_atlas(atlas70, "ends", design=design)
 
 # %% [markdown]
 # ## Optimization: fronts, best designs, and the paper's design against them
 #
-# The fronts: GTW share against the tool-tip workspace at the paper's link length; and
+# The fronts: GTW share against the tool-tip workspace at the paper's link length (the
+# atlases'); and
 # GTW tool-tip volume against the footprint. When the size is free, scaling a design moves
 # it along V ∝ F^(3/2) (volumes × k³, areas × k²), so a single shape, the one with the
 # largest V_GTW / F^(3/2), is best at every footprint.
@@ -304,14 +376,14 @@ display(Markdown(
     f"actuated joints' worst σ_min is at least {F.FORWARD_FLOOR:g} and the paper's inputs "
     "have no self-motion inside the workspace."))
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Pareto fronts at the paper's joint limit, cones at both ends, Γ with the best lock combination (under the paper's Γ nearly every share is zero): GTW share against the tool-tip workspace at fixed link length (left) and GTW tool-tip volume against the footprint (right), with the paper's design. Regenerate with `figure_fronts(…)` of `urr2rru.figures.design` (the call is this cell's source).", "name": "fig-design-fronts-50"}, "image": {"alt": "Two scatter plots of the feasible designs with their Pareto fronts; the GTW shares stay small and the paper's design lies at zero share and small workspace, far below the front."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Pareto fronts at the design's joint limit, cones at both ends, Γ with the best lock combination (under the paper's Γ nearly every share is zero at the paper's limit): GTW share against the tool-tip workspace at fixed link length (left) and GTW tool-tip volume against the footprint (right), with the design under study (by default the paper's). Regenerate with `figure_fronts(…)` of `urr2rru.figures.design` (the call is this cell's source).", "name": "fig-design-fronts-50"}, "image": {"alt": "Two scatter plots of the feasible designs with their Pareto fronts; the GTW shares stay small and the paper's design lies at zero share and small workspace, far below the front."}}
 fig = figures_design.figure_fronts(atlas50, "ends", "best-combination",
-                                   marks=[(paper["ends"], "paper's design", "#f4d03f")])
+                                   marks=[(study["ends"], NAME[4:], "#f4d03f")])
 
 # %% tags=["hide-input"]
-paper50 = D.evaluate(PAPER_DESIGN, S.BOOK_ATLAS.grid, ("ends",))["ends"]
-paper70_design = dataclasses.replace(PAPER_DESIGN, joint_limit=S.BOOK_LIMIT_ATLAS.joint_limit)
-paper70 = D.evaluate(paper70_design, S.BOOK_LIMIT_ATLAS.grid, ("ends",))["ends"]
+study50 = D.evaluate(design, spec50.grid, ("ends",), good=good)["ends"]
+study70_design = dataclasses.replace(design, joint_limit=spec70.joint_limit)
+study70 = D.evaluate(study70_design, spec70.grid, ("ends",), good=good)["ends"]
 r50, r70 = atlas50.records("ends"), atlas70.records("ends")
 
 
@@ -319,101 +391,126 @@ def within(ref):
     return lambda m: m.footprint <= ref.footprint and m.tool_tip_volume >= ref.tool_tip_volume
 
 
-KEY = {"gti": f"{LIM}: max GTI (paper's Γ), footprint ≤ and workspace ≥ the paper's",
-       "gti-best": f"{LIM}: max GTI (best comb.), footprint ≤ and workspace ≥ the paper's",
-       "gtw": f"{RAISED}: max GTW tool-tip (paper's Γ), footprint ≤ the paper's",
-       "gtw-best": f"{RAISED}: max GTW tool-tip (best comb.), footprint ≤ the paper's",
+OWN = "the paper's" if IS_PAPER else "the studied design's"
+KEY = {"gti": f"{LIM}: max GTI (paper's Γ), footprint ≤ and workspace ≥ {OWN}",
+       "gti-best": f"{LIM}: max GTI (best comb.), footprint ≤ and workspace ≥ {OWN}",
+       "gtw": f"{RAISED}: max GTW tool-tip (paper's Γ), footprint ≤ {OWN}",
+       "gtw-best": f"{RAISED}: max GTW tool-tip (best comb.), footprint ≤ {OWN}",
        "free": f"{RAISED}, size free: max GTW tool-tip / footprint^(3/2) (paper's Γ)"}
 choices = {
-    KEY["gti"]: F.best(r50, lambda m: m.gti["paper"], within(paper50)),
-    KEY["gti-best"]: F.best(r50, lambda m: m.gti["best-combination"], within(paper50)),
+    KEY["gti"]: F.best(r50, lambda m: m.gti["paper"], within(study50)),
+    KEY["gti-best"]: F.best(r50, lambda m: m.gti["best-combination"], within(study50)),
     KEY["gtw"]: F.best(r70, lambda m: m.gtw_tool_tip_volume["paper"],
-                       lambda m: m.footprint <= paper70.footprint),
+                       lambda m: m.footprint <= study70.footprint),
     KEY["gtw-best"]: F.best(r70, lambda m: m.gtw_tool_tip_volume["best-combination"],
-                            lambda m: m.footprint <= paper70.footprint),
+                            lambda m: m.footprint <= study70.footprint),
     KEY["free"]: F.best(r70, lambda m: m.scale_free()["gtw_per_footprint"]["paper"]),
 }
-rows = [(f"paper's design, {LIM}", paper50)] + [(KEY[k], choices[KEY[k]]) for k in ("gti",
-                                                                                   "gti-best")]
-rows += [(f"paper's design, {RAISED}", paper70)] + [(KEY[k], choices[KEY[k]])
-                                                    for k in ("gtw", "gtw-best", "free")]
-frame_table(figures_design.metrics_frame(rows).rename_axis("design"), index=True)
+rows = [(f"{NAME[4:]}, {LIM}", study50)] + [(KEY[k], choices[KEY[k]]) for k in ("gti",
+                                                                                "gti-best")]
+rows += [(f"{NAME[4:]}, {RAISED}", study70)] + [(KEY[k], choices[KEY[k]])
+                                                for k in ("gtw", "gtw-best", "free")]
+none = [label for label, m in rows if m is None]
+display(frame_table(figures_design.metrics_frame([(k, m) for k, m in rows if m is not None])
+                    .rename_axis("design"), index=True))
+if none:
+    display(Markdown("No feasible design of the atlas meets: " + "; ".join(none) + "."))
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "Pareto fronts with the joint limit raised (`BOOK_LIMIT_ATLAS`), cones at both ends, Γ as in the paper, with the paper's design at that limit and the best design at the paper's footprint. Regenerate with `figure_fronts(…)` of `urr2rru.figures.design` (the call is this cell's source).", "name": "fig-design-fronts-70"}, "image": {"alt": "Two scatter plots with Pareto fronts at the larger joint limit: the front reaches sizeable GTW shares at small workspaces; the paper's design lies near zero share, and the best design at the paper's footprint lies on the front with many times the paper's GTW volume."}}
-best70 = choices[KEY["gtw"]]
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Pareto fronts with the joint limit raised (the parameters cell; by default `BOOK_LIMIT_ATLAS`), cones at both ends, Γ as in the paper, with the design under study (by default the paper's) at that limit and the best design at its footprint. Regenerate with `figure_fronts(…)` of `urr2rru.figures.design` (the call is this cell's source).", "name": "fig-design-fronts-70"}, "image": {"alt": "Two scatter plots with Pareto fronts at the larger joint limit: the front reaches sizeable GTW shares at small workspaces; the paper's design lies near zero share, and the best design at the paper's footprint lies on the front with many times the paper's GTW volume."}}
+best70 = choices[KEY["gtw"]] or study70  # none fits: the design itself
 fig = figures_design.figure_fronts(atlas70, "ends", "paper",
-                                   marks=[(paper70, "paper's design", "#f4d03f"),
-                                          (best70, "best at the paper's footprint", "#2a9d8f")])
+                                   marks=[(study70, NAME[4:], "#f4d03f"),
+                                          (best70, f"best at {OWN} footprint", "#2a9d8f")])
 
 # %% [markdown]
 # ### The recommended design
 #
-# At the paper's own joint limit the recommendation is the design of the first atlas with
+# At the design's own joint limit the recommendation is the design of the first atlas with
 # the highest GTI
-# (Γ as the paper defines it) among the feasible ones that fit in the paper's footprint and
-# keep at least its workspace; recomputed on the finer grids with both readings:
+# (Γ as the paper defines it) among the feasible ones that fit in the footprint of the
+# design under study and keep at least its workspace; recomputed on the finer grids with
+# both readings:
 
 # %% tags=["hide-input"]
-recommended = choices[KEY["gti"]].design
-rec = D.evaluate(recommended, D.DEFAULT_GRID, keep_poses=True)
-rec_fine = D.evaluate(recommended, grids[-1])
+recommended = (choices[KEY["gti"]] or study50).design  # none fits: the design itself
+rec = D.evaluate(recommended, grid, keep_poses=True, good=good)
+rec_fine = D.evaluate(recommended, grids[-1], good=good)
 display(frame_table(figures_design.metrics_frame(
-    [(f"paper's, {r}", m) for r, m in paper.items()]
+    [(f"{NAME[4:]}, {r}", m) for r, m in study.items()]
     + [(f"recommended, {r}", m) for r, m in rec.items()]
     + [(f"recommended, {r}, 1°/0.01 l", m) for r, m in rec_fine.items()]).rename_axis("design"),
     index=True))
-e, r_ = rec["ends"], paper["ends"]
+e, r_ = rec["ends"], study["ends"]
+
+
+def times(a, b, fmt=".1f", scale=1.0):
+    return "—" if not a or not b else format(scale * a / b, fmt)
+
+
+def num(v, fmt=".3f"):
+    return "—" if v is None else format(v, fmt)
+
+
 display(Markdown(
     f"The recommended design, e1/l = {recommended.e1 / recommended.l:.2f} and e2/l = "
     f"{recommended.e2 / recommended.l:.2f} (e1 = {recommended.e1:.0f}, e2 = {recommended.e2:.0f} "
-    f"mm at l = {recommended.l:.0f} mm), has {e.tool_tip_volume / r_.tool_tip_volume:.1f} times "
-    f"the paper's tool-tip workspace in {100 * e.footprint / r_.footprint:.0f} % of its "
-    f"footprint, a GTI of {e.gti['paper']:.3f} against {r_.gti['paper']:.3f} (paper's Γ) and "
-    f"{e.gti['best-combination']:.3f} against {r_.gti['best-combination']:.3f} (best "
-    f"combination), no self-motion of the paper's inputs (e2 ≠ l) and a worst actuated σ_min "
-    f"of {e.forward_sigma_min:.2f} against {r_.forward_sigma_min:.2f}. Its GTW, "
-    f"{100 * e.gtw_share['best-combination']:.1f} % with the best combination, is negligible, "
-    f"like every design's at {LIM}: good transmission needs a larger joint range (below)."))
+    f"mm at l = {recommended.l:.0f} mm), has {times(e.tool_tip_volume, r_.tool_tip_volume)} "
+    f"times the tool-tip workspace of {NAME} in {times(e.footprint, r_.footprint, '.0f', 100)} % "
+    f"of its footprint, a GTI of {num(e.gti['paper'])} against {num(r_.gti['paper'])} (paper's "
+    f"Γ) and {num(e.gti['best-combination'])} against {num(r_.gti['best-combination'])} (best "
+    f"combination), {'a' if e.self_motion else 'no'} self-motion of the paper's inputs and a "
+    f"worst actuated σ_min of {num(e.forward_sigma_min, '.2f')} against "
+    f"{num(r_.forward_sigma_min, '.2f')}. Its GTW (Γ ≥ {good:g}) is "
+    + ("—" if e.gtw_share['best-combination'] is None else
+       f"{100 * e.gtw_share['best-combination']:.1f} %")
+    + f" with the best combination at {LIM}; good transmission needs a larger joint range "
+    "(below)."))
 
 # %% tags=["hide-input"]
-limits = np.radians([50.0, 60.0, 70.0, 80.0])
+limits = np.radians(np.asarray(limits_deg, float))
 sweep_rows = []
-for name, d in (("paper's", PAPER_DESIGN), ("recommended", recommended)):
+for name, d in ((NAME[4:], design), ("recommended", recommended)):
     for lim in limits:
-        m = D.evaluate(dataclasses.replace(d, joint_limit=float(lim)), S.BOOK_LIMIT_ATLAS.grid,
-                       ("ends",))["ends"]
+        m = D.evaluate(dataclasses.replace(d, joint_limit=float(lim)), spec70.grid,
+                       ("ends",), good=good)["ends"]
         sweep_rows.append({"design": name, "θ_Timax [°]": int(round(deg(lim))),
                            "tool-tip workspace [dm³]": m.tool_tip_volume / 1e6,
-                           "GTW share, paper's Γ [%]": 100 * m.gtw_share["paper"],
-                           "GTW share, best comb. [%]": 100 * m.gtw_share["best-combination"],
+                           "GTW share, paper's Γ [%]": (None if m.gtw_share["paper"] is None
+                                                        else 100 * m.gtw_share["paper"]),
+                           "GTW share, best comb. [%]": (
+                               None if m.gtw_share["best-combination"] is None
+                               else 100 * m.gtw_share["best-combination"]),
                            "GTI (paper's Γ)": m.gti["paper"]})
 limit_table = pd.DataFrame(sweep_rows)
-display(frame_table(limit_table, digits=3))
-best_v, paper_v = best70.gtw_tool_tip_volume["paper"], paper70.gtw_tool_tip_volume["paper"]
-left = f"{100 * (1 - paper_v / best_v):.0f} %" if best_v > 0 else "none (no design has any)"
+display(frame_table(limit_table, digits=3, missing_note="empty workspace."))
+best_v, paper_v = best70.gtw_tool_tip_volume["paper"], study70.gtw_tool_tip_volume["paper"]
+left = (f"{100 * (1 - paper_v / best_v):.0f} %" if best_v > paper_v else
+        "none (no feasible design in that footprint has more)" if paper_v > 0 else
+        "none (no design has any)")
 size_free = choices[KEY["free"]]
 display(Markdown(
-    f"At {RAISED} the best design at the paper's footprint ({where(best70)}) has a GTW "
+    f"At {RAISED} the best design at {OWN} footprint ({where(best70)}) has a GTW "
     f"tool-tip volume of {best70.gtw_tool_tip_volume['paper'] / 1e6:.4f} dm³ under the paper's "
     f"Γ ({best70.gtw_tool_tip_volume['best-combination'] / 1e6:.4f} dm³ with the best "
-    f"combination), against the paper's design's "
-    f"{paper70.gtw_tool_tip_volume['paper'] / 1e6:.4f} dm³ "
-    f"({paper70.gtw_tool_tip_volume['best-combination'] / 1e6:.4f}): the paper's dimensions "
+    f"combination), against {NAME}'s "
+    f"{study70.gtw_tool_tip_volume['paper'] / 1e6:.4f} dm³ "
+    f"({study70.gtw_tool_tip_volume['best-combination'] / 1e6:.4f}): the dimensions of {NAME} "
     f"leave {left} of the attainable good-transmission workspace (paper's Γ) on the "
-    f"table once the joints allow it. The size-free optimum, {where(size_free)}, is the shape "
-    "to scale to any footprint."))
+    "table once the joints allow it. "
+    + (f"The size-free optimum, {where(size_free)}, is the shape to scale to any footprint."
+       if size_free is not None else "No feasible design has a good-transmission workspace.")))
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's design (left) and the recommended design (right), drawn to the same scale at β = γ = 0 in the middle of each one's z0 range there, elbows out. Regenerate with `figure_mechanisms` of `urr2rru.figures.design`.", "name": "fig-design-mechanisms"}, "image": {"alt": "Two 3-D drawings of the mechanism side by side at the same scale: the recommended one has a base of nearly the platform's size, so its branches hang nearly vertically, while the paper's base is much wider than its platform."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The design under study (left; by default the paper's) and the recommended design (right), drawn to the same scale at β = γ = 0 in the middle of each one's z0 range there, elbows out. Regenerate with `figure_mechanisms` of `urr2rru.figures.design`.", "name": "fig-design-mechanisms"}, "image": {"alt": "Two 3-D drawings of the mechanism side by side at the same scale: the recommended one has a base of nearly the platform's size, so its branches hang nearly vertically, while the paper's base is much wider than its platform."}}
 def home_pose(design):
-    data = D.evaluate(design, D.DEFAULT_GRID, ("ends",), keep_poses=True)["ends"].poses_data
+    data = D.evaluate(design, grid, ("ends",), keep_poses=True)["ends"].poses_data
     at = (np.abs(data["beta"]) < 1e-12) & (np.abs(data["gamma"]) < 1e-12)
-    z = np.sort(data["z0"][at])
+    z = np.sort(data["z0"][at] if at.any() else data["z0"])
     return 0.0, 0.0, float(z[z.size // 2])
 
 
-fig = figures_design.figure_mechanisms([PAPER_DESIGN, recommended],
-                                       [home_pose(PAPER_DESIGN), home_pose(recommended)],
-                                       ["paper's design", "recommended"])
+fig = figures_design.figure_mechanisms([design, recommended],
+                                       [home_pose(design), home_pose(recommended)],
+                                       [NAME[4:], "recommended"])
 
 # %% [markdown]
 # ## Running the sweep elsewhere
@@ -442,8 +539,9 @@ fig = figures_design.figure_mechanisms([PAPER_DESIGN, recommended],
 # %% [markdown]
 # ## Errata and claims
 #
-# The paper's closing claims about its design and transmission, judged with these
-# numbers (registry: `urr2rru.errata.design`; test in `tests/test_design.py`):
+# The paper's closing claims about its design and transmission, judged at the paper's
+# design and the paper's threshold 0.7, whatever the parameters cell holds (registry:
+# `urr2rru.errata.design`; test in `tests/test_design.py`):
 
 # %% tags=["remove-input"]
 display(Markdown(errata_render.markdown(ids=["design-no-good-transmission"])))
