@@ -87,6 +87,7 @@ from urr2rru.position import inverse_kinematics
 from urr2rru.tables import frame_table
 from urr2rru.tables import math
 from urr2rru.velocity import velocity_matrices
+from urr2rru.workspace import eq37_box
 
 symbolic.seed_sympy()  # this chapter calls sympy itself
 design = chapter_design(l, e1, e2, H, limit_deg)
@@ -240,12 +241,17 @@ frame_table(pd.DataFrame([{
 
 # %% tags=["hide-input"]
 heights = list(heights_mm)
-w_star = sg.parallelogram_height(design)
+# the self-motion surface z0 = w*·cβ of §5.2 exists for e2 = l (and e1 < l); for another
+# design w* = √(l² − e1²) is where it would be, and no surface is drawn
+SELF_MOTION = bool(np.isclose(design.e2, design.l, rtol=1e-12) and design.e1 < design.l)
+w_star = (sg.parallelogram_height(design) if SELF_MOTION
+          else float(np.sqrt(max(design.l ** 2 - design.e1 ** 2, 0.0))))
+drawn = w_star if SELF_MOTION else None
 vmax = max(float(np.nanmax(search.sigma[k])) for k in ("G_paper", "G_actuated"))  # one scale
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The forward-singularity measure of the paper's inputs: σ_min of the normalised G over β and γ at the heights of the parameters cell (in the panel titles; by default four heights of the paper's box), on the colour scale of the next figure; grey: poses a branch cannot reach; dashed: the self-motion surface z0 = w*·cos β. Not a figure of the paper: it replaces §5's |G| ≠ 0 search, whose claim it refutes. Regenerate with `sigma_slices(…)` of `urr2rru.figures.singularity` (the call is this cell's source).", "name": "fig-singularity-sigma-paper"}, "image": {"alt": "Four colour maps on a two by two grid over gamma (horizontal) and beta (vertical), with one colour bar: at the two lower heights a dark band of near-zero values runs across all gamma at the dashed lines; grey borders where a branch cannot reach grow with the height."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The forward-singularity measure of the paper's inputs: σ_min of the normalised G over β and γ at the heights of the parameters cell (in the panel titles; by default four heights of the paper's box), on the colour scale of the next figure; grey: poses a branch cannot reach; dashed: the self-motion surface z0 = w*·cos β (drawn when the design has it, e2 = l). Not a figure of the paper: it replaces §5's |G| ≠ 0 search, whose claim it refutes. Regenerate with `sigma_slices(…)` of `urr2rru.figures.singularity` (the call is this cell's source).", "name": "fig-singularity-sigma-paper"}, "image": {"alt": "Four colour maps on a two by two grid over gamma (horizontal) and beta (vertical), with one colour bar: at the two lower heights a dark band of near-zero values runs across all gamma at the dashed lines; grey borders where a branch cannot reach grow with the height."}}
 fig = figures_singularity.sigma_slices(search, "G_paper", heights, vmax=vmax,
-                                       self_motion_height=w_star)
+                                       self_motion_height=drawn)
 
 # %% tags=["hide-input"] mystnb={"figure": {"caption": "The same measure for the actuated middle joints, on the same colour scale: σ_min stays well away from zero wherever the mechanism can be assembled. Regenerate with `sigma_slices(…)` of `urr2rru.figures.singularity` (the call is this cell's source).", "name": "fig-singularity-sigma-actuated"}, "image": {"alt": "Four colour maps on a two by two grid over gamma and beta at the same heights and colour scale as the previous figure, without any dark band: the values stay well above zero and grow with the height, with grey unreachable borders."}}
 fig = figures_singularity.sigma_slices(search, "G_actuated", heights, vmax=vmax)
@@ -256,7 +262,7 @@ fig = figures_singularity.sigma_slices(search, "G_actuated", heights, vmax=vmax)
 # %% tags=["remove-input"]
 from urr2rru.figures import interactive
 
-interactive.singularity.sigma_maps(search, self_motion_height=w_star)
+interactive.singularity.sigma_maps(search, self_motion_height=drawn)
 
 # %% [markdown]
 # ### The paper's G is singular on a whole surface: a self-motion
@@ -288,7 +294,7 @@ frame["σ3/σ1 of G"] = [format_small(v) for v in sv[:, 2] / sv[:, 0]]
 display(frame_table(frame, digits={"β [°]": 0, "z0 [mm]": 3, "θ13 [°]": 6, "θ23 [°]": 6,
                                    "θ32 [°]": 6, "θ42 [°]": 6, "φ3 [°] (actuated)": 3,
                                    "φ4 [°] (actuated)": 3}))
-lim = np.degrees(np.arccos(search.z0[0] / w_star))
+lim = np.degrees(np.arccos(min(1.0, search.z0[0] / w_star))) if w_star > 0 else np.nan
 spread = np.nanmax(np.degrees(sol.theta), 0) - np.nanmin(np.degrees(sol.theta), 0)
 display(Markdown(
     f"At γ = {sweep_gamma_deg:g}° the four inputs change by at most "
@@ -346,14 +352,23 @@ display(frame_table(pd.DataFrame({
             + " (actuated joints)", "largest |B_iA_i|/2l": "largest " + math("|B_iA_i|/2l")}))
 iz = np.argsort(np.abs(search.z0 - z_line))[:2]
 ib = int(np.argmin(np.abs(search.beta)))
+z37 = eq37_box(design)["z0"]
+
+
+def inside(z, lo_hi):
+    return "inside" if lo_hi[0] <= z <= lo_hi[1] else "outside"
+
+
 display(Markdown(
-    f"z* = {z_line:.3f} mm, inside the box and inside eq 37's z0 range; the grid's nodes "
+    f"z* = {z_line:.3f} mm, {inside(z_line, box['z0'])} the box and "
+    f"{inside(z_line, z37)} eq 37's z0 range; the grid's nodes "
     f"next to the line (z0 = {search.z0[iz[0]]:.0f}, {search.z0[iz[1]]:.0f} mm) have σ_min "
-    f"of G_n ≥ {np.nanmin(search.sigma['G_paper'][ib][:, iz]):.4f}. The line lies inside the "
-    "workspace of §6 (the erratum no-forward-singularity-claim below gives its joint "
-    "angles); the actuated joints do not lose rank on it. It ends where branch 2 (γ > 0) "
-    f"or 1 (γ < 0) is fully stretched, at "
-    f"γ = ±{np.degrees(g_end):.2f}°."))
+    f"of G_n ≥ {np.nanmin(search.sigma['G_paper'][ib][:, iz]):.4f}. At the paper's design the "
+    "line lies inside the workspace of §6 (the erratum no-forward-singularity-claim below "
+    "gives its joint angles); the actuated joints do not lose rank on it (the table). "
+    + (f"It ends where branch 2 (γ > 0) or 1 (γ < 0) is fully stretched, at "
+       f"γ = ±{np.degrees(g_end):.2f}°." if np.isfinite(g_end) else
+       "It never meets the reach boundary of branches 1, 2.")))
 
 # %% [markdown]
 # ### Combined singularities
@@ -366,15 +381,23 @@ display(Markdown(
 # paper's conclusion (which rested on the premise |G| ≠ 0):
 
 # %% tags=["remove-input"]
-surface = sg.forward_measures(*sg.self_motion_surface(design), design)
-end = velocity_matrices(0.0, g_end, z_line, design, on_unreachable="nan")
-s_end = np.linalg.svd(end.G * np.array([1.0, 1.0, design.l]), compute_uv=False)
-display(Markdown(
-    f"On {surface['reach'].size} grid poses of the surface inside the box the largest "
-    f"|B_iA_i|/2l is {np.nanmax(surface['reach']):.3f}. At the end of the line "
-    f"(β = 0, γ = {np.degrees(g_end):.2f}°, z0 = {z_line:.3f} mm): largest |B_iA_i|/2l = "
-    f"{end.reach.max():.9f}, smallest |T_ii|/l² {format_small(np.abs(end.T).min() / design.l**2)}, "
-    f"σ3/σ1 of G {format_small(s_end[2] / s_end[0])}."))
+if SELF_MOTION:
+    surface = sg.forward_measures(*sg.self_motion_surface(design, box), design)
+    ON_SURFACE = (f"On {surface['reach'].size} grid poses of the surface inside the box the "
+                  f"largest |B_iA_i|/2l is {np.nanmax(surface['reach']):.3f}. ")
+else:
+    ON_SURFACE = "The design under study has no self-motion surface (e2 ≠ l). "
+if np.isfinite(g_end):
+    end = velocity_matrices(0.0, g_end, z_line, design, on_unreachable="nan")
+    s_end = np.linalg.svd(end.G * np.array([1.0, 1.0, design.l]), compute_uv=False)
+    AT_END = (f"At the end of the line "
+              f"(β = 0, γ = {np.degrees(g_end):.2f}°, z0 = {z_line:.3f} mm): largest "
+              f"|B_iA_i|/2l = {end.reach.max():.9f}, smallest |T_ii|/l² "
+              f"{format_small(np.abs(end.T).min() / design.l**2)}, σ3/σ1 of G "
+              f"{format_small(s_end[2] / s_end[0])}.")
+else:
+    AT_END = "The line β = 0, z0 = z* does not end on the reach boundary: no combined singularity on it."
+display(Markdown(ON_SURFACE + AT_END))
 
 # %% [markdown]
 # ## The claims of the paper, checked (at the paper's design)
