@@ -1,6 +1,7 @@
 """``urr2rru design`` and ``urr2rru atlas``: the design space (beyond the paper).
 
-``design`` evaluates one design over its whole workspace (defaults: the paper's);
+``design`` evaluates one design over its whole workspace (defaults: the paper's) on every
+index of the list (``indices`` prints it: :mod:`urr2rru.design.indices`);
 ``atlas`` evaluates an n x n grid of designs (ratios e1/l, e2/l at the paper's l) and
 their Pareto front. With ``--json`` both print the records of
 :meth:`urr2rru.design.DesignMetrics.record` (strict JSON: a missing value is null and the
@@ -9,6 +10,7 @@ record's ``missing`` says why).
 
 from __future__ import annotations
 
+import sys
 from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
@@ -19,6 +21,16 @@ from ..design import evaluate
 from ..design import normalization
 from ..design.front import feasible
 from ..design.front import pareto_mask
+from ..design.indices import INDICES
+from ..design.indices import describe_indices
+from ..design.optimize import CONSTRAINTS
+from ..design.optimize import DEFAULT_OBJECTIVES
+from ..design.optimize import HELD_VALUES
+from ..design.optimize import MAX_GRID_DESIGNS
+from ..design.optimize import VARIABLES
+from ..design.optimize import check_variables
+from ..design.optimize import optimize as run_optimize
+from ..design.optimize import parse_objectives
 from ..design.sweep import BOOK_ATLAS
 from ..design.sweep import AtlasSpec
 from ..design.sweep import atlas as compute_atlas
@@ -28,11 +40,13 @@ from ..workspace import READINGS
 from .arguments import add_design
 from .arguments import add_json
 from .arguments import add_max_poses
+from .arguments import count
+from .arguments import count0
 from .arguments import design_from
 from .arguments import number
 from .arguments import positive
 
-__all__ = ["atlas", "design", "register"]
+__all__ = ["atlas", "design", "indices", "optimization_record", "optimize_command", "register"]
 
 MAX_ATLAS_N = 100
 """Largest atlas the command computes: 100 x 100 designs (about an hour on two cores)."""
@@ -44,6 +58,11 @@ UNITS = {"pose_volume": "rad^2 mm", "tool_tip_volume_mm3": "mm^3", "footprint_mm
          "share": "fraction of the workspace's pose-space volume",
          "forward_sigma_min": "smallest singular value of G_actuated diag(1, 1, l) / l^2 over "
                               "the workspace (dimensionless)"}
+
+
+def _units():
+    """The units of the record's keys: those of the grouped keys, then every index's."""
+    return {**UNITS, **{ix.name: ix.units for ix in INDICES}}
 
 
 def _grid_options(p, angle_deg, length):
@@ -83,6 +102,15 @@ def register(subparsers):
                    help="processes (default 1: in this process, on its worker threads)")
     add_json(a)
     a.set_defaults(handler=atlas)
+    i = subparsers.add_parser(
+        "indices", help="the indices of the design space (names, units, scaling, direction)",
+        description="The list of the indices every design is evaluated on (the keys of "
+                    "`design --json`, the atlas's records and the optimizer's objectives): "
+                    "name, units, scaling under a change of length unit (value x k^p when "
+                    "every length is x k), which direction is better, readings of Γ.")
+    add_json(i)
+    i.set_defaults(handler=indices)
+    _register_optimize(subparsers)
 
 
 def _grid(args):
@@ -103,23 +131,36 @@ def design(args):
     d = design_from(args)
     m = evaluate(d, _grid(args), (args.reading,))[args.reading]
     out = m.record()
-    out["units"] = UNITS
+    out["units"] = _units()
     if args.json:
         return out
-    w = out["workspace"]
     lines = [f"design l = {d.l:g}, e1 = {d.e1:g}, e2 = {d.e2:g}, H = {d.H:g} mm, limit "
-             f"{out['design']['limit_deg']:g} deg; reading {args.reading}",
-             f"workspace: {w['poses']} poses, tool-tip volume {w['tool_tip_volume_mm3']:.4g} mm^3"]
-    for r in GAMMA_READINGS:
-        g = out["gtw"][r]
-        share = "—" if g["share"] is None else f"{100 * g['share']:.2f} %"
-        gti = "—" if out["gti"][r] is None else f"{out['gti'][r]:.3f}"
-        lines.append(f"{r}: GTW share {share}, GTW tool-tip volume "
-                     f"{g['tool_tip_volume_mm3']:.4g} mm^3, GTI {gti}")
+             f"{out['design']['limit_deg']:g} deg; reading {args.reading}"]
+    for ix in INDICES:
+        value = out[ix.name]
+        if ix.readings is None:
+            shown = _value_text(value)
+        else:
+            shown = ", ".join(f"{r} {_value_text(value[r])}" for r in ix.readings)
+        lines.append(f"{ix.name} [{ix.units}]: {shown}")
     lines.append(f"self-motion of the paper's inputs in the workspace: {out['self_motion']}")
-    if out["forward_sigma_min"] is not None:
-        lines.append(f"worst forward conditioning (actuated joints): "
-                     f"{out['forward_sigma_min']:.4f}")
+    return "\n".join(lines)
+
+
+def _value_text(value):
+    return "—" if value is None else f"{value:.6g}"
+
+
+def indices(args):
+    """``urr2rru indices``: the list of the design space's indices."""
+    listed = describe_indices()
+    if args.json:
+        return {"indices": listed}
+    lines = [f"{'name':<24} {'units':<10} {'scaling':>7} {'better':>6}  readings / description"]
+    for ix in listed:
+        readings = "" if ix["readings"] is None else "[" + ", ".join(ix["readings"]) + "] "
+        lines.append(f"{ix['name']:<24} {ix['units']:<10} {'k^' + format(ix['scaling'], 'g'):>7}"
+                     f" {ix['direction']:>6}  {readings}{ix['description']}")
     return "\n".join(lines)
 
 
@@ -150,7 +191,7 @@ def atlas(args):
                                 "feasible": "at least 50 workspace poses, links at least "
                                             "0.05 l apart, no self-motion of the paper's "
                                             "inputs in the workspace"},
-           "units": UNITS}
+           "units": _units()}
     if args.json:
         return out
     lines = [f"{len(records)} designs ({args.n} x {args.n}), reading {args.reading}; "
@@ -162,3 +203,126 @@ def atlas(args):
                      f"{100 * share:.2f} %, tool-tip volume "
                      f"{r['workspace']['tool_tip_volume_mm3']:.4g} mm^3")
     return "\n".join(lines)
+
+
+def _register_optimize(subparsers):
+    o = subparsers.add_parser(
+        "optimize", help="dimensional synthesis by NSGA-II on indices of the list",
+        description="NSGA-II (pymoo) over design variables (ratios to l at the paper's l, and "
+                    "the joint-angle limit) on objectives from `urr2rru indices`, with the "
+                    "front of a grid over the same variables for comparison (hypervolumes in "
+                    "one normalised objective space). Feasible designs: "
+                    + "; ".join(CONSTRAINTS) + ".")
+    o.add_argument("--vary", default="e1,e2",
+                   help="variables, comma-separated, of " + ", ".join(
+                       f"{k} [{a:g}, {b:g}]" for k, (a, b) in VARIABLES.items())
+                   + " (e1, e2, H as ratios to l; limit_deg in degrees; default e1,e2; the "
+                     "others held at the paper's)")
+    o.add_argument("--objectives", default=",".join(DEFAULT_OBJECTIVES),
+                   help="NAME[.READING][:max|min], comma-separated, names as in `urr2rru "
+                        "indices` (default: " + ",".join(DEFAULT_OBJECTIVES) + ", the atlas's "
+                        "front; without :max|min an index's own direction)")
+    o.add_argument("--pop", type=count, default=24, help="population size (default 24)")
+    o.add_argument("--gen", type=count, default=20, help="generations (default 20)")
+    o.add_argument("--seed", type=count0, default=0, help="random seed (default 0)")
+    o.add_argument("--grid-n", type=count0, default=None,
+                   help="comparison grid: n values per varied variable, n^k designs (default: "
+                        "the largest n with n^k <= pop x gen, the same budget; 0: no grid)")
+    where = o.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=count, default=1,
+                       help="processes (default 1: in this process, on its worker threads)")
+    where.add_argument("--scheduler", default=None,
+                       help="address of a Dask scheduler (e.g. tcp://127.0.0.1:8786): the "
+                            "evaluations run on its cluster")
+    o.add_argument("--checkpoint", default=None,
+                   help="file saved after each generation; a rerun with the same file and "
+                        "options resumes from it and ends on the same front")
+    _grid_options(o, 2.0, 0.02)
+    add_json(o)
+    o.set_defaults(handler=optimize_command)
+
+
+def _executor(args):
+    """(executor or None, closer) for --workers / --scheduler."""
+    if args.scheduler is not None:
+        try:
+            from distributed import Client
+            client = Client(args.scheduler, timeout="5s")
+        except (OSError, TimeoutError, ValueError) as exc:
+            raise InvalidOptionError(f"optimize: cannot reach the Dask scheduler at "
+                                     f"{args.scheduler}: {exc}") from None
+        return client.get_executor(), client.close
+    if args.workers > 1:
+        pool = ProcessPoolExecutor(args.workers)
+        return pool, pool.shutdown
+    return None, lambda: None
+
+
+def optimize_command(args):
+    """``urr2rru optimize``: NSGA-II on indices of the list, against a grid."""
+    vary = check_variables([v.strip() for v in args.vary.split(",") if v.strip()])
+    objectives = parse_objectives([o for o in args.objectives.split(",") if o.strip()])
+    if not 1 <= args.workers <= MAX_WORKERS:
+        raise InvalidOptionError(f"optimize: --workers must be in [1, {MAX_WORKERS}], got "
+                                 f"{args.workers}")
+    grid_n = args.grid_n
+    if grid_n is None:
+        grid_n = max(2, int(np.floor((args.pop * args.gen) ** (1 / len(vary)) + 1e-9)))
+        while grid_n ** len(vary) > min(MAX_GRID_DESIGNS, args.pop * args.gen) and grid_n > 2:
+            grid_n -= 1
+    grid = _grid(args)
+    executor, close = _executor(args)
+    bar = None
+    if sys.stderr is not None and sys.stderr.isatty():
+        from tqdm import tqdm
+        bar = tqdm(total=args.gen, desc="optimize", unit="gen", file=sys.stderr, leave=False)
+    try:
+        result = run_optimize(vary=vary, objectives=objectives, pop=args.pop, gen=args.gen,
+                              seed=args.seed, grid=grid, reading=args.reading, grid_n=grid_n,
+                              executor=executor, checkpoint=args.checkpoint, progress=bar)
+    finally:
+        if bar is not None:
+            bar.close()
+        close()
+    out = optimization_record(result, grid)
+    if args.json:
+        return out
+    lines = [f"NSGA-II over {', '.join(vary)}: {out['evaluations']} evaluations, front of "
+             f"{len(out['front'])} designs, hypervolume {out['hypervolume']:.4f}"
+             + ("" if out["grid_hypervolume"] is None else
+                f"; grid {grid_n}^{len(vary)} ({out['grid_evaluations']} evaluations): "
+                f"hypervolume {out['grid_hypervolume']:.4f}")]
+    for member in out["front"]:
+        d = member["design"]
+        values = ", ".join(f"{k} {v:.6g}" for k, v in member["objectives"].items())
+        lines.append(f"  e1/l = {d['e1'] / d['l']:.4f}, e2/l = {d['e2'] / d['l']:.4f}, "
+                     f"H/l = {d['H'] / d['l']:.4f}, limit {d['limit_deg']:.2f} deg: {values}")
+    return "\n".join(lines)
+
+
+def optimization_record(result, grid):
+    """The JSON record of ``urr2rru optimize``."""
+    sign = {o.label: (-1.0 if o.direction == "max" else 1.0) for o in result.objectives}
+    labels = [o.label for o in result.objectives]
+    return {
+        "objectives": [{"name": o.label, "direction": o.direction} for o in result.objectives],
+        "variables": [{"name": v, "bounds": list(VARIABLES[v]),
+                       "unit": "degrees" if v == "limit_deg" else "l"} for v in result.vary],
+        "held": {k: v for k, v in HELD_VALUES.items() if k not in result.vary},
+        "constraints": list(CONSTRAINTS),
+        "front": [{"design": m.record()["design"],
+                   "objectives": {o.label: o.value(m) for o in result.objectives}}
+                  for m in result.front],
+        "hypervolume": result.hypervolume,
+        "grid_hypervolume": result.grid_hypervolume,
+        **({} if result.grid_hypervolume is not None else
+           {"grid_hypervolume_reason": "no comparison grid (--grid-n 0)"}),
+        "hypervolume_space": "pymoo's hypervolume in the objective space normalised per "
+                             "objective: the ideal point 0, the reference point 1",
+        "reference_point": {k: sign[k] * float(v) for k, v in zip(labels,
+                                                                  result.reference_point)},
+        "ideal_point": {k: sign[k] * float(v) for k, v in zip(labels, result.ideal_point)},
+        "evaluations": result.evaluations, "grid_evaluations": result.grid_evaluations,
+        "grid_n": result.grid_n, "seed": result.seed, "grid": grid.describe(),
+        "history": result.history,
+    }

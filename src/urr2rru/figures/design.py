@@ -17,6 +17,7 @@ from ..design import GAMMA_READINGS
 from ..design import PAPER_RATIOS
 from ..design.front import feasible
 from ..design.front import pareto_mask
+from ..design.indices import INDICES
 from .mechanism import draw_mechanism
 from .style import COLORS
 from .style import credited
@@ -24,7 +25,7 @@ from .style import setup_3d
 from .style import use_style
 
 __all__ = ["DPI", "figure_atlas", "figure_fronts", "figure_mechanisms", "figure_workspace_atlas",
-           "metrics_frame"]
+           "figure_optimization", "metrics_frame"]
 
 DPI = 200
 """Resolution of the design figures [dots per inch]."""
@@ -32,6 +33,9 @@ DPI = 200
 TEXT = {"font.size": 10, "axes.titlesize": 10, "axes.labelsize": 10, "legend.fontsize": 8.5,
         "xtick.labelsize": 9, "ytick.labelsize": 9}
 """Font sizes [pt]: at the book's column width a 6.6 in figure shows 10 pt as body-size text."""
+
+READING_SHORT = {"paper": "paper's Γ", "best-combination": "best comb."}
+"""Short names of the readings of Γ in table headers."""
 
 GAMMA_LABEL = {"paper": "Γ as in the paper (min of all)", "best-combination":
                "Γ, best lock combination"}
@@ -236,34 +240,80 @@ def figure_mechanisms(designs, poses, labels, title=None):
 
 
 
-def _pct(v):
-    return "—" if v is None else f"{100 * v:.1f}"
+def _shown(index, value):
+    """One index value as the design tables show it ("—" where it has no value)."""
+    return "—" if value is None else format(value * index.factor, index.fmt)
 
 
 def metrics_frame(rows):
-    """A table of design metrics: ``rows`` is a list of (label, DesignMetrics). Volumes in
-    dm³, the footprint in m², shares in %, "—" where a metric has no value (an empty
-    workspace)."""
+    """A table of design metrics: ``rows`` is a list of (label, DesignMetrics). The design's
+    ratios, its joint limit and reading, then every index of
+    :data:`urr2rru.design.indices.INDICES` that has a table ``label`` (in its units and
+    format; an index with readings of Γ as "paper's / best comb."), then the self-motion and
+    rank-drop flags. "—" where a metric has no value (an empty workspace)."""
     out = {}
     for label, m in rows:
         d = m.design
-
-        def pair(values, fmt):
-            return " / ".join("—" if values[r] is None else format(values[r], fmt)
-                              for r in GAMMA_READINGS)
-        out[label] = {
-            "e1/l": f"{d.e1 / d.l:.3f}", "e2/l": f"{d.e2 / d.l:.3f}",
-            "joint limit θTi,max [°]": f"{np.degrees(d.joint_limit):.0f}", "reading": m.reading,
-            "poses": m.poses, "tool-tip workspace [dm³]": f"{m.tool_tip_volume / 1e6:.3f}",
-            "GTW share [%] (paper's Γ / best comb.)":
-                f"{_pct(m.gtw_share['paper'])} / {_pct(m.gtw_share['best-combination'])}",
-            "GTW tool-tip [dm³] (paper's Γ / best comb.)":
-                pair({r: v / 1e6 for r, v in m.gtw_tool_tip_volume.items()}, ".4f"),
-            "GTI (paper's Γ / best comb.)": pair(m.gti, ".3f"),
-            "self-motion in W": "yes" if m.self_motion else "no",
-            "rank drop at β = 0 in W": "yes" if m.rank_drop else "no",
-            "worst σ_min (actuated)": ("—" if m.forward_sigma_min is None
-                                       else f"{m.forward_sigma_min:.3f}"),
-            "footprint [m²]": "—" if m.footprint is None else f"{m.footprint / 1e6:.3f}",
-        }
+        row = {"e1/l": f"{d.e1 / d.l:.3f}", "e2/l": f"{d.e2 / d.l:.3f}",
+               "joint limit θTi,max [°]": f"{np.degrees(d.joint_limit):.0f}",
+               "reading": m.reading}
+        for ix in INDICES:
+            if ix.label is None:
+                continue
+            value = m.indices[ix.name]
+            if ix.readings is None:
+                row[ix.label] = value if ix.name == "poses" else _shown(ix, value)
+            else:
+                names = " / ".join(READING_SHORT.get(r, r) for r in ix.readings)
+                row[f"{ix.label} ({names})"] = " / ".join(_shown(ix, value[r])
+                                                          for r in ix.readings)
+        row["self-motion in W"] = "yes" if m.self_motion else "no"
+        row["rank drop at β = 0 in W"] = "yes" if m.rank_drop else "no"
+        out[label] = row
     return pd.DataFrame(out).T
+
+
+def _natural(result, F):
+    """Objective values in their own sign (a maximized one was negated for pymoo)."""
+    sign = np.array([-1.0 if o.direction == "max" else 1.0 for o in result.objectives])
+    return np.asarray(F, float).reshape(-1, sign.size) * sign
+
+
+def figure_optimization(result, scales=(1.0, 1.0), labels=None):
+    """NSGA-II against the grid (:func:`urr2rru.design.optimize.optimize` with a grid): the
+    two fronts in the plane of the first two objectives (values x ``scales``, axes
+    ``labels``), and the hypervolume of NSGA-II's front after each generation against the
+    evaluations, with the grid's at its evaluation count. Returns the Figure."""
+    use_style()
+    fig = _figure((6.6, 3.4))
+    with mpl.rc_context(TEXT):
+        ax, hv = fig.subplots(1, 2)
+        names = labels or [o.label for o in result.objectives[:2]]
+        if result.grid_front_objectives is not None and len(result.grid_front_objectives):
+            g = _natural(result, result.grid_front_objectives)[:, :2] * scales
+            order = np.argsort(g[:, 0])
+            ax.plot(g[order, 0], g[order, 1], "s--", color=COLORS["printed"], ms=4, lw=0.8,
+                    label=f"grid front ({result.grid_n}$^{len(result.vary)}$ designs)")
+        f = _natural(result, result.front_objectives)[:, :2] * scales
+        order = np.argsort(f[:, 0])
+        ax.plot(f[order, 0], f[order, 1], "o-", color=COLORS["consistent"], ms=4, lw=0.8,
+                label=f"NSGA-II front ({result.evaluations} evaluations)")
+        ax.set_xlabel(names[0])
+        ax.set_ylabel(names[1])
+        ax.legend(loc="best", frameon=False)
+        ax.set_title("Fronts (both maximized)")
+        evals = [h["evaluations"] for h in result.history]
+        hv.plot(evals, [h["hypervolume"] for h in result.history], "o-",
+                color=COLORS["consistent"], ms=3, label="NSGA-II, after each generation")
+        if result.grid_hypervolume is not None:
+            hv.axhline(result.grid_hypervolume, color=COLORS["printed"], ls="--", lw=1.0,
+                       label=f"grid ({result.grid_evaluations} evaluations)")
+            hv.plot([result.grid_evaluations], [result.grid_hypervolume], "s",
+                    color=COLORS["printed"])
+        hv.set_xlabel("evaluations (designs)")
+        hv.set_ylabel("hypervolume (normalised)")
+        hv.set_title("Hypervolume against evaluations")
+        hv.legend(loc="center right", frameon=False)
+        fig.suptitle(_credit_lines("NSGA-II against the grid on the same objectives",
+                                   "design.figure_optimization"), fontsize=10)
+    return fig
