@@ -137,7 +137,7 @@ display(Markdown(
 # at 0, so that a scaled design is sampled at exactly the scaled poses):
 #
 # - **workspace W**: the grid poses that meet the workspace chapter's conditions (reach,
-#   the 5° singularity margin, the joint-angle limit under the reading) and where no link
+#   the singularity margin, the joint-angle limit under the reading) and where no link
 #   passes through the base or the platform (each elbow between the two plates; never
 #   binding under the cone readings, whose angles stay below 90°). Its pose count,
 #   pose-space volume and tool-tip volume (the workspace chapter's volume element). The
