@@ -305,8 +305,8 @@ figures_position.table2(PAPER_DESIGN)
 frame_table(figures_position.roots_frame(PAPER_DESIGN), digits={"β [°]": 2, "γ [°]": 2, "z0 [mm]": 2})
 
 # %% [markdown]
-# Row 3 as printed (z0 = 880.74 mm) lies beyond the reach of every branch; with
-# 680.74 mm and the sign of β changed it is the consistent pose. Row 4 as
+# Row 3 as printed lies beyond the reach of every branch; with one digit of z0
+# and the sign of β changed it is the consistent pose (its verdict above). Row 4 as
 # printed is the mirror image (−β, −γ) of the consistent pose, which swaps the
 # roles of branches 1↔2 and 3↔4.
 #
