@@ -33,7 +33,7 @@
 # **What does not:** eqs 31–34 (each one), eq 35, the criterion |G|, the claim
 # that the paper's G is never singular in the box (it has rank 2 on a whole
 # surface, a self-motion of the design e2 = l, and on a line β = 0,
-# z0 ≈ 643 mm at every γ, which the grid misses), the claim that there is no
+# z0 = z* at every γ, which the grid misses), the claim that there is no
 # combined singularity (that line ends on the reach boundary inside the box),
 # and the English abstract.
 #
