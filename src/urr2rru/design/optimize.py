@@ -418,5 +418,5 @@ def _front_of(algorithm):
     X, F = X[keep], F[keep]
     # duplicates of one design (the same objectives) once
     _, first = np.unique(np.round(X, 15), axis=0, return_index=True) if len(X) else (None, [])
-    first = np.sort(first)
+    first = np.sort(np.asarray(first, dtype=int))  # an empty front (no feasible member) too
     return X[first], F[first]
