@@ -71,14 +71,16 @@ def test_atlas_work_is_bounded_before_it_runs():
 def test_design_max_poses_reaches_the_inner_search(monkeypatch):
     """The inner workspace search gets the design grid's max_poses (it was refused at the
     default 2e7 despite --max-poses 1e12)."""
-    import urr2rru.design.metrics as metrics
+    import importlib
+
+    search = importlib.import_module("urr2rru.workspace.search")  # the module, not the function
     seen = []
-    inner = metrics._check_search_arguments
+    inner = search._check_search_arguments
 
     def spy(axes, design, margin, readings, chunk, max_poses):
         seen.append(max_poses)
         return inner(axes, design, margin, readings, chunk, max_poses)
-    monkeypatch.setattr(metrics, "_check_search_arguments", spy)
+    monkeypatch.setattr(search, "_check_search_arguments", spy)
     evaluate(D, PoseGrid(np.radians(10.0), 0.2, max_poses=10**12), ("ends",))
     assert seen == [10**12]
 

@@ -244,7 +244,7 @@ def test_aberth_roots_give_the_eigenvalue_solutions(rng):
                         len(theta))
         coeffs = F.pair_resultants(theta, D)
         top = np.abs(coeffs[..., 6]) / np.max(np.abs(coeffs), -1)
-        needed = list(F._needed_slots(dropped))
+        needed = list(F.needed_slots(dropped))
         drops = np.any(top[:, needed] <= 1e-13, -1)
         deferred = own["count"] == -4
         np.testing.assert_array_equal(deferred, drops)

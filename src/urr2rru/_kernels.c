@@ -1221,7 +1221,7 @@ static void lstsq3(const double J[4][3], const double *rhs, int m, double x[3])
 #define MINIMAX_ITERATIONS 4
 #define PROVEN_UNMET 1.5
 
-/* As forward._polish: Gauss-Newton on the loop equations of `used`, 8 iterations at
+/* As forward.polish_candidate: Gauss-Newton on the loop equations of `used`, 8 iterations at
    most, stopping when max |f| < 1e-15, when a step is not finite or raises |f|, or after
    a step below 1e-15 relative (round-off). Leaves the loop residuals at the result in f
    and returns their largest magnitude. */
@@ -1331,7 +1331,7 @@ typedef struct {
 #define MERGE_EXACT 1e-12
 #define SOLUTION_BOUND 12
 
-/* forward._certify: the solution at a polished candidate s->beta, s->gamma, s->z0 with
+/* forward.certify_candidate: the solution at a polished candidate s->beta, s->gamma, s->z0 with
    loop residuals f = F / (2l)^2 (of the branches used), or 0 when some input used is
    reproduced neither within `precision` (inverse kinematics in its better mode) nor by
    its loop equation to round-off (F / (2 l r) <= EXACT_LOOP_RESIDUAL). Fills modes, residual, closure, predictions, G_n and the
@@ -1389,7 +1389,7 @@ static int certify(const FKParams *P, const double theta[4], const int *used, in
     return 1;
 }
 
-/* forward._same_solution: the inputs cannot tell a and b apart (|G_n dx| < merge at
+/* forward.same_solution: the inputs cannot tell a and b apart (|G_n dx| < merge at
    both, dx in (beta, gamma, z0 / l), |dx| < sqrt(merge)) */
 static int same_solution(const Solution *a, const Solution *b, const int *used, int m,
                          double merge, double l)
@@ -1406,7 +1406,7 @@ static int same_solution(const Solution *a, const Solution *b, const int *used, 
     return 1;
 }
 
-/* forward._order: residual to 1e-12 rad, then height (highest first) */
+/* forward.solution_order: residual to 1e-12 rad, then height (highest first) */
 static int before(const Solution *a, const Solution *b)
 {
     double ka = floor(a->residual * 1e12 + 0.5), kb = floor(b->residual * 1e12 + 0.5);
@@ -1462,7 +1462,7 @@ static int route_candidates(const FKParams *P, const BranchEq eq[4], const doubl
     return count;
 }
 
-/* forward._in_domain: |beta|, |gamma| < 90 deg, z0 = w cos(beta) >= Z0_MIN l */
+/* forward.in_domain: |beta|, |gamma| < 90 deg, z0 = w cos(beta) >= Z0_MIN l */
 #define Z0_MIN 1e-9
 static int in_domain(const double x[3], double l)
 {
@@ -1555,7 +1555,7 @@ static int fk_set(const FKParams *base, const double theta[4], const double *phi
         }
         ns += ok;
     }
-    /* stable insertion sort (forward._order) */
+    /* stable insertion sort (forward.solution_order) */
     for (int i = 1; i < ns; i++) {
         Solution key = sols[i];
         int j = i - 1;

@@ -107,11 +107,11 @@ two values of the third branch's angle (a solution of four inputs solves any thr
 
 _SLOTS = 16
 _TASK = 256
-_CONTINUUM, _DEGENERATE, _DEFERRED = -1, -2, -4
+CONTINUUM, DEGENERATE, DEFERRED = -1, -2, -4
 _MESSAGES = {
-    _CONTINUUM: "the inputs lie on a self-motion (forward-singular) configuration: the loop "
+    CONTINUUM: "the inputs lie on a self-motion (forward-singular) configuration: the loop "
                 "equations leave one angle free, so a continuum of poses reproduces them",
-    _DEGENERATE: "the inputs make the loop equations of the sharing branches coincide: the "
+    DEGENERATE: "the inputs make the loop equations of the sharing branches coincide: the "
                  "forward problem has a continuum of solutions (use the redundant input or "
                  "other inputs)",
 }
@@ -240,7 +240,7 @@ def real_roots_phi(coeffs, scale=0.0):
 # The Python reference of the per-set solve (the compiled fk_solve is its copy)
 # ---------------------------------------------------------------------------
 
-def _loop_equations(x, psi, used, design):
+def loop_equations_at(x, psi, used, design):
     """f = F_i / (2l)^2 of the branches ``used``, the Jacobian df/d(beta, gamma, w) (m, 3),
     with z0 = w cos(beta) in the chords of eq 19 (eqs 21-24), and the relative chord
     lengths rho_i = r_i / 2l (m,)."""
@@ -264,13 +264,13 @@ def _loop_equations(x, psi, used, design):
     return np.array(f, float), np.array(J, float), np.array(rho, float)
 
 
-def _polish(x, psi, used, design, iterations=8):
+def polish_candidate(x, psi, used, design, iterations=8):
     """Gauss-Newton on the loop equations of ``used`` (lstsq steps): stops when
     max |f| < 1e-15, when a step is not finite or raises |f|, or after a step below 1e-15
     relative (round-off). Returns (x, f). The stop is the scale of the acceptance test
     (:func:`_loop_measure`) at every chord length, a near-folded branch included."""
     x = np.array(x, float)
-    f, J, _ = _loop_equations(x, psi, used, design)
+    f, J, _ = loop_equations_at(x, psi, used, design)
     for _ in range(iterations):
         if np.max(np.abs(f)) < 1e-15:
             break
@@ -278,7 +278,7 @@ def _polish(x, psi, used, design, iterations=8):
         x_new = x + step
         if not np.all(np.isfinite(x_new)):
             break
-        f_new, J_new, _ = _loop_equations(x_new, psi, used, design)
+        f_new, J_new, _ = loop_equations_at(x_new, psi, used, design)
         if np.linalg.norm(f_new) > np.linalg.norm(f):
             break
         tiny = np.all(np.abs(step) <= 1e-15 * np.maximum(np.abs(x), 1.0))
@@ -348,7 +348,7 @@ def _normalised_g(beta, gamma, z0, modes, design):
     return scale_columns(G, design.l) / design.l ** 2
 
 
-def _certify(x, f, theta, used, dropped, precision, design):
+def certify_candidate(x, f, theta, used, dropped, precision, design):
     """The solution at a polished candidate (beta, gamma, w) with loop residuals f, or None.
 
     Returns (beta, gamma, z0, residual, closure, predicted (2,), modes (4,), G_n (4, 3),
@@ -381,12 +381,12 @@ def _certify(x, f, theta, used, dropped, precision, design):
             tuple(modes), gn, conditioning)
 
 
-def _order(solution):
+def solution_order(solution):
     """Sort key: residual (to 1e-12 rad, below which it is round-off), then height."""
     return (np.floor(solution[3] * 1e12 + 0.5), -solution[2])
 
 
-def _same_solution(a, b, used, merge, length):
+def same_solution(a, b, used, merge, length):
     """Whether the inputs cannot tell solutions a and b apart: |G_n dx| < merge at both, dx
     the difference in (beta, gamma, z0 / l), and |dx| < sqrt(merge) (where the
     linearization holds: its error is of order |dx|^2)."""
@@ -398,7 +398,7 @@ def _same_solution(a, b, used, merge, length):
                 and np.max(np.abs(b[7][rows] @ dx)) < merge)
 
 
-def _in_domain(x, design):
+def in_domain(x, design):
     """The polished (beta, gamma, w) is a pose of the domain: |beta|, |gamma| < 90 deg and
     z0 = w cos(beta) at least :data:`urr2rru.geometry.Z0_MIN` l."""
     return bool(abs(x[0]) < np.pi / 2 and abs(wrap_angle(x[1])) < np.pi / 2
@@ -408,9 +408,9 @@ def _in_domain(x, design):
 def _solve_set_python(theta, phis, degenerate, dropped, precision, design):
     """One input set, given the real roots of its pair resultants (as fk_solve).
 
-    Returns (status, solutions): status >= 0 the number of solutions, or _CONTINUUM /
-    _DEGENERATE; solutions as :func:`_certify`, sorted by :func:`_order`, merged, at most
-    :data:`SOLUTION_BOUND`.
+    Returns (status, solutions): status >= 0 the number of solutions, or CONTINUUM /
+    DEGENERATE; solutions as :func:`certify_candidate`, sorted by :func:`solution_order`,
+    merged, at most :data:`SOLUTION_BOUND`.
     """
     psi = branch_angles_from_inputs(theta)
     used = tuple(i for i in range(4) if i != dropped)
@@ -432,7 +432,7 @@ def _solve_set_python(theta, phis, degenerate, dropped, precision, design):
             continue
         candidates += got
     if failed == len(routes):
-        return (_CONTINUUM if continuum else _DEGENERATE), []
+        return (CONTINUUM if continuum else DEGENERATE), []
     unique = []
     for c in candidates:  # the routes find the same roots: polish each once
         if c[2] <= 0 or abs(c[0]) >= np.pi / 2 or abs(wrap_angle(c[1])) >= np.pi / 2:
@@ -442,8 +442,8 @@ def _solve_set_python(theta, phis, degenerate, dropped, precision, design):
             unique.append(c)
     certified = []
     for c in unique:
-        x, f = _polish(c, psi, used, design)
-        if not _in_domain(x, design):
+        x, f = polish_candidate(c, psi, used, design)
+        if not in_domain(x, design):
             continue
         # |f_i| <= |theta_IK,i - theta_i| in either mode, and |f_i| <= F_i / (2 l r_i):
         # beyond the precision and round-off it cannot pass. With four inputs the polish
@@ -453,23 +453,23 @@ def _solve_set_python(theta, phis, degenerate, dropped, precision, design):
         bound = precision * (2.0 if len(used) == 4 else 1.0)
         if fmax > bound * (1 + 1e-6) + 1e-14 and fmax > EXACT_LOOP_RESIDUAL * (1 + 1e-9):
             continue
-        s = _certify(x, f, theta, used, dropped, precision, design)
+        s = certify_candidate(x, f, theta, used, dropped, precision, design)
         if s is None and len(used) == 4:
             from .refine import refine_minimax  # noqa: PLC0415 - refine imports this module
             for y in refine_minimax(x, psi, used, design, precision):
-                if not _in_domain(y, design):
+                if not in_domain(y, design):
                     break
-                s = _certify(y, _loop_equations(y, psi, used, design)[0], theta, used,
+                s = certify_candidate(y, loop_equations_at(y, psi, used, design)[0], theta, used,
                              dropped, precision, design)
                 if s is not None:
                     break
         if s is not None:
             certified.append(s)
-    certified.sort(key=_order)
+    certified.sort(key=solution_order)
     merge = max(precision, MERGE_EXACT)
     kept = []
     for s in certified:
-        if not any(_same_solution(k, s, used, merge, design.l) for k in kept):
+        if not any(same_solution(k, s, used, merge, design.l) for k in kept):
             kept.append(s)
     kept = kept[:SOLUTION_BOUND]
     return len(kept), kept
@@ -626,7 +626,7 @@ def _check_values(theta, dropped):
     return np.ascontiguousarray(theta)
 
 
-def _needed_slots(dropped):
+def needed_slots(dropped):
     return (0, 1) if dropped < 0 else ((0,) if dropped >= 2 else (1,))
 
 
@@ -635,7 +635,7 @@ def _numpy_roots(theta, dropped, design):
     coeffs = pair_resultants(theta, design)
     phis = np.full(theta.shape[:1] + (2, 7), np.nan)
     degenerate = np.zeros(theta.shape[:1] + (2,), np.int8)
-    for slot in _needed_slots(dropped):
+    for slot in needed_slots(dropped):
         phis[:, slot], degenerate[:, slot] = real_roots_phi(coeffs[:, slot],
                                                             (2 * design.l) ** 4)
     return np.ascontiguousarray(phis.reshape(-1, 14)), degenerate
@@ -650,7 +650,7 @@ def _allocate(n):
     return out
 
 
-def _write_set(out, s, status, sols):
+def write_solutions(out, s, status, sols):
     out["count"][s] = status
     for j, (b, g, z, r, c, p, m, _, k) in enumerate(sols):
         out["beta"][s, j], out["gamma"][s, j], out["z0"][s, j] = b, g, z
@@ -663,7 +663,7 @@ def _solve_numpy(theta, dropped, precision, design, out):
     phis, degenerate = _numpy_roots(theta, dropped, design)
     phis = phis.reshape(-1, 2, 7)
     for s in range(theta.shape[0]):
-        _write_set(out, s, *_solve_set_python(theta[s], phis[s], degenerate[s], dropped,
+        write_solutions(out, s, *_solve_set_python(theta[s], phis[s], degenerate[s], dropped,
                                               precision, design))
 
 
@@ -683,7 +683,7 @@ def _solve_compiled(kernel, theta, dropped, precision, design, threads, out):
                           min(s + _TASK, n))
 
     fan_out(work, range(0, n, _TASK), threads, dynamic=True)
-    deferred = np.flatnonzero(out["count"] == _DEFERRED)
+    deferred = np.flatnonzero(out["count"] == DEFERRED)
     if deferred.size:  # the roots the Aberth iteration left to numpy
         sub = np.ascontiguousarray(theta[deferred])
         phis, degenerate = _numpy_roots(sub, dropped, design)

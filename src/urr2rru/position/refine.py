@@ -69,7 +69,7 @@ def refine_minimax(x, psi, used, design, precision, iterations=MINIMAX_ITERATION
     error above 1.5 ``precision``). Returns the iterates (each to be certified)."""
     out = []
     for _ in range(iterations):
-        f, J, _ = F._loop_equations(x, psi, used, design)
+        f, J, _ = F.loop_equations_at(x, psi, used, design)
         s = _input_slopes(x, psi, used, design)
         if not np.all(np.abs(s) > SLOPE_FLOOR):
             break
@@ -126,9 +126,9 @@ def _rescue(theta, dropped, precision, design):
     (:func:`_seed_candidates`) polished and certified as usual: (status, solutions) as
     :func:`_solve_set_python`, or None when the set is not near a self-motion or nothing
     was found. Solutions whose conditioning is at most the precision are not isolated
-    poses (inputs on the self-motion within tolerance): then the status is F._CONTINUUM."""
+    poses (inputs on the self-motion within tolerance): then the status is F.CONTINUUM."""
     coeffs = F.pair_resultants(theta[None], design)[0]
-    slots = F._needed_slots(dropped)
+    slots = F.needed_slots(dropped)
     natural = (2 * design.l) ** 4
     size = np.max(np.abs(coeffs), -1) / natural
     if not any(size[k] <= NEAR_DEGENERATE for k in slots):
@@ -139,21 +139,21 @@ def _rescue(theta, dropped, precision, design):
     certified = []
     seeds = np.array(_seed_candidates(psi, used, phis, degenerate, design), float)
     for c in _polish_many(seeds, psi, used, design):
-        x, f = F._polish(c, psi, used, design)
-        if not F._in_domain(x, design):
+        x, f = F.polish_candidate(c, psi, used, design)
+        if not F.in_domain(x, design):
             continue
-        s = F._certify(x, f, theta, used, dropped, precision, design)
+        s = F.certify_candidate(x, f, theta, used, dropped, precision, design)
         if s is not None:
             certified.append(s)
     if not certified:
         return None
     if all(s[8] <= precision for s in certified):
-        return F._CONTINUUM, []
-    certified.sort(key=F._order)
+        return F.CONTINUUM, []
+    certified.sort(key=F.solution_order)
     merge = max(precision, F.MERGE_EXACT)
     kept = []
     for s in certified:
-        if not any(F._same_solution(k, s, used, merge, design.l) for k in kept):
+        if not any(F.same_solution(k, s, used, merge, design.l) for k in kept):
             kept.append(s)
     kept = kept[:F.SOLUTION_BOUND]
     return len(kept), kept
@@ -162,18 +162,18 @@ def _rescue(theta, dropped, precision, design):
 def _polish_many(seeds, psi, used, design, iterations=RESCUE_ITERATIONS):
     """Gauss-Newton from many seeds (n, 3) at once (each step kept only where it lowers
     |f|): the seeds that end with max |f| below 1e-12, one per 1e-6 (relative), for the
-    scalar :func:`_polish` to finish."""
+    scalar :func:`polish_candidate` to finish."""
     if seeds.size == 0:
         return seeds
     x = seeds.T.copy()
-    f, J, _ = F._loop_equations(x, psi, used, design)
+    f, J, _ = F.loop_equations_at(x, psi, used, design)
     norm = np.linalg.norm(f, axis=0)
     with np.errstate(all="ignore"):
         for _ in range(iterations):
             A = np.moveaxis(J, -1, 0)                       # (n, m, 3)
             step = -(np.linalg.pinv(A) @ f.T[..., None])[..., 0]
             x_new = x + step.T
-            f_new, J_new, _ = F._loop_equations(x_new, psi, used, design)
+            f_new, J_new, _ = F.loop_equations_at(x_new, psi, used, design)
             norm_new = np.linalg.norm(f_new, axis=0)
             better = np.isfinite(norm_new) & (norm_new < norm)
             if not better.any():
@@ -198,18 +198,18 @@ def rescue_sets(theta, dropped, precision, design, out):
         got = _rescue(theta[s], dropped, precision, design)
         if got is None:
             if out["count"][s] == 0 and _near_self_motion(theta[s], dropped, design):
-                out["count"][s] = F._CONTINUUM  # near it and no pose: the self-motion error
+                out["count"][s] = F.CONTINUUM  # near it and no pose: the self-motion error
             continue
         for key in ("beta", "gamma", "z0", "residual", "closure", "conditioning",
                     "predicted"):
             out[key][s] = np.nan
         out["modes"][s] = -1
-        F._write_set(out, s, *got)
+        F.write_solutions(out, s, *got)
 
 
 def _near_self_motion(theta, dropped, design):
     coeffs = F.pair_resultants(theta[None], design)[0]
     size = np.max(np.abs(coeffs), -1) / (2 * design.l) ** 4
-    return any(size[k] <= NEAR_DEGENERATE for k in F._needed_slots(dropped))
+    return any(size[k] <= NEAR_DEGENERATE for k in F.needed_slots(dropped))
 
 
