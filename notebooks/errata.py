@@ -40,7 +40,9 @@ display(Markdown("Entries by section and severity (a section links to its entrie
         Markdown(render.severity_summary_markdown()))
 
 # %% tags=["remove-input"]
-display(Markdown(render.index_markdown()))
+# the index as cards on a phone (book/theme/urr2rru.css: div.urr-errata-index)
+display(Markdown('<div class="urr-errata-index">\n\n' + render.index_markdown()
+                 + '\n\n</div>'))
 
 # %% tags=["remove-input"]
 for section in render.section_order():
