@@ -23,11 +23,10 @@ import re
 
 import pytest
 
-from test_book_browser import HTML  # noqa: F401 (skips the module without a book or browser)
-from test_book_browser import _content_pages
-from test_book_browser import _open
-from test_book_browser import devtools  # noqa: F401 (fixture)
-from test_book_browser import server  # noqa: F401 (fixture)
+import test_book_browser as book  # skips this module too without a book or a browser
+
+_content_pages, _open = book._content_pages, book._open
+server, devtools = book.server, book.devtools  # the fixtures: one server, one browser
 
 WIDTHS = (1400, 420)
 
@@ -160,7 +159,8 @@ def test_figure_numbers_are_the_papers_and_unique(server, devtools, pages):
             if page != "book/figures.html":
                 assert c["back"], f"{page}: {number} does not link to the figures page"
     # the numbers are the registry's: the paper's for what the book recomputes
-    assert "Fig. 5 (recomputed)" in seen and "Fig. 10 (recomputed)" in seen, sorted(seen)
+    assert "Fig. 5 (recomputed)" in seen, sorted(seen)
+    assert "Fig. 10 (recomputed)" in seen, sorted(seen)
     assert "Fig. S1" in seen
     assert {numbering.label(f.name) for f in numbering.FIGURES} == set(seen)
     assert seen["Figs. 1, 2, 4 (redrawn from the model)"] == "book/intro.html"
@@ -202,7 +202,8 @@ def test_the_verdict_is_on_the_first_screen_and_counted(server, devtools):
                   deviceScaleFactor=1, mobile=False)
     r = devtools.js(_VERDICT_JS)
     assert r is not None, "no verdict strip on the landing page"
-    assert r["top"] >= r["title"] - 1 and r["top"] < 1000, r
+    assert r["top"] >= r["title"] - 1, r
+    assert r["top"] < 1000, r
     assert r["figure"] is None or r["top"] < r["figure"], r
     text = " ".join(r["text"].split())
     # the counts, from the registry (independently of the page's own code)
