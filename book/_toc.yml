@@ -12,4 +12,5 @@ chapters:
   - file: notebooks/design
   - file: book/explorer
   - file: notebooks/errata
+  - file: book/figures
   - file: notebooks/provenance

@@ -26,6 +26,14 @@
 #
 # Everything is recomputed when the chapter runs (`urr2rru.design`); the numbers in the
 # text are the computation's. The code is behind the toggles.
+#
+# ```{what-holds}
+# That the corrected transmission index makes the design optimizable (the "foundation
+# for the optimization"), once Table 3's systems are corrected. **What does not:** the
+# paper's design has no good-transmission workspace under any reading of Γ, so neither
+# the abstract's "good force/motion transmissibility" nor §8's "large region of
+# superior transmission" holds; the designs that would make them true are below.
+# ```
 
 # %% tags=["hide-input"]
 # ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long

@@ -31,6 +31,14 @@
 # notebook runs; the only typed-in numbers are the paper's, in
 # `urr2rru.paper`.
 #
+# ```{what-holds}
+# The three degrees of freedom (eq 7), the three motions §2 names and the form
+# R = R_Y(β)R_u(γ) of eq 8, at general poses and for finite motion; the constraint
+# screws of branches 1 and 2 (eqs 2–3). **What does not:** eq 5's constraint forces
+# of branches 3 and 4 (through A3, A4, not B3, B4) and its couple (along Z only at
+# β = 0), and a few slips of §1 in the description of the branches.
+# ```
+#
 # **Conventions** (`urr2rru.screws`): twists (ω; v), v the velocity of the body
 # point at the frame's origin; wrenches (f; m), m the moment about the origin;
 # reciprocal product ω·m + v·f; millimetres. Ranks and null spaces use the
@@ -379,7 +387,7 @@ frame_table(pd.DataFrame(rows))
 # z1 and the force along x1 through B1, as in eq 2; (b) in the fixed frame at
 # the tilted pose, where the couple leans from Z by β.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 3, recomputed: branch 1's joint-twist axes (dashed) and its two constraint screws (red) drawn from the computed screws, (a) in the branch frame B1-x1y1z1 at the home pose, where the couple is along z1 and the force along x1 through B1 as in eq 2, and (b) in the fixed frame at a tilted pose, where the couple leans from Z by β. Reproduces Fig. 3 and extends it to a general pose. Regenerate with `figure3()` of `urr2rru.figures.mobility`.", "name": "fig-mobility-figure3"}, "image": {"alt": "Two 3-D drawings of branch 1 with its three links, the dashed axes of its four joint twists and, in red, a constraint force line through B1 and a constraint couple drawn as a double arrow; on the right the couple is tilted away from the vertical."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Branch 1's joint-twist axes (dashed) and its two constraint screws (red) drawn from the computed screws, (a) in the branch frame B1-x1y1z1 at the home pose, where the couple is along z1 and the force along x1 through B1 as in eq 2, and (b) in the fixed frame at a tilted pose, where the couple leans from Z by β. Reproduces Fig. 3 and extends it to a general pose. Regenerate with `figure3()` of `urr2rru.figures.mobility`.", "name": "fig-mobility-figure3"}, "image": {"alt": "Two 3-D drawings of branch 1 with its three links, the dashed axes of its four joint twists and, in red, a constraint force line through B1 and a constraint couple drawn as a double arrow; on the right the couple is tilted away from the vertical."}}
 fig = figures_mobility.figure3(HOME, TILTED, design)
 
 # %% [markdown]

@@ -27,11 +27,13 @@
 # this notebook runs; the only typed-in numbers are the paper's, in
 # `urr2rru.paper`.
 #
-# **What holds, in short:** the loop equations 18, 21–23 and the printed
+# ```{what-holds}
+# The loop equations 18, 21–23 and the printed
 # a1…c4 except the sign of a4; Table 1 (each row is reproduced by exactly one
 # pose). **What does not:** R2 (eq 12), a4 (eq 19), the root of θ23 in eq 20,
 # eq 25, the claimed degree of the forward polynomial, eq 27, and every row of
 # Table 2.
+# ```
 
 # %% tags=["hide-input"]
 # ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
@@ -289,7 +291,7 @@ frame_table(figures_position.roots_frame(), digits={"β [°]": 2, "γ [°]": 2, 
 # assembled at all, at the pose printed in Table 2 (dashed): the dashed
 # mechanisms are real configurations, but not those of the Table 1 inputs.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 5, recomputed: the mechanism at the one pose that reproduces each row of Table 1 (solid) and, where it can be assembled, at the pose Table 2 prints for that row (dashed); the printed pose of row 3 cannot be assembled. Corrects Fig. 5, which draws the printed Table 2 poses. Regenerate with `figure5(…)` of `urr2rru.figures.position` (the call is this cell's source).", "name": "fig-position-figure5"}, "image": {"alt": "Four 3-D drawings of the mechanism, one per Table 1 row: the consistent pose in solid blue and, in rows 1, 2 and 4, the printed Table 2 pose in dashed red, visibly different; row 3 shows only the consistent pose."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The mechanism at the one pose that reproduces each row of Table 1 (solid) and, where it can be assembled, at the pose Table 2 prints for that row (dashed); the printed pose of row 3 cannot be assembled. Corrects Fig. 5, which draws the printed Table 2 poses. Regenerate with `figure5(…)` of `urr2rru.figures.position` (the call is this cell's source).", "name": "fig-position-figure5"}, "image": {"alt": "Four 3-D drawings of the mechanism, one per Table 1 row: the consistent pose in solid blue and, in rows 1, 2 and 4, the printed Table 2 pose in dashed red, visibly different; row 3 shows only the consistent pose."}}
 fig = figures_position.figure5(examples.table2_analysis())
 
 # %% [markdown]

@@ -28,7 +28,8 @@
 # the paper's box at 1° × 1° × 2 mm — for the paper's inputs (absolute
 # distal-link angles) and for the physically actuated middle joints.
 #
-# **What holds, in short:** inverse singularities are exactly the four cases
+# ```{what-holds}
+# Inverse singularities are exactly the four cases
 # T_ii = 0; the actuated joints have no forward singularity in the box.
 # **What does not:** eqs 31–34 (each one), eq 35, the criterion |G|, the claim
 # that the paper's G is never singular in the box (it has rank 2 on a whole
@@ -36,6 +37,7 @@
 # z0 ≈ 643 mm at every γ, which the grid misses), the claim that there is no
 # combined singularity (that line ends on the reach boundary inside the box),
 # and the English abstract.
+# ```
 
 # %% tags=["hide-input"]
 # ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
@@ -146,7 +148,7 @@ frame_table(pd.DataFrame({
 # Each branch drawn at its computed singular pose (the stretched branch thick
 # and red; its elbow is the midpoint of B_iA_i):
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 6, recomputed: each branch at a computed inverse singularity (T_ii = 0), the stretched branch drawn thick and red, its elbow on the segment from B_i to A_i. Corrects Fig. 6's loci, which come from eqs 31–34 (none of which returns a singular pose). Regenerate with `figure6(…)` of `urr2rru.figures.singularity` (the call is this cell's source).", "name": "fig-singularity-figure6"}, "image": {"alt": "Four 3-D drawings of the mechanism, each at a pose where one branch is fully stretched; that branch is a thick red straight line from the base to the platform."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Each branch at a computed inverse singularity (T_ii = 0), the stretched branch drawn thick and red, its elbow on the segment from B_i to A_i. Corrects Fig. 6's loci, which come from eqs 31–34 (none of which returns a singular pose). Regenerate with `figure6(…)` of `urr2rru.figures.singularity` (the call is this cell's source).", "name": "fig-singularity-figure6"}, "image": {"alt": "Four 3-D drawings of the mechanism, each at a pose where one branch is fully stretched; that branch is a thick red straight line from the base to the platform."}}
 fig = figures_singularity.figure6(poses, design)
 
 # %% [markdown]

@@ -33,6 +33,15 @@
 # force and the velocity of the platform point A_k. The paper's overall index is
 # the minimum of everything; the alternative shown below takes the best lock
 # combination instead.
+#
+# ```{what-holds}
+# The branch, constraint and transmission screws of eqs 38–42 once C5's sign, T3's θ33
+# and T4's undefined w, m are corrected; Table 3's six lock combinations once C3 is
+# replaced (the printed 5-systems have rank 4). **What does not:** the conclusion of
+# §7.2: the atlas is drawn at a height outside the workspace of §6, and there the
+# region with Γ > 0.7 is not large; inside the workspace it is empty under the paper's
+# reading of Γ.
+# ```
 
 # %% tags=["hide-input"]
 # ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
@@ -164,7 +173,7 @@ for z in heights:
         b_, g_, G = transmission.lti_atlas(z, design, reading=reading)
         atlases.append({"z0": z, "reading": reading, "beta": b_, "gamma": g_, "Gamma": G})
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 10, recomputed and extended: the local transmission index Γ over β and γ, one row per reading of Γ (the paper's minimum of all indices; the best lock combination), one column per height: the paper's z0 = 300 mm, which lies below the workspace of §6, and two heights inside eq 37's z0 range. Grey: poses that a branch cannot reach; white: the contour Γ = 0.7. Corrects Fig. 10's claim of a large good-transmission region. Regenerate with `figure10(atlases)` of `urr2rru.figures.transmission`, the atlases from `lti_atlas(z0, reading=...)` of `urr2rru.transmission`.", "name": "fig-transmission-figure10"}, "image": {"alt": "Six colour maps of the transmission index over beta and gamma from -50 to 50 degrees, in two rows (paper's reading, best lock combination) and three columns (z0 = 300 mm and two greater heights). At 300 mm the maps fill the square and show a region above 0.7 in the middle, larger for the best combination; at the greater heights the reachable region shrinks to a grey-bordered patch where the index stays low under the paper's reading."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "Extended to two more heights: the local transmission index Γ over β and γ, one row per reading of Γ (the paper's minimum of all indices; the best lock combination), one column per height: the paper's z0 = 300 mm, which lies below the workspace of §6, and two heights inside eq 37's z0 range. Grey: poses that a branch cannot reach; white: the contour Γ = 0.7. Corrects Fig. 10's claim of a large good-transmission region. Regenerate with `figure10(atlases)` of `urr2rru.figures.transmission`, the atlases from `lti_atlas(z0, reading=...)` of `urr2rru.transmission`.", "name": "fig-transmission-figure10"}, "image": {"alt": "Six colour maps of the transmission index over beta and gamma from -50 to 50 degrees, in two rows (paper's reading, best lock combination) and three columns (z0 = 300 mm and two greater heights). At 300 mm the maps fill the square and show a region above 0.7 in the middle, larger for the best combination; at the greater heights the reachable region shrinks to a grey-bordered patch where the index stays low under the paper's reading."}}
 fig = figures_transmission.figure10(atlases)
 
 # %% [markdown]

@@ -25,11 +25,13 @@
 # θ13 … θ42 are absolute angles of the distal links, while the actuated middle
 # revolutes turn by the *relative* angle between the two links of a branch.
 #
-# **What holds, in short:** every printed entry T11 … T44 and G11 … G43 (with
+# ```{what-holds}
+# Every printed entry T11 … T44 and G11 … G43 (with
 # the a_i, c_i printed under eq 19, a4 included), up to a common factor −½ that
 # cancels in J. **What does not:** the layout of G (G42 printed where G43
 # belongs), and the reading of θ13 … as the drive parameters: J is not the
 # Jacobian of the actuated joints.
+# ```
 
 # %% tags=["hide-input"]
 # ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long

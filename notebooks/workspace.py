@@ -29,6 +29,14 @@
 # computed when the notebook runs (`urr2rru.workspace`); the only typed-in
 # numbers are the paper's, in `urr2rru.paper`. The assembly mode
 # is the one of Table 1: every elbow out.
+#
+# ```{what-holds}
+# §6's claim that the tool length sets the workspace's extent along Y (exactly, from
+# eq 28). **What does not:** eq 35's singularity exclusions (they are not the loci
+# T_ii = 0), and the pose ranges of eq 37: neither its z0 bounds nor its ±θ_Timax
+# ranges are those of the searched workspace, under any reading of the joint-angle limit,
+# which the paper leaves undefined (eq 36: every reading is computed below).
+# ```
 
 # %% tags=["hide-input"]
 # ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
@@ -152,7 +160,7 @@ display(Markdown(f"Angle between branch 3's proximal link and its base R axis (Y
 # A4 one is γ: the reading under which eq 37's ±θ_Timax for β and γ are
 # joint limits. Fig. 7 draws the two cone readings on branch 3, from the model:
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 7, drawn from the model: the joint-angle constraint of eq 36 on branch 3 at β = −5°, γ = 0, z0 = 660 mm, under the cone reading (q the link leaving the joint, n the mount's normal: +Z at the base joint B3, −w at the platform joint A3); shaded: the cones θ_T ≤ θ_Timax = 50°. The paper's Fig. 7 is only described; this is one reading of it. Regenerate with `figure7()` of `urr2rru.figures.workspace`.", "name": "fig-workspace-figure7"}, "image": {"alt": "A drawing in the XZ plane of branch 3: the base line at the top, the two links down to the platform edge, shaded cones of 50 degrees half-angle about the base normal at B3 and about the platform normal at A3, with arrows for n and q and arcs marking the joint angles."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The joint-angle constraint of eq 36 on branch 3 at β = −5°, γ = 0, z0 = 660 mm, under the cone reading (q the link leaving the joint, n the mount's normal: +Z at the base joint B3, −w at the platform joint A3); shaded: the cones θ_T ≤ θ_Timax = 50°. The paper's Fig. 7 is only described; this is one reading of it. Regenerate with `figure7()` of `urr2rru.figures.workspace`.", "name": "fig-workspace-figure7"}, "image": {"alt": "A drawing in the XZ plane of branch 3: the base line at the top, the two links down to the platform edge, shaded cones of 50 degrees half-angle about the base normal at B3 and about the platform normal at A3, with arrows for n and q and arcs marking the joint angles."}}
 fig = figures_workspace.figure7()
 
 # %% [markdown]
@@ -187,7 +195,7 @@ frame_table(pd.DataFrame({
 # The flow chart of the search as implemented (`W.search`): the whole grid is
 # evaluated slab by slab as arrays; there is no loop per pose.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 8, redrawn: the flow chart of the workspace search as the package implements it (`urr2rru.workspace.search`): whole slabs of the pose grid at once, reach and the singularity margin, then the joint-angle limit of eq 36, the tool tip of eq 28. Replaces the paper's per-pose Matlab loop, which it says is \"combined with eq (26)\". Regenerate with `figure8()` of `urr2rru.figures.workspace`.", "name": "fig-workspace-figure8"}, "image": {"alt": "A flow chart from start to end: a pose grid, the next slab of poses, the chords, a decision on the reach with a no branch to discard pose, the link and joint angles, a decision on the joint-angle limit with a no branch to discard pose, keeping the pose and its tool tip, and a loop back to the next slab until all slabs are done."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The flow chart of the workspace search as the package implements it (`urr2rru.workspace.search`): whole slabs of the pose grid at once, reach and the singularity margin, then the joint-angle limit of eq 36, the tool tip of eq 28. Replaces the paper's per-pose Matlab loop, which it says is \"combined with eq (26)\". Regenerate with `figure8()` of `urr2rru.figures.workspace`.", "name": "fig-workspace-figure8"}, "image": {"alt": "A flow chart from start to end: a pose grid, the next slab of poses, the chords, a decision on the reach with a no branch to discard pose, the link and joint angles, a decision on the joint-angle limit with a no branch to discard pose, keeping the pose and its tool tip, and a loop back to the next slab until all slabs are done."}}
 fig = figures_workspace.figure8()
 
 # %% [markdown]
@@ -323,7 +331,7 @@ display(Markdown(f"√2·e1 = {np.sqrt(2) * design.e1:.1f} mm. Within eq 37's bo
 # joint-angle margin θ_Timax − max θ_Ti; in grey the reach-only set (reach and
 # singularity margin), both from eq 37's box at 1°, 2 mm:
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 9, recomputed: the tool-tip workspace with cones at both ends of every branch (eq 37's box at 1°, 2 mm), coloured by the margin to the joint-angle limit, in 3-D at true aspect (the box's sides in the ratio of the data's ranges: the workspace is thin along Y) and in three projections, over the reach-only set in grey. Corrects Fig. 9's ranges. Regenerate with `figure9(result, 'ends')` of `urr2rru.figures.workspace`, result from `urr2rru.workspace.search`.", "name": "fig-workspace-figure9"}, "image": {"alt": "A 3-D scatter of tool-tip points forming a thin curved slab, much wider in X than in Y, and its XY, XZ and YZ projections; coloured points from yellow at the centre to dark at the border lie inside a larger grey cloud of the reach-only workspace."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The tool-tip workspace with cones at both ends of every branch (eq 37's box at 1°, 2 mm), coloured by the margin to the joint-angle limit, in 3-D at true aspect (the box's sides in the ratio of the data's ranges: the workspace is thin along Y) and in three projections, over the reach-only set in grey. Corrects Fig. 9's ranges. Regenerate with `figure9(result, 'ends')` of `urr2rru.figures.workspace`, result from `urr2rru.workspace.search`.", "name": "fig-workspace-figure9"}, "image": {"alt": "A 3-D scatter of tool-tip points forming a thin curved slab, much wider in X than in Y, and its XY, XZ and YZ projections; coloured points from yellow at the centre to dark at the border lie inside a larger grey cloud of the reach-only workspace."}}
 fig = figures_workspace.figure9(res, "ends", rng=np.random.default_rng(9), max_points=3000)
 
 # %% [markdown]

@@ -553,7 +553,7 @@ def test_erratum_design_no_good_transmission():
 
 @pytest.mark.parametrize("name", ["figure_atlas", "figure_workspace_atlas", "figure_fronts",
                                   "figure_mechanisms"])
-def test_design_figures_name_their_function_and_label_their_axes(tiny_in_process, name):
+def test_design_figures_label_their_axes_without_a_module_path(tiny_in_process, name):
     import matplotlib
 
     matplotlib.use("Agg")  # tests only; the notebooks keep the inline backend
@@ -563,7 +563,7 @@ def test_design_figures_name_their_function_and_label_their_axes(tiny_in_process
 
     fig = design_figure_builders(tiny_in_process)[name]()
     try:
-        assert f"urr2rru.figures.design.{name}" in fig._suptitle.get_text()
+        assert "urr2rru." not in fig._suptitle.get_text()  # the caption names it
         assert fig.dpi == figures_design.DPI
         checked = 0
         for ax in fig.axes:

@@ -162,7 +162,8 @@ def test_figure_caption_and_labels(name, build, fig_number):
         assert isinstance(fig, matplotlib.figure.Figure)
         titles = _titles(fig)
         caption = " | ".join(titles)
-        assert re.search(rf"urr2rru\.figures\.\w+\.{name}(?!\w)", caption), caption
+        # the caption in the book names the function; the title names no module path
+        assert "urr2rru." not in caption, caption
         if fig_number is not None:
             # "Fig. 1" must not be satisfied by "Fig. 10"
             assert re.search(re.escape(fig_number) + r"(?!\d)", caption), caption
@@ -191,13 +192,13 @@ def test_caption_cases_cover_every_figure_function():
     assert HELPERS | TABLES <= public
 
 
-def test_custom_titles_keep_the_credit():
-    """A caller's own title still names the function that drew the figure."""
+def test_custom_titles_carry_no_module_path():
+    """A caller's own title reaches the figure without a module path (a credit it carries
+    is taken out: the book's caption names the function that regenerates the figure)."""
     from urr2rru.figures.style import credited
-    assert credited("σ_min", "singularity.sigma_slices") == \
-        "σ_min — urr2rru.figures.singularity.sigma_slices"
-    once = credited("x — urr2rru.figures.singularity.sigma_slices", "singularity.sigma_slices")
-    assert once.count("urr2rru") == 1
+    assert credited("σ_min", "singularity.sigma_slices") == "σ_min"
+    assert credited("x — urr2rru.figures.singularity.sigma_slices",
+                    "singularity.sigma_slices") == "x"
 
 
 # --- legibility at the book's column width -------------------------------------------------

@@ -13,7 +13,7 @@ from urr2rru.position.examples import table2_analysis  # noqa: E402
 def test_figure5_panels_and_caption():
     fig = figures_position.figure5(table2_analysis())
     assert "Fig. 5" in fig._suptitle.get_text()
-    assert "urr2rru.figures.position.figure5" in fig._suptitle.get_text()
+    assert "urr2rru." not in fig._suptitle.get_text()
     assert len(fig.axes) == 4
     for ax in fig.axes:
         assert ax.get_xlabel() == "X [mm]"
@@ -36,4 +36,6 @@ def test_draw_mechanism_draws_the_model(design):
 
 def test_figure_mechanism_caption():
     fig = figures_mechanism.figure_mechanism()
-    assert "figure_mechanism" in fig.axes[0].get_title()
+    title = fig.axes[0].get_title()
+    assert title.startswith("Figs. 1, 2, 4 ")
+    assert "urr2rru." not in title  # the book's caption names the function

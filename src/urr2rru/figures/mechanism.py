@@ -87,7 +87,7 @@ def figure_mechanism(beta=EXAMPLE_POSE[0], gamma=EXAMPLE_POSE[1], z0=EXAMPLE_POS
     ax.legend(loc="upper left")
     ax.set_title("Figs. 1, 2, 4 (redrawn from the model): 2URR-2RRU at β = "
                  f"{np.degrees(beta):.0f}°, γ = {np.degrees(gamma):.0f}°, "
-                 f"$z_0$ = {z0:.0f} mm\nurr2rru.figures.mechanism.figure_mechanism",
+                 f"$z_0$ = {z0:.0f} mm",
                  fontsize=10)
     fig.tight_layout()
     return fig

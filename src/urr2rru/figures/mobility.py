@@ -116,7 +116,6 @@ def figure3(pose_home=(0.0, 0.0, 550.0), pose_tilted=TILTED_POSE,
                      fontsize=MIN_FONT)
     handles, labels = fig.axes[0].get_legend_handles_labels()  # below the drawings
     fig.legend(handles, labels, loc="lower center", ncol=2, frameon=False)
-    fig.suptitle("Fig. 3 (recomputed): branch 1 twists and constraint screws\n"
-                 "urr2rru.figures.mobility.figure3")
+    fig.suptitle("Fig. 3 (recomputed): branch 1 twists and constraint screws")
     fig.subplots_adjust(left=0.0, right=0.92, bottom=0.16, top=0.84, wspace=0.2)
     return fig

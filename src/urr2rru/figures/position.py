@@ -61,8 +61,7 @@ def figure5(rows, design: Design = PAPER_DESIGN):
                      fontsize=MIN_FONT)
         for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
             axis.set_major_locator(MaxNLocator(3))
-    return finish_3d_grid(fig, "Fig. 5 (recomputed): the four forward-kinematics solutions\n"
-                                 "urr2rru.figures.position.figure5")
+    return finish_3d_grid(fig, "Fig. 5 (recomputed): the four forward-kinematics solutions")
 
 
 BRANCH_LABELS = ("θ13", "θ23", "θ32", "θ42")

@@ -66,8 +66,7 @@ def figure6(poses, design: Design = PAPER_DESIGN):
         ax.set_title(f"$T_{{{i + 1}{i + 1}}} = 0$: β = {signed(np.degrees(b), 1)}°, "
                      f"γ = {signed(np.degrees(g), 1)}°,\n$z_0$ = {z:.1f} mm, "
                      f"$|B_{i + 1}A_{i + 1}|/2l$ = {rr:.6f}", fontsize=MIN_FONT)
-    return finish_3d_grid(fig, "Fig. 6 (recomputed): each branch at an inverse singularity\n"
-                                 "urr2rru.figures.singularity.figure6")
+    return finish_3d_grid(fig, "Fig. 6 (recomputed): each branch at an inverse singularity")
 
 
 def sigma_slices(search, key, z_values, vmax=None, title=None, self_motion_height=None):

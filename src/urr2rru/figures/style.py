@@ -48,10 +48,12 @@ def use_style():
 
 
 def credited(title, name):
-    """A title that names the function that drew the figure (``name`` relative to
-    :mod:`urr2rru.figures`, e.g. "position.figure5"), once."""
-    credit = f"urr2rru.figures.{name}"
-    return title if credit in title else f"{title} — {credit}"
+    """The title of a figure drawn by ``name`` (relative to :mod:`urr2rru.figures`, e.g.
+    "position.figure5") without any module path: the caption of the figure in the book
+    names the function that regenerates it, the title is for the reader (a credit
+    " — urr2rru.figures.<name>" that a caller passed is taken out)."""
+    return title.replace(f" — urr2rru.figures.{name}", "").replace(
+        f"\nurr2rru.figures.{name}", "")
 
 
 def setup_3d(ax, design):

@@ -120,6 +120,5 @@ def figure10(atlases, threshold=0.7):
                         Line2D([], [], color="white", lw=1.5, path_effects=OUTLINED,
                                label=f"Γ = {threshold} (the paper's good-transmission bound)")],
                loc="outside lower center", ncol=2, frameon=False)
-    fig.suptitle("Fig. 10 (recomputed): LTI atlases, rows: reading of Γ, columns: height\n"
-                 "urr2rru.figures.transmission.figure10")
+    fig.suptitle("Fig. 10 (recomputed): LTI atlases, rows: reading of Γ, columns: height")
     return fig

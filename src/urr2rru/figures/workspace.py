@@ -93,8 +93,7 @@ def figure7(beta=FIGURE7_POSE[0], z0=FIGURE7_POSE[1], design: Design = PAPER_DES
     ax.set_ylabel("Z [mm] (down)")
     ax.legend(loc="lower right")
     ax.set_title(f"Fig. 7 (from the model): joint-angle constraint, eq 36, branch 3 at "
-                 f"β = {signed(np.degrees(beta))}°, γ = 0, $z_0$ = {z0:.0f} mm\n"
-                 "urr2rru.figures.workspace.figure7")
+                 f"β = {signed(np.degrees(beta))}°, γ = 0, $z_0$ = {z0:.0f} mm")
     fig.tight_layout()
     return fig
 
@@ -198,10 +197,9 @@ def figure8():
     ax.annotate("", (x - half_w, ys[slab]), (left, ys[slab]), arrowprops=arrow)
     ax.text(left - 0.08, (ys[last] + ys[slab]) / 2, "no: next slab", rotation=90,
             ha="right", va="center", fontsize=MIN_FONT)
-    ax.text(width / 2, height - 0.02, "Fig. 8 (redrawn): flow chart of the workspace search\n"
-            "urr2rru.figures.workspace.figure8", ha="center", va="top", fontsize=10)
-    ax.set_title("Fig. 8 (redrawn): flow chart of the workspace search — "
-                 "urr2rru.figures.workspace.figure8", visible=False)
+    ax.text(width / 2, height - 0.02, "Fig. 8 (redrawn): flow chart of the workspace search",
+            ha="center", va="top", fontsize=10)
+    ax.set_title("Fig. 8 (redrawn): flow chart of the workspace search", visible=False)
     return fig
 
 
@@ -269,8 +267,7 @@ def figure9(result, variant="ends", rng=None, max_points=6000):
     cb = fig.colorbar(sc, cax=fig.add_axes([0.89, 0.25, 0.02, 0.5]))
     cb.set_label(r"$\theta_{Ti\,\max} - \max\,\theta_{Ti}$ [°]" if variant != "reach"
                  else "$z_0$ [mm]")
-    fig.suptitle(f"Fig. 9 (recomputed): tool-tip workspace, H = {design.H:g} mm\n"
-                 "urr2rru.figures.workspace.figure9")
+    fig.suptitle(f"Fig. 9 (recomputed): tool-tip workspace, H = {design.H:g} mm")
     return fig
 
 
@@ -292,8 +289,7 @@ def figure_variants(result):
         a.set_ylabel("β [°]")
     cb = fig.colorbar(im, ax=axes, shrink=0.8)
     cb.set_label("$z_0$ span of the workspace [mm]")
-    fig.suptitle("Workspace footprint in (β, γ) per reading of eq 36\n"
-                 "urr2rru.figures.workspace.figure_variants")
+    fig.suptitle("Workspace footprint in (β, γ) per reading of eq 36")
     return fig
 
 
@@ -308,7 +304,6 @@ def figure_y_extent(H_values, y_extent, predicted):
     ax.set_xlabel("tool length H [mm]")
     ax.set_ylabel("Y extent of the tool tip [mm]")
     ax.legend()
-    ax.set_title("Y extent against tool length (§6, Fig. 9 claim)\n"
-                 "urr2rru.figures.workspace.figure_y_extent")
+    ax.set_title("Y extent against tool length (§6, Fig. 9 claim)")
     fig.tight_layout()
     return fig

@@ -17,6 +17,7 @@ from ...geometry import base_points
 from ...geometry import platform_origin
 from ...geometry import tool_tip
 from ...position import inverse_kinematics
+from ..numbering import interactive_label
 from ..style import COLORS
 from .display import InteractiveFigure
 from .display import rounded
@@ -60,8 +61,8 @@ def figure5(rows, design: Design = PAPER_DESIGN):
     """Fig. 5, interactive: one 3-D view per Table 1 row (drag to turn, scroll to zoom);
     ``rows`` is :func:`urr2rru.position.examples.table2_analysis`'s output. Z down."""
     data, layout = [], {
-        "title": {"text": "Fig. 5 (interactive): the four forward-kinematics solutions — "
-                          "urr2rru.figures.interactive.position.figure5", "font": {"size": 13}},
+        "title": {"text": interactive_label("fig-position-figure5")
+                          + ": the four forward-kinematics solutions", "font": {"size": 13}},
         "margin": {"l": 0, "r": 0, "t": 80, "b": 0}, "annotations": [],
         "legend": {"x": 0.5, "xanchor": "center", "y": 1.0, "yanchor": "bottom",
                    "orientation": "h"}}

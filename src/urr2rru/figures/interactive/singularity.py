@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..numbering import interactive_label
 from .display import VIRIDIS
 from .display import InteractiveFigure
 from .display import height_slider
@@ -56,8 +57,9 @@ def sigma_maps(search, self_motion_height=None, count=13, stride=2, keys=KEYS):
     width = 1.0 / len(keys)
     dashed = "; dashed: z0 = w*·cβ" if self_motion_height is not None else ""
     data, layout = [], {
-        "title": {"text": "§5 σ<sub>min</sub> maps (interactive) — "
-                          "urr2rru.figures.interactive.singularity.sigma_maps",
+        "title": {"text": interactive_label("fig-singularity-sigma-paper",
+                                            "fig-singularity-sigma-actuated")
+                          + ": σ<sub>min</sub> maps of §5",
                   "font": {"size": 13}},
         "plot_bgcolor": "#dddddd", "margin": {"l": 60, "r": 20, "t": 100, "b": 40},
         "annotations": [], "showlegend": False,

@@ -16,6 +16,7 @@ from ...transmission import READINGS
 from ...transmission import good_transmission_share
 from ...transmission import lti_atlas
 from ...workspace import eq37_box
+from ..numbering import interactive_label
 from .display import VIRIDIS
 from .display import InteractiveFigure
 from .display import height_slider
@@ -78,8 +79,8 @@ def figure10(design: Design = PAPER_DESIGN, heights=None, n=51,
                                       "<extra>" + READINGS[k] + "</extra>"})
     axis = {"title": {"text": "β [°]"}, "constrain": "domain"}
     layout = {
-        "title": {"text": "Fig. 10 (interactive): LTI atlases Γ(β, γ) — "
-                          "urr2rru.figures.interactive.transmission.figure10",
+        "title": {"text": interactive_label("fig-transmission-figure10")
+                          + ": LTI atlases Γ(β, γ)",
                   "font": {"size": 13}},
         "xaxis": {**axis, "domain": [0.0, 0.45]},
         "xaxis2": {**axis, "domain": [0.55, 1.0]},

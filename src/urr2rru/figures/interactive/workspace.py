@@ -12,6 +12,7 @@ import numpy as np
 
 from ...geometry import tool_tip
 from ...workspace import READING_LABELS
+from ..numbering import interactive_label
 from .display import VIRIDIS
 from .display import InteractiveFigure
 from .display import rounded
@@ -61,9 +62,9 @@ def figure9(result, variant="ends", rng=None, max_points=6000):
                           "margin = %{marker.color:.2f}°<extra></extra>"},
     ]
     layout = {
-        "title": {"text": f"Fig. 9 (interactive): tool-tip workspace, H = {result.design.H:g} mm, "
-                          f"{READING_LABELS[variant]}<br>"
-                          "urr2rru.figures.interactive.workspace.figure9",
+        "title": {"text": interactive_label("fig-workspace-figure9")
+                          + f": tool-tip workspace, H = {result.design.H:g} mm, "
+                          f"{READING_LABELS[variant]}",
                   "font": {"size": 13}},
         "margin": {"l": 0, "r": 0, "t": 60, "b": 0},
         "legend": {"x": 0.0, "y": 0.98, "itemsizing": "constant"},

@@ -1,0 +1,161 @@
+"""The book's figure and table numbers, in one place.
+
+A figure that recomputes or redraws one of the paper's carries the paper's number ("Fig. 5
+(recomputed)"); a figure of the book only has its own series ("Fig. S1", "Fig. S2", …, in
+the order of the book); an interactive version is numbered as a variant of its static
+figure ("Fig. 10, interactive"). No number names two figures.
+
+The book's Sphinx extension (``book/_ext/figure_numbers.py``) gives every numbered figure
+of the HTML its :func:`label` from :data:`FIGURES` (a figure of the book missing here fails
+the build), the interactive figures take theirs from :func:`interactive_label`, and the
+book's "Figures and tables" page (``book/figures.md``) is :func:`index_markdown`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = ["FIGURES", "TABLES", "BookFigure", "index_markdown", "interactive_label", "label",
+           "number"]
+
+
+@dataclass(frozen=True)
+class BookFigure:
+    """A figure (or table) of the book.
+
+    ``name``: its Sphinx name (the ``name`` of the cell's ``mystnb.figure`` metadata, also
+    the HTML anchor; for a table, the anchor of the section that shows it); ``page``: the
+    page that shows it, relative to the book's root without suffix ("notebooks/position");
+    ``paper``: the paper's number ("5", "1, 2, 4") or None for a figure of the book only;
+    ``how``: what the book did with the paper's figure ("recomputed", "redrawn", …; None
+    for a figure of the book only); ``title``: a few words for the index page;
+    ``interactive``: the element id of its interactive variant on the same page, if any.
+    """
+
+    name: str
+    page: str
+    paper: str | None
+    how: str | None
+    title: str
+    interactive: str | None = None
+
+
+FIGURES = (
+    BookFigure("fig-intro-mechanism", "book/intro", "1, 2, 4", "redrawn from the model",
+               "the mechanism, its frames and its branches"),
+    BookFigure("fig-mobility-figure3", "notebooks/mobility", "3", "recomputed",
+               "branch 1's joint twists and constraint screws"),
+    BookFigure("fig-position-figure5", "notebooks/position", "5", "recomputed",
+               "the mechanism at the poses of Tables 1 and 2",
+               interactive="urr-fig-fig5"),
+    BookFigure("fig-velocity-jacobian", "notebooks/velocity", None, None,
+               "the paper's inputs against the actuated joints along a sweep of β"),
+    BookFigure("fig-singularity-figure6", "notebooks/singularity", "6", "recomputed",
+               "each branch at a computed inverse singularity"),
+    BookFigure("fig-singularity-sigma-paper", "notebooks/singularity", None, None,
+               "σ_min of the paper's G over β and γ",
+               interactive="urr-fig-sigma-maps"),
+    BookFigure("fig-singularity-sigma-actuated", "notebooks/singularity", None, None,
+               "σ_min for the actuated middle joints"),
+    BookFigure("fig-workspace-figure7", "notebooks/workspace", "7", "drawn from the model",
+               "the joint-angle constraint of eq 36 on branch 3"),
+    BookFigure("fig-workspace-figure8", "notebooks/workspace", "8", "redrawn",
+               "the flow chart of the workspace search"),
+    BookFigure("fig-workspace-figure9", "notebooks/workspace", "9", "recomputed",
+               "the tool-tip workspace", interactive="urr-fig-fig9"),
+    BookFigure("fig-workspace-variants", "notebooks/workspace", None, None,
+               "the workspace under each reading of eq 36"),
+    BookFigure("fig-workspace-y-extent", "notebooks/workspace", None, None,
+               "the Y extent of the workspace against the tool length"),
+    BookFigure("fig-transmission-figure10", "notebooks/transmission", "10", "recomputed",
+               "the LTI atlas Γ(β, γ)", interactive="urr-fig-fig10"),
+    BookFigure("fig-design-atlas-ends", "notebooks/design", None, None,
+               "GTW share and GTI over the design space"),
+    BookFigure("fig-design-atlas-ujoint", "notebooks/design", None, None,
+               "the same under the U-joint reading"),
+    BookFigure("fig-design-workspace-ends", "notebooks/design", None, None,
+               "workspace, footprint, conditioning over the design space"),
+    BookFigure("fig-design-atlas-70", "notebooks/design", None, None,
+               "GTW share and GTI with the joint limit raised"),
+    BookFigure("fig-design-fronts-50", "notebooks/design", None, None,
+               "Pareto fronts at the paper's joint limit"),
+    BookFigure("fig-design-fronts-70", "notebooks/design", None, None,
+               "Pareto fronts with the joint limit raised"),
+    BookFigure("fig-design-mechanisms", "notebooks/design", None, None,
+               "the paper's design and the recommended one"),
+)
+"""Every numbered figure of the book, in the order of the book."""
+
+TABLES = (
+    BookFigure("table-1-and-table-2-recomputed", "notebooks/position", "1", "recomputed",
+               "the four input sets and their inverse kinematics"),
+    BookFigure("table-1-and-table-2-recomputed", "notebooks/position", "2", "recomputed",
+               "the forward solutions of Table 1's rows"),
+    BookFigure("table-3-regenerated", "notebooks/transmission", "3", "regenerated",
+               "the screws and indices at the paper's pose, with ranks"),
+)
+"""The paper's tables as the book shows them (each keeps the paper's number)."""
+
+
+def number(name):
+    """The book's number of the figure ``name`` (without "Fig."): "5 (recomputed)",
+    "S1", …; raises KeyError for a name that is not in :data:`FIGURES`."""
+    own = 0
+    for f in FIGURES:
+        if f.paper is None:
+            own += 1
+        if f.name == name:
+            return f"{f.paper} ({f.how})" if f.paper else f"S{own}"
+    raise KeyError(name)
+
+
+def label(name):
+    """The figure's label as the book prints it: "Fig. 5 (recomputed)", "Figs. 1, 2, 4
+    (redrawn from the model)", "Fig. S1"."""
+    n = number(name)
+    return ("Figs. " if "," in n.split(" (")[0] else "Fig. ") + n
+
+
+def _short(name):
+    n = number(name)
+    return n.split(" (")[0]
+
+
+def interactive_label(*names):
+    """The label of the interactive variant of one figure or of several shown together:
+    "Fig. 10, interactive", "Figs. S2–S3, interactive"."""
+    shorts = [_short(n) for n in names]
+    if len(shorts) == 1:
+        return f"Fig. {shorts[0]}, interactive"
+    return f"Figs. {shorts[0]}–{shorts[-1]}, interactive"
+
+
+def index_markdown(base="../"):
+    """The "Figures and tables" page's table: every figure and table of the book, its
+    number and the paper's (or "book only"), linked to where the book shows it (``base``
+    + page + ``.html#`` + name) and to its interactive variant. Each row has the HTML id
+    ``list-<name>`` that the figure's caption links back to."""
+    rows = ["| in the book | the paper | what | where |", "|---|---|---|---|"]
+    for f in FIGURES:
+        url = f"{base}{f.page}.html#{f.name}"
+        cell = f'<span id="list-{f.name}"></span><a href="{url}">{label(f.name)}</a>'
+        if f.interactive:
+            cell += (f'; <a href="{base}{f.page}.html#{f.interactive}">'
+                     f"{interactive_label(f.name)}</a>")
+        paper = (("Figs. " if "," in f.paper else "Fig. ") + f.paper) if f.paper else "book only"
+        rows.append(f"| {cell} | {paper} | {f.title} | {_page_title(f.page)} |")
+    for t in TABLES:
+        url = f"{base}{t.page}.html#{t.name}"
+        rows.append(f'| <a href="{url}">Table {t.paper} ({t.how})</a> | Table {t.paper} '
+                    f"| {t.title} | {_page_title(t.page)} |")
+    return "\n".join(rows)
+
+
+_PAGES = {"book/intro": "Landing page", "notebooks/mobility": "Mobility",
+          "notebooks/position": "Position analysis", "notebooks/velocity": "Velocity",
+          "notebooks/singularity": "Singularity", "notebooks/workspace": "Workspace",
+          "notebooks/transmission": "Transmission", "notebooks/design": "Design space"}
+
+
+def _page_title(page):
+    return _PAGES.get(page, page)
