@@ -17,7 +17,8 @@ __all__ = ["CHAPTERS", "HEADLINE_CLAIMS", "SEVERITY_COLOURS", "VERDICT_COLOURS",
            "badge_html", "badge_markdown", "chapter_of", "chapter_of_claim", "claims_frame",
            "claims_html",
            "findings_markdown", "index_markdown", "markdown", "section_anchor",
-           "section_markdown", "section_order", "severity_summary_markdown"]
+           "section_markdown", "section_order", "severity_summary_markdown",
+           "conclusion_claims", "verdict_strip_html"]
 
 
 CHAPTERS = {"front matter": ("Provenance and citation", "provenance"),
@@ -419,7 +420,7 @@ def findings_markdown(errata_page="../notebooks/errata.html", chapter_base="../"
                      f"Evidence: [{chapter_of_claim(c)}]({chapter_base}{c.chapter}.ipynb); "
                      f"errata {_erratum_links(c.errata, errata_page)}.")
     wrong = sum(v == "wrong" for v in judged.values())
-    return "\n".join([":::{important} What the recomputation changes",
+    return "\n".join([":::{admonition} What the recomputation changes", ":class: important", "",
                       f"{wrong} of the paper's {len(judged)} claims are wrong; these are the "
                       "ones that change what the paper says:", "", *items, ":::"])
 
@@ -428,3 +429,43 @@ def chapter_of_claim(claim):
     """The title of the chapter that computes a claim (from :data:`CHAPTERS`)."""
     name = claim.chapter.rsplit("/", 1)[-1]
     return next((t for t, n in CHAPTERS.values() if n == name), name)
+
+
+def conclusion_claims():
+    """The headline claims (:data:`HEADLINE_CLAIMS`, in that order) that the computation
+    finds wrong because of an erratum of severity ``conclusion``: the findings that change
+    the paper's conclusions, not only its numbers. Computed from the registry."""
+    judged = verdicts()
+    severity = {e.id: e.severity for e in registry()}
+    by_id = {c.id: c for c in claims()}
+    return [by_id[i] for i in HEADLINE_CLAIMS if judged[i] == "wrong"
+            and any(severity[e] == "conclusion" for e in by_id[i].errata)]
+
+
+def verdict_strip_html(errata_page="../notebooks/errata.html", chapter_base="../"):
+    """The landing page's verdict, for the first screen: the claims checked and how many
+    hold, hold with corrections or are wrong; the errata by severity (each count links to
+    the errata page); the findings that change the paper's conclusions
+    (:func:`conclusion_claims`), each linked to the chapter that computes it and to its
+    errata. Every number is counted from the registry when the page is built. Raw HTML
+    (sphinx-design's badge classes): a ``<div class="urr-verdict">``."""
+    judged = verdicts()
+    entries = registry()
+    verdict_counts = ", ".join(
+        f"{sum(v == w for v in judged.values())} {badge_html(w)}" for w in VERDICT_COLOURS)
+    severity_counts = ", ".join(
+        f"{sum(e.severity == s for e in entries)} {badge_html(s)}" for s in SEVERITIES
+        if any(e.severity == s for e in entries))
+    findings = conclusion_claims()
+    items = "".join(
+        f'<li><a href="{chapter_base}{c.chapter}.html"><b>{html.escape(c.where)}</b></a> '
+        f"— the paper: <i>{html.escape(c.statement)}</i> {badge_html(judged[c.id])} "
+        f"{html.escape(c.summary)}. "
+        f'<span class="urr-verdict-errata">Errata: {_erratum_links(c.errata, errata_page)}'
+        "</span></li>" for c in findings)
+    return ('<div class="urr-verdict" role="note" aria-label="The verdict">'
+            f'<p class="urr-verdict-totals"><b>{len(judged)} claims of the paper checked:'
+            f"</b> {verdict_counts}.<br><b>{len(entries)} errata</b> "
+            f'(<a href="{errata_page}">all, with evidence and tests</a>): {severity_counts}.'
+            f'</p><p class="urr-verdict-head"><b>{len(findings)} findings change the paper\'s '
+            f"conclusions:</b></p><ol>{items}</ol></div>")
