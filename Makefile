@@ -6,7 +6,7 @@
 #   make book       execute the notebooks and build the HTML book (warnings fail)
 #   make lint       ruff (the rules in pyproject.toml) over the whole repository
 #   make pdf        the whole book as one PDF (xelatex), after `make book` without
-#                   executing anything again; copied into the HTML (footer link)
+#                   executing anything again; copied into the HTML (its footer link shown)
 #   make book-pdf   check the PDF: every caption, heading and erratum id, no ?? refs
 #   make test       lint, unit tests, book build (its execution compared with the stored
 #                   notebooks), offline check, headless-Chromium test, PDF (if xelatex)
@@ -112,7 +112,10 @@ pdf: $(KERNEL)
 		$(BIN)/jupyter-book build . --config book/_config.yml --toc book/_toc.yml \
 		--path-output book --builder pdflatex -W -n --keep-going
 	test -s $(PDF)
-	if [ -d $(HTML) ]; then cp $(PDF) $(HTML)/urr2rru.pdf; fi
+	if [ -d $(HTML) ]; then cp $(PDF) $(HTML)/urr2rru.pdf; \
+		find $(HTML) -name '*.html' -exec sed -i \
+			-e 's|<p class="urr-pdf-link" hidden>|<p class="urr-pdf-link">|' \
+			-e 's|<p class="urr-pdf-missing">|<p class="urr-pdf-missing" hidden>|' {} +; fi
 	@echo "PDF: $(abspath $(PDF))"
 
 # After `make pdf` (and `make book`): pdftotext finds every caption, heading and
@@ -125,7 +128,8 @@ unit: $(KERNEL)
 	$(call pytest_allow_empty,tests --ignore=tests/test_book_offline.py \
 		--ignore=tests/test_book_browser.py --ignore=tests/test_book_determinism.py \
 		--ignore=tests/test_explorer_browser.py --ignore=tests/test_book_pdf.py \
-		--ignore=tests/test_figures_browser.py --ignore=tests/test_book_text.py)
+		--ignore=tests/test_figures_browser.py --ignore=tests/test_book_text.py \
+		--ignore=tests/test_book_reader_browser.py)
 
 # nbval compares fresh outputs with those stored in the .ipynb files (images
 # are not compared; object addresses such as matplotlib's reprs are masked).
@@ -158,7 +162,8 @@ determinism: $(KERNEL) $(MATHJAX_STAMP) $(PLOTLY_STAMP)
 # The built book in headless Chromium served on 127.0.0.1 (skipped without
 # chromium unless URR2RRU_REQUIRE_BROWSER=1); screenshots in book/_build/screenshots.
 book-browser: $(KERNEL)
-	$(BIN)/pytest tests/test_book_browser.py tests/test_explorer_browser.py tests/test_figures_browser.py
+	$(BIN)/pytest tests/test_book_browser.py tests/test_explorer_browser.py tests/test_figures_browser.py \
+		tests/test_book_reader_browser.py
 
 # The PDF is built when xelatex is there (or required: URR2RRU_REQUIRE_PDF=1).
 # nbval is not part of it: book-offline's determinism test compares the book build's

@@ -67,9 +67,12 @@ html:
   use_multitoc_numbering: true
   home_page_in_navbar: true
   # The PDF of the whole book, which `make pdf` copies to the root of the HTML: every
-  # page sits one level below the root (book/intro.html, notebooks/*.html).
+  # page sits one level below the root (book/intro.html, notebooks/*.html). The link is
+  # hidden until `make pdf` has put the PDF there (it then unhides it and hides the
+  # line that says how to make one): a build without the PDF links to nothing missing.
   extra_footer: |
-    <p><a href="../urr2rru.pdf" download>The whole book as one PDF</a> (<code>make pdf</code>)</p>
+    <p class="urr-pdf-link" hidden><a href="../urr2rru.pdf" download>The whole book as one PDF</a></p>
+    <p class="urr-pdf-missing">The whole book as one PDF: <code>make pdf</code> (not part of this build).</p>
   baseurl: ""
   favicon: ""
   comments:
@@ -92,6 +95,9 @@ sphinx:
   # Stylers) and raw HTML tables become real tables in the PDF (LaTeX builder only).
   local_extensions:
     latex_html_tables: _ext
+    figure_numbers: _ext
+    what_holds: _ext
+    erratum_links: _ext
   config:
     # JB1's default extension list without sphinx_thebe, which puts the
     # unpkg.com URL of thebe in every page (loaded on a launch-button click).
@@ -106,6 +112,9 @@ sphinx:
       - sphinx_design
       - sphinx_book_theme
       - latex_html_tables   # book/_ext (local_extensions above puts it on sys.path)
+      - figure_numbers      # book/_ext: the paper's figure numbers (urr2rru.figures.numbering)
+      - what_holds          # book/_ext: the "What holds, in short" box of every chapter
+      - erratum_links       # book/_ext: erratum ids in prose link to their entries
     # book/_vendor/mathjax is copied to _static/mathjax; a relative
     # mathjax_path is resolved against _static. MathJax finds its fonts and
     # extensions relative to the URL of this script.
@@ -115,6 +124,9 @@ sphinx:
     # inside their box at any width, the claims table as cards at phone widths) too.
     html_static_path: [book/_vendor, book/explorer, book/theme]
     html_css_files: [urr2rru.css]
+    # book/theme/urr2rru.js: numbers in table cells kept whole, captions of tables that
+    # scroll shown above their box, a cue on a box that scrolls (see the file).
+    html_js_files: [urr2rru.js]
     # The repository's README and CITATION.cff, linked from the landing page, copied to
     # the root of the HTML (the repository has no public address to link to).
     html_extra_path: [README.md, CITATION.cff]
