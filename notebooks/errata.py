@@ -36,6 +36,7 @@ from urr2rru.errata import render
 sys.path.insert(0, "../tools")  # the book's own code (reads tests/)
 from bookdata import erratum_test_source  # noqa: E402
 
+display(Markdown(render.conclusions_markdown()))
 display(Markdown("Entries by section and severity (a section links to its entries):"),
         Markdown(render.severity_summary_markdown()))
 

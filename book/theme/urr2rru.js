@@ -92,7 +92,19 @@
     }
   }
 
+  // a severity badge (urr2rru.errata.render: typo, formula, result, conclusion, ambiguity)
+  // gets a hue of its own (.urr-sev-*, in the CSS): the theme's colours give two blues and
+  // two oranges to the five
+  const SEVERITIES = ["typo", "formula", "result", "conclusion", "ambiguity"];
+  function markSeverities(root) {
+    for (const badge of root.querySelectorAll(".sd-badge")) {
+      const word = (badge.textContent || "").trim();
+      if (SEVERITIES.includes(word)) badge.classList.add("urr-sev-" + word);
+    }
+  }
+
   function run() {
+    markSeverities(document);
     markNumbers(document);
     linkFigures(document);
     liftCaptions(document);

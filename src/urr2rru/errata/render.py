@@ -18,7 +18,7 @@ __all__ = ["CHAPTERS", "HEADLINE_CLAIMS", "SEVERITY_COLOURS", "VERDICT_COLOURS",
            "claims_html",
            "findings_markdown", "index_markdown", "markdown", "section_anchor",
            "section_markdown", "section_order", "severity_summary_markdown",
-           "conclusion_claims", "verdict_strip_html"]
+           "conclusion_claims", "conclusions_markdown", "verdict_strip_html"]
 
 
 CHAPTERS = {"front matter": ("Provenance and citation", "provenance"),
@@ -469,3 +469,20 @@ def verdict_strip_html(errata_page="../notebooks/errata.html", chapter_base="../
             f'(<a href="{errata_page}">all, with evidence and tests</a>): {severity_counts}.'
             f'</p><p class="urr-verdict-head"><b>{len(findings)} findings change the paper\'s '
             f"conclusions:</b></p><ol>{items}</ol></div>")
+
+
+def conclusions_markdown():
+    """The errata page's first block: every entry of severity ``conclusion`` (the ones that
+    change what the paper concludes), linked to its entry below, with its title and where
+    it is; and the claims they make wrong. A MyST admonition."""
+    entries = [e for e in registry() if e.severity == "conclusion"]
+    judged = verdicts()
+    lines = [":::{admonition} Changes a conclusion of the paper", ":class: danger", "",
+             f"{len(entries)} of the {len(registry())} entries change what the paper "
+             "concludes; each is given in full below.", ""]
+    for e in entries:
+        wrong = [c.id for c in claims() if e.id in c.errata and judged[c.id] == "wrong"]
+        lines.append(f'- <a href="#{anchor(e)}"><code>{e.id}</code></a> ({e.where}) — '
+                     f"{_text(e.title)}"
+                     + (f" (claims wrong: {', '.join(wrong)})" if wrong else ""))
+    return "\n".join([*lines, ":::"])
