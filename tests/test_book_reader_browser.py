@@ -25,7 +25,18 @@ import pytest
 
 import test_book_browser as book  # skips this module too without a book or a browser
 
-_content_pages, _open = book._content_pages, book._open
+_content_pages = book._content_pages
+
+
+def _open(b, url, width, timeout=180):
+    """As test_book_browser's, with more time: this module loads every page twice."""
+    b.page("Emulation.setDeviceMetricsOverride", width=width, height=900, deviceScaleFactor=1,
+           mobile=width < 600)
+    b.page("Page.navigate", url=url)
+    b.wait(f"location.href === {json.dumps(url)} && document.readyState === 'complete'",
+           timeout)
+    b.js("(async () => { if (window.MathJax && MathJax.startup) "
+         "await MathJax.startup.promise; return true; })()")
 server, devtools = book.server, book.devtools  # the fixtures: one server, one browser
 
 WIDTHS = (1400, 420)

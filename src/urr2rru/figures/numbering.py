@@ -29,7 +29,8 @@ class BookFigure:
     ``paper``: the paper's number ("5", "1, 2, 4") or None for a figure of the book only;
     ``how``: what the book did with the paper's figure ("recomputed", "redrawn", …; None
     for a figure of the book only); ``title``: a few words for the index page;
-    ``interactive``: the element id of its interactive variant on the same page, if any.
+    ``interactive``: the element id of its interactive variant on the same page, if any;
+    ``interactive_with``: the names of the other figures that variant shows too.
     """
 
     name: str
@@ -38,6 +39,7 @@ class BookFigure:
     how: str | None
     title: str
     interactive: str | None = None
+    interactive_with: tuple = ()
 
 
 FIGURES = (
@@ -54,7 +56,8 @@ FIGURES = (
                "each branch at a computed inverse singularity"),
     BookFigure("fig-singularity-sigma-paper", "notebooks/singularity", None, None,
                "σ_min of the paper's G over β and γ",
-               interactive="urr-fig-sigma-maps"),
+               interactive="urr-fig-sigma-maps",
+               interactive_with=("fig-singularity-sigma-actuated",)),
     BookFigure("fig-singularity-sigma-actuated", "notebooks/singularity", None, None,
                "σ_min for the actuated middle joints"),
     BookFigure("fig-workspace-figure7", "notebooks/workspace", "7", "drawn from the model",
@@ -141,7 +144,7 @@ def index_markdown(base="../"):
         cell = f'<span id="list-{f.name}"></span><a href="{url}">{label(f.name)}</a>'
         if f.interactive:
             cell += (f'; <a href="{base}{f.page}.html#{f.interactive}">'
-                     f"{interactive_label(f.name)}</a>")
+                     f"{interactive_label(f.name, *f.interactive_with)}</a>")
         paper = (("Figs. " if "," in f.paper else "Fig. ") + f.paper) if f.paper else "book only"
         rows.append(f"| {cell} | {paper} | {f.title} | {_page_title(f.page)} |")
     for t in TABLES:
