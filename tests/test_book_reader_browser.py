@@ -97,19 +97,48 @@ def pages():
     return _content_pages()
 
 
-def _at(devtools, server, page, width):
-    _open(devtools, f"{server}/{page}", width)
-    # the book's script runs on DOMContentLoaded and again on load; let layout settle
-    devtools.js("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => "
-                "r(true))))")
+_CAPTIONS_JS = """Array.from(document.querySelectorAll('figure figcaption, div.figure p.caption'))
+  .map(c => ({id: (c.closest('figure, div.figure') || {}).id || '',
+              number: (c.querySelector('.caption-number') || {}).textContent || '',
+              back: Array.from(c.querySelectorAll('a')).map(a => a.href)
+                         .filter(h => h.includes('figures.html#list-'))}))"""
+
+_HOLDS_JS = """(() => {
+      const box = document.querySelector('.urr-what-holds');
+      const code = document.querySelector('article div.cell, article figure');
+      const h2 = document.querySelector('article h2');
+      if (!box) return null;
+      const y = e => e ? e.getBoundingClientRect().top : Infinity;
+      return {box: y(box), code: y(code), h2: y(h2), title: box.querySelector('.admonition-title')
+              .textContent, text: box.textContent};
+    })()"""
+
+_PROBED = {}
+"""(page, width) -> what the probes found there: one navigation serves every test."""
+
+
+def _probe(devtools, server, page, width):
+    if (page, width) not in _PROBED:
+        _open(devtools, f"{server}/{page}", width)
+        # the book's script runs on DOMContentLoaded and again on load; let layout settle
+        devtools.js("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => "
+                    "r(true))))")
+        _PROBED[page, width] = {
+            "cells": devtools.js(_CELLS_JS), "scroll": devtools.js(_SCROLL_JS),
+            "height": devtools.js("document.documentElement.scrollHeight"),
+            "captions": devtools.js(_CAPTIONS_JS) if width == WIDTHS[0] else None,
+            "ids": devtools.js("Array.from(document.querySelectorAll('[id]')).map(e => e.id)"),
+            "links": devtools.js("Array.from(document.querySelectorAll('article a'))"
+                                 ".map(a => a.href)"),
+            "holds": devtools.js(_HOLDS_JS)}
+    return _PROBED[page, width]
 
 
 @pytest.mark.parametrize("width", WIDTHS)
 def test_numbers_in_table_cells_stay_on_one_line(server, devtools, pages, width):
     broken, anywhere, cells = {}, {}, 0
     for page in pages:
-        _at(devtools, server, page, width)
-        r = devtools.js(_CELLS_JS)
+        r = _probe(devtools, server, page, width)["cells"]
         cells += r["cells"]
         if r["broken"]:
             broken[page] = r["broken"][:5]
@@ -125,8 +154,7 @@ def test_wide_tables_scroll_with_a_cue_and_their_caption_outside(server, devtool
                                                                 width):
     uncued, inside, wide = {}, {}, 0
     for page in pages:
-        _at(devtools, server, page, width)
-        r = devtools.js(_SCROLL_JS)
+        r = _probe(devtools, server, page, width)["scroll"]
         wide += r["wide"]
         if r["uncued"]:
             uncued[page] = r["uncued"][:3]
@@ -139,36 +167,23 @@ def test_wide_tables_scroll_with_a_cue_and_their_caption_outside(server, devtool
 
 
 def test_errata_page_at_a_phone_is_at_most_three_times_as_tall(server, devtools, capsys):
-    heights = {}
-    for width in WIDTHS:
-        _at(devtools, server, "notebooks/errata.html", width)
-        heights[width] = devtools.js("document.documentElement.scrollHeight")
+    heights = {w: _probe(devtools, server, "notebooks/errata.html", w)["height"]
+               for w in WIDTHS}
     with capsys.disabled():
         print(f"\nerrata page height: {heights[1400]} px at 1400, {heights[420]} px at 420")
     assert heights[420] <= 3 * heights[1400], heights
-
-
-def _captions(devtools):
-    return devtools.js("""Array.from(document.querySelectorAll('figure figcaption, '
-      + 'div.figure p.caption')).map(c => ({
-        id: (c.closest('figure, div.figure') || {}).id || '',
-        number: (c.querySelector('.caption-number') || {}).textContent || '',
-        back: Array.from(c.querySelectorAll('a')).map(a => a.href)
-                   .filter(h => h.includes('figures.html#list-'))}))""")
 
 
 def test_figure_numbers_are_the_papers_and_unique(server, devtools, pages):
     from urr2rru.figures import numbering
     seen = {}
     for page in pages:
-        _at(devtools, server, page, WIDTHS[0])
-        for c in _captions(devtools):
+        for c in _probe(devtools, server, page, WIDTHS[0])["captions"]:
             number = c["number"].strip()
             assert number, f"{page}: figure {c['id']} has no number"
             assert number not in seen, f"{number} on {page} and {seen[number]}"
             seen[number] = page
-            if page != "book/figures.html":
-                assert c["back"], f"{page}: {number} does not link to the figures page"
+            assert c["back"], f"{page}: {number} does not link to the figures page"
     # the numbers are the registry's: the paper's for what the book recomputes
     assert "Fig. 5 (recomputed)" in seen, sorted(seen)
     assert "Fig. 10 (recomputed)" in seen, sorted(seen)
@@ -179,16 +194,13 @@ def test_figure_numbers_are_the_papers_and_unique(server, devtools, pages):
 
 def test_figures_page_links_to_every_figure(server, devtools):
     from urr2rru.figures import numbering
-    _at(devtools, server, "book/figures.html", WIDTHS[0])
-    links = devtools.js("Array.from(document.querySelectorAll('article a')).map(a => a.href)")
+    links = _probe(devtools, server, "book/figures.html", WIDTHS[0])["links"]
     for f in numbering.FIGURES:
-        target = [u for u in links if u.endswith(f"{f.page}.html#{f.name}")]
-        assert target, f"no link to {f.name}"
-        _at(devtools, server, f"{f.page}.html", WIDTHS[0])
-        assert devtools.js(f"!!document.getElementById({json.dumps(f.name)})"), f.name
+        assert any(u.endswith(f"{f.page}.html#{f.name}") for u in links), f.name
+        ids = _probe(devtools, server, f"{f.page}.html", WIDTHS[0])["ids"]
+        assert f.name in ids, f.name
         if f.interactive:
-            assert devtools.js(f"!!document.getElementById({json.dumps(f.interactive)})"), \
-                f.interactive
+            assert f.interactive in ids, f.interactive
 
 
 _VERDICT_JS = r"""(() => {
@@ -239,16 +251,7 @@ CHAPTERS = ("mobility", "position", "velocity", "singularity", "workspace", "tra
 
 @pytest.mark.parametrize("chapter", CHAPTERS)
 def test_every_chapter_opens_with_what_holds(server, devtools, chapter):
-    _at(devtools, server, f"notebooks/{chapter}.html", WIDTHS[0])
-    r = devtools.js("""(() => {
-      const box = document.querySelector('.urr-what-holds');
-      const code = document.querySelector('article div.cell, article figure');
-      const h2 = document.querySelector('article h2');
-      if (!box) return null;
-      const y = e => e ? e.getBoundingClientRect().top : Infinity;
-      return {box: y(box), code: y(code), h2: y(h2), title: box.querySelector('.admonition-title')
-              .textContent, text: box.textContent};
-    })()""")
+    r = _probe(devtools, server, f"notebooks/{chapter}.html", WIDTHS[0])["holds"]
     assert r is not None, f"{chapter}: no 'What holds, in short' box"
     assert r["title"].strip() == "What holds, in short"
     assert r["box"] < r["h2"], f"{chapter}: the box is not in the chapter's opening"
