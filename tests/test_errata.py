@@ -271,3 +271,26 @@ def test_markdown_shows_severity_affects_and_readings():
         for r in e.readings:
             assert f"  - {r.label} " in page, e.id
             assert "(implemented in: " in page, e.id
+
+
+def test_verdict_strip_and_conclusion_block_count_the_registry():
+    """The landing page's verdict and the errata page's first block: their numbers are
+    the registry's, counted here again from the entries and claims."""
+    import re
+
+    from urr2rru import errata as E
+    from urr2rru.errata import render
+    judged = E.verdicts()
+    entries = E.registry()
+    strip = re.sub(r"<[^>]+>", "", render.verdict_strip_html())
+    assert f"{len(judged)} claims of the paper checked:" in strip
+    for v in ("holds", "holds with corrections", "wrong"):
+        assert f"{sum(x == v for x in judged.values())} {v}" in strip
+    assert f"{len(entries)} errata" in strip
+    conclusions = [e for e in entries if e.severity == "conclusion"]
+    block = render.conclusions_markdown()
+    assert all(f'href="#erratum-{e.id}"' in block for e in conclusions)
+    assert block.count('href="#erratum-') == len(conclusions)
+    shown = render.conclusion_claims()
+    assert shown
+    assert all(judged[c.id] == "wrong" for c in shown)
