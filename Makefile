@@ -6,7 +6,7 @@
 #   make book       execute the notebooks and build the HTML book (warnings fail)
 #   make lint       ruff (the rules in pyproject.toml) over the whole repository
 #   make pdf        the whole book as one PDF (xelatex), after `make book` without
-#                   executing anything again; copied into the HTML (footer link)
+#                   executing anything again; copied into the HTML (its footer link shown)
 #   make book-pdf   check the PDF: every caption, heading and erratum id, no ?? refs
 #   make test       system set-up (Chromium, TeX Live, poppler, CJK font: installed when
 #                   missing, tools/setup_system.sh), lint, unit tests, nbval, book build
@@ -129,7 +129,10 @@ ifeq ($(SKIP_PDF),)
 		$(BIN)/jupyter-book build . --config book/_config.yml --toc book/_toc.yml \
 		--path-output book --builder pdflatex -W -n --keep-going
 	test -s $(PDF)
-	if [ -d $(HTML) ]; then cp $(PDF) $(HTML)/urr2rru.pdf; fi
+	if [ -d $(HTML) ]; then cp $(PDF) $(HTML)/urr2rru.pdf; \
+		find $(HTML) -name '*.html' -exec sed -i \
+			-e 's|<p class="urr-pdf-link" hidden>|<p class="urr-pdf-link">|' \
+			-e 's|<p class="urr-pdf-missing">|<p class="urr-pdf-missing" hidden>|' {} +; fi
 	@echo "PDF: $(abspath $(PDF))"
 endif
 
@@ -147,7 +150,7 @@ unit: $(KERNEL)
 		--ignore=tests/test_book_browser.py --ignore=tests/test_book_determinism.py \
 		--ignore=tests/test_explorer_browser.py --ignore=tests/test_book_pdf.py \
 		--ignore=tests/test_figures_browser.py --ignore=tests/test_book_text.py \
-		--ignore-glob='tests/test_rerun*.py')
+		--ignore=tests/test_book_reader_browser.py --ignore-glob='tests/test_rerun*.py')
 
 # nbval and the determinism test (in book-offline) both compare a fresh execution of
 # every chapter with the stored notebooks/*.ipynb, after the substitutions of
@@ -204,7 +207,8 @@ book-browser: $(KERNEL)
 	$(SETUP) browser
 ifeq ($(SKIP_BROWSER),)
 	URR2RRU_REQUIRE_BROWSER=1 $(BIN)/pytest tests/test_book_browser.py \
-		tests/test_explorer_browser.py tests/test_figures_browser.py
+		tests/test_explorer_browser.py tests/test_figures_browser.py \
+		tests/test_book_reader_browser.py
 endif
 
 # The set-up first (a missing tool stops the run before anything is built), the venv,

@@ -16,4 +16,5 @@ chapters:
   - file: notebooks/simulate
   - file: book/explorer
   - file: notebooks/errata
+  - file: book/figures
   - file: notebooks/provenance

@@ -29,6 +29,14 @@
 # default the paper's), the threshold of good transmission, the atlases' sizes and grids
 # and the joint limits are the parameters cell's (change them and rerun, README "Rerun a
 # chapter"); the paper's closing claims, at the end, are judged at the paper's design.
+#
+# ```{what-holds}
+# That the corrected transmission index makes the design optimizable (the "foundation
+# for the optimization"), once Table 3's systems are corrected. **What does not:** the
+# paper's design has no good-transmission workspace under any reading of Γ, so neither
+# the abstract's "good force/motion transmissibility" nor §8's "large region of
+# superior transmission" holds; the designs that would make them true are below.
+# ```
 
 # %% tags=["parameters"]
 # The design under study (default: the paper's, urr2rru.paper.mechanism.DIMENSIONS_PRINTED)

@@ -36,11 +36,14 @@ from urr2rru.errata import render
 sys.path.insert(0, "../tools")  # the book's own code (reads tests/)
 from bookdata import erratum_test_source  # noqa: E402
 
+display(Markdown(render.conclusions_markdown()))
 display(Markdown("Entries by section and severity (a section links to its entries):"),
         Markdown(render.severity_summary_markdown()))
 
 # %% tags=["remove-input"]
-display(Markdown(render.index_markdown()))
+# the index as cards on a phone (book/theme/urr2rru.css: div.urr-errata-index)
+display(Markdown('<div class="urr-errata-index">\n\n' + render.index_markdown()
+                 + '\n\n</div>'))
 
 # %% tags=["remove-input"]
 for section in render.section_order():

@@ -33,11 +33,13 @@
 # whatever the parameters hold. The derivations (§3.1, §3.2) and the last section
 # (the design under study at its evidence poses) follow the parameters.
 #
-# **What holds, in short** (at the paper's design): the loop equations 18, 21–23 and the printed
+# ```{what-holds}
+# At the paper's design: the loop equations 18, 21–23 and the printed
 # a1…c4 except the sign of a4; Table 1 (each row is reproduced by exactly one
 # pose). **What does not:** R2 (eq 12), a4 (eq 19), the root of θ23 in eq 20,
 # eq 25, the claimed degree of the forward polynomial, eq 27, and every row of
 # Table 2.
+# ```
 
 # %% tags=["parameters"]
 # The design under study (default: the paper's, urr2rru.paper.mechanism.DIMENSIONS_PRINTED)
@@ -316,7 +318,7 @@ frame_table(figures_position.roots_frame(PAPER_DESIGN), digits={"β [°]": 2, "�
 # assembled at all, at the pose printed in Table 2 (dashed): the dashed
 # mechanisms are real configurations, but not those of the Table 1 inputs.
 
-# %% tags=["hide-input"] mystnb={"figure": {"caption": "The paper's Fig. 5, recomputed: the mechanism at the one pose that reproduces each row of Table 1 (solid) and, where it can be assembled, at the pose Table 2 prints for that row (dashed); the printed pose of row 3 cannot be assembled. Corrects Fig. 5, which draws the printed Table 2 poses. Regenerate with `figure5(…)` of `urr2rru.figures.position` (the call is this cell's source).", "name": "fig-position-figure5"}, "image": {"alt": "Four 3-D drawings of the mechanism, one per Table 1 row: the consistent pose in solid blue and, in rows 1, 2 and 4, the printed Table 2 pose in dashed red, visibly different; row 3 shows only the consistent pose."}}
+# %% tags=["hide-input"] mystnb={"figure": {"caption": "The mechanism at the one pose that reproduces each row of Table 1 (solid) and, where it can be assembled, at the pose Table 2 prints for that row (dashed); the printed pose of row 3 cannot be assembled. Corrects Fig. 5, which draws the printed Table 2 poses. Regenerate with `figure5(…)` of `urr2rru.figures.position` (the call is this cell's source).", "name": "fig-position-figure5"}, "image": {"alt": "Four 3-D drawings of the mechanism, one per Table 1 row: the consistent pose in solid blue and, in rows 1, 2 and 4, the printed Table 2 pose in dashed red, visibly different; row 3 shows only the consistent pose."}}
 fig = figures_position.figure5(examples.table2_analysis(PAPER_DESIGN), PAPER_DESIGN)
 
 # %% [markdown]
