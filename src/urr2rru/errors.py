@@ -59,3 +59,8 @@ class DerivationError(Urr2rruError):
     """An invariant of a symbolic derivation does not hold (a bug, or a sympy that
     simplifies differently): raised instead of a bare ``assert``, which ``python -O``
     would drop."""
+
+
+class MissingDependencyError(Urr2rruError):
+    """An optional dependency is not installed (python-flint for certified forward
+    kinematics); the message says how to install it."""

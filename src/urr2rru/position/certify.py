@@ -1,0 +1,602 @@
+"""Certified forward kinematics (issue 27): the number of assembly modes proven by ball
+arithmetic (python-flint's ``arb``/``acb``), with a box around each pose that holds exactly
+one solution.
+
+What is proven, for the exact floating-point inputs and design (each float is a rational
+number: the balls start exact; nothing here knows that a printed input was rounded):
+
+1. The pair resultants (:func:`urr2rru.position.forward.pair_resultant_polynomial`, the same
+   algebra redone over ``arb``) are sextics in t = tan(phi/2) whose coefficient balls hold
+   the exact coefficients.
+2. ``acb_poly.roots`` isolates their six complex roots in disjoint boxes, each holding
+   exactly one root (FLINT validates the isolation), or the set is *not certified* (a
+   near-double root: a forward singularity, or a leading coefficient that may vanish). A
+   box that meets the real axis and whose mirror image meets no other box holds a real root
+   (a non-real root's conjugate would be a second root in it); a box off the axis holds a
+   non-real root; anything else is not certified. The real-root count is a proof.
+3. Each real root is followed in ball arithmetic: w (the pair's common root, linear in w
+   once the quadratics are subtracted), the third branch's angle (two, one per sign of the
+   arccosine, or none), the loop equations of the inputs used must contain 0, and the domain
+   (w > 0, |beta|, |gamma| < 90 deg) must be decided; an undecided sign (a tangency, a root
+   on the domain's edge, a continuum) leaves the set not certified, with the reason.
+4. A Krawczyk test on the three loop equations in (beta, gamma, z0): with m the centre,
+   Y ~ J(m)^-1 and X = m + [-r, r], K(X) = m - Y F(m) + (I - Y J(X))(X - m) inside the
+   interior of X proves that X holds exactly one solution. Each solution is proven twice, in
+   a tiny box (radius ~1e-24, used for item 5) and in the reported box (radius
+   :data:`BOX_RADIUS` rad in beta, gamma and l * BOX_RADIUS in z0, or a smaller one where
+   that fails); the reported boxes of one route must be disjoint.
+5. With four inputs (``drop=None``) each of the four routes (pair + third branch) is
+   certified so, and over each tiny box the remaining input is proven reproduced within
+   ``tol`` in some assembly mode (or its loop equation to :data:`EXACT_LOOP_RESIDUAL`, as
+   the floating-point solver accepts it), or proven not reproduced; undecided: not
+   certified. The proven poses are then merged across routes with the solver's rule
+   (|G_n dx| < max(tol, 1e-12) at both poses), evaluated in floating point at the box
+   centres with a relative margin of :data:`MERGE_MARGIN` (a pair nearer the threshold is
+   not certified). A four-input pose of the count is the exact solution of one route's three
+   inputs, which reproduces the fourth within ``tol`` — not the floating-point solver's
+   least-squares compromise, which may lie inside or near the box.
+
+What it does not prove: anything about inputs other than the floats given (an input
+printed to 0.01 deg is itself an interval; certify the float you pass, and read the
+answer for the rounded value only), nor anything about the model itself (the loop
+equations are the model).
+
+python-flint is imported lazily: the package works without it, and
+:func:`certify_forward_kinematics` then raises :class:`urr2rru.errors.MissingDependencyError`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from dataclasses import field
+from types import SimpleNamespace
+
+import numpy as np
+
+from ..errors import MissingDependencyError
+from ..errors import NoSolutionError
+from ..geometry import MODES
+from ..geometry import PAPER_DESIGN
+from ..geometry import Design
+from ..geometry import chord_components
+from ..geometry import chord_derivative_components
+from .forward import _ROUTES_ALL
+from .forward import EXACT_LOOP_RESIDUAL
+from .forward import EXACT_PRECISION
+from .forward import MERGE_EXACT
+from .forward import _check_inputs
+from .forward import _check_options
+from .forward import _check_values
+from .inverse import inverse_kinematics
+
+__all__ = ["BOX_RADIUS", "INSTALL_HINT", "MERGE_MARGIN", "PRECISION_BITS", "CertifiedForward",
+           "CertifiedSolution", "certify_forward_kinematics", "flint_available"]
+
+PRECISION_BITS = 128
+"""Working precision of the balls [bits] (FLINT raises it itself while isolating roots)."""
+
+BOX_RADIUS = 1e-9
+"""Half-width of a reported box: [rad] in beta and gamma, times l [mm] in z0; where the
+Krawczyk test fails there, :data:`_FALLBACK_RADII` are tried."""
+
+_FALLBACK_RADII = (1e-11, 1e-13)
+_TINY_RADIUS = 1e-24
+MERGE_MARGIN = 1e-3
+"""Relative margin of the merging rule: |G_n dx| within (1 +/- margin) of the threshold is
+not decided (the set is then not certified)."""
+
+INSTALL_HINT = "certification needs python-flint: pip install python-flint"
+
+
+def flint_available():
+    """Whether python-flint can be imported (``--certify`` needs it)."""
+    try:
+        import flint  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def _flint():
+    try:
+        import flint
+    except ImportError:
+        raise MissingDependencyError(INSTALL_HINT) from None
+    return flint
+
+
+class _Uncertified(Exception):  # noqa: N818 - internal: the reason the proof stops
+    """The proof cannot decide something: the set is not certified, for this reason."""
+
+
+@dataclass(frozen=True)
+class CertifiedSolution:
+    """One proven solution.
+
+    Attributes
+    ----------
+    beta, gamma : float [rad]; z0 : float [mm] — the centre of the box.
+    box : {"beta_deg": [lo, hi], "gamma_deg": [lo, hi], "z0_mm": [lo, hi]}, rounded
+        outwards: it holds exactly one solution of the route's three loop equations.
+    radius : the box's half-width, [rad] in beta, gamma (times l [mm] in z0).
+    route : the three branches (1-based) whose equations the box's proof used.
+    modes : the assembly mode of each branch that reproduces its input (None: dropped).
+    fourth_error : for four inputs, an upper bound of |theta_IK - theta| of the remaining
+        input over the box [rad] in its best mode; None with ``drop``.
+    """
+
+    beta: float
+    gamma: float
+    z0: float
+    box: dict
+    radius: float
+    route: tuple
+    modes: tuple
+    fourth_error: float | None = None
+
+
+@dataclass(frozen=True)
+class CertifiedForward:
+    """The outcome of :func:`certify_forward_kinematics`.
+
+    Attributes
+    ----------
+    certified : bool — the count below is a proof.
+    certified_count : int or None — the proven number of solutions (assembly modes) in the
+        domain; None when not certified.
+    solutions : list of :class:`CertifiedSolution` (empty when not certified).
+    reason : None, or why the set is not certified (which route, which root, what).
+    drop, tol : the options the proof used (tol [rad]: the four-input precision).
+    real_roots : {pair: proven number of real roots of its sextic} (pairs "12", "34").
+    """
+
+    certified: bool
+    certified_count: int | None
+    solutions: list
+    reason: str | None
+    drop: int | None
+    tol: float
+    real_roots: dict = field(default_factory=dict)
+
+
+# ---------------------------------------------------------------------------
+# Ball arithmetic: the loop equations, the resultants and their roots
+# ---------------------------------------------------------------------------
+
+def _balls(theta, design, flint):
+    """psi_i (the branch-plane angles, theta23 = pi - psi_2) and (l, e1, e2) as balls."""
+    arb = flint.arb
+    psi = [arb(float(t)) for t in theta]
+    psi[1] = arb.pi() - psi[1]
+    return psi, SimpleNamespace(l=arb(float(design.l)), e1=arb(float(design.e1)),
+                                e2=arb(float(design.e2)))
+
+
+def _coefficients(psi, i, d):
+    """(p0, ps, pc, q0, qs, qc) of branch i's quadratic in w, as
+    :func:`urr2rru.position.forward.branch_equation_coefficients` (over balls)."""
+    l, e1, e2 = d.l, d.e1, d.e2
+    cp, sp = psi.cos(), psi.sin()
+    q0 = e1 * e1 + e2 * e2 - 2 * l * e2 * cp
+    qc = -2 * e1 * e2 + 2 * l * e1 * cp
+    zero = 0 * cp
+    if i == 0:
+        return (-2 * l * sp, -2 * e1, zero, q0, 2 * l * e1 * sp, qc)
+    if i == 1:
+        return (-2 * l * sp, 2 * e1, zero, q0, -2 * l * e1 * sp, qc)
+    if i == 2:
+        return (zero, 2 * e2 - 2 * l * cp, -2 * l * sp, q0, -2 * l * e1 * sp, qc)
+    return (zero, -(2 * e2 - 2 * l * cp), -2 * l * sp, q0, 2 * l * e1 * sp, qc)
+
+
+def _trig(flint, c0, cs, cc):
+    """(c0 + cs sin + cc cos) (1 + t^2) as an arb_poly in t."""
+    return flint.arb_poly([c0 + cc, 2 * cs, c0 - cc])
+
+
+def _resultant(flint, ca, cb):
+    """Res = (q1 - q2)^2 + (p1 - p2)(p1 q2 - p2 q1), times (1 + t^2)^3 (degree <= 6)."""
+    P1, Q1 = _trig(flint, *ca[:3]), _trig(flint, *ca[3:])
+    P2, Q2 = _trig(flint, *cb[:3]), _trig(flint, *cb[3:])
+    dq = Q1 - Q2
+    return dq * dq * flint.arb_poly([1, 0, 1]) + (P1 - P2) * (P1 * Q2 - P2 * Q1)
+
+
+def _real_roots(flint, poly, name):
+    """The real roots of a sextic (arb balls of t), proven; raises _Uncertified."""
+    c = poly.coeffs()
+    if all(x.contains(0) for x in c):
+        raise NoSolutionError("the inputs make the loop equations of the sharing branches "
+                              "coincide: the forward problem has a continuum of solutions "
+                              "(use the redundant input or other inputs)")
+    if len(c) < 7 or c[6].contains(0):
+        raise _Uncertified(f"the sextic of pair {name} may drop degree (its leading "
+                           "coefficient is not proven nonzero: a root near phi = 180 deg)")
+    try:
+        roots = flint.acb_poly(c).roots(maxprec=8 * PRECISION_BITS)
+    except ValueError:
+        raise _Uncertified(f"the roots of the sextic of pair {name} cannot be isolated (a "
+                           "near-double root: a forward singularity)") from None
+    real = []
+    for k, z in enumerate(roots):
+        if not z.imag.contains(0):
+            continue
+        mirror = z.conjugate()
+        if any(mirror.overlaps(o) for j, o in enumerate(roots) if j != k):
+            raise _Uncertified(f"a root of the sextic of pair {name} cannot be told real or "
+                               "complex (a near-double root: a forward singularity)")
+        real.append(_newton(poly, z.real))
+    return real
+
+
+def _newton(poly, t, steps=6):
+    """Interval Newton on a real root's interval t (exactly one simple root in it):
+    t := t intersected with m - p(m) / p'(t), while p'(t) excludes 0 and t shrinks."""
+    dpoly = poly.derivative()
+    for _ in range(steps):
+        slope = dpoly(t)
+        if slope.contains(0):
+            break
+        m = type(t)(t.mid())
+        new = m - poly(m) / slope
+        if not new.overlaps(t):
+            break  # cannot happen with a root in t; keep the isolating interval
+        new = new.intersection(t)
+        if new.rad() >= t.rad() * 0.5:
+            t = new
+            break
+        t = new
+    return t
+
+
+def _sign(x, what):
+    """+1 or -1, the proven sign of ball x; raises _Uncertified for a ball holding 0."""
+    if x > 0:
+        return 1
+    if x < 0:
+        return -1
+    raise _Uncertified(what)
+
+
+def _pose_candidates(flint, psi, d, pair, third, t, name):
+    """The proven in-domain candidates (beta, gamma, z0) balls of one real root t."""
+    arb = flint.arb
+    den = 1 + t * t
+    sp, cp = 2 * t / den, (1 - t * t) / den
+    phi = 2 * t.atan()
+    ca, cb = _coefficients(psi[pair[0]], pair[0], d), _coefficients(psi[pair[1]], pair[1], d)
+    p0, ps, pc, q0, qs, qc = _coefficients(psi[third], third, d)
+    pa, qa = ca[0] + ca[1] * sp + ca[2] * cp, ca[3] + ca[4] * sp + ca[5] * cp
+    pb, qb = cb[0] + cb[1] * sp + cb[2] * cp, cb[3] + cb[4] * sp + cb[5] * cp
+    dp = pa - pb
+    _sign(dp, f"pair {name}: the two loop equations coincide at a root (p1 = p2)")
+    w = -(qa - qb) / dp
+    if not (w * w + pa * w + qa).contains(0):
+        return []  # not a common root: spurious (cannot happen for a proven root)
+    if _sign(w, f"pair {name}: w = 0 at a root, the domain is not decided") < 0:
+        return []
+    if _sign(cp, f"pair {name}: a root at phi = +/-90 deg, the domain is not decided") < 0:
+        return []
+    A, B, C = pc * w + qc, ps * w + qs, w * w + p0 * w + q0
+    rho = (A * A + B * B).sqrt()
+    _sign(rho, f"branch {third + 1}: its equation leaves the other angle free (a "
+               "self-motion)")
+    ratio = -C / rho
+    if _sign(1 - abs(ratio), f"branch {third + 1}: a double value of the other angle (a "
+                             "tangency: forward singularity)") < 0:
+        return []
+    base, delta = arb.atan2(B, A), ratio.acos()
+    out = []
+    for x in (base + delta, base - delta):
+        if not x.is_finite():
+            raise _Uncertified(f"branch {third + 1}: the other angle is not enclosed")
+        if _sign(x.cos(), f"branch {third + 1}: a solution at +/-90 deg, the domain is not "
+                          "decided") < 0:
+            continue
+        x = arb.atan2(x.sin(), x.cos())  # wrapped to (-pi, pi]: |x| < pi / 2 here
+        beta, gamma = (x, phi) if pair == (0, 1) else (phi, x)
+        out.append((beta, gamma, w * beta.cos()))
+    return out
+
+
+def _loops(psi, d, x, used, jacobian=False):
+    """F_i = h^2 + v^2 - 2 l (h cos psi_i + v sin psi_i) of ``used`` at balls x = (beta,
+    gamma, z0), and with ``jacobian`` dF/d(beta, gamma, z0) (eq 19's chords, a4 corrected:
+    :func:`urr2rru.geometry.chord_components`)."""
+    beta, gamma, z0 = x
+    trig = (beta.cos(), beta.sin(), gamma.cos(), gamma.sin(), z0)
+    chords = chord_components(d, *trig)
+    dchords = chord_derivative_components(d, *trig) if jacobian else None
+    F, J = [], []
+    for i in used:
+        h, v = chords[i]
+        c, s = psi[i].cos(), psi[i].sin()
+        F.append(h * h + v * v - 2 * d.l * (h * c + v * s))
+        if jacobian:
+            dh, dv = dchords[i]
+            a, b = 2 * h - 2 * d.l * c, 2 * v - 2 * d.l * s
+            J.append([a * dh[k] + b * dv[k] for k in range(3)])
+    return F, J
+
+
+def _krawczyk(flint, psi, d, used, m, radius):
+    """The box m +/- radius (arb list), if K(X) lies inside its interior, else None."""
+    arb = flint.arb
+    X = [arb(mk, rk) for mk, rk in zip(m, radius)]
+    F, _ = _loops(psi, d, m, used)
+    _, Jm = _loops(psi, d, m, used, jacobian=True)
+    try:
+        Y = np.linalg.inv(np.array([[float(v.mid()) for v in row] for row in Jm]))
+    except np.linalg.LinAlgError:
+        return None
+    if not np.all(np.isfinite(Y)):
+        return None
+    Y = [[arb(float(v)) for v in row] for row in Y]
+    _, JX = _loops(psi, d, X, used, jacobian=True)
+    dX = [X[k] - m[k] for k in range(3)]
+    for r in range(3):
+        K = m[r] - sum((Y[r][k] * F[k] for k in range(3)), arb(0))
+        for c in range(3):
+            M = (1 if r == c else 0) - sum((Y[r][k] * JX[k][c] for k in range(3)), arb(0))
+            K += M * dX[c]
+        if not X[r].contains_interior(K):
+            return None
+    return X
+
+
+def _refine(flint, psi, d, used, m):
+    """Newton steps in ball arithmetic from the centres of m (arb_mat.solve); exact centres."""
+    arb = flint.arb
+    m = [arb(v.mid()) for v in m]
+    for _ in range(4):
+        F, J = _loops(psi, d, m, used, jacobian=True)
+        try:
+            step = flint.arb_mat(J).solve(flint.arb_mat([[f] for f in F]))
+        except (ZeroDivisionError, ValueError):
+            break
+        m = [arb((m[k] - step[k, 0]).mid()) for k in range(3)]
+    return m
+
+
+def _outward(lo, hi):
+    return [math.nextafter(float(lo), -math.inf), math.nextafter(float(hi), math.inf)]
+
+
+def _box(flint, X):
+    deg = 180 / flint.arb.pi()
+    b, g = X[0] * deg, X[1] * deg
+    return {"beta_deg": _outward(b.lower(), b.upper()),
+            "gamma_deg": _outward(g.lower(), g.upper()),
+            "z0_mm": _outward(X[2].lower(), X[2].upper())}
+
+
+def _disjoint(X, Y):
+    return any(not a.overlaps(b) for a, b in zip(X, Y))
+
+
+def _route(flint, theta, psi, d, design, pair, third, name):
+    """The proven solutions of one route: (used, [(tiny box, reported box, radius)], the
+    number of real roots of its sextic)."""
+    used = (*pair, third)
+    t_roots = _real_roots(flint, _resultant(flint, _coefficients(psi[pair[0]], pair[0], d),
+                                            _coefficients(psi[pair[1]], pair[1], d)), name)
+    found = []
+    for t in t_roots:
+        for cand in _pose_candidates(flint, psi, d, pair, third, t, name):
+            F, _ = _loops(psi, d, cand, used)
+            if not all(f.contains(0) for f in F):
+                continue  # a loop equation excludes 0: spurious
+            m = _refine(flint, psi, d, used, cand)
+            scale = (1.0, 1.0, float(design.l))
+            tiny = _krawczyk(flint, psi, d, used, m, [_TINY_RADIUS * s for s in scale])
+            if tiny is None or not all(c.overlaps(x) for c, x in zip(cand, tiny)):
+                raise _Uncertified(f"route {_route_name(used)}: the Krawczyk test fails at a "
+                                   "root (ill-conditioned: near a forward singularity)")
+            for r in (BOX_RADIUS, *_FALLBACK_RADII):
+                box = _krawczyk(flint, psi, d, used, m, [r * s for s in scale])
+                if box is not None:
+                    break
+            else:
+                raise _Uncertified(f"route {_route_name(used)}: the Krawczyk test fails in "
+                                   f"every box down to {_FALLBACK_RADII[-1]:g} (near a "
+                                   "forward singularity)")
+            found.append((tiny, box, r))
+    for a in range(len(found)):
+        for b in range(a):
+            if not _disjoint(found[a][1], found[b][1]):
+                raise _Uncertified(f"route {_route_name(used)}: two solutions closer than "
+                                   "their boxes (near a double root)")
+    return used, found, len(t_roots)
+
+
+def _route_name(used):
+    return "(" + ",".join(str(i + 1) for i in used) + ")"
+
+
+def _branch_inputs(flint, d, chords_i, i):
+    """theta_i in modes "out", "in" over the chord balls (h, v) (eq 20 via the links)."""
+    h, v = chords_i
+    r2 = h * h + v * v
+    out = []
+    for s in (1, -1):
+        k2 = 4 * d.l * d.l / r2 - 1
+        if not k2 >= 0:
+            out.append(None)
+            continue
+        k = s * k2.sqrt()
+        psi = flint.arb.atan2(v - k * h, h + k * v)  # the distal link d = (h, v) - p
+        out.append(flint.arb.pi() - psi if i == 1 else psi)
+    return out
+
+
+def _angle_error(flint, a, b):
+    """Enclosure of |wrap(a - b)|, or None if the wrap is not decided."""
+    two_pi = 2 * flint.arb.pi()
+    x = a - b
+    x = x - two_pi * ((x / two_pi) + 0.5).floor()
+    if not x.is_finite():
+        return None
+    return abs(x)
+
+
+def _fourth(flint, psi, d, X, theta, i, tol):
+    """Whether input i is reproduced within tol over box X: (True/False, upper error)."""
+    arb = flint.arb
+    beta, gamma, z0 = X
+    chords = chord_components(d, beta.cos(), beta.sin(), gamma.cos(), gamma.sin(), z0)
+    h, v = chords[i]
+    best_hi, all_above = math.inf, True
+    for value in _branch_inputs(flint, d, chords[i], i):
+        if value is None:
+            continue
+        e = _angle_error(flint, value, arb(float(theta[i])))
+        if e is None or not e.is_finite():
+            all_above = False
+            continue
+        best_hi = min(best_hi, float(e.upper()))
+        if not e > tol:
+            all_above = False
+    F, _ = _loops(psi, d, X, (i,))
+    loop = abs(F[0]) / (2 * d.l * (h * h + v * v).sqrt())  # F_i / (2 l r_i), as the solver
+    if best_hi <= tol or loop.upper() <= EXACT_LOOP_RESIDUAL:
+        return True, best_hi
+    if all_above and loop > EXACT_LOOP_RESIDUAL:
+        return False, best_hi
+    raise _Uncertified(f"branch {i + 1}: whether its input is reproduced within "
+                       f"{tol:.3g} rad is not decided at a route's solution")
+
+
+def _modes(beta, gamma, z0, theta, used, design):
+    sols = [inverse_kinematics(beta, gamma, z0, design, modes=m, on_unreachable="nan").theta
+            for m in MODES]
+    modes, res = [None] * 4, 0.0
+    for i in used:
+        errs = [abs(math.remainder(float(s[i] - theta[i]), 2 * math.pi)) for s in sols]
+        errs = [e if np.isfinite(e) else np.inf for e in errs]
+        best = int(errs[1] < errs[0])
+        modes[i] = MODES[best]
+        res = max(res, errs[best])
+    return tuple(modes), res
+
+
+def _normalised_g(beta, gamma, z0, modes, design):
+    from ..velocity import scale_columns
+    from ..velocity import velocity_matrices
+    G = velocity_matrices(beta, gamma, z0, design, tuple(m or "out" for m in modes),
+                          on_unreachable="nan").G
+    return scale_columns(G, design.l) / design.l ** 2
+
+
+def _same(a, b, merge, length):
+    """The solver's merging rule on two kept solutions; raises _Uncertified near it."""
+    dx = np.array([a["x"][0] - b["x"][0], math.remainder(a["x"][1] - b["x"][1], 2 * math.pi),
+                   (a["x"][2] - b["x"][2]) / length])
+    near = np.max(np.abs(dx))
+    lim = math.sqrt(merge)
+    if near >= lim * (1 + MERGE_MARGIN):
+        return False
+    val = max(np.max(np.abs(a["gn"] @ dx)), np.max(np.abs(b["gn"] @ dx)))
+    if near < lim * (1 - MERGE_MARGIN) and val < merge * (1 - MERGE_MARGIN):
+        return True
+    if val >= merge * (1 + MERGE_MARGIN):
+        return False
+    raise _Uncertified("two route solutions lie at the solver's merging threshold")
+
+
+def certify_forward_kinematics(theta, design: Design = PAPER_DESIGN, drop=None,
+                               tol=EXACT_PRECISION):
+    """Certified forward kinematics: the proven number of assembly modes and a box each.
+
+    Parameters
+    ----------
+    theta : sequence of 4 floats
+        Inputs [theta13, theta23, theta32, theta42] [rad] (Table 1 convention); with
+        ``drop`` the dropped entry is ignored (it may be NaN). The floats themselves are
+        certified (exact rationals), not the values they were rounded from.
+    design : Design
+    drop : None or 1..4
+        Branch whose input is not used (three inputs, a square system).
+    tol : float
+        The precision of four inputs [rad] (as :func:`forward_kinematics`); three inputs
+        are exact roots whatever ``tol``.
+
+    Returns
+    -------
+    CertifiedForward: ``certified``, ``certified_count``, ``solutions`` (each with its
+    ``box``) and ``reason``. Raises the errors of :func:`forward_kinematics` for bad inputs
+    (InvalidPoseError, InvalidOptionError, InvalidDesignError), NoSolutionError when the
+    sharing branches' equations coincide (a continuum), MissingDependencyError without
+    python-flint.
+
+    Examples
+    --------
+    The paper's Table 1 row 1, the fourth input dropped: two assembly modes, proven.
+
+    >>> import numpy as np
+    >>> c = certify_forward_kinematics(np.radians([20.0, 120.0, 40.0, np.nan]), drop=4)
+    >>> c.certified, c.certified_count
+    (True, 2)
+    """
+    try:
+        shape = np.shape(theta)
+    except ValueError:
+        shape = None
+    if shape != (4,):
+        from ..errors import InvalidPoseError
+        raise InvalidPoseError(f"forward kinematics needs 4 input angles, got shape {shape}")
+    dropped, precision = _check_options(design, drop, tol)
+    theta = _check_values(_check_inputs(np.reshape(theta, (1, 4))), dropped)[0]
+    flint = _flint()
+    saved = flint.ctx.prec
+    flint.ctx.prec = PRECISION_BITS
+    try:
+        return _certify(flint, theta, design, dropped, precision, drop)
+    finally:
+        flint.ctx.prec = saved
+
+
+def _certify(flint, theta, design, dropped, precision, drop):
+    psi, d = _balls(theta, design, flint)
+    if dropped < 0:
+        routes = _ROUTES_ALL
+    else:
+        used = [i for i in range(4) if i != dropped]
+        pair = (0, 1) if dropped >= 2 else (2, 3)
+        routes = ((pair, [i for i in used if i not in pair][0]),)
+
+    def fail(reason):
+        return CertifiedForward(False, None, [], reason, drop, float(precision))
+
+    kept, real_roots = [], {}
+    try:
+        for pair, third in routes:
+            name = f"{pair[0] + 1}{pair[1] + 1}"
+            used, found, real_roots[name] = _route(flint, theta, psi, d, design, pair,
+                                                   third, name)
+            for tiny, box, radius in found:
+                x = [float(v.mid()) for v in tiny]
+                fourth = None
+                if dropped < 0:
+                    i = ({0, 1, 2, 3} - set(used)).pop()
+                    ok, fourth = _fourth(flint, psi, d, tiny, theta, i, precision)
+                    if not ok:
+                        continue
+                all_used = tuple(i for i in range(4) if i != dropped)
+                modes, res = _modes(*x, theta, all_used, design)
+                kept.append({"x": x, "box": _box(flint, box), "radius": radius,
+                             "route": tuple(i + 1 for i in used), "modes": modes,
+                             "res": res, "fourth": fourth,
+                             "gn": _normalised_g(*x, modes, design)[list(all_used)]})
+        kept.sort(key=lambda s: (math.floor(s["res"] * 1e12 + 0.5), -s["x"][2]))
+        merge = max(precision, MERGE_EXACT)
+        merged = []
+        for s in kept:
+            if not any(_same(k, s, merge, float(design.l)) for k in merged):
+                merged.append(s)
+    except _Uncertified as exc:
+        return fail(str(exc))
+    solutions = [CertifiedSolution(s["x"][0], s["x"][1], s["x"][2], s["box"], s["radius"],
+                                   s["route"], s["modes"], s["fourth"]) for s in merged]
+    return CertifiedForward(True, len(solutions), solutions, None, drop, float(precision),
+                            real_roots)
