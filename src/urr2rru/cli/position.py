@@ -41,6 +41,9 @@ def register(subparsers):
     p.add_argument("--tol", type=number, default=0.01,
                    help="precision of the four inputs [deg], in (0, 1] (default 0.01, "
                         "Table 1's rounding); three inputs (--drop) are solved exactly")
+    p.add_argument("--certify", action="store_true",
+                   help="prove the count by ball arithmetic (python-flint): a box around "
+                        "each pose holding exactly one solution, or the reason it cannot")
     add_json(p)
     add_design(p)
     p.set_defaults(handler=fk)
@@ -82,6 +85,8 @@ def fk(args):
             raise InvalidPoseError(f"fk: {name} = {v:g} deg is outside [-360, 360] deg")
     if not 0 < args.tol <= 1:
         raise InvalidOptionError(f"fk: --tol must be in (0, 1] deg, got {args.tol:g}")
+    if args.certify:
+        return _certified(args, theta_deg, design)
     sols = forward_kinematics(np.radians(theta_deg), design, drop=args.drop,
                               tol=np.radians(args.tol))
     out = {
@@ -118,4 +123,40 @@ def fk(args):
                      f"z0 = {s['z0_mm']:9.3f} mm  residual = {s['residual_deg']:.2e} deg  "
                      f"conditioning = {s['conditioning']:.3g}  "
                      f"modes {','.join(m or '-' for m in s['modes'])}{pred}")
+    return "\n".join(lines)
+
+
+def _certified(args, theta_deg, design):
+    """``urr2rru fk --certify``: the proven count and boxes (:mod:`urr2rru.position.certify`)."""
+    from ..position.certify import certify_forward_kinematics
+
+    c = certify_forward_kinematics(np.radians(theta_deg), design, drop=args.drop,
+                                   tol=np.radians(args.tol))
+    out = {
+        "inputs_deg": [None if math.isnan(v) else v for v in theta_deg],
+        "drop": args.drop,
+        "tol_deg": args.tol,
+        "certified": c.certified,
+        "certified_count": c.certified_count,
+        **({} if c.certified else {"certified_count_reason": c.reason}),
+        "reason": c.reason,
+        "solutions": [{"beta_deg": float(np.degrees(s.beta)),
+                       "gamma_deg": float(np.degrees(s.gamma)), "z0_mm": s.z0,
+                       "box": s.box, "route": list(s.route), "modes": list(s.modes)}
+                      for s in c.solutions],
+    }
+    if c.certified and not c.solutions:
+        return Failed(out if args.json else None, NoSolutionError(
+            "no pose reproduces these inputs (certified)"
+            + ("" if args.drop else f" within {args.tol:g} deg")))
+    if args.json:
+        return out
+    if not c.certified:
+        return f"not certified: {c.reason}"
+    lines = [f"{c.certified_count} solution(s), certified (each box holds exactly one):"]
+    for s in out["solutions"]:
+        b = s["box"]
+        modes = ",".join(m or "-" for m in s["modes"])
+        lines.append("  " + "  ".join(f"{k} in [{lo:.9f}, {hi:.9f}]"
+                                      for k, (lo, hi) in b.items()) + f"  modes {modes}")
     return "\n".join(lines)

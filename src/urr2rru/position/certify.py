@@ -61,6 +61,9 @@ from ..geometry import PAPER_DESIGN
 from ..geometry import Design
 from ..geometry import chord_components
 from ..geometry import chord_derivative_components
+from .forward import _CONTINUUM
+from .forward import _DEGENERATE
+from .forward import _MESSAGES
 from .forward import _ROUTES_ALL
 from .forward import EXACT_LOOP_RESIDUAL
 from .forward import EXACT_PRECISION
@@ -104,6 +107,10 @@ def _flint():
     except ImportError:
         raise MissingDependencyError(INSTALL_HINT) from None
     return flint
+
+
+class _Continuum(Exception):  # noqa: N818 - internal: a route that leaves a continuum
+    """A route whose equations coincide or leave an angle free (the solver skips it)."""
 
 
 class _Uncertified(Exception):  # noqa: N818 - internal: the reason the proof stops
@@ -203,13 +210,13 @@ def _resultant(flint, ca, cb):
     return dq * dq * flint.arb_poly([1, 0, 1]) + (P1 - P2) * (P1 * Q2 - P2 * Q1)
 
 
-def _real_roots(flint, poly, name):
+def _real_roots(flint, poly, name, scale):
     """The real roots of a sextic (arb balls of t), proven; raises _Uncertified."""
     c = poly.coeffs()
-    if all(x.contains(0) for x in c):
-        raise NoSolutionError("the inputs make the loop equations of the sharing branches "
-                              "coincide: the forward problem has a continuum of solutions "
-                              "(use the redundant input or other inputs)")
+    if all(x.contains(0) for x in c) or max(
+            (float(abs(x).upper()) for x in c), default=0.0) <= 1e-12 * scale ** 2:
+        # identically zero, or within the solver's round-off of it (1e-12 (2l)^4)
+        raise _Continuum(_MESSAGES[_DEGENERATE])
     if len(c) < 7 or c[6].contains(0):
         raise _Uncertified(f"the sextic of pair {name} may drop degree (its leading "
                            "coefficient is not proven nonzero: a root near phi = 180 deg)")
@@ -280,8 +287,16 @@ def _pose_candidates(flint, psi, d, pair, third, t, name):
         return []
     A, B, C = pc * w + qc, ps * w + qs, w * w + p0 * w + q0
     rho = (A * A + B * B).sqrt()
-    _sign(rho, f"branch {third + 1}: its equation leaves the other angle free (a "
-               "self-motion)")
+    scale = float(4 * d.l * d.l)
+    if rho.upper() <= 1e-12 * scale and abs(C).upper() <= 1e-9 * scale:
+        raise _Continuum(_MESSAGES[_CONTINUUM])  # within the solver's round-off of one
+    if rho.contains(0):
+        if abs(C) > rho:
+            return []  # |cos| or |sin| would exceed 1: no angle
+        if C.contains(0):
+            raise _Continuum(_MESSAGES[_CONTINUUM])
+        raise _Uncertified(f"branch {third + 1}: its equation nearly leaves the other angle "
+                           "free (near a self-motion)")
     ratio = -C / rho
     if _sign(1 - abs(ratio), f"branch {third + 1}: a double value of the other angle (a "
                              "tangency: forward singularity)") < 0:
@@ -380,7 +395,8 @@ def _route(flint, theta, psi, d, design, pair, third, name):
     number of real roots of its sextic)."""
     used = (*pair, third)
     t_roots = _real_roots(flint, _resultant(flint, _coefficients(psi[pair[0]], pair[0], d),
-                                            _coefficients(psi[pair[1]], pair[1], d)), name)
+                                            _coefficients(psi[pair[1]], pair[1], d)), name,
+                          (2 * float(design.l)) ** 2)
     found = []
     for t in t_roots:
         for cand in _pose_candidates(flint, psi, d, pair, third, t, name):
@@ -568,12 +584,16 @@ def _certify(flint, theta, design, dropped, precision, drop):
     def fail(reason):
         return CertifiedForward(False, None, [], reason, drop, float(precision))
 
-    kept, real_roots = [], {}
+    kept, real_roots, skipped = [], {}, []
     try:
         for pair, third in routes:
             name = f"{pair[0] + 1}{pair[1] + 1}"
-            used, found, real_roots[name] = _route(flint, theta, psi, d, design, pair,
-                                                   third, name)
+            try:
+                used, found, real_roots[name] = _route(flint, theta, psi, d, design, pair,
+                                                       third, name)
+            except _Continuum as exc:  # the solver skips such a route
+                skipped.append(str(exc))
+                continue
             for tiny, box, radius in found:
                 x = [float(v.mid()) for v in tiny]
                 fourth = None
@@ -596,6 +616,9 @@ def _certify(flint, theta, design, dropped, precision, drop):
                 merged.append(s)
     except _Uncertified as exc:
         return fail(str(exc))
+    if len(skipped) == len(routes):
+        raise NoSolutionError(_MESSAGES[_CONTINUUM] if _MESSAGES[_CONTINUUM] in skipped
+                              else skipped[0])
     solutions = [CertifiedSolution(s["x"][0], s["x"][1], s["x"][2], s["box"], s["radius"],
                                    s["route"], s["modes"], s["fourth"]) for s in merged]
     return CertifiedForward(True, len(solutions), solutions, None, drop, float(precision),

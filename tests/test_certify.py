@@ -1,0 +1,258 @@
+"""Certified forward kinematics (issue 27) against the floating-point solver and against
+independent solutions (scipy least squares on the inverse kinematics from the generating
+pose). ``URR2RRU_CERTIFY_CASES`` raises the number of random cases (default 150)."""
+
+import itertools
+import json
+import math
+import os
+import sys
+
+import numpy as np
+import pytest
+from scipy.optimize import least_squares
+
+from urr2rru.cli import main
+from urr2rru.errors import InvalidOptionError
+from urr2rru.errors import InvalidPoseError
+from urr2rru.errors import MissingDependencyError
+from urr2rru.errors import NoSolutionError
+from urr2rru.geometry import PAPER_DESIGN
+from urr2rru.geometry import Design
+from urr2rru.paper.position import TABLE1_PRINTED
+from urr2rru.position import forward_kinematics
+from urr2rru.position import inverse_kinematics
+from urr2rru.position.certify import INSTALL_HINT
+from urr2rru.position.certify import certify_forward_kinematics
+
+pytest.importorskip("flint")
+
+CASES = int(os.environ.get("URR2RRU_CERTIFY_CASES", "150"))
+ALL_MODES = list(itertools.product(("out", "in"), repeat=4))
+TOL_0_01 = math.radians(0.01)
+
+
+def _inside(box, beta, gamma, z0):
+    return (box["beta_deg"][0] <= math.degrees(beta) <= box["beta_deg"][1]
+            and box["gamma_deg"][0] <= math.degrees(gamma) <= box["gamma_deg"][1]
+            and box["z0_mm"][0] <= z0 <= box["z0_mm"][1])
+
+
+def _drop(theta, drop):
+    t = np.array(theta, float)
+    if drop is not None:
+        t[drop - 1] = np.nan
+    return t
+
+
+@pytest.mark.parametrize("row", range(4))
+@pytest.mark.parametrize("drop", [None, 1, 2, 3, 4])
+def test_table2_inputs_certified_as_the_solver_counts(row, drop):
+    theta = _drop(np.radians(TABLE1_PRINTED[row]), drop)
+    c = certify_forward_kinematics(theta, drop=drop, tol=TOL_0_01)
+    sols = forward_kinematics(theta, drop=drop, tol=TOL_0_01)
+    assert c.certified, c.reason
+    assert c.certified_count == len(sols)
+    for s in sols:  # the solver's poses: in a box (three inputs: exact roots, 1e-9 boxes)
+        if drop is not None:
+            assert sum(_inside(k.box, s.beta, s.gamma, s.z0) for k in c.solutions) == 1
+
+
+def _random_cases(n, seed):
+    """(design, pose, modes, drop, theta) of n reachable random poses: the paper's design
+    and random ones alternately, the 16 modes and the five drops in turn."""
+    rng = np.random.default_rng(seed)
+    k = 0
+    while n:
+        design = PAPER_DESIGN if k % 2 == 0 else Design(
+            l=400 * rng.uniform(0.7, 1.3), e1=rng.uniform(150, 350), e2=rng.uniform(250, 500))
+        beta, gamma = np.radians(rng.uniform(-40, 40, 2))
+        z0 = rng.uniform(0.8, 1.9) * design.l
+        modes = ALL_MODES[k % 16]
+        drop = (None, 1, 2, 3, 4)[(k // 16) % 5]
+        k += 1
+        theta = inverse_kinematics(beta, gamma, z0, design, modes=modes,
+                                   on_unreachable="nan").theta
+        if not np.all(np.isfinite(theta)):
+            continue
+        n -= 1
+        yield design, (float(beta), float(gamma), float(z0)), modes, drop, _drop(theta, drop)
+
+
+def test_random_poses_certified_count_equals_the_solver():
+    done = disagree = 0
+    missed = []
+    for design, pose, modes, drop, theta in _random_cases(CASES, 27):
+        c = certify_forward_kinematics(theta, design, drop=drop)
+        if not c.certified:
+            continue
+        done += 1
+        sols = forward_kinematics(theta, design, drop=drop)
+        disagree += c.certified_count != len(sols)
+        hits = sum(_inside(s.box, *pose) for s in c.solutions)
+        if hits != 1:
+            missed.append((pose, modes, drop, hits))
+    assert disagree == 0
+    assert missed == []
+    assert done >= 0.9 * CASES  # certification is not vacuous
+
+
+def test_near_the_forward_singular_line_certified_or_says_why():
+    """β = 0, z0 ≈ 643 mm (paper's design): the two-pair routes meet a singularity; either
+    not certified (with a reason) or the solver's count."""
+    certified = 0
+    for z0 in np.linspace(642.5, 643.5, 6):
+        for beta in (0.0, 1e-9, 1e-6, 1e-3):
+            theta = inverse_kinematics(beta, math.radians(10), z0).theta
+            for drop in (None, 1, 2, 3, 4):
+                t = _drop(theta, drop)
+                c = certify_forward_kinematics(t, drop=drop)
+                if c.certified:
+                    certified += 1
+                    assert c.certified_count == len(forward_kinematics(t, drop=drop))
+                else:
+                    assert c.certified_count is None
+                    assert c.solutions == []
+                    assert any(w in c.reason for w in ("singular", "double", "decided", "degree"))
+    assert certified > 0
+
+
+def _independent(theta, used, start, design=PAPER_DESIGN):
+    """A solution by scipy least squares on the inverse kinematics (modes out) from a start."""
+    def residual(x):
+        ik = inverse_kinematics(x[0], x[1], x[2], design, on_unreachable="nan").theta
+        return np.array([math.remainder(ik[i] - theta[i], 2 * math.pi) for i in used])
+
+    r = least_squares(residual, start, xtol=1e-15, ftol=1e-15, gtol=1e-15,
+                      x_scale=[1, 1, 100])
+    assert np.max(np.abs(r.fun)) < 1e-12
+    return r.x
+
+
+def test_hand_case_two_assembly_modes_three_inputs():
+    """Table 1 row 1 without θ42: the consistent pose and Table 2's printed pose region."""
+    theta = np.radians([20.0, 120.0, 40.0, np.nan])
+    c = certify_forward_kinematics(theta, drop=4)
+    assert c.certified
+    assert c.certified_count == 2
+    for start in ([-0.15, 0.54, 611.0], [math.radians(12.40), math.radians(30.99), 603.02]):
+        x = _independent(theta, (0, 1, 2), start)
+        assert sum(_inside(s.box, *x) for s in c.solutions) == 1
+
+
+def test_hand_case_one_assembly_mode_four_inputs():
+    pose = (math.radians(5.0), math.radians(-10.0), 550.0)
+    theta = inverse_kinematics(*pose).theta
+    c = certify_forward_kinematics(theta)
+    assert c.certified
+    assert c.certified_count == 1
+    x = _independent(theta, (0, 1, 2, 3), [0.1, -0.2, 540.0])
+    assert _inside(c.solutions[0].box, *x)
+    assert c.solutions[0].fourth_error < 1e-12
+
+
+def test_box_holds_one_solution_and_excludes_the_other():
+    """The two modes of the hand case are 20 deg apart: each box holds its own only."""
+    c = certify_forward_kinematics(np.radians([20.0, 120.0, 40.0, 0.0]), drop=4)
+    a, b = c.solutions
+    assert not _inside(a.box, b.beta, b.gamma, b.z0)
+    assert not _inside(b.box, a.beta, a.gamma, a.z0)
+
+
+def test_hostile_inputs_raise_as_the_solver():
+    for bad, kwargs, err in ((np.array([0.1, np.nan, 0.2, 0.3]), {}, InvalidPoseError),
+                             ([20.0, 120.0, 40.0, 39.0], {}, InvalidPoseError),  # degrees
+                             (np.radians([20, 120, 40, 39]), {"drop": 5}, InvalidOptionError),
+                             (np.radians([20, 120, 40, 39]), {"tol": -1.0}, InvalidOptionError),
+                             ([0.1, 0.2], {}, InvalidPoseError)):
+        with pytest.raises(err):
+            forward_kinematics(bad, **kwargs)
+        with pytest.raises(err):
+            certify_forward_kinematics(bad, **kwargs)
+    # a dropped input still given is ignored, as by the solver
+    given = certify_forward_kinematics(np.radians([20.0, 120.0, 40.0, 77.0]), drop=4)
+    assert given.certified_count == 2
+    # an unassemblable set: zero solutions, proven
+    none = certify_forward_kinematics(np.radians([20.0, 120.0, 40.0, 80.0]), tol=TOL_0_01)
+    assert none.certified
+    assert none.certified_count == 0
+    assert forward_kinematics(np.radians([20.0, 120.0, 40.0, 80.0]), tol=TOL_0_01) == []
+
+
+def test_continua_raise_no_solution_as_the_solver():
+    """e2 = l: eqs 23 and 24 coincide at theta32 = theta42 = 0 (three inputs), and
+    z0 = sqrt(l^2 - e1^2) cos(beta) is a self-motion of all four (tests/test_position.py)."""
+    design = Design(l=400, e1=250, e2=400)
+    degenerate = np.array([0.5, 2.0, 0.0, 0.0])
+    b, g = np.radians(10.0), np.radians(15.0)
+    surface = inverse_kinematics(b, g, np.sqrt(400.0**2 - 250.0**2) * np.cos(b), design).theta
+    for theta, drop, words in ((degenerate, 1, "continuum"), (surface, None, "self-motion")):
+        with pytest.raises(NoSolutionError, match=words):
+            forward_kinematics(theta, design, drop=drop)
+        with pytest.raises(NoSolutionError, match=words):
+            certify_forward_kinematics(theta, design, drop=drop)
+
+
+def _cli(capsys, *argv):
+    status = main(list(argv))
+    out = capsys.readouterr()
+    return status, out.out, out.err
+
+
+def _strict(text):
+    def refuse(name):
+        raise ValueError(f"non-strict JSON constant {name}")
+    return json.loads(text, parse_constant=refuse)
+
+
+def test_cli_certify_json(capsys):
+    status, out, err = _cli(capsys, "fk", "20", "120", "40", "-", "--drop", "4", "--certify",
+                            "--json")
+    assert status == 0, err
+    doc = _strict(out)
+    assert doc["certified"] is True
+    assert doc["certified_count"] == 2
+    assert doc["reason"] is None
+    boxes = [s["box"] for s in doc["solutions"]]
+    assert set(boxes[0]) == {"beta_deg", "gamma_deg", "z0_mm"}
+    x = _independent(np.radians([20.0, 120.0, 40.0, np.nan]), (0, 1, 2),
+                     [math.radians(12.40), math.radians(30.99), 603.02])
+    assert sum(_inside(b, *x) for b in boxes) == 1
+
+
+def test_cli_certify_not_certified_is_null_with_reason(capsys):
+    theta = np.degrees(inverse_kinematics(0.0, math.radians(10), 643.0).theta)
+    status, out, err = _cli(capsys, "fk", *(repr(float(v)) for v in theta), "--drop", "4",
+                            "--certify", "--json")
+    assert status == 0, err
+    doc = _strict(out)
+    if not doc["certified"]:
+        assert doc["certified_count"] is None
+        assert doc["certified_count_reason"]
+
+
+@pytest.mark.parametrize(("argv", "status", "words"), [
+    (("fk", "20", "120", "40", "80", "--certify", "--json"), 1, "no solution"),
+    (("fk", "20", "-", "40", "80", "--certify"), 2, "--drop"),
+    (("fk", "20", "120", "40", "nan", "--certify"), 2, "finite"),
+    (("fk", "20", "120", "40", "400", "--certify"), 2, "outside"),
+])
+def test_cli_certify_hostile(capsys, argv, status, words):
+    got, out, err = _cli(capsys, *argv)
+    assert got == status
+    assert len(err.strip().splitlines()) == 1
+    assert words in err
+    if "--json" in argv and out:
+        _strict(out)
+
+
+def test_without_flint_one_clear_line(capsys, monkeypatch):
+    monkeypatch.setitem(sys.modules, "flint", None)  # import flint then raises ImportError
+    with pytest.raises(MissingDependencyError, match="pip install python-flint"):
+        certify_forward_kinematics(np.radians([20.0, 120.0, 40.0, np.nan]), drop=4)
+    status, out, err = _cli(capsys, "fk", "20", "120", "40", "-", "--drop", "4", "--certify")
+    assert status == 2
+    assert err.strip().splitlines() == [err.strip()]
+    assert INSTALL_HINT in err
+    # the solver itself does not need it
+    assert len(forward_kinematics(np.radians([20.0, 120.0, 40.0, np.nan]), drop=4)) == 2
