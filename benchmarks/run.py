@@ -36,7 +36,7 @@ from urr2rru.position import kernel_backend  # noqa: E402
 
 # modules in benchmarks/ with run(rng)
 CHAPTER_BENCHMARKS = ("bench_velocity", "bench_workspace", "bench_transmission", "bench_design",
-                      "bench_optimize")
+                      "bench_optimize", "bench_certify")
 SEED = 20180917
 N_BATCH = 10**6
 N_BASELINE_BATCH = 2 * 10**4

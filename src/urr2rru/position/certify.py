@@ -71,7 +71,6 @@ from .forward import MERGE_EXACT
 from .forward import _check_inputs
 from .forward import _check_options
 from .forward import _check_values
-from .inverse import inverse_kinematics
 
 __all__ = ["BOX_RADIUS", "INSTALL_HINT", "MERGE_MARGIN", "PRECISION_BITS", "CertifiedForward",
            "CertifiedSolution", "certify_forward_kinematics", "flint_available"]
@@ -390,40 +389,38 @@ def _disjoint(X, Y):
     return any(not a.overlaps(b) for a, b in zip(X, Y))
 
 
-def _route(flint, theta, psi, d, design, pair, third, name):
-    """The proven solutions of one route: (used, [(tiny box, reported box, radius)], the
-    number of real roots of its sextic)."""
+def _route(flint, psi, d, design, pair, third, name, roots):
+    """The proven solutions of one route as enclosures (beta, gamma, z0) (existence: each
+    follows from one isolated root; distinct roots or arccosine signs, distinct solutions);
+    ``roots`` caches each pair's proven real roots (two routes share a pair)."""
     used = (*pair, third)
-    t_roots = _real_roots(flint, _resultant(flint, _coefficients(psi[pair[0]], pair[0], d),
-                                            _coefficients(psi[pair[1]], pair[1], d)), name,
-                          (2 * float(design.l)) ** 2)
+    if name not in roots:
+        roots[name] = _real_roots(flint, _resultant(
+            flint, _coefficients(psi[pair[0]], pair[0], d),
+            _coefficients(psi[pair[1]], pair[1], d)), name, (2 * float(design.l)) ** 2)
     found = []
-    for t in t_roots:
+    for t in roots[name]:
         for cand in _pose_candidates(flint, psi, d, pair, third, t, name):
             F, _ = _loops(psi, d, cand, used)
-            if not all(f.contains(0) for f in F):
-                continue  # a loop equation excludes 0: spurious
-            m = _refine(flint, psi, d, used, cand)
-            scale = (1.0, 1.0, float(design.l))
-            tiny = _krawczyk(flint, psi, d, used, m, [_TINY_RADIUS * s for s in scale])
-            if tiny is None or not all(c.overlaps(x) for c, x in zip(cand, tiny)):
-                raise _Uncertified(f"route {_route_name(used)}: the Krawczyk test fails at a "
-                                   "root (ill-conditioned: near a forward singularity)")
-            for r in (BOX_RADIUS, *_FALLBACK_RADII):
-                box = _krawczyk(flint, psi, d, used, m, [r * s for s in scale])
-                if box is not None:
-                    break
-            else:
-                raise _Uncertified(f"route {_route_name(used)}: the Krawczyk test fails in "
-                                   f"every box down to {_FALLBACK_RADII[-1]:g} (near a "
-                                   "forward singularity)")
-            found.append((tiny, box, r))
-    for a in range(len(found)):
-        for b in range(a):
-            if not _disjoint(found[a][1], found[b][1]):
-                raise _Uncertified(f"route {_route_name(used)}: two solutions closer than "
-                                   "their boxes (near a double root)")
-    return used, found, len(t_roots)
+            if all(f.contains(0) for f in F):  # else a loop equation excludes 0: spurious
+                found.append(cand)
+    return used, found
+
+
+def _proven_box(flint, psi, d, design, used, cand):
+    """The reported Krawczyk box about an enclosure, (box, radius); raises _Uncertified."""
+    m = [flint.arb(v.mid()) for v in cand]  # t was refined: the centre is accurate
+    scale = (1.0, 1.0, float(design.l))
+    for r in (BOX_RADIUS, *_FALLBACK_RADII):
+        box = _krawczyk(flint, psi, d, used, m, [r * s for s in scale])
+        if box is not None:
+            return box, r
+    m = _refine(flint, psi, d, used, m)
+    box = _krawczyk(flint, psi, d, used, m, [_TINY_RADIUS * s for s in scale])
+    if box is None:
+        raise _Uncertified(f"route {_route_name(used)}: the Krawczyk test fails in every box "
+                           f"down to {_TINY_RADIUS:g} (near a forward singularity)")
+    return box, _TINY_RADIUS
 
 
 def _route_name(used):
@@ -483,25 +480,36 @@ def _fourth(flint, psi, d, X, theta, i, tol):
                        f"{tol:.3g} rad is not decided at a route's solution")
 
 
-def _modes(beta, gamma, z0, theta, used, design):
-    sols = [inverse_kinematics(beta, gamma, z0, design, modes=m, on_unreachable="nan").theta
-            for m in MODES]
+def _modes(x, theta, used, design):
+    """The mode reproducing each input used at pose x (floats) and the largest input error
+    [rad] (the solver's residual, its sort key)."""
+    beta, gamma, z0 = x
+    chords = chord_components(design, math.cos(beta), math.sin(beta), math.cos(gamma),
+                              math.sin(gamma), z0)
     modes, res = [None] * 4, 0.0
     for i in used:
-        errs = [abs(math.remainder(float(s[i] - theta[i]), 2 * math.pi)) for s in sols]
-        errs = [e if np.isfinite(e) else np.inf for e in errs]
+        h, v = chords[i]
+        k2 = 4 * design.l ** 2 / (h * h + v * v) - 1
+        errs = [math.inf, math.inf]
+        for j, s in enumerate((1.0, -1.0)):  # "out", "in" (mode_signs)
+            if k2 >= 0:
+                k = s * math.sqrt(k2)
+                value = math.atan2(v - k * h, h + k * v)
+                value = math.pi - value if i == 1 else value
+                errs[j] = abs(math.remainder(value - theta[i], 2 * math.pi))
         best = int(errs[1] < errs[0])
         modes[i] = MODES[best]
         res = max(res, errs[best])
     return tuple(modes), res
 
 
-def _normalised_g(beta, gamma, z0, modes, design):
-    from ..velocity import scale_columns
-    from ..velocity import velocity_matrices
-    G = velocity_matrices(beta, gamma, z0, design, tuple(m or "out" for m in modes),
-                          on_unreachable="nan").G
-    return scale_columns(G, design.l) / design.l ** 2
+def _normalised_g(psi, d, m, rows, length):
+    """G_n = G diag(1, 1, l) / l^2 with G = dF/dx / 2 (eq 29, :mod:`urr2rru.velocity`) at
+    the centre m (balls), rows ``rows``: floats (the merging rule, as the solver's)."""
+    _, J = _loops(psi, d, m, rows, jacobian=True)
+    G = np.array([[float(v.mid()) / 2 for v in row] for row in J])
+    G[:, 2] *= length
+    return G / length ** 2
 
 
 def _same(a, b, merge, length):
@@ -512,6 +520,9 @@ def _same(a, b, merge, length):
     lim = math.sqrt(merge)
     if near >= lim * (1 + MERGE_MARGIN):
         return False
+    for s in (a, b):
+        if "gn" not in s:
+            s["gn"] = s["g"]()
     val = max(np.max(np.abs(a["gn"] @ dx)), np.max(np.abs(b["gn"] @ dx)))
     if near < lim * (1 - MERGE_MARGIN) and val < merge * (1 - MERGE_MARGIN):
         return True
@@ -584,42 +595,49 @@ def _certify(flint, theta, design, dropped, precision, drop):
     def fail(reason):
         return CertifiedForward(False, None, [], reason, drop, float(precision))
 
-    kept, real_roots, skipped = [], {}, []
+    kept, roots, skipped = [], {}, []
+    all_used = tuple(i for i in range(4) if i != dropped)
     try:
         for pair, third in routes:
             name = f"{pair[0] + 1}{pair[1] + 1}"
             try:
-                used, found, real_roots[name] = _route(flint, theta, psi, d, design, pair,
-                                                       third, name)
+                used, found = _route(flint, psi, d, design, pair, third, name, roots)
             except _Continuum as exc:  # the solver skips such a route
                 skipped.append(str(exc))
                 continue
-            for tiny, box, radius in found:
-                x = [float(v.mid()) for v in tiny]
+            for cand in found:
                 fourth = None
-                if dropped < 0:
+                if dropped < 0:  # over the enclosure itself (radius ~1e-30)
                     i = ({0, 1, 2, 3} - set(used)).pop()
-                    ok, fourth = _fourth(flint, psi, d, tiny, theta, i, precision)
+                    ok, fourth = _fourth(flint, psi, d, cand, theta, i, precision)
                     if not ok:
                         continue
-                all_used = tuple(i for i in range(4) if i != dropped)
-                modes, res = _modes(*x, theta, all_used, design)
-                kept.append({"x": x, "box": _box(flint, box), "radius": radius,
-                             "route": tuple(i + 1 for i in used), "modes": modes,
-                             "res": res, "fourth": fourth,
-                             "gn": _normalised_g(*x, modes, design)[list(all_used)]})
+                m = [flint.arb(v.mid()) for v in cand]
+                x = [float(v) for v in m]
+                modes, res = _modes(x, theta, all_used, design)
+                kept.append({"x": x, "cand": cand, "used": used, "modes": modes, "res": res,
+                             "fourth": fourth, "g": lambda m=m: _normalised_g(
+                                 psi, d, m, all_used, float(design.l))})
         kept.sort(key=lambda s: (math.floor(s["res"] * 1e12 + 0.5), -s["x"][2]))
         merge = max(precision, MERGE_EXACT)
         merged = []
         for s in kept:
             if not any(_same(k, s, merge, float(design.l)) for k in merged):
                 merged.append(s)
+        for s in merged:  # uniqueness: a Krawczyk box about each kept solution
+            s["box"], s["radius"] = _proven_box(flint, psi, d, design, s["used"], s["cand"])
+        for a in range(len(merged)):
+            for b in range(a):
+                if not _disjoint(merged[a]["box"], merged[b]["box"]):
+                    raise _Uncertified("two solutions closer than their boxes (near a "
+                                       "double root)")
     except _Uncertified as exc:
         return fail(str(exc))
     if len(skipped) == len(routes):
         raise NoSolutionError(_MESSAGES[_CONTINUUM] if _MESSAGES[_CONTINUUM] in skipped
                               else skipped[0])
-    solutions = [CertifiedSolution(s["x"][0], s["x"][1], s["x"][2], s["box"], s["radius"],
-                                   s["route"], s["modes"], s["fourth"]) for s in merged]
+    solutions = [CertifiedSolution(*s["x"], _box(flint, s["box"]), s["radius"],
+                                   tuple(i + 1 for i in s["used"]), s["modes"], s["fourth"])
+                 for s in merged]
     return CertifiedForward(True, len(solutions), solutions, None, drop, float(precision),
-                            real_roots)
+                            {k: len(v) for k, v in roots.items()})
