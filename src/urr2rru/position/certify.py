@@ -171,19 +171,23 @@ class CertifiedForward:
 # ---------------------------------------------------------------------------
 
 def _balls(theta, design, flint):
-    """psi_i (the branch-plane angles, theta23 = pi - psi_2) and (l, e1, e2) as balls."""
+    """psi_i (the branch-plane angles, theta23 = pi - psi_2) and the design as balls, with
+    cos psi_i, sin psi_i and each branch's coefficients (:func:`_coefficients`) once."""
     arb = flint.arb
     psi = [arb(float(t)) for t in theta]
     psi[1] = arb.pi() - psi[1]
-    return psi, SimpleNamespace(l=arb(float(design.l)), e1=arb(float(design.e1)),
-                                e2=arb(float(design.e2)))
+    d = SimpleNamespace(l=arb(float(design.l)), e1=arb(float(design.e1)),
+                        e2=arb(float(design.e2)), cos=[p.cos() for p in psi],
+                        sin=[p.sin() for p in psi])
+    d.coefficients = [_coefficients(i, d) for i in range(4)]
+    return psi, d
 
 
-def _coefficients(psi, i, d):
+def _coefficients(i, d):
     """(p0, ps, pc, q0, qs, qc) of branch i's quadratic in w, as
     :func:`urr2rru.position.forward.branch_equation_coefficients` (over balls)."""
     l, e1, e2 = d.l, d.e1, d.e2
-    cp, sp = psi.cos(), psi.sin()
+    cp, sp = d.cos[i], d.sin[i]
     q0 = e1 * e1 + e2 * e2 - 2 * l * e2 * cp
     qc = -2 * e1 * e2 + 2 * l * e1 * cp
     zero = 0 * cp
@@ -271,8 +275,8 @@ def _pose_candidates(flint, psi, d, pair, third, t, name):
     den = 1 + t * t
     sp, cp = 2 * t / den, (1 - t * t) / den
     phi = 2 * t.atan()
-    ca, cb = _coefficients(psi[pair[0]], pair[0], d), _coefficients(psi[pair[1]], pair[1], d)
-    p0, ps, pc, q0, qs, qc = _coefficients(psi[third], third, d)
+    ca, cb = d.coefficients[pair[0]], d.coefficients[pair[1]]
+    p0, ps, pc, q0, qs, qc = d.coefficients[third]
     pa, qa = ca[0] + ca[1] * sp + ca[2] * cp, ca[3] + ca[4] * sp + ca[5] * cp
     pb, qb = cb[0] + cb[1] * sp + cb[2] * cp, cb[3] + cb[4] * sp + cb[5] * cp
     dp = pa - pb
@@ -325,7 +329,7 @@ def _loops(psi, d, x, used, jacobian=False):
     F, J = [], []
     for i in used:
         h, v = chords[i]
-        c, s = psi[i].cos(), psi[i].sin()
+        c, s = d.cos[i], d.sin[i]
         F.append(h * h + v * v - 2 * d.l * (h * c + v * s))
         if jacobian:
             dh, dv = dchords[i]
@@ -396,8 +400,8 @@ def _route(flint, psi, d, design, pair, third, name, roots):
     used = (*pair, third)
     if name not in roots:
         roots[name] = _real_roots(flint, _resultant(
-            flint, _coefficients(psi[pair[0]], pair[0], d),
-            _coefficients(psi[pair[1]], pair[1], d)), name, (2 * float(design.l)) ** 2)
+            flint, d.coefficients[pair[0]],
+            d.coefficients[pair[1]]), name, (2 * float(design.l)) ** 2)
     found = []
     for t in roots[name]:
         for cand in _pose_candidates(flint, psi, d, pair, third, t, name):
