@@ -256,3 +256,26 @@ def test_without_flint_one_clear_line(capsys, monkeypatch):
     assert INSTALL_HINT in err
     # the solver itself does not need it
     assert len(forward_kinematics(np.radians([20.0, 120.0, 40.0, np.nan]), drop=4)) == 2
+
+
+def test_forward_kinematics_certify_keyword():
+    theta = np.radians([20.0, 120.0, 40.0, np.nan])
+    c = forward_kinematics(theta, drop=4, certify=True)
+    assert c == certify_forward_kinematics(theta, drop=4)
+
+
+def test_normalised_g_is_the_velocity_chapters():
+    """The merging rule's G_n (ball loop equations) against urr2rru.velocity's G."""
+    import flint
+
+    from urr2rru.position.certify import _balls
+    from urr2rru.position.certify import _normalised_g
+    from urr2rru.velocity import scale_columns
+    from urr2rru.velocity import velocity_matrices
+    pose = (0.2, -0.3, 560.0)
+    theta = inverse_kinematics(*pose).theta
+    psi, d = _balls(theta, PAPER_DESIGN, flint)
+    got = _normalised_g(psi, d, [flint.arb(v) for v in pose], (0, 1, 2, 3), 400.0)
+    G = velocity_matrices(*pose).G
+    want = scale_columns(G, 400.0) / 400.0 ** 2
+    np.testing.assert_allclose(np.abs(got), np.abs(want), rtol=1e-12, atol=1e-15)

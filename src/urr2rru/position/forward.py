@@ -669,7 +669,7 @@ def forward_kinematics_batch(theta, design: Design = PAPER_DESIGN, drop=None,
 
 
 def forward_kinematics(theta, design: Design = PAPER_DESIGN, drop=None, tol=EXACT_PRECISION,
-                       backend="auto"):
+                       backend="auto", certify=False):
     """Forward position kinematics: every real assembly mode for given inputs.
 
     Parameters
@@ -688,6 +688,10 @@ def forward_kinematics(theta, design: Design = PAPER_DESIGN, drop=None, tol=EXAC
         within it (see the module docstring); three inputs (``drop``) make a square
         system, whose solutions are exact roots.
     backend : "auto", "compiled" or "numpy" (:mod:`urr2rru.compiled`).
+    certify : bool
+        If True, return :func:`urr2rru.position.certify.certify_forward_kinematics`'s
+        record instead (the count proven by ball arithmetic, a box per solution; needs
+        python-flint; ``backend`` is then unused).
 
     Returns
     -------
@@ -716,5 +720,8 @@ def forward_kinematics(theta, design: Design = PAPER_DESIGN, drop=None, tol=EXAC
         shape = None
     if shape != (4,):
         raise InvalidPoseError(f"forward kinematics needs 4 input angles, got shape {shape}")
+    if certify:
+        from .certify import certify_forward_kinematics
+        return certify_forward_kinematics(theta, design, drop, tol)
     return forward_kinematics_batch(np.reshape(theta, (1, 4)), design, drop, tol, backend,
                                     1).solutions(0)
