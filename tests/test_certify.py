@@ -279,3 +279,14 @@ def test_normalised_g_is_the_velocity_chapters():
     G = velocity_matrices(*pose).G
     want = scale_columns(G, 400.0) / 400.0 ** 2
     np.testing.assert_allclose(np.abs(got), np.abs(want), rtol=1e-12, atol=1e-15)
+
+
+def test_errata_sentence_states_the_solvers_counts():
+    from urr2rru.errata.position import certified_table1_sentence
+    text = certified_table1_sentence()
+    four = {len(forward_kinematics(np.radians(r), tol=TOL_0_01)) for r in TABLE1_PRINTED}
+    three = [len(forward_kinematics(np.radians(r), drop=k)) for r in TABLE1_PRINTED
+             for k in (1, 2, 3, 4)]
+    assert four == {1}
+    assert "exactly 1 pose within 0.01°" in text
+    assert f"problems {min(three)} to {max(three)} real assembly modes" in text

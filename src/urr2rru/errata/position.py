@@ -31,7 +31,8 @@ from .entry import Erratum
 from .entry import Reading
 from .entry import claim_maker
 
-__all__ = ["arbitrary_input_check", "claims", "errata", "resultant_gammas",
+__all__ = ["arbitrary_input_check", "certified_table1_sentence", "claims", "errata",
+           "resultant_gammas",
            "route_gammas_printed", "sextic_degrees"]
 
 _claim = claim_maker(pr.CLAIMS_PRINTED, "notebooks/position")
@@ -95,6 +96,36 @@ def sextic_degrees(n=20, seed=0):
         c = pair_resultant_polynomial(th[0], np.pi - th[1], (0, 1))
         degs.append(int(np.max(np.nonzero(np.abs(c) > 1e-9 * np.abs(c).max())[0])))
     return sorted(set(degs))
+
+
+def certified_table1_sentence():
+    """One sentence of evidence: Table 1's counts proven by ball arithmetic
+    (:func:`urr2rru.position.certify.certify_forward_kinematics`, python-flint, on the
+    floating-point inputs); "" without python-flint."""
+    from ..position.certify import certify_forward_kinematics
+    from ..position.certify import flint_available
+
+    if not flint_available():
+        return ""
+    four, three, proven = [], set(), True
+    for row in pr.TABLE1_PRINTED:
+        theta = np.radians(row)
+        c = certify_forward_kinematics(theta, tol=np.radians(TABLE1_TOLERANCE_DEG))
+        proven &= c.certified
+        four.append(c.certified_count)
+        for drop in (1, 2, 3, 4):
+            c = certify_forward_kinematics(theta, drop=drop)
+            proven &= c.certified
+            three.add(c.certified_count)
+    if not proven:
+        return " Ball arithmetic (python-flint) does not certify every Table 1 row."
+    counts = (f"{four[0]} pose" if len(set(four)) == 1 else
+              f"{'/'.join(str(n) for n in four)} poses (rows 1–4)")
+    return (" Proven by ball arithmetic (python-flint, urr2rru.position.certify, on the "
+            "floating-point inputs; the real roots of the sextics isolated): each Table 1 row "
+            f"has exactly {counts} within {TABLE1_TOLERANCE_DEG:g}°, and its three-input "
+            f"problems {min(three)} to {max(three)} real assembly modes, each in a box that "
+            "holds exactly one solution (Krawczyk).")
 
 
 def _cap(text):
@@ -216,7 +247,7 @@ def errata():
         f"t. Degrees found for 20 random input pairs: {degs}. Following the paper's "
         "route (eq 25 into eq 21) without using s² + c² = 1 gives degree 8, with the factor 1 + t² "
         "that has no real root (sympy, tests). With the third branch, the three-input problem "
-        "has up to 12 solutions, not 8.",
+        "has up to 12 solutions, not 8." + certified_table1_sentence(),
         "tests/test_errata.py::test_fk_degree", severity="result",
         affects=(Affect("fk-octic", True, f"the resultant has degree {max(degs)} in tan(γ/2), "
                                           f"not {pr.FK_DEGREE_PRINTED}."),
