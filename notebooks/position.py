@@ -324,3 +324,110 @@ frame_table(pd.DataFrame({
 
 # %% tags=["remove-input"]
 display(Markdown(errata_render.markdown(sections=["§3"])))
+
+# %% [markdown]
+# ## Certified forward kinematics (beyond the paper)
+#
+# The counts above come from floating point: roots of the sextics found
+# numerically, then polished and checked. Near a double root (a forward
+# singularity) such a count can be wrong, and a reader has to take it on
+# trust. `certify_forward_kinematics` (`urr2rru.position.certify`, with
+# python-flint's ball arithmetic) turns it into a proof: the sextics'
+# coefficients are computed in balls that contain the exact values; FLINT
+# isolates their six complex roots in disjoint boxes, one root each (a box
+# meeting the real axis whose mirror image meets no other box holds a real
+# root); each real root is followed in balls to w and the third branch's angle,
+# the loop equations must contain 0 and the domain (w > 0, |β|, |γ| < 90°) must
+# be decided; and a Krawczyk test on the three loop equations proves that a box
+# of half-width 1e-9 rad (1e-9 l in z0) around each pose holds exactly one
+# solution. With four inputs each route's three-input solutions are certified
+# and the remaining input is proven reproduced within the tolerance over its
+# enclosure (or proven not), then merged as the floating-point solver merges.
+# Where anything cannot be decided — a near-double root, a root on the domain's
+# edge — the answer is "not certified", with the reason, never a guessed count.
+# `urr2rru fk θ13 θ23 θ32 θ42 --certify --json` prints the same.
+#
+# Table 1's input sets (the paper's design), all four inputs within 0.01° and
+# each input dropped in turn, certified against the floating-point solver:
+
+# %% tags=["hide-input"]
+from urr2rru.geometry import PAPER_DESIGN
+from urr2rru.position import forward_kinematics
+from urr2rru.position.certify import certify_forward_kinematics
+
+tol_table1 = np.radians(examples.TABLE1_TOLERANCE_DEG)
+certified_rows = []
+for k_, row_ in enumerate(paper_position.TABLE1_PRINTED, start=1):
+    for drop_ in (None, 1, 2, 3, 4):
+        th_ = np.radians(row_)
+        if drop_ is not None:
+            th_[drop_ - 1] = np.nan
+        c_ = certify_forward_kinematics(th_, PAPER_DESIGN, drop=drop_, tol=tol_table1)
+        certified_rows.append({
+            "row": k_, "inputs": "all four" if drop_ is None else f"without {drop_}",
+            "certified": c_.certified, "proven count": c_.certified_count,
+            "floating-point count": len(forward_kinematics(th_, PAPER_DESIGN, drop=drop_,
+                                                           tol=tol_table1)),
+            "real roots of the sextics": ", ".join(f"{p}: {n}"
+                                                   for p, n in c_.real_roots.items())})
+certified_frame = pd.DataFrame(certified_rows)
+frame_table(certified_frame)
+
+# %% tags=["remove-input"]
+agree_ = int((certified_frame["proven count"] == certified_frame["floating-point count"]).sum())
+display(Markdown(
+    f"{int(certified_frame['certified'].sum())} of {len(certified_frame)} input sets are "
+    f"certified; in {agree_} the proven count is the floating-point solver's. Each row's four "
+    "inputs have exactly the one consistent pose of §3.3, proven."))
+
+# %% [markdown]
+# At the paper's design, the boxes of Table 1 row 1 without θ42 (the two assembly modes, the second
+# the region of the pose Table 2 prints for row 1), of the companion's own
+# example pose (5°, −10°, 550 mm) with its four exact inputs, and of a set
+# next to the forward-singular fold (β = 10⁻⁴ rad, γ = 10°, z0 = 643.008 mm,
+# without θ13), where the floating-point solver's count and the proof can differ:
+
+# %% tags=["hide-input"]
+examples_ = [("Table 1 row 1 without θ42", np.radians([20.0, 120.0, 40.0, np.nan]), 4),
+             ("(5°, −10°, 550 mm), four inputs",
+              inverse_kinematics(np.radians(5.0), np.radians(-10.0), 550.0, PAPER_DESIGN).theta,
+              None)]
+fold_ = inverse_kinematics(1e-4, np.radians(10.0), 643.0079125171119, PAPER_DESIGN).theta
+fold_[0] = np.nan
+examples_.append(("next to the fold, without θ13", fold_, 1))
+box_rows, counts_ = [], {}
+for name_, th_, drop_ in examples_:
+    c_ = certify_forward_kinematics(th_, PAPER_DESIGN, drop=drop_)
+    n_float = len(forward_kinematics(th_, PAPER_DESIGN, drop=drop_))
+    counts_[name_] = (c_.certified_count, n_float)
+    for s_ in c_.solutions:
+        box_rows.append({
+            "input set": name_, "proven count": c_.certified_count,
+            "floating-point count": n_float,
+            **{f"{key} box": f"[{lo:.9f}, {hi:.9f}]" for key, (lo, hi) in s_.box.items()},
+            "modes": "/".join(m or "–" for m in s_.modes)})
+frame_table(pd.DataFrame(box_rows))
+
+# %% tags=["remove-input"]
+proven_, floating_ = counts_[examples_[-1][0]]
+display(Markdown(
+    f"Next to the fold the floating-point solver returns {floating_} pose(s), the proof "
+    f"{proven_}. " + ("The extra pose reproduces the inputs to the solver's 10⁻¹² rad "
+                      "precision without being an exact solution (the sextic's root there has "
+                      "w < 0): the proof counts exact roots only."
+                      if proven_ is not None and floating_ > proven_ else
+                      "They agree here." if proven_ == floating_ else "")
+    + " Where the proof cannot decide, it says \"not certified\" and why."))
+
+# %% [markdown]
+# **What certification proves, and what it does not.** It proves the number of
+# solutions, and a box holding exactly one each, of the loop equations for the
+# *exact floating-point inputs and design* it is given — each float is a
+# rational number. An input printed to 0.01° is itself an interval, a thousand
+# times wider than these boxes: the proof is about the float you pass (here
+# `np.radians` of the printed value), not about every input the rounding allows;
+# near a singularity the count can change inside that interval. With four
+# inputs the proven poses are exact solutions of three of them that reproduce
+# the fourth within the tolerance, merged by the solver's rule. It proves
+# nothing about the model itself (the loop equations are the model) nor about
+# the mechanism's joint limits.

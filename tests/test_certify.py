@@ -290,3 +290,24 @@ def test_errata_sentence_states_the_solvers_counts():
     assert four == {1}
     assert "exactly 1 pose within 0.01°" in text
     assert f"problems {min(three)} to {max(three)} real assembly modes" in text
+
+
+def test_near_tangency_the_proof_counts_exact_roots_only():
+    """Within 1e-8 mm of the fold at beta ~ 0, z0 ~ 643 mm (conditioning ~1e-9), the
+    floating-point solver may accept a pose that reproduces the inputs to its 1e-12 rad
+    precision but is no exact root: the sextic's root there has w < 0 (its other common
+    root). The proof counts the exact roots of the float inputs; every solver pose it does
+    not count has a residual at that precision (not round-off)."""
+    theta = inverse_kinematics(1e-4, math.radians(10), 643.0079125171119).theta
+    theta[0] = np.nan
+    c = certify_forward_kinematics(theta, drop=1)
+    assert c.certified
+    assert c.certified_count == 3
+    sols = forward_kinematics(theta, drop=1)
+    assert len(sols) >= 3
+    near = [s for s in sols if any(abs(math.degrees(s.beta) - k.beta * 180 / math.pi) < 1e-5
+                                   for k in c.solutions)]
+    assert len(near) >= 3
+    for s in sols:
+        if s not in near:
+            assert s.residual > 1e-14 or s.closure_mm > 1e-11
