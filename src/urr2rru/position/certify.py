@@ -61,16 +61,15 @@ from ..geometry import PAPER_DESIGN
 from ..geometry import Design
 from ..geometry import chord_components
 from ..geometry import chord_derivative_components
-from .forward import _CONTINUUM
-from .forward import _DEGENERATE
-from .forward import _MESSAGES
-from .forward import _ROUTES_ALL
+from .forward import CONTINUUM_MESSAGE
+from .forward import DEGENERATE_MESSAGE
 from .forward import EXACT_LOOP_RESIDUAL
 from .forward import EXACT_PRECISION
 from .forward import MERGE_EXACT
-from .forward import _check_inputs
-from .forward import _check_options
-from .forward import _check_values
+from .forward import ROUTES
+from .forward import check_forward_inputs
+from .forward import check_forward_options
+from .forward import check_forward_values
 
 __all__ = ["BOX_RADIUS", "INSTALL_HINT", "MERGE_MARGIN", "PRECISION_BITS", "CertifiedForward",
            "CertifiedSolution", "certify_forward_kinematics", "flint_available"]
@@ -219,7 +218,7 @@ def _real_roots(flint, poly, name, scale):
     if all(x.contains(0) for x in c) or max(
             (float(abs(x).upper()) for x in c), default=0.0) <= 1e-12 * scale ** 2:
         # identically zero, or within the solver's round-off of it (1e-12 (2l)^4)
-        raise _Continuum(_MESSAGES[_DEGENERATE])
+        raise _Continuum(DEGENERATE_MESSAGE)
     if len(c) < 7 or c[6].contains(0):
         raise _Uncertified(f"the sextic of pair {name} may drop degree (its leading "
                            "coefficient is not proven nonzero: a root near phi = 180 deg)")
@@ -292,12 +291,12 @@ def _pose_candidates(flint, psi, d, pair, third, t, name):
     rho = (A * A + B * B).sqrt()
     scale = float(4 * d.l * d.l)
     if rho.upper() <= 1e-12 * scale and abs(C).upper() <= 1e-9 * scale:
-        raise _Continuum(_MESSAGES[_CONTINUUM])  # within the solver's round-off of one
+        raise _Continuum(CONTINUUM_MESSAGE)  # within the solver's round-off of one
     if rho.contains(0):
         if abs(C) > rho:
             return []  # |cos| or |sin| would exceed 1: no angle
         if C.contains(0):
-            raise _Continuum(_MESSAGES[_CONTINUUM])
+            raise _Continuum(CONTINUUM_MESSAGE)
         raise _Uncertified(f"branch {third + 1}: its equation nearly leaves the other angle "
                            "free (near a self-motion)")
     ratio = -C / rho
@@ -576,8 +575,8 @@ def certify_forward_kinematics(theta, design: Design = PAPER_DESIGN, drop=None,
     if shape != (4,):
         from ..errors import InvalidPoseError
         raise InvalidPoseError(f"forward kinematics needs 4 input angles, got shape {shape}")
-    dropped, precision = _check_options(design, drop, tol)
-    theta = _check_values(_check_inputs(np.reshape(theta, (1, 4))), dropped)[0]
+    dropped, precision = check_forward_options(design, drop, tol)
+    theta = check_forward_values(check_forward_inputs(np.reshape(theta, (1, 4))), dropped)[0]
     flint = _flint()
     saved = flint.ctx.prec
     flint.ctx.prec = PRECISION_BITS
@@ -590,7 +589,7 @@ def certify_forward_kinematics(theta, design: Design = PAPER_DESIGN, drop=None,
 def _certify(flint, theta, design, dropped, precision, drop):
     psi, d = _balls(theta, design, flint)
     if dropped < 0:
-        routes = _ROUTES_ALL
+        routes = ROUTES
     else:
         used = [i for i in range(4) if i != dropped]
         pair = (0, 1) if dropped >= 2 else (2, 3)
@@ -638,7 +637,7 @@ def _certify(flint, theta, design, dropped, precision, drop):
     except _Uncertified as exc:
         return fail(str(exc))
     if len(skipped) == len(routes):
-        raise NoSolutionError(_MESSAGES[_CONTINUUM] if _MESSAGES[_CONTINUUM] in skipped
+        raise NoSolutionError(CONTINUUM_MESSAGE if CONTINUUM_MESSAGE in skipped
                               else skipped[0])
     solutions = [CertifiedSolution(*s["x"], _box(flint, s["box"]), s["radius"],
                                    tuple(i + 1 for i in s["used"]), s["modes"], s["fourth"])

@@ -725,3 +725,13 @@ def forward_kinematics(theta, design: Design = PAPER_DESIGN, drop=None, tol=EXAC
         return certify_forward_kinematics(theta, design, drop, tol)
     return forward_kinematics_batch(np.reshape(theta, (1, 4)), design, drop, tol, backend,
                                     1).solutions(0)
+
+
+# The validation, routes and failure messages of the solve, shared with the certified
+# forward kinematics (:mod:`urr2rru.position.certify`) so that both refuse and report alike.
+check_forward_options = _check_options
+check_forward_inputs = _check_inputs
+check_forward_values = _check_values
+ROUTES = _ROUTES_ALL
+CONTINUUM_MESSAGE = _MESSAGES[_CONTINUUM]
+DEGENERATE_MESSAGE = _MESSAGES[_DEGENERATE]
