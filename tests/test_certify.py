@@ -81,19 +81,23 @@ def _random_cases(n, seed):
 
 def test_random_poses_certified_count_equals_the_solver():
     done = disagree = 0
-    missed = []
+    missed, refused = [], []
     for design, pose, modes, drop, theta in _random_cases(CASES, 27):
         c = certify_forward_kinematics(theta, design, drop=drop)
-        if not c.certified:
+        sols = forward_kinematics(theta, design, drop=drop)
+        if not c.certified:  # only where the inputs barely fix the pose
+            worst = min((s.conditioning for s in sols), default=0.0)
+            if worst >= 1e-3:
+                refused.append((pose, modes, drop, worst, c.reason))
             continue
         done += 1
-        sols = forward_kinematics(theta, design, drop=drop)
         disagree += c.certified_count != len(sols)
         hits = sum(_inside(s.box, *pose) for s in c.solutions)
         if hits != 1:
             missed.append((pose, modes, drop, hits))
     assert disagree == 0
     assert missed == []
+    assert refused == []  # a failure to certify at a well-conditioned pose: figure, reason
     assert done >= 0.9 * CASES  # certification is not vacuous
 
 
