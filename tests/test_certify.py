@@ -115,9 +115,10 @@ def test_near_the_forward_singular_line_certified_or_says_why():
                     certified += 1
                     assert c.certified_count == len(forward_kinematics(t, drop=drop))
                 else:
+                    assert beta != 0.0  # exactly symmetric inputs: factored, certified
                     assert c.certified_count is None
                     assert c.solutions == []
-                    assert any(w in c.reason for w in ("singular", "double", "decided", "degree"))
+                    assert any(w in c.reason for w in ("singular", "double", "decided"))
     assert certified > 0
 
 
@@ -315,3 +316,30 @@ def test_near_tangency_the_proof_counts_exact_roots_only():
     for s in sols:
         if s not in near:
             assert s.residual > 1e-14 or s.closure_mm > 1e-11
+
+
+def test_symmetric_factor_of_the_sextic():
+    """theta32 = theta42: the 3-4 sextic is exactly 4 t^2 R2(t) (_pair_roots); checked
+    against the ball sextic itself at a few t, and beta = 0 poses certify as the solver."""
+    import flint
+
+    from urr2rru.position.certify import _balls
+    from urr2rru.position.certify import _resultant
+    from urr2rru.position.certify import _trig
+    theta = inverse_kinematics(0.0, math.radians(10), 600.0).theta
+    assert theta[2] == theta[3]
+    _, d = _balls(theta, PAPER_DESIGN, flint)
+    ca, cb = d.coefficients[2], d.coefficients[3]
+    a, b = ca[1] - cb[1], ca[4] - cb[4]
+    reduced = b * b * flint.arb_poly([1, 0, 1]) + a * (a * _trig(flint, *ca[3:])
+                                                       - b * _trig(flint, *ca[:3]))
+    sextic = _resultant(flint, ca, cb)
+    for t in (0.3, -0.7, 1.9):
+        x = flint.arb(t)
+        assert sextic(x).overlaps(4 * x * x * reduced(x))
+        assert abs(sextic(x)) > 1  # not trivially 0 = 0
+    for drop in (None, 1, 2):
+        t = _drop(theta, drop)
+        c = certify_forward_kinematics(t, drop=drop)
+        assert c.certified, c.reason
+        assert c.certified_count == len(forward_kinematics(t, drop=drop))

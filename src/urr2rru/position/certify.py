@@ -179,6 +179,7 @@ def _balls(theta, design, flint):
                         e2=arb(float(design.e2)), cos=[p.cos() for p in psi],
                         sin=[p.sin() for p in psi])
     d.coefficients = [_coefficients(i, d) for i in range(4)]
+    d.symmetric34 = bool(theta[2] == theta[3])
     return psi, d
 
 
@@ -212,14 +213,20 @@ def _resultant(flint, ca, cb):
     return dq * dq * flint.arb_poly([1, 0, 1]) + (P1 - P2) * (P1 * Q2 - P2 * Q1)
 
 
-def _real_roots(flint, poly, name, scale):
-    """The real roots of a sextic (arb balls of t), proven; raises _Uncertified."""
-    c = poly.coeffs()
+def _degenerate(c, scale):
+    """Raise _Continuum for a sextic identically zero, or within the solver's round-off of
+    it (every coefficient below 1e-12 (2l)^4)."""
     if all(x.contains(0) for x in c) or max(
             (float(abs(x).upper()) for x in c), default=0.0) <= 1e-12 * scale ** 2:
-        # identically zero, or within the solver's round-off of it (1e-12 (2l)^4)
         raise _Continuum(DEGENERATE_MESSAGE)
-    if len(c) < 7 or c[6].contains(0):
+
+
+def _real_roots(flint, poly, name, scale, degree=6):
+    """The real roots of a sextic (or of its ``degree`` factor), arb balls of t, proven;
+    raises _Uncertified."""
+    c = poly.coeffs()
+    _degenerate(c, scale)
+    if len(c) < degree + 1 or c[degree].contains(0):
         raise _Uncertified(f"the sextic of pair {name} may drop degree (its leading "
                            "coefficient is not proven nonzero: a root near phi = 180 deg)")
     try:
@@ -237,6 +244,26 @@ def _real_roots(flint, poly, name, scale):
                                "complex (a near-double root: a forward singularity)")
         real.append(_newton(poly, z.real))
     return real
+
+
+def _pair_roots(flint, d, pair, name, scale):
+    """The proven real roots of a pair's sextic as [(t, both)]: ``both`` marks t = 0 when
+    the pair's inputs are exactly symmetric (theta32 = theta42 as floats: beta = 0 makes
+    branches 3 and 4 one equation, both roots w are common). Then the sextic is exactly
+    4 t^2 R2(t), R2 = b^2 (1 + t^2) + a (a Q(t) - b P(t)) with the differences
+    p3 - p4 = a sin(beta), q3 - q4 = b sin(beta), and R2's roots are isolated instead."""
+    ca, cb = d.coefficients[pair[0]], d.coefficients[pair[1]]
+    if not (pair == (2, 3) and d.symmetric34):
+        return [(t, False) for t in _real_roots(flint, _resultant(flint, ca, cb), name, scale)]
+    _degenerate(_resultant(flint, ca, cb).coeffs(), scale)
+    a, b = ca[1] - cb[1], ca[4] - cb[4]
+    reduced = (b * b * flint.arb_poly([1, 0, 1])
+               + a * (a * _trig(flint, *ca[3:]) - b * _trig(flint, *ca[:3])))
+    if reduced(flint.arb(0)).contains(0):
+        raise _Uncertified(f"pair {name}: symmetric inputs with a root at beta = 0 of "
+                           "multiplicity > 2 (a forward singularity)")
+    return [(flint.arb(0), True)] + [(t, False) for t in _real_roots(
+        flint, reduced, name, scale, degree=2)]
 
 
 def _newton(poly, t, steps=6):
@@ -268,25 +295,40 @@ def _sign(x, what):
     raise _Uncertified(what)
 
 
-def _pose_candidates(flint, psi, d, pair, third, t, name):
-    """The proven in-domain candidates (beta, gamma, z0) balls of one real root t."""
-    arb = flint.arb
+def _pose_candidates(flint, psi, d, pair, third, t, name, both=False):
+    """The proven in-domain candidates (beta, gamma, z0) balls of one real root t (with
+    ``both``, t = 0 exactly where the pair's equations coincide: both roots w)."""
     den = 1 + t * t
     sp, cp = 2 * t / den, (1 - t * t) / den
     phi = 2 * t.atan()
     ca, cb = d.coefficients[pair[0]], d.coefficients[pair[1]]
-    p0, ps, pc, q0, qs, qc = d.coefficients[third]
     pa, qa = ca[0] + ca[1] * sp + ca[2] * cp, ca[3] + ca[4] * sp + ca[5] * cp
     pb, qb = cb[0] + cb[1] * sp + cb[2] * cp, cb[3] + cb[4] * sp + cb[5] * cp
-    dp = pa - pb
-    _sign(dp, f"pair {name}: the two loop equations coincide at a root (p1 = p2)")
-    w = -(qa - qb) / dp
-    if not (w * w + pa * w + qa).contains(0):
-        return []  # not a common root: spurious (cannot happen for a proven root)
-    if _sign(w, f"pair {name}: w = 0 at a root, the domain is not decided") < 0:
-        return []
     if _sign(cp, f"pair {name}: a root at phi = +/-90 deg, the domain is not decided") < 0:
         return []
+    if both:
+        disc = pa * pa - 4 * qa
+        if _sign(disc, f"pair {name}: a double root w at beta = 0 (a forward "
+                       "singularity)") < 0:
+            return []
+        ws = [(-pa + disc.sqrt()) / 2, (-pa - disc.sqrt()) / 2]
+    else:
+        dp = pa - pb
+        _sign(dp, f"pair {name}: the two loop equations coincide at a root (p1 = p2)")
+        ws = [-(qa - qb) / dp]
+    out = []
+    for w in ws:
+        if not (w * w + pa * w + qa).contains(0):
+            continue  # not a common root: spurious (cannot happen for a proven root)
+        if _sign(w, f"pair {name}: w = 0 at a root, the domain is not decided") > 0:
+            out += _third_branch(flint, d, pair, third, phi, w)
+    return out
+
+
+def _third_branch(flint, d, pair, third, phi, w):
+    """The in-domain poses of the third branch's equation at (phi, w), balls."""
+    arb = flint.arb
+    p0, ps, pc, q0, qs, qc = d.coefficients[third]
     A, B, C = pc * w + qc, ps * w + qs, w * w + p0 * w + q0
     rho = (A * A + B * B).sqrt()
     scale = float(4 * d.l * d.l)
@@ -398,12 +440,10 @@ def _route(flint, psi, d, design, pair, third, name, roots):
     ``roots`` caches each pair's proven real roots (two routes share a pair)."""
     used = (*pair, third)
     if name not in roots:
-        roots[name] = _real_roots(flint, _resultant(
-            flint, d.coefficients[pair[0]],
-            d.coefficients[pair[1]]), name, (2 * float(design.l)) ** 2)
+        roots[name] = _pair_roots(flint, d, pair, name, (2 * float(design.l)) ** 2)
     found = []
-    for t in roots[name]:
-        for cand in _pose_candidates(flint, psi, d, pair, third, t, name):
+    for t, both in roots[name]:
+        for cand in _pose_candidates(flint, psi, d, pair, third, t, name, both):
             F, _ = _loops(psi, d, cand, used)
             if all(f.contains(0) for f in F):  # else a loop equation excludes 0: spurious
                 found.append(cand)
@@ -643,4 +683,4 @@ def _certify(flint, theta, design, dropped, precision, drop):
                                    tuple(i + 1 for i in s["used"]), s["modes"], s["fourth"])
                  for s in merged]
     return CertifiedForward(True, len(solutions), solutions, None, drop, float(precision),
-                            {k: len(v) for k, v in roots.items()})
+                            {k: sum(2 if both else 1 for _, both in v) for k, v in roots.items()})
