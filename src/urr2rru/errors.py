@@ -61,6 +61,12 @@ class DerivationError(Urr2rruError):
     would drop."""
 
 
+class OutputError(Urr2rruError):
+    """An output file cannot be written (a missing directory, no permission, a full disk):
+    the message names the file and the reason (the command line exits with status 1)."""
+
+
 class MissingDependencyError(Urr2rruError):
-    """An optional dependency is not installed (python-flint for certified forward
-    kinematics); the message says how to install it."""
+    """An optional dependency is not installed (``mujoco`` for the simulation helpers,
+    ``python-flint`` for the certified forward kinematics): the message says how to install
+    it (e.g. ``pip install urr2rru[sim]``)."""
