@@ -271,23 +271,30 @@ def _pair_roots(flint, d, pair, name, scale):
         flint, reduced, name, scale, degree=2)]
 
 
-def _newton(poly, t, steps=6):
-    """Interval Newton on a real root's interval t (exactly one simple root in it):
-    t := t intersected with m - p(m) / p'(t), while p'(t) excludes 0 and t shrinks."""
+def _newton(poly, t, steps=80):
+    """Narrow a real root's interval t (exactly one simple root in it, so p changes sign
+    across it): interval Newton, t := t intersected with m - p(m) / p'(t), where p'(t)
+    excludes 0, else a bisection on the sign of p; stops when neither can proceed or after
+    ``steps``."""
+    arb = type(t)
     dpoly = poly.derivative()
     for _ in range(steps):
+        m = arb(t.mid())
         slope = dpoly(t)
-        if slope.contains(0):
-            break
-        m = type(t)(t.mid())
-        new = m - poly(m) / slope
-        if not new.overlaps(t):
-            break  # cannot happen with a root in t; keep the isolating interval
-        new = new.intersection(t)
-        if new.rad() >= t.rad() * 0.5:
+        if not slope.contains(0):
+            new = m - poly(m) / slope
+            if not new.overlaps(t):
+                break  # cannot happen with a root in t; keep the isolating interval
+            new = new.intersection(t)
+            if new.rad() >= t.rad() * 0.5:
+                return new
             t = new
+            continue
+        lo, hi = arb(t.lower()), arb(t.upper())
+        p_lo, p_mid = poly(lo), poly(m)
+        if p_lo.contains(0) or p_mid.contains(0):
             break
-        t = new
+        t = arb.union(lo, m) if (p_lo > 0) != (p_mid > 0) else arb.union(m, hi)
     return t
 
 
