@@ -338,21 +338,24 @@ display(Markdown(errata_render.markdown(sections=["§3"])))
 # meeting the real axis whose mirror image meets no other box holds a real
 # root); each real root is followed in balls to w and the third branch's angle,
 # the loop equations must contain 0 and the domain (w > 0, |β|, |γ| < 90°) must
-# be decided; and a Krawczyk test on the three loop equations proves that a box
-# of half-width 1e-9 rad (1e-9 l in z0) around each pose holds exactly one
-# solution. With four inputs each route's three-input solutions are certified
+# be decided; and a Krawczyk test on the three loop equations proves that a
+# small box around each pose (half-width `BOX_RADIUS` rad in β and γ,
+# `BOX_RADIUS`·l in z0) holds exactly one solution. With four inputs each route's three-input solutions are certified
 # and the remaining input is proven reproduced within the tolerance over its
 # enclosure (or proven not), then merged as the floating-point solver merges.
 # Where anything cannot be decided — a near-double root, a root on the domain's
 # edge — the answer is "not certified", with the reason, never a guessed count.
 # `urr2rru fk θ13 θ23 θ32 θ42 --certify --json` prints the same.
 #
-# Table 1's input sets (the paper's design), all four inputs within 0.01° and
-# each input dropped in turn, certified against the floating-point solver:
+# Table 1's input sets (the paper's design), all four inputs within their printed
+# rounding (`examples.TABLE1_TOLERANCE_DEG`) and each input dropped in turn,
+# certified against the floating-point solver:
 
 # %% tags=["hide-input"]
 from urr2rru.geometry import PAPER_DESIGN
+from urr2rru.position import EXACT_PRECISION
 from urr2rru.position import forward_kinematics
+from urr2rru.position.certify import BOX_RADIUS
 from urr2rru.position.certify import certify_forward_kinematics
 
 tol_table1 = np.radians(examples.TABLE1_TOLERANCE_DEG)
@@ -378,23 +381,31 @@ agree_ = int((certified_frame["proven count"] == certified_frame["floating-point
 display(Markdown(
     f"{int(certified_frame['certified'].sum())} of {len(certified_frame)} input sets are "
     f"certified; in {agree_} the proven count is the floating-point solver's. Each row's four "
-    "inputs have exactly the one consistent pose of §3.3, proven."))
+    "inputs have exactly the one consistent pose of §3.3, proven. The boxes below have "
+    f"half-width {BOX_RADIUS:g} rad in β and γ ({BOX_RADIUS:g} l in z0)."))
 
 # %% [markdown]
 # At the paper's design, the boxes of Table 1 row 1 without θ42 (the two assembly modes, the second
 # the region of the pose Table 2 prints for row 1), of the companion's own
-# example pose (5°, −10°, 550 mm) with its four exact inputs, and of a set
-# next to the forward-singular fold (β = 10⁻⁴ rad, γ = 10°, z0 = 643.008 mm,
-# without θ13), where the floating-point solver's count and the proof can differ:
+# example pose of `forward_kinematics`'s docstring with its four exact inputs,
+# and of a set next to the forward-singular fold near β = 0 (without θ13), where
+# the floating-point solver's count and the proof can differ:
 
 # %% tags=["hide-input"]
-examples_ = [("Table 1 row 1 without θ42", np.radians([20.0, 120.0, 40.0, np.nan]), 4),
-             ("(5°, −10°, 550 mm), four inputs",
-              inverse_kinematics(np.radians(5.0), np.radians(-10.0), 550.0, PAPER_DESIGN).theta,
-              None)]
-fold_ = inverse_kinematics(1e-4, np.radians(10.0), 643.0079125171119, PAPER_DESIGN).theta
+pose_ = (np.radians(5.0), np.radians(-10.0), 550.0)
+fold_pose_ = (1e-4, np.radians(10.0), 643.0079125171119)
+fold_ = inverse_kinematics(*fold_pose_, PAPER_DESIGN).theta
 fold_[0] = np.nan
-examples_.append(("next to the fold, without θ13", fold_, 1))
+
+
+def pose_label_(b_, g_, z_):
+    return f"({np.degrees(b_):.4g}°, {np.degrees(g_):.4g}°, {z_:.10g} mm)"
+
+
+examples_ = [("Table 1 row 1 without θ42", np.radians([20.0, 120.0, 40.0, np.nan]), 4),
+             (f"{pose_label_(*pose_)}, four inputs",
+              inverse_kinematics(*pose_, PAPER_DESIGN).theta, None),
+             (f"next to the fold {pose_label_(*fold_pose_)}, without θ13", fold_, 1)]
 box_rows, counts_ = [], {}
 for name_, th_, drop_ in examples_:
     c_ = certify_forward_kinematics(th_, PAPER_DESIGN, drop=drop_)
@@ -412,9 +423,9 @@ frame_table(pd.DataFrame(box_rows))
 proven_, floating_ = counts_[examples_[-1][0]]
 display(Markdown(
     f"Next to the fold the floating-point solver returns {floating_} pose(s), the proof "
-    f"{proven_}. " + ("The extra pose reproduces the inputs to the solver's 10⁻¹² rad "
-                      "precision without being an exact solution (the sextic's root there has "
-                      "w < 0): the proof counts exact roots only."
+    f"{proven_}. " + (f"The extra pose reproduces the inputs to the solver's "
+                      f"{EXACT_PRECISION:g} rad precision without being an exact solution (the "
+                      "sextic's root there has w < 0): the proof counts exact roots only."
                       if proven_ is not None and floating_ > proven_ else
                       "They agree here." if proven_ == floating_ else "")
     + " Where the proof cannot decide, it says \"not certified\" and why."))
@@ -423,8 +434,8 @@ display(Markdown(
 # **What certification proves, and what it does not.** It proves the number of
 # solutions, and a box holding exactly one each, of the loop equations for the
 # *exact floating-point inputs and design* it is given — each float is a
-# rational number. An input printed to 0.01° is itself an interval, a thousand
-# times wider than these boxes: the proof is about the float you pass (here
+# rational number. An input printed to two decimals of a degree is itself an
+# interval, far wider than these boxes: the proof is about the float you pass (here
 # `np.radians` of the printed value), not about every input the rounding allows;
 # near a singularity the count can change inside that interval. With four
 # inputs the proven poses are exact solutions of three of them that reproduce
