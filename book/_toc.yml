@@ -9,6 +9,9 @@ chapters:
   - file: notebooks/singularity
   - file: notebooks/workspace
   - file: notebooks/transmission
+  - file: notebooks/statics
+  - file: notebooks/constraint
+  - file: notebooks/stiffness
   - file: notebooks/design
   - file: notebooks/simulate
   - file: book/explorer

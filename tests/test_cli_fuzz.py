@@ -29,9 +29,10 @@ from hypothesis import strategies as st
 
 import _cli_harness as H
 
-SUBCOMMANDS = ("ik", "fk", "lti", "errata", "mobility", "jacobian", "singularity", "workspace",
-               "claims", "design", "atlas", "export", "indices", "optimize")
-POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility")
+SUBCOMMANDS = ("ik", "fk", "lti", "errata", "mobility", "jacobian", "stiffness", "accuracy",
+               "singularity", "workspace", "claims", "design", "atlas", "export", "indices",
+               "optimize", "statics")
+POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility", "stiffness", "accuracy", "statics")
 EXAMPLES = int(os.environ.get("URR2RRU_FUZZ_EXAMPLES", "150"))
 TIMEOUT = 6.0
 
@@ -121,6 +122,12 @@ def _pose_argv(data, cmd):
     else:
         b, g, z = data.draw(reachable_pose(angle=30.0))
         pos = [f"{-abs(b):.3e}", data.draw(st.sampled_from(NEGATIVE)), _text(z, "fixed")]
+    if cmd == "statics":  # the load and the limits, hostile ones among them
+        pos += data.draw(st.sampled_from((
+            [], [], ["--force", "0", "-1e3", "5"], ["--force", "1e308", "0", "0"],
+            ["--moment", "0", "1e5", "0"], ["--at", "o"], ["--at", "elbow"],
+            ["--tau-max", "0"], ["--tau-max", "1e3", "--preload-min", "900"],
+            ["--preload-min", "-1"], ["--force", "0", "0", "0"])))
     return [cmd, *pos]
 
 
@@ -206,6 +213,8 @@ def command_line(data, cmd):
     """(argv, stdout mode) for one subcommand."""
     if cmd in POSE_COMMANDS:
         argv = _pose_argv(data, cmd)
+        if cmd == "accuracy":
+            argv += ["--samples", "300"]  # a short Monte Carlo: the run's time limit
     elif cmd == "fk":
         argv = _fk_argv(data)
     elif cmd in ("singularity", "workspace"):

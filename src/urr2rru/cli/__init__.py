@@ -1,7 +1,7 @@
 """Command-line interface ``urr2rru``: one module per section of the paper, each adding its
 subcommands (``ik``/``fk`` §3, ``mobility`` §2, ``jacobian`` §4, ``singularity`` §5,
-``workspace`` §6, ``lti`` §7, ``design``/``atlas`` beyond the paper, ``export`` (MuJoCo),
-``errata``/``claims``).
+``workspace`` §6, ``lti`` §7, ``statics`` (the redundant actuation), ``stiffness``/``accuracy``,
+``design``/``atlas`` beyond the paper, ``export`` (MuJoCo), ``errata``/``claims``).
 
 Degrees and millimetres on the command line and in the output; radians and millimetres
 inside. Every command has ``--json`` (strict JSON: a value that does not exist is null
@@ -20,12 +20,15 @@ import sys
 from ..errors import NoSolutionError
 from ..errors import OutputError
 from ..errors import Urr2rruError
+from ..parallel import environment_threads
 from . import design
 from . import errata
 from . import export
 from . import mobility
 from . import position
 from . import singularity
+from . import statics
+from . import stiffness
 from . import transmission
 from . import velocity
 from . import workspace
@@ -38,8 +41,9 @@ from .arguments import jsonable
 
 __all__ = ["main", "parser"]
 
-SECTIONS = (position, mobility, velocity, singularity, workspace, transmission, design, export,
-            errata)
+SECTIONS = (position, mobility, velocity, singularity, workspace, transmission, statics,
+            stiffness, design,
+            export, errata)
 """The modules that add subcommands, each with ``register(subparsers)``."""
 
 
@@ -62,36 +66,56 @@ def _render(result):
 
 
 def _error(message, status):
-    """One line on stderr; returns ``status``."""
+    """One line on stderr; returns ``status``. Never on stdout: with stderr closed
+    (``2>&-``, ``sys.stderr`` is None, where ``print`` would fall back to stdout) the
+    status is all that is left, as with the coreutils."""
+    stream = sys.stderr
+    if stream is None:
+        return status
     try:
-        print(message, file=sys.stderr)
-    except (OSError, ValueError):  # stderr closed too: the status is all that is left
+        print(message, file=stream)
+        stream.flush()
+    except (OSError, ValueError):  # stderr closed or full too: the status is all that is left
         pass
     return status
 
 
 def _silence_stdout():
-    """After a broken pipe: point stdout at /dev/null, so that the interpreter's final
-    flush does not report the pipe again."""
-    fd = os.open(os.devnull, os.O_WRONLY)
+    """After a failed write: point stdout's descriptor at /dev/null, so that the
+    interpreter's final flush of what is still buffered does not report it again (a
+    multi-line "Exception ignored" on stderr)."""
     try:
-        os.dup2(fd, sys.stdout.fileno())
-    except (OSError, ValueError):  # no descriptor behind sys.stdout
+        fd = os.open(os.devnull, os.O_WRONLY)
+    except OSError:  # pragma: no cover - no /dev/null
+        return
+    try:
+        target = sys.stdout.fileno()
+        if target != fd:
+            os.dup2(fd, target)
+    except (AttributeError, OSError, ValueError):  # no descriptor behind sys.stdout
         pass
     finally:
-        os.close(fd)
+        if fd > 2:
+            os.close(fd)
 
 
 def _emit(text):
     """Print ``text`` on stdout; False (after one line on stderr) if it could not be
-    written. A closed pipe, as into ``head``, is not an error of ours: True."""
+    written: a closed descriptor (``>&-``: ``sys.stdout`` is None), a full disk
+    (``>/dev/full``). A closed pipe, as into ``head``, is not an error of ours: True."""
+    stream = sys.stdout
+    if stream is None:
+        _error("urr2rru: cannot write the output: standard output is closed", 1)
+        return False
     try:
-        print(text)
-        sys.stdout.flush()
+        print(text, file=stream)
+        stream.flush()
     except BrokenPipeError:
         _silence_stdout()
     except (OSError, ValueError) as exc:  # a full disk, a closed descriptor
-        _error(f"urr2rru: cannot write the output: {exc}", 1)
+        _silence_stdout()
+        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else exc
+        _error(f"urr2rru: cannot write the output: {reason}", 1)
         return False
     return True
 
@@ -100,6 +124,7 @@ def _run(argv):
     """(text for stdout or None, status, error line or None) of one command line."""
     try:
         args = parser().parse_args(argv)
+        environment_threads()  # a bad URR2RRU_THREADS: the same line in every subcommand
         result = args.handler(args)
         if isinstance(result, Failed):
             text = None if result.output is None else _render(result.output)

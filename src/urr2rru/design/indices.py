@@ -25,17 +25,25 @@ import numpy as np
 from ..geometry import Design
 from ..geometry import base_points
 from ..paper.transmission import LTI_GOOD_PRINTED
+from ..statics import worst_isotropic_capability
+from ..statics import worst_peak_torque_ratio
 from ..transmission import READINGS as GAMMA_READINGS
 from ..workspace import link_distance_of_points
 
-__all__ = ["CLEARANCE_SAMPLE", "GOOD_TRANSMISSION", "INDICES", "Index", "WorkspaceSample",
-           "describe_indices", "index_by_name"]
+__all__ = ["CLEARANCE_SAMPLE", "CONSTRAINT_SAMPLE", "GOOD_TRANSMISSION", "INDICES",
+           "STIFFNESS_SAMPLE", "Index", "WorkspaceSample", "describe_indices", "index_by_name"]
 
 GOOD_TRANSMISSION = LTI_GOOD_PRINTED
 """The threshold of good transmission, the paper's 0.7 (§7.2): GTW is where Γ >= 0.7."""
 
 CLEARANCE_SAMPLE = 100
 """At most this many workspace poses (evenly strided) are checked for interference."""
+
+CONSTRAINT_SAMPLE = 256
+"""At most this many workspace poses (evenly strided) carry the constraint indices (κ, OCI,
+Θ of :mod:`urr2rru.constraint`; a call's cost is mostly fixed, a few ms a design). Exact for
+a W (a GTW, for the paper-reading GTCW share) of at most this many poses, an evenly strided
+sample beyond."""
 
 
 @dataclass(frozen=True)
@@ -204,6 +212,79 @@ def gtw_per_footprint(sample, reading):
     return gtw_tool_tip_volume(sample, reading) / footprint(sample) ** 1.5
 
 
+def _constraint(sample):
+    """(indices of the strided poses, :func:`urr2rru.constraint.constraint_indices` there),
+    computed once per sample (:meth:`WorkspaceSample.memo`)."""
+    from ..constraint import constraint_indices
+
+    def compute():
+        idx = sample.strided(CONSTRAINT_SAMPLE)
+        return idx, constraint_indices(sample.beta[idx], sample.gamma[idx], sample.z0[idx],
+                                       sample.design, on_unreachable="nan")
+    return sample.memo("constraint", compute)
+
+
+def oci_min(sample, reading):
+    """The smallest output constraint index OCI (``reading``: min over the three-actuator
+    subsets, or that of the best subset) over a strided sample of W."""
+    _, res = _constraint(sample)
+    return np.nanmin(res["OCI"][reading]) if np.isfinite(res["OCI"][reading]).any() else None
+
+
+def gtcw_share(sample, reading):
+    """Share of W's pose-space volume where Θ (``reading``) >= 0.7: the good
+    transmission-and-constraint workspace (GTCW). Under the paper's reading Θ = min(Γ, OCI),
+    so only the GTW's poses can count and only they are evaluated (at most
+    :data:`CONSTRAINT_SAMPLE` of them, evenly strided: the GTCW share never exceeds the
+    GTW's); under the best combination, the strided sample of W of :func:`oci_min`."""
+    from ..constraint import constraint_indices
+
+    total = np.sum(sample.cell)
+    if reading != "paper":
+        idx, res = _constraint(sample)
+        good = res["Theta"][reading] >= GOOD_TRANSMISSION
+        return np.sum(sample.cell[idx][good]) / np.sum(sample.cell[idx])
+    gtw = np.flatnonzero(_good(sample, "paper"))
+    if gtw.size == 0:
+        return 0.0
+    pick = gtw[::max(1, -(-gtw.size // CONSTRAINT_SAMPLE))]
+    theta = constraint_indices(sample.beta[pick], sample.gamma[pick], sample.z0[pick],
+                               sample.design, readings=("paper",),
+                               on_unreachable="nan")["Theta"]["paper"]
+    held = np.sum(sample.cell[pick][theta >= GOOD_TRANSMISSION]) / np.sum(sample.cell[pick])
+    return held * np.sum(sample.cell[gtw]) / total
+
+
+STIFFNESS_SAMPLE = 16
+"""At most this many workspace poses (evenly strided) enter the stiffness and accuracy
+indices (:mod:`urr2rru.stiffness`: a few ms a design)."""
+
+
+def stiffness_min(sample, reading=None):
+    """The worst translational stiffness of the tool tip over a strided sample of W [N/mm]:
+    the smallest eigenvalue of (C_tt)⁻¹, C = K⁻¹ at D, under the stiffness model's stated
+    defaults (steel, link diameter 0.05 l, k_actuator 10⁷ N mm/rad x (l / 400 mm)³)."""
+    from ..stiffness import stiffness_matrix
+    from ..stiffness import worst_translational_stiffness
+    idx = sample.strided(STIFFNESS_SAMPLE)
+    K = stiffness_matrix(sample.beta[idx], sample.gamma[idx], sample.z0[idx], sample.design,
+                         at="tip")
+    k = worst_translational_stiffness(K)
+    return np.nanmin(k) if np.isfinite(k).any() else None
+
+
+def accuracy_worst(sample, reading=None):
+    """The worst tool-tip error from actuator errors over a strided sample of W [mm]: the
+    largest exact 16-vertex bound for errors within ±10 arcsec
+    (:func:`urr2rru.stiffness.vertex_bound`; forward-singular poses left out)."""
+    from ..stiffness import DEFAULT_ACTUATOR_TOL
+    from ..stiffness import vertex_bound
+    idx = sample.strided(STIFFNESS_SAMPLE)
+    bound, _ = vertex_bound(sample.beta[idx], sample.gamma[idx], sample.z0[idx], sample.design,
+                            DEFAULT_ACTUATOR_TOL)
+    return np.nanmax(bound) if np.isfinite(bound).any() else None
+
+
 INDICES = [
     Index("poses", "1", 0, "max", "grid poses in the workspace W", poses, empty=0,
           label="poses", fmt=".0f"),
@@ -237,6 +318,26 @@ INDICES = [
     Index("footprint", "mm^2", 2, "min",
           "area of the smallest disk about Z holding every joint over W", footprint,
           label="footprint [m²]", factor=1e-6),
+    Index("statics_isotropic_min", "1/mm", -1, "max",
+          "worst isotropic force capability at the tool tip over W per unit torque limit "
+          "(N per N mm; urr2rru.statics, a strided sample of W)", worst_isotropic_capability),
+    Index("statics_peak_ratio_max", "1", 0, "min",
+          "worst peak torque of the four actuators over the best three's, a payload at the "
+          "tool tip, over W (urr2rru.statics, a strided sample of W)", worst_peak_torque_ratio),
+    Index("oci_min", "1", 0, "max",
+          "smallest output constraint index over W (κ per three-actuator subset; min over "
+          "the subsets, or the best subset's)", oci_min, readings=GAMMA_READINGS),
+    Index("gtcw_share", "1", 0, "max",
+          "share of W's pose-space volume where Θ = min(λ, η, OCI) of the subsets >= 0.7 "
+          "(good transmission-and-constraint workspace)", gtcw_share,
+          readings=GAMMA_READINGS),
+    Index("stiffness_min", "N/mm", 1, "max",
+          "worst translational stiffness of the tool tip over W (virtual joints; steel, "
+          "d = 0.05 l, k_actuator ∝ l³)", stiffness_min, label="worst stiffness [N/mm]",
+          fmt=".1f"),
+    Index("accuracy_worst", "mm", 1, "min",
+          "worst tool-tip error over W from actuator errors within ±10 arcsec (16 vertices)",
+          accuracy_worst, label="worst error [µm]", factor=1e3, fmt=".1f"),
 ]
 """The indices of the design space, in the order of the records and tables."""
 

@@ -15,7 +15,12 @@ the cosine and sine of the other angle, gives that angle. With all four inputs t
 routes (1,2,3), (1,2,4), (3,4,1), (3,4,2) are followed (the two polynomials serve two
 routes each); with ``drop`` the one route of the three remaining inputs. Candidates in the
 domain (w > 0, |beta|, |gamma| < 90 deg) are polished by Gauss-Newton on the loop
-equations of the inputs used (analytic Jacobian) and then certified.
+equations of the inputs used (analytic Jacobian) and then certified; with four inputs a
+candidate the 2-norm polish leaves uncertified is refined in the acceptance metric, the
+largest input error (:func:`urr2rru.position.refine.refine_minimax`), and sets near a
+self-motion that the routes miss are solved from seeds
+(:func:`urr2rru.position.refine.rescue_sets`). Poses have z0 >= Z0_MIN l
+(:data:`urr2rru.geometry.Z0_MIN`, the inverse kinematics' domain too).
 
 Certification (issue 12). ``tol`` states the precision of the inputs [rad]: by default
 :data:`EXACT_PRECISION` (1e-12 rad) for exact inputs (floating-point values, e.g. from the
@@ -54,6 +59,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import compiled
+from ..checks import check_real_array
+from ..checks import check_threads
 from ..errors import InvalidDesignError
 from ..errors import InvalidOptionError
 from ..errors import InvalidPoseError
@@ -61,11 +68,13 @@ from ..errors import NoSolutionError
 from ..geometry import BRANCH_INPUT_NAMES
 from ..geometry import MODES
 from ..geometry import PAPER_DESIGN
+from ..geometry import Z0_MIN
 from ..geometry import Design
 from ..geometry import branch_angles_from_inputs
 from ..geometry import chord_components
 from ..geometry import chord_derivative_components
 from ..geometry import wrap_angle
+from ..grid import refuse_out_of_memory
 from ..parallel import default_threads
 from ..parallel import fan_out
 from .inverse import inverse_kinematics
@@ -107,6 +116,7 @@ _MESSAGES = {
                  "other inputs)",
 }
 _ROUTES_ALL = (((0, 1), 2), ((0, 1), 3), ((2, 3), 0), ((2, 3), 1))
+_FOLD_SCALE = 0.1     # r_i / 2l below which a branch is near folded (_loop_measure)
 
 
 # ---------------------------------------------------------------------------
@@ -231,13 +241,14 @@ def real_roots_phi(coeffs, scale=0.0):
 # ---------------------------------------------------------------------------
 
 def _loop_equations(x, psi, used, design):
-    """f = F_i / (2l)^2 of the branches ``used`` and the Jacobian df/d(beta, gamma, w)
-    (m, 3), with z0 = w cos(beta) in the chords of eq 19 (eqs 21-24)."""
+    """f = F_i / (2l)^2 of the branches ``used``, the Jacobian df/d(beta, gamma, w) (m, 3),
+    with z0 = w cos(beta) in the chords of eq 19 (eqs 21-24), and the relative chord
+    lengths rho_i = r_i / 2l (m,)."""
     beta, gamma, w = x
     cb, sb, cg, sg = np.cos(beta), np.sin(beta), np.cos(gamma), np.sin(gamma)
     trig = (cb, sb, cg, sg, w * cb)
     scale = 1.0 / (2 * design.l) ** 2
-    f, J = [], []
+    f, J, rho = [], [], []
     for i in used:
         h, v = chord_components(design, *trig)[i]
         dh, dv = chord_derivative_components(design, *trig)[i]
@@ -249,15 +260,17 @@ def _loop_equations(x, psi, used, design):
         f.append((h * h + v * v - 2 * design.l * (h * np.cos(psi[i]) + v * np.sin(psi[i])))
                  * scale)
         J.append([(a * dh[k] + b * dv[k]) * scale for k in range(3)])
-    return np.array(f, float), np.array(J, float)
+        rho.append(np.hypot(h, v) / (2 * design.l))
+    return np.array(f, float), np.array(J, float), np.array(rho, float)
 
 
 def _polish(x, psi, used, design, iterations=8):
     """Gauss-Newton on the loop equations of ``used`` (lstsq steps): stops when
     max |f| < 1e-15, when a step is not finite or raises |f|, or after a step below 1e-15
-    relative (round-off). Returns (x, f)."""
+    relative (round-off). Returns (x, f). The stop is the scale of the acceptance test
+    (:func:`_loop_measure`) at every chord length, a near-folded branch included."""
     x = np.array(x, float)
-    f, J = _loop_equations(x, psi, used, design)
+    f, J, _ = _loop_equations(x, psi, used, design)
     for _ in range(iterations):
         if np.max(np.abs(f)) < 1e-15:
             break
@@ -265,7 +278,7 @@ def _polish(x, psi, used, design, iterations=8):
         x_new = x + step
         if not np.all(np.isfinite(x_new)):
             break
-        f_new, J_new = _loop_equations(x_new, psi, used, design)
+        f_new, J_new, _ = _loop_equations(x_new, psi, used, design)
         if np.linalg.norm(f_new) > np.linalg.norm(f):
             break
         tiny = np.all(np.abs(step) <= 1e-15 * np.maximum(np.abs(x), 1.0))
@@ -273,6 +286,17 @@ def _polish(x, psi, used, design, iterations=8):
         if tiny:
             break
     return x, f
+
+
+def _loop_measure(f, chord_length, length):
+    """The loop equation of the acceptance test, F_i / (2 l max(r_i, 2l FOLD_SCALE)):
+    F_i / (2 l r_i) = r_i / 2l - cos(psi_i - phi_i) where the chord B_i A_i is resolved,
+    and the closure F_i / (2l)^2 itself (over FOLD_SCALE) near a folded branch (r_i / 2l
+    below :data:`_FOLD_SCALE`, a platform joint near its base joint). There the chord's
+    direction phi_i, and with it the input angle, is lost in the round-off of the pose
+    (|f_i| cannot go below about 1e-16 when w is rounded), while the input hardly moves
+    the platform: the closure to round-off is what certifies the branch."""
+    return abs(f) * 2 * length / max(chord_length, 2 * length * _FOLD_SCALE)
 
 
 def _solve_trig_linear(A, B, C, scale):
@@ -341,7 +365,7 @@ def _certify(x, f, theta, used, dropped, precision, design):
         errs = [e if np.isfinite(e) else np.inf for e in errs]
         best = int(errs[1] < errs[0])
         modes[i] = MODES[best]
-        loop = abs(f[r]) * 2 * design.l / np.hypot(*chords[i])  # F_i / (2 l r_i)
+        loop = _loop_measure(f[r], np.hypot(*chords[i]), design.l)
         if not (errs[best] <= precision or loop <= EXACT_LOOP_RESIDUAL):
             return None
         res = max(res, errs[best])
@@ -372,6 +396,13 @@ def _same_solution(a, b, used, merge, length):
     rows = list(used)
     return bool(np.max(np.abs(a[7][rows] @ dx)) < merge
                 and np.max(np.abs(b[7][rows] @ dx)) < merge)
+
+
+def _in_domain(x, design):
+    """The polished (beta, gamma, w) is a pose of the domain: |beta|, |gamma| < 90 deg and
+    z0 = w cos(beta) at least :data:`urr2rru.geometry.Z0_MIN` l."""
+    return bool(abs(x[0]) < np.pi / 2 and abs(wrap_angle(x[1])) < np.pi / 2
+                and x[2] * np.cos(x[0]) >= Z0_MIN * design.l)
 
 
 def _solve_set_python(theta, phis, degenerate, dropped, precision, design):
@@ -412,14 +443,26 @@ def _solve_set_python(theta, phis, degenerate, dropped, precision, design):
     certified = []
     for c in unique:
         x, f = _polish(c, psi, used, design)
-        if not (abs(x[0]) < np.pi / 2 and x[2] > 0 and abs(wrap_angle(x[1])) < np.pi / 2):
+        if not _in_domain(x, design):
             continue
         # |f_i| <= |theta_IK,i - theta_i| in either mode, and |f_i| <= F_i / (2 l r_i):
-        # beyond the precision and round-off it cannot pass
+        # beyond the precision and round-off it cannot pass. With four inputs the polish
+        # minimised the 2-norm: the min-max of f is at least half its max there
+        # (|f|_inf >= |f|_2 / 2 >= ...), so only twice the precision excludes a pose.
         fmax = float(np.max(np.abs(f)))
-        if fmax > precision * (1 + 1e-6) + 1e-14 and fmax > EXACT_LOOP_RESIDUAL * (1 + 1e-9):
+        bound = precision * (2.0 if len(used) == 4 else 1.0)
+        if fmax > bound * (1 + 1e-6) + 1e-14 and fmax > EXACT_LOOP_RESIDUAL * (1 + 1e-9):
             continue
         s = _certify(x, f, theta, used, dropped, precision, design)
+        if s is None and len(used) == 4:
+            from .refine import refine_minimax  # noqa: PLC0415 - refine imports this module
+            for y in refine_minimax(x, psi, used, design, precision):
+                if not _in_domain(y, design):
+                    break
+                s = _certify(y, _loop_equations(y, psi, used, design)[0], theta, used,
+                             dropped, precision, design)
+                if s is not None:
+                    break
         if s is not None:
             certified.append(s)
     certified.sort(key=_order)
@@ -542,12 +585,21 @@ def _check_options(design, drop, tol):
     return dropped, (EXACT_PRECISION if dropped >= 0 else float(tol))
 
 
-def _check_inputs(theta):
-    """Validated input sets (N, 4) [rad] (a copy)."""
-    try:
-        theta = np.array(theta, dtype=float, copy=True)
-    except (TypeError, ValueError):
-        raise InvalidPoseError(f"forward kinematics needs input angles, got {theta!r}") from None
+def _check_inputs(theta, precision=None):
+    """Validated input sets (N, 4) [rad] (a copy). Inputs of a narrower float type than
+    float64 (float32: about 1e-7 of rounding) are refused when ``precision`` is below
+    their rounding: they could reproduce no pose within it."""
+    dtype = getattr(theta, "dtype", None)
+    theta = np.array(check_real_array(theta, "forward kinematics: the input angles",
+                                      InvalidPoseError), dtype=float, copy=True)
+    if (precision is not None and dtype is not None and np.dtype(dtype).kind == "f"
+            and np.dtype(dtype).itemsize < 8):
+        rounding = float(np.finfo(dtype).eps) * 2 * np.pi
+        if precision < rounding:
+            raise InvalidPoseError(
+                f"forward kinematics: the inputs are {np.dtype(dtype)} (rounded to about "
+                f"{rounding:.1g} rad), coarser than tol = {precision:g} rad: pass float64 "
+                f"inputs or tol >= {rounding:.1g}")
     if theta.ndim != 2 or theta.shape[1] != 4:
         raise InvalidPoseError(f"forward kinematics needs input sets of 4 angles (N, 4), got "
                                f"shape {theta.shape}")
@@ -598,18 +650,21 @@ def _allocate(n):
     return out
 
 
+def _write_set(out, s, status, sols):
+    out["count"][s] = status
+    for j, (b, g, z, r, c, p, m, _, k) in enumerate(sols):
+        out["beta"][s, j], out["gamma"][s, j], out["z0"][s, j] = b, g, z
+        out["residual"][s, j], out["closure"][s, j], out["conditioning"][s, j] = r, c, k
+        out["predicted"][s, j] = p
+        out["modes"][s, j] = [-1 if x is None else MODES.index(x) for x in m]
+
+
 def _solve_numpy(theta, dropped, precision, design, out):
     phis, degenerate = _numpy_roots(theta, dropped, design)
     phis = phis.reshape(-1, 2, 7)
     for s in range(theta.shape[0]):
-        status, sols = _solve_set_python(theta[s], phis[s], degenerate[s], dropped, precision,
-                                         design)
-        out["count"][s] = status
-        for j, (b, g, z, r, c, p, m, _, k) in enumerate(sols):
-            out["beta"][s, j], out["gamma"][s, j], out["z0"][s, j] = b, g, z
-            out["residual"][s, j], out["closure"][s, j], out["conditioning"][s, j] = r, c, k
-            out["predicted"][s, j] = p
-            out["modes"][s, j] = [-1 if x is None else MODES.index(x) for x in m]
+        _write_set(out, s, *_solve_set_python(theta[s], phis[s], degenerate[s], dropped,
+                                              precision, design))
 
 
 def _run_compiled(kernel, theta, phis, degenerate, dropped, precision, design, out, s0, s1):
@@ -639,6 +694,7 @@ def _solve_compiled(kernel, theta, dropped, precision, design, threads, out):
             out[key][deferred] = value
 
 
+@refuse_out_of_memory("forward kinematics")
 def forward_kinematics_batch(theta, design: Design = PAPER_DESIGN, drop=None,
                              tol=EXACT_PRECISION, backend="auto", threads=None):
     """Forward kinematics of many input sets at once: every real assembly mode of each.
@@ -657,14 +713,17 @@ def forward_kinematics_batch(theta, design: Design = PAPER_DESIGN, drop=None,
     """
     kernel = compiled.kernels(backend)
     dropped, precision = _check_options(design, drop, tol)
-    theta = _check_values(_check_inputs(theta), dropped)
+    threads = check_threads(threads)
+    theta = _check_values(_check_inputs(theta, float(tol)), dropped)
     out = _allocate(theta.shape[0])
     if theta.shape[0]:
         if kernel is None:
             _solve_numpy(theta, dropped, precision, design, out)
         else:
-            threads = default_threads() if threads is None else max(1, int(threads))
+            threads = default_threads() if threads is None else threads
             _solve_compiled(kernel, theta, dropped, precision, design, threads, out)
+        from .refine import rescue_sets  # noqa: PLC0415 - refine imports this module
+        rescue_sets(theta, dropped, precision, design, out)
     return ForwardBatch(theta=theta, drop=None if drop is None else int(drop), **out)
 
 
