@@ -343,3 +343,11 @@ def test_symmetric_factor_of_the_sextic():
         c = certify_forward_kinematics(t, drop=drop)
         assert c.certified, c.reason
         assert c.certified_count == len(forward_kinematics(t, drop=drop))
+
+
+def test_float32_inputs_refused_as_the_solver():
+    theta = np.radians([20.0, 120.0, 40.0, 39.22]).astype(np.float32)
+    with pytest.raises(InvalidPoseError, match="float32"):
+        forward_kinematics(theta)
+    with pytest.raises(InvalidPoseError, match="float32"):
+        certify_forward_kinematics(theta)

@@ -628,7 +628,8 @@ def certify_forward_kinematics(theta, design: Design = PAPER_DESIGN, drop=None,
         from ..errors import InvalidPoseError
         raise InvalidPoseError(f"forward kinematics needs 4 input angles, got shape {shape}")
     dropped, precision = check_forward_options(design, drop, tol)
-    theta = check_forward_values(check_forward_inputs(np.reshape(theta, (1, 4))), dropped)[0]
+    theta = check_forward_values(
+        check_forward_inputs(np.reshape(theta, (1, 4)), float(tol)), dropped)[0]
     flint = _flint()
     saved = flint.ctx.prec
     flint.ctx.prec = PRECISION_BITS
