@@ -62,6 +62,7 @@ class WorkspaceSample:
     gamma_index : {reading of Γ: (N,) Γ} (:func:`urr2rru.transmission.local_transmission_index`).
     sigma_actuated, sigma_paper : (N,) smallest singular value of the normalised G of the
         actuated joints and of the paper's inputs (:func:`urr2rru.singularity.forward_measures`).
+    good : the threshold of good transmission: the GTW is where Γ >= good (the paper's 0.7).
     """
 
     design: Design
@@ -77,6 +78,7 @@ class WorkspaceSample:
     gamma_index: dict
     sigma_actuated: np.ndarray
     sigma_paper: np.ndarray
+    good: float = GOOD_TRANSMISSION
     _memo: dict = field(default_factory=dict, compare=False, repr=False)
 
     def memo(self, key, compute):
@@ -160,12 +162,13 @@ def tool_tip_volume(sample, reading=None):
     return np.sum(sample.tip)
 
 
-def _good(sample, reading, threshold=GOOD_TRANSMISSION):
-    return sample.gamma_index[reading] >= threshold
+def _good(sample, reading):
+    return sample.gamma_index[reading] >= sample.good
 
 
 def gtw_share(sample, reading):
-    """Share of W's pose-space volume where Γ (``reading``) >= 0.7 (the GTW)."""
+    """Share of W's pose-space volume where Γ (``reading``) >= ``sample.good`` (the GTW;
+    the paper's 0.7 by default)."""
     return np.sum(sample.cell[_good(sample, reading)]) / np.sum(sample.cell)
 
 
@@ -232,7 +235,7 @@ def oci_min(sample, reading):
 
 
 def gtcw_share(sample, reading):
-    """Share of W's pose-space volume where Θ (``reading``) >= 0.7: the good
+    """Share of W's pose-space volume where Θ (``reading``) >= ``sample.good`` (0.7): the good
     transmission-and-constraint workspace (GTCW). Under the paper's reading Θ = min(Γ, OCI),
     so only the GTW's poses can count and only they are evaluated (at most
     :data:`CONSTRAINT_SAMPLE` of them, evenly strided: the GTCW share never exceeds the
@@ -242,7 +245,7 @@ def gtcw_share(sample, reading):
     total = np.sum(sample.cell)
     if reading != "paper":
         idx, res = _constraint(sample)
-        good = res["Theta"][reading] >= GOOD_TRANSMISSION
+        good = res["Theta"][reading] >= sample.good
         return np.sum(sample.cell[idx][good]) / np.sum(sample.cell[idx])
     gtw = np.flatnonzero(_good(sample, "paper"))
     if gtw.size == 0:
@@ -251,7 +254,7 @@ def gtcw_share(sample, reading):
     theta = constraint_indices(sample.beta[pick], sample.gamma[pick], sample.z0[pick],
                                sample.design, readings=("paper",),
                                on_unreachable="nan")["Theta"]["paper"]
-    held = np.sum(sample.cell[pick][theta >= GOOD_TRANSMISSION]) / np.sum(sample.cell[pick])
+    held = np.sum(sample.cell[pick][theta >= sample.good]) / np.sum(sample.cell[pick])
     return held * np.sum(sample.cell[gtw]) / total
 
 

@@ -318,7 +318,7 @@ def _empty_sample(design, grid, reading):
 
 
 def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_READINGS,
-             margin=SINGULARITY_MARGIN, keep_poses=False):
+             margin=SINGULARITY_MARGIN, keep_poses=False, good=GOOD_TRANSMISSION):
     """The metrics of ``design`` under each reading of the joint-angle limit in ``readings``
     (module doc), one search and one evaluation of Γ shared by all readings, and every index
     of :data:`urr2rru.design.indices.INDICES` on each reading's :class:`WorkspaceSample`.
@@ -335,6 +335,8 @@ def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_R
     keep_poses : bool
         Keep each record's workspace poses, their cell weights and their Γ in
         ``poses_data`` (beta, gamma [rad], z0 [mm], cell [rad² mm], Gamma).
+    good : float
+        The threshold of good transmission: GTW = {Γ >= good} (default the paper's 0.7).
 
     Returns
     -------
@@ -393,7 +395,7 @@ def evaluate(design: Design, grid: PoseGrid = DEFAULT_GRID, readings=WORKSPACE_R
             sample = WorkspaceSample(
                 design, grid, r, b[sel], g[sel], z[sel], cell[sel], tip[sel], elbows[sel],
                 platform[sel], {gr: v[sel] for gr, v in gamma_index.items()}, sigma_act[sel],
-                sigma_paper[sel])
+                sigma_paper[sel], good=good)
         else:
             sample = _empty_sample(design, grid, r)
         values = {ix.name: ix.value(sample) for ix in INDICES}
