@@ -71,5 +71,6 @@ class OutputError(Urr2rruError):
 
 
 class MissingDependencyError(Urr2rruError):
-    """An optional dependency is not installed (``mujoco`` for the simulation helpers):
-    the message says which extra installs it (``pip install urr2rru[sim]``)."""
+    """An optional dependency is not installed (``mujoco`` for the simulation helpers,
+    ``python-flint`` for the certified forward kinematics): the message says how to install
+    it (e.g. ``pip install urr2rru[sim]``)."""

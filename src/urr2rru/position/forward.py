@@ -728,7 +728,7 @@ def forward_kinematics_batch(theta, design: Design = PAPER_DESIGN, drop=None,
 
 
 def forward_kinematics(theta, design: Design = PAPER_DESIGN, drop=None, tol=EXACT_PRECISION,
-                       backend="auto"):
+                       backend="auto", certify=False):
     """Forward position kinematics: every real assembly mode for given inputs.
 
     Parameters
@@ -747,6 +747,10 @@ def forward_kinematics(theta, design: Design = PAPER_DESIGN, drop=None, tol=EXAC
         within it (see the module docstring); three inputs (``drop``) make a square
         system, whose solutions are exact roots.
     backend : "auto", "compiled" or "numpy" (:mod:`urr2rru.compiled`).
+    certify : bool
+        If True, return :func:`urr2rru.position.certify.certify_forward_kinematics`'s
+        record instead (the count proven by ball arithmetic, a box per solution; needs
+        python-flint; ``backend`` is then unused).
 
     Returns
     -------
@@ -780,5 +784,18 @@ def forward_kinematics(theta, design: Design = PAPER_DESIGN, drop=None, tol=EXAC
         shape = None
     if shape != (4,):
         raise InvalidPoseError(f"forward kinematics needs 4 input angles, got shape {shape}")
+    if certify:
+        from .certify import certify_forward_kinematics
+        return certify_forward_kinematics(theta, design, drop, tol)
     return forward_kinematics_batch(np.reshape(theta, (1, 4)), design, drop, tol, backend,
                                     1).solutions(0)
+
+
+# The validation, routes and failure messages of the solve, shared with the certified
+# forward kinematics (:mod:`urr2rru.position.certify`) so that both refuse and report alike.
+check_forward_options = _check_options
+check_forward_inputs = _check_inputs
+check_forward_values = _check_values
+ROUTES = _ROUTES_ALL
+CONTINUUM_MESSAGE = _MESSAGES[_CONTINUUM]
+DEGENERATE_MESSAGE = _MESSAGES[_DEGENERATE]
