@@ -797,5 +797,5 @@ check_forward_options = _check_options
 check_forward_inputs = _check_inputs
 check_forward_values = _check_values
 ROUTES = _ROUTES_ALL
-CONTINUUM_MESSAGE = _MESSAGES[_CONTINUUM]
-DEGENERATE_MESSAGE = _MESSAGES[_DEGENERATE]
+CONTINUUM_MESSAGE = _MESSAGES[CONTINUUM]
+DEGENERATE_MESSAGE = _MESSAGES[DEGENERATE]
