@@ -51,6 +51,13 @@ limit_deg = 50.0  # joint-angle limit θ_Timax [deg]
 # Its evidence poses [(β [deg], γ [deg], z0 [mm]), ...]; None: the four poses that reproduce
 # the paper's Table 1 at the paper's design
 poses_deg = None
+# The certified forward kinematics' examples (at the paper's design): a pose with four
+# exact inputs (β [deg], γ [deg], z0 [mm]), and a set next to the forward-singular fold
+# near β = 0 (β [rad], γ [deg], z0 [mm])
+certify_pose_deg = (5.0, -10.0, 550.0)
+fold_beta_rad = 1e-4
+fold_gamma_deg = 10.0
+fold_z0_mm = 643.0079125171119
 
 # %% tags=["hide-input"]
 # ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
@@ -467,8 +474,8 @@ display(Markdown(
 # the floating-point solver's count and the proof can differ:
 
 # %% tags=["hide-input"]
-pose_ = (np.radians(5.0), np.radians(-10.0), 550.0)
-fold_pose_ = (1e-4, np.radians(10.0), 643.0079125171119)
+pose_ = (np.radians(certify_pose_deg[0]), np.radians(certify_pose_deg[1]), certify_pose_deg[2])
+fold_pose_ = (fold_beta_rad, np.radians(fold_gamma_deg), fold_z0_mm)
 fold_ = inverse_kinematics(*fold_pose_, PAPER_DESIGN).theta
 fold_[0] = np.nan
 
@@ -477,7 +484,8 @@ def pose_label_(b_, g_, z_):
     return f"({np.degrees(b_):.4g}°, {np.degrees(g_):.4g}°, {z_:.10g} mm)"
 
 
-examples_ = [("Table 1 row 1 without θ42", np.radians([20.0, 120.0, 40.0, np.nan]), 4),
+examples_ = [("Table 1 row 1 without θ42",
+              np.radians([*paper_position.TABLE1_PRINTED[0][:3], np.nan]), 4),
              (f"{pose_label_(*pose_)}, four inputs",
               inverse_kinematics(*pose_, PAPER_DESIGN).theta, None),
              (f"next to the fold {pose_label_(*fold_pose_)}, without θ13", fold_, 1)]

@@ -55,7 +55,7 @@ def figure_maps(panels, threshold=0.7, title="Constraint maps beside Fig. 10"):
                         Line2D([], [], color="white", lw=1.5, path_effects=OUTLINED,
                                label=f"index = {threshold}")],
                loc="outside lower center", ncol=2, frameon=False)
-    fig.suptitle(f"{title}\nurr2rru.figures.constraint.figure_maps")
+    fig.suptitle(f"{title}")
     return fig
 
 
@@ -86,7 +86,7 @@ def figure_distribution(curves, threshold=0.7, title="Γ and Θ over a workspace
     ax.set_xlabel("index value x")
     ax.set_ylabel("share of W's pose volume with index ≥ x")
     ax.legend(frameon=False, loc="lower left")
-    ax.set_title(f"{title}\nurr2rru.figures.constraint.figure_distribution")
+    ax.set_title(f"{title}")
     return fig
 
 
@@ -130,5 +130,5 @@ def figure_atlas_shift(atlas, reading, gamma_readings=("paper", "best-combinatio
                                label="the paper's design")],
                loc="outside lower center", ncol=3, frameon=False)
     fig.suptitle("Good transmission vs good transmission-and-constraint over the design "
-                 "space\nurr2rru.figures.constraint.figure_atlas_shift")
+                 "space")
     return fig

@@ -34,8 +34,7 @@ def figure_model(model, data, design: Design, modes="out", renderer=True):
         fig, ax = plt.subplots(figsize=(WIDTH, WIDTH * 2 / 3))
         ax.imshow(image)
         ax.set_axis_off()
-        ax.set_title("MuJoCo's offscreen renderer, camera 'overview' (−Z up)\n"
-                     "urr2rru.figures.export.figure_model", fontsize=10)
+        ax.set_title("MuJoCo's offscreen renderer, camera 'overview' (−Z up)", fontsize=10)
         fig.tight_layout()
         return fig, "mujoco"
     beta, gamma, z0, _ = sim.platform_pose(model, data)
@@ -48,7 +47,6 @@ def figure_model(model, data, design: Design, modes="out", renderer=True):
                    edgecolors=COLORS["printed"], label=f"MuJoCo's sites {prefix}1..{prefix}4")
     setup_3d(ax, design)
     ax.legend(loc="upper left")
-    ax.set_title("The MuJoCo model drawn by the package (no OpenGL context)\n"
-                 "urr2rru.figures.export.figure_model", fontsize=10)
+    ax.set_title("The MuJoCo model drawn by the package (no OpenGL context)", fontsize=10)
     fig.tight_layout()
     return fig, "package"

@@ -192,5 +192,4 @@ def figure_poses(poses, design: Design = PAPER_DESIGN, title="the evidence poses
                      fontsize=MIN_FONT)
         for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
             axis.set_major_locator(MaxNLocator(3))
-    return finish_3d_grid(fig, f"The design under study at {title}\n"
-                               "urr2rru.figures.position.figure_poses")
+    return finish_3d_grid(fig, f"The design under study at {title}")
