@@ -791,8 +791,7 @@ def forward_kinematics(theta, design: Design = PAPER_DESIGN, drop=None, tol=EXAC
                                     1).solutions(0)
 
 
-# The validation, routes and failure messages of the solve, shared with the certified
-# forward kinematics (:mod:`urr2rru.position.certify`) so that both refuse and report alike.
+# Shared with the certified solve (position.certify), so that both refuse and report alike.
 check_forward_options = _check_options
 check_forward_inputs = _check_inputs
 check_forward_values = _check_values
