@@ -61,7 +61,7 @@ endef
 
 .PHONY: .venv venv assets book test lint unit nbval reruns book-offline book-browser bench lock \
 	clean notebooks determinism pdf book-pdf lab system test-book test-book-checks test-unit \
-	test-nbval test-reruns article test-article
+	test-nbval test-reruns article test-article book-stored
 
 .venv venv: $(KERNEL)
 
@@ -108,6 +108,18 @@ book: $(KERNEL) $(MATHJAX_STAMP) $(PLOTLY_STAMP)
 	$(BIN)/jupyter-book build . --config book/_config.yml --toc book/_toc.yml \
 		--path-output book -W -n --keep-going
 	@echo "Book: $(abspath $(HTML)/index.html)"
+
+# The book from the notebooks' stored outputs (no execution): a quick build to look at
+# a page or run the browser checks while working on the theme or the extensions. Not a
+# check of the chapters (`make book` executes them all, and `make test` runs that); the
+# figures' data files are written by the execution, so their warnings do not fail it.
+book-stored: $(KERNEL) $(MATHJAX_STAMP) $(PLOTLY_STAMP)
+	rm -rf book/_build && mkdir -p book/_build
+	sed -e 's/^  execute_notebooks: force.*/  execute_notebooks: "off"/' \
+		-e 's/^\(    [a-z_]*: \)_ext$$/\1..\/_ext/' book/_config.yml > book/_build/_config.yml
+	$(BIN)/jupyter-book build . --config book/_build/_config.yml --toc book/_toc.yml \
+		--path-output book -n --keep-going
+	@echo "Book (stored outputs): $(abspath $(HTML)/index.html)"
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
