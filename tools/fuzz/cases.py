@@ -14,14 +14,15 @@ import numpy as np
 import cli_harness as H
 
 PAPER = H.PAPER
-COMMANDS = ("ik", "fk", "lti", "jacobian", "mobility", "stiffness", "accuracy", "singularity",
-            "workspace", "design", "atlas", "errata", "claims", "export", "(top level)")
-POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility", "stiffness", "accuracy")
-MODE_COMMANDS = ("ik", "jacobian", "singularity", "mobility")
+COMMANDS = ("ik", "fk", "lti", "jacobian", "mobility", "stiffness", "accuracy", "statics",
+            "singularity", "workspace", "design", "atlas", "indices", "optimize", "errata",
+            "claims", "export", "(top level)")
+POSE_COMMANDS = ("ik", "lti", "jacobian", "mobility", "stiffness", "accuracy", "statics")
+MODE_COMMANDS = ("ik", "jacobian", "singularity", "mobility", "statics")
 FAMILIES = ("valid", "special-number", "negative-positional", "degenerate-pose",
             "fk-ill-conditioned", "absurd-design", "scaled-design", "bad-option", "grid-size",
             "closed-stdout", "usage", "fk-rounded", "fk-near-fold", "fk-near-self-motion",
-            "environment", "denormal", "huge", "fk-certify")
+            "environment", "denormal", "huge", "fk-certify", "statics-load", "optimize")
 
 SPECIAL = ["nan", "NaN", "-nan", "inf", "-inf", "+inf", "Infinity", "-Infinity", "1e300",
            "-1e300", "1e308", "1e309", "-1e309", "1e-300", "-1e-300", "5e-324", "0", "-0",
@@ -665,15 +666,22 @@ def edge_cases(rng, n):
 
 def generate(seed=12, total=2350):
     """Every subcommand, every family; about ``total`` cases, deterministic for a seed."""
+    from fuzz.beyond import optimize_cases  # beyond.py imports this module's helpers
+    from fuzz.beyond import statics_load_cases
     rng = random.Random(seed)
     share = {"ik": 0.15, "fk": 0.16, "lti": 0.13, "jacobian": 0.13, "mobility": 0.13,
-             "stiffness": 0.04, "accuracy": 0.04, "singularity": 0.1, "workspace": 0.1,
-             "design": 0.02, "atlas": 0.01, "errata": 0.02, "claims": 0.02, "export": 0.02}
+             "stiffness": 0.04, "accuracy": 0.04, "statics": 0.04, "singularity": 0.1,
+             "workspace": 0.1, "design": 0.02, "atlas": 0.01, "indices": 0.01,
+             "optimize": 0.01, "errata": 0.02, "claims": 0.02, "export": 0.02}
     cases = []
     for cmd, frac in share.items():
         n = max(20, int(total * frac))
         if cmd in POSE_COMMANDS:
             cases += pose_cases(rng, cmd, n)
+            if cmd == "statics":
+                cases += statics_load_cases(rng, n)
+        elif cmd == "optimize":
+            cases += optimize_cases(rng, n)
         elif cmd == "fk":
             cases += fk_cases(rng, n)
             cases += certify_cases(rng, max(20, n // 3))
