@@ -185,3 +185,40 @@ def fk_multistart(theta, l=L, e1=E1, e2=E2, tol=FK_TOLERANCE, starts=START_GRID)
             continue
         found.append((beta, gamma, z0))
     return found
+
+
+def cross(a, b):
+    """a × b of two 3-sequences."""
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def dot(a, b):
+    """a · b of two 3-sequences."""
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def null_vector(rows):
+    """A null vector of a 5x6 matrix (list of lists) by Gaussian elimination."""
+    m = [list(r) for r in rows]
+    pivots, r = [], 0
+    for c in range(6):
+        best = max(range(r, 5), key=lambda i: abs(m[i][c]), default=None)
+        if best is None or abs(m[best][c]) < 1e-12:
+            continue
+        m[r], m[best] = m[best], m[r]
+        p = m[r][c]
+        m[r] = [x / p for x in m[r]]
+        for i in range(5):
+            if i != r and m[i][c] != 0:
+                f = m[i][c]
+                m[i] = [x - f * y for x, y in zip(m[i], m[r])]
+        pivots.append(c)
+        r += 1
+        if r == 5:
+            break
+    free = [c for c in range(6) if c not in pivots][0]
+    x = [0.0] * 6
+    x[free] = 1.0
+    for i, c in enumerate(pivots):
+        x[c] = -m[i][free]
+    return x

@@ -16,9 +16,9 @@ import math
 import numpy as np
 
 import timing as _timing  # benchmarks/timing.py (run.py puts benchmarks/ on sys.path)
-from bench_transmission import _cross
-from bench_transmission import _dot
-from bench_transmission import _null_vector
+from baseline import cross as _cross
+from baseline import dot as _dot
+from baseline import null_vector as _null_vector
 from urr2rru.constraint import constraint_map
 
 L, E1, E2 = 400.0, 250.0, 400.0

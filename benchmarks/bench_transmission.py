@@ -14,46 +14,14 @@ import math
 import numpy as np
 
 import timing as _timing  # benchmarks/timing.py (run.py puts benchmarks/ on sys.path)
+from baseline import cross as _cross
+from baseline import dot as _dot
+from baseline import null_vector as _null_vector
 from urr2rru.transmission import lti_atlas
 from urr2rru.transmission import screw_transmission_indices
 
 L, E1, E2 = 400.0, 250.0, 400.0
 PAIRS = ((1, 2), (1, 3), (1, 4), (2, 3), (2, 4), (3, 4))
-
-
-def _cross(a, b):
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
-
-
-def _dot(a, b):
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-
-
-def _null_vector(rows):
-    """A null vector of a 5x6 matrix (list of lists) by Gaussian elimination."""
-    m = [list(r) for r in rows]
-    pivots, r = [], 0
-    for c in range(6):
-        best = max(range(r, 5), key=lambda i: abs(m[i][c]), default=None)
-        if best is None or abs(m[best][c]) < 1e-12:
-            continue
-        m[r], m[best] = m[best], m[r]
-        p = m[r][c]
-        m[r] = [x / p for x in m[r]]
-        for i in range(5):
-            if i != r and m[i][c] != 0:
-                f = m[i][c]
-                m[i] = [x - f * y for x, y in zip(m[i], m[r])]
-        pivots.append(c)
-        r += 1
-        if r == 5:
-            break
-    free = [c for c in range(6) if c not in pivots][0]
-    x = [0.0] * 6
-    x[free] = 1.0
-    for i, c in enumerate(pivots):
-        x[c] = -m[i][free]
-    return x
 
 
 def gamma_scalar(beta, gamma, z0):
