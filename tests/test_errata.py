@@ -295,3 +295,45 @@ def test_verdict_strip_and_conclusion_block_count_the_registry():
     shown = errata_render.conclusion_claims()
     assert shown
     assert all(judged[c.id] == "wrong" for c in shown)
+
+
+_CODE_AND_MATH = re.compile(r"```.*?```|^:::.*$|`[^`]*`|\$\$.*?\$\$"
+                            r"|(?<!\\)\$(?:[^$\\]|\\.)+?(?<!\\)\$|<[^>]+>", re.S | re.M)
+_ASCII_SUBSCRIPT = re.compile(r"[^\W\d_]_[^\W_]")
+
+
+def test_rendered_entries_keep_no_ascii_subscript():
+    """The book shows the registry's prose (evidence, titles, affects, readings) in its
+    notation: outside code and math no symbol is written with an ASCII subscript (``T_ii``,
+    ``θ_Timax``), while the registry itself (and the JSON export) keeps its strings."""
+    from bookdata import erratum_test_source
+    from urr2rru.errata.render import markdown
+    page = markdown(links=True, test_source=erratum_test_source)
+    left = _ASCII_SUBSCRIPT.findall(_CODE_AND_MATH.sub(" ", page))
+    assert not left, left[:20]
+    # the check sees something: the registry's strings do hold ASCII subscripts
+    raw = [e.id for e in registry() if _ASCII_SUBSCRIPT.search(e.evidence)]
+    assert len(raw) > 10, raw
+    by_id = {r["id"]: r for r in records()}
+    assert "T_ii = 0" in by_id["eq31-missing-term"]["evidence"]
+    shown = markdown(ids=["eq31-missing-term"])
+    assert "$T_{ii}$ = 0" in shown
+    assert "T_ii" not in shown
+
+
+@pytest.mark.parametrize(("plain", "shown"), [
+    ("T_ii = 0", "$T_{ii}$ = 0"),
+    ("2l cos θ_Timax = 514.2 mm", r"2l cos $\theta_{Ti\max}$ = 514.2 mm"),
+    ("(σ_min(G_n) 0.1)", r"($\sigma_{\min}(G_n)$ 0.1)"),
+    ("T_ii = −½∂F_i/∂θ_i:", r"$T_{ii}$ = $-\tfrac12 \partial F_i/\partial \theta_i$:"),
+    ("(|B_iA_i| = 2l)", "($|B_iA_i|$ = 2l)"),
+    ("R_Y(−θ11) of eq 8", r"$R_Y(-\theta_{11})$ of eq 8"),
+    ("$O_k with $T1", r"$\$_{Ok}$ with \$T1"),
+    ("min{λ_i, η_i}", r"min{$\lambda_i$, $\eta_i$}"),
+    ("(mobility.finite_motion_check), f_1", r"(`mobility.finite_motion_check`), $f_1$"),
+    ("z0 = 480 mm, `B_i` kept", "z0 = 480 mm, `B_i` kept"),
+])
+def test_notation_of_plain_text(plain, shown):
+    """Hand cases of the conversion (written out here, not produced by the code)."""
+    from urr2rru.errata.render import _text
+    assert _text(plain) == shown
