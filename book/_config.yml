@@ -135,8 +135,9 @@ sphinx:
     html_static_path: [book/_vendor, book/explorer, book/theme]
     html_css_files: [urr2rru.css]
     # book/theme/urr2rru.js: numbers in table cells kept whole, captions of tables that
-    # scroll shown above their box, a cue on a box that scrolls (see the file).
-    html_js_files: [urr2rru.js]
+    # scroll shown above their box, a cue on a box that scrolls (see the file);
+    # book/theme/errata-filter.js: the errata page's filter by severity and section.
+    html_js_files: [urr2rru.js, errata-filter.js]
     # The repository's README and CITATION.cff, linked from the landing page, copied to
     # the root of the HTML (the repository has no public address to link to).
     html_extra_path: [README.md, CITATION.cff]

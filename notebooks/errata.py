@@ -24,6 +24,7 @@
 # each, the test that fails on the printed version and passes on the corrected
 # one, and a link to the place in its chapter that
 # shows it. {screen}`A coloured badge shows the severity; the test's source is in a dropdown.`
+# {screen}`The filter above the index shows the entries of the severities or the section chosen.`
 
 # %% tags=["remove-input"]
 import sys
@@ -36,13 +37,19 @@ from urr2rru.errata import render as errata_render
 sys.path.insert(0, "../tools")  # the book's own code (reads tests/)
 from bookdata import erratum_test_source  # noqa: E402
 
-display(Markdown(errata_render.conclusions_markdown()))
-display(Markdown("Entries by section and severity (a section links to its entries):"),
+display(Markdown(errata_render.conclusions_markdown()),
+        Markdown(errata_render.severity_legend_markdown()),
+        Markdown(errata_render.toc_html()))
+display(Markdown(f'<span id="{errata_render.PAGE_ANCHORS["counts"]}"></span>\n\n'
+                 "Entries by section and severity (a section links to its entries):"),
         Markdown(errata_render.severity_summary_markdown()))
 
 # %% tags=["remove-input"]
-# the index as cards on a phone (book/theme/urr2rru.css: div.urr-errata-index)
-display(Markdown('<div class="urr-errata-index">\n\n' + errata_render.index_markdown()
+# the filter (built by book/theme/errata-filter.js; screen only), then the index, as cards
+# on a phone (book/theme/urr2rru.css: div.urr-errata-index)
+display(Markdown(errata_render.filter_html()))
+display(Markdown(f'<span id="{errata_render.PAGE_ANCHORS["index"]}"></span>\n\n'
+                 '<div class="urr-errata-index">\n\n' + errata_render.index_markdown()
                  + '\n\n</div>'))
 
 # %% tags=["remove-input"]

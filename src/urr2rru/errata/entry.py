@@ -8,8 +8,8 @@ import re
 from dataclasses import dataclass
 from dataclasses import field
 
-__all__ = ["SEVERITIES", "VERDICTS", "WHERE_PATTERN", "Affect", "Claim", "Erratum", "Reading",
-           "claim_maker", "verdict"]
+__all__ = ["RANKED", "SEVERITIES", "SEVERITY_MEANINGS", "VERDICTS", "WHERE_PATTERN", "Affect",
+           "Claim", "Erratum", "Reading", "claim_maker", "verdict"]
 
 WHERE_PATTERN = re.compile(
     r"^(eq\. \d+|eqs\. \d+–\d+|Table \d+|Fig\. \d+|§\d+(\.\d+)?|abstract|citation)$")
@@ -21,11 +21,22 @@ VERDICTS = ("holds", "holds with corrections", "wrong")
 it does not hold."""
 
 SEVERITIES = ("typo", "formula", "result", "conclusion", "ambiguity")
-"""How much an erratum matters: ``typo`` a slip that changes no result; ``formula`` a
-printed formula is wrong, but the paper's results do not use it or survive it;
-``result`` a printed number, table or figure is wrong; ``conclusion`` a claim the paper
-draws is wrong; ``ambiguity`` the paper can be read in several ways (the entry states the
-readings and which one each chapter implements)."""
+"""How much an erratum matters, from least to most grave (:data:`RANKED`), and the
+ambiguities apart: what each means is :data:`SEVERITY_MEANINGS`."""
+
+RANKED = SEVERITIES[:4]
+"""The severities that rank, from least to most grave; ``ambiguity`` stands apart (a
+reading, not an error of a given weight)."""
+
+SEVERITY_MEANINGS = {
+    "typo": "a slip that changes no result",
+    "formula": "a printed formula is wrong, but the paper's results do not use it or "
+               "survive it",
+    "result": "a printed number, table or figure is wrong",
+    "conclusion": "a claim the paper draws is wrong",
+    "ambiguity": "the paper can be read in several ways (the entry states the readings and "
+                 "which one each chapter implements)"}
+"""What each severity means (the errata page's legend)."""
 
 FATAL = ("result", "conclusion")
 """Severities that a correction cannot repair: a claim resting on one is wrong."""

@@ -12,14 +12,17 @@ from . import claims
 from . import counts
 from . import registry
 from . import verdicts
+from .entry import RANKED
 from .entry import SEVERITIES
+from .entry import SEVERITY_MEANINGS
 
 __all__ = ["CHAPTERS", "HEADLINE_CLAIMS", "SEVERITY_COLOURS", "VERDICT_COLOURS", "anchor",
            "badge_html", "badge_markdown", "chapter_of", "chapter_of_claim", "claims_frame",
            "claims_html",
            "findings_markdown", "index_markdown", "markdown", "section_anchor",
            "section_markdown", "section_order", "severity_summary_markdown",
-           "conclusion_claims", "conclusions_markdown", "verdict_strip_html"]
+           "conclusion_claims", "conclusions_markdown", "filter_html", "severity_legend_markdown",
+           "toc_html", "verdict_strip_html"]
 
 
 CHAPTERS = {"front matter": ("Provenance and citation", "provenance"),
@@ -562,7 +565,8 @@ def conclusions_markdown():
     it is; and the claims they make wrong. A MyST admonition."""
     entries = [e for e in registry() if e.severity == "conclusion"]
     judged = verdicts()
-    lines = [":::{admonition} Changes a conclusion of the paper", ":class: danger", "",
+    lines = [f'<span id="{PAGE_ANCHORS["conclusions"]}"></span>', "",
+             ":::{admonition} Changes a conclusion of the paper", ":class: danger", "",
              f"{len(entries)} of the {len(registry())} entries change what the paper "
              "concludes; each is given in full below.", ""]
     for e in entries:
@@ -571,3 +575,53 @@ def conclusions_markdown():
                      f"{_text(e.title)}"
                      + (f" (claims wrong: {', '.join(wrong)})" if wrong else ""))
     return "\n".join([*lines, ":::"])
+
+
+PAGE_ANCHORS = {"conclusions": "errata-conclusions", "severities": "errata-severities",
+                "counts": "errata-counts", "index": "errata-index", "filter": "errata-filter"}
+"""HTML ids of the errata page's blocks before its entries (the page's table of contents,
+:func:`toc_html`, links to them)."""
+
+
+def severity_legend_markdown():
+    """The errata page's legend: each severity's badge and what it means, the ranked ones
+    from least to most grave (:data:`urr2rru.errata.entry.RANKED`), the ambiguities apart.
+    The badges are those of the entries (:func:`badge_markdown`; the book's CSS gives each
+    severity its own hue)."""
+    ranked = [f"{badge_markdown(s)} {SEVERITY_MEANINGS[s]}" for s in RANKED]
+    apart = [s for s in SEVERITIES if s not in RANKED]
+    lines = [f'<span id="{PAGE_ANCHORS["severities"]}"></span>', "",
+             '<div class="urr-severity-legend">', "",
+             "**Severities**, from least to most grave:", "",
+             *[f"{n}. {item}" for n, item in enumerate(ranked, 1)], ""]
+    lines += [f"Apart from that ranking: {badge_markdown(s)} {SEVERITY_MEANINGS[s]}."
+              for s in apart]
+    return "\n".join([*lines, "", "</div>"])
+
+
+def toc_html():
+    """The errata page's table of contents: its blocks (:data:`PAGE_ANCHORS`) and each
+    section heading of the entries with its number of entries (raw HTML: a ``<nav>``, for
+    the screen; the PDF has its own table of contents)."""
+    entries, shown = registry(), set()
+    sections = []
+    for section in section_order(entries):
+        mine = [e for e in _section_entries(section, entries) if e.id not in shown]
+        shown |= {e.id for e in mine}
+        sections.append(f'<a href="#{section_anchor(section)}">{html.escape(section)}</a>'
+                        f' <span class="urr-errata-toc-count">({len(mine)})</span>')
+    blocks = (("conclusions", "Changes a conclusion"), ("severities", "Severities"),
+              ("counts", "Entries by section and severity"), ("filter", "Filter"),
+              ("index", "Index of the entries"))
+    head = "".join(f'<li><a href="#{PAGE_ANCHORS[k]}">{t}</a></li>' for k, t in blocks)
+    return ('<nav class="urr-errata-toc" aria-label="On this page"><p><b>On this page</b></p>'
+            f'<ul>{head}<li>The entries, by section: {" · ".join(sections)}</li></ul></nav>')
+
+
+def filter_html():
+    """Where the errata page's filter goes (raw HTML, for the screen only): the book's
+    script book/theme/errata-filter.js builds the controls in it (a checkbox per severity,
+    a choice of section) from the page itself; without the script nothing shows, and the
+    PDF (which drops raw HTML) prints nothing of it."""
+    return (f'<div id="{PAGE_ANCHORS["filter"]}" class="urr-errata-filter urr-screen-only" '
+            'data-severities="' + " ".join(SEVERITIES) + '"></div>')
