@@ -180,7 +180,8 @@ unit: $(KERNEL)
 		--ignore=tests/test_book_pdf_print.py \
 		--ignore=tests/test_figures_browser.py --ignore=tests/test_book_text.py \
 		--ignore=tests/test_book_reader_browser.py --ignore=tests/test_figures_layout_browser.py \
-		--ignore=tests/test_book_erratum_links.py --ignore-glob='tests/test_rerun*.py')
+		--ignore=tests/test_book_erratum_links.py --ignore=tests/test_errata_page_browser.py \
+		--ignore-glob='tests/test_rerun*.py')
 
 # nbval and the determinism test (in book-offline) both compare a fresh execution of
 # every chapter with the stored notebooks/*.ipynb, after the substitutions of
@@ -239,7 +240,8 @@ book-browser: $(KERNEL)
 ifeq ($(SKIP_BROWSER),)
 	URR2RRU_REQUIRE_BROWSER=1 $(BIN)/pytest tests/test_book_browser.py \
 		tests/test_explorer_browser.py tests/test_figures_browser.py \
-		tests/test_book_reader_browser.py tests/test_figures_layout_browser.py
+		tests/test_book_reader_browser.py tests/test_figures_layout_browser.py \
+		tests/test_errata_page_browser.py
 endif
 
 # The set-up first (a missing tool stops the run before anything is built), the venv,
