@@ -100,6 +100,7 @@ sphinx:
     erratum_links: _ext
     figure_data: _ext
     print_book: _ext
+    explorer_data: _ext
   config:
     # JB1's default extension list without sphinx_thebe, which puts the
     # unpkg.com URL of thebe in every page (loaded on a launch-button click).
@@ -119,6 +120,7 @@ sphinx:
       - erratum_links       # book/_ext: erratum ids in prose link to their entries
       - figure_data         # book/_ext: each figure's data as a download (figure-data/)
       - print_book          # book/_ext: the PDF's print forms of screen-only content
+      - explorer_data       # book/_ext: the explorer's presets, computed by the package
       - sphinxcontrib.bibtex  # {cite} roles and the References page (book/references.md)
     # The one bibliography of the book and of the article (`make article` reads it too);
     # the path is relative to the build's source folder, the repository root.

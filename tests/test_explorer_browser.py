@@ -12,10 +12,22 @@ must work with the network off. Checked:
 - dragging a slider (mouse events), typing a design value and switching a
   branch's mode change the drawing (plotly's trace data and the pixels) and the
   numbers, which stay the package's;
-- an unreachable pose shows the package's message naming the branch, greys the
-  view at the last reachable pose and strikes its numbers out;
-- the copied command line, run through the CLI, gives the numbers on the page;
-- the two columns stack at 420 px without horizontal scrolling;
+- an unreachable pose shows the package's message naming the branch (every branch that
+  cannot reach, when several cannot), greys the view at the last reachable pose and
+  strikes its numbers out;
+- the copied command lines (``ik`` and ``lti``), run through the CLI with --json, give
+  every number on the page to the digits shown;
+- the two columns stack at 420 px without horizontal scrolling; at 1400 and 420 px the
+  number table is in sight, not covered, while any slider is dragged (at 420 it sticks to
+  the top of the window);
+- the view labels the joints B1-B4, A1-A4 at the package's points, and the mechanism
+  fills its box (the bounding box of its coloured pixels, measured at 1400 and 420 px);
+- a number field refuses a value its slider cannot show, says the bound, and sets the
+  slider's end when the value is entered;
+- the presets (the package's: Table 1's poses, Table 2 as printed, §5's singular poses)
+  set the controls, and the numbers are the package's there;
+- the state lives in the page's address: a crafted address opens that state, and a moved
+  slider rewrites the address;
 - the update time (performance.now() in the page): the computation and the DOM,
   and the whole update with plotly's redraw (written to book/_build/screenshots/).
 
@@ -189,13 +201,13 @@ def server():
     httpd.server_close()
 
 
-def open_explorer(server, extra_flags=()):
+def open_explorer(server, extra_flags=(), fragment="", width=1280, height=1000):
     b = DevTools(extra_flags)
     for domain in ("Runtime", "Log", "Network", "Page"):
         b.page(f"{domain}.enable")
-    b.page("Emulation.setDeviceMetricsOverride", width=1280, height=1000, deviceScaleFactor=1,
-           mobile=False)
-    b.page("Page.navigate", url=f"{server}/{PAGE}")
+    b.page("Emulation.setDeviceMetricsOverride", width=width, height=height,
+           deviceScaleFactor=1, mobile=False)
+    b.page("Page.navigate", url=f"{server}/{PAGE}{fragment}")
     b.wait("document.getElementById('urr-explorer')?.dataset.view === 'ready'", 60)
     b.wait("document.readyState === 'complete'")
     return b
@@ -431,15 +443,16 @@ def test_design_and_mode_change_numbers(browser):
 
 
 def test_unreachable_pose_names_the_branch(browser):
-    reachable = drawing(browser)
+    reachable, z_before = drawing(browser), state(browser)["z0"]
     set_value(browser, "z0", 1250)
     s, page = state(browser), shown(browser)
     p = package(s)
     assert "error" in p, "the test pose should be out of reach"
-    message = str(p["error"])
     assert page["data"]["reachable"] == "false"
-    assert page["status"].startswith(message[0].upper() + message[1:]), page["status"]
-    assert f"branch {p['error'].branch}" in page["status"].lower()
+    failing = [k for k in (1, 2, 3, 4) if p["margin"][k - 1] < 0]
+    assert p["error"].branch in failing
+    for k in failing:  # every branch that cannot reach is named, with its chord
+        assert f"|B{k}A{k}| = " in page["status"], (k, page["status"])
     assert page["stale"]
     failing = browser.js(f"document.querySelector('[data-q=\"margin-{p['error'].branch}\"]')"
                          ".classList.contains('urr-negative')")
@@ -453,23 +466,64 @@ def test_unreachable_pose_names_the_branch(browser):
         if now["facecolor"]:
             assert set(now["facecolor"]) == {"#b9c0c8"}
     (SHOTS / "explorer_unreachable.png").write_bytes(browser.screenshot())
-    set_value(browser, "z0", 610.94)
+    set_value(browser, "z0", z_before)
     assert shown(browser)["data"]["reachable"] == "true"
     assert drawing(browser) == reachable
 
 
+def run_commands(text):
+    """Each line of the page's command text through the CLI with --json: {"ik": ..., "lti": ...}."""
+    out = {}
+    for line in text.splitlines():
+        argv = shlex.split(line)
+        assert argv[0] == "urr2rru", line
+        run = subprocess.run([sys.executable, "-m", "urr2rru", *argv[1:], "--json"],
+                             capture_output=True, text=True, timeout=60, check=False)
+        assert run.returncode == 0, (line, run.stderr)
+        out[argv[1]] = json.loads(run.stdout)
+    return out
+
+
+def assert_numbers_are_the_commands(q, out):
+    """Every number the page shows equals the CLI's (``run_commands``) to the digits shown."""
+    def close(text, value, what):
+        if value is None:
+            assert text == "—", (what, text)
+            return
+        digits = len(text.split(".")[1]) if "." in text else 0
+        assert abs(float(text) - value) <= 0.5 * 10.0 ** -digits + 1e-9, (what, text, value)
+    ik, lti = out["ik"], out["lti"]
+    combos = [(1, 2), (1, 3), (1, 4), (2, 3), (2, 4), (3, 4)]
+    for i in range(4):
+        close(q[f"theta-{i + 1}"], ik["theta_deg"][i], f"theta {i + 1}")
+        close(q[f"margin-{i + 1}"], ik["reach_margin_mm"][i], f"2l - r {i + 1}")
+        close(q[f"stretch-{i + 1}"], ik["stretch_distance_mm"][i], f"stretch {i + 1}")
+        close(q[f"lambda-{i + 1}"], lti["lambda"][i], f"lambda {i + 1}")
+    for c, (i, j) in enumerate(combos):
+        drive = [k for k in (1, 2, 3, 4) if k not in (i, j)]
+        for n, k in enumerate(drive):
+            close(q[f"eta-{c}-{n}"], lti["eta"][f"locked {i},{j}"][f"branch {k}"], f"eta {c} {k}")
+    close(q["Gamma"], lti["Gamma"], "Gamma")
+    for text, value in zip(q["tip"].split(","), ik["tool_tip_mm"], strict=True):
+        close(text.strip(), value, "tool tip")
+
+
 def test_command_line_is_equivalent(browser):
+    """The copied lines are `ik` (with the modes) and `lti`; run through the CLI with --json,
+    they print every number the page shows, here at a changed pose, design and modes."""
     set_value(browser, "gamma", 12.5)
+    set_value(browser, "e1", 230.5)
+    set_mode(browser, 4, "in")
+    browser.wait("document.getElementById('urr-command').textContent.includes('out,out,out,in')")
     page, s = shown(browser), state(browser)
-    argv = shlex.split(page["command"])
-    assert argv[:2] == ["urr2rru", "ik"]
-    run = subprocess.run([sys.executable, "-m", "urr2rru", *argv[1:], "--json"],
-                         capture_output=True, text=True, timeout=60, check=False)
-    assert run.returncode == 0, run.stderr
-    out = json.loads(run.stdout)
-    assert out["modes"] == s["modes"]
-    for i, theta in enumerate(out["theta_deg"]):
-        assert abs(float(page["q"][f"theta-{i + 1}"]) - theta) <= 0.005 + 1e-9
+    lines = page["command"].splitlines()
+    assert [shlex.split(x)[1] for x in lines] == ["ik", "lti"], lines
+    out = run_commands(page["command"])
+    assert out["ik"]["modes"] == s["modes"]
+    assert out["ik"]["design"]["e1"] == 230.5
+    assert_numbers_are_the_commands(page["q"], out)
+    set_mode(browser, 4, "out")
+    set_value(browser, "e1", 250)
     browser.page("Browser.grantPermissions", permissions=["clipboardReadWrite",
                                                           "clipboardSanitizedWrite"])
     browser.js("document.getElementById('urr-copy').click()")
@@ -480,7 +534,7 @@ def test_command_line_is_equivalent(browser):
 
 
 def test_columns_stack_when_narrow(browser):
-    boxes = """(() => { const r = (s) => document.querySelector(s).getBoundingClientRect();
+    boxes = """(() => { scrollTo(0, 0); const r = (s) => document.querySelector(s).getBoundingClientRect();
       const v = r('.urr-viewbox'), c = r('.urr-controls'), n = r('.urr-numbers');
       return {view: [v.left, v.right, v.top, v.bottom], controls: [c.left, c.right, c.top, c.bottom],
               numbers: [n.left, n.right, n.top, n.bottom], scroll: document.documentElement.scrollWidth,
@@ -492,8 +546,8 @@ def test_columns_stack_when_narrow(browser):
                      deviceScaleFactor=1, mobile=False)
         browser.js("new Promise((done) => setTimeout(done, 300))")
         narrow = browser.js(boxes)
-        assert narrow["controls"][2] >= narrow["view"][3] - 1, narrow  # stacked
-        assert narrow["numbers"][2] >= narrow["controls"][3] - 1, narrow
+        assert narrow["numbers"][2] >= narrow["view"][3] - 1, narrow  # stacked
+        assert narrow["controls"][2] >= narrow["numbers"][3] - 1, narrow
         assert narrow["scroll"] <= narrow["width"] + 1, narrow  # no horizontal scrolling
         (SHOTS / "explorer_narrow.png").write_bytes(browser.screenshot())
     finally:
@@ -532,3 +586,274 @@ def test_update_times_are_recorded(browser):
     print("explorer update times [ms]:", json.dumps(summary))
     assert len(times) == 40
     assert all(np.isfinite(t[k]) and t[k] >= 0 for t in times for k in summary), summary
+
+
+# ---------------------------------------------------------------------------
+# The reader's second pass (issue 21, item 7)
+# ---------------------------------------------------------------------------
+
+WIDTHS = {1400: 1000, 420: 900}
+SLIDERS = ("beta", "gamma", "z0", "l", "e1", "e2", "H")
+
+
+def at_width(b, width):
+    b.page("Emulation.setDeviceMetricsOverride", width=width, height=WIDTHS[width],
+           deviceScaleFactor=1, mobile=False)
+    b.js("new Promise((done) => setTimeout(done, 500))")
+
+
+def restore_width(b):
+    b.page("Emulation.setDeviceMetricsOverride", width=1280, height=1000, deviceScaleFactor=1,
+           mobile=False)
+    b.js("new Promise((done) => setTimeout(done, 300))")
+
+
+IN_SIGHT = """((key) => {
+  const slider = document.getElementById(`urr-${key}`), table = document.querySelector('.urr-numbers table');
+  const s = slider.getBoundingClientRect(), t = table.getBoundingClientRect();
+  const seen = (x, y) => { const e = document.elementFromPoint(x, y); return Boolean(e && table.contains(e)); };
+  const cells = [...table.querySelectorAll('tbody td:last-child, thead th')].map((c) => c.getBoundingClientRect());
+  return {slider: [s.top, s.bottom], table: [t.top, t.bottom], height: innerHeight,
+          sliderSeen: document.elementFromPoint(s.left + s.width / 2, s.top + s.height / 2) === slider,
+          cellsSeen: cells.every((c) => seen(c.left + c.width / 2, c.top + c.height / 2)),
+          overlap: !(s.bottom <= t.top || s.top >= t.bottom)}; })"""
+
+
+@pytest.mark.parametrize("width", [1400, 420])
+def test_numbers_in_sight_while_dragging(browser, width):
+    """With the explorer scrolled to its top and then any slider scrolled into sight (as a
+    reader does to drag it), the whole number table is in the window, not covered by
+    anything and not under the slider: beside or under the view at 1400 px, sticking to
+    the top at 420 px. At 1400 px the table and the pose sliders are in sight as the page
+    opens, with no scrolling."""
+    at_width(browser, width)
+    try:
+        if width == 1400:
+            browser.js("scrollTo(0, 0)")
+            browser.js("new Promise((done) => setTimeout(done, 100))")
+            for key in ("beta", "gamma", "z0"):
+                r = browser.js(f"{IN_SIGHT}('{key}')")
+                assert 0 <= r["table"][0], (key, r)
+                assert r["table"][1] <= r["height"], (key, r)
+                assert r["sliderSeen"], (key, r)
+                assert r["cellsSeen"], (key, r)
+        for key in SLIDERS:
+            browser.js("document.getElementById('urr-explorer').scrollIntoView({block: 'start'})")
+            browser.js(f"document.getElementById('urr-{key}').scrollIntoView({{block: 'nearest'}})")
+            browser.js("new Promise((done) => requestAnimationFrame(() => setTimeout(done, 50)))")
+            r = browser.js(f"{IN_SIGHT}('{key}')")
+            assert 0 <= r["table"][0], (width, key, r)
+            assert r["table"][1] <= r["height"], (width, key, r)
+            assert r["sliderSeen"], (width, key, r)
+            assert r["cellsSeen"], (width, key, r)
+            assert not r["overlap"], (width, key, r)
+        (SHOTS / f"explorer_dragging_{width}.png").write_bytes(
+            base64.b64decode(browser.page("Page.captureScreenshot", format="png")["data"]))
+    finally:
+        browser.js("scrollTo(0, 0)")
+        restore_width(browser)
+
+
+def mechanism_fill(png):
+    """The bounding box of the mechanism's coloured pixels (saturated: the branches, the
+    platform, the frames; the background, the axes and their labels are grey) over the
+    view: (width share, height share, area share), the 0.5 % outliers at each side cut."""
+    import matplotlib.image as mpimg
+    a = mpimg.imread(io.BytesIO(png), format="png")[..., :3]
+    top, low = a.max(-1), a.min(-1)
+    coloured = ((top - low) / np.maximum(top, 1e-6) > 0.35) & (top > 0.2)
+    ys, xs = np.nonzero(coloured)
+    assert xs.size > 100, "no mechanism drawn"
+    x0, x1 = np.percentile(xs, [0.5, 99.5])
+    y0, y1 = np.percentile(ys, [0.5, 99.5])
+    h, w = coloured.shape
+    return (x1 - x0) / w, (y1 - y0) / h, (x1 - x0) * (y1 - y0) / (w * h)
+
+
+@pytest.mark.parametrize("width", [1400, 420])
+def test_joint_labels_and_mechanism_fills_its_box(browser, width):
+    """B1-B4 and A1-A4 (the paper's §1: B_i the joints on the base, A_i on the platform)
+    are labelled at the package's points, and the mechanism's bounding box uses most of
+    the view (at least 60 % of its width and of its height; 34 % and 32 % before)."""
+    at_width(browser, width)
+    try:
+        browser.js("document.getElementById('urr-view').scrollIntoView({block: 'center'})")
+        browser.js("new Promise((done) => setTimeout(done, 300))")
+        notes = browser.js("""document.getElementById('urr-view').layout.scene.annotations
+          .map((a) => ({text: a.text.replace(/<[^>]+>/g, ''), x: a.x, y: a.y, z: a.z}))""")
+        s = state(browser)
+        design = Design(l=s["l"], e1=s["e1"], e2=s["e2"], H=s["H"])
+        sol = inverse_kinematics(np.radians(s["beta"]), np.radians(s["gamma"]), s["z0"],
+                                 design, modes=tuple(s["modes"]))
+        base = np.array([[0, -design.e2, 0], [0, design.e2, 0], [-design.e2, 0, 0],
+                         [design.e2, 0, 0]])  # eq 15, typed from the paper's frame (§1)
+        by_text = {n["text"]: np.array([n["x"], -n["y"], -n["z"]]) for n in notes}
+        for i in range(4):
+            assert np.allclose(by_text[f"B{i + 1}"], base[i], atol=1e-9), by_text
+            assert np.allclose(by_text[f"A{i + 1}"], sol.platform[i], atol=1e-6), by_text
+        drawn = browser.js("[...document.querySelectorAll('#urr-view .annotation-text')]"
+                           ".map((e) => e.textContent)")
+        assert {f"{c}{i}" for c in "AB" for i in (1, 2, 3, 4)} <= set(drawn), drawn
+        w, h, area = mechanism_fill(browser.screenshot("#urr-view"))
+        print(f"mechanism fill at {width} px: width {w:.2f}, height {h:.2f}, area {area:.2f}")
+        assert w >= 0.6, (width, w, h, area)
+        assert h >= 0.6, (width, w, h, area)
+        (SHOTS / f"explorer_view_{width}.png").write_bytes(browser.screenshot("#urr-view"))
+    finally:
+        restore_width(browser)
+
+
+def test_unreachable_names_every_branch(browser):
+    """Where three branches cannot reach, the status names all three (and not the one that
+    reaches), each with its chord as the package computes it."""
+    set_value(browser, "z0", 860)
+    try:
+        s, page = state(browser), shown(browser)
+        p = package(s)
+        failing = [k for k in (1, 2, 3, 4) if p["margin"][k - 1] < 0]
+        assert 1 < len(failing) < 4, failing  # the test pose: several, not all
+        design = Design(l=s["l"], e1=s["e1"], e2=s["e2"], H=s["H"])
+        chords = branch_chords(design, np.radians(s["beta"]), np.radians(s["gamma"]), s["z0"])
+        status = page["status"]
+        assert status.startswith("Branches "), status
+        for k in (1, 2, 3, 4):
+            named = f"|B{k}A{k}| = {np.hypot(*chords[k - 1]):.3f} mm" in status
+            assert named == (k in failing), (k, failing, status)
+        assert page["stale"]
+    finally:
+        set_value(browser, "z0", 610.94)
+
+
+def test_number_field_refuses_what_its_slider_cannot_show(browser):
+    """Typing 5000 into z0's field (its slider ends at 1300) is refused while typed (the
+    numbers stay those of the last value, the field is marked, a message says the bound)
+    and set to 1300 when entered; 1300 is then what the numbers are computed at."""
+    before = shown(browser)
+    slider_max = float(browser.js("document.getElementById('urr-z0').max"))
+    browser.js("""(() => { const e = document.getElementById('urr-z0-value'); e.value = '5000';
+      e.dispatchEvent(new Event('input', {bubbles: true})); })()""")
+    message = browser.js("document.getElementById('urr-field-message').textContent")
+    assert f"{slider_max:g}" in message, message
+    assert "5000" in message, message
+    assert browser.js("document.getElementById('urr-z0-value').getAttribute('aria-invalid')") \
+        == "true"
+    assert shown(browser)["q"] == before["q"]  # not taken
+    assert shown(browser)["command"] == before["command"]
+    browser.js("""document.getElementById('urr-z0-value').dispatchEvent(
+      new Event('change', {bubbles: true}))""")
+    s, page = state(browser), shown(browser)
+    assert s["z0"] == slider_max, s
+    assert float(browser.js("document.getElementById('urr-z0').value")) == slider_max
+    message = browser.js("document.getElementById('urr-field-message').textContent")
+    assert f"set to {slider_max:g}" in message, message
+    assert f" {slider_max:g} " in page["command"].splitlines()[0] + " "
+    assert_numbers_are_the_package(page["q"], package(s), stale="error" in package(s))
+    browser.js("""(() => { const e = document.getElementById('urr-z0-value'); e.value = '5';
+      e.dispatchEvent(new Event('input', {bubbles: true}));
+      e.dispatchEvent(new Event('change', {bubbles: true})); })()""")
+    assert state(browser)["z0"] == float(browser.js("document.getElementById('urr-z0').min"))
+    assert "at least" in browser.js("document.getElementById('urr-field-message').textContent")
+    set_value(browser, "z0", 610.94)
+    assert browser.js("document.getElementById('urr-field-message').textContent") == ""
+
+
+def expected_presets():
+    """The presets as the package gives them, computed here from the package's own
+    functions (the paper's Table 1 through forward kinematics, §5's singular poses)."""
+    from urr2rru.geometry import PAPER_DESIGN
+    from urr2rru.paper.position import TABLE2_PRINTED
+    from urr2rru.position import examples
+    from urr2rru.singularity import singular_poses
+    out = {}
+    for k, _, sols in examples.table1_analysis(PAPER_DESIGN):
+        sol = sols[0]
+        out[f"table1-row{k}"] = (np.degrees(sol.beta), np.degrees(sol.gamma), sol.z0)
+    for k, row in enumerate(TABLE2_PRINTED, start=1):
+        out[f"table2-row{k}"] = row
+    for i, (b, g, z) in enumerate(singular_poses(PAPER_DESIGN)):
+        out[f"inverse-singular-{i + 1}"] = (np.degrees(b), np.degrees(g), z)
+    return out
+
+
+def pick_preset(b, preset):
+    before = int(b.js("document.getElementById('urr-explorer').dataset.updates"))
+    b.js(f"""(() => {{ const e = document.getElementById('urr-preset'); e.value = '{preset}';
+      e.dispatchEvent(new Event('change', {{bubbles: true}})); }})()""")
+    b.wait(f"Number(document.getElementById('urr-explorer').dataset.updates) > {before}")
+
+
+def test_presets_set_the_package_poses(browser):
+    """Each preset of the menu sets the controls; Table 1's rows and the singular poses
+    are the package's to the controls' step (0.001), and the numbers are the package's.
+    At Table 1's rows the inputs are the printed ones (to Table 1's 0.01°); at an inverse
+    singularity the stretched branch has 2l - r = 0.0 and λ = 0.000 (to the digits shown)."""
+    ids = browser.js("[...document.querySelectorAll('#urr-preset option')].map((o) => o.value)"
+                     ".filter(Boolean)")
+    expected = expected_presets()
+    assert set(expected) <= set(ids), ids
+    assert {"self-motion", "tilt-line", "combined-singular"} <= set(ids), ids
+    for preset in ids:
+        pick_preset(browser, preset)
+        s, page = state(browser), shown(browser)
+        assert browser.js("document.getElementById('urr-preset-note').textContent"), preset
+        assert (s["l"], s["e1"], s["e2"], s["H"]) == (400, 250, 400, 50), (preset, s)
+        if preset in expected:
+            b, g, z = expected[preset]
+            assert abs(s["beta"] - b) <= 0.0005 + 1e-9, (preset, s)
+            assert abs(s["gamma"] - g) <= 0.0005 + 1e-9, (preset, s)
+            assert abs(s["z0"] - z) <= 0.001 + 1e-9, (preset, s, z)
+        p = package(s)
+        assert_numbers_are_the_package(page["q"], p, stale="error" in p)
+        if preset.startswith("table1-"):
+            row = TABLE1_PRINTED[int(preset[-1]) - 1]
+            assert s["modes"] == ["out"] * 4
+            for i in range(4):
+                assert abs(float(page["q"][f"theta-{i + 1}"]) - row[i]) <= 0.01 + 1e-9
+        if preset.startswith("inverse-singular-"):
+            k = preset[-1]
+            assert page["data"]["reachable"] == "true", (preset, page["status"])
+            assert page["q"][f"margin-{k}"] == "0.0", page["q"]
+            assert float(page["q"][f"lambda-{k}"]) <= 0.01, page["q"]
+        if preset == "combined-singular":
+            assert page["q"]["margin-2"] == "0.0", page["q"]
+    pick_preset(browser, "table1-row1")
+    assert abs(state(browser)["z0"] - expected["table1-row1"][2]) <= 0.0005 + 1e-9
+
+
+def test_state_in_the_address(server):
+    """A crafted address opens its state (pose, design, modes: the controls and the numbers
+    are the package's there); moving a slider rewrites the address, and opening that
+    address in a new page gives the same numbers."""
+    fragment = "#beta=5.5&gamma=-10.25&z0=650&l=420&e1=240&e2=410.5&H=60&modes=in,out,out,in"
+    b = open_explorer(server, fragment=fragment)
+    try:
+        s, page = state(b), shown(b)
+        assert s == {"beta": 5.5, "gamma": -10.25, "z0": 650, "l": 420, "e1": 240,
+                     "e2": 410.5, "H": 60, "modes": ["in", "out", "out", "in"]}, s
+        assert_numbers_are_the_package(page["q"], package(s))
+        assert_numbers_are_the_commands(page["q"], run_commands(page["command"]))
+        assert not console_errors(b.events), console_errors(b.events)
+        set_value(b, "z0", 655.5)
+        b.wait("location.hash.includes('z0=655.5')", 5)
+        new = b.js("location.hash")
+        for part in ("beta=5.5", "e2=410.5", "modes=in,out,out,in"):
+            assert part in new, new
+        set_mode(b, 2, "in")
+        b.wait("location.hash.includes('modes=in,in,out,in')", 5)
+        url, numbers = b.js("location.href"), shown(b)["q"]
+    finally:
+        b.close()
+    b = open_explorer(server, fragment="#" + url.split("#", 1)[1])
+    try:
+        assert shown(b)["q"] == numbers
+        assert state(b)["modes"] == ["in", "in", "out", "in"]
+    finally:
+        b.close()
+    b = open_explorer(server, fragment="#z0=5000&modes=up")  # out of range: said, clamped
+    try:
+        assert state(b)["z0"] == 1300
+        message = b.js("document.getElementById('urr-field-message').textContent")
+        assert "1300" in message, message
+        assert "modes" in message, message
+    finally:
+        b.close()

@@ -3,32 +3,41 @@
 // Every number on the page comes from kinematics.mjs (held to the Python package by
 // tests/test_explorer_parity.py); this module only reads the controls, formats and draws.
 // Degrees at the controls, radians inside. The view is drawn with the book's own
-// plotly.js (plotly-loader.mjs). Test hooks: the root element's data-update-ms (the last
-// update, computation + DOM + Plotly.react) and data-updates (how many so far).
+// plotly.js (plotly-loader.mjs). The presets (and the opening pose, Table 1's first row)
+// are the package's, embedded in the page at build time (book/_ext/explorer_data.py, the
+// JSON element #urr-explorer-data). The state (pose, design, modes) is kept in the page's
+// address (#beta=…&gamma=…&z0=…&l=…&e1=…&e2=…&H=…&modes=…), so that a link restores it.
+// Test hooks: the root element's data-update-ms (the last update, computation + DOM +
+// Plotly.react), data-updates (how many so far) and data-fill (the share of the view's
+// ranges the mechanism spans).
 
 import * as K from "./kinematics.mjs";
 import { hasWebGL, loadPlotly } from "./plotly-loader.mjs";
 
 const DEG = Math.PI / 180;
 
+// The controls' ranges and steps (the page's choice); their opening values are the
+// package's (the opening preset), set in start().
 const POSE = [
-  { key: "beta", label: "β", unit: "°", min: -60, max: 60, step: 0.01, value: -8.32,
+  { key: "beta", label: "β", unit: "°", min: -60, max: 60, step: 0.001,
     title: "β: rotation of the platform about Y [deg]" },
-  { key: "gamma", label: "γ", unit: "°", min: -60, max: 60, step: 0.01, value: 30.99,
+  { key: "gamma", label: "γ", unit: "°", min: -60, max: 60, step: 0.001,
     title: "γ: rotation of the platform about its u axis [deg]" },
-  { key: "z0", label: "z₀", unit: "mm", min: 10, max: 1300, step: 0.01, value: 610.94,
+  { key: "z0", label: "z₀", unit: "mm", min: 10, max: 1300, step: 0.001,
     title: "z0: height of the platform origin o below the base [mm]" },
 ];
 const DESIGN = [
-  { key: "l", label: "l", unit: "mm", min: 150, max: 700, step: 0.1, value: 400,
+  { key: "l", label: "l", unit: "mm", min: 150, max: 700, step: 0.1,
     title: "l: length of every link [mm]" },
-  { key: "e1", label: "e₁", unit: "mm", min: 50, max: 500, step: 0.1, value: 250,
+  { key: "e1", label: "e₁", unit: "mm", min: 50, max: 500, step: 0.1,
     title: "e1: half-diagonal of the platform square, oAᵢ [mm]" },
-  { key: "e2", label: "e₂", unit: "mm", min: 100, max: 700, step: 0.1, value: 400,
+  { key: "e2", label: "e₂", unit: "mm", min: 100, max: 700, step: 0.1,
     title: "e2: half-diagonal of the base square, OBᵢ [mm]" },
-  { key: "H", label: "H", unit: "mm", min: 0, max: 200, step: 0.1, value: 50,
+  { key: "H", label: "H", unit: "mm", min: 0, max: 200, step: 0.1,
     title: "H: tool length, from o along w to the tool tip D [mm]" },
 ];
+const SPECS = [...POSE, ...DESIGN];
+const SPEC = Object.fromEntries(SPECS.map((s) => [s.key, s]));
 const INPUT_NAMES = ["θ₁₃", "θ₂₃", "θ₃₂", "θ₄₂"];
 const BRANCH_COLORS = ["#0072B2", "#D55E00", "#009E73", "#CC79A7"]; // Okabe-Ito
 const GREY = "#b9c0c8";
@@ -39,6 +48,9 @@ const state = {};
 let last = null; // the last reachable pose: {result, design}
 let plot = null; // {Plotly, div} once plotly.js is loaded and WebGL works
 let updates = 0;
+let data = { presets: [] }; // the package's presets (#urr-explorer-data)
+let opening = null; // the opening state (the package's opening preset)
+let ranges = null; // the view's axis ranges (kept while the mechanism fits them well)
 
 // ---------------------------------------------------------------------------
 // Controls
@@ -68,23 +80,88 @@ function sliderRow(spec) {
     // are all of one pose
     number.value = Number(range.value).toFixed(decimals(spec.step));
     state[spec.key] = Number(number.value);
+    fieldMessage(spec.key, "");
+    changedByHand();
     update();
   });
+  // A value the slider cannot show is refused while it is typed (the numbers stay those
+  // of the last value in range, the field is marked and the message says the bound) and
+  // set to the slider's end when it is entered (Enter or leaving the field).
   number.addEventListener("input", () => {
-    if (number.value === "" || !Number.isFinite(Number(number.value))) return;
-    state[spec.key] = Number(number.value);
-    range.value = number.value;
+    const value = Number(number.value);
+    if (number.value === "" || !Number.isFinite(value)) {
+      fieldMessage(spec.key, `${spec.label} must be a number from ${spec.min} to ${spec.max} ` +
+        `${spec.unit}; the numbers are those of ${spec.label} = ${shownValue(spec.key)}.`);
+      return;
+    }
+    if (value < spec.min || value > spec.max) {
+      fieldMessage(spec.key, outOfRange(spec, value, false));
+      return;
+    }
+    fieldMessage(spec.key, "");
+    state[spec.key] = roundToStep(spec, value);
+    range.value = String(state[spec.key]);
+    changedByHand();
     update();
   });
-  state[spec.key] = spec.value;
+  number.addEventListener("change", () => {
+    const value = Number(number.value);
+    if (number.value === "" || !Number.isFinite(value)) {
+      setControl(spec.key, state[spec.key]);
+      fieldMessage(spec.key, "");
+      return;
+    }
+    const clamped = Math.min(Math.max(value, spec.min), spec.max);
+    if (clamped !== value) {
+      setControl(spec.key, clamped);
+      fieldMessage(spec.key, outOfRange(spec, value, true), true);
+      changedByHand();
+      update();
+      return;
+    }
+    setControl(spec.key, roundToStep(spec, value)); // the field shows the value used
+  });
   return row;
 }
 
+function roundToStep(spec, value) {
+  return Number(Number(value).toFixed(decimals(spec.step)));
+}
+
+function shownValue(key) {
+  return Number(state[key]).toFixed(decimals(SPEC[key].step));
+}
+
+function outOfRange(spec, value, entered) {
+  const bound = value > spec.max ? `at most ${spec.max}` : `at least ${spec.min}`;
+  const end = value > spec.max ? spec.max : spec.min;
+  return entered
+    ? `${spec.label} is ${bound} ${spec.unit} (the end of its slider): ${value} was set to ${end}.`
+    : `${spec.label} is ${bound} ${spec.unit} (the end of its slider): ${value} is refused; ` +
+      `press Enter to set ${end}. The numbers are those of ${spec.label} = ${shownValue(spec.key)}.`;
+}
+
+/** A message about one field (empty: none); the field is marked invalid while it shows,
+ * unless the value was corrected (``corrected``: clamped to the bound, now valid). */
+function fieldMessage(key, text, corrected = false) {
+  const note = $("#urr-field-message");
+  const field = $(`#urr-${key}-value`);
+  if (text) {
+    note.textContent = text;
+    note.dataset.key = key;
+  } else if (note.dataset.key === key) {
+    note.textContent = "";
+    delete note.dataset.key;
+  }
+  if (text && !corrected) field.setAttribute("aria-invalid", "true");
+  else field.removeAttribute("aria-invalid");
+}
+
 function setControl(key, value) {
-  state[key] = value;
-  $(`#urr-${key}`).value = value;
-  const spec = [...POSE, ...DESIGN].find((s) => s.key === key);
-  $(`#urr-${key}-value`).value = Number(value).toFixed(decimals(spec.step));
+  const spec = SPEC[key];
+  state[key] = roundToStep(spec, value);
+  $(`#urr-${key}`).value = String(state[key]);
+  $(`#urr-${key}-value`).value = state[key].toFixed(decimals(spec.step));
 }
 
 function branchRows() {
@@ -103,11 +180,17 @@ function branchRows() {
       <td class="urr-stale-able" data-q="lambda-${k}"></td>`;
     row.querySelector("select").addEventListener("change", (event) => {
       state.modes[i] = event.target.value;
+      changedByHand();
       update();
     });
     body.appendChild(row);
   }
   state.modes = [...K.DEFAULT_MODES];
+}
+
+function setModes(modes) {
+  state.modes = [...modes];
+  for (let k = 1; k <= 4; k++) $(`#urr-mode-${k}`).value = state.modes[k - 1];
 }
 
 function etaRows() {
@@ -133,11 +216,14 @@ function plain(x, n) {
   return String(Number(x.toFixed(n)));
 }
 
+/** The command lines that print every number shown: `ik` the input angles, the tool tip,
+ * 2l - r and the descent to stretch; `lti` lambda, eta and Gamma (mode-independent). */
 function command() {
-  const modes = state.modes.join(",");
-  return `urr2rru ik ${plain(state.beta, 4)} ${plain(state.gamma, 4)} ${plain(state.z0, 4)} ` +
-    `--modes ${modes} --l ${plain(state.l, 4)} --e1 ${plain(state.e1, 4)} ` +
+  const pose = `${plain(state.beta, 4)} ${plain(state.gamma, 4)} ${plain(state.z0, 4)}`;
+  const design = `--l ${plain(state.l, 4)} --e1 ${plain(state.e1, 4)} ` +
     `--e2 ${plain(state.e2, 4)} --H ${plain(state.H, 4)}`;
+  return `urr2rru ik ${pose} --modes ${state.modes.join(",")} ${design}\n` +
+    `urr2rru lti ${pose} ${design}`;
 }
 
 function showNumbers(result, stale) {
@@ -172,14 +258,43 @@ function showMargins(pose, design) {
   }
 }
 
-function showStatus(error) {
+/** The branches that cannot reach the pose (the test of kinematics.mjs, every branch). */
+function unreachableBranches(pose, design) {
+  try {
+    const d = K.checkDesign(design), p = K.checkPose(pose);
+    return K.branchChords(p, d).map(([h, v], i) => ({ k: i + 1, r: Math.hypot(h, v), l: d.l }))
+      .filter(({ r, l }) => r / (2 * l) > 1 + K.STRETCH_TOLERANCE || r === 0);
+  } catch (error) {
+    if (!(error instanceof K.KinematicsError)) throw error;
+    return [];
+  }
+}
+
+const and = (items) => (items.length > 1
+  ? `${items.slice(0, -1).join(", ")} and ${items[items.length - 1]}` : items[0]);
+
+/** The package's message for one branch; for several, one sentence naming them all. */
+function unreachableMessage(error, failing) {
+  if (failing.length < 2) return error.message;
+  const l = failing[0].l;
+  const far = failing.filter(({ r }) => r > 0);
+  const parts = far.map(({ k, r }) => `|B${k}A${k}| = ${r.toFixed(3)} mm`);
+  const zero = failing.filter(({ r }) => r === 0).map(({ k }) => `A${k} coincides with B${k}`);
+  return `branches ${and(failing.map(({ k }) => String(k)))} cannot reach the pose: ` +
+    [parts.length ? `${and(parts)} > 2l = ${K.formatG(2 * l)} mm, the two links cannot ` +
+      `span ${parts.length > 1 ? "them" : "it"}` : "", ...zero].filter(Boolean).join("; ");
+}
+
+function showStatus(error, failing = []) {
   const status = $("#urr-status");
   status.classList.toggle("urr-error", Boolean(error));
   if (!error) {
     status.textContent = "All four branches reach this pose.";
     return;
   }
-  const text = error.message.charAt(0).toUpperCase() + error.message.slice(1);
+  const message = error instanceof K.UnreachablePoseError
+    ? unreachableMessage(error, failing) : error.message;
+  const text = message.charAt(0).toUpperCase() + message.slice(1);
   status.textContent = last
     ? `${text}. The view and the greyed numbers are those of the last reachable pose.`
     : `${text}.`;
@@ -247,17 +362,42 @@ function traces(result, design, grey) {
   ];
 }
 
-/** Frame labels as scene annotations (drawn in SVG over the WebGL canvas). */
+/** Frame labels and the paper's joint labels (B_i on the base, A_i on the platform, §1)
+ * as scene annotations (drawn in SVG over the WebGL canvas). */
 function labels(result, design, grey) {
-  const { origin } = result.points;
+  const { origin, base, platform } = result.points;
   const f = result.frame;
   const LO = 0.55 * design.e2 + 20, Lo = 0.45 * design.e1 + 20;
   const O = [0, 0, 0];
   const at = [[O, "O"], [add(O, [1, 0, 0], LO), "X"], [add(O, [0, 1, 0], LO), "Y"],
     [add(O, [0, 0, 1], LO), "Z"], [origin, "o"], [add(origin, f.u, Lo), "u"],
     [add(origin, f.v, Lo), "v"], [add(origin, f.w, Lo), "w"]];
-  return at.map(([p, text]) => ({ x: p[0], y: -p[1], z: -p[2], text, showarrow: false,
+  const frame = at.map(([p, text]) => ({ x: p[0], y: -p[1], z: -p[2], text, showarrow: false,
     font: { size: 13, color: grey ? GREY : "#333333" }, xanchor: "left", yanchor: "bottom" }));
+  const joint = (p, text, i, above) => ({ x: p[0], y: -p[1], z: -p[2], text: `<b>${text}</b>`,
+    showarrow: false, font: { size: 13, color: grey ? GREY : BRANCH_COLORS[i] },
+    xanchor: "center", yanchor: above ? "bottom" : "top", yshift: above ? 5 : -5,
+    bgcolor: grey ? "rgba(0,0,0,0)" : "rgba(255,255,255,0.6)", name: text });
+  return [...frame, ...base.map((p, i) => joint(p, `B${i + 1}`, i, true)),
+    ...platform.map((p, i) => joint(p, `A${i + 1}`, i, false))];
+}
+
+/** Axis ranges [display x, y, z] that hold the mechanism with a margin. They are kept
+ * while the mechanism fits them and spans at least FILL_KEEP of each (so that the view
+ * does not jump at every step of a slider), and otherwise drawn again around it. */
+const FILL_KEEP = 0.7;
+function viewRanges(result, design) {
+  const { base, elbows, platform, origin, toolTip } = result.points;
+  const pts = [...base, ...elbows, ...platform, origin, toolTip, [0, 0, 0]].map(show);
+  const lo = [0, 1, 2].map((k) => Math.min(...pts.map((p) => p[k])));
+  const hi = [0, 1, 2].map((k) => Math.max(...pts.map((p) => p[k])));
+  const pad = 0.06 * Math.max(...hi.map((h, k) => h - lo[k])) + 0.05 * design.l;
+  const fits = ranges && [0, 1, 2].every((k) => lo[k] >= ranges[k][0] && hi[k] <= ranges[k][1]
+    && (hi[k] - lo[k] + 2 * pad) >= FILL_KEEP * (ranges[k][1] - ranges[k][0]));
+  if (!fits) ranges = [0, 1, 2].map((k) => [lo[k] - pad, hi[k] + pad]);
+  root.dataset.fill = [0, 1, 2].map((k) => ((hi[k] - lo[k]) /
+    (ranges[k][1] - ranges[k][0])).toFixed(3)).join(",");
+  return ranges;
 }
 
 /** Ticks every 200 mm (or 100, 500) over a display range, labelled with true values. */
@@ -270,23 +410,25 @@ function ticks(range, sign) {
 }
 
 function layout(result, design, grey) {
-  const R = design.e2 + design.l;
-  const down = [-0.6 * design.l, 2 * design.l + design.H]; // range of Z shown
-  const zRange = [-down[1], -down[0]];
-  const axis = (title, range, sign) => ({ title: { text: title, font: { size: 12 } }, range,
+  const [xRange, yRange, zRange] = viewRanges(result, design);
+  const span = (r) => r[1] - r[0];
+  const big = Math.max(span(xRange), span(yRange), span(zRange));
+  const axis = (title, range, sign) => ({ title: { text: title, font: { size: 11 } }, range,
     ...ticks(range, sign), zeroline: false, showbackground: true,
     backgroundcolor: "rgba(230,234,238,0.35)", gridcolor: "#d5dbe1", showspikes: false,
-    tickfont: { size: 10, color: "#6b7785" } });
+    tickfont: { size: 9, color: "#6b7785" } });
   return {
     uirevision: "explorer", // keeps the reader's camera when the pose changes
     margin: { l: 0, r: 0, t: 0, b: 0 },
     paper_bgcolor: "rgba(0,0,0,0)",
     showlegend: false,
     scene: {
-      xaxis: axis("X [mm]", [-R, R], 1), yaxis: axis("Y [mm]", [-R, R], -1),
+      xaxis: axis("X [mm]", xRange, 1), yaxis: axis("Y [mm]", yRange, -1),
       zaxis: axis("Z [mm], down", zRange, -1),
-      aspectmode: "manual", aspectratio: { x: 1, y: 1, z: (zRange[1] - zRange[0]) / (2 * R) },
-      camera: { eye: { x: 1.25, y: 1.0, z: 0.7 }, center: { x: 0, y: 0, z: -0.1 } },
+      // true aspect: one millimetre is as long along every axis
+      aspectmode: "manual", aspectratio: { x: span(xRange) / big, y: span(yRange) / big,
+        z: span(zRange) / big },
+      camera: { eye: { x: 0.74, y: 0.6, z: 0.39 }, center: { x: 0, y: 0, z: 0 } },
       annotations: labels(result, design, grey),
     },
   };
@@ -326,8 +468,9 @@ function update() {
   if (result) last = { result, design };
   showNumbers(result || last?.result, !result);
   showMargins(pose, design);
-  showStatus(error);
+  showStatus(error, error ? unreachableBranches(pose, design) : []);
   $("#urr-command").textContent = command();
+  scheduleAddress();
   const t1 = performance.now();
   const drawMs = draw(!result);
   root.dataset.reachable = String(Boolean(result));
@@ -337,15 +480,19 @@ function update() {
   root.dataset.updateMs = (performance.now() - t0).toFixed(3);
 }
 
-async function copyCommand() {
-  const text = command();
+async function copyText(text, selectable) {
   const note = $("#urr-copied");
   try {
     await navigator.clipboard.writeText(text);
     note.textContent = "Copied.";
   } catch {
+    if (!selectable) {
+      note.textContent = "The address bar holds the link to this view.";
+      setTimeout(() => { note.textContent = ""; }, 2500);
+      return;
+    }
     const range = document.createRange();
-    range.selectNodeContents($("#urr-command"));
+    range.selectNodeContents(selectable);
     const selection = window.getSelection();
     selection.removeAllRanges();
     selection.addRange(range);
@@ -354,11 +501,131 @@ async function copyCommand() {
   setTimeout(() => { note.textContent = ""; }, 2500);
 }
 
-function reset() {
-  for (const spec of [...POSE, ...DESIGN]) setControl(spec.key, spec.value);
-  state.modes = [...K.DEFAULT_MODES];
-  for (let k = 1; k <= 4; k++) $(`#urr-mode-${k}`).value = "out";
+const copyCommand = () => copyText(command(), $("#urr-command"));
+
+// ---------------------------------------------------------------------------
+// The state in the address: #beta=…&gamma=…&z0=…&l=…&e1=…&e2=…&H=…&modes=out,in,out,out
+// ---------------------------------------------------------------------------
+
+function address() {
+  const params = new URLSearchParams();
+  for (const spec of SPECS) params.set(spec.key, plain(state[spec.key], decimals(spec.step)));
+  params.set("modes", state.modes.join(","));
+  return `#${params.toString().replaceAll("%2C", ",")}`;
+}
+
+// Written a moment after the last change (browsers limit how often a page may rewrite
+// its address; a slider drag sends many updates).
+let addressTimer = null;
+function scheduleAddress() {
+  clearTimeout(addressTimer);
+  addressTimer = setTimeout(writeAddress, 150);
+}
+function writeAddress() {
+  addressTimer = null;
+  const hash = address();
+  if (location.hash !== hash) history.replaceState(history.state, "", hash);
+  root.dataset.address = hash;
+}
+
+/** The state an address asks for, checked as the fields check what is typed: a value
+ * beyond a slider's range is set to its end and said; one that is not a number, or modes
+ * that are not four of out/in, are ignored and said. Returns whether the address held a
+ * state. */
+function readAddress() {
+  const params = new URLSearchParams(location.hash.replace(/^#/, ""));
+  const found = SPECS.some((s) => params.has(s.key)) || params.has("modes");
+  if (!found) return false;
+  const said = [];
+  for (const spec of SPECS) {
+    if (!params.has(spec.key)) continue;
+    const raw = params.get(spec.key), value = Number(raw);
+    if (raw.trim() === "" || !Number.isFinite(value)) {
+      said.push(`${spec.label} = "${raw}" is not a number (kept ${shownValue(spec.key)})`);
+      continue;
+    }
+    const clamped = Math.min(Math.max(value, spec.min), spec.max);
+    if (clamped !== value) said.push(outOfRange(spec, value, true).replace(/\.$/, ""));
+    setControl(spec.key, clamped);
+  }
+  if (params.has("modes")) {
+    const modes = params.get("modes").split(",");
+    if (modes.length === 4 && modes.every((m) => K.MODES.includes(m))) setModes(modes);
+    else said.push(`modes "${params.get("modes")}" are not four of out/in (kept ${state.modes.join(",")})`);
+  }
+  const note = $("#urr-field-message");
+  note.textContent = said.length ? `The link's ${said.join("; ")}.` : "";
+  delete note.dataset.key;
+  return true;
+}
+
+const copyLink = () => {
+  writeAddress();
+  return copyText(location.href, null);
+};
+
+// ---------------------------------------------------------------------------
+// Presets: the package's (#urr-explorer-data), a menu that sets the controls
+// ---------------------------------------------------------------------------
+
+function readData() {
+  const element = document.getElementById("urr-explorer-data");
+  try {
+    const parsed = JSON.parse(element?.textContent || "null");
+    if (parsed && Array.isArray(parsed.presets)) return parsed;
+  } catch { /* reported below */ }
+  return null;
+}
+
+function presetMenu() {
+  const select = $("#urr-preset");
+  const groups = new Map();
+  for (const preset of data.presets) {
+    if (!groups.has(preset.group)) {
+      const group = document.createElement("optgroup");
+      group.label = preset.group;
+      groups.set(preset.group, group);
+      select.appendChild(group);
+    }
+    const option = document.createElement("option");
+    option.value = preset.id;
+    option.textContent = preset.label;
+    groups.get(preset.group).appendChild(option);
+  }
+  select.addEventListener("change", () => {
+    const preset = data.presets.find((p) => p.id === select.value);
+    if (preset) applyPreset(preset);
+  });
+}
+
+function applyState(s) {
+  for (const spec of SPECS) setControl(spec.key, s[spec.key]);
+  setModes(s.modes);
+}
+
+function applyPreset(preset) {
+  applyState(preset.state);
+  $("#urr-preset").value = preset.id;
+  $("#urr-preset-note").textContent = preset.note;
+  const note = $("#urr-field-message");
+  note.textContent = "";
+  delete note.dataset.key;
+  for (const spec of SPECS) $(`#urr-${spec.key}-value`).removeAttribute("aria-invalid");
   update();
+}
+
+/** A control moved by hand: the state is no longer the preset's. */
+function changedByHand() {
+  const select = $("#urr-preset");
+  if (select.value) {
+    select.value = "";
+    $("#urr-preset-note").textContent = "";
+  }
+}
+
+function reset() {
+  const preset = data.presets.find((p) => p.id === data.opening);
+  if (preset) applyPreset(preset);
 }
 
 async function startView() {
@@ -384,7 +651,28 @@ function start() {
   DESIGN.forEach((spec) => design.appendChild(sliderRow(spec)));
   branchRows();
   etaRows();
+  data = readData();
+  if (!data) {
+    $("#urr-status").textContent = "This page lacks the explorer's data (the presets the " +
+      "book's build embeds, book/_ext/explorer_data.py), so it cannot open.";
+    return;
+  }
+  presetMenu();
+  opening = data.presets.find((p) => p.id === data.opening);
+  applyState(opening.state);
+  if (!readAddress()) {
+    $("#urr-preset").value = opening.id;
+    $("#urr-preset-note").textContent = opening.note;
+  }
+  addEventListener("hashchange", () => {
+    if (location.hash === root.dataset.address) return;
+    if (readAddress()) {
+      changedByHand();
+      update();
+    }
+  });
   $("#urr-copy").addEventListener("click", copyCommand);
+  $("#urr-link").addEventListener("click", copyLink);
   $("#urr-reset").addEventListener("click", reset);
   root.classList.add("urr-ready");
   update();

@@ -14,9 +14,11 @@ from ..errors import InvalidPoseError
 from ..errors import NoSolutionError
 from ..export.mjcf import conventions_text
 from ..geometry import BRANCH_INPUT_NAMES
+from ..geometry import branch_chords
 from ..geometry import tool_tip
 from ..position import forward_kinematics
 from ..position import inverse_kinematics
+from ..singularity import stretched_height
 from .arguments import Failed
 from .arguments import UsageError
 from .arguments import add_design
@@ -54,6 +56,24 @@ def register(subparsers):
     p.set_defaults(handler=fk)
 
 
+def reach_numbers(design, b, g, z0):
+    """The explorer's reach columns at a pose: 2l - |B_iA_i| [mm] (how much each chord may
+    still grow) and the descent Δz0 [mm] left before each branch is fully stretched at the
+    same beta, gamma (:func:`urr2rru.singularity.stretched_height` - z0; null with a reason
+    where the branch never stretches at this tilt)."""
+    chords = branch_chords(design, b, g, z0)
+    margin = 2 * design.l - np.hypot(chords[:, 0], chords[:, 1])
+    stretch = [float(stretched_height(b, g, k, design)) - z0 for k in (1, 2, 3, 4)]
+    out = {"reach_margin_mm": [float(v) for v in margin],
+           "stretch_distance_mm": [v if math.isfinite(v) else None for v in stretch]}
+    missing = [k for k, v in zip((1, 2, 3, 4), stretch) if not math.isfinite(v)]
+    if missing:
+        out["stretch_distance_mm_reason"] = (
+            f"branch{'es' if len(missing) > 1 else ''} {', '.join(map(str, missing))}: no "
+            "height z0 > 0 stretches the branch at this beta, gamma")
+    return out
+
+
 def ik(args):
     """``urr2rru ik``: the inverse kinematics of a pose (eqs 19–20)."""
     b, g, z0, design, modes = pose_inputs(args)
@@ -66,6 +86,7 @@ def ik(args):
         "elbows_mm": sol.elbows.tolist(),
         "platform_points_mm": sol.platform.tolist(),
         "tool_tip_mm": tool_tip(design, b, g, args.z0).tolist(),
+        **reach_numbers(design, b, g, z0),
         "design": {"l": design.l, "e1": design.e1, "e2": design.e2, "H": design.H},
     }
     if args.json:
@@ -75,6 +96,9 @@ def ik(args):
     for name, v in zip(out["theta_names"], out["theta_deg"]):
         lines.append(f"  {name} = {v:10.4f} deg")
     lines.append("  tool tip = (" + ", ".join(f"{v:.3f}" for v in out["tool_tip_mm"]) + ") mm")
+    lines.append("  2l - r = (" + ", ".join(f"{v:.3f}" for v in out["reach_margin_mm"]) + ") mm")
+    lines.append("  descent to stretch = (" + ", ".join(
+        "none" if v is None else f"{v:.3f}" for v in out["stretch_distance_mm"]) + ") mm")
     return "\n".join(lines)
 
 
