@@ -597,8 +597,9 @@ SLIDERS = ("beta", "gamma", "z0", "l", "e1", "e2", "H")
 
 
 def at_width(b, width):
+    """The window at 1400 x 1000, or a phone's 420 x 900 (mobile emulation)."""
     b.page("Emulation.setDeviceMetricsOverride", width=width, height=WIDTHS[width],
-           deviceScaleFactor=1, mobile=False)
+           deviceScaleFactor=1, mobile=width < 640)
     b.js("new Promise((done) => setTimeout(done, 500))")
 
 
@@ -621,8 +622,8 @@ IN_SIGHT = """((key) => {
 
 @pytest.mark.parametrize("width", [1400, 420])
 def test_numbers_in_sight_while_dragging(browser, width):
-    """With the explorer scrolled to its top and then any slider scrolled into sight (as a
-    reader does to drag it), the whole number table is in the window, not covered by
+    """With the explorer scrolled to its top and then any slider scrolled into sight (just,
+    or to the middle of the window, as a reader does to drag it), the whole number table is in the window, not covered by
     anything and not under the slider: beside or under the view at 1400 px, sticking to
     the top at 420 px. At 1400 px the table and the pose sliders are in sight as the page
     opens, with no scrolling."""
@@ -637,9 +638,9 @@ def test_numbers_in_sight_while_dragging(browser, width):
                 assert r["table"][1] <= r["height"], (key, r)
                 assert r["sliderSeen"], (key, r)
                 assert r["cellsSeen"], (key, r)
-        for key in SLIDERS:
+        for key, block in ((k, b) for k in SLIDERS for b in ("nearest", "center")):
             browser.js("document.getElementById('urr-explorer').scrollIntoView({block: 'start'})")
-            browser.js(f"document.getElementById('urr-{key}').scrollIntoView({{block: 'nearest'}})")
+            browser.js(f"document.getElementById('urr-{key}').scrollIntoView({{block: '{block}'}})")
             browser.js("new Promise((done) => requestAnimationFrame(() => setTimeout(done, 50)))")
             r = browser.js(f"{IN_SIGHT}('{key}')")
             assert 0 <= r["table"][0], (width, key, r)
@@ -801,6 +802,10 @@ def test_presets_set_the_package_poses(browser):
             b, g, z = expected[preset]
             assert abs(s["beta"] - b) <= 0.0005 + 1e-9, (preset, s)
             assert abs(s["gamma"] - g) <= 0.0005 + 1e-9, (preset, s)
+            if preset.startswith("inverse-singular-"):  # z0 on the step, in reach, at the
+                z = float(stretched_height(np.radians(s["beta"]), np.radians(s["gamma"]),
+                                           int(preset[-1]), Design()))  # rounded angles
+                assert s["z0"] <= z + 1e-9, (preset, s, z)
             assert abs(s["z0"] - z) <= 0.001 + 1e-9, (preset, s, z)
         p = package(s)
         assert_numbers_are_the_package(page["q"], p, stale="error" in p)

@@ -645,7 +645,22 @@ async function startView() {
   root.dataset.view = "ready";
 }
 
+/** The height of the theme's bars that stick to the top of the window (its header, the
+ * article's header at narrow widths): the numbers stick under them, not behind them. */
+function stickyTop() {
+  let top = 0;
+  for (const bar of document.querySelectorAll(".bd-header, .bd-header-article")) {
+    const style = getComputedStyle(bar);
+    if (!["sticky", "fixed"].includes(style.position) || style.display === "none") continue;
+    const height = bar.getBoundingClientRect().height;
+    if (height > 0) top = Math.max(top, (parseFloat(style.top) || 0) + height);
+  }
+  root.style.setProperty("--urr-sticky-top", `${Math.ceil(top)}px`);
+}
+
 function start() {
+  stickyTop();
+  addEventListener("resize", stickyTop);
   const pose = $("#urr-pose"), design = $("#urr-design");
   POSE.forEach((spec) => pose.appendChild(sliderRow(spec)));
   DESIGN.forEach((spec) => design.appendChild(sliderRow(spec)));
