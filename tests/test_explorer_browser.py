@@ -398,6 +398,7 @@ def test_no_request_leaves_the_machine(server, tmp_path):
 
 def test_opening_pose_is_table1_row1(browser):
     s, page = state(browser), shown(browser)
+    assert browser.js("location.hash") == ""  # the plain address until the reader moves
     assert page["data"]["reachable"] == "true"
     assert "All four branches reach" in page["status"]
     printed = TABLE1_PRINTED[0]
@@ -425,6 +426,10 @@ def test_slider_drag_changes_drawing_and_numbers(browser):
     assert drawing(browser) != before[1]
     assert changed_pixels(before[2], browser.screenshot("#urr-view")) > 0.002
     assert_numbers_are_the_package(page["q"], package(s))
+    browser.wait("location.hash.includes('beta=')", 5)  # the drag is in the address
+    fields = dict(kv.split("=") for kv in browser.js("location.hash")[1:].split("&"))
+    assert float(fields["beta"]) == s["beta"], (fields, s)
+    assert fields["modes"].split(",") == s["modes"]
 
 
 def test_design_and_mode_change_numbers(browser):

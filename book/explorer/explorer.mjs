@@ -515,9 +515,12 @@ function address() {
 }
 
 // Written a moment after the last change (browsers limit how often a page may rewrite
-// its address; a slider drag sends many updates).
+// its address; a slider drag sends many updates), once the reader has changed something
+// or the address held a state: the page opens at its plain address.
 let addressTimer = null;
+let addressLive = false;
 function scheduleAddress() {
+  if (!addressLive) return;
   clearTimeout(addressTimer);
   addressTimer = setTimeout(writeAddress, 150);
 }
@@ -536,6 +539,7 @@ function readAddress() {
   const params = new URLSearchParams(location.hash.replace(/^#/, ""));
   const found = SPECS.some((s) => params.has(s.key)) || params.has("modes");
   if (!found) return false;
+  addressLive = true;
   const said = [];
   for (const spec of SPECS) {
     if (!params.has(spec.key)) continue;
@@ -604,6 +608,7 @@ function applyState(s) {
 }
 
 function applyPreset(preset) {
+  addressLive = true;
   applyState(preset.state);
   $("#urr-preset").value = preset.id;
   $("#urr-preset-note").textContent = preset.note;
@@ -616,6 +621,7 @@ function applyPreset(preset) {
 
 /** A control moved by hand: the state is no longer the preset's. */
 function changedByHand() {
+  addressLive = true;
   const select = $("#urr-preset");
   if (select.value) {
     select.value = "";

@@ -106,7 +106,7 @@ def presets(design: Design = PAPER_DESIGN):
     for i, (b, g, z) in enumerate(singular_poses(design)):
         out.append({
             "id": f"inverse-singular-{i + 1}", "group": "§5: singular poses",
-            "label": f"Branch {i + 1} fully stretched (T{i + 1}{i + 1} = 0)",
+            "label": f"Branch {i + 1} stretched (T{i + 1}{i + 1} = 0)",
             "note": (f"An inverse singularity (§5): branch {i + 1} fully stretched, "
                      "|B{0}A{0}| = 2l, within 0.001 mm (its λ is 0 and its Δz₀ to stretch "
                      "0.0); every other branch reaches.").format(i + 1),
@@ -116,7 +116,7 @@ def presets(design: Design = PAPER_DESIGN):
         w = parallelogram_height(design)
         out.append({
             "id": "self-motion", "group": "§5: singular poses",
-            "label": f"Self-motion of the paper's inputs: β = 0, z₀ = w* = {w:.2f} mm",
+            "label": f"Self-motion: β = 0, z₀ = w* = {w:.2f} mm",
             "note": ("A forward singularity of the paper's inputs (§5): on the surface "
                      "z₀ = w*·cos β, w* = √(l² − e₁²), the four inputs θ13, θ23, θ32, θ42 stay "
                      "constant while β changes (the actuated middle joints of branches 3 "
@@ -127,7 +127,7 @@ def presets(design: Design = PAPER_DESIGN):
         z_line = float(heights[0])
         out.append({
             "id": "tilt-line", "group": "§5: singular poses",
-            "label": f"The line β = 0, z₀ = z* = {z_line:.2f} mm",
+            "label": f"Rank-2 line: β = 0, z₀ = z* = {z_line:.2f} mm",
             "note": ("A forward singularity of the paper's inputs (§5): at β = 0, "
                      "z₀ = z*, a tilt β' leaves all four inputs unchanged to first order "
                      "(rank G = 2) at every reachable γ."),
@@ -136,7 +136,7 @@ def presets(design: Design = PAPER_DESIGN):
         if np.isfinite(g_end):
             out.append({
                 "id": "combined-singular", "group": "§5: singular poses",
-                "label": f"End of that line: γ = {math.degrees(g_end):.2f}°, branch 2 stretched",
+                "label": f"Combined: z₀ = z*, γ = {math.degrees(g_end):.2f}°",
                 "note": ("A combined singularity (§5): on the line β = 0, z₀ = z*, where "
                          "branch 2 is fully stretched (T22 = 0) while rank G = 2, against "
                          "the paper's conclusion; within 0.001 mm."),
