@@ -239,7 +239,8 @@ book-browser: $(KERNEL)
 ifeq ($(SKIP_BROWSER),)
 	URR2RRU_REQUIRE_BROWSER=1 $(BIN)/pytest tests/test_book_browser.py \
 		tests/test_explorer_browser.py tests/test_figures_browser.py \
-		tests/test_book_reader_browser.py tests/test_figures_layout_browser.py
+		tests/test_book_reader_browser.py tests/test_figures_layout_browser.py \
+		tests/test_book_screen_browser.py
 endif
 
 # The set-up first (a missing tool stops the run before anything is built), the venv,

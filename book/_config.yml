@@ -100,6 +100,7 @@ sphinx:
     erratum_links: _ext
     figure_data: _ext
     print_book: _ext
+    search_text: _ext
   config:
     # JB1's default extension list without sphinx_thebe, which puts the
     # unpkg.com URL of thebe in every page (loaded on a launch-button click).
@@ -119,6 +120,7 @@ sphinx:
       - erratum_links       # book/_ext: erratum ids in prose link to their entries
       - figure_data         # book/_ext: each figure's data as a download (figure-data/)
       - print_book          # book/_ext: the PDF's print forms of screen-only content
+      - search_text         # book/_ext: the search index without TeX or code source
       - sphinxcontrib.bibtex  # {cite} roles and the References page (book/references.md)
     # The one bibliography of the book and of the article (`make article` reads it too);
     # the path is relative to the build's source folder, the repository root.
@@ -136,7 +138,8 @@ sphinx:
     html_css_files: [urr2rru.css]
     # book/theme/urr2rru.js: numbers in table cells kept whole, captions of tables that
     # scroll shown above their box, a cue on a box that scrolls (see the file).
-    html_js_files: [urr2rru.js]
+    # book/theme/search-snippets.js: the search page's snippets without TeX or code source.
+    html_js_files: [urr2rru.js, search-snippets.js]
     # The repository's README and CITATION.cff, linked from the landing page, copied to
     # the root of the HTML (the repository has no public address to link to).
     html_extra_path: [README.md, CITATION.cff]

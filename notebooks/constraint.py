@@ -48,7 +48,6 @@ atlas_step = (4.0, 0.04)   # its pose lattice: angle step [deg], z0 step [l]
 atlas_limit_deg = 70.0     # its joint-angle limit [deg] (the design chapter's raised one)
 
 # %% tags=["hide-input"]
-# ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
 from dataclasses import replace
 
 import numpy as np

@@ -76,7 +76,6 @@ opt_redundancy_objectives = ("statics_isotropic_min:max", "accuracy_worst:min",
                              "oci_min.best-combination:max")
 
 # %% tags=["hide-input"]
-# ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
 import dataclasses
 
 import numpy as np
@@ -559,7 +558,7 @@ figure_data.save(fig, "fig-design-mechanisms")
 # the atlas's pose grid:
 
 # %% tags=["hide-input"]
-from urr2rru.design import optimize  # noqa: E402
+from urr2rru.design import optimize
 
 two = optimize.optimize(("e1", "e2"), optimize.DEFAULT_OBJECTIVES, pop=opt_pop, gen=opt_gen,
                         seed=opt_seed,

@@ -34,7 +34,7 @@ from IPython.display import display
 from urr2rru.errata import render as errata_render
 
 sys.path.insert(0, "../tools")  # the book's own code (reads tests/)
-from bookdata import erratum_test_source  # noqa: E402
+from bookdata import erratum_test_source
 
 display(Markdown(errata_render.conclusions_markdown()))
 display(Markdown("Entries by section and severity (a section links to its entries):"),

@@ -65,7 +65,6 @@ sample_z0_over_l = (1.05, 1.625)
 sample_angle_deg = 30.0
 
 # %% tags=["hide-input"]
-# ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
 import numpy as np
 import pandas as pd
 from IPython.display import Markdown

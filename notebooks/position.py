@@ -61,7 +61,6 @@ fold_gamma_deg = 10.0
 fold_z0_mm = 643.0079125171119
 
 # %% tags=["hide-input"]
-# ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
 import numpy as np
 import pandas as pd
 import sympy as sp
@@ -122,7 +121,7 @@ frame_table(pd.DataFrame(rows))
 # offset from B4 to A4, which is what eq 16's `l cθ41 − l cθ42` needs. But
 # eliminating θ41 from that pair does **not** give the printed eq 24:
 
-# %%
+# %% tags=["hide-input"]
 derived24 = symbolic.branch_loop_equations()[3]
 a4, c4, sl, t42 = k["a4"], k["c4"], s["l"], s["theta42"]
 printed24 = a4**2 + c4**2 - 2 * a4 * sl * sp.cos(t42) - 2 * c4 * sl * sp.sin(t42)
@@ -176,7 +175,7 @@ frame_table(pd.DataFrame(rows), digits=2,
 # defaults to all `out`; it works on whole arrays of poses and names the
 # branch that cannot reach a pose (here Table 2 row 3 as printed, at the paper's design):
 
-# %%
+# %% tags=["hide-input"]
 b2, g2, z2 = paper_position.TABLE2_PRINTED[2]
 try:
     inverse_kinematics(np.radians(b2), np.radians(g2), z2, PAPER_DESIGN)
@@ -193,7 +192,7 @@ except ValueError as exc:
 # linear in w — the paper's eq 25 — but the derivation has no −4e1e2cγ term (the
 # table: at Table 1's poses and the paper's design, with which eq 25 is printed):
 
-# %%
+# %% tags=["hide-input"]
 N, D = symbolic.eq25_derived()
 display(Markdown(f"derived eq 25: $z_0\\sec\\beta = {sp.latex(N / D)}$"))
 
@@ -229,7 +228,7 @@ frame_table(pd.DataFrame({
 # polynomial with spurious factors 1 + t², which have no real root. Exactly,
 # for the design under study and one input pair with rational sines:
 
-# %%
+# %% tags=["hide-input"]
 R = sp.Rational
 vals = {s["e1"]: sp.nsimplify(design.e1), s["e2"]: sp.nsimplify(design.e2),
         s["l"]: sp.nsimplify(design.l),
@@ -250,7 +249,7 @@ frame_table(pd.DataFrame({
 # and numerically, over random input pairs, the numeric polynomial the package
 # solves, and the count of each degree found:
 
-# %%
+# %% tags=["hide-input"]
 rng = np.random.default_rng(11)
 degrees = []
 for _ in range(200):

@@ -19,13 +19,15 @@
 # the locked versions come from `environment.lock`, which `make book` installs
 # with `pip install --require-hashes`.
 
-# %%
+# %% tags=["hide-input"]
 import sys
 
 import pandas as pd
 
+from urr2rru.tables import frame_table
+
 sys.path.insert(0, "../tools")  # the book's own code (reads the repository)
-from bookdata import provenance  # noqa: E402
+from bookdata import provenance
 
 info = provenance()
 print(f"urr2rru {info['urr2rru']}")
@@ -34,8 +36,9 @@ print(f"executed: {info['executed_utc']}")
 print(f"python {info['python']}")
 print(f"batch IK kernel: {info['batch_ik_kernel']}")
 
-# %%
-pd.DataFrame(sorted(info["locked"].items()), columns=["package", "locked version"])
+# %% tags=["hide-input"]
+frame_table(pd.DataFrame(sorted(info["locked"].items()),
+                         columns=["package", "locked version"]))
 
 # %% [markdown]
 # ## Citation
@@ -52,9 +55,9 @@ pd.DataFrame(sorted(info["locked"].items()), columns=["package", "locked version
 # built with Jupyter Book {cite:p}`jupyterbook`. Every source the chapters cite is on the
 # [References](../book/references.md) page.
 
-# %%
-from IPython.display import Markdown  # noqa: E402
+# %% tags=["hide-input"]
+from IPython.display import Markdown
 
-from urr2rru.errata import render as errata_render  # noqa: E402
+from urr2rru.errata import render as errata_render
 
 Markdown(errata_render.markdown(sections=["front matter"]))

@@ -44,7 +44,6 @@ settle_s = 0.5  # simulated time under gravity [s] for the soft-constraint error
 seed = 30
 
 # %% tags=["hide-input"]
-# ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
 import ctypes.util
 import os
 
@@ -146,7 +145,7 @@ frame_table(pd.DataFrame([
      "γ (deg)": np.degrees(best.gamma), "z0 (mm)": best.z0, "largest residual": None},
 ]), digits=6, missing_note="fk's residual is in its inputs, not MuJoCo's units.")
 
-# %%
+# %% tags=["hide-input"]
 display(Markdown(
     f"The recovered pose differs from fk's by {format_small(abs(recovered[0] - best.beta), 1e-12)} "
     f"rad in β, {format_small(abs(recovered[1] - best.gamma), 1e-12)} rad in γ and "
@@ -200,7 +199,7 @@ soft = pd.DataFrame(rows)
 frame_table(soft.assign(**{k: [f"{v:.2g}".replace("-", "−") for v in soft[k]]
                            for k in soft.columns[1:]}))
 
-# %%
+# %% tags=["hide-input"]
 export_row = soft.iloc[2]
 display(Markdown(
     f"With the export's settings the platform settles {abs(export_row['Δβ (deg)']):.1e}° "
@@ -223,7 +222,7 @@ from urr2rru.figures import data as figure_data
 fig, drawn_by = figure_model(model, data, design, modes)
 figure_data.save(fig, "fig-simulate-model")
 
-# %%
+# %% tags=["hide-input"]
 display(Markdown("Drawn by " + ("MuJoCo's offscreen renderer (EGL)." if drawn_by == "mujoco"
                                 else "the package (no OpenGL context for MuJoCo here).")))
 
@@ -243,7 +242,7 @@ display(Markdown("Drawn by " + ("MuJoCo's offscreen renderer (EGL)." if drawn_by
 # %% tags=["hide-input"]
 frame_table(pd.DataFrame(mjcf.conventions_table()))
 
-# %%
+# %% tags=["hide-input"]
 q = simulation.hinge_qpos(model, data)
 check = max(abs(float(np.angle(np.exp(1j * (q[c.hinge] - {"theta": sol.theta, "proximal": sol.proximal, "joint": sol.joint, "base_u": sol.base_u}[c.output][c.branch - 1])))))
             for c in mjcf.CONVENTIONS if c.hinge and c.output)

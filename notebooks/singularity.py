@@ -67,7 +67,6 @@ e2_offsets_mm = (-20.0, 0.0, 20.0)
 line_gammas_deg = (-30.0, -15.0, 0.0, 15.0, 30.0)
 
 # %% tags=["hide-input"]
-# ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
 import dataclasses
 
 import numpy as np

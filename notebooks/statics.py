@@ -60,7 +60,6 @@ subset_heights = (300.0, 450.0, 550.0)  # its z0 [mm] (within §5's box, 250-650
 singular_below = 0.05    # a subset counts as nearly singular below this sigma_min
 
 # %% tags=["hide-input"]
-# ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
 import numpy as np
 import pandas as pd
 from IPython.display import Markdown

@@ -44,7 +44,6 @@ samples, seed = 4000, 20261224         # Monte Carlo
 reading = "ends"                       # joint-angle limit reading of the workspace
 
 # %% tags=["hide-input"]
-# ruff: noqa: E501 -- only the figure cell's header line (caption and alt text) is long
 import numpy as np
 import pandas as pd
 from IPython.display import Markdown

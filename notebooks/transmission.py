@@ -65,7 +65,6 @@ atlas_n = 201
 atlas_heights_in_eq37 = (0.15, 0.5)
 
 # %% tags=["hide-input"]
-# ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
 import numpy as np
 import pandas as pd
 from IPython.display import Markdown

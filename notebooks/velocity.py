@@ -56,7 +56,6 @@ sweep_gamma_deg = 10.0
 sweep_z0_mm = 400.0
 
 # %% tags=["hide-input"]
-# ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
 import numpy as np
 import pandas as pd
 import sympy as sp
@@ -111,7 +110,7 @@ display(Markdown(f"{beta.size} random reachable poses (seed 29) are used below."
 # ∂F_i/∂θ_i θ̇_i + ∂F_i/∂x ẋ = 0. The package defines T = −½∂F/∂θ and
 # G = ½∂F/∂x, the scale of the printed entries (see below). Branch 1, derived:
 
-# %%
+# %% tags=["hide-input"]
 T_sym, G_sym = velocity_matrices_symbolic()
 display(Markdown("$T_{11} = " + sp.latex(sp.simplify(T_sym[0])) + "$"))
 display(Markdown("$G_{1\\cdot} = " + sp.latex(G_sym.row(0).applyfunc(sp.factor)) + "$"))

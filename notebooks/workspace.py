@@ -69,7 +69,6 @@ box_step_deg = 2.0
 box_step_mm = 5.0
 
 # %% tags=["hide-input"]
-# ruff: noqa: E501 -- only the figure cells' header lines (caption and alt text) are long
 import dataclasses
 
 import numpy as np
@@ -118,7 +117,12 @@ b, g, z = b[keep], g[keep], z[keep]
 ch = branch_chords(design, b, g, z)
 h, v = ch[..., 0], ch[..., 1]
 _, psi, _ = W.branch_plane_angles(b, g, z, design)
-F = lambda p: h * h + v * v - 2 * design.l * (h * np.cos(p) + v * np.sin(p))  # noqa: E731
+
+
+def F(p):
+    return h * h + v * v - 2 * design.l * (h * np.cos(p) + v * np.sin(p))
+
+
 dF = (F(psi + 1e-6) - F(psi - 1e-6)) / 2e-6
 gap = np.abs(W.inverse_singularity_measure(b, g, z, design) - np.abs(dF) / (2 * design.l**2))
 display(Markdown(f"Largest difference between |sin(bend)| and |dF/dψ|/2l² over {b.size} "
@@ -262,14 +266,17 @@ BOUND_NAMES = {"beta_low": "β low", "beta_high": "β high", "gamma_low": "γ lo
                "gamma_high": "γ high", "z0_low": "z0 low", "z0_high": "z0 high"}
 
 
+def fmt(r, f=".1f"):
+    """An interval (low, high) as "[low, high]" with a true minus sign; None stays None."""
+    return None if r is None else f"[{r[0]:{f}}, {r[1]:{f}}]".replace("-", "−")
+
+
 def table(result):
     rows = {}
     for v in W.VARIANTS:
         s = result.summary(v)
         t = s["tool_tip_mm"]
         cut = [k for k, hit in s.get("touches_box", {}).items() if hit]
-        fmt = lambda r, f=".1f": (None if r is None else  # noqa: E731
-                                  f"[{r[0]:{f}}, {r[1]:{f}}]".replace("-", "−"))
         rows[v] = {"poses": s["points"], "β [°]": fmt(s["beta_deg"], ".0f"),
                    "γ [°]": fmt(s["gamma_deg"], ".0f"), "z0 [mm]": fmt(s["z0_mm"]),
                    "tip X [mm]": fmt(t["x"]), "tip Y [mm]": fmt(t["y"]),
@@ -491,7 +498,7 @@ display(Markdown(
 # in `tests/test_errata_text.py`:
 
 # %% tags=["remove-input"]
-from urr2rru.errata import render as errata_render  # noqa: E402
+from urr2rru.errata import render as errata_render
 
 display(Markdown(errata_render.markdown(ids=["eq35-singular-loci", "eq36-joint-angle",
                                       "eq37-z0-lower-bound", "eq37-angle-ranges",

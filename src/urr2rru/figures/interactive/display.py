@@ -140,6 +140,11 @@ figure's title starts below it."""
 LINE = 17
 """Height [px] of a line of the figures' 12–13 px text."""
 
+_NARROW_AXIS = {"nticks": 4, "tickfont": {"size": 10}, "title": {"font": {"size": 11}}}
+NARROW_AXES = {"xaxis": _NARROW_AXIS, "yaxis": _NARROW_AXIS, "zaxis": _NARROW_AXIS}
+"""The axes of a 3-D scene on a phone: at most 4 ticks, 10 px tick labels, 11 px titles
+(with a camera farther away, they fit inside the scene, whose edge clips WebGL text)."""
+
 
 def title(text, size=13):
     """A figure title under the modebar's band (left-aligned, ``<br>`` for more lines;

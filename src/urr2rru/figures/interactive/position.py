@@ -22,6 +22,7 @@ from ..numbering import interactive_label
 from ..style import COLORS
 from .display import LINE
 from .display import MODEBAR_BAND
+from .display import NARROW_AXES
 from .display import InteractiveFigure
 from .display import rounded
 from .display import title
@@ -50,6 +51,11 @@ def mechanism_lines(beta, gamma, z0, design: Design = PAPER_DESIGN, modes="out")
     tip = np.stack([platform_origin(beta, z0), tool_tip(design, beta, gamma, z0)])
     return {"base": _polyline(B[_SQUARE]), "links": _polyline(A[_SQUARE], *branches),
             "tool": _polyline(tip)}
+
+
+def _axis(text):
+    """A scene axis titled ``text``, its ticks and title as small as on a phone."""
+    return {**NARROW_AXES["xaxis"], "title": {**NARROW_AXES["xaxis"]["title"], "text": text}}
 
 
 def _traces(lines, scene, color, dash, name, legend):
@@ -96,11 +102,13 @@ def figure5(rows, design: Design = PAPER_DESIGN):
                             COLORS["printed"], "dash", "Table 2 as printed", k == 0)
         else:
             note = "<br>Table 2 pose unreachable: not drawn"
+        # the camera far enough that the box, its tick labels and axis titles fit the scene
+        # (WebGL text is clipped at the scene's edge), few and small ticks
         layout[scene] = {
-            "domain": {"x": [x0 + 0.04, x0 + 0.5], "y": [y0, y0 + 0.42]},
-            "xaxis": {"title": {"text": "X [mm]"}}, "yaxis": {"title": {"text": "Y [mm]"}},
-            "zaxis": {"title": {"text": "Z [mm] (down)"}, "autorange": "reversed"},
-            "aspectmode": "data", "camera": {"eye": {"x": 1.3, "y": -1.75, "z": 0.6}}}
+            "domain": {"x": [x0 + 0.01, x0 + 0.49], "y": [y0, y0 + 0.42]},
+            "xaxis": _axis("X [mm]"), "yaxis": _axis("Y [mm]"),
+            "zaxis": {**_axis("Z [mm] (down)"), "autorange": "reversed"},
+            "aspectmode": "data", "camera": {"eye": {"x": 1.75, "y": -2.35, "z": 0.8}}}
         label = (f"Table 1 row {row.row}: β = {np.degrees(s.beta):.2f}°, "
                  f"γ = {np.degrees(s.gamma):.2f}°,<br>z0 = {s.z0:.1f} mm{note}")
         layout["annotations"].append({
@@ -110,10 +118,13 @@ def figure5(rows, design: Design = PAPER_DESIGN):
         top = 1 - k / count
         label_px = 3 * LINE + 8
         plot = narrow_h - narrow_top
-        narrow[scene] = {"domain": {"x": [0.07, 1.0],
+        # on a phone the view is farther (the box and its tick labels and axis titles fit
+        # inside the div: WebGL text is clipped at the scene's edge), with fewer, smaller ticks
+        narrow[scene] = {"domain": {"x": [0.0, 1.0],
                                     "y": [top - 1 / count + 0.01, top - label_px / plot]},
-                         "camera": {"eye": {"x": 1.55, "y": -2.1, "z": 0.75},
-                                    "center": {"x": 0, "y": 0, "z": -0.12}}}
+                         "camera": {"eye": {"x": 1.9, "y": -2.55, "z": 0.9},
+                                    "center": {"x": 0, "y": 0, "z": -0.12}},
+                         **NARROW_AXES}
         narrow["annotations"].append({**layout["annotations"][-1], "x": 0.5, "y": top})
     return InteractiveFigure("fig5", data, layout, height=wide_h,
                              narrow={"height": narrow_h, "layout": narrow})

@@ -15,6 +15,7 @@ from ...workspace import READING_LABELS
 from ..numbering import interactive_label
 from .display import LINE
 from .display import MODEBAR_BAND
+from .display import NARROW_AXES
 from .display import VIRIDIS
 from .display import InteractiveFigure
 from .display import rounded
@@ -82,7 +83,11 @@ def figure9(result, variant="ends", rng=None, max_points=6000):
     narrow = {
         "title": title(text.replace(": ", ":<br>", 1).replace(" mm, ", " mm,<br>", 1)),
         "margin": {"l": 0, "r": 0, "t": n_top, "b": 70},
-        "legend": {"y": 1 - (MODEBAR_BAND + 3 * LINE + 6) / n_height}}
+        "legend": {"y": 1 - (MODEBAR_BAND + 3 * LINE + 6) / n_height},
+        # farther and a little to the side (the box with its tick labels and axis titles
+        # fits the tall, narrow scene: WebGL text is clipped at the scene's edge)
+        "scene": {"camera": {"eye": {"x": 3.9, "y": -4.1, "z": 2.1},
+                             "center": {"x": 0.1, "y": 0.1, "z": -0.1}}, **NARROW_AXES}}
     narrow_data = [{}, {"marker": {"colorbar": {
         "orientation": "h", "x": 0.5, "xanchor": "center", "y": 0.0, "yanchor": "top",
         "len": 0.9, "thickness": 12, "title": {"side": "top"}}}}]
