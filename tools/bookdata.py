@@ -34,7 +34,9 @@ def erratum_test_source(entry, root=ROOT):
     for node in ast.walk(ast.parse(text)):
         if isinstance(node, ast.FunctionDef) and node.name == name:
             start = min([d.lineno for d in node.decorator_list] + [node.lineno])
-            return "\n".join(text.splitlines()[start - 1:node.end_lineno])
+            # the lint pragmas (noqa comments) are the repository's, not the reader's
+            return "\n".join(re.sub(r"\s*# noqa\b.*$", "", line)
+                             for line in text.splitlines()[start - 1:node.end_lineno])
     return None
 
 

@@ -8,8 +8,9 @@ This extension gives the index a copy of each page's doctree without
 - math (``nodes.math``, ``nodes.math_block``: inline and display formulas, also those of
   the Markdown a cell displays), nor the TeX in raw HTML outputs (``\\(…\\)``, ``\\[…\\]``,
   ``$…$``: the package's tables write math that MathJax typesets in the page);
-- the code cells' source (myst-nb's ``container.cell_input``); a cell's outputs and the
-  code spans of the prose (``inverse_kinematics``) stay searchable.
+- the code cells' source (myst-nb's ``container.cell_input``) and any other block of
+  Python source (the errata page's test sources); a cell's outputs, shell commands and
+  the code spans of the prose (``inverse_kinematics``) stay searchable.
 
 The page itself (the HTML) is built from the unchanged doctree. Sphinx has no hook for the
 text it indexes (the ``no-search`` class arrives only in Sphinx 8.2), so the builder's
@@ -33,9 +34,16 @@ def strip_tex(text):
     return _TEX.sub(" ", text)
 
 
+_PYTHON = {"python", "python3", "ipython", "ipython3", "py"}
+"""The languages of code source: a cell's input, or a test's source that a page shows (the
+errata page's "source of test_…" blocks); a cell's printed output is not highlighted as
+Python, and a shell command (``console``, ``bash``) stays searchable."""
+
+
 def _unsearchable(node):
     return (isinstance(node, (nodes.math, nodes.math_block))
-            or (isinstance(node, nodes.container) and "cell_input" in node.get("classes", [])))
+            or (isinstance(node, nodes.container) and "cell_input" in node.get("classes", []))
+            or (isinstance(node, nodes.literal_block) and node.get("language") in _PYTHON))
 
 
 def searchable(doctree):

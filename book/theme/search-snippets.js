@@ -41,7 +41,7 @@
   window.urr2rruTexToText = texToText;
 
   const REMOVE = [".headerlink", "script", "style", "div.cell_input", "details.above-input",
-    "details.hide", "button", "div.math", "mjx-container[display='true']"];
+    "details", "div.highlight-python", "button", "div.math", "mjx-container[display='true']"];
 
   function pageText(htmlString, anchor) {
     const doc = new DOMParser().parseFromString(htmlString, "text/html");
