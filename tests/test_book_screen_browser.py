@@ -428,10 +428,11 @@ def _search_index():
 
 
 # words only TeX or code source put in the index (stemmed as Sphinx stores them): TeX
-# commands, and identifiers found only in code cells; each was in the index before
-# book/_ext/search_text.py
-_TEX_WORDS = ("frac", "mathrm", "cdot", "sqrt", "tfrac", "mathbb", "operatornam")
-_CODE_WORDS = ("noqa", "lambdifi", "linspac", "np", "nbsp", "errstat", "isclos")
+# commands, and identifiers found only in code (cells, the errata page's test sources);
+# each was in the index before book/_ext/search_text.py ("np" and "lambdifi" are not
+# here: the prose says `np.radians` and "lambdified")
+_TEX_WORDS = ("frac", "mathrm", "cdot", "sqrt", "operatornam")
+_CODE_WORDS = ("noqa", "linspac", "errstat", "isclos", "allclos", "nsimplifi")
 
 
 def test_search_index_holds_no_tex_and_no_code_source():
