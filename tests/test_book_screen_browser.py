@@ -375,6 +375,17 @@ def _page_texts(pages):
     return {p: (HTML / p).read_text() for p in pages}
 
 
+def test_visible_cell_check_would_fail_on_an_untagged_cell(server, devtools):
+    """The probe on the provenance page with its cells' toggles taken away (what an
+    untagged cell renders as: its source shown)."""
+    _open(devtools, f"{server}/notebooks/provenance.html")
+    devtools.js("""(() => { for (const d of document.querySelectorAll('div.cell details.hide')) {
+        const input = d.querySelector('div.cell_input');
+        d.replaceWith(input); } return true; })()""")
+    shown = [c for c in devtools.js(_CELLS_JS) if "tag_parameters" not in c["cls"]]
+    assert shown, "an untagged cell would not be seen"
+
+
 def _assert_clean(texts):
     """No ``noqa`` comment and no undefined cell written "÷0" in any of ``texts``."""
     for page, text in texts.items():

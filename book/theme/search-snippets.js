@@ -40,8 +40,14 @@
   }
   window.urr2rruTexToText = texToText;
 
-  const REMOVE = [".headerlink", "script", "style", "div.cell_input", "details.above-input",
-    "details", "div.highlight-python", "button", "div.math", "mjx-container[display='true']"];
+  // what a reader does not read as the page's text: code cells' source and their toggles,
+  // closed <details>, Python source blocks, buttons, the page's header bar (download
+  // buttons), its tables of contents (the print one too), the previous/next links,
+  // display formulas
+  const REMOVE = [".headerlink", "script", "style", "div.cell_input", "details",
+    "div.highlight-python", "button", ".bd-header-article", ".bd-sidebar-secondary",
+    ".prev-next-area", ".bd-footer-article", ".onlyprint", "#jb-print-toc", "div.math",
+    "mjx-container[display='true']"];
 
   function pageText(htmlString, anchor) {
     const doc = new DOMParser().parseFromString(htmlString, "text/html");
