@@ -35,7 +35,7 @@ from IPython.display import display
 from urr2rru.errata import render as errata_render
 
 sys.path.insert(0, "../tools")  # the book's own code (reads tests/)
-from bookdata import erratum_test_source  # noqa: E402
+from bookdata import erratum_test_source
 
 display(Markdown(errata_render.conclusions_markdown()),
         Markdown(errata_render.severity_legend_markdown()),
