@@ -337,3 +337,48 @@ def test_design_figure_text_is_legible_and_has_no_raw_underscores(tiny_atlas, na
         assert not raw, f"{name}: {raw[:5]}"
     finally:
         plt.close(fig)
+
+
+def _label_boxes(fig):
+    """(what, window extent) of every axis label and tick label of every axes."""
+    out = []
+    for ax in fig.axes:
+        axes = [ax.xaxis, ax.yaxis] + ([ax.zaxis] if ax.name == "3d" else [])
+        for axis in axes:
+            for t in [axis.label, *axis.get_ticklabels()]:
+                if t.get_visible() and t.get_text().strip():
+                    out.append((f"{ax.get_title() or '(untitled)'}: {t.get_text()!r}",
+                                t.get_window_extent()))
+    return out
+
+
+def _figure9_book_grid():
+    """Fig. 9 on a grid close to the book's (2°, 4 mm; the coarse one above puts every
+    pose of the workspace on X = 0, and the 3-D panel's box is a needle)."""
+    design = Design(l=400.0, e1=250.0, e2=400.0, H=50.0, joint_limit=np.radians(50.0))
+    res = W.search(*pose_axes(W.eq37_box(design), np.radians(2.0), 4.0), design,
+                   np.radians(5.0))
+    return figures_workspace.figure9(res, "ends", rng=np.random.default_rng(9),
+                                     max_points=3000)
+
+
+LAYOUT_CASES = [c for c in CASES if c[0] != "figure9"] + [
+    ("figure9", _figure9_book_grid, "Fig. 9")]
+
+
+@pytest.mark.parametrize(("name", "build", "fig_number"), LAYOUT_CASES,
+                         ids=[f"{c[0]}-{c[1].__name__.lstrip('_')}" for c in LAYOUT_CASES])
+def test_no_axis_label_over_a_panel_title(name, build, fig_number):
+    """An axis label or tick label (a 3-D axis' short Y axis reaches below its panel) never
+    lies on another panel's title (issue 32: Fig. 9's "Y [mm]" on "YZ projection")."""
+    fig = build()
+    try:
+        fig.canvas.draw()
+        titles = [(ax.get_title(), ax.title.get_window_extent()) for ax in fig.axes
+                  if ax.get_title().strip()]
+        hits = [f"{what} on the title {title!r}" for what, box in _label_boxes(fig)
+                for title, tbox in titles if box.overlaps(tbox)
+                and not what.startswith(f"{title}:")]
+        assert not hits, f"{name}: " + "; ".join(hits)
+    finally:
+        plt.close(fig)

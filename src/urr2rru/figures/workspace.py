@@ -244,7 +244,7 @@ def figure9(result, variant="ends", rng=None, max_points=6000):
     grey = tool_tip(design, rb, rg, rz)
     fig = plt.figure(figsize=(WIDTH * 0.97, 6.6))
     grid = fig.add_gridspec(2, 3, left=0.1, right=0.86, bottom=0.14, top=0.9, wspace=0.5,
-                            hspace=0.25, height_ratios=(1.25, 1))
+                            hspace=0.45, height_ratios=(1.25, 1))
     ax = fig.add_subplot(grid[0, :], projection="3d")
     sc = ax.scatter(tip[:, 0], tip[:, 1], tip[:, 2], c=margin, s=2, cmap="viridis",
                     rasterized=True)
