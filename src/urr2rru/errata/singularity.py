@@ -186,7 +186,11 @@ def errata():
                  "(singularity.tilt_stationary_heights, a " f"cubic in z0²), i.e. at z0 = "
                  f"{line['z0']:.3f} mm for every γ: σ3/σ1 of G_n is {ratios} at γ = −30°, 0°, "
                  f"30°. It lies inside eq 37's z0 range and inside the " "workspace of §6 "
-                 f"(regular: {line['regular']}; largest joint angle at γ = 0: "
+                 "(at β = γ = 0 "
+                 + ("every branch reaches and is clear of its inverse singularity"
+                    if line["regular"] else
+                    "a branch does not reach or is at its inverse singularity")
+                 + "; largest joint angle at γ = 0: "
         + ", ".join(f"{r} {v:.1f}°" for r, v in line["joint_angles_deg"].items())
         + f"). It meets the reach boundary at γ = ±{g_end:.2f}° (branch 2, 1 stretched: "
         f"r/2l = {line['end_reach']:.9f}, |T_ii|/l² {format_small(line['end_T'])}, σ3/σ1 "
