@@ -92,6 +92,7 @@ from urr2rru.design import sweep
 from urr2rru.errata import render as errata_render
 from urr2rru.figures import design as figures_design
 from urr2rru.formatting import chapter_design
+from urr2rru.formatting import cjk_joined
 from urr2rru.formatting import design_banner
 from urr2rru.geometry import PAPER_DESIGN
 from urr2rru.paper import design as paper_design
@@ -688,4 +689,5 @@ display(Markdown(errata_render.markdown(ids=["design-no-good-transmission"])))
 # %% tags=["hide-input"]
 display(HTML(errata_render.claims_html(chapter="notebooks/design")))
 quotes = paper_design.CLOSING_CLAIMS_PRINTED
-display(Markdown("As printed: " + " · ".join(f"“{v}” ({k})" for k, v in quotes.items())))
+display(Markdown("As printed: " + " · ".join(f"“{cjk_joined(v)}” ({k})"
+                                            for k, v in quotes.items())))

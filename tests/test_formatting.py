@@ -23,3 +23,15 @@ def test_round_off_is_not_shown():
     assert format_small(3e-13) == "< 1e-09"
     assert format_small(0.01234) == "0.0123"
     assert str(rounded(-1e-7)) == "0.0"
+
+
+def test_cjk_joined_drops_only_the_spaces_between_chinese_characters():
+    from urr2rru.formatting import cjk_joined
+    from urr2rru.paper.design import CLOSING_CLAIMS_PRINTED
+    assert cjk_joined("通 过对 2URR-2RRU 机构的 LTI 性能") == "通过对 2URR-2RRU 机构的 LTI 性能"
+    assert cjk_joined("该 机构力/运动\n传递,该机构") == "该机构力/运动传递,该机构"
+    assert cjk_joined("a b") == "a b"
+    joined = cjk_joined(CLOSING_CLAIMS_PRINTED["conclusion"])
+    assert "该 机构" in CLOSING_CLAIMS_PRINTED["conclusion"]
+    assert "该 机构" not in joined
+    assert joined.replace(" ", "") == CLOSING_CLAIMS_PRINTED["conclusion"].replace(" ", "")

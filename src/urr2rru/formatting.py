@@ -3,10 +3,22 @@ how a computed value is shown (so that round-off never changes a printed digit).
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
-__all__ = ["chapter_design", "degrees_list", "design_banner", "design_text",
+__all__ = ["chapter_design", "cjk_joined", "degrees_list", "design_banner", "design_text",
            "format_small", "millimetres_list", "pose_text", "rounded", "signed"]
+
+
+_CJK = "\u3000-\u303f\u4e00-\u9fff\uff00-\uffef"  # CJK punctuation, ideographs, full-width
+
+
+def cjk_joined(text):
+    """A quotation of the paper's Chinese text as it reads in print: the whitespace between
+    two Chinese characters removed (the paper's text keeps a space where a printed line
+    broke inside a word: "通 过对" for 通过对; Chinese puts no space between words)."""
+    return re.sub(rf"(?<=[{_CJK}])\s+(?=[{_CJK}])", "", text)
 
 
 def rounded(values, digits=3):
