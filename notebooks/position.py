@@ -195,7 +195,11 @@ except ValueError as exc:
 
 # %%
 N, D = symbolic.eq25_derived()
-display(Markdown(f"derived eq 25: $z_0\\sec\\beta = {sp.latex(N / D)}$"))
+num25, den25 = sp.fraction(sp.cancel(N / D))
+by = [s["e1"] * sp.sin(s["gamma"]), s["e1"] * sp.cos(s["gamma"]), s["e2"]]  # terms grouped by
+num25 = sp.factor_terms(sp.collect(sp.expand(num25), by, func=sp.factor))
+num25, den25 = (sp.latex(e, fold_func_brackets=True) for e in (num25, den25))
+display(Markdown(f"derived eq 25:\n\n$$z_0\\sec\\beta = \\frac{{{num25}}}{{{den25}}}$$"))
 
 # %% tags=["hide-input"]
 sol_in = inverse_kinematics(bb, gg, zz, PAPER_DESIGN).theta

@@ -152,9 +152,6 @@ def _turned_page(boxes):
     return turned > len(long) / 2
 
 
-@pytest.mark.xfail(strict=True, reason="issue 32, left: the subscripts of a wide table scaled "
-                   "to 0.9 of its size (position, inverse kinematics and assembly modes: "
-                   "θ13 … at 5.4 pt)")
 def test_no_word_under_6_points_high(layout, words):
     small = []
     for number, (_, _, boxes) in enumerate(words, 1):
@@ -178,8 +175,6 @@ def _lines(boxes):
     return [sorted(v) for _, v in sorted(lines.items())]
 
 
-@pytest.mark.xfail(strict=True, reason="issue 32, left: one long table's last row runs 10 pt "
-                   "below the text block into the footer band (statics, at Table 1's poses)")
 def test_running_heads_and_footers_are_one_line_apart_from_the_page_number(layout, words):
     bad = []
     for number, head, foot in _bands(layout, words):
@@ -332,3 +327,40 @@ def test_every_erratum_is_printed_in_full_once_and_its_test_named_not_shown(text
     unnamed = [e.id for e in registry() if e.test.split("::")[0] not in nospace]
     assert not unnamed, f"errata whose test file is not named: {unnamed}"
     assert repo in nospace, f"the repository's address {repo} is not in the PDF"
+
+
+def test_no_python_value_in_prose(text):
+    """Computed flags are said in words, not as Python's repr ("(regular: True; …)")."""
+    flat = re.sub(r"\s+", " ", text)
+    found = re.findall(r".{0,30}\b[a-z_]+: (?:True|False|None)[;,)].{0,10}", flat)
+    assert not found, f"Python values in the text: {found}"
+
+
+CJK = "\u3000-\u303f\u4e00-\u9fff\uff00-\uffef"
+
+
+def test_no_space_inside_chinese_words(pages):
+    """The paper's Chinese quoted without the spaces its line breaks left ("通 过对"): no
+    space between two Chinese characters on a line (a line break is not a space)."""
+    found = [(n, m[0]) for n, page in enumerate(pages, 1)
+             for m in re.finditer(rf".{{0,6}}[{CJK}][ \t]+[{CJK}].{{0,6}}", page)]
+    assert not found, f"spaces inside Chinese words: {found}"
+
+
+def test_the_landing_findings_title_stands_apart(text):
+    """The landing page's admonition: its title on a line of its own, not run into its
+    first sentence ("What the recomputation changes 11 of the paper's 24 claims …")."""
+    m = re.search(r"What the recomputation changes([^\n]*)\n", text)
+    assert m, "the landing page's findings are not in the PDF"
+    assert not m[1].strip(), f"the title runs on: {m[0]!r}"
+
+
+def test_the_claims_print_as_a_list_of_paragraphs(text):
+    """The claims tables (five columns, three of long text) print as one paragraph per
+    claim, each field after its name, not as five narrow columns (the evidence at about
+    15 characters a line, the landing page's table five pages long)."""
+    from urr2rru.errata import claims
+    flat = re.sub(r"\s+", " ", text)
+    fields = [len(re.findall(rf"[—;] {name}: ", flat))
+              for name in ("the paper claims", "verdict", "evidence", "errata")]
+    assert min(fields) >= len(claims()), (fields, len(claims()))

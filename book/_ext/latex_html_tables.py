@@ -38,6 +38,7 @@ from sphinx.transforms.post_transforms import SphinxPostTransform
 LATEX_RENDERINGS = ("application/pdf", "image/png", "image/jpeg", "text/latex", "text/markdown")
 WIDE_FROM = 7  # columns: smaller font, scaled to the line if needed
 LONG_FROM = 31  # rows: Sphinx's longtable
+SPLIT_FROM = 12  # columns: the table also comes halved, set where the whole would be too small
 LINE = 76  # characters of table text in a line (DejaVu Serif, \small, A4, 1in margins)
 LINE_WIDE = 88  # the same in \footnotesize (wide tables)
 COLSEP = 2.5  # characters of space between columns
@@ -49,6 +50,10 @@ HEAD_LINE = 12  # header lines (of natural-width columns) break at about this le
 WORDS = re.compile(r"(?<=-)|\s+")  # line breaks: at spaces and after hyphens
 INLINE_MATH = re.compile(r"\\\((.+?)\\\)", re.DOTALL)
 NUMBER = re.compile(r"[-+−±<>≈~ ]*[\d.,]+(e[-+−]?\d+)?( ?[%°])?|—|–|nan|NaN|inf|True|False|")
+KEEP = 30  # lines: a longtable up to this tall is kept on one page
+TALL = 6  # lines: a table (of fewer than WIDE_FROM columns) whose rows are taller on average
+# prints as a list of its rows
+LONG_SPAN = 60  # characters: a column of cells spanning rows with longer texts leaves the table
 SKIPPED = {"style", "script", "template"}
 VOID = {"br", "hr", "img", "input", "meta", "link", "col", "wbr", "source"}
 INLINE_TAGS = {"code": "code", "tt": "code", "kbd": "code", "samp": "code", "sup": "sup",
@@ -203,6 +208,64 @@ def _occupied(rows):
     return out
 
 
+def _positions(rows):
+    """Per row, (column, cell) of its cells, the columns of rowspans from above skipped."""
+    carry, out = {}, []
+    for row in rows:
+        nxt = {c: n - 1 for c, n in carry.items() if n > 1}
+        col, placed = 0, []
+        for cell in row:
+            while col in carry:
+                col += 1
+            placed.append((col, cell))
+            if cell.rowspan > 1:
+                for c in range(col, col + cell.colspan):
+                    nxt[c] = cell.rowspan - 1
+            col += cell.colspan
+        out.append(placed)
+        carry = nxt
+    return out
+
+
+def _text_of(cell):
+    return re.sub(r"\s+", " ", "".join(t for _, t in cell.parts)).strip()
+
+
+def _long_spans_out(head, body):
+    """A column whose every body cell spans rows and holds a long text (a verdict beside
+    the printed, recomputed and difference rows of a value) leaves the table: each of its
+    cells becomes a row across the table under the rows it spanned, headed by the column's
+    name. (A cell spanning rows cannot grow them in LaTeX: its text ran over the rows
+    below and off the page.)"""
+    placed = _positions(body)
+    columns = {c for row in placed for c, _ in row}
+    for col in sorted(columns, reverse=True):
+        cells = [cell for row in placed for c, cell in row if c == col]
+        if not (cells and all(x.rowspan > 1 and x.colspan == 1 for x in cells)
+                and sum(len(_text_of(x)) for x in cells) / len(cells) > LONG_SPAN):
+            continue
+        label, ncols = "", max(_occupied(head + body)) - 1
+        for row in _positions(head):
+            for c, cell in row:
+                if c == col and cell.colspan == 1:
+                    label = label or _text_of(cell)
+                    row_cells = next(r for r in head if cell in r)
+                    row_cells.remove(cell)
+        rows, after = [], {}
+        for i, row in enumerate(body):
+            for c, cell in placed[i]:  # the columns before any cell was taken out
+                if c == col:
+                    row.remove(cell)
+                    across = _Cell(False, ncols, 1)
+                    across.parts = ([("strong", f"{label}: ")] if label else []) + cell.parts
+                    after.setdefault(i + cell.rowspan - 1, []).append([across])
+        for i, row in enumerate(body):
+            rows.append(row)
+            rows += after.get(i, [])
+        body[:] = rows
+        placed = _positions(body)
+
+
 def _docutils_table(table):
     head = [r for r in table.head if r]
     body = [r for r in table.body if r]
@@ -210,6 +273,7 @@ def _docutils_table(table):
         return []
     if not head and all(c.header for c in body[0]):  # a first row of <th> is the header
         head, body = body[:1], body[1:]
+    _long_spans_out(head, body)
     ncols = max(_occupied(head + body))
 
     def group(rows, node):
@@ -280,14 +344,22 @@ def _grid(table):
         rows = []
         for section in tgroup.children:
             if isinstance(section, part):
+                carry = {}  # column -> rows still covered by a cell spanning rows above
                 for row in section.children:
+                    nxt = {c: n - 1 for c, n in carry.items() if n > 1}
                     col, cells = 0, []
                     for entry in row.children:
+                        while col in carry:
+                            col += 1
                         span = entry.get("morecols", 0) + 1
                         if span == 1:
                             cells.append((col, entry))
+                        for c in range(col, col + span):
+                            if entry.get("morerows", 0):
+                                nxt[c] = entry["morerows"]
                         col += span
                     rows.append(cells)
+                    carry = nxt
         out.append(rows)
     return tgroup["cols"], out[0], out[1]
 
@@ -297,10 +369,13 @@ def column_spec(table, line):
     natural width (characters) of each column; whether they fit in ``line``."""
     ncols, head, body = _grid(table)
     body_len, body_word, numeric = [0] * ncols, [0] * ncols, [True] * ncols
+    body_sum, body_n = [0] * ncols, [0] * ncols
     for cells in body:
         for col, entry in cells:
             text = _text(entry)
             body_len[col] = max(body_len[col], len(text))
+            body_sum[col] += len(text)
+            body_n[col] += 1
             body_word[col] = max([body_word[col], *map(len, WORDS.split(text))])
             numeric[col] &= bool(NUMBER.fullmatch(text))
     head_word, head_len = [0] * ncols, [0] * ncols  # headers are stacked (_stack_header)
@@ -315,11 +390,13 @@ def column_spec(table, line):
     fixed = sum(NATURAL * natural[c] + COLSEP for c in range(ncols) if not wrap[c])
     wrapped = [c for c in range(ncols) if wrap[c]]
     # what is left of the line: to each paragraph column its longest word (at least
-    # NARROWEST characters), the rest shared by length (capped at CAP). (The width
-    # of an \X column includes the space around it.)
+    # NARROWEST characters), the rest shared by the cells' mean length (capped at CAP:
+    # a column of long texts in every row, an evidence column, gets more than one with a
+    # single long cell). (The width of an \X column includes the space around it.)
     least = [max(NARROWEST, max(body_word[c], head_word[c]) + 2) for c in range(ncols)]
     left = line - fixed - sum(least[c] for c in wrapped)
-    extra = [max(min(body_len[c], CAP) - least[c], 0) for c in range(ncols)]
+    extra = [max(min(body_sum[c] / max(body_n[c], 1), CAP) - least[c], 0)
+             for c in range(ncols)]
     total = sum(extra[c] for c in wrapped) or 1
     spec = []
     for c in range(ncols):
@@ -360,10 +437,119 @@ def _stack_header(entry, width):
     para += stacked
 
 
+def _spanless(table):
+    return not any(e.get("morecols") or e.get("morerows") for e in table.findall(nodes.entry))
+
+
+def _columns(table, keep):
+    """A copy of ``table`` with only the columns ``keep`` (a table without spans)."""
+    part = table.deepcopy()
+    tgroup = next(iter(part.findall(nodes.tgroup)))
+    specs = [c for c in tgroup.children if isinstance(c, nodes.colspec)]
+    for i, spec in enumerate(specs):
+        if i not in keep:
+            tgroup.remove(spec)
+    for row in part.findall(nodes.row):
+        for i, entry in enumerate(list(row.children)):
+            if i not in keep:
+                row.remove(entry)
+    tgroup["cols"] = len(keep)
+    return part
+
+
+def _halves(table):
+    """Two copies of a wide table, each with the first column (the rows' labels) and about
+    half of the others' width, for print where the whole would be too small turned."""
+    ncols, _, _ = _grid(table)
+    _, natural, _ = column_spec(table, LINE_WIDE)
+    widths = [NATURAL * n + COLSEP for n in natural[1:]]
+    half, run, cut = sum(widths) / 2, 0.0, 1
+    for i, w in enumerate(widths, 1):
+        if run + w / 2 > half:
+            break
+        run, cut = run + w, i + 1
+    cut = min(max(cut, 2), ncols - 1)
+    return [_columns(table, {0, *range(1, cut)}), _columns(table, {0, *range(cut, ncols)})]
+
+
 def lay_out(table):
-    """Column spec, stacked headers and class of a wide, long or converted table."""
+    """Column spec, stacked headers and class of a wide, long or converted table; a table
+    of SPLIT_FROM columns or more also comes halved, for TeX to set instead if the whole
+    would be too small (book/latex/urr2rru-book.sty, urrsplitwhole/urrsplitparts)."""
     if "colwidths-given" in table["classes"] or not any(table.findall(nodes.tgroup)):
         return
+    ncols, _, _ = _grid(table)
+    halves = _halves(table) if ncols >= SPLIT_FROM and _spanless(table) else None
+    _lay_out(table)
+    if halves is None or "longtable" in table["classes"]:
+        return
+    whole = table.parent if "urr2rru-widetable" in table.parent["classes"] else table
+    parent, at = whole.parent, whole.parent.index(whole)
+    spec = parent[at - 1] if at and isinstance(parent[at - 1], addnodes.tabular_col_spec) \
+        else None
+    start = parent.index(spec) if spec is not None else at
+    parent.insert(start, nodes.raw("", r"\begin{urrsplitwhole}", format="latex"))
+    at = parent.index(whole)
+    holder = nodes.container("")
+    parent.insert(at + 1, [nodes.raw("", r"\end{urrsplitwhole}", format="latex"),
+                           nodes.raw("", r"\begin{urrsplitparts}", format="latex"), holder,
+                           nodes.raw("", r"\end{urrsplitparts}", format="latex")])
+    for half in halves:
+        holder += half
+        _lay_out(half)
+
+
+def _row_lines(table, spec):
+    """Per body row, the lines of its tallest paragraph cell (1 without one)."""
+    _, _, body = _grid(table)
+    widths = {c: int(m[1]) for c, sp in enumerate(spec) if (m := re.search(r"\\X\{(\d+)\}", sp))}
+    return [max([-(-len(_text(e)) // max(widths[c] - 2, 1)) for c, e in cells if c in widths]
+                or [1]) for cells in body]
+
+
+def _keep_together(table, spec):
+    """A short longtable (up to KEEP lines) starts on a new page rather than break after a
+    row or two: a \\needspace of its height before it (and before its caption line)."""
+    lines = sum(_row_lines(table, spec)) + 3  # the header
+    if lines > KEEP:
+        return
+    parent, at = table.parent, table.parent.index(table)
+    while at and (isinstance(parent[at - 1], nodes.raw) or "urr2rru-caption" in
+                  parent[at - 1].get("classes", [])):
+        lines += 2 if isinstance(parent[at - 1], nodes.paragraph) else 0
+        at -= 1
+    parent.insert(at, nodes.raw("", rf"\needspace{{{lines}\baselineskip}}", format="latex"))
+
+
+def _lines_per_row(table, spec):
+    """The mean number of lines of a body row: its tallest paragraph cell's."""
+    rows = _row_lines(table, spec)
+    return sum(rows) / max(len(rows), 1)
+
+
+def _as_list(table):
+    """A table of long texts in narrow columns, for print: one paragraph per row, its first
+    cell in bold, then each other cell after its column's name ("the paper claims: …;
+    verdict: …"), in a bulleted list."""
+    _, head, body = _grid(table)
+    names = {c: _text(e) for c, e in head[0]}
+    out = nodes.bullet_list(classes=["urr2rru-table-as-list"])
+    for cells in body:
+        para = nodes.paragraph()
+        for i, (col, entry) in enumerate(cells):
+            content = [n.deepcopy() for p in entry.children for n in p.children]
+            if i == 0:
+                para += nodes.strong("", "", *content)
+                continue
+            para += nodes.Text(" — " if i == 1 else "; ")
+            if names.get(col):
+                para += nodes.emphasis("", f"{names[col]}: ")
+            para += content
+        out += nodes.list_item("", para)
+    return out
+
+
+def _lay_out(table):
     ncols, head, _ = _grid(table)
     rows = sum(1 for _ in table.findall(nodes.row))
     converted = "urr2rru-htmltable" in table["classes"]
@@ -371,8 +557,28 @@ def lay_out(table):
         return  # a table written in Markdown: tabulary sizes it
     spec, natural, fits = column_spec(table, LINE_WIDE if ncols >= WIDE_FROM else LINE)
     wraps = any(s.startswith(">") for s in spec)
+    across = any(e.get("morecols", 0) + 1 == ncols for e in table.findall(nodes.entry))
+    if across and ncols < WIDE_FROM:
+        # rows across the table (_long_spans_out): the columns fill the line, in shares of
+        # their natural widths, so that a row across is as wide as the table (tabulary
+        # would size the columns from the rows across too, and squeeze them); a longtable
+        share = [NATURAL * n + COLSEP for n in natural]
+        widths = [max(round(LINE * w / sum(share)), 1) for w in share]
+        align = ["raggedright" if spec[c] in ("l",) or spec[c].startswith(">") else "raggedleft"
+                 for c in range(ncols)]
+        spec = [rf">{{\{a}\arraybackslash}}\X{{{w}}}{{{sum(widths)}}}"
+                for a, w in zip(align, widths, strict=True)]
+        table["classes"].append("longtable")
+        _keep_together(table, spec)
+        table.parent.insert(table.parent.index(table),
+                            addnodes.tabular_col_spec(spec="".join(spec)))
+        return
     if converted and ncols < WIDE_FROM and rows < LONG_FROM and not wraps:
         return  # short cells only: tabulary sizes it
+    if wraps and ncols < WIDE_FROM and len(head) == 1 and _spanless(table) \
+            and _lines_per_row(table, spec) > TALL:
+        table.replace_self(_as_list(table))
+        return
     for cells in head:
         for col, entry in cells:
             if not spec[col].startswith(">"):  # a paragraph column wraps by itself
@@ -382,6 +588,7 @@ def lay_out(table):
         # (tabulary and tabular run off the bottom of the page); one wider than
         # the line stays a tabular, scaled down to the line
         table["classes"].append("longtable")
+        _keep_together(table, spec)
     if ncols >= WIDE_FROM:  # smaller font; a tabular is also scaled to the line
         holder = nodes.container("", classes=["urr2rru-widetable"])
         table.replace_self(holder)
