@@ -59,7 +59,7 @@ define pytest_allow_empty
 	exit $$rc
 endef
 
-.PHONY: .venv venv assets book test lint unit nbval reruns book-offline book-browser bench lock \
+.PHONY: .venv venv assets book pdf-stored test lint unit nbval reruns book-offline book-browser bench lock \
 	clean notebooks determinism pdf book-pdf lab system test-book test-book-checks test-unit \
 	test-nbval test-reruns article test-article book-stored
 
@@ -120,6 +120,22 @@ book-stored: $(KERNEL) $(MATHJAX_STAMP) $(PLOTLY_STAMP)
 	$(BIN)/jupyter-book build . --config book/_build/_config.yml --toc book/_toc.yml \
 		--path-output book -n --keep-going
 	@echo "Book (stored outputs): $(abspath $(HTML)/index.html)"
+
+# The PDF from the same stored outputs, after `make book-stored` (`make pdf` uses
+# book/_config.yml and would execute every chapter): only book/*.md, which store no
+# outputs (the landing page's findings and claims), are executed. To look at pages
+# while working on book/latex/ or book/_ext/; `make pdf` is the check.
+pdf-stored: $(KERNEL)
+	$(SETUP) pdf
+	test -f book/_build/_config.yml || { echo "run make book-stored first"; exit 1; }
+	sed -e 's/^  execute_notebooks: "off"/  execute_notebooks: force\n  exclude_patterns: ["notebooks\/*"]/' \
+		book/_build/_config.yml > book/_build/_config_pdf.yml
+	rm -f $(PDF)
+	LATEXOPTS="-interaction=nonstopmode -halt-on-error" \
+		$(BIN)/jupyter-book build . --config book/_build/_config_pdf.yml --toc book/_toc.yml \
+		--path-output book --builder pdflatex -n --keep-going
+	test -s $(PDF)
+	@echo "PDF (stored outputs): $(abspath $(PDF))"
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

@@ -511,6 +511,8 @@ def _keep_together(table, spec):
     """A short longtable (up to KEEP lines) starts on a new page rather than break after a
     row or two: a \\needspace of its height before it (and before its caption line)."""
     lines = sum(_row_lines(table, spec)) + 3  # the header
+    lines += sum(-(-len(_text(e)) // LINE) for e in table.findall(nodes.entry)
+                 if e.get("morecols"))  # rows across the table (_long_spans_out)
     if lines > KEEP:
         return
     parent, at = table.parent, table.parent.index(table)
@@ -583,12 +585,13 @@ def _lay_out(table):
         for col, entry in cells:
             if not spec[col].startswith(">"):  # a paragraph column wraps by itself
                 _stack_header(entry, max(HEAD_LINE, natural[col]))
-    if wraps and (fits or ncols < WIDE_FROM):
+    if wraps and (fits or ncols < WIDE_FROM) and sum(_row_lines(table, spec)) + 3 > KEEP:
         # paragraphs make a table tall: a longtable, which breaks across pages
         # (tabulary and tabular run off the bottom of the page); one wider than
-        # the line stays a tabular, scaled down to the line
+        # the line stays a tabular, scaled down to the line. A shorter one stays a
+        # tabulary, a box kept on one page (a longtable inside a cell's output broke
+        # after its header: a 4-row table split after its first row)
         table["classes"].append("longtable")
-        _keep_together(table, spec)
     if ncols >= WIDE_FROM:  # smaller font; a tabular is also scaled to the line
         holder = nodes.container("", classes=["urr2rru-widetable"])
         table.replace_self(holder)
