@@ -61,7 +61,8 @@ endef
 
 .PHONY: .venv venv assets book pdf-stored test lint unit nbval reruns book-offline book-browser bench lock \
 	clean notebooks determinism pdf book-pdf lab system test-book test-book-checks test-unit \
-	test-nbval test-reruns article test-article book-stored
+	test-nbval test-reruns article test-article book-stored \
+	browser-system book-browser-1 book-browser-2
 
 .venv venv: $(KERNEL)
 
@@ -251,14 +252,19 @@ reruns: $(KERNEL)
 
 # After `make book`: the built book in headless Chromium served on 127.0.0.1; screenshots
 # in book/_build/screenshots. Required (a missing browser or book fails, never pytest's
-# "all skipped") unless URR2RRU_SKIP_BROWSER=1, which skips it saying so.
-book-browser: $(KERNEL)
+# "all skipped") unless URR2RRU_SKIP_BROWSER=1, which skips it saying so. Two halves of
+# about the same length (each its own server and browser), which `make -j2` (as in
+# `make test`, once a core is free) runs side by side.
+BROWSER_TESTS_1 = tests/test_book_browser.py tests/test_figures_browser.py \
+	tests/test_book_reader_browser.py tests/test_figures_layout_browser.py
+BROWSER_TESTS_2 = tests/test_explorer_browser.py tests/test_errata_page_browser.py \
+	tests/test_book_screen_browser.py
+book-browser: book-browser-1 book-browser-2
+browser-system:
 	$(SETUP) browser
+book-browser-1 book-browser-2: book-browser-%: $(KERNEL) browser-system
 ifeq ($(SKIP_BROWSER),)
-	URR2RRU_REQUIRE_BROWSER=1 $(BIN)/pytest tests/test_book_browser.py \
-		tests/test_explorer_browser.py tests/test_figures_browser.py \
-		tests/test_book_reader_browser.py tests/test_figures_layout_browser.py \
-		tests/test_errata_page_browser.py tests/test_book_screen_browser.py
+	URR2RRU_REQUIRE_BROWSER=1 $(BIN)/pytest -p no:cacheprovider $(BROWSER_TESTS_$*)
 endif
 
 # The set-up first (a missing tool stops the run before anything is built), the venv,

@@ -222,14 +222,44 @@ def _pdf_rewrite():
     return m.group(0).replace("\\\n", " ").strip()
 
 
-def test_pdf_link_hidden_without_the_pdf(server, devtools, pages):
-    assert not (HTML / "urr2rru.pdf").exists() or pytest.skip("this build has the PDF")
-    for page in pages:
-        r = _probe(devtools, server, page)["footer"]
-        assert not r["link"], f"{page}: the PDF link shows in a build without the PDF"
-        assert r["missing"], (page, r)
-        assert "make pdf" in r["missing_text"], (page, r)
-        assert r["status"] == 404, (page, r)  # it would be a dead link
+_UNDO_PDF_REWRITE = (('<p class="urr-pdf-link">', '<p class="urr-pdf-link" hidden>'),
+                     ('<p class="urr-pdf-missing" hidden>', '<p class="urr-pdf-missing">'))
+"""The footer as `make book` writes it, from a build that `make pdf` has rewritten."""
+
+
+def _html_without_the_pdf(tmp_path):
+    """The built HTML as `make book` leaves it, before `make pdf`: the HTML itself if the
+    PDF is not in it; else a copy without the PDF, its footer rewrite undone."""
+    if not (HTML / "urr2rru.pdf").exists():
+        return HTML
+    copy = tmp_path / "html-without-pdf"
+    shutil.copytree(HTML, copy, ignore=shutil.ignore_patterns("urr2rru.pdf"))
+    for page in copy.rglob("*.html"):
+        text = page.read_text()
+        for done, undone in _UNDO_PDF_REWRITE:
+            text = text.replace(done, undone)
+        page.write_text(text)
+    return copy
+
+
+def test_pdf_link_hidden_without_the_pdf(server, devtools, pages, tmp_path):
+    html = _html_without_the_pdf(tmp_path)
+    httpd, url = (None, server) if html == HTML else _serve(html)
+    try:
+        for page in pages:
+            if httpd is None:
+                r = _probe(devtools, server, page)["footer"]
+            else:
+                _open(devtools, f"{url}/{page}")
+                r = devtools.js(_FOOTER_JS)
+            assert not r["link"], f"{page}: the PDF link shows in a build without the PDF"
+            assert r["missing"], (page, r)
+            assert "make pdf" in r["missing_text"], (page, r)
+            assert r["status"] == 404, (page, r)  # it would be a dead link
+    finally:
+        if httpd is not None:
+            httpd.shutdown()
+            httpd.server_close()
 
 
 def test_pdf_link_shown_and_resolving_after_make_pdf(devtools, pages, tmp_path):

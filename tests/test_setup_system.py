@@ -191,7 +191,12 @@ def test_make_test_runs_every_check_required():
     assert plan.startswith("tools/setup_system.sh browser pdf\n")  # before anything else
     assert "--nbval" in plan
     assert "tests/test_book_determinism.py" in plan
-    assert "URR2RRU_REQUIRE_BROWSER=1 .venv/bin/pytest tests/test_book_browser.py" in plan
+    browser_lines = [line for line in plan.splitlines()
+                     if line.startswith("URR2RRU_REQUIRE_BROWSER=1 .venv/bin/pytest ")]
+    assert len(browser_lines) == 2  # the two halves of make book-browser
+    run = {word for line in browser_lines for word in line.split()}
+    every = {f"tests/{p.name}" for p in (ROOT / "tests").glob("test_*_browser.py")}
+    assert every <= run, sorted(every - run)  # every browser test file, required
     assert "URR2RRU_REQUIRE_PDF=1 .venv/bin/pytest tests/test_book_pdf.py" in plan
     assert "--builder pdflatex" in plan
     assert "tests/test_rerun*.py" in plan  # the place of the chapters' reruns
@@ -201,7 +206,7 @@ def test_make_test_runs_every_check_required():
 
 def test_make_test_opted_out_runs_neither_check_and_says_so():
     plan = make_dry_run("test", URR2RRU_SKIP_BROWSER="1", URR2RRU_SKIP_PDF="1")
-    assert "pytest tests/test_book_browser.py" not in plan
+    assert "URR2RRU_REQUIRE_BROWSER=1 .venv/bin/pytest" not in plan
     assert "pytest tests/test_book_pdf.py" not in plan
     assert "--builder pdflatex" not in plan
     assert "tools/article.py" not in plan
