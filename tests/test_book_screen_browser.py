@@ -227,13 +227,18 @@ _UNDO_PDF_REWRITE = (('<p class="urr-pdf-link">', '<p class="urr-pdf-link" hidde
 """The footer as `make book` writes it, from a build that `make pdf` has rewritten."""
 
 
+def _copy_html(copy):
+    """A copy of the built HTML without the PDF."""
+    shutil.copytree(HTML, copy, ignore=shutil.ignore_patterns("urr2rru.pdf"))
+    return copy
+
+
 def _html_without_the_pdf(tmp_path):
     """The built HTML as `make book` leaves it, before `make pdf`: the HTML itself if the
     PDF is not in it; else a copy without the PDF, its footer rewrite undone."""
     if not (HTML / "urr2rru.pdf").exists():
         return HTML
-    copy = tmp_path / "html-without-pdf"
-    shutil.copytree(HTML, copy, ignore=shutil.ignore_patterns("urr2rru.pdf"))
+    copy = _copy_html(tmp_path / "html-without-pdf")
     for page in copy.rglob("*.html"):
         text = page.read_text()
         for done, undone in _UNDO_PDF_REWRITE:
@@ -242,11 +247,28 @@ def _html_without_the_pdf(tmp_path):
     return copy
 
 
+FOOTER_PAGES = ("book/intro.html", "notebooks/position.html", "notebooks/errata.html")
+"""The pages whose footer is opened in the browser (the landing page, a chapter, the
+errata); the footer is one template, and the markup of every page is checked as text."""
+
+
+def _footer_markup(html, pages):
+    """Per page: is the footer's PDF link marked hidden, and the make-pdf sentence?"""
+    out = {}
+    for page in pages:
+        text = (html / page).read_text()
+        out[page] = ('<p class="urr-pdf-link" hidden>' in text,
+                     '<p class="urr-pdf-missing" hidden>' in text)
+    return out
+
+
 def test_pdf_link_hidden_without_the_pdf(server, devtools, pages, tmp_path):
     html = _html_without_the_pdf(tmp_path)
+    markup = _footer_markup(html, pages)
+    assert all(m == (True, False) for m in markup.values()), markup
     httpd, url = (None, server) if html == HTML else _serve(html)
     try:
-        for page in pages:
+        for page in FOOTER_PAGES:
             if httpd is None:
                 r = _probe(devtools, server, page)["footer"]
             else:
@@ -263,17 +285,20 @@ def test_pdf_link_hidden_without_the_pdf(server, devtools, pages, tmp_path):
 
 
 def test_pdf_link_shown_and_resolving_after_make_pdf(devtools, pages, tmp_path):
-    copy = tmp_path / "html"
-    shutil.copytree(HTML, copy, ignore=shutil.ignore_patterns("urr2rru.pdf"))
+    copy = _html_without_the_pdf(tmp_path)
+    if copy == HTML:
+        copy = _copy_html(tmp_path / "html")
     pdf = tmp_path / "urr2rru.pdf"
     pdf.write_bytes(b"%PDF-1.4\n% a stand-in for the book's PDF\n%%EOF\n")
     script = _pdf_rewrite().replace("$(HTML)", str(copy)).replace("$(PDF)", str(pdf))
     done = subprocess.run(["sh", "-c", script], capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     assert (copy / "urr2rru.pdf").read_bytes() == pdf.read_bytes()
+    markup = _footer_markup(copy, pages)
+    assert all(m == (False, True) for m in markup.values()), markup
     httpd, url = _serve(copy)
     try:
-        for page in pages:
+        for page in FOOTER_PAGES:
             _open(devtools, f"{url}/{page}")
             r = devtools.js(_FOOTER_JS)
             assert r["link"], (page, r)

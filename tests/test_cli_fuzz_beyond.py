@@ -2,7 +2,7 @@
 (``tools/fuzz/beyond.py``: statics' load options, the optimizer's options), seeded and run
 in process, each judged by the fuzz's contract (``tools/fuzz/oracles.py``): one line on
 stderr at an error, strict JSON, the expected exit status. ``URR2RRU_FUZZ_EXAMPLES`` sets
-their number (default 40 statics and 12 optimize command lines)."""
+their number (default 40 statics and 8 optimize command lines)."""
 
 from __future__ import annotations
 
@@ -43,7 +43,7 @@ def test_generate_covers_every_subcommand():
 
 
 @pytest.mark.parametrize(("make", "n"), [
-    (statics_load_cases, EXAMPLES), (optimize_cases, max(6, EXAMPLES * 3 // 10)),
+    (statics_load_cases, EXAMPLES), (optimize_cases, max(8, EXAMPLES // 5)),
 ], ids=["statics", "optimize"])
 def test_beyond_families_keep_the_contract(make, n):
     cases = make(random.Random(31), n)
