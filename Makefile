@@ -60,7 +60,7 @@ define pytest_allow_empty
 endef
 
 .PHONY: .venv venv assets book pdf-stored test lint unit nbval reruns book-offline book-browser bench lock \
-	clean notebooks determinism pdf book-pdf lab system test-book test-book-checks test-unit \
+	clean notebooks determinism pdf book-pdf lab system test-book test-book-checks test-pdf test-unit \
 	test-nbval test-reruns article test-article book-stored \
 	browser-system book-browser-1 book-browser-2
 
@@ -254,11 +254,13 @@ reruns: $(KERNEL)
 # in book/_build/screenshots. Required (a missing browser or book fails, never pytest's
 # "all skipped") unless URR2RRU_SKIP_BROWSER=1, which skips it saying so. Two halves of
 # about the same length (each its own server and browser), which `make -j2` (as in
-# `make test`, once a core is free) runs side by side.
-BROWSER_TESTS_1 = tests/test_book_browser.py tests/test_figures_browser.py \
-	tests/test_book_reader_browser.py tests/test_figures_layout_browser.py
-BROWSER_TESTS_2 = tests/test_explorer_browser.py tests/test_errata_page_browser.py \
-	tests/test_book_screen_browser.py
+# `make test`, once a core is free) runs side by side: the first loads every page once
+# per width for the probes of all its modules (test_book_browser.page_state), the second
+# drives the explorer and the interactive figures.
+BROWSER_TESTS_1 = tests/test_book_browser.py tests/test_book_reader_browser.py \
+	tests/test_book_screen_browser.py tests/test_errata_page_browser.py
+BROWSER_TESTS_2 = tests/test_explorer_browser.py tests/test_figures_browser.py \
+	tests/test_figures_layout_browser.py
 book-browser: book-browser-1 book-browser-2
 browser-system:
 	$(SETUP) browser
@@ -270,7 +272,8 @@ endif
 # The set-up first (a missing tool stops the run before anything is built), the venv,
 # lint, then four chains, TEST_JOBS at a time (2, or 1 on a one-core machine), each
 # step's output printed when it ends:
-#   book, pdf, book-offline, book-browser, book-pdf   (the longest: started first)
+#   book, book-offline, then pdf + book-pdf | book-browser-1 | book-browser-2
+#                                                     (the longest: started first)
 #   unit  |  nbval  |  reruns  |  article
 # nbval and the book build execute the chapters side by side, one on each core (see
 # nbval above for what it and the determinism test check). TEST_JOBS=1: one at a time.
@@ -295,10 +298,14 @@ TEST_SKIPPED = $(if $(SKIP_BROWSER), -- SKIPPED on purpose: the headless-Chromiu
 # The steps of `make test` (each a make of its own, so that -j runs them side by side).
 test-book:
 	$(MAKE) book
+# After the book: the offline checks, then the PDF (and its checks) and the two halves of
+# the browser checks side by side, as job slots free up. The browser checks read the HTML
+# that `make pdf` rewrites (its footer's PDF link): the footer's own tests work on copies.
 test-book-checks: test-book
-	$(MAKE) pdf
 	$(MAKE) book-offline
-	$(MAKE) book-browser
+	$(MAKE) --no-print-directory test-pdf book-browser-1 book-browser-2
+test-pdf:
+	$(MAKE) pdf
 	$(MAKE) book-pdf
 test-unit:
 	$(MAKE) unit

@@ -6,8 +6,14 @@ figures and the mechanism diagrams are matplotlib PNGs; the book has no
 mermaid or other script-drawn diagrams), the pages with figures show at least
 as many as their chapter draws, its math is typeset by MathJax (the DOM after
 the scripts ran holds <mjx-container> elements and no raw TeX delimiters), and
-no request leaves the machine (Chromium's network log holds no URL outside
-127.0.0.1). A screenshot of each page goes to book/_build/screenshots/.
+no request leaves the machine (the DevTools protocol's record of the page's requests, or
+for the root's redirect Chromium's network log, holds no URL outside 127.0.0.1). A
+screenshot of each page goes to book/_build/screenshots/.
+
+Every content page is loaded once per width (1400 and 420 px) for the checks of every
+browser module run in the same pytest process: each module registers its probes
+(``register``) and reads what they found (``page_state``); what must be measured on a
+page changed by the test itself (a rule switched off, a synthetic table) loads its own.
 
 Skipped when the book is not built or Chromium is missing, unless
 URR2RRU_REQUIRE_BROWSER=1 (set by .ci/run), which turns a skip into a failure.
@@ -50,8 +56,12 @@ FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-ne
 
 class _Handler(http.server.SimpleHTTPRequestHandler):
     log = []
+    """(path, status) of every request served, but those a probe of the tests made itself
+    (sent with the header ``X-Urr-Probe``: a HEAD of a figure, the footer's PDF link)."""
 
     def log_request(self, code="-", size="-"):
+        if self.headers.get("X-Urr-Probe"):
+            return
         _Handler.log.append((self.path.split("?")[0], int(code) if str(code).isdigit() else 0))
 
     def log_message(self, *args):
@@ -123,49 +133,69 @@ FIGURE_PAGES = {"book/intro.html": 1, "notebooks/mobility.html": 1, "notebooks/p
 """Pages that draw figures and how many at least (each drawn by urr2rru.figures)."""
 
 
-@pytest.mark.parametrize("page", _pages())
-def test_page_in_browser(server, page, tmp_path):
-    url = f"{server}/{page}"
-    _Handler.log.clear()
-    netlog = tmp_path / "net.json"
-    dom = _chromium(["--virtual-time-budget=15000", f"--log-net-log={netlog}",
-                     "--dump-dom", url])
-    assert dom.returncode == 0, dom.stderr[-2000:]
-    html = dom.stdout
-    # every request stayed on this machine
-    requests = _page_requests(netlog)
-    assert any(page in u for u in requests), "the net log did not record the page"
-    outside = {u for u in requests
+def _check_requests(page, requested, served):
+    """Every request of the page stayed on this machine and none failed (the browser's own
+    /favicon.ico aside)."""
+    assert any(page in u for u in requested), f"{page}: the page's own request not recorded"
+    outside = {u for u in requested
                if urlsplit(u).hostname not in (None, "127.0.0.1", "localhost")
                and not u.startswith(("data:", "blob:", "chrome:", "about:"))}
     assert not outside, f"{page} requested outside URLs: {sorted(outside)[:5]}"
-    # no failed local request (the browser's own /favicon.ico aside)
-    failed = [(p, c) for p, c in _Handler.log if c >= 400 and p != "/favicon.ico"]
+    failed = [(p, c) for p, c in served if c >= 400 and p != "/favicon.ico"]
     assert not failed, f"{page}: failed requests {failed}"
-    # every image of the page was fetched
-    fetched = {p for p, c in _Handler.log if c == 200}
+
+
+def _check_images(page, images, loaded):
+    """Every image of the page was loaded (``loaded``: the sources the browser loaded and
+    decoded) and its file decodes to a non-blank picture; at least as many as the chapter
+    draws."""
     base = "/" + page.rsplit("/", 1)[0] + "/" if "/" in page else "/"
-    for src in re.findall(r'<img[^>]+src="([^"]+)"', html):
-        if src.startswith("data:"):
-            continue
+    images = [src for src in images if not src.startswith("data:")]
+    for src in images:
         target = os.path.normpath(base + src.split("?")[0]).replace("\\", "/")
-        assert target in fetched, f"{page}: image {src} was not loaded"
+        assert src in loaded, f"{page}: image {src} was not loaded"
         _assert_renders(HTML / target.lstrip("/"), f"{page}: image {src}")
-    images = [src for src in re.findall(r'<img[^>]+src="([^"]+)"', html)
-              if not src.startswith("data:")]
     assert len(images) >= FIGURE_PAGES.get(page, 0), f"{page}: {len(images)} figures"
-    # math typeset: MathJax containers present, no raw display delimiters left
-    source = (HTML / page).read_text()
-    if "math notranslate" in source:
-        assert "<mjx-container" in html, f"{page}: math not typeset"
-        assert "\\[" not in re.sub(r"<(script|pre|code)[\s\S]*?</\1>", "", html), page
-    # no TeX left as text: "$\\…", "$^", "$_" or "${" outside code means math that the
-    # Markdown of a cell's output did not hand to MathJax
-    visible = re.sub(r"<[^>]+>", " ",
-                     re.sub(r"<(script|pre|code|style)[\s\S]*?</\1>", "", html))
+
+
+def _check_typeset(page, typeset, visible):
+    """Math typeset: MathJax containers present, no raw display delimiters left; no TeX
+    left as text ("$\\…", "$^", "$_" or "${" outside code: math that the Markdown of a
+    cell's output did not hand to MathJax)."""
+    if "math notranslate" in (HTML / page).read_text():
+        assert typeset, f"{page}: math not typeset"
+        assert "\\[" not in visible, page
     raw = re.findall(r".{0,30}\$[\\^_{].{0,30}", visible)
     assert not raw, f"{page}: untypeset TeX {raw[:3]}"
-    # (the screenshot of each page is taken by the layout test below, at 1400 px)
+
+
+@pytest.mark.parametrize("page", _pages())
+def test_page_in_browser(server, devtools, page, tmp_path):
+    if page in _content_pages():  # from the one navigation every module's probes share
+        state = page_state(devtools, server, page, WIDTHS[0])
+        requested, served = state["requested"], state["served"]
+        images, typeset, visible = state["images"], state["typeset"], state["visible"]
+        loaded = state["loaded"]
+    else:
+        # the root's redirect, which the browser leaves at once: a Chromium of its own,
+        # with the network log of the whole browser and 15 s of virtual time
+        _Handler.log.clear()
+        netlog = tmp_path / "net.json"
+        dom = _chromium(["--virtual-time-budget=15000", f"--log-net-log={netlog}",
+                         "--dump-dom", f"{server}/{page}"])
+        assert dom.returncode == 0, dom.stderr[-2000:]
+        requested, served = _page_requests(netlog), list(_Handler.log)
+        images = re.findall(r'<img[^>]+src="([^"]+)"', dom.stdout)
+        base = "/" + page.rsplit("/", 1)[0] + "/" if "/" in page else "/"
+        fetched = {p for p, c in served if c == 200}
+        loaded = [s for s in images
+                  if os.path.normpath(base + s.split("?")[0]).replace("\\", "/") in fetched]
+        typeset = "<mjx-container" in dom.stdout
+        visible = re.sub(r"<[^>]+>", " ",
+                         re.sub(r"<(script|pre|code|style)[\s\S]*?</\1>", "", dom.stdout))
+    _check_requests(page, requested, served)
+    _check_images(page, images, loaded)
+    _check_typeset(page, typeset, visible)
 
 
 def test_pages_found():
@@ -226,13 +256,23 @@ def devtools():
     b.close()
 
 
-def _open(b, url, width):
-    b.page("Emulation.setDeviceMetricsOverride", width=width, height=900, deviceScaleFactor=1,
-           mobile=width < 600)
+def _open(b, url, width=WIDTHS[0], height=900, media="", theme=None, timeout=180):
+    """Navigate to ``url`` at ``width`` px (a phone's emulation under 600), in ``media``
+    (CDP Emulation.setEmulatedMedia: "" the screen, "print") and ``theme`` ("dark": the
+    theme's data attributes set after the load); return once the page has loaded, MathJax
+    has typeset it and two frames have been laid out."""
+    b.page("Emulation.setEmulatedMedia", media=media)
+    b.page("Emulation.setDeviceMetricsOverride", width=width, height=height,
+           deviceScaleFactor=1, mobile=width < 600)
     b.page("Page.navigate", url=url)
-    b.wait(f"location.href === {json.dumps(url)} && document.readyState === 'complete'", 60)
+    b.wait(f"location.href === {json.dumps(url)} && document.readyState === 'complete'",
+           timeout)
     b.js("(async () => { if (window.MathJax && MathJax.startup) "
          "await MathJax.startup.promise; return true; })()")
+    if theme:
+        b.js(f"(() => {{ document.documentElement.dataset.theme = '{theme}'; "
+             f"document.documentElement.dataset.mode = '{theme}'; return true; }})()")
+    b.js("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => r(true))))")
 
 
 def _content_pages():
@@ -241,28 +281,113 @@ def _content_pages():
     return [p for p in _pages() if 'http-equiv="Refresh"' not in (HTML / p).read_text()[:500]]
 
 
-_RENDERED = {}
-"""(page, width) -> what the DOM showed there: one navigation serves both tests below."""
+# ---------------------------------------------------------------------------
+# One navigation per page and width serves the probes of every module
+# ---------------------------------------------------------------------------
+
+PHASES = ("screen", "shot", "dark", "print")
+"""The states of one loaded page the probes run in, in this order: the screen as loaded;
+(1400 px only) the top of the page screenshotted; dark mode (the theme's data
+attributes); print media (CDP Emulation.setEmulatedMedia)."""
+
+PROBES = {}
+"""name -> (probe, widths, phase): what each module asks of every content page, run on
+the page loaded once per width. A probe is a JS expression (its JSON-able value is kept)
+or a function ``(devtools, page) -> value``. The modules register theirs when imported,
+and pytest imports every module it collects before the first test runs."""
 
 
-def _rendered(devtools, server, page, width):
-    if (page, width) not in _RENDERED:
-        _open(devtools, f"{server}/{page}", width)
-        _RENDERED[page, width] = {"overflow": devtools.js(_OVERFLOW_JS),
-                                  "maths": devtools.js(_MATH_JS)}
-        if width == WIDTHS[0]:   # the top of the page, for a reader of the CI's artefacts
-            SHOTS.mkdir(parents=True, exist_ok=True)
-            shot = SHOTS / (page.replace("/", "_").removesuffix(".html") + ".png")
-            # a 2000 px tall window scrolled to the top (capturing beyond a 900 px viewport
-            # re-lays the page out mid-capture: shifted, tables left blank)
-            devtools.page("Emulation.setDeviceMetricsOverride", width=width, height=2000,
-                          deviceScaleFactor=1, mobile=False)
-            devtools.js("new Promise(r => { window.scrollTo(0, 0); "
-                        "requestAnimationFrame(() => requestAnimationFrame(() => r(true))); })")
-            data = devtools.page("Page.captureScreenshot", format="png")["data"]
-            shot.write_bytes(base64.b64decode(data))
-            assert shot.stat().st_size > 10_000, f"{page}: blank screenshot"
-    return _RENDERED[page, width]
+def register(name, probe, widths=WIDTHS, phase="screen"):
+    assert phase in PHASES, phase
+    assert name not in PROBES or PROBES[name][0] == probe, f"two probes named {name}"
+    PROBES[name] = (probe, tuple(widths), phase)
+
+
+_STATE = {}
+"""(page, width) -> {probe name: value}, and what the page requested and was served."""
+
+_WAIT_RENDERED = ("Array.from(document.querySelectorAll('.urr-interactive'))"
+                  ".every(e => e.dataset.rendered)")
+
+_VISIBLE_TEXT_JS = r"""(() => {
+  // the page's text outside script, style, pre and code (and MathJax's own output)
+  const skip = 'script, style, pre, code, mjx-container';
+  const walk = document.createTreeWalker(document.documentElement, NodeFilter.SHOW_TEXT);
+  const out = [];
+  for (let n = walk.nextNode(); n; n = walk.nextNode())
+    if (!n.parentElement.closest(skip)) out.push(n.textContent);
+  return out.join(' ');
+})()"""
+
+
+def page_state(devtools, server, page, width):
+    """What every registered probe found on ``page`` at ``width``, from one navigation.
+
+    At the first width it also keeps what the page asked for: the URLs of its requests
+    (CDP Network.requestWillBeSent on its target, from the navigation until every
+    interactive figure has drawn), what the server answered them, its images' sources,
+    whether MathJax typeset anything, and its visible text."""
+    key = (page, width)
+    if key in _STATE:
+        return _STATE[key]
+    devtools.page("Network.enable")
+    _Handler.log.clear()
+    first = len(devtools.events)
+    _open(devtools, f"{server}/{page}", width)
+    state = {}
+    if width == WIDTHS[0]:
+        devtools.wait(_WAIT_RENDERED, 300)
+        state["requested"] = [e["params"]["request"]["url"] for e in devtools.events[first:]
+                              if e.get("method") == "Network.requestWillBeSent"]
+        state["served"] = list(_Handler.log)
+        state["images"] = devtools.js("Array.from(document.images).map(i => "
+                                      "i.getAttribute('src')).filter(Boolean)")
+        # loaded and decoded, from the server or the browser's cache (an image shown on
+        # two pages is fetched once)
+        state["loaded"] = devtools.js("Array.from(document.images).filter(i => i.complete "
+                                      "&& i.naturalWidth > 0).map(i => i.getAttribute('src'))")
+        state["typeset"] = devtools.js("document.querySelector('mjx-container') !== null")
+        state["visible"] = devtools.js(_VISIBLE_TEXT_JS)
+    del devtools.events[first:]  # the events of this page are read; keep the list short
+    for phase in PHASES:
+        todo = {n: p for n, (p, widths, ph) in PROBES.items() if ph == phase and width in widths}
+        if phase == "shot" and width == WIDTHS[0]:
+            _screenshot(devtools, page, width)
+        if not todo:
+            continue
+        if phase == "dark":
+            devtools.js("(() => { document.documentElement.dataset.theme = 'dark'; "
+                        "document.documentElement.dataset.mode = 'dark'; return true; })()")
+        if phase == "print":
+            devtools.page("Emulation.setEmulatedMedia", media="print")
+        for name, probe in todo.items():
+            state[name] = probe(devtools, page) if callable(probe) else devtools.js(probe)
+    devtools.page("Emulation.setEmulatedMedia", media="")
+    _STATE[key] = state
+    return state
+
+
+def _screenshot(devtools, page, width):
+    """The top of the page, for a reader of the CI's artefacts: a 2000 px tall window
+    scrolled to the top (capturing beyond a 900 px viewport re-lays the page out
+    mid-capture: shifted, tables left blank); the 900 px window restored after."""
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    shot = SHOTS / (page.replace("/", "_").removesuffix(".html") + ".png")
+    devtools.page("Emulation.setDeviceMetricsOverride", width=width, height=2000,
+                  deviceScaleFactor=1, mobile=False)
+    devtools.js("new Promise(r => { window.scrollTo(0, 0); "
+                "requestAnimationFrame(() => requestAnimationFrame(() => r(true))); })")
+    data = devtools.page("Page.captureScreenshot", format="png")["data"]
+    shot.write_bytes(base64.b64decode(data))
+    assert shot.stat().st_size > 10_000, f"{page}: blank screenshot"
+    devtools.page("Emulation.setDeviceMetricsOverride", width=width, height=900,
+                  deviceScaleFactor=1, mobile=width < 600)
+    devtools.js("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => "
+                "r(true))))")
+
+
+register("overflow", _OVERFLOW_JS)
+register("maths", _MATH_JS, widths=WIDTHS[:1])
 
 
 def test_the_redirect_is_the_only_page_left_out():
@@ -274,7 +399,7 @@ def test_the_redirect_is_the_only_page_left_out():
 def test_page_layout_has_no_horizontal_overflow(server, devtools, page, width):
     """The page body is no wider than the window, and nothing reaches past its right edge
     outside a box meant to scroll it."""
-    r = _rendered(devtools, server, page, width)["overflow"]
+    r = page_state(devtools, server, page, width)["overflow"]
     assert r["scrollWidth"] <= r["width"], f"{page} at {width} px: {r}"
     assert not r["bad"], f"{page} at {width} px: past the right edge: {r['bad']}"
 
@@ -285,7 +410,7 @@ def test_rendered_inline_math_holds_no_words(server, devtools, page):
     more letters outside commands and text groups (tests/test_book_text.py's rule, here
     on what the browser typeset, Markdown of cell outputs included)."""
     from test_book_text import plain_words
-    maths = _rendered(devtools, server, page, WIDTHS[0])["maths"]
+    maths = page_state(devtools, server, page, WIDTHS[0])["maths"]
     if '<span class="math notranslate' in (HTML / page).read_text():
         assert maths, f"{page}: MathJax typeset no inline math"
     bad = [tex for tex in maths if plain_words(tex)]

@@ -18,7 +18,6 @@ Skipped like tests/test_book_browser.py when the book is not built or Chromium i
 
 from __future__ import annotations
 
-import json
 import re
 
 import pytest
@@ -28,15 +27,6 @@ import test_book_browser as book  # skips this module too without a book or a br
 _content_pages = book._content_pages
 
 
-def _open(b, url, width, timeout=180):
-    """As test_book_browser's, with more time: this module loads every page twice."""
-    b.page("Emulation.setDeviceMetricsOverride", width=width, height=900, deviceScaleFactor=1,
-           mobile=width < 600)
-    b.page("Page.navigate", url=url)
-    b.wait(f"location.href === {json.dumps(url)} && document.readyState === 'complete'",
-           timeout)
-    b.js("(async () => { if (window.MathJax && MathJax.startup) "
-         "await MathJax.startup.promise; return true; })()")
 server, devtools = book.server, book.devtools  # the fixtures: one server, one browser
 
 WIDTHS = (1400, 420)
@@ -113,25 +103,21 @@ _HOLDS_JS = """(() => {
               .textContent, text: box.textContent};
     })()"""
 
-_PROBED = {}
-"""(page, width) -> what the probes found there: one navigation serves every test."""
+book.register("cells", _CELLS_JS)
+book.register("scroll", _SCROLL_JS)
+book.register("height", "document.documentElement.scrollHeight")
+book.register("captions", _CAPTIONS_JS, widths=WIDTHS[:1])
+book.register("ids", "Array.from(document.querySelectorAll('[id]')).map(e => e.id)",
+              widths=WIDTHS[:1])
+book.register("links", "Array.from(document.querySelectorAll('article a')).map(a => a.href)",
+              widths=WIDTHS[:1])
+book.register("holds", _HOLDS_JS, widths=WIDTHS[:1])
 
 
 def _probe(devtools, server, page, width):
-    if (page, width) not in _PROBED:
-        _open(devtools, f"{server}/{page}", width)
-        # the book's script runs on DOMContentLoaded and again on load; let layout settle
-        devtools.js("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => "
-                    "r(true))))")
-        _PROBED[page, width] = {
-            "cells": devtools.js(_CELLS_JS), "scroll": devtools.js(_SCROLL_JS),
-            "height": devtools.js("document.documentElement.scrollHeight"),
-            "captions": devtools.js(_CAPTIONS_JS) if width == WIDTHS[0] else None,
-            "ids": devtools.js("Array.from(document.querySelectorAll('[id]')).map(e => e.id)"),
-            "links": devtools.js("Array.from(document.querySelectorAll('article a'))"
-                                 ".map(a => a.href)"),
-            "holds": devtools.js(_HOLDS_JS)}
-    return _PROBED[page, width]
+    """What the probes above found on the page (one navigation per page and width, shared
+    with the other browser modules: test_book_browser.page_state)."""
+    return book.page_state(devtools, server, page, width)
 
 
 @pytest.mark.parametrize("width", WIDTHS)
@@ -220,7 +206,7 @@ def test_the_verdict_is_on_the_first_screen_and_counted(server, devtools):
     from urr2rru import errata
     judged = errata.verdicts()
     severity = {e.id: e.severity for e in errata.registry()}
-    _open(devtools, f"{server}/book/intro.html", 1400)
+    book._open(devtools, f"{server}/book/intro.html", 1400)
     devtools.page("Emulation.setDeviceMetricsOverride", width=1400, height=1000,
                   deviceScaleFactor=1, mobile=False)
     r = devtools.js(_VERDICT_JS)

@@ -1,6 +1,6 @@
 """The book off the screen's default path: printed, without its PDF, in dark mode, searched
-(issue 21, item 6), and the 3-D interactive figures at a phone width (item 4), in headless
-Chromium (the DevTools client and server of tests/test_book_browser.py).
+(issue 21, item 6), in headless Chromium (the DevTools client and server of
+tests/test_book_browser.py, and its one navigation per page for every module's probes).
 
 - Print (CDP ``Emulation.setEmulatedMedia`` print): no "show code" bar or toggle button
   shows, table rows do not break across pages, every interactive figure is hidden and its
@@ -18,8 +18,6 @@ Chromium (the DevTools client and server of tests/test_book_browser.py).
 - Search: the index holds no LaTeX command or code identifier (book/_ext/search_text.py)
   and the search page's snippets show no raw TeX and no code source
   (book/theme/search-snippets.js).
-- The 3-D scenes of Fig. 5 and Fig. 9 (interactive) at 420 px: every axis tick label and
-  title plotly draws lies inside the figure's div.
 
 Each check is shown to fail on a page without the fix by the ``*_would_fail`` tests (the
 same probe run on a page with the rule disabled or a synthetic page).
@@ -46,19 +44,7 @@ HTML = book.HTML
 ROOT = book.ROOT
 
 
-def _open(b, url, width=1400, media="", theme=None, timeout=120):
-    b.page("Emulation.setEmulatedMedia", media=media)
-    b.page("Emulation.setDeviceMetricsOverride", width=width, height=900, deviceScaleFactor=1,
-           mobile=width < 600)
-    b.page("Page.navigate", url=url)
-    b.wait(f"location.href === {json.dumps(url)} && document.readyState === 'complete'",
-           timeout)
-    b.js("(async () => { if (window.MathJax && MathJax.startup) "
-         "await MathJax.startup.promise; return true; })()")
-    if theme:
-        b.js(f"(() => {{ document.documentElement.dataset.theme = '{theme}'; "
-             f"document.documentElement.dataset.mode = '{theme}'; return true; }})()")
-    b.js("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => r(true))))")
+_open = book._open  # (url, width, media, theme): the screen, print media, dark mode
 
 
 @pytest.fixture(scope="module")
@@ -116,25 +102,20 @@ def _interactive_twins():
     return out
 
 
-_PROBED = {}
-"""page -> what the probes found there: one navigation per page serves every test below
-(the screen at 1400 px, then dark mode, then print media, on the same loaded page)."""
+def _shown_twins(devtools, page):
+    ids = [i for pair in _interactive_twins().get(page, []) for i in pair]
+    return devtools.js(f"({_SHOWN_JS})({json.dumps(ids)})")
 
 
 def _probe(devtools, server, page):
-    if page not in _PROBED:
-        _open(devtools, f"{server}/{page}")
-        r = {"footer": devtools.js(_FOOTER_JS), "cells": devtools.js(_CELLS_JS)}
-        devtools.js("(() => { document.documentElement.dataset.theme = 'dark'; "
-                    "document.documentElement.dataset.mode = 'dark'; return true; })()")
-        r["contrast"] = devtools.js(_CONTRAST_JS)
-        devtools.page("Emulation.setEmulatedMedia", media="print")
-        r["print"] = devtools.js(_PRINT_JS)
-        ids = [i for pair in _interactive_twins().get(page, []) for i in pair]
-        r["shown"] = devtools.js(f"({_SHOWN_JS})({json.dumps(ids)})")
-        devtools.page("Emulation.setEmulatedMedia", media="")
-        _PROBED[page] = r
-    return _PROBED[page]
+    """What the probes of this module found on the page at 1400 px: on the screen, then in
+    dark mode, then in print media, on the page loaded once for every browser module
+    (test_book_browser.page_state). Registered below, once their scripts are defined."""
+    return book.page_state(devtools, server, page, book.WIDTHS[0])
+
+
+book.register("print", _PRINT_JS, widths=book.WIDTHS[:1], phase="print")
+book.register("shown", _shown_twins, widths=book.WIDTHS[:1], phase="print")
 
 
 def test_print_hides_toggles_keeps_rows_whole_and_prints_static_twins(server, devtools,
@@ -200,7 +181,7 @@ _FOOTER_JS = r"""(async () => {
   let status = null, magic = null;
   if (a) {
     try {
-      const r = await fetch(a.href);
+      const r = await fetch(a.href, {headers: {'X-Urr-Probe': '1'}});
       status = r.status;
       magic = new TextDecoder().decode((await r.arrayBuffer()).slice(0, 5));
     } catch (e) { status = String(e); }
@@ -228,16 +209,16 @@ _UNDO_PDF_REWRITE = (('<p class="urr-pdf-link">', '<p class="urr-pdf-link" hidde
 
 
 def _copy_html(copy):
-    """A copy of the built HTML without the PDF."""
-    shutil.copytree(HTML, copy, ignore=shutil.ignore_patterns("urr2rru.pdf"))
+    """A copy of the built HTML without the PDF (nor the temporary files of a `sed -i` of
+    `make pdf` running beside it)."""
+    shutil.copytree(HTML, copy, ignore=shutil.ignore_patterns("urr2rru.pdf", "sed??????"))
     return copy
 
 
 def _html_without_the_pdf(tmp_path):
-    """The built HTML as `make book` leaves it, before `make pdf`: the HTML itself if the
-    PDF is not in it; else a copy without the PDF, its footer rewrite undone."""
-    if not (HTML / "urr2rru.pdf").exists():
-        return HTML
+    """The built HTML as `make book` leaves it, before `make pdf`: a copy without the PDF,
+    its footer rewrite undone where `make pdf` has made it. Always a copy: `make test` runs
+    these checks while `make pdf` may be rewriting the footers of the HTML itself."""
     copy = _copy_html(tmp_path / "html-without-pdf")
     for page in copy.rglob("*.html"):
         text = page.read_text()
@@ -262,32 +243,26 @@ def _footer_markup(html, pages):
     return out
 
 
-def test_pdf_link_hidden_without_the_pdf(server, devtools, pages, tmp_path):
+def test_pdf_link_hidden_without_the_pdf(devtools, pages, tmp_path):
     html = _html_without_the_pdf(tmp_path)
     markup = _footer_markup(html, pages)
     assert all(m == (True, False) for m in markup.values()), markup
-    httpd, url = (None, server) if html == HTML else _serve(html)
+    httpd, url = _serve(html)
     try:
         for page in FOOTER_PAGES:
-            if httpd is None:
-                r = _probe(devtools, server, page)["footer"]
-            else:
-                _open(devtools, f"{url}/{page}")
-                r = devtools.js(_FOOTER_JS)
+            _open(devtools, f"{url}/{page}")
+            r = devtools.js(_FOOTER_JS)
             assert not r["link"], f"{page}: the PDF link shows in a build without the PDF"
             assert r["missing"], (page, r)
             assert "make pdf" in r["missing_text"], (page, r)
             assert r["status"] == 404, (page, r)  # it would be a dead link
     finally:
-        if httpd is not None:
-            httpd.shutdown()
-            httpd.server_close()
+        httpd.shutdown()
+        httpd.server_close()
 
 
 def test_pdf_link_shown_and_resolving_after_make_pdf(devtools, pages, tmp_path):
     copy = _html_without_the_pdf(tmp_path)
-    if copy == HTML:
-        copy = _copy_html(tmp_path / "html")
     pdf = tmp_path / "urr2rru.pdf"
     pdf.write_bytes(b"%PDF-1.4\n% a stand-in for the book's PDF\n%%EOF\n")
     script = _pdf_rewrite().replace("$(HTML)", str(copy)).replace("$(PDF)", str(pdf))
@@ -370,6 +345,9 @@ _CONTRAST_JS = r"""(() => {
 })()"""
 
 
+book.register("contrast", _CONTRAST_JS, widths=book.WIDTHS[:1], phase="dark")
+
+
 def test_dark_mode_captions_and_admonitions_meet_wcag_aa(server, devtools, pages, capsys):
     checked, low, lowest = 0, {}, None
     for page in pages:
@@ -407,6 +385,9 @@ _CELLS_JS = r"""(() => Array.from(document.querySelectorAll('article div.cell'))
   }).map(c => ({cls: c.className, source: c.querySelector('pre').textContent.slice(0, 80)})))()"""
 
 
+book.register("code_cells", _CELLS_JS, widths=book.WIDTHS[:1])
+
+
 def test_every_visible_code_cell_is_a_parameters_cell(server, devtools, pages):
     """The chapters' rule: the ``parameters`` cell (the design and the chapter's knobs) is
     the one code cell shown; every other is ``hide-input`` (behind its toggle) or
@@ -414,7 +395,7 @@ def test_every_visible_code_cell_is_a_parameters_cell(server, devtools, pages):
     ``worked-example``) is the one other cell a reader is meant to read."""
     visible, parameters = {}, 0
     for page in pages:
-        for c in _probe(devtools, server, page)["cells"]:
+        for c in _probe(devtools, server, page)["code_cells"]:
             tags = c["cls"].split()
             if "tag_parameters" in tags:
                 parameters += 1
@@ -589,64 +570,3 @@ def test_tex_to_text(server, devtools):
              r"\mathrm{rank}\,G = 4": "rank G = 4", r"\frac{1}{2}": "1/2"}
     for tex, text in cases.items():
         assert devtools.js(f"urr2rruTexToText({json.dumps(tex)})") == text, tex
-
-
-# ------------------------------------------------------------- 3-D scenes at 420 px
-
-SCENES = {"notebooks/position.html": "urr-fig-fig5", "notebooks/workspace.html": "urr-fig-fig9"}
-
-_SCENES_JS = r"""(id) => {
-  const gd = document.getElementById(id);
-  const box = el => { const r = el.getBoundingClientRect();
-                      return {x: r.left + scrollX, y: r.top + scrollY, w: r.width, h: r.height}; };
-  return {div: box(gd), layout: gd.dataset.layout,
-          scenes: Array.from(gd.querySelectorAll('.gl-container > div[id^="scene"]'))
-                  .map(s => ({id: s.id, ...box(s)}))};
-}"""
-
-
-def _ink_at_edges(png, div, scenes, strip=2, dark=0.7):
-    """{scene: pixels darker than ``dark`` (0..1) in the ``strip`` px along each edge of
-    the scene's viewport}: text or lines drawn across the edge, clipped by WebGL."""
-    import io
-
-    import matplotlib.image as mpimg
-    pixels = mpimg.imread(io.BytesIO(png))[..., :3].min(axis=2)
-    out = {}
-    for s in scenes:
-        x0, y0 = round(s["x"] - div["x"]), round(s["y"] - div["y"])
-        x1, y1 = x0 + int(s["w"]), y0 + int(s["h"])
-        view = pixels[y0:y1, x0:x1]
-        edges = {"left": view[:, :strip], "right": view[:, -strip:], "top": view[:strip],
-                 "bottom": view[-strip:]}
-        ink = {side: int((e < dark).sum()) for side, e in edges.items() if (e < dark).any()}
-        if ink:
-            out[s["id"]] = ink
-    return out
-
-
-@pytest.mark.parametrize("width", [420, 1400])
-@pytest.mark.parametrize("page", sorted(SCENES))
-def test_3d_scenes_fit_their_div_with_their_labels(server, devtools, page, width):
-    """The scenes' tick labels and axis titles are WebGL text, which plotly's SVG does not
-    hold: nothing dark may be drawn on the outermost pixels of a scene's viewport (the
-    browser's DevTools client runs software WebGL, test_explorer_browser.FLAGS)."""
-    fid = SCENES[page]
-    b = devtools
-    b.page("Emulation.setDeviceMetricsOverride", width=width, height=900, deviceScaleFactor=1,
-           mobile=width < 600)
-    b.page("Page.navigate", url=f"{server}/{page}")
-    b.wait(f"document.readyState === 'complete' && "
-           f"document.getElementById('{fid}')?.dataset.rendered === 'true'", 300)
-    b.js("new Promise(r => setTimeout(() => requestAnimationFrame(() => r(true)), 500))")
-    r = b.js(f"({_SCENES_JS})('{fid}')")
-    assert r["layout"] == ("narrow" if width < 640 else "wide"), r
-    d = r["div"]
-    assert r["scenes"], r
-    for s in r["scenes"]:  # every scene's viewport inside the div
-        assert s["x"] >= d["x"] - 0.5, (s, d)
-        assert s["x"] + s["w"] <= d["x"] + d["w"] + 0.5, (s, d)
-        assert s["y"] >= d["y"] - 0.5, (s, d)
-        assert s["y"] + s["h"] <= d["y"] + d["h"] + 0.5, (s, d)
-    ink = _ink_at_edges(b.screenshot(f"#{fid}"), d, r["scenes"])
-    assert not ink, f"{page} at {width} px: drawn across a scene's edge (clipped): {ink}"

@@ -39,14 +39,16 @@ that changes no result; a wrong formula that the results survive; a wrong number
 figure; a wrong claim); "ambiguity" is a reading, apart from the rank."""
 
 
-def _open(b, url, width, height=900):
-    b.page("Emulation.setDeviceMetricsOverride", width=width, height=height,
-           deviceScaleFactor=1, mobile=width < 600)
-    b.page("Page.navigate", url=url)
-    b.wait(f"location.href === {json.dumps(url)} && document.readyState === 'complete'", 180)
-    b.js("(async () => { if (window.MathJax && MathJax.startup) "
-         "await MathJax.startup.promise; return true; })()")
-    b.js("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => r(true))))")
+_open = book._open
+
+
+def _on_the_errata_page(js):
+    """A probe of test_book_browser's shared navigation that runs on the errata page alone."""
+    return lambda devtools, page: devtools.js(js) if page == PAGE else None
+
+
+def _state(devtools, server, width):
+    return book.page_state(devtools, server, PAGE, width)
 
 
 def _entries_by(key):
@@ -82,10 +84,12 @@ _OPENING_JS = r"""(() => {
 })()"""
 
 
+book.register("errata_opening", _on_the_errata_page(_OPENING_JS))
+
+
 @pytest.mark.parametrize("width", WIDTHS)
 def test_conclusions_block_comes_first_then_legend_and_contents(server, devtools, width):
-    _open(devtools, f"{server}/{PAGE}", width)
-    r = devtools.js(_OPENING_JS)
+    r = _state(devtools, server, width)["errata_opening"]
     assert r["block"] is not None, "no 'Changes a conclusion' block"
     assert r["earlier"] == 0, "a table, box or list of the page comes before the block"
     assert r["block"] < r["viewport"], f"the block starts below the first screen: {r}"
@@ -123,11 +127,13 @@ def _hue(rgb):
     return h * 360, s, light
 
 
+book.register("errata_legend", _on_the_errata_page(_LEGEND_JS), widths=WIDTHS[:1])
+
+
 def test_severity_legend_in_rank_order_with_a_hue_each(server, devtools):
     from urr2rru.errata import entry
     assert list(entry.RANKED) == SEVERITY_RANK  # the package ranks them as described
-    _open(devtools, f"{server}/{PAGE}", WIDTHS[0])
-    r = devtools.js(_LEGEND_JS)
+    r = _state(devtools, server, WIDTHS[0])["errata_legend"]
     assert r is not None, "no severity legend on the errata page"
     words = [b["word"] for b in r["badges"]]
     assert words == [*SEVERITY_RANK, "ambiguity"], words
@@ -159,10 +165,12 @@ _TOC_JS = r"""(() => {
 })()"""
 
 
+book.register("errata_toc", _on_the_errata_page(_TOC_JS), widths=WIDTHS[:1])
+
+
 def test_table_of_contents_links_every_section_and_block(server, devtools):
     from urr2rru.errata.render import section_anchor
-    _open(devtools, f"{server}/{PAGE}", WIDTHS[0])
-    r = devtools.js(_TOC_JS)
+    r = _state(devtools, server, WIDTHS[0])["errata_toc"]
     assert r is not None, "no table of contents on the errata page"
     assert not r["missing"], r["missing"]
     sections = {section_anchor(s) for s in _entries_by("section")}
@@ -254,16 +262,15 @@ def test_filter_by_severity_and_section_works_offline(server, devtools, width):
     assert set(devtools.js(_SHOWN_JS)["entries"]) == every
 
 
+_PRINTED_JS = """Object.fromEntries(['.urr-errata-filter', 'nav.urr-errata-toc',
+  '.urr-severity-legend', 'div.urr-errata-index'].map(s =>
+  [s, !!document.querySelector(s) && document.querySelector(s).getClientRects().length > 0]))"""
+book.register("errata_printed", _on_the_errata_page(_PRINTED_JS), widths=WIDTHS[:1],
+              phase="print")
+
+
 def test_filter_and_contents_are_not_printed(server, devtools):
-    _open(devtools, f"{server}/{PAGE}", WIDTHS[0])
-    devtools.page("Emulation.setEmulatedMedia", media="print")
-    try:
-        shown = devtools.js("""Object.fromEntries(['.urr-errata-filter', 'nav.urr-errata-toc',
-          '.urr-severity-legend', 'div.urr-errata-index'].map(s =>
-          [s, !!document.querySelector(s)
-              && document.querySelector(s).getClientRects().length > 0]))""")
-    finally:
-        devtools.page("Emulation.setEmulatedMedia", media="")
+    shown = _state(devtools, server, WIDTHS[0])["errata_printed"]
     assert shown == {".urr-errata-filter": False, "nav.urr-errata-toc": False,
                      ".urr-severity-legend": True, "div.urr-errata-index": True}, shown
 
@@ -284,9 +291,11 @@ _NOTATION_JS = r"""(() => {
 })()"""
 
 
+book.register("errata_notation", _on_the_errata_page(_NOTATION_JS), widths=WIDTHS[:1])
+
+
 def test_evidence_in_the_books_notation(server, devtools):
-    _open(devtools, f"{server}/{PAGE}", WIDTHS[0])
-    r = devtools.js(_NOTATION_JS)
+    r = _state(devtools, server, WIDTHS[0])["errata_notation"]
     assert not r["found"], f"{len(r['found'])} ASCII subscripts: {r['found'][:12]}"
     assert not r["errors"], f"MathJax errors: {r['errors']}"
     assert r["math"] > 200, r["math"]
@@ -308,11 +317,13 @@ _INDEX_JS = r"""(() => {
 })()"""
 
 
+book.register("errata_index", _on_the_errata_page(_INDEX_JS))
+
+
 def test_errata_index_is_cards_on_a_phone_and_the_page_stays_short(server, devtools, capsys):
     got = {}
     for width in WIDTHS:
-        _open(devtools, f"{server}/{PAGE}", width)
-        got[width] = devtools.js(_INDEX_JS)
+        got[width] = _state(devtools, server, width)["errata_index"]
     wide, phone = got[1400], got[420]
     with capsys.disabled():
         print(f"\nerrata page height: {wide['height']} px at 1400, {phone['height']} px at 420")
@@ -335,7 +346,7 @@ _FIGURES_JS = r"""(async () => {
     const a = img.closest('a');
     if (!a) { out.unlinked.push(src.split('/').pop()); continue; }
     if (a.href !== src) { out.wrong.push([src.split('/').pop(), a.href]); continue; }
-    const reply = await fetch(a.href, {method: 'HEAD'});
+    const reply = await fetch(a.href, {method: 'HEAD', headers: {'X-Urr-Probe': '1'}});
     if (!reply.ok || !/image\/png/.test(reply.headers.get('content-type') || ''))
       out.wrong.push([src.split('/').pop(), reply.status]);
   }
@@ -343,11 +354,13 @@ _FIGURES_JS = r"""(async () => {
 })()"""
 
 
+book.register("figures", _FIGURES_JS, widths=WIDTHS[1:])
+
+
 def test_every_static_figure_opens_full_size_on_a_tap(server, devtools):
     figures, unlinked, wrong = 0, {}, {}
     for page in book._content_pages():
-        _open(devtools, f"{server}/{page}", WIDTHS[1])
-        r = devtools.js(_FIGURES_JS)
+        r = book.page_state(devtools, server, page, WIDTHS[1])["figures"]
         figures += r["figures"]
         if r["unlinked"]:
             unlinked[page] = r["unlinked"][:4]

@@ -156,11 +156,21 @@ class DevTools:
             raise RuntimeError(f"{expression[:80]}: {result['exceptionDetails']}")
         return result["result"].get("value")
 
+    # What Runtime.evaluate answers while the page navigates (a click on a link, a
+    # reload): the old document is gone and the new one has no context yet.
+    _NAVIGATING = ("navigated or closed", "context was destroyed", "Cannot find context")
+
     def wait(self, expression, timeout=30.0):
+        """Poll until the expression is truthy; an evaluation cut by a navigation is
+        polled again (the expression is then asked of the new document)."""
         end = time.monotonic() + timeout
         while time.monotonic() < end:
-            if self.js(expression):
-                return
+            try:
+                if self.js(expression):
+                    return
+            except RuntimeError as error:
+                if not any(s in str(error) for s in self._NAVIGATING):
+                    raise
             time.sleep(0.05)
         raise AssertionError(f"timed out waiting for {expression}")
 
@@ -189,6 +199,27 @@ class DevTools:
             self.proc.wait()
         self.proc.stderr.close()  # the drain thread ends at EOF; no file left open
         self.profile.cleanup()
+
+
+def test_wait_polls_again_when_a_navigation_cuts_an_evaluation():
+    """A click on a link navigates while ``wait`` polls: the evaluation cut by it is asked
+    again of the new document; any other error of the page is raised."""
+    class Navigating(DevTools):
+        def __init__(self, error):  # no browser: js() answers as the page would
+            self.calls, self.error = 0, error
+
+        def js(self, expression):
+            self.calls += 1
+            if self.calls == 1:
+                raise RuntimeError(f"Runtime.evaluate: {{'code': -32000, 'message': "
+                                   f"'{self.error}'}}")
+            return self.calls >= 3
+
+    b = Navigating("Inspected target navigated or closed")
+    b.wait("location.href === 'x'", 5)
+    assert b.calls == 3
+    with pytest.raises(RuntimeError, match="ReferenceError"):
+        Navigating("ReferenceError: x is not defined").wait("x", 5)
 
 
 @pytest.fixture(scope="module")

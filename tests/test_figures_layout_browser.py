@@ -9,6 +9,8 @@ server of tests/test_explorer_browser.py, the network off).
 - Every step of every slider (Fig. 10, the σ_min maps): the knob at its step's label, the
   colour bar(s) and the plot areas as at the first step, and a step whose maps are empty
   says so on the plot.
+- The 3-D scenes of Fig. 5 and Fig. 9 at both widths: every axis tick label and title
+  plotly draws lies inside the figure's div (nothing dark on a scene's outermost pixels).
 - The σ_min maps on one colour scale; Fig. 10 draws its Γ = threshold contour; Fig. 9 in
   true aspect; hover labels and colour-bar titles in the reader's symbols (no ``G_paper``,
   no ``θ_Timax``).
@@ -226,3 +228,64 @@ def test_symbols_scales_contour_and_aspect(browser, server):  # noqa: F811
     assert a["x"] / a["y"] == pytest.approx(dx / dy, rel=0.03), (a, dx, dy)
     assert a["z"] / a["y"] == pytest.approx(dz / dy, rel=0.03), (a, dz, dy)
     print("\ninteractive figures:", json.dumps({k: v["lines"] for k, v in shown.items()}))
+
+
+# ------------------------------------------------------------- 3-D scenes at 420 px
+
+SCENES = {"notebooks/position.html": "urr-fig-fig5", "notebooks/workspace.html": "urr-fig-fig9"}
+
+_SCENES_JS = r"""(id) => {
+  const gd = document.getElementById(id);
+  const box = el => { const r = el.getBoundingClientRect();
+                      return {x: r.left + scrollX, y: r.top + scrollY, w: r.width, h: r.height}; };
+  return {div: box(gd), layout: gd.dataset.layout,
+          scenes: Array.from(gd.querySelectorAll('.gl-container > div[id^="scene"]'))
+                  .map(s => ({id: s.id, ...box(s)}))};
+}"""
+
+
+def _ink_at_edges(png, div, scenes, strip=2, dark=0.7):
+    """{scene: pixels darker than ``dark`` (0..1) in the ``strip`` px along each edge of
+    the scene's viewport}: text or lines drawn across the edge, clipped by WebGL."""
+    import io
+
+    import matplotlib.image as mpimg
+    pixels = mpimg.imread(io.BytesIO(png))[..., :3].min(axis=2)
+    out = {}
+    for s in scenes:
+        x0, y0 = round(s["x"] - div["x"]), round(s["y"] - div["y"])
+        x1, y1 = x0 + int(s["w"]), y0 + int(s["h"])
+        view = pixels[y0:y1, x0:x1]
+        edges = {"left": view[:, :strip], "right": view[:, -strip:], "top": view[:strip],
+                 "bottom": view[-strip:]}
+        ink = {side: int((e < dark).sum()) for side, e in edges.items() if (e < dark).any()}
+        if ink:
+            out[s["id"]] = ink
+    return out
+
+
+@pytest.mark.parametrize("width", [420, 1400])
+@pytest.mark.parametrize("page", sorted(SCENES))
+def test_3d_scenes_fit_their_div_with_their_labels(server, browser, page, width):  # noqa: F811
+    """The scenes' tick labels and axis titles are WebGL text, which plotly's SVG does not
+    hold: nothing dark may be drawn on the outermost pixels of a scene's viewport (the
+    browser's DevTools client runs software WebGL, test_explorer_browser.FLAGS)."""
+    fid = SCENES[page]
+    b = browser
+    b.page("Emulation.setDeviceMetricsOverride", width=width, height=900, deviceScaleFactor=1,
+           mobile=width < 600)
+    b.page("Page.navigate", url=f"{server}/{page}")
+    b.wait(f"document.readyState === 'complete' && "
+           f"document.getElementById('{fid}')?.dataset.rendered === 'true'", 300)
+    b.js("new Promise(r => setTimeout(() => requestAnimationFrame(() => r(true)), 500))")
+    r = b.js(f"({_SCENES_JS})('{fid}')")
+    assert r["layout"] == ("narrow" if width < 640 else "wide"), r
+    d = r["div"]
+    assert r["scenes"], r
+    for s in r["scenes"]:  # every scene's viewport inside the div
+        assert s["x"] >= d["x"] - 0.5, (s, d)
+        assert s["x"] + s["w"] <= d["x"] + d["w"] + 0.5, (s, d)
+        assert s["y"] >= d["y"] - 0.5, (s, d)
+        assert s["y"] + s["h"] <= d["y"] + d["h"] + 0.5, (s, d)
+    ink = _ink_at_edges(b.screenshot(f"#{fid}"), d, r["scenes"])
+    assert not ink, f"{page} at {width} px: drawn across a scene's edge (clipped): {ink}"
