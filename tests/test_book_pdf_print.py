@@ -364,3 +364,15 @@ def test_the_claims_print_as_a_list_of_paragraphs(text):
     fields = [len(re.findall(rf"[—;] {name}: ", flat))
               for name in ("the paper claims", "verdict", "evidence", "errata")]
     assert min(fields) >= len(claims()), (fields, len(claims()))
+
+
+def test_the_tables_row_labels_are_not_hyphenated(words):
+    """Tables 1 and 2 label their rows "printed", "recomputed" and "Δ": the column is kept
+    as wide as its longest word, so none is broken with a hyphen ("recom-puted" in Table 2,
+    whose rows across the table once squeezed the column)."""
+    labels = ("printed", "recomputed")
+    broken = [(number, t) for number, (_, _, boxes) in enumerate(words, 1) for *_, t in boxes
+              if len(t) > 2 and t.endswith("-") and any(w.startswith(t[:-1]) for w in labels)]
+    assert not broken, broken
+    whole = sum(t == "recomputed" for _, _, boxes in words for *_, t in boxes)
+    assert whole >= 8, whole  # Tables 1 and 2, four rows each: the check sees them

@@ -120,3 +120,22 @@ def test_the_pdf_converter_reads_the_tables():
     (parsed,) = parser.tables
     assert "".join(text for _, text in parsed.caption).startswith("Table 1.")
     assert len(parsed.body) == 12
+
+
+def test_columns_across_the_line_keep_their_longest_word_whole():
+    """A table with rows across it (Table 2's verdicts) fills the line in shares of its
+    columns' natural widths, but no column is made narrower than its longest word (Table
+    2's "value" column printed "recom-puted" when its share was under that)."""
+    spec = importlib.util.spec_from_file_location(
+        "latex_html_tables", ROOT / "book" / "_ext" / "latex_html_tables.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    share, least = [4.0, 14.5, 44.5, 7.3, 30.0], [4.0, 14.5, 10.0, 7.3, 10.0]
+    widths = module._fill_line(share, least, 76)
+    assert sum(widths) == pytest.approx(76)
+    assert all(w >= m - 1e-9 for w, m in zip(widths, least, strict=True)), widths
+    plain = [76 * s / sum(share) for s in share]
+    assert plain[1] < least[1]  # what the shares alone gave: the word would break
+    assert widths[2] / widths[4] == pytest.approx(share[2] / share[4])  # the rest in shares
+    # leasts wider than the line: the leasts
+    assert module._fill_line([1.0, 1.0], [50.0, 40.0], 76) == [50.0, 40.0]

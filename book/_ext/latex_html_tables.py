@@ -408,6 +408,33 @@ def column_spec(table, line):
     return spec, natural, left >= 0
 
 
+def _least_widths(table):
+    """Per column the width (characters, the space around it included) of its longest
+    word: narrower, the word would be hyphenated ("recom-puted")."""
+    ncols, head, body = _grid(table)
+    longest = [1] * ncols
+    for cells in head + body:
+        for col, entry in cells:
+            longest[col] = max([longest[col], *map(len, WORDS.split(_text(entry)))])
+    return [NATURAL * n + COLSEP for n in longest]
+
+
+def _fill_line(share, least, line):
+    """Widths that fill ``line`` in proportion to ``share``, none under its ``least``: a
+    column that its share would make narrower than its least gets its least, and the
+    others share what is left (when the leasts alone exceed the line, the leasts)."""
+    fixed = set()
+    while True:
+        left = line - sum(least[c] for c in fixed)
+        rest = sum(share[c] for c in range(len(share)) if c not in fixed)
+        widths = [least[c] if c in fixed else max(left, 0) * share[c] / (rest or 1)
+                  for c in range(len(share))]
+        under = {c for c in range(len(share)) if c not in fixed and widths[c] < least[c]}
+        if not under:
+            return widths
+        fixed |= under
+
+
 def _stack_header(entry, width):
     """Header text on lines of about ``width`` characters (a one-column tabular)."""
     para = entry.children[0] if entry.children else None
@@ -565,7 +592,7 @@ def _lay_out(table):
         # their natural widths, so that a row across is as wide as the table (tabulary
         # would size the columns from the rows across too, and squeeze them); a longtable
         share = [NATURAL * n + COLSEP for n in natural]
-        widths = [max(round(LINE * w / sum(share)), 1) for w in share]
+        widths = [max(round(w), 1) for w in _fill_line(share, _least_widths(table), LINE)]
         align = ["raggedright" if spec[c] in ("l",) or spec[c].startswith(">") else "raggedleft"
                  for c in range(ncols)]
         spec = [rf">{{\{a}\arraybackslash}}\X{{{w}}}{{{sum(widths)}}}"
