@@ -60,7 +60,7 @@ define pytest_allow_empty
 endef
 
 .PHONY: .venv venv assets book pdf-stored test lint unit nbval reruns book-offline book-browser bench lock \
-	clean notebooks determinism pdf book-pdf lab system test-book test-book-checks test-pdf test-unit \
+	clean notebooks determinism pdf book-pdf lab system test-book-checks test-pdf test-unit \
 	test-nbval test-reruns article test-article book-stored \
 	browser-system book-browser-1 book-browser-2
 
@@ -296,12 +296,14 @@ TEST_SKIPPED = $(if $(SKIP_BROWSER), -- SKIPPED on purpose: the headless-Chromiu
 	(URR2RRU_SKIP_PDF=1))
 
 # The steps of `make test` (each a make of its own, so that -j runs them side by side).
-test-book:
+# The book, the offline checks, then the PDF (and its checks) and the two halves of the
+# browser checks side by side, as job slots free up. One recipe, so that the chain keeps
+# its job slot from the book on (as a prerequisite of its own, the book handed its slot
+# to nbval, the reruns and the article first: the chain waited three minutes). The
+# browser checks read the HTML that `make pdf` rewrites (its footer's PDF link): the
+# footer's own tests work on copies.
+test-book-checks:
 	$(MAKE) book
-# After the book: the offline checks, then the PDF (and its checks) and the two halves of
-# the browser checks side by side, as job slots free up. The browser checks read the HTML
-# that `make pdf` rewrites (its footer's PDF link): the footer's own tests work on copies.
-test-book-checks: test-book
 	$(MAKE) book-offline
 	$(MAKE) --no-print-directory test-pdf book-browser-1 book-browser-2
 test-pdf:

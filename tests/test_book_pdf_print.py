@@ -366,13 +366,32 @@ def test_the_claims_print_as_a_list_of_paragraphs(text):
     assert min(fields) >= len(claims()), (fields, len(claims()))
 
 
+def _hyphenated(boxes, labels):
+    """The ``labels`` printed broken with a hyphen: a word ending in "-" and, right under it
+    in the same column, the rest of a label ("recom-" over "puted")."""
+    out = []
+    for x0, y0, _, _, t in boxes:
+        if len(t) < 3 or not t.endswith("-"):
+            continue
+        for a0, b0, _, _, u in boxes:
+            if abs(a0 - x0) < 3 and 0 < b0 - y0 < 20 and t[:-1] + u in labels:
+                out.append(t + u)
+    return out
+
+
 def test_the_tables_row_labels_are_not_hyphenated(words):
     """Tables 1 and 2 label their rows "printed", "recomputed" and "Δ": the column is kept
     as wide as its longest word, so none is broken with a hyphen ("recom-puted" in Table 2,
     whose rows across the table once squeezed the column)."""
-    labels = ("printed", "recomputed")
-    broken = [(number, t) for number, (_, _, boxes) in enumerate(words, 1) for *_, t in boxes
-              if len(t) > 2 and t.endswith("-") and any(w.startswith(t[:-1]) for w in labels)]
+    labels = {"printed", "recomputed"}
+    broken = [(number, w) for number, (_, _, boxes) in enumerate(words, 1)
+              for w in _hyphenated(boxes, labels)]
     assert not broken, broken
     whole = sum(t == "recomputed" for _, _, boxes in words for *_, t in boxes)
     assert whole >= 8, whole  # Tables 1 and 2, four rows each: the check sees them
+
+
+def test_the_hyphenation_check_sees_a_broken_label():
+    boxes = [(100.0, 200.0, 130.0, 208.0, "recom-"), (100.5, 210.0, 125.0, 218.0, "puted"),
+             (300.0, 210.0, 330.0, 218.0, "re-"), (300.0, 220.0, 330.0, 228.0, "sults")]
+    assert _hyphenated(boxes, {"printed", "recomputed"}) == ["recom-puted"]
