@@ -8,6 +8,10 @@ import re
 
 import pandas as pd
 
+from ..notation import _IDENTIFIER  # noqa: F401  (the renderer's names, kept)
+from ..notation import _subscript  # noqa: F401
+from ..notation import _tex  # noqa: F401
+from ..notation import notation
 from . import claims
 from . import counts
 from . import registry
@@ -299,88 +303,6 @@ def _text(text):
     parts = [p if k % 2 else _IDENTIFIER.sub(r"`\g<0>`", p) for k, p in enumerate(parts)]
     parts = "`".join(parts).split("`")
     return "`".join(p if k % 2 else notation(p) for k, p in enumerate(parts))
-
-
-_GREEK = {"α": r"\alpha", "β": r"\beta", "γ": r"\gamma", "δ": r"\delta", "ε": r"\varepsilon",
-          "η": r"\eta", "θ": r"\theta", "κ": r"\kappa", "λ": r"\lambda", "μ": r"\mu",
-          "ν": r"\nu", "ξ": r"\xi", "π": r"\pi", "ρ": r"\rho", "σ": r"\sigma", "τ": r"\tau",
-          "φ": r"\varphi", "χ": r"\chi", "ψ": r"\psi", "ω": r"\omega", "Γ": r"\Gamma",
-          "Δ": r"\Delta", "Θ": r"\Theta", "Λ": r"\Lambda", "Σ": r"\Sigma", "Φ": r"\Phi",
-          "Ψ": r"\Psi", "Ω": r"\Omega"}
-_SIGNS = {"−": "-", "±": r"\pm ", "½": r"\tfrac12 ", "∂": r"\partial ", "·": r"\cdot ",
-          "²": "^2", "$": r"\$"}
-_LETTER = "A-Za-z" + "".join(_GREEK)
-_CANDIDATE = re.compile(rf"[{_LETTER}0-9_−±½∂·²$|()/=+]+")
-_SUBSCRIPTED = re.compile(rf"[{_LETTER}]_[A-Za-z0-9]")
-_IDENTIFIER = re.compile(r"(?<![\w.])[a-z][a-z0-9]+(?:\.[a-z_][a-z0-9_]*)*_[a-z0-9_]*"
-                         r"[a-z0-9](?![\w.])")
-"""A name of the package's code with an underscore (``mobility.finite_motion_check``,
-``input_t``): shown as a code span, not as math."""
-_SYMBOL = re.compile(rf"(\$?)([{_LETTER}])(?:_([A-Z]?[a-z0-9]+|[A-Z])|(\d+))?")
-
-
-def _subscript(sub):
-    """TeX of a subscript written in ASCII: ``ii``, ``n``, ``1``, ``Ti``; ``min``,
-    ``max`` (a trailing one too: ``Timax``) as operators; a word as upright text."""
-    if sub in ("min", "max"):
-        tex = "\\" + sub
-    elif len(sub) > 3 and sub[-3:] in ("min", "max"):
-        tex = sub[:-3] + "\\" + sub[-3:]
-    elif len(sub) >= 3 and sub.isalpha() and sub.islower():
-        tex = rf"\mathrm{{{sub}}}"
-    else:
-        tex = sub
-    return tex if len(tex) == 1 else "{" + tex + "}"
-
-
-def _tex(chunk):
-    """TeX of a formula written as plain text with ASCII subscripts (``−½∂F_i/∂θ_i``,
-    ``|B_iA_i|``, ``R_Y(−θ11)``, ``$O_k`` a screw): a letter's subscript (``_ii``, or its
-    digits, ``θ11``) as a TeX subscript, Greek letters and signs as TeX commands."""
-    out, k = "", 0
-    for m in _SYMBOL.finditer(chunk):
-        out += "".join(_SIGNS.get(c, c) for c in chunk[k:m.start()])
-        screw, letter, sub, digits = m.groups()
-        base = _GREEK.get(letter, letter)
-        if screw:  # a screw: the letter joins the subscript ($O_k: \$_{Ok})
-            out += r"\$_{" + letter + (sub or digits or "") + "}"
-        else:
-            sub = sub or digits
-            out += base + ("" if sub is None else "_" + _subscript(sub))
-            if base.startswith("\\") and sub is None and m.end() < len(chunk) \
-                    and chunk[m.end()].isalpha():
-                out += " "
-        k = m.end()
-    return out + "".join(_SIGNS.get(c, c) for c in chunk[k:])
-
-
-def notation(text):
-    """Plain text (no code spans) for Markdown, its symbols with ASCII subscripts (``T_ii``,
-    ``θ_Timax``, ``σ_min(G_n)``, ``−½∂F_i/∂θ_i``) set as inline math in the book's notation
-    (:func:`_tex`: ``$T_{ii}$``, ``$\\theta_{Ti\\max}$``); a dotted name with underscores (a
-    function of the package: ``mobility.finite_motion_check``) as a code span; every other
-    ``$`` (a screw's) escaped. The registry's strings stay as they are (the JSON export
-    keeps them): this is how the book shows them."""
-    out, k = "", 0
-    for m in _CANDIDATE.finditer(text):
-        chunk = m.group(0)
-        if not _SUBSCRIPTED.search(chunk):
-            continue
-        start, end = m.start(), m.end()
-        # punctuation that belongs to the sentence: an unbalanced bracket or bar at an end
-        while chunk[:1] == "(" and chunk.count("(") > chunk.count(")") or \
-                chunk[:1] == "|" and chunk.count("|") % 2:
-            chunk, start = chunk[1:], start + 1
-        while chunk[-1:] in ("=", "/") and chunk or \
-                chunk[-1:] == ")" and chunk.count(")") > chunk.count("(") or \
-                chunk[-1:] == "|" and chunk.count("|") % 2:
-            chunk, end = chunk[:-1], end - 1
-        if not _SUBSCRIPTED.search(chunk):
-            continue
-        out += text[k:start].replace("$", r"\$")
-        out += f"${_tex(chunk)}$"
-        k = end
-    return out + text[k:].replace("$", r"\$")
 
 
 def claims_frame(chapter=None):
