@@ -102,6 +102,7 @@ sphinx:
     print_book: _ext
     explorer_data: _ext
     search_text: _ext
+    prose_notation: _ext
   config:
     # JB1's default extension list without sphinx_thebe, which puts the
     # unpkg.com URL of thebe in every page (loaded on a launch-button click).
@@ -123,6 +124,7 @@ sphinx:
       - print_book          # book/_ext: the PDF's print forms of screen-only content
       - explorer_data       # book/_ext: the explorer's presets, computed by the package
       - search_text         # book/_ext: the search index without TeX or code source
+      - prose_notation      # book/_ext: symbols with ASCII subscripts as math, names as code
       - sphinxcontrib.bibtex  # {cite} roles and the References page (book/references.md)
     # The one bibliography of the book and of the article (`make article` reads it too);
     # the path is relative to the build's source folder, the repository root.
