@@ -12,6 +12,9 @@ DevTools client and the server of tests/test_book_browser.py).
   twice; the "Figures and tables" page links to every figure, and each caption links back.
 - The verdict on the landing page's first screen, counted from the registry; every
   chapter opens with a "What holds, in short" box.
+- The book's notation on every page: no symbol with an ASCII subscript (``C_j``, ``T_ii``)
+  in the article's text outside code, math and figures (the errata page's rule), and
+  MathJax typesets the page without an error.
 
 Skipped like tests/test_book_browser.py when the book is not built or Chromium is missing.
 """
@@ -112,6 +115,42 @@ book.register("ids", "Array.from(document.querySelectorAll('[id]')).map(e => e.i
 book.register("links", "Array.from(document.querySelectorAll('article a')).map(a => a.href)",
               widths=WIDTHS[:1])
 book.register("holds", _HOLDS_JS, widths=WIDTHS[:1])
+
+# A letter, an underscore and a subscript, in the article's text outside code, MathJax's
+# output and figures (tests/test_errata_page_browser.py's rule, here on every page).
+_SUBSCRIPTS_JS = r"""(() => {
+  const skip = 'mjx-container, code, pre, script, style, details, .highlight, svg';
+  const walker = document.createTreeWalker(document.querySelector('article'),
+                                           NodeFilter.SHOW_TEXT);
+  const found = [];
+  for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+    if (n.parentElement.closest(skip)) continue;
+    for (const m of n.textContent.matchAll(/[^\W\d_]_[^\W_]+/gu)) found.push(m[0]);
+  }
+  return {found, math: document.querySelectorAll('article mjx-container').length,
+          errors: Array.from(document.querySelectorAll('article mjx-merror'))
+            .map(e => e.textContent).slice(0, 5)};
+})()"""
+
+_SYNTHETIC = "book/intro.html"
+"""The page where the probe also reads a synthetic paragraph (the would-fail check)."""
+
+
+def _subscripts(devtools, page):
+    """The probe on the page as built, and on the landing page also with a paragraph "the
+    wrench C_j" appended to the article (removed after): the rule must find that one."""
+    out = devtools.js(_SUBSCRIPTS_JS)
+    if page == _SYNTHETIC:
+        devtools.js("(() => { const p = document.createElement('p'); p.id = 'urr-synthetic'; "
+                    "p.textContent = 'the wrench C_j'; "
+                    "document.querySelector('article').append(p); return true; })()")
+        out["synthetic"] = devtools.js(_SUBSCRIPTS_JS)["found"]
+        devtools.js("(() => { document.getElementById('urr-synthetic').remove(); "
+                    "return true; })()")
+    return out
+
+
+book.register("subscripts", _subscripts, widths=WIDTHS[:1])
 
 
 def _probe(devtools, server, page, width):
@@ -242,3 +281,26 @@ def test_every_chapter_opens_with_what_holds(server, devtools, chapter):
     assert r["title"].strip() == "What holds, in short"
     assert r["box"] < r["h2"], f"{chapter}: the box is not in the chapter's opening"
     assert re.search(r"\d+ claims? of the paper checked here", r["text"]), r["text"]
+
+
+def test_every_page_in_the_books_notation(server, devtools, pages, capsys):
+    """No ASCII subscript in any page's article text; MathJax typeset without errors."""
+    found, errors, counts = {}, {}, {}
+    for page in pages:
+        r = _probe(devtools, server, page, WIDTHS[0])["subscripts"]
+        counts[page] = len(r["found"])
+        if r["found"]:
+            found[page] = sorted(set(r["found"]))[:10]
+        if r["errors"]:
+            errors[page] = r["errors"]
+    with capsys.disabled():
+        print("\nASCII subscripts per page: " + ", ".join(
+            f"{p.rsplit('/', 1)[-1].removesuffix('.html')} {n}" for p, n in counts.items()))
+    assert not errors, f"MathJax errors: {errors}"
+    assert not found, f"ASCII subscripts in the prose: {found}"
+
+
+def test_the_notation_probe_finds_a_synthetic_subscript(server, devtools):
+    """The rule above can fail: a paragraph "the wrench C_j" put into a built page is found."""
+    r = _probe(devtools, server, _SYNTHETIC, WIDTHS[0])["subscripts"]
+    assert "C_j" in r["synthetic"], r

@@ -63,3 +63,15 @@ def test_notation_writes_markdown_math_and_escapes_a_screw():
     assert notation("T_ii and $T_1") == r"$T_{ii}$ and $\$_{T1}$"   # a screw: $T_1
     assert notation("costs $5 for x_i") == r"costs \$5 for $x_i$"
     assert notation("rank G_n < 3") == "rank $G_n$ < 3"
+
+
+def test_words_in_a_formula_are_operators_and_open_brackets_the_sentences():
+    assert pieces("λ_i ≤ sin(θ_Timax + τ/2)") == [
+        ("math", r"\lambda_i"), ("text", " ≤ sin("), ("math", r"\theta_{Ti\max}"),
+        ("text", " + τ/2)")]
+    assert pieces("acos(q_i·n_Ti/|q_i|)") == [
+        ("math", r"\operatorname{acos}(q_i\cdot n_{Ti}/|q_i|)")]
+    assert pieces("OCI_S = min_j κ_{j,S}") == [
+        ("math", r"\mathrm{OCI}_S"), ("text", " = "), ("math", r"\min_j"), ("text", " "),
+        ("math", r"\kappa_{j,S}")]
+    assert pieces("OB_i") == [("math", "OB_i")]   # two points, not a name

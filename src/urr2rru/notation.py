@@ -38,12 +38,17 @@ IDENTIFIER = re.compile(r"(?<![\w.])[a-z][a-z0-9]+(?:\.[a-z_][a-z0-9_]*)*_[a-z0-
 """A name of the package's code with an underscore (``mobility.finite_motion_check``,
 ``input_t``): shown as a code span, not as math."""
 _IDENTIFIER = IDENTIFIER
-_CONSTANT = re.compile(r"(?<![\w.])[A-Z][A-Z0-9]+(?:_[A-Z0-9]+)+(?![\w.])")
+_CONSTANT = re.compile(r"(?<![\w.])[A-Z][A-Z0-9]+(?:_[A-Z0-9]+)*_[A-Z0-9]{2,}(?![\w.])")
 """An upper-case name with an underscore and a stem of two or more characters
-(``URR2RRU_SLOW``, ``S_PRINTED`` is not one: ``S`` is a letter with a subscript): an
-environment variable or a constant, code."""
-_SYMBOL = re.compile(rf"(\$?)([{_LETTER}])({_DOT}?)"
-                     rf"(?:_([A-Z]?[a-z0-9]+|[A-Z]{{2,}}|[A-Z{_GREEK_LETTERS}])|(\d+))?")
+and a last part of two or more (``URR2RRU_SLOW``; not ``OCI_S``, the index of a subset,
+nor ``V_GTW``, a letter with a subscript): an environment variable or a constant, code."""
+_SYMBOL = re.compile(rf"(\$?)((?<![A-Za-z])(?:[A-Z]{{3,}}|[a-z]{{2,}})(?![a-z])|[{_LETTER}])"
+                     rf"({_DOT}?)(?:_([A-Z]?[a-z0-9]+|[A-Z]{{2,}}|[A-Z{_GREEK_LETTERS}])|(\d+))?")
+"""A symbol: a letter (or a word: ``sin``, ``min``, ``OCI``; two capitals are two points,
+``OB_i``), a combining dot, and a subscript written after ``_`` or as digits (``θ11``)."""
+_OPERATOR_SUBSCRIPT = re.compile(r"(?:min|max)_[a-z0-9]")
+"""``min_j``: an operator with a subscript, not a name of code."""
+_OPERATORS = {"sin", "cos", "tan", "min", "max", "exp", "log", "det", "dim", "arg", "ker"}
 _BRACED = re.compile(rf"(?<![\w\\^$])([{_LETTER}])_\{{([A-Za-z0-9{_GREEK_LETTERS},]+)\}}")
 """A subscript already written in braces (``R_{j,S}``)."""
 
@@ -82,6 +87,10 @@ def tex(chunk):
         out += _signs(chunk[k:m.start()])
         screw, letter, dot, sub, digits = m.groups()
         base = _GREEK.get(letter, letter)
+        if len(letter) > 1:   # a word: an operator (sin, min), a name (acos) or OCI
+            base = ("\\" + letter if letter in _OPERATORS else
+                    rf"\operatorname{{{letter}}}" if letter.islower() else
+                    rf"\mathrm{{{letter}}}")
         if dot:
             base = rf"\dot{{{base}}}"
         if screw:  # a screw: the letter joins the subscript ($O_k: \$_{Ok})
@@ -127,24 +136,59 @@ def _math_pieces(text):
                 continue
         if start > k:
             out.append(("text", text[k:start]))
-        out.append(("math", tex(chunk)))
+        for part, is_math in _balanced(chunk) if not braced else [(chunk, 1)]:
+            if is_math and _SUBSCRIPTED.search(part) or braced:
+                out.append(("math", tex(part)))
+            elif part:
+                out.append(("text", part))
         k = end
     if k < len(text):
         out.append(("text", text[k:]))
     return out
 
 
+def _balanced(chunk):
+    """[(part, 1)] the runs of a chunk between its unmatched brackets, [(bracket, 0)] those
+    (``sin(θ_Timax``: ``sin(`` is the sentence's, ``θ_Timax`` a symbol)."""
+    opened, cut = [], set()
+    for i, c in enumerate(chunk):
+        if c == "(":
+            opened.append(i)
+        elif c == ")":
+            if opened:
+                opened.pop()
+            else:
+                cut.add(i)
+    cut |= set(opened)
+    out, last = [], 0
+    for i in sorted(cut):
+        out += [(chunk[last:i], 1), (chunk[i], 0)]
+        last = i + 1
+    out.append((chunk[last:], 1))
+    merged = []   # a run without a symbol joins the text around it
+    for part, is_math in out:
+        if not part:
+            continue
+        kind = 1 if is_math and _SUBSCRIPTED.search(part) else 0
+        if merged and merged[-1][1] == kind == 0:
+            merged[-1] = (merged[-1][0] + part, 0)
+        else:
+            merged.append((part, kind))
+    return merged
+
+
 def pieces(text, names=()):
     """A plain text cut into ``[(kind, text)]`` runs, kind ``"text"``, ``"math"`` (the TeX
     of a symbol written with an ASCII subscript: ``κ_j`` -> ``\\kappa_j``) or ``"code"`` (a
     name of code: :data:`IDENTIFIER`, an upper-case name like ``URR2RRU_SLOW``, or one of
-    ``names``, e.g. a chapter's papermill parameters ``a_deg``). Joined, the runs' source
-    texts give ``text`` back (the math runs as their plain form)."""
+    ``names``, e.g. a chapter's papermill parameters ``a_deg``). Brackets a run does not
+    close, and ``=`` or ``/`` at its end, are the sentence's: text."""
     code = [IDENTIFIER, _CONSTANT]
     if names:
         code.append(re.compile(r"(?<![\w.])(?:" + "|".join(
             re.escape(n) for n in sorted(names, key=len, reverse=True)) + r")(?![\w.])"))
-    spans = sorted((m.start(), m.end()) for rx in code for m in rx.finditer(text))
+    spans = sorted((m.start(), m.end()) for rx in code for m in rx.finditer(text)
+                   if not _OPERATOR_SUBSCRIPT.fullmatch(m.group(0)))
     out, k = [], 0
     for start, end in spans:
         if start < k:
@@ -153,7 +197,13 @@ def pieces(text, names=()):
         out.append(("code", text[start:end]))
         k = end
     out += _math_pieces(text[k:])
-    return [(kind, run) for kind, run in out if run]
+    merged = []
+    for kind, run in out:
+        if merged and kind == merged[-1][0] == "text":
+            merged[-1] = ("text", merged[-1][1] + run)
+        elif run:
+            merged.append((kind, run))
+    return merged
 
 
 def notation(text):
