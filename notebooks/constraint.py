@@ -137,7 +137,8 @@ display(Markdown(
 #   forces C_j stands for, **the minimum over them**: C2 is the resultant of the forces along
 #   x1 of branches 1 and 2, which pass through their U-joint centres B1 and B2; C3 stands for
 #   the forces along Y of branches 3 and 4, through A3 and A4;
-# - **OCI_S** = min_j κ_{j,S}; **Θ_S** = min(min_{i∈S} λ_i, min_{k∈S} η_{k,S}, OCI_S);
+# - **OCI_S** = min_j κ_{j,S}; **Θ_S** = $\min(\min_{i\in S}\lambda_i, \min_{k\in S}\eta_{k,S},
+#   \mathrm{OCI}_S)$;
 # - two readings, as for Γ: the paper's, Θ = min_S Θ_S and OCI = min_S OCI_S (all that can go
 #   wrong), and the best combination, Θ = max_S Θ_S with OCI the OCI_S of that subset (ties
 #   in Θ_S go to the larger OCI_S). Every (locked pair, driving branch) of Table 3 is one

@@ -24,7 +24,8 @@
 #
 # **Model** (`urr2rru.stiffness`). The virtual-joint method for overconstrained parallel
 # mechanisms {cite:p}`pashkevich2009stiffness`: per branch
-# K0 = (J_θ K_θ⁻¹ J_θᵀ)⁻¹ and K_i = K0 − K0 J_q (J_qᵀ K0 J_q)⁻¹ J_qᵀ K0, J_θ the twists of the
+# $K_0 = (J_\theta K_\theta^{-1} J_\theta^T)^{-1}$ and
+# $K_i = K_0 - K_0 J_q (J_q^T K_0 J_q)^{-1} J_q^T K_0$, J_θ the twists of the
 # virtual springs (the actuator's torsion spring, a 6-D spring at the end of each link),
 # J_q those of the three passive joints, all at one platform point; K = Σ K_i. The joint
 # axes are those of the mobility chapter. **Stated assumptions**: links are
@@ -143,10 +144,12 @@ frame_table(pd.DataFrame([
 # ## Accuracy at the pose
 #
 # Joint positions (each base joint B_i, platform joint A_i and both link lengths) within
-# ±joint_tol and actuator errors within ±actuator_tol, uniform. Rigid links and equal
+# ±`joint_tol` and actuator errors within ±`actuator_tol`, uniform. Rigid links and equal
 # actuators: the pose minimises the actuators' elastic energy,
-# δx = −(AᵀK_aA)⁻¹AᵀK_a(∂φ/∂p δp − δθ), and the four actuators carry an internal torque
-# K_a(Aδx + ∂φ/∂p δp − δθ) that a three-actuator machine would not have. The worst tool-tip
+# $\delta x = -(A^T K_a A)^{-1} A^T K_a (\partial\varphi/\partial p\,\delta p - \delta\theta)$, and the
+# four actuators carry an internal torque
+# $K_a(A\,\delta x + \partial\varphi/\partial p\,\delta p - \delta\theta)$ that a three-actuator
+# machine would not have. The worst tool-tip
 # error over the box of actuator errors is at one of its 16 vertices
 # {cite:p}`cardou2010accuracy`; the Monte Carlo runs the linear model and the
 # nonlinear energy minimum with the exact chord geometry.

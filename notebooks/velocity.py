@@ -258,7 +258,8 @@ display(Markdown(f"max |∂D/∂x − FD| = {tip_error:.1e} "
 # $$\dot\varphi_i = -\frac{c_i\cdot\partial c_i/\partial x}{l^2 \sin\varphi_i}\,\dot x,$$
 #
 # the chord c_i in place of the proximal link p_i of G. The difference is the
-# rate of the proximal link, σ_iθ̇_i − φ̇_i = ψ̇_proximal,i (tested). At one pose:
+# rate of the proximal link, $\sigma_i\dot\theta_i - \dot\varphi_i = \dot\psi_{\mathrm{proximal},i}$
+# (tested). At one pose:
 
 # %% tags=["hide-input"]
 pose = (float(np.radians(pose_deg[0])), float(np.radians(pose_deg[1])), float(pose_deg[2]))
