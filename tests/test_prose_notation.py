@@ -61,9 +61,11 @@ def test_raw_html_text_between_tags_gets_inline_math_and_code():
     source = ('<table><caption>the twist R_j</caption><tr><td class="a_b">σ_min &amp; '
               'J_qᵀ</td><td><code>x_i</code></td><td>\\(T_{ii}\\) and design_atlas</td>'
               '</tr></table><style>#T_ab_row0 {color: red}</style>')
+    m = '<span class="math notranslate nohighlight">'
     assert prose_notation.typeset_html(source) == (
-        '<table><caption>the twist \\(R_j\\)</caption><tr><td class="a_b">'
-        '\\(\\sigma_{\\min}\\) &amp; \\(J_q^T\\)</td><td><code>x_i</code></td>'
+        f'<table><caption>the twist {m}\\(R_j\\)</span></caption><tr><td class="a_b">'
+        f'{m}\\(\\sigma_{{\\min}}\\)</span> &amp; {m}\\(J_q^T\\)</span></td>'
+        '<td><code>x_i</code></td>'
         '<td>\\(T_{ii}\\) and <code>design_atlas</code></td></tr></table>'
         '<style>#T_ab_row0 {color: red}</style>')
     raw = nodes.raw("", source, format="html")

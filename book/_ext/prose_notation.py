@@ -12,8 +12,9 @@ comments, references' targets.
 
 Raw HTML (the package's tables, ``format: html``): the text between tags, outside
 ``<code>``, ``<pre>``, ``<script>``, ``<style>``, ``<svg>`` and outside TeX already there,
-gets the same pieces as ``\\(…\\)`` (MathJax typesets the cell outputs' HTML) and
-``<code>…</code>``; the PDF's converter of HTML tables (latex_html_tables.py) reads both.
+gets the same pieces as ``<span class="math …">\\(…\\)</span>`` (Sphinx's inline math,
+which MathJax typesets in any output) and ``<code>…</code>``; the PDF's converter of HTML
+tables (latex_html_tables.py) reads both.
 
 Loaded through ``sphinx: local_extensions`` in book/_config.yml.
 """
@@ -97,6 +98,9 @@ def typeset_text(doctree, names=()):
     return made
 
 
+MATH_CLASS = "math notranslate nohighlight"
+"""The class of Sphinx's inline math, which MathJax processes (``processHtmlClass``) also
+inside the outputs myst-nb marks ``mathjax_ignore``."""
 _TAG = re.compile(r"(<!--.*?-->|<[^>]*>)", re.S)
 _TEX = re.compile(r"(\\\(.*?\\\)|\\\[.*?\\\]|\$\$.*?\$\$|(?<![\\$\w])\$(?!\s)[^$\n]+?\$)", re.S)
 _VERBATIM = {"code", "pre", "script", "style", "svg", "math", "textarea", "kbd", "samp", "tt"}
@@ -125,8 +129,9 @@ def typeset_html(source, names=()):
                 out.append(run)
                 continue
             for kind, piece in pieces(html.unescape(run), names):
-                if kind == "math":
-                    out.append(rf"\({html.escape(piece, quote=False)}\)")
+                if kind == "math":   # Sphinx's own inline math: MathJax typesets it
+                    out.append(f'<span class="{MATH_CLASS}">\\('      # in any output
+                               f'{html.escape(piece, quote=False)}\\)</span>')
                 elif kind == "code":
                     out.append(f"<code>{html.escape(piece, quote=False)}</code>")
                 else:
