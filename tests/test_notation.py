@@ -75,3 +75,11 @@ def test_words_in_a_formula_are_operators_and_open_brackets_the_sentences():
         ("math", r"\mathrm{OCI}_S"), ("text", " = "), ("math", r"\min_j"), ("text", " "),
         ("math", r"\kappa_{j,S}")]
     assert pieces("OB_i") == [("math", "OB_i")]   # two points, not a name
+
+
+def test_paths_are_code_and_addresses_text():
+    assert pieces("see benchmarks/bench_design.py and C_j") == [
+        ("text", "see "), ("code", "benchmarks/bench_design.py"), ("text", " and "),
+        ("math", "C_j")]
+    assert pieces("at https://example.org/a_b/x_y.html, T_ii") == [
+        ("text", "at https://example.org/a_b/x_y.html, "), ("math", "T_{ii}")]

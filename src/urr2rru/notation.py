@@ -42,6 +42,11 @@ _CONSTANT = re.compile(r"(?<![\w.])[A-Z][A-Z0-9]+(?:_[A-Z0-9]+)*_[A-Z0-9]{2,}(?!
 """An upper-case name with an underscore and a stem of two or more characters
 and a last part of two or more (``URR2RRU_SLOW``; not ``OCI_S``, the index of a subset,
 nor ``V_GTW``, a letter with a subscript): an environment variable or a constant, code."""
+_PATH = re.compile(r"(?<![\w./-])(?:[\w.-]+/)*[\w.-]*_[\w.-]*\.(?:py|md|ipynb|json|csv|png|svg|"
+                   r"html|tex|pdf|ya?ml|toml|txt|npz|c|h)(?![\w.])")
+"""A file's name or path with an underscore (``benchmarks/bench_design.py``): code."""
+_URL = re.compile(r"\b(?:https?|file|ftp)://\S+")
+"""An address: code's neighbour, never math."""
 _SYMBOL = re.compile(rf"(\$?)((?<![A-Za-z])(?:[A-Z]{{3,}}|[a-z]{{2,}})(?![a-z])|[{_LETTER}])"
                      rf"({_DOT}?)(?:_([A-Z]?[a-z0-9]+|[A-Z]{{2,}}|[A-Z{_GREEK_LETTERS}])|(\d+))?")
 """A symbol: a letter (or a word: ``sin``, ``min``, ``OCI``; two capitals are two points,
@@ -183,15 +188,20 @@ def pieces(text, names=()):
     name of code: :data:`IDENTIFIER`, an upper-case name like ``URR2RRU_SLOW``, or one of
     ``names``, e.g. a chapter's papermill parameters ``a_deg``). Brackets a run does not
     close, and ``=`` or ``/`` at its end, are the sentence's: text."""
-    code = [IDENTIFIER, _CONSTANT]
+    code = [IDENTIFIER, _CONSTANT, _PATH]
     if names:
         code.append(re.compile(r"(?<![\w.])(?:" + "|".join(
             re.escape(n) for n in sorted(names, key=len, reverse=True)) + r")(?![\w.])"))
     spans = sorted((m.start(), m.end()) for rx in code for m in rx.finditer(text)
                    if not _OPERATOR_SUBSCRIPT.fullmatch(m.group(0)))
+    urls = [(m.start(), m.end()) for m in _URL.finditer(text)]
     out, k = [], 0
-    for start, end in spans:
+    for start, end in sorted(spans + [(a, -b) for a, b in urls]):
         if start < k:
+            continue
+        if end < 0:   # an address stays text
+            out += _math_pieces(text[k:start]) + [("text", text[start:-end])]
+            k = -end
             continue
         out += _math_pieces(text[k:start])
         out.append(("code", text[start:end]))
