@@ -83,3 +83,9 @@ def test_paths_are_code_and_addresses_text():
         ("math", "C_j")]
     assert pieces("at https://example.org/a_b/x_y.html, T_ii") == [
         ("text", "at https://example.org/a_b/x_y.html, "), ("math", "T_{ii}")]
+
+
+def test_test_names_with_capitals_are_code():
+    assert pieces("test_eq29_G_layout fails") == [("code", "test_eq29_G_layout"),
+                                                 ("text", " fails")]
+    assert pieces("test_R2_entries") == [("code", "test_R2_entries")]

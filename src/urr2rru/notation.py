@@ -42,6 +42,8 @@ _CONSTANT = re.compile(r"(?<![\w.])[A-Z][A-Z0-9]+(?:_[A-Z0-9]+)*_[A-Z0-9]{2,}(?!
 """An upper-case name with an underscore and a stem of two or more characters
 and a last part of two or more (``URR2RRU_SLOW``; not ``OCI_S``, the index of a subset,
 nor ``V_GTW``, a letter with a subscript): an environment variable or a constant, code."""
+_NAME = re.compile(r"(?<![\w.])[a-z][a-z0-9]+_[A-Za-z0-9_]*[A-Za-z0-9](?![\w.])")
+"""Other names of code: a lower-case stem with any case after it (``test_eq29_G_layout``)."""
 _PATH = re.compile(r"(?<![\w./-])(?:[\w.-]+/)*[\w.-]*_[\w.-]*\.(?:py|md|ipynb|json|csv|png|svg|"
                    r"html|tex|pdf|ya?ml|toml|txt|npz|c|h)(?![\w.])")
 """A file's name or path with an underscore (``benchmarks/bench_design.py``): code."""
@@ -188,7 +190,7 @@ def pieces(text, names=()):
     name of code: :data:`IDENTIFIER`, an upper-case name like ``URR2RRU_SLOW``, or one of
     ``names``, e.g. a chapter's papermill parameters ``a_deg``). Brackets a run does not
     close, and ``=`` or ``/`` at its end, are the sentence's: text."""
-    code = [IDENTIFIER, _CONSTANT, _PATH]
+    code = [IDENTIFIER, _NAME, _CONSTANT, _PATH]
     if names:
         code.append(re.compile(r"(?<![\w.])(?:" + "|".join(
             re.escape(n) for n in sorted(names, key=len, reverse=True)) + r")(?![\w.])"))
