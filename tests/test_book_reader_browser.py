@@ -117,7 +117,8 @@ book.register("links", "Array.from(document.querySelectorAll('article a')).map(a
 book.register("holds", _HOLDS_JS, widths=WIDTHS[:1])
 
 # A letter, an underscore and a subscript, in the article's text outside code, MathJax's
-# output and figures (tests/test_errata_page_browser.py's rule, here on every page).
+# output and figures (tests/test_errata_page_browser.py's rule, here on every page, with any
+# script's letters: JavaScript's \w is ASCII even under /u, and θ_Timax is Greek).
 _SUBSCRIPTS_JS = r"""(() => {
   const skip = 'mjx-container, code, pre, script, style, details, .highlight, svg';
   const walker = document.createTreeWalker(document.querySelector('article'),
@@ -125,7 +126,7 @@ _SUBSCRIPTS_JS = r"""(() => {
   const found = [];
   for (let n = walker.nextNode(); n; n = walker.nextNode()) {
     if (n.parentElement.closest(skip)) continue;
-    for (const m of n.textContent.matchAll(/[^\W\d_]_[^\W_]+/gu)) found.push(m[0]);
+    for (const m of n.textContent.matchAll(/\p{L}\p{M}?_[\p{L}\p{N}]+/gu)) found.push(m[0]);
   }
   return {found, math: document.querySelectorAll('article mjx-container').length,
           errors: Array.from(document.querySelectorAll('article mjx-merror'))
