@@ -169,7 +169,7 @@ display(Markdown(
     f"2l·cos(m/2) = {2 * design.l * np.cos(m / 2):.2f} mm, |T_ii|/l² ≥ {np.sin(m):.3f}."))
 
 # %% [markdown]
-# ## 6 (4) The joint-angle limit, eq 36: readings of $q_i$ and $n_{Ti}$
+# ## 6 (4) The joint-angle limit, eq 36: which link, from which normal
 #
 # Every link is perpendicular to its revolute axes, so n_Ti cannot be a
 # revolute joint's axis — that angle is 90° at every pose:

@@ -81,3 +81,11 @@ def test_latex_tables_read_the_inline_math_of_raw_html():
         "<table><tr><th>what</th></tr><tr><td>the wrench C_j</td></tr></table>"))
     maths = [m.astext() for n in converted for m in n.findall(nodes.math)]
     assert maths == ["C_j"]
+
+
+def test_the_pdf_tables_measure_a_formula_by_what_it_prints():
+    """latex_html_tables sizes columns from their text: a formula counts as about the
+    characters it prints (a command as one), not its TeX source."""
+    import latex_html_tables
+    assert len(latex_html_tables._printed(r"\theta_{Ti\max}")) == 4   # θ T i max -> "xTix"
+    assert latex_html_tables._printed(r"\operatorname{acos}(q_i)") == "acos(qi)"

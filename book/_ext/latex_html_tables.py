@@ -324,10 +324,20 @@ def html_to_nodes(html):
 # --- 2. column specs of wide and long tables -----------------------------------------
 
 def _text(node):
-    """The text a cell shows in LaTeX (raw HTML, e.g. <a href> in Markdown, left out)."""
-    shown = [t.astext() for t in node.findall(nodes.Text)
+    """The text a cell shows in LaTeX (raw HTML, e.g. <a href> in Markdown, left out; a
+    formula as about the characters it prints, not its TeX source: ``\\theta_{Ti\\max}``
+    is five)."""
+    shown = [_printed(t.astext()) if isinstance(t.parent, nodes.math) else t.astext()
+             for t in node.findall(nodes.Text)
              if not any(isinstance(a, nodes.raw) for a in _ancestors(t, node))]
     return re.sub(r"\s+", " ", "".join(shown)).strip()
+
+
+def _printed(tex):
+    """About the characters a TeX formula prints: a command one, braces and scripts none."""
+    return re.sub(r"[{}_^\s]", "", re.sub(r"\\(?:mathrm|operatorname|text)\{([^{}]*)\}", r"\1",
+                                          re.sub(r"\\(?!mathrm|operatorname|text)[A-Za-z]+", "x",
+                                                 tex)))
 
 
 def _ancestors(node, stop):
