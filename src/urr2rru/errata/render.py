@@ -8,9 +8,7 @@ import re
 
 import pandas as pd
 
-from ..notation import _IDENTIFIER  # noqa: F401  (the renderer's names, kept)
-from ..notation import _subscript  # noqa: F401
-from ..notation import _tex  # noqa: F401
+from ..notation import IDENTIFIER as _IDENTIFIER
 from ..notation import notation
 from . import claims
 from . import counts
