@@ -27,6 +27,7 @@ Skipped like tests/test_book_browser.py when the book is not built or Chromium i
 
 from __future__ import annotations
 
+import contextlib
 import http.server
 import json
 import re
@@ -52,11 +53,17 @@ def pages():
     return book._content_pages()
 
 
+@contextlib.contextmanager
 def _serve(directory):
+    """The URL of ``directory`` served on 127.0.0.1 while the block runs."""
     httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0),
                                             partial(book._Handler, directory=str(directory)))
     threading.Thread(target=httpd.serve_forever, daemon=True).start()
-    return httpd, f"http://127.0.0.1:{httpd.server_address[1]}"
+    try:
+        yield f"http://127.0.0.1:{httpd.server_address[1]}"
+    finally:
+        httpd.shutdown()
+        httpd.server_close()
 
 
 # ---------------------------------------------------------------------------------- print
@@ -243,22 +250,27 @@ def _footer_markup(html, pages):
     return out
 
 
+def _footers(devtools, html):
+    """(page, what the footer shows) for FOOTER_PAGES of ``html`` served on 127.0.0.1."""
+    with _serve(html) as url:
+        out = []
+        for page in FOOTER_PAGES:
+            _open(devtools, f"{url}/{page}")
+            r = devtools.js(_FOOTER_JS)
+            r["href_is_the_servers"] = r["href"] == f"{url}/urr2rru.pdf"
+            out.append((page, r))
+        return out
+
+
 def test_pdf_link_hidden_without_the_pdf(devtools, pages, tmp_path):
     html = _html_without_the_pdf(tmp_path)
     markup = _footer_markup(html, pages)
     assert all(m == (True, False) for m in markup.values()), markup
-    httpd, url = _serve(html)
-    try:
-        for page in FOOTER_PAGES:
-            _open(devtools, f"{url}/{page}")
-            r = devtools.js(_FOOTER_JS)
-            assert not r["link"], f"{page}: the PDF link shows in a build without the PDF"
-            assert r["missing"], (page, r)
-            assert "make pdf" in r["missing_text"], (page, r)
-            assert r["status"] == 404, (page, r)  # it would be a dead link
-    finally:
-        httpd.shutdown()
-        httpd.server_close()
+    for page, r in _footers(devtools, html):
+        assert not r["link"], f"{page}: the PDF link shows in a build without the PDF"
+        assert r["missing"], (page, r)
+        assert "make pdf" in r["missing_text"], (page, r)
+        assert r["status"] == 404, (page, r)  # it would be a dead link
 
 
 def test_pdf_link_shown_and_resolving_after_make_pdf(devtools, pages, tmp_path):
@@ -271,19 +283,12 @@ def test_pdf_link_shown_and_resolving_after_make_pdf(devtools, pages, tmp_path):
     assert (copy / "urr2rru.pdf").read_bytes() == pdf.read_bytes()
     markup = _footer_markup(copy, pages)
     assert all(m == (False, True) for m in markup.values()), markup
-    httpd, url = _serve(copy)
-    try:
-        for page in FOOTER_PAGES:
-            _open(devtools, f"{url}/{page}")
-            r = devtools.js(_FOOTER_JS)
-            assert r["link"], (page, r)
-            assert not r["missing"], (page, r)
-            assert r["href"] == f"{url}/urr2rru.pdf", (page, r)
-            assert r["status"] == 200, (page, r)
-            assert r["magic"] == "%PDF-", (page, r)
-    finally:
-        httpd.shutdown()
-        httpd.server_close()
+    for page, r in _footers(devtools, copy):
+        assert r["link"], (page, r)
+        assert not r["missing"], (page, r)
+        assert r["href_is_the_servers"], (page, r)
+        assert r["status"] == 200, (page, r)
+        assert r["magic"] == "%PDF-", (page, r)
 
 
 # ------------------------------------------------------------------------------ dark mode

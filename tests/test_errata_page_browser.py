@@ -27,6 +27,7 @@ import re
 import pytest
 
 import test_book_browser as book  # skips this module too without a book or a browser
+import test_book_reader_browser  # noqa: F401 (registers the ``subscripts`` probe)
 
 server, devtools = book.server, book.devtools  # the fixtures: one server, one browser
 
@@ -276,26 +277,13 @@ def test_filter_and_contents_are_not_printed(server, devtools):
 
 
 # ---------------------------------------------------------------- the notation
-_NOTATION_JS = r"""(() => {
-  const skip = 'mjx-container, code, pre, script, style, details, .highlight, svg';
-  const walker = document.createTreeWalker(document.querySelector('article'),
-                                           NodeFilter.SHOW_TEXT);
-  const found = [];
-  for (let n = walker.nextNode(); n; n = walker.nextNode()) {
-    if (n.parentElement.closest(skip)) continue;
-    for (const m of n.textContent.matchAll(/[^\W\d_]_[^\W_]+/gu)) found.push(m[0]);
-  }
-  return {found, math: document.querySelectorAll('article mjx-container').length,
-          errors: Array.from(document.querySelectorAll('article mjx-merror'))
-            .map(e => e.textContent).slice(0, 5)};
-})()"""
-
-
-book.register("errata_notation", _on_the_errata_page(_NOTATION_JS), widths=WIDTHS[:1])
+# The rule of every page (test_book_reader_browser's ``subscripts`` probe, on the shared
+# navigation: any script's letters, so θ_Timax too), here with the errata page's own count
+# of typeset formulas.
 
 
 def test_evidence_in_the_books_notation(server, devtools):
-    r = _state(devtools, server, WIDTHS[0])["errata_notation"]
+    r = _state(devtools, server, WIDTHS[0])["subscripts"]
     assert not r["found"], f"{len(r['found'])} ASCII subscripts: {r['found'][:12]}"
     assert not r["errors"], f"MathJax errors: {r['errors']}"
     assert r["math"] > 200, r["math"]
