@@ -34,6 +34,7 @@ import re
 import shutil
 import subprocess
 import threading
+import time
 from functools import partial
 
 import pytest
@@ -536,11 +537,21 @@ def _search(devtools, server, query, blocked=()):
     devtools.page("Network.setBlockedURLs", urls=list(blocked))
     try:
         _open(devtools, f"{server}/search.html?q={query}")
-        devtools.wait("document.querySelectorAll('#search-results li').length > 0 && "
-                      "Array.from(document.querySelectorAll('#search-results li'))"
-                      ".every(li => li.querySelector('p.context'))", 120)
-        return devtools.js("Array.from(document.querySelectorAll('#search-results li')).map("
-                           "li => li.querySelector('p.context').textContent)")
+        # Sphinx appends one result every 5 ms and fetches its snippet afterwards: read the
+        # snippets in the same evaluation that sees the search finished and every one there
+        # (a read after a separate wait once met a result added in between, with no snippet).
+        end = time.monotonic() + 120
+        while time.monotonic() < end:
+            snippets = devtools.js(
+                "(() => { const s = document.querySelector('#search-results .search-summary');"
+                " const items = Array.from(document.querySelectorAll('#search-results li'));"
+                " if (!s || !s.textContent.startsWith('Search finished') || !items.length"
+                " || !items.every(li => li.querySelector('p.context'))) return null;"
+                " return items.map(li => li.querySelector('p.context').textContent); })()")
+            if snippets is not None:
+                return snippets
+            time.sleep(0.05)
+        raise AssertionError(f"the search for {query!r} did not finish with every snippet")
     finally:
         devtools.page("Network.setBlockedURLs", urls=[])
 
