@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import re
 
+from ancestry import ancestors
 from docutils import nodes
 from sphinx.transforms.post_transforms import SphinxPostTransform
 
@@ -41,7 +42,7 @@ class LinkErratumIds(SphinxPostTransform):
             text = literal.astext().strip()
             if text not in anchors:
                 continue
-            if any(isinstance(p, nodes.reference) for p in _parents(literal)):
+            if any(isinstance(p, nodes.reference) for p in ancestors(literal)):
                 continue
             link = nodes.reference("", "", refuri=f"{page}#{anchors[text]}",
                                    classes=["urr-erratum-link"], internal=True)
@@ -55,7 +56,7 @@ class LinkErratumIds(SphinxPostTransform):
         for text in list(self.document.findall(nodes.Text)):
             if not words.search(text.astext()):
                 continue
-            if any(isinstance(p, _SKIP) for p in _parents(text)):
+            if any(isinstance(p, _SKIP) for p in ancestors(text)):
                 continue
             pieces, at, value = [], 0, text.astext()
             for m in words.finditer(value):
@@ -86,7 +87,7 @@ def _link_equations(transform):
         value = text.astext()
         if "eq" not in value or not _EQ.search(value):
             continue
-        if any(isinstance(p, _SKIP) for p in _parents(text)):
+        if any(isinstance(p, _SKIP) for p in ancestors(text)):
             continue
         pieces, at = [], 0
         for m in _EQ.finditer(value):
@@ -111,13 +112,6 @@ LinkErratumIds.link_equations = _link_equations
 _SKIP = (nodes.reference, nodes.literal, nodes.literal_block, nodes.raw, nodes.math,
          nodes.math_block, nodes.title, nodes.FixedTextElement, nodes.target)
 """Where a plain-text id stays text: links, code, math, raw HTML, titles (headings)."""
-
-
-def _parents(node):
-    p = node.parent
-    while p is not None:
-        yield p
-        p = p.parent
 
 
 def setup(app):

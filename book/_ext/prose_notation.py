@@ -25,6 +25,7 @@ import ast
 import html
 import re
 
+from ancestry import ancestors
 from docutils import nodes
 
 from urr2rru.notation import pieces
@@ -36,19 +37,12 @@ SKIP = (nodes.literal, nodes.literal_block, nodes.math, nodes.math_block, nodes.
 
 
 def _skipped(node):
-    for p in _parents(node):
+    for p in ancestors(node):
         if isinstance(p, SKIP):
             return True
         if isinstance(p, nodes.container) and "cell_input" in p.get("classes", []):
             return True
     return False
-
-
-def _parents(node):
-    p = node.parent
-    while p is not None:
-        yield p
-        p = p.parent
 
 
 def parameter_names(doctree):

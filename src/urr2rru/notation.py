@@ -37,7 +37,6 @@ IDENTIFIER = re.compile(r"(?<![\w.])[a-z][a-z0-9]+(?:\.[a-z_][a-z0-9_]*)*_[a-z0-
                         r"[a-z0-9](?![\w.])")
 """A name of the package's code with an underscore (``mobility.finite_motion_check``,
 ``input_t``): shown as a code span, not as math."""
-_IDENTIFIER = IDENTIFIER
 _CONSTANT = re.compile(r"(?<![\w.])[A-Z][A-Z0-9]+(?:_[A-Z0-9]+)*_[A-Z0-9]{2,}(?![\w.])")
 """An upper-case name with an underscore and a stem of two or more characters
 and a last part of two or more (``URR2RRU_SLOW``; not ``OCI_S``, the index of a subset,
@@ -111,8 +110,6 @@ def tex(chunk):
         k = m.end()
     return out + _signs(chunk[k:])
 
-
-_tex = tex
 
 
 def _math_pieces(text):
