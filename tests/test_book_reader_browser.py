@@ -123,12 +123,15 @@ _SUBSCRIPTS_JS = r"""(() => {
   const skip = 'mjx-container, code, pre, script, style, details, .highlight, svg';
   const walker = document.createTreeWalker(document.querySelector('article'),
                                            NodeFilter.SHOW_TEXT);
-  const found = [];
+  const found = [], hyphens = [];
   for (let n = walker.nextNode(); n; n = walker.nextNode()) {
     if (n.parentElement.closest(skip)) continue;
     for (const m of n.textContent.matchAll(/\p{L}\p{M}?_[\p{L}\p{N}]+/gu)) found.push(m[0]);
+    // a number written with a hyphen for its minus sign (the tables print U+2212)
+    for (const m of n.textContent.matchAll(/(?<![\p{L}\p{N}.\-\u2212])-(?=\.?\d)/gu))
+      hyphens.push(n.textContent.slice(Math.max(m.index - 12, 0), m.index + 8));
   }
-  return {found, math: document.querySelectorAll('article mjx-container').length,
+  return {found, hyphens, math: document.querySelectorAll('article mjx-container').length,
           errors: Array.from(document.querySelectorAll('article mjx-merror'))
             .map(e => e.textContent).slice(0, 5)};
 })()"""
@@ -139,13 +142,15 @@ _SYNTHETIC = "book/intro.html"
 
 def _subscripts(devtools, page):
     """The probe on the page as built, and on the landing page also with a paragraph "the
-    wrench C_j" appended to the article (removed after): the rule must find that one."""
+    wrench C_j at γ = -15°" appended to the article (removed after): the rules must find
+    both."""
     out = devtools.js(_SUBSCRIPTS_JS)
     if page == _SYNTHETIC:
         devtools.js("(() => { const p = document.createElement('p'); p.id = 'urr-synthetic'; "
-                    "p.textContent = 'the wrench C_j'; "
+                    "p.textContent = 'the wrench C_j at γ = -15°'; "
                     "document.querySelector('article').append(p); return true; })()")
-        out["synthetic"] = devtools.js(_SUBSCRIPTS_JS)["found"]
+        synthetic = devtools.js(_SUBSCRIPTS_JS)
+        out["synthetic"], out["synthetic_hyphens"] = synthetic["found"], synthetic["hyphens"]
         devtools.js("(() => { document.getElementById('urr-synthetic').remove(); "
                     "return true; })()")
     return out
@@ -305,3 +310,16 @@ def test_the_notation_probe_finds_a_synthetic_subscript(server, devtools):
     """The rule above can fail: a paragraph "the wrench C_j" put into a built page is found."""
     r = _probe(devtools, server, _SYNTHETIC, WIDTHS[0])["subscripts"]
     assert "C_j" in r["synthetic"], r
+    assert any("γ = -15°" in h for h in r["synthetic_hyphens"]), r
+
+
+def test_every_number_in_the_prose_has_the_minus_sign(server, devtools, pages):
+    """No number in any page's article text (prose, the Markdown and HTML tables the cells
+    show) written with a hyphen for its minus sign: U+2212, as the package's tables print
+    it (book/_ext/prose_notation.py; the pose "γ = -15°" and Fig. 7's "β [-29, 29]" did)."""
+    found = {}
+    for page in pages:
+        r = _probe(devtools, server, page, WIDTHS[0])["subscripts"]
+        if r["hyphens"]:
+            found[page] = r["hyphens"][:5]
+    assert not found, f"hyphens for minus signs: {found}"

@@ -269,7 +269,8 @@ def state(b):
 def shown(b):
     """Every number cell of the page (data-q -> text) and the explorer's data attributes."""
     return b.js("""(() => { const root = document.getElementById('urr-explorer');
-      const q = {}; root.querySelectorAll('[data-q]').forEach((e) => { q[e.dataset.q] = e.textContent; });
+      const q = {}; root.querySelectorAll('[data-q]').forEach((e) => {
+        q[e.dataset.q] = e.textContent.replace(/\u2212/g, '-'); });  // read as Python floats
       return {q, data: {...root.dataset}, status: document.getElementById('urr-status').textContent,
               command: document.getElementById('urr-command').textContent,
               stale: root.classList.contains('urr-is-stale')}; })()""")

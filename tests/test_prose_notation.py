@@ -89,3 +89,30 @@ def test_the_pdf_tables_measure_a_formula_by_what_it_prints():
     import latex_html_tables
     assert len(latex_html_tables._printed(r"\theta_{Ti\max}")) == 4   # θ T i max -> "xTix"
     assert latex_html_tables._printed(r"\operatorname{acos}(q_i)") == "acos(qi)"
+
+
+def test_a_numbers_hyphen_becomes_the_minus_sign():
+    """Hand cases: the hyphen before a number (and in its exponent) is U+2212, as in the
+    package's tables; a hyphen in a word, a date, a range or an option stays."""
+    cases = {
+        "γ = -15°, z0 = 560 mm": "γ = \u221215°, z0 = 560 mm",
+        "β [-29, 29] °, F = (0, 0, -98.07) N": "β [\u221229, 29] °, F = (0, 0, \u221298.07) N",
+        "largest excess -1.82e-01; -.5": "largest excess \u22121.82e\u221201; \u2212.5",
+        "2018-01-001, eqs 29-30, x-1, two-link, -W -n, --modes": None,
+    }
+    for text, want in cases.items():
+        assert prose_notation.minus(text) == (text if want is None else want), text
+
+
+def test_the_minus_sign_in_text_nodes_and_raw_html_but_not_in_code_or_tex():
+    para = nodes.paragraph("", "", nodes.Text("at γ = -15°: "), nodes.literal("-15", "-15"))
+    doc = _doc(para, nodes.math_block("-1", "-1"))
+    assert prose_notation.typeset_text(doc) == 0   # no math or code made, the text changed
+    assert [c.astext() for c in para.children] == ["at γ = \u221215°: ", "-15"]
+    assert doc.children[1].astext() == "-1"
+    source = ("<td>(-0.03, +1.00)</td><td><code>-1</code></td><td>\\(-50^\\circ\\)</td>"
+              "<script>x = -1</script><td>C_j at -2</td>")
+    assert prose_notation.typeset_html(source) == (
+        "<td>(\u22120.03, +1.00)</td><td><code>-1</code></td><td>\\(-50^\\circ\\)</td>"
+        '<script>x = -1</script><td>C_j at \u22122</td>'.replace(
+            "C_j", '<span class="math notranslate nohighlight">\\(C_j\\)</span>'))

@@ -63,6 +63,17 @@ def parameter_names(doctree):
     return {n for n in names if "_" in n.strip("_")}
 
 
+MINUS = re.compile(r"(?:(?<![\w.\-\u2212])|(?<=\de))-(?=\.?\d)")
+"""A hyphen used as a minus sign: before a number (``γ = -15°``, ``[-29, 29]``, ``-.5``) or
+in its exponent (``1.8e-01``), not inside a word, a date or a range (``2018-01``)."""
+
+
+def minus(text):
+    """The text with every hyphen-minus of a number as the minus sign U+2212, as the
+    package's tables print it (:func:`urr2rru.tables.number`)."""
+    return MINUS.sub("\u2212", text)
+
+
 def _nodes(value, names):
     out = []
     for kind, run in pieces(value, names):
@@ -71,21 +82,21 @@ def _nodes(value, names):
         elif kind == "code":
             out.append(nodes.literal(run, run))
         else:
-            out.append(nodes.Text(run))
+            out.append(nodes.Text(minus(run)))
     return out
 
 
 def typeset_text(doctree, names=()):
     """Replace, in every Text node outside :data:`SKIP`, the symbols with ASCII subscripts
-    by ``nodes.math`` and the names of code by ``nodes.literal``; return how many nodes
-    were made."""
+    by ``nodes.math``, the names of code by ``nodes.literal`` and a number's hyphen by the
+    minus sign (:func:`minus`); return how many nodes of math or code were made."""
     made = 0
     for text in list(doctree.findall(nodes.Text)):
         value = text.astext()
-        if "_" not in value or _skipped(text):
+        if "_" not in value and not MINUS.search(value) or _skipped(text):
             continue
         new = _nodes(value, names)
-        if len(new) == 1 and isinstance(new[0], nodes.Text):
+        if len(new) == 1 and isinstance(new[0], nodes.Text) and new[0].astext() == value:
             continue
         text.parent.replace(text, new)
         made += sum(not isinstance(n, nodes.Text) for n in new)
@@ -101,8 +112,9 @@ _VERBATIM = {"code", "pre", "script", "style", "svg", "math", "textarea", "kbd",
 
 
 def typeset_html(source, names=()):
-    """Raw HTML with the symbols of the text between its tags as ``\\(…\\)`` and the names
-    of code as ``<code>…</code>`` (outside :data:`_VERBATIM` elements and TeX)."""
+    """Raw HTML with the symbols of the text between its tags as ``\\(…\\)``, the names of
+    code as ``<code>…</code>`` and a number's hyphen as the minus sign (outside
+    :data:`_VERBATIM` elements and TeX)."""
     out, inside = [], []
     for part in _TAG.split(source):
         if _TAG.fullmatch(part):
@@ -115,12 +127,15 @@ def typeset_html(source, names=()):
                     inside.append(m.group(2).lower())
             out.append(part)
             continue
-        if inside or "_" not in part:
+        if inside or "_" not in part and not MINUS.search(part):
             out.append(part)
             continue
         for k, run in enumerate(_TEX.split(part)):
-            if k % 2 or "_" not in run:
+            if k % 2:
                 out.append(run)
+                continue
+            if "_" not in run:
+                out.append(minus(run))
                 continue
             for kind, piece in pieces(html.unescape(run), names):
                 if kind == "math":   # Sphinx's own inline math: MathJax typesets it
@@ -129,7 +144,7 @@ def typeset_html(source, names=()):
                 elif kind == "code":
                     out.append(f"<code>{html.escape(piece, quote=False)}</code>")
                 else:
-                    out.append(html.escape(piece, quote=False))
+                    out.append(minus(html.escape(piece, quote=False)))
     return "".join(out)
 
 
@@ -137,7 +152,8 @@ def typeset_raw(doctree, names=()):
     """:func:`typeset_html` on every raw HTML node; return how many changed."""
     changed = 0
     for raw in list(doctree.findall(nodes.raw)):
-        if "html" not in raw.get("format", "").split() or "_" not in raw.astext():
+        if "html" not in raw.get("format", "").split() or \
+                "_" not in raw.astext() and not MINUS.search(raw.astext()):
             continue
         source = raw.astext()
         new = typeset_html(source, names)

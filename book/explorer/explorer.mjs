@@ -209,7 +209,10 @@ function etaRows() {
 // Numbers
 // ---------------------------------------------------------------------------
 
-const fixed = (x, n) => (Number.isFinite(x) ? x.toFixed(n).replace(/^-(0\.?0*)$/, "$1") : "—");
+// A number as the book prints it: no -0, the minus sign U+2212 (the copied commands keep
+// ASCII: plain() below).
+const fixed = (x, n) => (Number.isFinite(x)
+  ? x.toFixed(n).replace(/^-(0\.?0*)$/, "$1").replace("-", "\u2212") : "—");
 const put = (q, text) => { $(`[data-q="${q}"]`).textContent = text; };
 
 function plain(x, n) {
@@ -310,7 +313,7 @@ const add = (p, v, s) => [p[0] + s * v[0], p[1] + s * v[1], p[2] + s * v[2]];
 // tick labels of the Y and Z axes show the true coordinates. (plotly's turntable rotation
 // keeps its display z axis vertical, so turning the camera's up vector would not last.)
 const show = (p) => [p[0], -p[1], -p[2]];
-const mm = (p) => `(${p.map((v) => v.toFixed(1)).join(", ")}) mm`;
+const mm = (p) => `(${p.map((v) => fixed(v, 1)).join(", ")}) mm`;
 
 // One colour index per polyline vertex, mapped through a stepped colour scale: a segment
 // whose two ends have the same index is drawn in that colour. Three WebGL traces in all
