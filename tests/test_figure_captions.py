@@ -295,17 +295,35 @@ def test_figure_text_is_legible_at_the_column_width(name, build, fig_number):
         plt.close(fig)
 
 
+HYPHEN_MINUS = re.compile(r"(?<![\w.\-\u2212])-(?=\.?\d)")
+"""A hyphen written for a number's minus sign outside math text ("γ = -15°"; matplotlib's
+tick labels and mathtext print U+2212, a plain string its hyphen)."""
+
+
+def _hyphen_minus(texts):
+    return [t.get_text() for t in texts
+            if HYPHEN_MINUS.search(re.sub(r"\$[^$]*\$", "", t.get_text().replace(r"\$", "")))]
+
+
+def test_the_hyphen_minus_rule_sees_a_hyphen_for_a_minus():
+    from matplotlib.text import Text
+    texts = [Text(text=t) for t in ("γ = -15°", "$-15$°", "β = \u221215°", "eqs 29-30",
+                                    "2018-01")]
+    assert _hyphen_minus(texts) == ["γ = -15°"]
+
+
 @pytest.mark.parametrize(("name", "build", "fig_number"), CASES,
                          ids=[f"{c[0]}-{c[1].__name__.lstrip('_')}" for c in CASES])
-def test_figure_text_has_no_raw_underscores(name, build, fig_number):
+def test_figure_text_has_no_raw_underscores_and_no_hyphen_minus(name, build, fig_number):
     """Subscripts are math text ($\\sigma_{\\min}$), not a raw "σ_min" (the credit, a
-    Python name, excepted)."""
+    Python name, excepted); a negative number has the minus sign, not a hyphen."""
     fig = build()
     try:
         fig.canvas.draw()
         raw = [t.get_text() for t in _texts(fig)
                if "_" in re.sub(r"\$[^$]*\$", "", CREDIT.sub("", t.get_text()).replace(r"\$", ""))]
         assert not raw, f"{name}: {raw[:5]}"
+        assert not _hyphen_minus(_texts(fig)), f"{name}: {_hyphen_minus(_texts(fig))[:5]}"
     finally:
         plt.close(fig)
 
@@ -321,7 +339,7 @@ def tiny_atlas():
 
 @pytest.mark.parametrize("name", ["figure_atlas", "figure_workspace_atlas", "figure_fronts",
                                   "figure_mechanisms"])
-def test_design_figure_text_is_legible_and_has_no_raw_underscores(tiny_atlas, name):
+def test_design_figure_text_is_legible_with_no_raw_underscores_or_hyphen_minus(tiny_atlas, name):
     fig = design_figure_builders(tiny_atlas)[name]()
     try:
         dpi = fig.get_dpi()
@@ -335,6 +353,7 @@ def test_design_figure_text_is_legible_and_has_no_raw_underscores(tiny_atlas, na
         raw = [t.get_text() for t in texts
                if "_" in re.sub(r"\$[^$]*\$", "", CREDIT.sub("", t.get_text()))]
         assert not raw, f"{name}: {raw[:5]}"
+        assert not _hyphen_minus(texts), f"{name}: {_hyphen_minus(texts)[:5]}"
     finally:
         plt.close(fig)
 

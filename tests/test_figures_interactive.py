@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from test_figure_captions import HYPHEN_MINUS
 from urr2rru import singularity
 from urr2rru import workspace as W
 from urr2rru.figures.interactive import position
@@ -37,7 +38,30 @@ def _as_array(nested):
     return np.array([[np.nan if v is None else v for v in row] for row in nested], dtype=float)
 
 
+def _shown_texts(node, key=None):
+    """The texts a reader sees in a plotly spec: every "text", "label" and "name" string or
+    list of strings (titles, annotations, slider steps, colour-bar titles, legend entries,
+    labels drawn at points)."""
+    if isinstance(node, str):
+        return [node] if key in ("text", "label", "name") else []
+    if isinstance(node, dict):
+        return [t for k, v in node.items() for t in _shown_texts(v, k)]
+    if isinstance(node, list):
+        return [t for v in node for t in _shown_texts(v, key)]
+    return []
+
+
+def test_the_shown_texts_of_a_spec():
+    spec = {"layout": {"title": {"text": "A"}, "annotations": [{"text": "β = -8.32°"}],
+                       "sliders": [{"steps": [{"label": "z0 = 5"}]}]},
+            "data": [{"name": "base", "x": [-1], "hovertemplate": "%{x}", "text": ["B1"]}]}
+    assert _shown_texts(spec) == ["A", "β = -8.32°", "z0 = 5", "base", "B1"]
+    assert [t for t in _shown_texts(spec) if HYPHEN_MINUS.search(t)] == ["β = -8.32°"]
+
+
 def _check_display(fig, name):
+    hyphens = [t for t in _shown_texts(fig.spec) if HYPHEN_MINUS.search(t)]
+    assert not hyphens, f"{name}: a hyphen for a minus sign in {hyphens[:3]}"
     text = json.dumps(fig.spec, allow_nan=False)  # strict JSON: NaN would raise
     assert "NaN" not in text
     assert "Infinity" not in text

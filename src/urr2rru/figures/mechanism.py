@@ -5,6 +5,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
+from ..formatting import signed
 from ..geometry import BRANCHES
 from ..geometry import PAPER_DESIGN
 from ..geometry import Design
@@ -80,7 +81,7 @@ def figure_mechanism(beta=EXAMPLE_POSE[0], gamma=EXAMPLE_POSE[1], z0=EXAMPLE_POS
                 fontsize=MIN_FONT)
         theta = np.degrees(sol.theta[i])
         name = ("13", "23", "32", "42")[i]
-        ax.text(*(sol.elbows[i] + [0, 0, -30]), rf"$\theta_{{{name}}}$ = {theta:.1f}°",
+        ax.text(*(sol.elbows[i] + [0, 0, -30]), rf"$\theta_{{{name}}}$ = {signed(theta, 1)}°",
                 fontsize=MIN_FONT,
                 color="#333333")
     a = 0.45 * design.e2
@@ -95,7 +96,7 @@ def figure_mechanism(beta=EXAMPLE_POSE[0], gamma=EXAMPLE_POSE[1], z0=EXAMPLE_POS
     setup_3d(ax, design)
     ax.legend(loc="upper left")
     ax.set_title("Figs. 1, 2, 4 (redrawn from the model): 2URR-2RRU at β = "
-                 f"{np.degrees(beta):.0f}°, γ = {np.degrees(gamma):.0f}°, "
+                 f"{signed(np.degrees(beta))}°, γ = {signed(np.degrees(gamma))}°, "
                  f"$z_0$ = {z0:.0f} mm",
                  fontsize=10)
     fig.tight_layout()

@@ -5,6 +5,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
+from ..formatting import signed
 from ..geometry import BRANCHES
 from .data import note
 from .style import WIDTH
@@ -35,6 +36,6 @@ def jacobian_comparison(beta, J, J_actuated, gamma, z0, title=None):
     ax.set_ylabel("column β of J [rad/rad]")
     fig.legend(loc="outside lower center", ncol=2, frameon=False)
     ax.set_title(credited(title or f"§4 paper's inputs vs actuated joints at "
-                           f"γ = {np.degrees(gamma):.0f}°, $z_0$ = {z0:.0f} mm",
+                           f"γ = {signed(np.degrees(gamma))}°, $z_0$ = {z0:.0f} mm",
                           "velocity.jacobian_comparison").replace(" — ", "\n"))
     return fig

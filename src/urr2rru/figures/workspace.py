@@ -80,7 +80,7 @@ def figure7(beta=FIGURE7_POSE[0], z0=FIGURE7_POSE[1], design: Design = PAPER_DES
              0.3 * s, color="k", lw=1)
         mid = np.radians((n_ang + q_ang) / 2)
         ax.text(origin[0] + 0.36 * s * np.cos(mid), origin[1] + 0.36 * s * np.sin(mid),
-                rf"$\theta_T$ = {theta:.1f}°", fontsize=MIN_FONT)
+                rf"$\theta_T$ = {signed(theta, 1)}°", fontsize=MIN_FONT)
         ax.text(origin[0] + 0.08 * s, origin[1] - 0.08 * s, label, fontsize=MIN_FONT, ha="left")
     ax.plot(*np.stack([B, E, A]).T, "-o", color=COLORS["consistent"], lw=2.5, ms=5,
             label="branch 3 (links B3E3, E3A3)")

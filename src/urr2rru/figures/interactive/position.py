@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...formatting import signed
 from ...geometry import BRANCHES
 from ...geometry import PAPER_DESIGN
 from ...geometry import Design
@@ -109,8 +110,8 @@ def figure5(rows, design: Design = PAPER_DESIGN):
             "xaxis": _axis("X [mm]"), "yaxis": _axis("Y [mm]"),
             "zaxis": {**_axis("Z [mm] (down)"), "autorange": "reversed"},
             "aspectmode": "data", "camera": {"eye": {"x": 1.75, "y": -2.35, "z": 0.8}}}
-        label = (f"Table 1 row {row.row}: β = {np.degrees(s.beta):.2f}°, "
-                 f"γ = {np.degrees(s.gamma):.2f}°,<br>z0 = {s.z0:.1f} mm{note}")
+        label = (f"Table 1 row {row.row}: β = {signed(np.degrees(s.beta), 2)}°, "
+                 f"γ = {signed(np.degrees(s.gamma), 2)}°,<br>z0 = {s.z0:.1f} mm{note}")
         layout["annotations"].append({
             "text": label, "x": x0 + 0.25, "y": y0 + 0.5, "xref": "paper", "yref": "paper",
             "xanchor": "center", "yanchor": "top", "showarrow": False, "font": {"size": 11}})
